@@ -1,0 +1,270 @@
+//! The dynamic manipulation controller of eq. (33), sampled every T_c with zero-order hold,
+//! for the planar hand (W R = 1, beta = 0), and its four ways of treating gamma. The discrete
+//! formulas are derived in `docs/model.md`.
+
+use nalgebra::{Matrix2, Matrix3, RowVector2, Vector2};
+
+use crate::parameters::{GammaMode, Parameters};
+use crate::trajectory::Reference;
+
+/// What the controller reads at a sample instant t_k.
+#[derive(Clone, Copy, Debug)]
+pub struct Measurement<'a> {
+    /// Object position x_o (m).
+    pub object_position: f64,
+    /// Object velocity v_o (m/s).
+    pub object_velocity: f64,
+    /// Fingertip joint velocity D_i phi_dot_i per finger (m/s).
+    pub finger_velocity: &'a [f64],
+    /// Measured contact force f_c,i on the object along +x per finger (N).
+    pub contact_force: &'a [f64],
+    /// Whether fingertip i touches the object.
+    pub in_contact: &'a [bool],
+}
+
+/// The controller's result for one sample, besides the torques it writes.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ControlOutput {
+    /// Commanded object acceleration a_k = a_d + Kv (v_d - v_o) + Kp (x_d - x_o) (m/s^2).
+    pub commanded_acceleration: f64,
+    /// Tracking error e_o = x_d - x_o (m).
+    pub tracking_error: f64,
+}
+
+/// The sampled model of the contact constraint sum f = m_o a used by the `model` and
+/// `planned` modes for one contact set: y = [F - m_o a, S] with F = sum f_i (N) and
+/// S = sum K_i d_i' (N/s), driven by the common deformation acceleration delta (m/s^2):
+/// y' = [[-b, 1], [-w^2, 0]] y + [B_S, K_S] delta, b = B_S / m_o, w^2 = K_S / m_o.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ConstraintModel {
+    /// Zero-order-hold transition over T_c.
+    transition: Matrix2<f64>,
+    /// Zero-order-hold input column over T_c.
+    input: Vector2<f64>,
+    /// Dead-beat gain: delta_k = -gain y_k puts both sampled poles at z = 0.
+    gain: RowVector2<f64>,
+}
+
+impl ConstraintModel {
+    fn new(stiffness_sum: f64, damping_sum: f64, object_mass: f64, period: f64) -> Self {
+        let mut generator = Matrix3::zeros();
+        generator[(0, 0)] = -damping_sum / object_mass;
+        generator[(0, 1)] = 1.0;
+        generator[(1, 0)] = -stiffness_sum / object_mass;
+        generator[(0, 2)] = damping_sum;
+        generator[(1, 2)] = stiffness_sum;
+        let exact = (generator * period).exp();
+        let transition = exact.fixed_view::<2, 2>(0, 0).into_owned();
+        let input = exact.fixed_view::<2, 1>(0, 2).into_owned();
+        let controllability = Matrix2::from_columns(&[input, transition * input]);
+        // Ackermann's formula for the characteristic polynomial z^2.
+        let gain = match controllability.try_inverse() {
+            Some(inverse) if stiffness_sum > 0.0 => {
+                RowVector2::new(0.0, 1.0) * inverse * transition * transition
+            }
+            // No stiffness in contact: the constraint cannot be shaped, nothing is applied.
+            _ => RowVector2::zeros(),
+        };
+        ConstraintModel {
+            transition,
+            input,
+            gain,
+        }
+    }
+}
+
+/// The immutable controller.
+#[derive(Clone, Debug)]
+pub struct ControllerModel {
+    gamma_mode: GammaMode,
+    /// Kp (1/s^2).
+    position_gain: f64,
+    /// Kv (1/s).
+    velocity_gain: f64,
+    /// T_c (s).
+    period: f64,
+    /// alpha_i = I*_i / D_i (kg m = N m s^2 / m), eq. (21) with W R = 1.
+    alpha: Vec<f64>,
+    /// D_i (m/rad).
+    transmission: Vec<f64>,
+    /// K_i (N/m), the controller's model of the fingertips.
+    stiffness: Vec<f64>,
+    /// m_o (kg), the controller's model of the object.
+    object_mass: f64,
+    /// One constraint model per contact set (bit i = fingertip i touches).
+    constraint: Vec<ConstraintModel>,
+}
+
+/// The controller's memory between samples.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ControllerState {
+    /// `delayed`: deformation rates d_i' at the previous sample (m/s).
+    previous_deformation_rate: Vec<f64>,
+    /// `planned`: the modelled total force F and its stiffness rate S along the plan (N, N/s).
+    planned_constraint: Vector2<f64>,
+    /// False until the first sample has initialised the memory from a measurement.
+    started: bool,
+}
+
+impl ControllerState {
+    /// The memory as numbers: [d'_prev (n), F_plan, S_plan, started (0 or 1)].
+    pub fn to_values(&self, values: &mut Vec<f64>) {
+        values.extend_from_slice(&self.previous_deformation_rate);
+        values.extend_from_slice(self.planned_constraint.as_slice());
+        values.push(if self.started { 1.0 } else { 0.0 });
+    }
+
+    /// Restores the memory written by [`ControllerState::to_values`]; returns the number of
+    /// values read.
+    pub fn set_values(&mut self, values: &[f64]) -> usize {
+        let n = self.previous_deformation_rate.len();
+        self.previous_deformation_rate.copy_from_slice(&values[..n]);
+        self.planned_constraint = Vector2::new(values[n], values[n + 1]);
+        self.started = values[n + 2] != 0.0;
+        n + 3
+    }
+
+    /// Number of values in [`ControllerState::to_values`].
+    pub fn value_count(&self) -> usize {
+        self.previous_deformation_rate.len() + 3
+    }
+}
+
+impl ControllerModel {
+    /// The controller for validated planar parameters.
+    pub fn new(parameters: &Parameters) -> ControllerModel {
+        let n = parameters.finger_count();
+        let controller = &parameters.controller;
+        let stiffness: Vec<f64> = parameters
+            .fingertips
+            .iter()
+            .map(|t| t.normal_stiffness())
+            .collect();
+        let damping: Vec<f64> = parameters
+            .fingertips
+            .iter()
+            .map(|t| t.normal_damping())
+            .collect();
+        let constraint = (0..1u32 << n)
+            .map(|set| {
+                let sum_over_set = |values: &[f64]| {
+                    (0..n)
+                        .filter(|i| set & (1 << i) != 0)
+                        .map(|i| values[i])
+                        .sum::<f64>()
+                };
+                ConstraintModel::new(
+                    sum_over_set(&stiffness),
+                    sum_over_set(&damping),
+                    parameters.object.mass,
+                    controller.period,
+                )
+            })
+            .collect();
+        ControllerModel {
+            gamma_mode: controller.gamma_mode,
+            position_gain: controller.position_gain,
+            velocity_gain: controller.velocity_gain,
+            period: controller.period,
+            alpha: parameters
+                .fingers
+                .iter()
+                .map(|f| f.effective_inertia() / f.transmission)
+                .collect(),
+            transmission: parameters.fingers.iter().map(|f| f.transmission).collect(),
+            stiffness,
+            object_mass: parameters.object.mass,
+            constraint,
+        }
+    }
+
+    /// Fresh memory for a run.
+    pub fn initial_state(&self) -> ControllerState {
+        ControllerState {
+            previous_deformation_rate: vec![0.0; self.alpha.len()],
+            planned_constraint: Vector2::zeros(),
+            started: false,
+        }
+    }
+
+    /// The gamma mode.
+    pub fn gamma_mode(&self) -> GammaMode {
+        self.gamma_mode
+    }
+
+    /// Control period T_c (s).
+    pub fn period(&self) -> f64 {
+        self.period
+    }
+
+    /// Eq. (33) at one sample: writes tau_i (N m) and the gamma compensation tau_gamma_i (N m)
+    /// it contains.
+    pub fn compute(
+        &self,
+        state: &mut ControllerState,
+        measurement: &Measurement,
+        reference: &Reference,
+        torque: &mut [f64],
+        tau_gamma: &mut [f64],
+    ) -> ControlOutput {
+        let n = self.alpha.len();
+        let tracking_error = reference.position - measurement.object_position;
+        let commanded_acceleration = reference.acceleration
+            + self.velocity_gain * (reference.velocity - measurement.object_velocity)
+            + self.position_gain * tracking_error;
+        let deformation_rate =
+            |i: usize| measurement.finger_velocity[i] - measurement.object_velocity;
+        let total_force: f64 = measurement.contact_force[..n].iter().sum();
+        let mut contact_set = 0u32;
+        let mut stiffness_rate = 0.0;
+        for i in 0..n {
+            if measurement.in_contact[i] {
+                contact_set |= 1 << i;
+                stiffness_rate += self.stiffness[i] * deformation_rate(i);
+            }
+        }
+        let measured_constraint = Vector2::new(total_force, stiffness_rate);
+        if !state.started {
+            state.planned_constraint = measured_constraint;
+            for i in 0..n {
+                state.previous_deformation_rate[i] = deformation_rate(i);
+            }
+            state.started = true;
+        }
+        // The common deformation acceleration delta (m/s^2) the compensation asks for.
+        let common = match self.gamma_mode {
+            GammaMode::Model => {
+                let offset = Vector2::new(self.object_mass * commanded_acceleration, 0.0);
+                -(self.constraint[contact_set as usize].gain * (measured_constraint - offset))[0]
+            }
+            GammaMode::Planned => {
+                let model = &self.constraint[(1usize << n) - 1];
+                let offset = Vector2::new(self.object_mass * reference.acceleration, 0.0);
+                let deviation = state.planned_constraint - offset;
+                let delta = -(model.gain * deviation)[0];
+                state.planned_constraint =
+                    model.transition * deviation + model.input * delta + offset;
+                delta
+            }
+            GammaMode::None | GammaMode::Delayed => 0.0,
+        };
+        for i in 0..n {
+            let deformation_acceleration = match self.gamma_mode {
+                GammaMode::Delayed => {
+                    let rate = deformation_rate(i);
+                    let previous = std::mem::replace(&mut state.previous_deformation_rate[i], rate);
+                    (rate - previous) / self.period
+                }
+                _ => common,
+            };
+            tau_gamma[i] = self.alpha[i] * deformation_acceleration;
+            torque[i] = self.alpha[i] * commanded_acceleration
+                + self.transmission[i] * measurement.contact_force[i]
+                + tau_gamma[i];
+        }
+        ControlOutput {
+            commanded_acceleration,
+            tracking_error,
+        }
+    }
+}

@@ -1,0 +1,19 @@
+//! Physics core of the soft-fingertip manipulation system of B.-H. Kim, "Motion Analysis of
+//! Soft-Fingertip Manipulation Tasks": the planar two-finger hand of Sec. 4.1 (any number of
+//! fingers up to [`parameters::MAX_PLANAR_FINGERS`]), its soft fingertips and object, the
+//! sampled dynamic manipulation controller of eq. (33) with its gamma modes, the trapezoidal
+//! task planner, scenario files, metrics and the linear analysis.
+//!
+//! The core knows nothing of FMI. Parameters are immutable and validated; the mutable state
+//! lives in separate data structs that every call takes, and nothing allocates inside a step.
+#![forbid(unsafe_code)]
+
+pub mod controller;
+pub mod parameters;
+pub mod plant;
+pub mod simulation;
+pub mod trajectory;
+
+pub use parameters::{GammaMode, ParameterError, Parameters};
+pub use plant::ContactLaw;
+pub use simulation::{ClosedLoop, ClosedLoopData, Sample};

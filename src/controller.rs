@@ -106,30 +106,6 @@ pub struct ControllerState {
     started: bool,
 }
 
-impl ControllerState {
-    /// The memory as numbers: [d'_prev (n), F_plan, S_plan, started (0 or 1)].
-    pub fn to_values(&self, values: &mut Vec<f64>) {
-        values.extend_from_slice(&self.previous_deformation_rate);
-        values.extend_from_slice(self.planned_constraint.as_slice());
-        values.push(if self.started { 1.0 } else { 0.0 });
-    }
-
-    /// Restores the memory written by [`ControllerState::to_values`]; returns the number of
-    /// values read.
-    pub fn set_values(&mut self, values: &[f64]) -> usize {
-        let n = self.previous_deformation_rate.len();
-        self.previous_deformation_rate.copy_from_slice(&values[..n]);
-        self.planned_constraint = Vector2::new(values[n], values[n + 1]);
-        self.started = values[n + 2] != 0.0;
-        n + 3
-    }
-
-    /// Number of values in [`ControllerState::to_values`].
-    pub fn value_count(&self) -> usize {
-        self.previous_deformation_rate.len() + 3
-    }
-}
-
 impl ControllerModel {
     /// The controller for validated planar parameters.
     pub fn new(parameters: &Parameters) -> ControllerModel {
@@ -185,6 +161,27 @@ impl ControllerModel {
             planned_constraint: Vector2::zeros(),
             started: false,
         }
+    }
+
+    /// The memory of a running controller that its gamma mode uses, as numbers:
+    /// `delayed` [d'_prev (n)] (m/s), `planned` [F_plan (N), S_plan (N/s)], otherwise nothing.
+    pub fn memory_values(&self, state: &ControllerState, values: &mut Vec<f64>) {
+        match self.gamma_mode {
+            GammaMode::Delayed => values.extend_from_slice(&state.previous_deformation_rate),
+            GammaMode::Planned => values.extend_from_slice(state.planned_constraint.as_slice()),
+            GammaMode::None | GammaMode::Model => {}
+        }
+    }
+
+    /// Restores the memory written by [`ControllerModel::memory_values`] and marks the
+    /// controller as running.
+    pub fn set_memory_values(&self, state: &mut ControllerState, values: &[f64]) {
+        match self.gamma_mode {
+            GammaMode::Delayed => state.previous_deformation_rate.copy_from_slice(values),
+            GammaMode::Planned => state.planned_constraint = Vector2::new(values[0], values[1]),
+            GammaMode::None | GammaMode::Model => {}
+        }
+        state.started = true;
     }
 
     /// The gamma mode.

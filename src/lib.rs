@@ -8,12 +8,16 @@
 //! lives in separate data structs that every call takes, and nothing allocates inside a step.
 #![forbid(unsafe_code)]
 
+pub mod analysis;
 pub mod controller;
+pub mod metrics;
 pub mod parameters;
 pub mod plant;
+pub mod scenario;
 pub mod simulation;
 pub mod trajectory;
 
 pub use parameters::{GammaMode, ParameterError, Parameters};
 pub use plant::ContactLaw;
+pub use scenario::{Scenario, ScenarioError};
 pub use simulation::{ClosedLoop, ClosedLoopData, Sample};

@@ -301,10 +301,11 @@ impl ClosedLoop {
         samples
     }
 
-    /// The loop's state as numbers: plant [x_f, v_f, x_o, v_o, u] then controller memory.
+    /// The loop's state as numbers: plant [x_f, v_f, x_o, v_o, u] then the controller memory
+    /// its gamma mode uses.
     pub fn state_values(&self, data: &ClosedLoopData) -> Vec<f64> {
         let mut values = data.plant.values().to_vec();
-        data.controller.to_values(&mut values);
+        self.controller.memory_values(&data.controller, &mut values);
         values
     }
 
@@ -312,7 +313,8 @@ impl ClosedLoop {
     pub fn set_state_values(&self, data: &mut ClosedLoopData, values: &[f64]) {
         let plant_count = data.plant.values().len();
         data.plant.set_values(&self.plant, &values[..plant_count]);
-        data.controller.set_values(&values[plant_count..]);
+        self.controller
+            .set_memory_values(&mut data.controller, &values[plant_count..]);
         self.write_plant_outputs(data);
     }
 }

@@ -26,6 +26,20 @@ fn main() {
             let mn = w.iter().map(|s| s.d[0]).fold(f64::MAX, f64::min);
             mx - mn
         };
+        for m in GammaMode::ALL {
+            let a = softfinger::analysis::sampled(&p, m).unwrap();
+            let c = softfinger::analysis::continuous(&p, m);
+            println!(
+                "  {:?} rho={:.6} growth={:.4}/s poles={:?} cont={:?}",
+                m,
+                a.spectral_radius,
+                a.growth_rate,
+                &a.poles[..4],
+                c.roots
+            );
+        }
         println!("{name}: max|e|={maxe:.3e} lost={lost} maxtau={maxt:.3e} swing first={:.3e} last={:.3e} events={}", swing(0,200), swing(600,801), 0);
     }
 }
+#[allow(dead_code)]
+fn x() {}

@@ -342,13 +342,16 @@ impl PlantModel {
         if !(duration.is_finite() && duration >= 0.0) {
             return Err(AdvanceError::InvalidDuration(duration));
         }
-        let mut remaining = (duration / self.base_period * PERIOD_TICKS as f64).round() as u128;
+        let ticks = (duration / self.base_period * PERIOD_TICKS as f64).round() as u128;
+        let mut remaining = ticks;
         while remaining > 0 {
             let piece = remaining.min(PERIOD_TICKS);
             self.advance_checked(state, piece);
             remaining -= piece;
         }
-        state.time += duration;
+        // The time advanced is the resolved duration, so that pieces that should add up to a
+        // period do so to the tick.
+        state.time += ticks as f64 / PERIOD_TICKS as f64 * self.base_period;
         Ok(())
     }
 

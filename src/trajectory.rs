@@ -131,8 +131,9 @@ mod tests {
     #[test]
     fn corners_are_exact() {
         let trajectory = paper();
-        let v = 0.032 / 1.2;
-        let a = v / 0.4;
+        let v = trajectory.cruise_velocity();
+        let a = trajectory.peak_acceleration();
+        assert!((v - 0.032 / 1.2).abs() < 1e-17 && (a - v / 0.4).abs() < 1e-16);
         let at_accel_end = trajectory.evaluate(0.4);
         assert!((at_accel_end.position - 0.5 * a * 0.16).abs() < 1e-15);
         assert_eq!(at_accel_end.velocity, v);

@@ -1,0 +1,322 @@
+//! The one line-chart helper behind every PNG the program writes: a [`Figure`] is a titled grid
+//! of [`Panel`]s, a panel a set of [`Series`] against two labelled axes. Each axis shows its
+//! quantity in the SI prefix that keeps the tick labels between 1 and 1000 (a deformation of
+//! 0.0025 m is drawn as 2.5 mm), with as many decimals as the ticks need and no more.
+
+use std::ops::Range;
+use std::path::Path;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use softfinger::Sample;
+
+use crate::error::{CliError, CliResult};
+
+/// Width of one panel column (px).
+const PANEL_WIDTH: u32 = 900;
+/// Height of one panel row (px).
+const PANEL_HEIGHT: u32 = 430;
+/// Height reserved for the figure title (px).
+const TITLE_HEIGHT: u32 = 50;
+/// Most tick labels on an axis.
+const TICK_COUNT: usize = 8;
+/// Space around each panel (px).
+const PANEL_MARGIN: u32 = 14;
+/// Space for the tick labels and the description below the x axis (px).
+const X_LABEL_AREA: u32 = 52;
+/// Space for the tick labels and the description left of the y axis (px).
+const Y_LABEL_AREA: u32 = 84;
+/// Height of the panel caption (px).
+const CAPTION_HEIGHT: u32 = 34;
+const FONT: &str = "sans-serif";
+const FIGURE_TITLE_SIZE: u32 = 28;
+const CAPTION_SIZE: u32 = 22;
+const AXIS_DESCRIPTION_SIZE: u32 = 19;
+const TICK_LABEL_SIZE: u32 = 16;
+const LEGEND_SIZE: u32 = 16;
+/// Rough width of one legend character at [`LEGEND_SIZE`] (px), to place the legend.
+const LEGEND_CHARACTER_WIDTH: u32 = 9;
+/// Height of one legend entry (px).
+const LEGEND_ENTRY_HEIGHT: u32 = 22;
+
+/// Line colours, in the order figures use them.
+pub const BLACK_LINE: RGBColor = RGBColor(0, 0, 0);
+pub const BLUE_LINE: RGBColor = RGBColor(31, 119, 180);
+pub const RED_LINE: RGBColor = RGBColor(214, 39, 40);
+pub const GREEN_LINE: RGBColor = RGBColor(44, 160, 44);
+pub const ORANGE_LINE: RGBColor = RGBColor(255, 127, 14);
+pub const GREY_LINE: RGBColor = RGBColor(120, 120, 120);
+/// One colour per finger, finger 1 first.
+pub const FINGER_COLORS: [RGBColor; 4] = [BLUE_LINE, RED_LINE, GREEN_LINE, ORANGE_LINE];
+
+/// How a line is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stroke {
+    Solid,
+    Dashed,
+}
+
+/// One line of a panel.
+#[derive(Clone, Debug)]
+pub struct Series {
+    /// Text in the legend.
+    pub label: String,
+    pub color: RGBColor,
+    pub stroke: Stroke,
+    /// (x, y) in the axes' SI base units; non-finite points are left out.
+    pub points: Vec<(f64, f64)>,
+}
+
+/// A quantity on an axis: its symbol and its SI base unit, e.g. `d` in `m`.
+#[derive(Clone, Copy, Debug)]
+pub struct Quantity {
+    pub symbol: &'static str,
+    pub unit: &'static str,
+}
+
+/// Time, the x axis of every chart.
+pub const TIME: Quantity = Quantity {
+    symbol: "t",
+    unit: "s",
+};
+
+/// One chart.
+#[derive(Clone, Debug)]
+pub struct Panel {
+    pub caption: String,
+    pub x: Quantity,
+    pub y: Quantity,
+    pub series: Vec<Series>,
+}
+
+/// A titled grid of panels, filled row by row.
+#[derive(Clone, Debug)]
+pub struct Figure {
+    pub title: String,
+    pub columns: usize,
+    pub panels: Vec<Panel>,
+}
+
+impl Series {
+    /// A series of one output over time.
+    pub fn over_time(
+        label: impl Into<String>,
+        color: RGBColor,
+        stroke: Stroke,
+        samples: &[Sample],
+        value: impl Fn(&Sample) -> f64,
+    ) -> Series {
+        Series {
+            label: label.into(),
+            color,
+            stroke,
+            points: samples.iter().map(|s| (s.time, value(s))).collect(),
+        }
+    }
+}
+
+/// An axis as drawn: the range in display units and the factor from SI base units to them.
+struct ScaledAxis {
+    range: Range<f64>,
+    scale: f64,
+    description: String,
+    decimals: usize,
+}
+
+impl ScaledAxis {
+    /// Fits the axis to `values` (SI base units); `padding` is the share of the span added on
+    /// each side.
+    fn fit(quantity: Quantity, values: impl Iterator<Item = f64>, padding: f64) -> ScaledAxis {
+        let (low, high) = values
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(low, high), v| {
+                (low.min(v), high.max(v))
+            });
+        let (low, high) = if low > high { (0.0, 0.0) } else { (low, high) };
+        let (scale, prefix) = si_prefix(low.abs().max(high.abs()));
+        let (low, high) = (low * scale, high * scale);
+        let span = high - low;
+        let range = if span > 1e-9 * low.abs().max(high.abs()) {
+            low - padding * span..high + padding * span
+        } else if low == 0.0 {
+            -1.0..1.0
+        } else {
+            low - 0.1 * low.abs()..high + 0.1 * low.abs()
+        };
+        let decimals = RangedCoordf64::from(range.clone())
+            .key_points(TICK_COUNT)
+            .into_iter()
+            .map(decimals_needed)
+            .max()
+            .unwrap_or(0);
+        ScaledAxis {
+            range,
+            scale,
+            description: format!("{} ({prefix}{})", quantity.symbol, quantity.unit),
+            decimals,
+        }
+    }
+
+    fn tick_label(&self, value: &f64) -> String {
+        let text = format!("{:.*}", self.decimals, value);
+        match text.strip_prefix('-') {
+            Some(magnitude) if magnitude.bytes().all(|b| b == b'0' || b == b'.') => {
+                magnitude.to_string()
+            }
+            _ => text,
+        }
+    }
+
+    /// Where `value` (display units) lies along the axis, 0 at the start and 1 at the end.
+    fn fraction(&self, value: f64) -> f64 {
+        (value - self.range.start) / (self.range.end - self.range.start)
+    }
+}
+
+/// The factor and prefix that bring `magnitude` (SI base units) into [1, 1000).
+fn si_prefix(magnitude: f64) -> (f64, &'static str) {
+    [(1.0, ""), (1e-3, "m"), (1e-6, "µ"), (1e-9, "n")]
+        .into_iter()
+        .find(|&(factor, _)| magnitude >= factor)
+        .map_or((1.0, ""), |(factor, prefix)| (1.0 / factor, prefix))
+}
+
+/// The fewest decimals that write a tick value exactly (key points are multiples of 1, 2 or 5
+/// times a power of ten).
+fn decimals_needed(value: f64) -> usize {
+    (0..=9)
+        .find(|&decimals| {
+            let shifted = value * 10f64.powi(decimals as i32);
+            (shifted - shifted.round()).abs() < 1e-6
+        })
+        .unwrap_or(9)
+}
+
+/// Draws `figure` into a PNG at `path`.
+pub fn draw(figure: &Figure, path: &Path) -> CliResult<()> {
+    let columns = figure.columns.max(1);
+    let rows = figure.panels.len().div_ceil(columns);
+    let size = (
+        columns as u32 * PANEL_WIDTH,
+        rows as u32 * PANEL_HEIGHT + TITLE_HEIGHT,
+    );
+    let failure = |cause: &dyn std::fmt::Display| CliError::file("write", path, cause);
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| failure(&e))?;
+    let body = root
+        .titled(&figure.title, (FONT, FIGURE_TITLE_SIZE).into_font().style(FontStyle::Bold))
+        .map_err(|e| failure(&e))?;
+    for (panel, area) in figure
+        .panels
+        .iter()
+        .zip(body.split_evenly((rows, columns)))
+    {
+        draw_panel(panel, &area).map_err(|e| failure(&e))?;
+    }
+    root.present().map_err(|e| failure(&e))
+}
+
+/// The line chart: axes fitted to the data, mesh, every series, legend in the emptiest corner.
+fn draw_panel<Backend: DrawingBackend>(
+    panel: &Panel,
+    area: &DrawingArea<Backend, Shift>,
+) -> Result<(), DrawingAreaErrorKind<Backend::ErrorType>> {
+    let all_points = || panel.series.iter().flat_map(|s| s.points.iter().copied());
+    let x_axis = ScaledAxis::fit(panel.x, all_points().map(|p| p.0), 0.0);
+    let y_axis = ScaledAxis::fit(panel.y, all_points().map(|p| p.1), 0.05);
+    let mut chart = ChartBuilder::on(area)
+        .caption(&panel.caption, (FONT, CAPTION_SIZE))
+        .margin(PANEL_MARGIN)
+        .x_label_area_size(X_LABEL_AREA)
+        .y_label_area_size(Y_LABEL_AREA)
+        .build_cartesian_2d(x_axis.range.clone(), y_axis.range.clone())?;
+    let x_label = |value: &f64| x_axis.tick_label(value);
+    let y_label = |value: &f64| y_axis.tick_label(value);
+    chart
+        .configure_mesh()
+        .x_labels(TICK_COUNT)
+        .y_labels(TICK_COUNT)
+        .x_label_formatter(&x_label)
+        .y_label_formatter(&y_label)
+        .x_desc(x_axis.description.as_str())
+        .y_desc(y_axis.description.as_str())
+        .label_style((FONT, TICK_LABEL_SIZE))
+        .axis_desc_style((FONT, AXIS_DESCRIPTION_SIZE))
+        .light_line_style(RGBColor(235, 235, 235))
+        .bold_line_style(RGBColor(205, 205, 205))
+        .draw()?;
+    let display_points = |series: &Series| -> Vec<(f64, f64)> {
+        series
+            .points
+            .iter()
+            .filter(|(x, y)| x.is_finite() && y.is_finite())
+            .map(|&(x, y)| (x * x_axis.scale, y * y_axis.scale))
+            .collect()
+    };
+    for series in &panel.series {
+        let style = series.color.stroke_width(2);
+        let points = display_points(series);
+        let annotation = match series.stroke {
+            Stroke::Solid => chart.draw_series(LineSeries::new(points, style))?,
+            Stroke::Dashed => chart.draw_series(DashedLineSeries::new(points, 10, 6, style))?,
+        };
+        annotation
+            .label(series.label.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 26, y)], style));
+    }
+    let plotted: Vec<(f64, f64)> = panel
+        .series
+        .iter()
+        .flat_map(display_points)
+        .map(|(x, y)| (x_axis.fraction(x), y_axis.fraction(y)))
+        .collect();
+    chart
+        .configure_series_labels()
+        .position(legend_position(panel, area.dim_in_pixel(), &plotted))
+        .background_style(WHITE.mix(0.9))
+        .border_style(GREY_LINE)
+        .label_font((FONT, LEGEND_SIZE))
+        .draw()
+}
+
+/// The plot corner whose legend-sized box covers the fewest data points (`plotted` holds the
+/// points as fractions of the axes, y upwards).
+fn legend_position(
+    panel: &Panel,
+    (area_width, area_height): (u32, u32),
+    plotted: &[(f64, f64)],
+) -> SeriesLabelPosition {
+    let plot_width = area_width.saturating_sub(Y_LABEL_AREA + 2 * PANEL_MARGIN).max(1) as f64;
+    let plot_height = area_height
+        .saturating_sub(X_LABEL_AREA + CAPTION_HEIGHT + 2 * PANEL_MARGIN)
+        .max(1) as f64;
+    let longest_label = panel
+        .series
+        .iter()
+        .map(|s| s.label.chars().count() as u32)
+        .max()
+        .unwrap_or(0);
+    let legend_width = f64::from(50 + LEGEND_CHARACTER_WIDTH * longest_label) / plot_width;
+    let legend_height =
+        f64::from(16 + LEGEND_ENTRY_HEIGHT * panel.series.len() as u32) / plot_height;
+    let corners = [
+        (SeriesLabelPosition::UpperLeft, false, true),
+        (SeriesLabelPosition::UpperRight, true, true),
+        (SeriesLabelPosition::LowerRight, true, false),
+        (SeriesLabelPosition::LowerLeft, false, false),
+    ];
+    let covered = |right: bool, upper: bool| {
+        plotted
+            .iter()
+            .filter(|&&(x, y)| {
+                let inside_x = if right { x >= 1.0 - legend_width } else { x <= legend_width };
+                let inside_y = if upper { y >= 1.0 - legend_height } else { y <= legend_height };
+                inside_x && inside_y
+            })
+            .count()
+    };
+    corners
+        .into_iter()
+        .min_by_key(|&(_, right, upper)| covered(right, upper))
+        .map_or(SeriesLabelPosition::UpperLeft, |(position, _, _)| position)
+}

@@ -1,0 +1,203 @@
+//! `softfinger run`: one scenario through the closed loop, its CSV, its plot and its metrics.
+
+use std::path::Path;
+
+use softfinger::metrics::Metrics;
+use softfinger::{ClosedLoop, ContactLaw, Sample, Scenario};
+
+use crate::error::{CliError, CliResult};
+use crate::plots::{self, Figure, Panel, Quantity, Series, Stroke, FINGER_COLORS, TIME};
+use crate::table::Table;
+
+/// More samples than this would not fit in memory comfortably; `t_stop` is rejected instead.
+const MAX_SAMPLES: f64 = 1e7;
+
+/// A scenario and the closed-loop run it produced.
+pub struct CaseRun {
+    pub scenario: Scenario,
+    pub samples: Vec<Sample>,
+    pub metrics: Metrics,
+}
+
+impl CaseRun {
+    /// Loads the scenario at `path` and runs it to `t_stop` (s), or to its own `t_stop`.
+    pub fn load(path: &Path, t_stop: Option<f64>) -> CliResult<CaseRun> {
+        let scenario = Scenario::load(path)?;
+        let t_stop = t_stop.unwrap_or(scenario.t_stop);
+        let parameters = &scenario.parameters;
+        let samples = t_stop / parameters.controller.period;
+        if samples > MAX_SAMPLES {
+            return Err(CliError::new(format!(
+                "{}: t_stop = {t_stop} s at T_c = {} s gives {samples:.0} samples; at most {MAX_SAMPLES:.0}",
+                path.display(),
+                parameters.controller.period
+            )));
+        }
+        let closed_loop = ClosedLoop::new(parameters, ContactLaw::Unilateral)
+            .map_err(|error| CliError::new(format!("{}: {error}", path.display())))?;
+        let samples = closed_loop.run(t_stop);
+        let metrics = Metrics::of(&samples, closed_loop.trajectory());
+        Ok(CaseRun {
+            scenario,
+            samples,
+            metrics,
+        })
+    }
+
+    /// Number of fingers.
+    pub fn finger_count(&self) -> usize {
+        self.scenario.parameters.finger_count()
+    }
+
+    /// Writes one row per sample, header `Sample::column_names`, every value in the shortest
+    /// form that reads back to the same f64.
+    pub fn write_csv(&self, path: &Path) -> CliResult<()> {
+        let failure = |cause: csv::Error| CliError::file("write", path, cause);
+        let mut writer = csv::Writer::from_path(path).map_err(failure)?;
+        writer
+            .write_record(Sample::column_names(self.finger_count()))
+            .map_err(failure)?;
+        for sample in &self.samples {
+            writer
+                .write_record(sample.values().iter().map(|value| format!("{value:?}")))
+                .map_err(failure)?;
+        }
+        writer
+            .flush()
+            .map_err(|cause| CliError::file("write", path, cause))
+    }
+
+    /// Every output of the run, one panel per quantity.
+    pub fn figure(&self) -> Figure {
+        let samples = &self.samples;
+        let fingers = self.finger_count();
+        let per_finger = |symbol: &str, stroke: Stroke, value: fn(&Sample, usize) -> f64| {
+            (0..fingers).map(move |i| {
+                Series::over_time(
+                    format!("{symbol}[{}]", i + 1),
+                    FINGER_COLORS[i % FINGER_COLORS.len()],
+                    stroke,
+                    samples,
+                    move |s| value(s, i),
+                )
+            })
+        };
+        let panel = |caption: &str, symbol, unit, series: Vec<Series>| Panel {
+            caption: caption.to_string(),
+            x: TIME,
+            y: Quantity { symbol, unit },
+            series,
+        };
+        let trajectory = vec![
+            Series::over_time("x_d", plots::BLACK_LINE, Stroke::Dashed, samples, |s| s.x_d),
+            Series::over_time("x_o", plots::BLUE_LINE, Stroke::Solid, samples, |s| s.x_o),
+        ];
+        let error = vec![Series::over_time(
+            "e_o = x_d - x_o",
+            plots::BLUE_LINE,
+            Stroke::Solid,
+            samples,
+            |s| s.e_o,
+        )];
+        let effect = per_finger("gamma", Stroke::Solid, |s, i| s.gamma[i])
+            .chain(per_finger("tau_gamma", Stroke::Dashed, |s, i| s.tau_gamma[i]))
+            .collect();
+        Figure {
+            title: format!("{}: {}", self.scenario.name, self.scenario.description),
+            columns: 2,
+            panels: vec![
+                panel("Object: desired and actual position", "x", "m", trajectory),
+                panel("Tracking error", "e_o", "m", error),
+                panel(
+                    "Fingertip deformation",
+                    "d",
+                    "m",
+                    per_finger("d", Stroke::Solid, |s, i| s.d[i]).collect(),
+                ),
+                panel(
+                    "Contact force on the object",
+                    "f_c",
+                    "N",
+                    per_finger("f_c", Stroke::Solid, |s, i| s.f_c[i]).collect(),
+                ),
+                panel(
+                    "Joint torque",
+                    "tau",
+                    "N m",
+                    per_finger("tau", Stroke::Solid, |s, i| s.tau[i]).collect(),
+                ),
+                panel(
+                    "Deformation effect: fundamental and compensated",
+                    "gamma, tau_gamma",
+                    "N m",
+                    effect,
+                ),
+            ],
+        }
+    }
+}
+
+/// Column headers of [`metric_cells`].
+pub const METRIC_HEADERS: [&str; 8] = [
+    "max |e_o| (m)",
+    "RMS e_o (m)",
+    "swing, first 0.4 s (m)",
+    "swing, last 0.4 s (m)",
+    "growth ratio",
+    "contact lost",
+    "peak |tau| (N m)",
+    "peak |gamma| (N m)",
+];
+
+/// The metrics as table cells, in the order of [`METRIC_HEADERS`].
+pub fn metric_cells(metrics: &Metrics) -> [String; 8] {
+    [
+        format!("{:.3e}", metrics.max_tracking_error),
+        format!("{:.3e}", metrics.rms_tracking_error),
+        format!("{:.3e}", metrics.swing_first),
+        format!("{:.3e}", metrics.swing_last),
+        format!("{:.3}", metrics.growth_ratio),
+        metrics
+            .contact_lost_at
+            .map_or("no".to_string(), |time| format!("at {time:.3} s")),
+        format!("{:.3e}", metrics.peak_torque),
+        format!("{:.3e}", metrics.peak_gamma),
+    ]
+}
+
+/// The `run` command: returns the text for standard output.
+pub fn command(
+    scenario: &Path,
+    t_stop: Option<f64>,
+    csv: Option<&Path>,
+    plot: Option<&Path>,
+) -> CliResult<String> {
+    let run = CaseRun::load(scenario, t_stop)?;
+    let mut report = String::new();
+    if let Some(path) = csv {
+        run.write_csv(path)?;
+        report += &format!("wrote {}\n", path.display());
+    }
+    if let Some(path) = plot {
+        plots::draw(&run.figure(), path)?;
+        report += &format!("wrote {}\n", path.display());
+    }
+    let (first, last) = (
+        run.samples.first().map_or(0.0, |s| s.time),
+        run.samples.last().map_or(0.0, |s| s.time),
+    );
+    let trajectory = &run.scenario.parameters.trajectory;
+    let mut table = Table::new(["metric over the move", "value"]);
+    for (header, cell) in METRIC_HEADERS.iter().zip(metric_cells(&run.metrics)) {
+        table.push([header.to_string(), cell]);
+    }
+    Ok(format!(
+        "{}: {}\n{} samples from {first} s to {last} s; the move runs from {} s to {} s\n\n{}{report}",
+        run.scenario.name,
+        run.scenario.description,
+        run.samples.len(),
+        trajectory.t_start,
+        trajectory.t_start + trajectory.t_move,
+        table.to_text("  "),
+    ))
+}

@@ -47,14 +47,14 @@ fn unknown_key_names_the_key_and_line() {
     let text = case_a_text().replace("Kv = 0.012", "Kv = 0.012\nKi = 3.0");
     let error = error_of(&text);
     assert!(error.contains("unknown field `Ki`"), "{error}");
-    assert!(error.contains("line 28"), "{error}");
+    assert!(error.contains("line 25"), "{error}");
     assert!(error.starts_with("bad.toml"), "{error}");
 }
 
 #[test]
 fn wrong_type_names_the_key_and_line() {
     let error = error_of(&case_a_text().replace("m_o = 2.2", "m_o = \"heavy\""));
-    assert!(error.contains("line 18"), "{error}");
+    assert!(error.contains("line 17"), "{error}");
     assert!(error.contains("m_o"), "{error}");
     assert!(error.contains("invalid type"), "{error}");
 }
@@ -64,7 +64,7 @@ fn missing_field_names_the_key() {
     let text = case_a_text().replace("T_c = 0.002", "");
     let error = error_of(&text);
     assert!(error.contains("missing field `T_c`"), "{error}");
-    assert!(error.contains("line 23"), "{error}");
+    assert!(error.contains("line 22"), "{error}");
 }
 
 #[test]

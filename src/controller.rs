@@ -265,3 +265,41 @@ impl ControllerModel {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn constraint_gain_is_dead_beat() {
+        for (stiffness, damping) in [(1000.0, 0.0), (850.0, 20.0), (4800.0, 0.0)] {
+            let model = ConstraintModel::new(stiffness, damping, 2.2, 0.002);
+            let closed = model.transition - model.input * model.gain;
+            let squared = closed * closed;
+            assert!(squared.norm() < 1e-9, "{stiffness} {damping}: {squared}");
+        }
+    }
+
+    #[test]
+    fn undamped_gain_approaches_the_double_integrators() {
+        // For w T << 1 the constraint is a double integrator with input gain K: the dead-beat
+        // gain is [1 / (K T^2), 3 / (2 K T)], to order (w T)^2 = 1.8e-3 here.
+        let (stiffness, period) = (1000.0, 0.002);
+        let model = ConstraintModel::new(stiffness, 0.0, 2.2, period);
+        let expected = [
+            1.0 / (stiffness * period * period),
+            1.5 / (stiffness * period),
+        ];
+        for (gain, expected) in model.gain.iter().zip(expected) {
+            assert!((gain / expected - 1.0).abs() < 5e-3, "{gain} vs {expected}");
+        }
+    }
+
+    #[test]
+    fn no_stiffness_means_no_compensation() {
+        assert_eq!(
+            ConstraintModel::new(0.0, 5.0, 2.2, 0.002).gain,
+            RowVector2::zeros()
+        );
+    }
+}

@@ -463,18 +463,29 @@ impl PlantModel {
             / self.object_mass
     }
 
-    /// Fingertip acceleration x_i'' = D_i phi_i'' = (tau_i / D_i - f_i) / (I*_i / D_i^2)
-    /// (m/s^2), eqs. (15), (16), with the torque held now.
-    pub fn finger_acceleration(&self, state: &PlantState, i: usize) -> f64 {
-        (state.z[self.layout.input(i)] - self.contact_force(state, i)) / self.effective_mass[i]
-    }
-
     /// The fundamental gamma_i = (I*_i / D_i) d_i'' (N m), eq. (28), from the actual
     /// deformation acceleration with the torque held now.
     pub fn fundamental_gamma(&self, state: &PlantState, i: usize) -> f64 {
-        let deformation_acceleration =
-            self.finger_acceleration(state, i) - self.object_acceleration(state);
-        self.effective_mass[i] * self.transmission[i] * deformation_acceleration
+        self.gamma_given(
+            state,
+            i,
+            self.contact_force(state, i),
+            self.object_acceleration(state),
+        )
+    }
+
+    /// [`PlantModel::fundamental_gamma`] from the already known contact force f_i (N) and
+    /// object acceleration (m/s^2).
+    pub fn gamma_given(
+        &self,
+        state: &PlantState,
+        i: usize,
+        contact_force: f64,
+        object_acceleration: f64,
+    ) -> f64 {
+        let finger_acceleration =
+            (state.z[self.layout.input(i)] - contact_force) / self.effective_mass[i];
+        self.effective_mass[i] * self.transmission[i] * (finger_acceleration - object_acceleration)
     }
 
     /// Mechanical energy: kinetic energy of fingers (with motors) and object plus the elastic

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use crate::controller::{ControllerModel, ControllerState, Measurement};
 use crate::parameters::{ParameterError, Parameters};
 use crate::plant::{AdvanceError, ContactLaw, PlantModel, PlantState};
-use crate::trajectory::TrapezoidalTrajectory;
+use crate::trajectory::{Reference, TrapezoidalTrajectory};
 
 /// The outputs at one sample instant t_k, after the controller has acted (the torques are the
 /// ones held over [t_k, t_k + T_c)). Field names are the vocabulary's column names.
@@ -222,7 +222,8 @@ impl ClosedLoop {
         if t > data.plant.time + tolerance {
             let duration = t - data.plant.time;
             self.plant.advance(&mut data.plant, duration)?;
-            self.write_plant_outputs(data);
+            let reference = self.parameters.trajectory.evaluate(data.plant.time);
+            self.write_plant_outputs(data, &reference);
         }
         Ok(())
     }
@@ -258,33 +259,35 @@ impl ClosedLoop {
         for i in 0..n {
             plant.set_torque(&mut data.plant, i, sample.tau[i]);
         }
-        self.write_plant_outputs(data);
+        self.write_plant_outputs(data, &reference);
     }
 
-    /// Refreshes the outputs that follow from the plant state alone.
-    fn write_plant_outputs(&self, data: &mut ClosedLoopData) {
+    /// Refreshes the outputs that follow from the plant state and the desired motion.
+    fn write_plant_outputs(&self, data: &mut ClosedLoopData, reference: &Reference) {
         let plant = &self.plant;
         let state = &data.plant;
         let sample = &mut data.sample;
         sample.time = state.time;
-        let reference = self.parameters.trajectory.evaluate(state.time);
         sample.x_d = reference.position;
         sample.v_d = reference.velocity;
         sample.a_d = reference.acceleration;
         (sample.x_o, sample.v_o) = plant.object_motion(state);
-        sample.a_o = plant.object_acceleration(state);
         sample.e_o = sample.x_d - sample.x_o;
-        for i in 0..plant.finger_count() {
+        let n = plant.finger_count();
+        for i in 0..n {
+            sample.f_c[i] = plant.contact_force(state, i);
+        }
+        sample.a_o = sample.f_c.iter().sum::<f64>() / plant.object_mass();
+        for i in 0..n {
             let (position, velocity) = plant.finger_motion(state, i);
             let transmission = plant.transmission(i);
             sample.x_f[i] = position;
             sample.phi[i] = position / transmission;
             sample.phi_dot[i] = velocity / transmission;
             sample.d[i] = plant.deformation_of(state, i).0;
-            sample.f_c[i] = plant.contact_force(state, i);
             sample.contact[i] = plant.in_contact(state, i);
             sample.tau[i] = plant.torque(state, i);
-            sample.gamma[i] = plant.fundamental_gamma(state, i);
+            sample.gamma[i] = plant.gamma_given(state, i, sample.f_c[i], sample.a_o);
         }
     }
 
@@ -315,6 +318,7 @@ impl ClosedLoop {
         data.plant.set_values(&self.plant, &values[..plant_count]);
         self.controller
             .set_memory_values(&mut data.controller, &values[plant_count..]);
-        self.write_plant_outputs(data);
+        let reference = self.parameters.trajectory.evaluate(data.plant.time);
+        self.write_plant_outputs(data, &reference);
     }
 }

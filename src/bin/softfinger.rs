@@ -1,45 +1,157 @@
-use softfinger::*;
-fn main() {
-    for (name, k, b, mode) in [
-        ("A", 500.0, 0.0, GammaMode::Model),
-        ("B", 500.0, 0.0, GammaMode::None),
-        ("C", 425.0, 0.0, GammaMode::None),
-        ("Cg", 425.0, 0.0, GammaMode::Model),
-        ("D", 425.0, 10.0, GammaMode::None),
-        ("P", 500.0, 0.0, GammaMode::Planned),
-        ("Del", 500.0, 0.0, GammaMode::Delayed),
-    ] {
-        let mut p = Parameters::paper_case_a();
-        for t in &mut p.fingertips {
-            t.stiffness[(0, 0)] = k;
-            t.damping[(0, 0)] = b;
-        }
-        p.controller.gamma_mode = mode;
-        let l = ClosedLoop::new(&p, ContactLaw::Unilateral).unwrap();
-        let s = l.run(1.6);
-        let maxe = s.iter().map(|s| s.e_o.abs()).fold(0.0, f64::max);
-        let lost = s.iter().any(|s| s.contact.iter().any(|c| !c));
-        let maxt = s.iter().map(|s| s.tau[0].abs()).fold(0.0, f64::max);
-        let swing = |a: usize, b: usize| {
-            let w = &s[a..b];
-            let mx = w.iter().map(|s| s.d[0]).fold(f64::MIN, f64::max);
-            let mn = w.iter().map(|s| s.d[0]).fold(f64::MAX, f64::min);
-            mx - mn
-        };
-        for m in GammaMode::ALL {
-            let a = softfinger::analysis::sampled(&p, m).unwrap();
-            let c = softfinger::analysis::continuous(&p, m);
-            println!(
-                "  {:?} rho={:.6} growth={:.4}/s poles={:?} cont={:?}",
-                m,
-                a.spectral_radius,
-                a.growth_rate,
-                &a.poles[..4],
-                c.roots
-            );
-        }
-        println!("{name}: max|e|={maxe:.3e} lost={lost} maxtau={maxt:.3e} swing first={:.3e} last={:.3e} events={}", swing(0,200), swing(600,801), 0);
+//! `softfinger`: the command-line program of the soft-fingertip manipulation core. It runs a
+//! scenario file through the closed loop of Fig. 2 (CSV, plot, metrics), reproduces the paper's
+//! figures and summary for every case, and prints the linear analysis of a scenario.
+#![forbid(unsafe_code)]
+
+// The crate root is src/bin/softfinger.rs (Cargo.toml), so its modules live in
+// src/bin/softfinger/ by explicit path.
+
+#[path = "softfinger/analyse.rs"]
+mod analyse;
+#[path = "softfinger/error.rs"]
+mod error;
+#[path = "softfinger/paper.rs"]
+mod paper;
+#[path = "softfinger/plots.rs"]
+mod plots;
+#[path = "softfinger/run.rs"]
+mod run;
+#[path = "softfinger/table.rs"]
+mod table;
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+
+use crate::error::{CliError, CliResult};
+
+/// Exit code of every failure, bad command lines included (clap uses 2 as well).
+const FAILURE: u8 = 2;
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "softfinger",
+    version,
+    about = "Soft-fingertip manipulation (B.-H. Kim): run scenarios, reproduce the paper's figures, analyse the loop",
+    long_about = "Soft-fingertip manipulation (B.-H. Kim, \"Motion Analysis of Soft-Fingertip \
+        Manipulation Tasks\"): the planar two-finger hand with soft fingertips, the sampled \
+        dynamic manipulation controller of eq. (33) and the trapezoidal task planner.\n\n\
+        Scenarios are TOML files (see examples/scenarios/). Every quantity is in SI units and \
+        named as in the CSV columns: time, x_o, x_d, e_o, x_f[i], d[i], f_c[i], tau[i], \
+        gamma[i], tau_gamma[i], ...\n\n\
+        Errors are printed as `error: ...` and end the program with exit code 2."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Run one scenario and print its metrics; optionally write the samples as CSV and a plot
+    Run(RunArguments),
+    /// Run every case of the paper and write its figures, CSVs and a markdown summary
+    Paper(PaperArguments),
+    /// Print the linear analysis of a scenario's closed loop for every gamma mode
+    Analyse(AnalyseArguments),
+}
+
+#[derive(Debug, Args)]
+#[command(
+    long_about = "Run one scenario through the closed loop (unilateral contacts) from \
+    t = 0 to t_stop and print the metrics over the move: max and RMS tracking error e_o, the \
+    deformation swing in the first and last 0.4 s of the move and its growth ratio, contact \
+    loss, and the peak joint torque and fundamental gamma."
+)]
+struct RunArguments {
+    /// The scenario file (TOML), e.g. examples/scenarios/case-b.toml
+    scenario: PathBuf,
+    /// Write one row per control period to this CSV file: header = the column names
+    /// (time, x_o, ..., tau_gamma[2]), values in full precision
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+    /// Draw the run into this PNG file: position, tracking error, deformation, contact force,
+    /// torque, gamma and tau_gamma over time
+    #[arg(long, value_name = "FILE")]
+    plot: Option<PathBuf>,
+    /// End of the run (s) instead of the scenario's t_stop
+    #[arg(long, value_name = "SECONDS", value_parser = positive_seconds)]
+    t_stop: Option<f64>,
+}
+
+#[derive(Debug, Args)]
+#[command(
+    long_about = "Run the cases case-a, case-b, case-c, case-c-gamma, case-d and case-e \
+    and write into DIR: each case's CSV, the PNG figures that correspond to the paper's Figs. \
+    4-11 and 14-16 (fig04-trajectory-k500.png ... fig16-deformation-experiment.png), and \
+    summary.md with the tracking, deformation and contact metrics and the sampled-data \
+    stability of every case. Prints the path of every file written."
+)]
+struct PaperArguments {
+    /// Directory for the figures, CSVs and summary.md (created if missing)
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// Directory holding case-a.toml ... case-e.toml
+    #[arg(long, value_name = "DIR", default_value = "examples/scenarios")]
+    scenarios: PathBuf,
+}
+
+#[derive(Debug, Args)]
+#[command(
+    long_about = "For the scenario's parameters and each gamma mode (none, model, \
+    planned, delayed): the continuous closed-loop characteristic polynomial with its roots, \
+    and the dominant sampled-data poles at T_c with their modulus and equivalent continuous \
+    s = ln(z)/T_c, the spectral radius and the growth rate. The scenario's own mode is \
+    marked."
+)]
+struct AnalyseArguments {
+    /// The scenario file (TOML)
+    scenario: PathBuf,
+}
+
+/// Parses a duration that must be finite and positive.
+fn positive_seconds(text: &str) -> Result<f64, String> {
+    let value: f64 = text
+        .parse()
+        .map_err(|_| format!("`{text}` is not a number of seconds"))?;
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(format!("{value} s: must be a finite time > 0"))
     }
 }
-#[allow(dead_code)]
-fn x() {}
+
+/// Writes `text` to standard output.
+fn print(text: &str) -> CliResult<()> {
+    let mut stdout = std::io::stdout().lock();
+    stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+        .map_err(|cause| CliError::new(format!("cannot write to standard output: {cause}")))
+}
+
+fn execute(command: Command) -> CliResult<()> {
+    match command {
+        Command::Run(arguments) => print(&run::command(
+            &arguments.scenario,
+            arguments.t_stop,
+            arguments.csv.as_deref(),
+            arguments.plot.as_deref(),
+        )?),
+        Command::Paper(arguments) => paper::command(&arguments.out, &arguments.scenarios, &print),
+        Command::Analyse(arguments) => print(&analyse::command(&arguments.scenario)?),
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match execute(cli.command) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("error: {error}");
+            ExitCode::from(FAILURE)
+        }
+    }
+}

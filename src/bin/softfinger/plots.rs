@@ -6,7 +6,9 @@
 use std::ops::Range;
 use std::path::Path;
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use softfinger::Sample;
 
@@ -36,6 +38,12 @@ const TICK_LABEL_SIZE: u32 = 16;
 const LEGEND_SIZE: u32 = 16;
 /// Rough width of one legend character at [`LEGEND_SIZE`] (px), to place the legend.
 const LEGEND_CHARACTER_WIDTH: u32 = 9;
+/// Width of a line (px).
+const LINE_WIDTH: u32 = 2;
+/// Width of the line of finger 1 (px), see [`Series::per_finger`].
+const WIDE_LINE_WIDTH: u32 = 4;
+/// Length of the line sample in the legend (px).
+const LEGEND_LINE_LENGTH: i32 = 30;
 /// Height of one legend entry (px).
 const LEGEND_ENTRY_HEIGHT: u32 = 22;
 
@@ -63,6 +71,8 @@ pub struct Series {
     pub label: String,
     pub color: RGBColor,
     pub stroke: Stroke,
+    /// Line width (px).
+    pub width: u32,
     /// (x, y) in the axes' SI base units; non-finite points are left out.
     pub points: Vec<(f64, f64)>,
 }
@@ -74,11 +84,14 @@ pub struct Quantity {
     pub unit: &'static str,
 }
 
+impl Quantity {
+    pub const fn new(symbol: &'static str, unit: &'static str) -> Quantity {
+        Quantity { symbol, unit }
+    }
+}
+
 /// Time, the x axis of every chart.
-pub const TIME: Quantity = Quantity {
-    symbol: "t",
-    unit: "s",
-};
+pub const TIME: Quantity = Quantity::new("t", "s");
 
 /// One chart.
 #[derive(Clone, Debug)]
@@ -110,8 +123,39 @@ impl Series {
             label: label.into(),
             color,
             stroke,
+            width: LINE_WIDTH,
             points: samples.iter().map(|s| (s.time, value(s))).collect(),
         }
+    }
+
+    /// One series per finger over time, labelled `symbol[i]` (1-based), in [`FINGER_COLORS`];
+    /// finger 1 is drawn wider, so that fingers whose curves coincide all stay visible.
+    pub fn per_finger(
+        symbol: &str,
+        stroke: Stroke,
+        samples: &[Sample],
+        value: fn(&Sample, usize) -> f64,
+    ) -> Vec<Series> {
+        let fingers = samples.first().map_or(0, |s| s.d.len());
+        (0..fingers)
+            .map(|i| {
+                let series = Series::over_time(
+                    format!("{symbol}[{}]", i + 1),
+                    FINGER_COLORS[i % FINGER_COLORS.len()],
+                    stroke,
+                    samples,
+                    move |s| value(s, i),
+                );
+                if i == 0 {
+                    Series {
+                        width: WIDE_LINE_WIDTH,
+                        ..series
+                    }
+                } else {
+                    series
+                }
+            })
+            .collect()
     }
 }
 
@@ -120,7 +164,6 @@ struct ScaledAxis {
     range: Range<f64>,
     scale: f64,
     description: String,
-    decimals: usize,
 }
 
 impl ScaledAxis {
@@ -143,22 +186,25 @@ impl ScaledAxis {
         } else {
             low - 0.1 * low.abs()..high + 0.1 * low.abs()
         };
-        let decimals = RangedCoordf64::from(range.clone())
-            .key_points(TICK_COUNT)
-            .into_iter()
-            .map(decimals_needed)
-            .max()
-            .unwrap_or(0);
         ScaledAxis {
             range,
             scale,
             description: format!("{} ({prefix}{})", quantity.symbol, quantity.unit),
-            decimals,
         }
     }
 
-    fn tick_label(&self, value: &f64) -> String {
-        let text = format!("{:.*}", self.decimals, value);
+    /// The fewest decimals that write every tick of the axis exactly.
+    fn decimals(&self) -> usize {
+        RangedCoordf64::from(self.range.clone())
+            .key_points(TICK_COUNT)
+            .into_iter()
+            .map(decimals_needed)
+            .max()
+            .unwrap_or(0)
+    }
+
+    fn tick_label(value: f64, decimals: usize) -> String {
+        let text = format!("{value:.decimals$}");
         match text.strip_prefix('-') {
             Some(magnitude) if magnitude.bytes().all(|b| b == b'0' || b == b'.') => {
                 magnitude.to_string()
@@ -170,6 +216,17 @@ impl ScaledAxis {
     /// Where `value` (display units) lies along the axis, 0 at the start and 1 at the end.
     fn fraction(&self, value: f64) -> f64 {
         (value - self.range.start) / (self.range.end - self.range.start)
+    }
+
+    /// Widens the range at one end so that the data, which spans the current range, leaves
+    /// the share `free` of the axis empty at that end.
+    fn clear_end(&mut self, upper: bool, free: f64) {
+        let span = (self.range.end - self.range.start) / (1.0 - free.min(0.6));
+        if upper {
+            self.range.end = self.range.start + span;
+        } else {
+            self.range.start = self.range.end - span;
+        }
     }
 }
 
@@ -204,34 +261,48 @@ pub fn draw(figure: &Figure, path: &Path) -> CliResult<()> {
     let root = BitMapBackend::new(path, size).into_drawing_area();
     root.fill(&WHITE).map_err(|e| failure(&e))?;
     let body = root
-        .titled(&figure.title, (FONT, FIGURE_TITLE_SIZE).into_font().style(FontStyle::Bold))
+        .titled(
+            &figure.title,
+            (FONT, FIGURE_TITLE_SIZE).into_font().style(FontStyle::Bold),
+        )
         .map_err(|e| failure(&e))?;
-    for (panel, area) in figure
-        .panels
-        .iter()
-        .zip(body.split_evenly((rows, columns)))
-    {
+    for (panel, area) in figure.panels.iter().zip(body.split_evenly((rows, columns))) {
         draw_panel(panel, &area).map_err(|e| failure(&e))?;
     }
     root.present().map_err(|e| failure(&e))
 }
 
-/// The line chart: axes fitted to the data, mesh, every series, legend in the emptiest corner.
+/// The line chart: axes fitted to the data, mesh, every series, legend in a corner clear of
+/// the data.
 fn draw_panel<Backend: DrawingBackend>(
     panel: &Panel,
     area: &DrawingArea<Backend, Shift>,
 ) -> Result<(), DrawingAreaErrorKind<Backend::ErrorType>> {
     let all_points = || panel.series.iter().flat_map(|s| s.points.iter().copied());
     let x_axis = ScaledAxis::fit(panel.x, all_points().map(|p| p.0), 0.0);
-    let y_axis = ScaledAxis::fit(panel.y, all_points().map(|p| p.1), 0.05);
+    let mut y_axis = ScaledAxis::fit(panel.y, all_points().map(|p| p.1), 0.05);
+    let display_points = |series: &Series| -> Vec<(f64, f64)> {
+        series
+            .points
+            .iter()
+            .filter(|(x, y)| x.is_finite() && y.is_finite())
+            .map(|&(x, y)| (x * x_axis.scale, y * y_axis.scale))
+            .collect()
+    };
+    let displayed: Vec<Vec<(f64, f64)>> = panel.series.iter().map(display_points).collect();
+    let legend = Legend::place(panel, area.dim_in_pixel(), &x_axis, &y_axis, &displayed);
+    if legend.covered_points > 0 {
+        y_axis.clear_end(legend.upper, legend.height);
+    }
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.caption, (FONT, CAPTION_SIZE))
         .margin(PANEL_MARGIN)
         .x_label_area_size(X_LABEL_AREA)
         .y_label_area_size(Y_LABEL_AREA)
         .build_cartesian_2d(x_axis.range.clone(), y_axis.range.clone())?;
-    let x_label = |value: &f64| x_axis.tick_label(value);
-    let y_label = |value: &f64| y_axis.tick_label(value);
+    let (x_decimals, y_decimals) = (x_axis.decimals(), y_axis.decimals());
+    let x_label = |value: &f64| ScaledAxis::tick_label(*value, x_decimals);
+    let y_label = |value: &f64| ScaledAxis::tick_label(*value, y_decimals);
     chart
         .configure_mesh()
         .x_labels(TICK_COUNT)
@@ -242,81 +313,106 @@ fn draw_panel<Backend: DrawingBackend>(
         .y_desc(y_axis.description.as_str())
         .label_style((FONT, TICK_LABEL_SIZE))
         .axis_desc_style((FONT, AXIS_DESCRIPTION_SIZE))
-        .light_line_style(RGBColor(235, 235, 235))
+        .light_line_style(RGBColor(238, 238, 238))
         .bold_line_style(RGBColor(205, 205, 205))
         .draw()?;
-    let display_points = |series: &Series| -> Vec<(f64, f64)> {
-        series
-            .points
-            .iter()
-            .filter(|(x, y)| x.is_finite() && y.is_finite())
-            .map(|&(x, y)| (x * x_axis.scale, y * y_axis.scale))
-            .collect()
-    };
-    for series in &panel.series {
-        let style = series.color.stroke_width(2);
-        let points = display_points(series);
+    for (series, points) in panel.series.iter().zip(displayed) {
+        let style = series.color.stroke_width(series.width);
         let annotation = match series.stroke {
             Stroke::Solid => chart.draw_series(LineSeries::new(points, style))?,
             Stroke::Dashed => chart.draw_series(DashedLineSeries::new(points, 10, 6, style))?,
         };
+        let stroke = series.stroke;
         annotation
             .label(series.label.as_str())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 26, y)], style));
+            .legend(move |(x, y)| {
+                let sample = vec![(x, y), (x + LEGEND_LINE_LENGTH, y)];
+                match stroke {
+                    Stroke::Solid => PathElement::new(sample, style).into_dyn(),
+                    Stroke::Dashed => DashedPathElement::new(sample, 7, 5, style).into_dyn(),
+                }
+            });
     }
-    let plotted: Vec<(f64, f64)> = panel
-        .series
-        .iter()
-        .flat_map(display_points)
-        .map(|(x, y)| (x_axis.fraction(x), y_axis.fraction(y)))
-        .collect();
     chart
         .configure_series_labels()
-        .position(legend_position(panel, area.dim_in_pixel(), &plotted))
+        .position(legend.position)
+        .legend_area_size(LEGEND_LINE_LENGTH + 10)
         .background_style(WHITE.mix(0.9))
         .border_style(GREY_LINE)
         .label_font((FONT, LEGEND_SIZE))
         .draw()
 }
 
-/// The plot corner whose legend-sized box covers the fewest data points (`plotted` holds the
-/// points as fractions of the axes, y upwards).
-fn legend_position(
-    panel: &Panel,
-    (area_width, area_height): (u32, u32),
-    plotted: &[(f64, f64)],
-) -> SeriesLabelPosition {
-    let plot_width = area_width.saturating_sub(Y_LABEL_AREA + 2 * PANEL_MARGIN).max(1) as f64;
-    let plot_height = area_height
-        .saturating_sub(X_LABEL_AREA + CAPTION_HEIGHT + 2 * PANEL_MARGIN)
-        .max(1) as f64;
-    let longest_label = panel
-        .series
-        .iter()
-        .map(|s| s.label.chars().count() as u32)
-        .max()
-        .unwrap_or(0);
-    let legend_width = f64::from(50 + LEGEND_CHARACTER_WIDTH * longest_label) / plot_width;
-    let legend_height =
-        f64::from(16 + LEGEND_ENTRY_HEIGHT * panel.series.len() as u32) / plot_height;
-    let corners = [
-        (SeriesLabelPosition::UpperLeft, false, true),
-        (SeriesLabelPosition::UpperRight, true, true),
-        (SeriesLabelPosition::LowerRight, true, false),
-        (SeriesLabelPosition::LowerLeft, false, false),
-    ];
-    let covered = |right: bool, upper: bool| {
-        plotted
+/// Where a panel's legend goes: the plot corner whose legend-sized box covers the fewest data
+/// points.
+struct Legend {
+    position: SeriesLabelPosition,
+    /// Whether the corner is at the top of the plot.
+    upper: bool,
+    /// Height of the legend box as a share of the plot height.
+    height: f64,
+    /// Data points under the box; when some are, the y range is widened to clear it.
+    covered_points: usize,
+}
+
+impl Legend {
+    fn place(
+        panel: &Panel,
+        (area_width, area_height): (u32, u32),
+        x_axis: &ScaledAxis,
+        y_axis: &ScaledAxis,
+        displayed: &[Vec<(f64, f64)>],
+    ) -> Legend {
+        let plot_width = area_width
+            .saturating_sub(Y_LABEL_AREA + 2 * PANEL_MARGIN)
+            .max(1);
+        let plot_height = area_height
+            .saturating_sub(X_LABEL_AREA + CAPTION_HEIGHT + 2 * PANEL_MARGIN)
+            .max(1);
+        let longest_label = panel
+            .series
             .iter()
-            .filter(|&&(x, y)| {
-                let inside_x = if right { x >= 1.0 - legend_width } else { x <= legend_width };
-                let inside_y = if upper { y >= 1.0 - legend_height } else { y <= legend_height };
-                inside_x && inside_y
-            })
-            .count()
-    };
-    corners
+            .map(|s| s.label.chars().count() as u32)
+            .max()
+            .unwrap_or(0);
+        let width =
+            f64::from(LEGEND_LINE_LENGTH as u32 + 30 + LEGEND_CHARACTER_WIDTH * longest_label)
+                / f64::from(plot_width);
+        let height = f64::from(20 + LEGEND_ENTRY_HEIGHT * panel.series.len() as u32)
+            / f64::from(plot_height);
+        let fractions: Vec<(f64, f64)> = displayed
+            .iter()
+            .flatten()
+            .map(|&(x, y)| (x_axis.fraction(x), y_axis.fraction(y)))
+            .collect();
+        let covered = |right: bool, upper: bool| {
+            fractions
+                .iter()
+                .filter(|&&(x, y)| {
+                    let inside_x = if right { x >= 1.0 - width } else { x <= width };
+                    let inside_y = if upper {
+                        y >= 1.0 - height
+                    } else {
+                        y <= height
+                    };
+                    inside_x && inside_y
+                })
+                .count()
+        };
+        [
+            (SeriesLabelPosition::UpperLeft, false, true),
+            (SeriesLabelPosition::UpperRight, true, true),
+            (SeriesLabelPosition::LowerRight, true, false),
+            (SeriesLabelPosition::LowerLeft, false, false),
+        ]
         .into_iter()
-        .min_by_key(|&(_, right, upper)| covered(right, upper))
-        .map_or(SeriesLabelPosition::UpperLeft, |(position, _, _)| position)
+        .map(|(position, right, upper)| Legend {
+            position,
+            upper,
+            height,
+            covered_points: covered(right, upper),
+        })
+        .min_by_key(|legend| legend.covered_points)
+        .expect("four corners")
+    }
 }

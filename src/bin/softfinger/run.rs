@@ -6,7 +6,7 @@ use softfinger::metrics::Metrics;
 use softfinger::{ClosedLoop, ContactLaw, Sample, Scenario};
 
 use crate::error::{CliError, CliResult};
-use crate::plots::{self, Figure, Panel, Quantity, Series, Stroke, FINGER_COLORS, TIME};
+use crate::plots::{self, Figure, Panel, Quantity, Series, Stroke, TIME};
 use crate::table::Table;
 
 /// More samples than this would not fit in memory comfortably; `t_stop` is rejected instead.
@@ -70,24 +70,13 @@ impl CaseRun {
     /// Every output of the run, one panel per quantity.
     pub fn figure(&self) -> Figure {
         let samples = &self.samples;
-        let fingers = self.finger_count();
-        let per_finger = |symbol: &str, stroke: Stroke, value: fn(&Sample, usize) -> f64| {
-            (0..fingers).map(move |i| {
-                Series::over_time(
-                    format!("{symbol}[{}]", i + 1),
-                    FINGER_COLORS[i % FINGER_COLORS.len()],
-                    stroke,
-                    samples,
-                    move |s| value(s, i),
-                )
-            })
-        };
         let panel = |caption: &str, symbol, unit, series: Vec<Series>| Panel {
             caption: caption.to_string(),
             x: TIME,
-            y: Quantity { symbol, unit },
+            y: Quantity::new(symbol, unit),
             series,
         };
+        let per_finger = |symbol, stroke, value| Series::per_finger(symbol, stroke, samples, value);
         let trajectory = vec![
             Series::over_time("x_d", plots::BLACK_LINE, Stroke::Dashed, samples, |s| s.x_d),
             Series::over_time("x_o", plots::BLUE_LINE, Stroke::Solid, samples, |s| s.x_o),
@@ -99,9 +88,10 @@ impl CaseRun {
             samples,
             |s| s.e_o,
         )];
-        let effect = per_finger("gamma", Stroke::Solid, |s, i| s.gamma[i])
-            .chain(per_finger("tau_gamma", Stroke::Dashed, |s, i| s.tau_gamma[i]))
-            .collect();
+        let mut effect = per_finger("gamma", Stroke::Solid, |s, i| s.gamma[i]);
+        effect.extend(per_finger("tau_gamma", Stroke::Dashed, |s, i| {
+            s.tau_gamma[i]
+        }));
         Figure {
             title: format!("{}: {}", self.scenario.name, self.scenario.description),
             columns: 2,
@@ -112,19 +102,19 @@ impl CaseRun {
                     "Fingertip deformation",
                     "d",
                     "m",
-                    per_finger("d", Stroke::Solid, |s, i| s.d[i]).collect(),
+                    per_finger("d", Stroke::Solid, |s, i| s.d[i]),
                 ),
                 panel(
                     "Contact force on the object",
                     "f_c",
                     "N",
-                    per_finger("f_c", Stroke::Solid, |s, i| s.f_c[i]).collect(),
+                    per_finger("f_c", Stroke::Solid, |s, i| s.f_c[i]),
                 ),
                 panel(
                     "Joint torque",
                     "tau",
                     "N m",
-                    per_finger("tau", Stroke::Solid, |s, i| s.tau[i]).collect(),
+                    per_finger("tau", Stroke::Solid, |s, i| s.tau[i]),
                 ),
                 panel(
                     "Deformation effect: fundamental and compensated",

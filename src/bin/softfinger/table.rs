@@ -36,9 +36,16 @@ impl Table {
         self.render(indent, "  ", "")
     }
 
-    /// A GitHub-flavoured markdown table.
+    /// A GitHub-flavoured markdown table; `|` inside a cell is escaped.
     pub fn to_markdown(&self) -> String {
-        self.render("| ", " | ", " |")
+        let escape = |cells: &[String]| -> Vec<String> {
+            cells.iter().map(|cell| cell.replace('|', "\\|")).collect()
+        };
+        Table {
+            header: escape(&self.header),
+            rows: self.rows.iter().map(|row| escape(row)).collect(),
+        }
+        .render("| ", " | ", " |")
     }
 
     /// Every row between `start` and `end`, cells padded to the column width and joined by

@@ -43,8 +43,13 @@ fn simulated_growth_rate(parameters: &Parameters, window: usize, gap: usize) -> 
 #[test]
 fn sampled_poles_predict_the_growth_of_the_delayed_reading() {
     let parameters = case(500.0, 0.0, GammaMode::Delayed);
-    let predicted = sampled(&parameters, GammaMode::Delayed).unwrap().growth_rate;
-    assert!(predicted > 10.0, "delayed must be violently unstable, got {predicted} 1/s");
+    let predicted = sampled(&parameters, GammaMode::Delayed)
+        .unwrap()
+        .growth_rate;
+    assert!(
+        predicted > 10.0,
+        "delayed must be violently unstable, got {predicted} 1/s"
+    );
     let simulated = simulated_growth_rate(&parameters, 60, 200);
     assert!(
         (simulated - predicted).abs() <= 0.05 * predicted,
@@ -75,7 +80,10 @@ fn undamped_uncompensated_loop_is_never_hurwitz() {
         // s^4 + w^2 s^2 + w^2 Kv s + w^2 Kp: no s^3 term.
         assert_eq!(analysis.coefficients[1], 0.0);
         let rightmost = analysis.roots.iter().map(|r| r.re).fold(f64::MIN, f64::max);
-        assert!(rightmost >= -1e-9, "Kp {kp} Kv {kv}: rightmost root {rightmost}");
+        assert!(
+            rightmost >= -1e-9,
+            "Kp {kp} Kv {kv}: rightmost root {rightmost}"
+        );
     }
 }
 
@@ -92,7 +100,10 @@ fn sampled_poles_approach_the_continuous_ones_for_slow_modes() {
             .iter()
             .map(|p| (p - mapped).norm())
             .fold(f64::MAX, f64::min);
-        assert!(nearest < 1e-3, "root {root} has no sampled pole near {mapped}");
+        assert!(
+            nearest < 1e-3,
+            "root {root} has no sampled pole near {mapped}"
+        );
     }
 }
 

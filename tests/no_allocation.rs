@@ -42,6 +42,11 @@ fn control_periods_do_not_allocate() {
         // Contact events (the delayed mode loses contact) and partial steps as well.
         closed_loop.advance_to(&mut data, 1.6011).unwrap();
         let after = ALLOCATIONS.load(Ordering::SeqCst);
-        assert_eq!(after - before, 0, "{mode:?} allocated {} times", after - before);
+        assert_eq!(
+            after - before,
+            0,
+            "{mode:?} allocated {} times",
+            after - before
+        );
     }
 }

@@ -14,7 +14,10 @@ fn metrics_of(case: &str, mode: Option<GammaMode>) -> Metrics {
         scenario.parameters.controller.gamma_mode = mode;
     }
     let closed_loop = ClosedLoop::new(&scenario.parameters, ContactLaw::Unilateral).unwrap();
-    Metrics::of(&closed_loop.run(scenario.t_stop), &scenario.parameters.trajectory)
+    Metrics::of(
+        &closed_loop.run(scenario.t_stop),
+        &scenario.parameters.trajectory,
+    )
 }
 
 #[test]
@@ -55,7 +58,14 @@ fn damping_moderates_the_oscillation() {
 
 #[test]
 fn no_contact_is_lost_in_the_simulated_cases() {
-    for case in ["case-a", "case-b", "case-c", "case-c-gamma", "case-d", "case-e"] {
+    for case in [
+        "case-a",
+        "case-b",
+        "case-c",
+        "case-c-gamma",
+        "case-d",
+        "case-e",
+    ] {
         let metrics = metrics_of(case, None);
         assert_eq!(metrics.contact_lost_at, None, "{case}");
     }

@@ -73,7 +73,10 @@ fn damping_never_adds_energy() {
         for _ in 0..2000 {
             model.advance(&mut state, PERIOD).unwrap();
             let next = model.energy(&state);
-            assert!(next <= energy + 1e-15 * initial, "{law:?}: {next} > {energy}");
+            assert!(
+                next <= energy + 1e-15 * initial,
+                "{law:?}: {next} > {energy}"
+            );
             energy = next;
         }
         assert!(energy < 0.99 * initial, "{law:?}: damping should dissipate");
@@ -139,7 +142,11 @@ impl Reference {
             let d = y[i] - y[4] - self.offset[i];
             let spring = self.stiffness * d + self.damping * (y[2 + i] - y[5]);
             force[i] = if i == 0 {
-                if d > 0.0 { spring.max(0.0) } else { 0.0 }
+                if d > 0.0 {
+                    spring.max(0.0)
+                } else {
+                    0.0
+                }
             } else if d < 0.0 {
                 spring.min(0.0)
             } else {
@@ -257,7 +264,10 @@ fn equation_20_holds_along_the_trajectory() {
             torque_scale = torque_scale.max(centre.tau[i].abs());
         }
     }
-    assert!(worst_residual <= 1e-9 * torque_scale, "residual {worst_residual} N m");
+    assert!(
+        worst_residual <= 1e-9 * torque_scale,
+        "residual {worst_residual} N m"
+    );
     assert!(
         worst_gamma_error <= 1e-9 * torque_scale,
         "gamma output differs by {worst_gamma_error} N m"
@@ -271,7 +281,9 @@ fn outputs_do_not_depend_on_how_time_is_cut() {
         let mut data = closed_loop.initial_data();
         let steps = (0.1 / interval).round() as usize;
         for k in 1..=steps {
-            closed_loop.advance_to(&mut data, k as f64 * interval).unwrap();
+            closed_loop
+                .advance_to(&mut data, k as f64 * interval)
+                .unwrap();
         }
         closed_loop.advance_to(&mut data, 0.1).unwrap();
         data.sample
@@ -279,9 +291,19 @@ fn outputs_do_not_depend_on_how_time_is_cut() {
     let reference = reach(0.002);
     for interval in [0.001, 0.0005, 0.01, 0.0003] {
         let other = reach(interval);
-        assert!((other.x_o - reference.x_o).abs() < 1e-15, "{interval}: {} vs {} at {} / {}", other.x_o, reference.x_o, other.time, reference.time);
+        assert!(
+            (other.x_o - reference.x_o).abs() < 1e-15,
+            "{interval}: {} vs {} at {} / {}",
+            other.x_o,
+            reference.x_o,
+            other.time,
+            reference.time
+        );
         let difference = (other.d[0] - reference.d[0]).abs();
-        assert!(difference < 1e-14, "{interval}: d[1] differs by {difference} m");
+        assert!(
+            difference < 1e-14,
+            "{interval}: d[1] differs by {difference} m"
+        );
         for i in 0..2 {
             // The dead-beat gamma gain (about 250 m/s^2 per N) amplifies round-off.
             let difference = (other.tau[i] - reference.tau[i]).abs();

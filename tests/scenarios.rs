@@ -37,8 +37,14 @@ fn shipped_scenarios_are_the_papers_cases() {
     let e = shipped("case-e");
     assert!(e.notes.unwrap().contains("m_o = 2.2 kg"));
     // Eq. (34): d0 = f_g / K.
-    assert_eq!(e.parameters.fingertips[0].initial_deformation[0], 4.0 / 2500.0);
-    assert_eq!(e.parameters.fingertips[1].initial_deformation[0], -4.0 / 2300.0);
+    assert_eq!(
+        e.parameters.fingertips[0].initial_deformation[0],
+        4.0 / 2500.0
+    );
+    assert_eq!(
+        e.parameters.fingertips[1].initial_deformation[0],
+        -4.0 / 2300.0
+    );
     assert_eq!(e.parameters.controller.position_gain, 300.0);
 }
 
@@ -87,7 +93,10 @@ fn non_physical_values_name_the_parameter_and_bound() {
 #[test]
 fn lists_must_have_one_entry_per_finger() {
     let error = error_of(&case_a_text().replace("l = [0.03, 0.03]", "l = [0.03]"));
-    assert!(error.contains("object.l has 1 entries but hand.m_f has 2"), "{error}");
+    assert!(
+        error.contains("object.l has 1 entries but hand.m_f has 2"),
+        "{error}"
+    );
 }
 
 #[test]
@@ -104,5 +113,8 @@ fn unreadable_file_names_the_path() {
     let error = Scenario::load(Path::new("/nonexistent/case.toml"))
         .unwrap_err()
         .to_string();
-    assert!(error.starts_with("cannot read scenario /nonexistent/case.toml"), "{error}");
+    assert!(
+        error.starts_with("cannot read scenario /nonexistent/case.toml"),
+        "{error}"
+    );
 }

@@ -27,9 +27,9 @@ pub enum ContactLaw {
 /// Number of binary digits below one base period in a duration: the time resolution of the
 /// plant is `base_period / 2^FRACTION_BITS`.
 pub const FRACTION_BITS: u32 = 40;
-/// The longest single propagator spans 2^WHOLE_BITS base periods.
-const WHOLE_BITS: u32 = 10;
-const LEVELS: usize = (FRACTION_BITS + WHOLE_BITS + 1) as usize;
+/// Propagators per contact set: 2^j ticks for j = 0..=FRACTION_BITS (up to one base period;
+/// longer durations are advanced period by period, checking contacts after each).
+const LEVELS: usize = (FRACTION_BITS + 1) as usize;
 /// One base period in ticks.
 const PERIOD_TICKS: u128 = 1 << FRACTION_BITS;
 /// Contact events handled inside one base period before the rest of it runs unchecked.
@@ -174,10 +174,9 @@ impl PlantModel {
         };
         for set in sets {
             let generator = model.generator(model.effective_set(set));
-            for level in 0..LEVELS {
-                let duration = base_period * 2f64.powi(level as i32 - FRACTION_BITS as i32);
-                model.propagators.push((&generator * duration).exp());
-            }
+            model
+                .propagators
+                .extend(propagator_levels(&generator, base_period));
         }
         Ok(model)
     }
@@ -514,6 +513,25 @@ impl PlantModel {
     }
 }
 
+/// exp(M 2^(j - FRACTION_BITS) T) for j = 0..=FRACTION_BITS. The base period's propagator comes
+/// from the matrix exponential; the finer ones are built upwards from a Taylor series at the
+/// finest level by squaring, kept as X = exp(M h) - I so that their small deviation from the
+/// identity is not rounded away (X(2h) = 2 X(h) + X(h)^2).
+fn propagator_levels(generator: &DMatrix<f64>, base_period: f64) -> Vec<DMatrix<f64>> {
+    let finest = generator * (base_period / PERIOD_TICKS as f64);
+    let finest_squared = &finest * &finest;
+    // |M h| is about 1e-13 here: three Taylor terms are exact to round-off.
+    let mut deviation = &finest + &finest_squared * 0.5 + &finest_squared * &finest / 6.0;
+    let identity = DMatrix::identity(generator.nrows(), generator.ncols());
+    let mut levels = Vec::with_capacity(LEVELS);
+    for _ in 0..FRACTION_BITS {
+        levels.push(&identity + &deviation);
+        deviation = &deviation * 2.0 + &deviation * &deviation;
+    }
+    levels.push((generator * base_period).exp());
+    levels
+}
+
 impl PlantState {
     /// The state without the trailing constant: [x_f, v_f, x_o, v_o, u] (m, m/s, N).
     pub fn values(&self) -> &[f64] {
@@ -530,5 +548,25 @@ impl PlantState {
     /// Bit i set when fingertip i touches the object.
     pub fn contact_set(&self) -> u32 {
         self.contact_set
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn squared_levels_match_the_matrix_exponential() {
+        let parameters = Parameters::paper_case_a();
+        let model = PlantModel::new(&parameters, ContactLaw::Bilateral, 0.002).unwrap();
+        let generator = model.generator(model.effective_set(0));
+        let levels = propagator_levels(&generator, 0.002);
+        for level in [0usize, 13, 30, 39, 40] {
+            let duration = 0.002 * 2f64.powi(level as i32 - FRACTION_BITS as i32);
+            let direct = (&generator * duration).exp();
+            let scale = direct.abs().max();
+            let difference = (&levels[level] - &direct).abs().max();
+            assert!(difference <= 1e-14 * scale, "level {level}: {difference}");
+        }
     }
 }

@@ -1,0 +1,561 @@
+//! The driver layer: [`HandDriver`] (connect and handshake, exchange one period, safe stop) and
+//! its implementation [`BoardDriver`] over any [`Link`] (serial or UDP, see
+//! [`crate::transport`]). Torques in N m go out as motor currents in A, clamped; encoder counts
+//! and tactile counts come back as positions in m and forces in N, through the
+//! [`Calibration`].
+
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::{Arc, Mutex, MutexGuard};
+use std::time::{Duration, Instant};
+
+use crate::calibration::Calibration;
+use crate::protocol::{
+    BoardInfo, BoardStatus, Command, CommandFlags, FaultFlags, FrameError, Hello, Message, State,
+    MAX_FINGERS, MAX_FRAME_LENGTH, PROTOCOL_VERSION,
+};
+use crate::telemetry::{Direction, Telemetry};
+use crate::transport::{Device, FrameReceiver, LinkWriter, TransportError};
+
+/// Timing of the driver.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DriverConfig {
+    /// The control period the host runs at; the board must report the same.
+    pub period: Duration,
+    /// How long an exchange waits for its state frame.
+    pub reply_timeout: Duration,
+    /// How long the handshake waits for the board info.
+    pub handshake_timeout: Duration,
+    /// Bound on writing one frame to the link.
+    pub write_timeout: Duration,
+    /// Sent in the Hello: the board stops its drivers when no command arrives for this long.
+    pub board_watchdog: Duration,
+}
+
+impl DriverConfig {
+    /// Real-time defaults for `period`: a reply within one period, a frame written within one
+    /// period, the board's watchdog at ten periods, one second for the handshake.
+    pub fn for_period(period: Duration) -> DriverConfig {
+        DriverConfig {
+            period,
+            reply_timeout: period,
+            handshake_timeout: Duration::from_secs(1),
+            write_timeout: period,
+            board_watchdog: period * 10,
+        }
+    }
+}
+
+/// Why the handshake failed.
+#[derive(Debug, thiserror::Error)]
+pub enum HandshakeError {
+    #[error("no board info within {0:?}: is the board powered, and is this its device?")]
+    Timeout(Duration),
+    #[error("malformed frame from the board: {0}")]
+    Malformed(FrameError),
+    #[error("the board sent a {0} frame where its board info was expected")]
+    UnexpectedMessage(&'static str),
+    #[error("the board speaks protocol version {board}, this host speaks version {host}")]
+    ProtocolVersion { board: u16, host: u16 },
+    #[error("the board has {board} fingers, the calibration {calibration}")]
+    FingerCount { board: usize, calibration: usize },
+    #[error("the board reports {quantity} = {board}, the host expects {host}")]
+    Mismatch {
+        quantity: &'static str,
+        board: String,
+        host: String,
+    },
+}
+
+/// A driver failure; every variant names its cause.
+#[derive(Debug, thiserror::Error)]
+pub enum DriverError {
+    #[error("{device}: {source}")]
+    Transport {
+        device: String,
+        source: TransportError,
+    },
+    #[error("handshake with {device} failed: {problem}")]
+    Handshake {
+        device: String,
+        problem: HandshakeError,
+    },
+    #[error("no state frame for command {sequence} within {waited:?}")]
+    Timeout { sequence: u32, waited: Duration },
+    #[error("invalid frame in answer to command {sequence}: {error}")]
+    InvalidFrame { sequence: u32, error: FrameError },
+    #[error("a {message} frame arrived in answer to command {sequence}")]
+    UnexpectedMessage {
+        sequence: u32,
+        message: &'static str,
+    },
+    #[error("{what}: {got} values for {expected} fingers")]
+    FingerCount {
+        what: &'static str,
+        expected: usize,
+        got: usize,
+    },
+    #[error(
+        "the state frame for command {sequence} carries {got} fingers, the hand has {expected}"
+    )]
+    StateFingerCount {
+        sequence: u32,
+        expected: usize,
+        got: usize,
+    },
+    #[error("{0} fingers: the protocol carries at most {MAX_FINGERS}")]
+    TooManyFingers(usize),
+    #[error("torque[{finger}] = {value} is not finite")]
+    InvalidTorque { finger: usize, value: f64 },
+    #[error("telemetry write failed: {0}")]
+    Telemetry(std::io::Error),
+}
+
+/// What one finger measured, in SI units.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FingerMeasurement {
+    /// Fingertip position x_i = D_i phi_i (m).
+    pub position: f64,
+    /// Force of the fingertip on the object along +x from the tactile pad (N).
+    pub tactile_force: f64,
+    /// Contact centroid on the pad, along its two axes (m).
+    pub contact_centroid: [f64; 2],
+    /// Whether the pad reads any force.
+    pub in_contact: bool,
+    /// The motor current sent this period (A).
+    pub current: f64,
+    /// Whether the torque asked for more than the current limit.
+    pub current_clamped: bool,
+}
+
+/// The outcome of one exchange.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HandReading {
+    /// The command's sequence number.
+    pub sequence: u32,
+    /// Board clock when the readings were sampled (s).
+    pub board_time: f64,
+    pub fault_flags: FaultFlags,
+    pub status: BoardStatus,
+    /// From writing the command to decoding its state frame.
+    pub round_trip: Duration,
+    finger_count: usize,
+    fingers: [FingerMeasurement; MAX_FINGERS],
+}
+
+impl HandReading {
+    /// The measurements, one per finger.
+    pub fn fingers(&self) -> &[FingerMeasurement] {
+        &self.fingers[..self.finger_count]
+    }
+}
+
+/// Connect and handshake, exchange one period, safe stop: what the HIL unit needs of a hand.
+pub trait HandDriver: Send {
+    /// Opens `device`, shakes hands and checks the board against the calibration and config.
+    fn connect(
+        device: &Device,
+        calibration: Calibration,
+        config: DriverConfig,
+        telemetry: Option<Telemetry>,
+    ) -> Result<Self, DriverError>
+    where
+        Self: Sized;
+
+    /// What the board reported at handshake.
+    fn board(&self) -> &BoardInfo;
+
+    /// One control period: sends joint torques tau_i (N m, one per finger) as enabled current
+    /// commands and waits for the answering state frame.
+    fn exchange(&mut self, torques: &[f64]) -> Result<HandReading, DriverError>;
+
+    /// Sends the safe-stop command (zero currents, drivers off, stop latched on the board).
+    fn safe_stop(&mut self) -> Result<(), DriverError>;
+
+    /// A handle that sends the safe-stop command from another thread (the watchdog's).
+    fn safe_stop_sender(&self) -> SafeStopSender;
+}
+
+fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
+    // A panic while holding the lock leaves plain data behind: keep using it.
+    mutex
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// The sending side shared by the control thread and the watchdog: one writer, one sequence
+/// counter, one telemetry file.
+#[derive(Clone)]
+struct CommandChannel {
+    writer: Arc<Mutex<Box<dyn LinkWriter>>>,
+    sequence: Arc<AtomicU32>,
+    telemetry: Option<Arc<Mutex<Telemetry>>>,
+    device: String,
+}
+
+impl CommandChannel {
+    /// Sends `message` as one frame and records it; returns when it was written.
+    fn send(&self, message: &Message) -> Result<Instant, DriverError> {
+        let mut frame = [0u8; MAX_FRAME_LENGTH];
+        let length = message.encode_frame(&mut frame);
+        let sent = {
+            let mut writer = lock(&self.writer);
+            writer
+                .write_frame(&frame[..length])
+                .map_err(|source| DriverError::Transport {
+                    device: self.device.clone(),
+                    source,
+                })?;
+            Instant::now()
+        };
+        self.record(sent, Direction::Sent, message, "")?;
+        Ok(sent)
+    }
+
+    fn record(
+        &self,
+        at: Instant,
+        direction: Direction,
+        message: &Message,
+        note: &str,
+    ) -> Result<(), DriverError> {
+        match &self.telemetry {
+            Some(telemetry) => lock(telemetry)
+                .record(at, direction, message, note)
+                .map_err(DriverError::Telemetry),
+            None => Ok(()),
+        }
+    }
+
+    fn record_rejected(&self, at: Instant, error: &FrameError) -> Result<(), DriverError> {
+        match &self.telemetry {
+            Some(telemetry) => lock(telemetry)
+                .record_rejected(at, error)
+                .map_err(DriverError::Telemetry),
+            None => Ok(()),
+        }
+    }
+
+    fn next_sequence(&self) -> u32 {
+        self.sequence.fetch_add(1, Ordering::Relaxed)
+    }
+}
+
+/// Sends the safe-stop command; cheap to clone, usable from any thread.
+#[derive(Clone)]
+pub struct SafeStopSender {
+    channel: CommandChannel,
+    finger_count: usize,
+}
+
+impl SafeStopSender {
+    /// Sends zero currents with ENABLE clear and STOP set, as one frame.
+    pub fn send(&self) -> Result<(), DriverError> {
+        let sequence = self.channel.next_sequence();
+        let command = Command::safe_stop(sequence, self.finger_count)
+            .map_err(|_| DriverError::TooManyFingers(self.finger_count))?;
+        self.channel.send(&Message::Command(command)).map(|_| ())
+    }
+}
+
+/// [`HandDriver`] over a serial or UDP link.
+pub struct BoardDriver {
+    receiver: FrameReceiver,
+    channel: CommandChannel,
+    board: BoardInfo,
+    calibration: Calibration,
+    config: DriverConfig,
+}
+
+impl BoardDriver {
+    fn transport_error(&self, source: TransportError) -> DriverError {
+        DriverError::Transport {
+            device: self.channel.device.clone(),
+            source,
+        }
+    }
+
+    /// The calibration in use.
+    pub fn calibration(&self) -> &Calibration {
+        &self.calibration
+    }
+
+    /// Sends the Hello and waits for a valid board info.
+    fn handshake(
+        receiver: &mut FrameReceiver,
+        channel: &CommandChannel,
+        calibration: &Calibration,
+        config: &DriverConfig,
+    ) -> Result<BoardInfo, DriverError> {
+        let failed = |problem| DriverError::Handshake {
+            device: channel.device.clone(),
+            problem,
+        };
+        let watchdog_timeout_us =
+            u32::try_from(config.board_watchdog.as_micros()).unwrap_or(u32::MAX);
+        channel.send(&Message::Hello(Hello {
+            protocol_version: PROTOCOL_VERSION,
+            watchdog_timeout_us,
+        }))?;
+        let deadline = Instant::now() + config.handshake_timeout;
+        let info = loop {
+            let frame = receiver
+                .receive(deadline)
+                .map_err(|source| DriverError::Transport {
+                    device: channel.device.clone(),
+                    source,
+                })?;
+            let now = Instant::now();
+            match frame {
+                None => return Err(failed(HandshakeError::Timeout(config.handshake_timeout))),
+                Some(Err(error)) => {
+                    channel.record_rejected(now, &error)?;
+                    return Err(failed(HandshakeError::Malformed(error)));
+                }
+                Some(Ok(message)) => {
+                    channel.record(now, Direction::Received, &message, "")?;
+                    match message {
+                        Message::BoardInfo(info) => break info,
+                        // A late answer to a previous session's command: not for us.
+                        Message::State(_) => continue,
+                        other => {
+                            return Err(failed(HandshakeError::UnexpectedMessage(other.name())))
+                        }
+                    }
+                }
+            }
+        };
+        check_board(&info, calibration, config).map_err(failed)?;
+        Ok(info)
+    }
+}
+
+/// The board info against this host's protocol, calibration and period.
+fn check_board(
+    info: &BoardInfo,
+    calibration: &Calibration,
+    config: &DriverConfig,
+) -> Result<(), HandshakeError> {
+    if info.protocol_version != PROTOCOL_VERSION {
+        return Err(HandshakeError::ProtocolVersion {
+            board: info.protocol_version,
+            host: PROTOCOL_VERSION,
+        });
+    }
+    if usize::from(info.finger_count) != calibration.finger_count {
+        return Err(HandshakeError::FingerCount {
+            board: usize::from(info.finger_count),
+            calibration: calibration.finger_count,
+        });
+    }
+    let mismatch = |quantity, board: String, host: String| HandshakeError::Mismatch {
+        quantity,
+        board,
+        host,
+    };
+    if info.counts_per_revolution != calibration.counts_per_revolution {
+        return Err(mismatch(
+            "counts_per_revolution",
+            info.counts_per_revolution.to_string(),
+            calibration.counts_per_revolution.to_string(),
+        ));
+    }
+    let period_us = config.period.as_micros();
+    if u128::from(info.period_us) != period_us {
+        return Err(mismatch(
+            "period",
+            format!("{} us", info.period_us),
+            format!("{period_us} us"),
+        ));
+    }
+    for (quantity, board, host) in [
+        (
+            "tactile_force_scale",
+            info.tactile_force_scale,
+            calibration.tactile_force_scale,
+        ),
+        (
+            "tactile_centroid_scale",
+            info.tactile_centroid_scale,
+            calibration.tactile_centroid_scale,
+        ),
+    ] {
+        // The board sends f32: equal to its precision.
+        if (f64::from(board) - host).abs() > 1e-6 * host.abs() {
+            return Err(mismatch(quantity, board.to_string(), host.to_string()));
+        }
+    }
+    if !(info.current_limit.is_finite() && info.current_limit > 0.0) {
+        return Err(mismatch(
+            "current_limit",
+            format!("{} A", info.current_limit),
+            "a finite limit > 0 A".into(),
+        ));
+    }
+    if let Some(expected) = calibration.board_id {
+        if info.board_id != expected {
+            return Err(mismatch(
+                "board_id",
+                info.board_id.to_string(),
+                expected.to_string(),
+            ));
+        }
+    }
+    Ok(())
+}
+
+impl HandDriver for BoardDriver {
+    fn connect(
+        device: &Device,
+        calibration: Calibration,
+        config: DriverConfig,
+        telemetry: Option<Telemetry>,
+    ) -> Result<BoardDriver, DriverError> {
+        let link = device
+            .open(config.write_timeout)
+            .map_err(|source| DriverError::Transport {
+                device: device.to_string(),
+                source,
+            })?;
+        let channel = CommandChannel {
+            writer: Arc::new(Mutex::new(link.writer)),
+            sequence: Arc::new(AtomicU32::new(1)),
+            telemetry: telemetry.map(|telemetry| Arc::new(Mutex::new(telemetry))),
+            device: link.description,
+        };
+        let mut receiver = FrameReceiver::new(link.reader);
+        let board = BoardDriver::handshake(&mut receiver, &channel, &calibration, &config)?;
+        Ok(BoardDriver {
+            receiver,
+            channel,
+            board,
+            calibration,
+            config,
+        })
+    }
+
+    fn board(&self) -> &BoardInfo {
+        &self.board
+    }
+
+    fn exchange(&mut self, torques: &[f64]) -> Result<HandReading, DriverError> {
+        let count = self.calibration.finger_count;
+        if torques.len() != count {
+            return Err(DriverError::FingerCount {
+                what: "torques",
+                expected: count,
+                got: torques.len(),
+            });
+        }
+        let mut fingers = [FingerMeasurement::default(); MAX_FINGERS];
+        let mut currents = [0.0f32; MAX_FINGERS];
+        for (finger, &torque) in torques.iter().enumerate() {
+            let command = self
+                .calibration
+                .current_for_torque(finger, torque, f64::from(self.board.current_limit))
+                .ok_or(DriverError::InvalidTorque {
+                    finger: finger + 1,
+                    value: torque,
+                })?;
+            currents[finger] = command.current as f32;
+            fingers[finger].current = command.current;
+            fingers[finger].current_clamped = command.clamped;
+        }
+        let sequence = self.channel.next_sequence();
+        let command = Command::new(sequence, CommandFlags::ENABLE, &currents[..count])
+            .map_err(|_| DriverError::TooManyFingers(count))?;
+        let sent = self.channel.send(&Message::Command(command))?;
+        let deadline = sent + self.config.reply_timeout;
+        let state = loop {
+            let frame = self
+                .receiver
+                .receive(deadline)
+                .map_err(|source| self.transport_error(source))?;
+            let now = Instant::now();
+            match frame {
+                None => {
+                    return Err(DriverError::Timeout {
+                        sequence,
+                        waited: self.config.reply_timeout,
+                    })
+                }
+                Some(Err(error)) => {
+                    self.channel.record_rejected(now, &error)?;
+                    return Err(DriverError::InvalidFrame { sequence, error });
+                }
+                Some(Ok(Message::State(state))) if state.sequence != sequence => {
+                    // Late or duplicate: the answer to an earlier command (or a safe stop).
+                    self.channel.record(
+                        now,
+                        Direction::Received,
+                        &Message::State(state),
+                        "stale",
+                    )?;
+                }
+                Some(Ok(message)) => {
+                    self.channel
+                        .record(now, Direction::Received, &message, "")?;
+                    match message {
+                        Message::State(state) => break state,
+                        other => {
+                            return Err(DriverError::UnexpectedMessage {
+                                sequence,
+                                message: other.name(),
+                            })
+                        }
+                    }
+                }
+            }
+        };
+        self.measure(sent, state, fingers)
+    }
+
+    fn safe_stop(&mut self) -> Result<(), DriverError> {
+        self.safe_stop_sender().send()
+    }
+
+    fn safe_stop_sender(&self) -> SafeStopSender {
+        SafeStopSender {
+            channel: self.channel.clone(),
+            finger_count: self.calibration.finger_count,
+        }
+    }
+}
+
+impl BoardDriver {
+    /// Converts a state frame to SI units.
+    fn measure(
+        &self,
+        sent: Instant,
+        state: State,
+        mut fingers: [FingerMeasurement; MAX_FINGERS],
+    ) -> Result<HandReading, DriverError> {
+        let count = self.calibration.finger_count;
+        if state.finger_count() != count {
+            return Err(DriverError::StateFingerCount {
+                sequence: state.sequence,
+                expected: count,
+                got: state.finger_count(),
+            });
+        }
+        let calibration = &self.calibration;
+        for (finger, (measurement, reading)) in fingers.iter_mut().zip(state.readings()).enumerate()
+        {
+            measurement.position = calibration.finger_position(finger, reading.encoder_counts);
+            measurement.tactile_force =
+                calibration.tactile_force(finger, reading.tactile_force_counts);
+            measurement.contact_centroid = reading
+                .centroid_counts
+                .map(|counts| calibration.centroid(counts));
+            measurement.in_contact = reading.tactile_force_counts > 0;
+        }
+        Ok(HandReading {
+            sequence: state.sequence,
+            board_time: state.board_time_us as f64 * 1e-6,
+            fault_flags: state.fault_flags,
+            status: state.status,
+            round_trip: sent.elapsed(),
+            finger_count: count,
+            fingers,
+        })
+    }
+}

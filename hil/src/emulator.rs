@@ -1,0 +1,601 @@
+//! The hand emulator: behaves as the I/O board wired to the hand, with the physics core's plant
+//! behind it. Motor currents are limited to the board's limit and turned into joint torques
+//! through the calibration; encoder and tactile readings are quantised to whole counts.
+//!
+//! Two modes: real time (the plant advances one period per tick of the monotonic clock and each
+//! command is answered at once with the latest sample) and lockstep (each command frame
+//! advances the plant by exactly one period and is answered with the state at its end; board
+//! time is then the number of commands times the period, so runs are deterministic).
+//!
+//! Fault injection acts on the state frames the board sends: drop every n-th, delay each by a
+//! fixed time, corrupt the CRC of every n-th, stall (stop answering, still listening) after a
+//! board time, raise fault flags from a board time, close the link at a board time.
+
+use std::collections::VecDeque;
+use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use softfinger::plant::{PlantModel, PlantState};
+use softfinger::{ContactLaw, Parameters, Scenario};
+
+use crate::calibration::Calibration;
+use crate::protocol::{
+    BoardInfo, BoardStatus, Command, CommandFlags, FaultFlags, FingerReading, Message, State,
+    MAX_FINGERS, MAX_FRAME_LENGTH, PROTOCOL_VERSION,
+};
+use crate::transport::{FrameReceiver, Link, LinkWriter, TransportError};
+
+/// The experiment's hand (case E: K = 2500 / 2300 N/m, grasp +-4 N), the emulator's default.
+pub const DEFAULT_SCENARIO: &str = include_str!("../../examples/scenarios/case-e.toml");
+
+/// Longest wait between two looks at the stop flag.
+const STOP_POLL: Duration = Duration::from_millis(50);
+/// Board watchdog timeout when the Hello leaves it to the board (µs).
+const DEFAULT_BOARD_WATCHDOG_US: u64 = 20_000;
+
+/// How the emulated board's clock runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// One period per tick of the monotonic clock.
+    RealTime,
+    /// One period per command frame.
+    Lockstep,
+}
+
+/// Faults to inject; times are board times (s).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FaultInjection {
+    /// Drop the answer to every n-th command (n >= 1).
+    pub drop_every: Option<u32>,
+    /// Send every answer this late.
+    pub delay: Option<Duration>,
+    /// Corrupt the CRC of the answer to every n-th command (n >= 1).
+    pub corrupt_crc_every: Option<u32>,
+    /// Stop answering (but keep reading commands) from this board time on (s).
+    pub stall_after: Option<f64>,
+    /// Raise these fault flags from the given board time on (s), with the drivers disabled.
+    pub fault_flags_at: Option<(FaultFlags, f64)>,
+    /// Close the link at this board time (s).
+    pub close_at: Option<f64>,
+}
+
+/// What the emulator is.
+#[derive(Clone, Debug)]
+pub struct EmulatorConfig {
+    /// The hand behind the board.
+    pub parameters: Parameters,
+    pub calibration: Calibration,
+    /// The board's control period.
+    pub period: Duration,
+    pub mode: Mode,
+    /// Largest motor current the emulated drivers deliver (A).
+    pub current_limit: f64,
+    /// Serial number reported at handshake.
+    pub board_id: u32,
+    pub faults: FaultInjection,
+}
+
+/// A configuration that cannot run.
+#[derive(Debug, thiserror::Error)]
+pub enum EmulatorError {
+    #[error("scenario: {0}")]
+    Scenario(#[from] softfinger::ScenarioError),
+    #[error("plant: {0}")]
+    Plant(#[from] softfinger::ParameterError),
+    #[error("the calibration has {calibration} fingers, the hand {hand}")]
+    FingerCount { calibration: usize, hand: usize },
+    #[error("{0}")]
+    Invalid(String),
+    #[error("link: {0}")]
+    Transport(#[from] TransportError),
+}
+
+impl EmulatorConfig {
+    /// The experiment's hand with the shipped calibration, 2 ms period, 1 A limit, no faults.
+    pub fn experiment(mode: Mode) -> Result<EmulatorConfig, EmulatorError> {
+        let scenario = Scenario::parse(DEFAULT_SCENARIO, Path::new("case-e.toml"))?;
+        Ok(EmulatorConfig {
+            parameters: scenario.parameters,
+            calibration: Calibration::shipped()
+                .map_err(|error| EmulatorError::Invalid(error.to_string()))?,
+            period: Duration::from_millis(2),
+            mode,
+            current_limit: 1.0,
+            board_id: 1,
+            faults: FaultInjection::default(),
+        })
+    }
+
+    /// The board info the emulator reports.
+    pub fn board_info(&self) -> Result<BoardInfo, EmulatorError> {
+        let fingers = self.calibration.finger_count;
+        Ok(BoardInfo {
+            protocol_version: PROTOCOL_VERSION,
+            finger_count: u8::try_from(fingers)
+                .map_err(|_| EmulatorError::Invalid(format!("{fingers} fingers")))?,
+            counts_per_revolution: self.calibration.counts_per_revolution,
+            tactile_force_scale: self.calibration.tactile_force_scale as f32,
+            tactile_centroid_scale: self.calibration.tactile_centroid_scale as f32,
+            current_limit: self.current_limit as f32,
+            period_us: u32::try_from(self.period.as_micros())
+                .map_err(|_| EmulatorError::Invalid(format!("period {:?}", self.period)))?,
+            board_id: self.board_id,
+        })
+    }
+}
+
+/// Something the emulated board saw or did; printed one per line by the binary.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EmulatorEvent {
+    /// A Hello arrived (session opened, stop latch cleared).
+    Handshake { host_version: u16 },
+    /// A fault was injected on the answer to command `sequence`.
+    FaultInjected {
+        fault: &'static str,
+        sequence: u32,
+        board_time_us: u64,
+    },
+    /// A safe-stop command arrived.
+    SafeStopReceived { sequence: u32, board_time_us: u64 },
+    /// The board's own watchdog tripped (real-time mode).
+    BoardWatchdogTripped { board_time_us: u64 },
+    /// The emulator closed the link (fault injection).
+    LinkClosed { board_time_us: u64 },
+    /// The host end went away.
+    HostGone,
+}
+
+impl std::fmt::Display for EmulatorEvent {
+    fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            EmulatorEvent::Handshake { host_version } => {
+                write!(formatter, "event handshake host_version={host_version}")
+            }
+            EmulatorEvent::FaultInjected {
+                fault,
+                sequence,
+                board_time_us,
+            } => write!(
+                formatter,
+                "event fault_injected fault={fault} sequence={sequence} board_time_us={board_time_us}"
+            ),
+            EmulatorEvent::SafeStopReceived {
+                sequence,
+                board_time_us,
+            } => write!(
+                formatter,
+                "event safe_stop_received sequence={sequence} board_time_us={board_time_us}"
+            ),
+            EmulatorEvent::BoardWatchdogTripped { board_time_us } => write!(
+                formatter,
+                "event board_watchdog_tripped board_time_us={board_time_us}"
+            ),
+            EmulatorEvent::LinkClosed { board_time_us } => {
+                write!(formatter, "event link_closed board_time_us={board_time_us}")
+            }
+            EmulatorEvent::HostGone => formatter.write_str("event host_gone"),
+        }
+    }
+}
+
+/// What happened during a run.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct EmulatorReport {
+    /// Command frames received.
+    pub commands: u32,
+    /// Frames received that failed to decode.
+    pub rejected_frames: u32,
+    pub events: Vec<EmulatorEvent>,
+}
+
+impl EmulatorReport {
+    /// Sequence of the first command whose answer a fault was injected on.
+    pub fn first_fault_sequence(&self) -> Option<u32> {
+        self.events.iter().find_map(|event| match event {
+            EmulatorEvent::FaultInjected { sequence, .. } => Some(*sequence),
+            _ => None,
+        })
+    }
+
+    /// Sequence of the first safe-stop command received.
+    pub fn first_safe_stop_sequence(&self) -> Option<u32> {
+        self.events.iter().find_map(|event| match event {
+            EmulatorEvent::SafeStopReceived { sequence, .. } => Some(*sequence),
+            _ => None,
+        })
+    }
+}
+
+/// A state frame waiting for its send time (fault injection: delay).
+struct Pending {
+    due: Instant,
+    length: usize,
+    frame: [u8; MAX_FRAME_LENGTH],
+}
+
+/// The emulated board.
+struct Board<'a> {
+    config: &'a EmulatorConfig,
+    model: PlantModel,
+    plant: PlantState,
+    /// Torques applied from the next period on (N m).
+    torques: [f64; MAX_FINGERS],
+    /// Motor drivers on (ENABLE, no stop latched, no fault).
+    enabled: bool,
+    stop_latched: bool,
+    session_open: bool,
+    board_watchdog_us: u64,
+    board_watchdog_tripped: bool,
+    /// Board clock (µs): periods advanced x period.
+    board_time_us: u64,
+    /// Board clock of the last command (µs).
+    last_command_us: u64,
+    stall_reported: bool,
+    fault_flags_reported: bool,
+    outgoing: VecDeque<Pending>,
+    report: EmulatorReport,
+}
+
+fn micros(seconds: f64) -> u64 {
+    (seconds * 1e6).round().max(0.0) as u64
+}
+
+impl<'a> Board<'a> {
+    fn new(config: &'a EmulatorConfig) -> Result<Board<'a>, EmulatorError> {
+        let fingers = config.parameters.finger_count();
+        if config.calibration.finger_count != fingers {
+            return Err(EmulatorError::FingerCount {
+                calibration: config.calibration.finger_count,
+                hand: fingers,
+            });
+        }
+        let faults = &config.faults;
+        if faults.drop_every == Some(0) || faults.corrupt_crc_every == Some(0) {
+            return Err(EmulatorError::Invalid(
+                "drop and corrupt intervals must be >= 1 command".into(),
+            ));
+        }
+        if !(config.current_limit.is_finite() && config.current_limit > 0.0) {
+            return Err(EmulatorError::Invalid(format!(
+                "current limit {} A must be finite and > 0",
+                config.current_limit
+            )));
+        }
+        let model = PlantModel::new(
+            &config.parameters,
+            ContactLaw::Unilateral,
+            config.period.as_secs_f64(),
+        )?;
+        let plant = model.initial_state(&config.parameters);
+        Ok(Board {
+            config,
+            model,
+            plant,
+            torques: [0.0; MAX_FINGERS],
+            enabled: false,
+            stop_latched: false,
+            session_open: false,
+            board_watchdog_us: DEFAULT_BOARD_WATCHDOG_US,
+            board_watchdog_tripped: false,
+            board_time_us: 0,
+            last_command_us: 0,
+            stall_reported: false,
+            fault_flags_reported: false,
+            outgoing: VecDeque::new(),
+            report: EmulatorReport::default(),
+        })
+    }
+
+    fn period_us(&self) -> u64 {
+        self.config.period.as_micros() as u64
+    }
+
+    /// Injected fault flags active now.
+    fn injected_flags(&self) -> FaultFlags {
+        match self.config.faults.fault_flags_at {
+            Some((flags, at)) if self.board_time_us >= micros(at) => flags,
+            _ => FaultFlags(0),
+        }
+    }
+
+    fn fault_flags(&self) -> FaultFlags {
+        let watchdog = if self.board_watchdog_tripped {
+            FaultFlags::WATCHDOG_TRIPPED
+        } else {
+            0
+        };
+        FaultFlags(self.injected_flags().0 | watchdog)
+    }
+
+    /// Advances the plant by one period with the held torques.
+    fn advance_period(&mut self) {
+        let drive = self.enabled && self.fault_flags().0 == 0;
+        for finger in 0..self.model.finger_count() {
+            let torque = if drive { self.torques[finger] } else { 0.0 };
+            self.model.set_torque(&mut self.plant, finger, torque);
+        }
+        // The period is finite and positive (checked by PlantModel::new), so this cannot fail.
+        let _ = self
+            .model
+            .advance(&mut self.plant, self.config.period.as_secs_f64());
+        self.board_time_us += self.period_us();
+    }
+
+    /// Real time: the board's own watchdog.
+    fn check_board_watchdog(&mut self, events: &mut dyn FnMut(&EmulatorEvent)) {
+        if self.session_open
+            && !self.board_watchdog_tripped
+            && self.report.commands > 0
+            && self.board_time_us.saturating_sub(self.last_command_us) > self.board_watchdog_us
+        {
+            self.board_watchdog_tripped = true;
+            self.enabled = false;
+            self.event(
+                EmulatorEvent::BoardWatchdogTripped {
+                    board_time_us: self.board_time_us,
+                },
+                events,
+            );
+        }
+    }
+
+    fn event(&mut self, event: EmulatorEvent, events: &mut dyn FnMut(&EmulatorEvent)) {
+        events(&event);
+        self.report.events.push(event);
+    }
+
+    fn sample(&self, sequence: u32) -> State {
+        let calibration = &self.config.calibration;
+        let mut readings = [FingerReading::default(); MAX_FINGERS];
+        let fingers = self.model.finger_count();
+        for (finger, reading) in readings[..fingers].iter_mut().enumerate() {
+            let (position, _) = self.model.finger_motion(&self.plant, finger);
+            let force = self.model.contact_force(&self.plant, finger);
+            *reading = FingerReading {
+                encoder_counts: calibration.encoder_counts(finger, position),
+                tactile_force_counts: calibration.tactile_counts(finger, force),
+                // The planar contact sits at the pad's centre.
+                centroid_counts: [0, 0],
+            };
+        }
+        let mut status = 0;
+        if self.enabled && self.fault_flags().0 == 0 {
+            status |= BoardStatus::DRIVERS_ENABLED;
+        }
+        if self.stop_latched {
+            status |= BoardStatus::STOP_LATCHED;
+        }
+        // `fingers` is within 1..=MAX_FINGERS by the plant's own validation.
+        State::new(
+            sequence,
+            self.board_time_us,
+            self.fault_flags(),
+            BoardStatus(status),
+            &readings[..fingers],
+        )
+        .unwrap_or_else(|_| unreachable!("the plant has 1 to {MAX_FINGERS} fingers"))
+    }
+
+    /// Applies a command; returns whether to close the link.
+    fn command(
+        &mut self,
+        command: &Command,
+        now: Instant,
+        events: &mut dyn FnMut(&EmulatorEvent),
+    ) -> bool {
+        if !self.session_open {
+            return false;
+        }
+        self.report.commands += 1;
+        let sequence = command.sequence;
+        if command.flags.contains(CommandFlags::STOP) {
+            self.stop_latched = true;
+            let board_time_us = self.board_time_us;
+            self.event(
+                EmulatorEvent::SafeStopReceived {
+                    sequence,
+                    board_time_us,
+                },
+                events,
+            );
+        }
+        self.enabled = command.flags.contains(CommandFlags::ENABLE)
+            && !self.stop_latched
+            && !self.board_watchdog_tripped;
+        let limit = self.config.current_limit;
+        for (finger, &current) in command.currents().iter().enumerate() {
+            let current = if current.is_finite() {
+                f64::from(current).clamp(-limit, limit)
+            } else {
+                0.0
+            };
+            self.torques[finger] = self.config.calibration.torque_for_current(finger, current);
+        }
+        self.last_command_us = self.board_time_us;
+        if self.config.mode == Mode::Lockstep {
+            self.advance_period();
+        }
+        if let Some(at) = self.config.faults.close_at {
+            if self.board_time_us >= micros(at) {
+                return true;
+            }
+        }
+        self.answer(sequence, now, events);
+        false
+    }
+
+    /// Sends (or, by fault injection, drops, corrupts, delays) the state frame for `sequence`.
+    fn answer(&mut self, sequence: u32, now: Instant, events: &mut dyn FnMut(&EmulatorEvent)) {
+        let faults = self.config.faults;
+        let board_time_us = self.board_time_us;
+        let mut inject = |board: &mut Board, fault| {
+            board.event(
+                EmulatorEvent::FaultInjected {
+                    fault,
+                    sequence,
+                    board_time_us,
+                },
+                events,
+            );
+        };
+        if self.injected_flags().0 != 0 && !self.fault_flags_reported {
+            self.fault_flags_reported = true;
+            inject(self, "fault-flag");
+        }
+        if let Some(after) = faults.stall_after {
+            if board_time_us >= micros(after) {
+                if !self.stall_reported {
+                    self.stall_reported = true;
+                    inject(self, "stall");
+                }
+                return;
+            }
+        }
+        let count = self.report.commands;
+        if faults.drop_every.is_some_and(|every| count % every == 0) {
+            inject(self, "drop");
+            return;
+        }
+        let crc_xor = if faults
+            .corrupt_crc_every
+            .is_some_and(|every| count % every == 0)
+        {
+            inject(self, "corrupt-crc");
+            0xA5A5_A5A5
+        } else {
+            0
+        };
+        let mut frame = [0u8; MAX_FRAME_LENGTH];
+        let length =
+            Message::State(self.sample(sequence)).encode_frame_with_crc_xor(&mut frame, crc_xor);
+        if let Some(delay) = faults.delay {
+            if self.outgoing.is_empty() {
+                inject(self, "delay");
+            }
+            self.outgoing.push_back(Pending {
+                due: now + delay,
+                length,
+                frame,
+            });
+        } else {
+            self.outgoing.push_back(Pending {
+                due: now,
+                length,
+                frame,
+            });
+        }
+    }
+
+    /// Sends every pending frame that is due.
+    fn flush(&mut self, writer: &mut dyn LinkWriter, now: Instant) -> Result<(), TransportError> {
+        while let Some(pending) = self.outgoing.front() {
+            if pending.due > now {
+                break;
+            }
+            writer.write_frame(&pending.frame[..pending.length])?;
+            self.outgoing.pop_front();
+        }
+        Ok(())
+    }
+
+    fn hello(
+        &mut self,
+        host_version: u16,
+        watchdog_timeout_us: u32,
+        events: &mut dyn FnMut(&EmulatorEvent),
+    ) {
+        self.session_open = true;
+        self.stop_latched = false;
+        self.board_watchdog_tripped = false;
+        self.enabled = false;
+        self.board_watchdog_us = match watchdog_timeout_us {
+            0 => DEFAULT_BOARD_WATCHDOG_US,
+            timeout => u64::from(timeout),
+        };
+        self.last_command_us = self.board_time_us;
+        self.event(EmulatorEvent::Handshake { host_version }, events);
+    }
+}
+
+/// Runs the emulated board on `link` until `stop` is set, the link closes (injected or by the
+/// host) or the link fails; `events` sees each event as it happens.
+pub fn run(
+    config: &EmulatorConfig,
+    link: Link,
+    stop: &AtomicBool,
+    events: &mut dyn FnMut(&EmulatorEvent),
+) -> Result<EmulatorReport, EmulatorError> {
+    let mut board = Board::new(config)?;
+    let info = Message::BoardInfo(config.board_info()?);
+    let Link {
+        reader, mut writer, ..
+    } = link;
+    let mut receiver = FrameReceiver::new(reader);
+    let start = Instant::now();
+    let mut next_tick = start + config.period;
+    while !stop.load(Ordering::Relaxed) {
+        let now = Instant::now();
+        if config.mode == Mode::RealTime && now >= next_tick {
+            board.advance_period();
+            board.check_board_watchdog(events);
+            if let Some(at) = config.faults.close_at {
+                if board.board_time_us >= micros(at) {
+                    break;
+                }
+            }
+            next_tick += config.period;
+            if next_tick < now {
+                // Far behind (a loaded machine): skip ahead rather than burst.
+                next_tick = now + config.period;
+            }
+            continue;
+        }
+        let mut deadline = now + STOP_POLL;
+        if config.mode == Mode::RealTime {
+            deadline = deadline.min(next_tick);
+        }
+        if let Some(pending) = board.outgoing.front() {
+            deadline = deadline.min(pending.due);
+        }
+        let frame = match receiver.receive(deadline) {
+            Ok(frame) => frame,
+            Err(TransportError::Closed(_)) => {
+                board.event(EmulatorEvent::HostGone, events);
+                return Ok(board.report);
+            }
+            Err(error) => return Err(error.into()),
+        };
+        let now = Instant::now();
+        match frame {
+            None => {}
+            Some(Err(_)) => board.report.rejected_frames += 1,
+            Some(Ok(Message::Hello(hello))) => {
+                board.hello(hello.protocol_version, hello.watchdog_timeout_us, events);
+                let mut frame = [0u8; MAX_FRAME_LENGTH];
+                let length = info.encode_frame(&mut frame);
+                writer.write_frame(&frame[..length])?;
+            }
+            Some(Ok(Message::Command(command))) if board.command(&command, now, events) => break,
+            Some(Ok(Message::Command(_))) => {}
+            // Board-to-host messages looped back: not for the board.
+            Some(Ok(Message::BoardInfo(_) | Message::State(_))) => {
+                board.report.rejected_frames += 1
+            }
+        }
+        match board.flush(writer.as_mut(), Instant::now()) {
+            Ok(()) => {}
+            Err(TransportError::Closed(_)) => {
+                board.event(EmulatorEvent::HostGone, events);
+                return Ok(board.report);
+            }
+            Err(error) => return Err(error.into()),
+        }
+    }
+    let board_time_us = board.board_time_us;
+    if !stop.load(Ordering::Relaxed) {
+        board.event(EmulatorEvent::LinkClosed { board_time_us }, events);
+    }
+    // Dropping the receiver and writer closes the link.
+    Ok(board.report)
+}

@@ -1,0 +1,340 @@
+//! Fail-safe primitives for the HIL unit: the fault codes, a [`Watchdog`] thread that sends the
+//! safe stop when no exchange happens within N periods, and [`FailSafeHand`], which puts the
+//! hand in safe stop before anything else on any fault and then latches the fault.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Condvar, Mutex};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use crate::driver::{DriverError, HandDriver, HandReading, SafeStopSender};
+use crate::protocol::FaultFlags;
+use crate::transport::TransportError;
+
+/// Why the hand was stopped; [`FaultCause::code`] is the unit's `hil_fault` value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FaultCause {
+    /// An I/O error on the link.
+    Transport,
+    /// The board closed the link (hang-up, end of file, connection refused).
+    LinkClosed,
+    /// No state frame within the reply timeout.
+    ReplyTimeout,
+    /// More consecutive invalid frames (CRC, COBS, length) than the policy tolerates.
+    InvalidFrames,
+    /// The board raised a fault flag other than the emergency stop.
+    BoardFault,
+    /// The board's emergency-stop button is pressed.
+    EmergencyStop,
+    /// The watchdog saw no exchange within its timeout.
+    WatchdogTripped,
+    /// A step ran past its deadline by more than the tolerance (raised by the unit).
+    DeadlineOverrun,
+    /// The torque input was not usable (not finite, wrong count).
+    InvalidInput,
+    /// The telemetry file could not be written.
+    Telemetry,
+    /// Connect or handshake failed.
+    Handshake,
+}
+
+impl FaultCause {
+    /// Every cause with its code; 0 means no fault.
+    pub const ALL: [FaultCause; 11] = [
+        FaultCause::Transport,
+        FaultCause::LinkClosed,
+        FaultCause::ReplyTimeout,
+        FaultCause::InvalidFrames,
+        FaultCause::BoardFault,
+        FaultCause::EmergencyStop,
+        FaultCause::WatchdogTripped,
+        FaultCause::DeadlineOverrun,
+        FaultCause::InvalidInput,
+        FaultCause::Telemetry,
+        FaultCause::Handshake,
+    ];
+
+    /// The documented code (docs/hil-protocol.md, "Fault codes"), 1 to 11.
+    pub fn code(self) -> i32 {
+        Self::ALL
+            .iter()
+            .position(|&cause| cause == self)
+            .map_or(0, |index| index as i32 + 1)
+    }
+
+    /// The cause of a driver error.
+    pub fn of(error: &DriverError) -> FaultCause {
+        match error {
+            DriverError::Transport {
+                source: TransportError::Closed(_),
+                ..
+            } => FaultCause::LinkClosed,
+            DriverError::Transport { .. } => FaultCause::Transport,
+            DriverError::Handshake { .. } => FaultCause::Handshake,
+            DriverError::Timeout { .. } => FaultCause::ReplyTimeout,
+            DriverError::InvalidFrame { .. }
+            | DriverError::UnexpectedMessage { .. }
+            | DriverError::StateFingerCount { .. } => FaultCause::InvalidFrames,
+            DriverError::FingerCount { .. }
+            | DriverError::TooManyFingers(_)
+            | DriverError::InvalidTorque { .. } => FaultCause::InvalidInput,
+            DriverError::Telemetry(_) => FaultCause::Telemetry,
+        }
+    }
+}
+
+/// A latched fault.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Fault {
+    pub cause: FaultCause,
+    /// What happened, for the log.
+    pub message: String,
+    /// Why the safe-stop command could not be sent, if it could not (e.g. the link is gone).
+    pub safe_stop_error: Option<String>,
+}
+
+impl std::fmt::Display for Fault {
+    fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            formatter,
+            "hil fault {} ({:?}): {}; ",
+            self.cause.code(),
+            self.cause,
+            self.message
+        )?;
+        match &self.safe_stop_error {
+            None => formatter.write_str("safe stop sent"),
+            Some(error) => write!(formatter, "safe stop could not be sent: {error}"),
+        }
+    }
+}
+
+struct WatchdogShared {
+    /// Last kick, and whether the watchdog is being dropped.
+    state: Mutex<(Instant, bool)>,
+    wake: Condvar,
+    tripped: AtomicBool,
+    safe_stop_error: Mutex<Option<String>>,
+}
+
+/// A thread that sends the safe stop once when [`Watchdog::kick`] is not called for `timeout`.
+/// Tripping latches: later kicks do not re-arm it.
+pub struct Watchdog {
+    shared: Arc<WatchdogShared>,
+    thread: Option<JoinHandle<()>>,
+    timeout: Duration,
+}
+
+impl Watchdog {
+    /// Starts the watchdog thread, armed from now.
+    pub fn start(sender: SafeStopSender, timeout: Duration) -> std::io::Result<Watchdog> {
+        let shared = Arc::new(WatchdogShared {
+            state: Mutex::new((Instant::now(), false)),
+            wake: Condvar::new(),
+            tripped: AtomicBool::new(false),
+            safe_stop_error: Mutex::new(None),
+        });
+        let thread_shared = Arc::clone(&shared);
+        let thread = std::thread::Builder::new()
+            .name("hil-watchdog".into())
+            .spawn(move || watch(&thread_shared, &sender, timeout))?;
+        Ok(Watchdog {
+            shared,
+            thread: Some(thread),
+            timeout,
+        })
+    }
+
+    /// Re-arms the watchdog for another `timeout`; allocation-free.
+    pub fn kick(&self) {
+        lock(&self.shared.state).0 = Instant::now();
+    }
+
+    /// Whether the watchdog has tripped (and sent the safe stop).
+    pub fn tripped(&self) -> bool {
+        self.shared.tripped.load(Ordering::Acquire)
+    }
+
+    /// The timeout it was started with.
+    pub fn timeout(&self) -> Duration {
+        self.timeout
+    }
+
+    /// Why its safe stop could not be sent, if it tripped and could not.
+    pub fn safe_stop_error(&self) -> Option<String> {
+        lock(&self.shared.safe_stop_error).clone()
+    }
+}
+
+fn lock<T>(mutex: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    mutex
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+fn watch(shared: &WatchdogShared, sender: &SafeStopSender, timeout: Duration) {
+    let mut state = lock(&shared.state);
+    loop {
+        let (last_kick, stopping) = *state;
+        if stopping {
+            return;
+        }
+        let now = Instant::now();
+        let deadline = last_kick + timeout;
+        if shared.tripped.load(Ordering::Acquire) {
+            // Latched: sleep until dropped.
+            state = shared
+                .wake
+                .wait(state)
+                .unwrap_or_else(|poisoned| poisoned.into_inner());
+        } else if now >= deadline {
+            drop(state);
+            if let Err(error) = sender.send() {
+                *lock(&shared.safe_stop_error) = Some(error.to_string());
+            }
+            shared.tripped.store(true, Ordering::Release);
+            state = lock(&shared.state);
+        } else {
+            state = shared
+                .wake
+                .wait_timeout(state, deadline - now)
+                .unwrap_or_else(|poisoned| poisoned.into_inner())
+                .0;
+        }
+    }
+}
+
+impl Drop for Watchdog {
+    fn drop(&mut self) {
+        lock(&self.shared.state).1 = true;
+        self.shared.wake.notify_all();
+        if let Some(thread) = self.thread.take() {
+            // The thread never panics; a join error has nothing left to stop.
+            let _ = thread.join();
+        }
+    }
+}
+
+/// How faults are handled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FailSafePolicy {
+    /// Consecutive invalid frames tolerated (the period is reported as missed); one more is a
+    /// fault. 0 makes every invalid frame a fault.
+    pub invalid_frame_limit: u32,
+    /// Watchdog timeout in periods; 0 runs no watchdog.
+    pub watchdog_periods: u32,
+}
+
+/// A [`HandDriver`] that sends the safe stop first on any fault, then latches the fault and
+/// returns it from every later call; it also sends the safe stop when dropped.
+pub struct FailSafeHand<D: HandDriver> {
+    driver: D,
+    watchdog: Option<Watchdog>,
+    policy: FailSafePolicy,
+    consecutive_invalid: u32,
+    latched: Option<Fault>,
+}
+
+impl<D: HandDriver> FailSafeHand<D> {
+    /// Wraps a connected driver and starts the watchdog at `watchdog_periods` x `period`.
+    pub fn new(
+        driver: D,
+        policy: FailSafePolicy,
+        period: Duration,
+    ) -> std::io::Result<FailSafeHand<D>> {
+        let watchdog = match policy.watchdog_periods {
+            0 => None,
+            periods => Some(Watchdog::start(
+                driver.safe_stop_sender(),
+                period * periods,
+            )?),
+        };
+        Ok(FailSafeHand {
+            driver,
+            watchdog,
+            policy,
+            consecutive_invalid: 0,
+            latched: None,
+        })
+    }
+
+    /// The driver.
+    pub fn driver(&self) -> &D {
+        &self.driver
+    }
+
+    /// The latched fault, if any.
+    pub fn latched(&self) -> Option<&Fault> {
+        self.latched.as_ref()
+    }
+
+    /// One period: kicks the watchdog, exchanges the torques (N m) and checks the answer.
+    /// Ok(None) is a missed period: the answer was invalid, within the policy's tolerance.
+    pub fn step(&mut self, torques: &[f64]) -> Result<Option<HandReading>, Fault> {
+        if let Some(fault) = &self.latched {
+            return Err(fault.clone());
+        }
+        if let Some(watchdog) = &self.watchdog {
+            if watchdog.tripped() {
+                let message = format!("no exchange within {:?}", watchdog.timeout());
+                return Err(self.fail(FaultCause::WatchdogTripped, message));
+            }
+            watchdog.kick();
+        }
+        match self.driver.exchange(torques) {
+            Ok(reading) => {
+                self.consecutive_invalid = 0;
+                let flags = reading.fault_flags;
+                if flags.intersects(FaultFlags::EMERGENCY_STOP) {
+                    Err(self.fail(
+                        FaultCause::EmergencyStop,
+                        format!("the board reports {flags} at command {}", reading.sequence),
+                    ))
+                } else if flags.0 != 0 {
+                    Err(self.fail(
+                        FaultCause::BoardFault,
+                        format!("the board reports {flags} at command {}", reading.sequence),
+                    ))
+                } else {
+                    Ok(Some(reading))
+                }
+            }
+            Err(error) => {
+                let cause = FaultCause::of(&error);
+                if cause == FaultCause::InvalidFrames
+                    && self.consecutive_invalid < self.policy.invalid_frame_limit
+                {
+                    self.consecutive_invalid += 1;
+                    return Ok(None);
+                }
+                Err(self.fail(cause, error.to_string()))
+            }
+        }
+    }
+
+    /// Sends the safe stop, then latches `cause`; for faults the unit finds itself (a deadline
+    /// overrun). Returns the latched fault. A fault already latched is kept.
+    pub fn fail(&mut self, cause: FaultCause, message: String) -> Fault {
+        let safe_stop_error = self.driver.safe_stop().err().map(|error| error.to_string());
+        self.latched
+            .get_or_insert(Fault {
+                cause,
+                message,
+                safe_stop_error,
+            })
+            .clone()
+    }
+
+    /// Sends the safe stop without latching a fault (fmi2Terminate, fmi2Reset).
+    pub fn safe_stop(&mut self) -> Result<(), DriverError> {
+        self.driver.safe_stop()
+    }
+}
+
+impl<D: HandDriver> Drop for FailSafeHand<D> {
+    fn drop(&mut self) {
+        self.watchdog = None;
+        // Best effort on the way out: a failure has nobody left to report to.
+        let _ = self.driver.safe_stop();
+    }
+}

@@ -1,0 +1,430 @@
+//! Packaging of the softfinger units: one `.fmu` per unit (modelDescription.xml, the shared
+//! library as `binaries/linux64/<Id>.so`, documentation/index.html) and the SSP 1.0 package
+//! `SoftFingerSystem.ssp` that couples planner, controller and hand as in Fig. 2.
+
+use std::fmt;
+use std::fs::File;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use quick_xml::escape::escape;
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+use softfinger_fmu::declaration::{Declaration, Kind, FINGERS};
+use softfinger_fmu::model_description::{generate, used_units};
+use softfinger_fmu::registry::{unit_by_identifier, units};
+use zip::write::SimpleFileOptions;
+use zip::ZipWriter;
+
+/// Why packaging failed.
+#[derive(Debug)]
+pub enum BuildError {
+    /// cargo could not be started.
+    CargoNotFound(String, std::io::Error),
+    /// cargo ran and failed.
+    CargoFailed(std::process::ExitStatus),
+    /// The shared library is not where cargo puts it.
+    LibraryMissing(PathBuf),
+    /// Reading or writing a file failed.
+    Io(PathBuf, std::io::Error),
+    /// Writing an archive entry failed.
+    Archive(PathBuf, zip::result::ZipError),
+    /// A unit the SSP needs is not registered.
+    UnitMissing(&'static str),
+}
+
+impl fmt::Display for BuildError {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        match self {
+            BuildError::CargoNotFound(cargo, error) => {
+                write!(f, "cannot run {cargo:?} ({error}); is cargo installed and on PATH?")
+            }
+            BuildError::CargoFailed(status) => {
+                write!(f, "cargo build --release -p softfinger-fmu failed ({status})")
+            }
+            BuildError::LibraryMissing(path) => write!(
+                f,
+                "the shared library {} is missing after the build",
+                path.display()
+            ),
+            BuildError::Io(path, error) => write!(f, "{}: {error}", path.display()),
+            BuildError::Archive(path, error) => write!(f, "{}: {error}", path.display()),
+            BuildError::UnitMissing(name) => write!(f, "unit {name} is not in the library"),
+        }
+    }
+}
+
+impl std::error::Error for BuildError {}
+
+/// The workspace's root directory.
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."))
+}
+
+/// Cargo's target directory: `CARGO_TARGET_DIR` when set, `<workspace>/target` otherwise.
+pub fn target_directory() -> PathBuf {
+    match std::env::var_os("CARGO_TARGET_DIR") {
+        Some(directory) => {
+            let directory = PathBuf::from(directory);
+            if directory.is_absolute() {
+                directory
+            } else {
+                std::env::current_dir()
+                    .map(|current| current.join(&directory))
+                    .unwrap_or(directory)
+            }
+        }
+        None => workspace_root().join("target"),
+    }
+}
+
+/// Where the packages are written: `<target>/fmu`.
+pub fn output_directory() -> PathBuf {
+    target_directory().join("fmu")
+}
+
+/// Builds the shared library in release mode and returns its path.
+pub fn build_library() -> Result<PathBuf, BuildError> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    let status = Command::new(&cargo)
+        .args(["build", "--release", "-p", "softfinger-fmu", "--manifest-path"])
+        .arg(workspace_root().join("Cargo.toml"))
+        .env("CARGO_TARGET_DIR", target_directory())
+        .status()
+        .map_err(|error| BuildError::CargoNotFound(cargo.clone(), error))?;
+    if !status.success() {
+        return Err(BuildError::CargoFailed(status));
+    }
+    let library = target_directory()
+        .join("release")
+        .join("libsoftfinger_fmu.so");
+    if library.is_file() {
+        Ok(library)
+    } else {
+        Err(BuildError::LibraryMissing(library))
+    }
+}
+
+fn html(text: &str) -> String {
+    escape(text).into_owned()
+}
+
+/// documentation/index.html of a unit: what it is, its variables with units, the paper.
+pub fn documentation(declaration: &Declaration) -> String {
+    let mut rows = String::new();
+    for (index, variable) in declaration.variables.iter().enumerate() {
+        let start = match (variable.start, variable.kind) {
+            (None, _) => String::new(),
+            (Some(value), Kind::Boolean) => (value != 0.0).to_string(),
+            (Some(value), Kind::Integer) => (value as i32).to_string(),
+            (Some(value), Kind::Real) => value.to_string(),
+        };
+        rows.push_str(&format!(
+            "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            index,
+            html(&variable.name),
+            variable.causality.name(),
+            variable.kind.name(),
+            html(variable.unit.unwrap_or("")),
+            html(&start),
+            html(&variable.description)
+        ));
+    }
+    let units: Vec<&str> = used_units(declaration).iter().map(|u| u.name).collect();
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>{id}</title>\n\
+         <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}\
+         td,th{{border:1px solid #ccc;padding:0.2em 0.5em;text-align:left}}</style></head>\n<body>\n\
+         <h1>{id}</h1>\n<p>{description}</p>\n\
+         <p>FMI 2.0 Co-Simulation FMU for Linux x86-64, generated by softfinger-fmu {version}. \
+         GUID <code>{guid}</code>. Parameters default to the paper's case A; every value is in SI \
+         units ({units}). Finger 1 is on the left of the object, finger 2 on the right; \
+         indices are 1-based ({fingers} fingers).</p>\n\
+         <h2>Paper</h2>\n<p>{reference}</p>\n\
+         <h2>Variables</h2>\n<table>\n<tr><th>value reference</th><th>name</th><th>causality</th>\
+         <th>type</th><th>unit</th><th>start</th><th>description</th></tr>\n{rows}</table>\n\
+         <h2>Capabilities</h2>\n<p>Variable communication step size; FMU state get, set and \
+         serialize; no directional derivatives. Errors are logged with the function name.</p>\n\
+         </body>\n</html>\n",
+        id = html(declaration.model_identifier),
+        description = html(declaration.description),
+        version = env!("CARGO_PKG_VERSION"),
+        guid = html(&declaration.guid),
+        units = html(&units.join(", ")),
+        fingers = FINGERS,
+        reference = html(declaration.paper_reference),
+    )
+}
+
+fn create(path: &Path) -> Result<ZipWriter<File>, BuildError> {
+    let file = File::create(path).map_err(|error| BuildError::Io(path.to_path_buf(), error))?;
+    Ok(ZipWriter::new(file))
+}
+
+fn add(
+    archive: &mut ZipWriter<File>,
+    archive_path: &Path,
+    name: &str,
+    contents: &[u8],
+) -> Result<(), BuildError> {
+    let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    archive
+        .start_file(name, options)
+        .map_err(|error| BuildError::Archive(archive_path.to_path_buf(), error))?;
+    archive
+        .write_all(contents)
+        .map_err(|error| BuildError::Io(archive_path.to_path_buf(), error))
+}
+
+fn finish(archive: ZipWriter<File>, archive_path: &Path) -> Result<(), BuildError> {
+    archive
+        .finish()
+        .map(drop)
+        .map_err(|error| BuildError::Archive(archive_path.to_path_buf(), error))
+}
+
+/// Writes `<output>/<Id>.fmu` for one unit and returns its path.
+pub fn write_fmu(
+    declaration: &Declaration,
+    library: &[u8],
+    output: &Path,
+) -> Result<PathBuf, BuildError> {
+    let identifier = declaration.model_identifier;
+    let path = output.join(format!("{identifier}.fmu"));
+    let mut archive = create(&path)?;
+    add(
+        &mut archive,
+        &path,
+        "modelDescription.xml",
+        generate(declaration).as_bytes(),
+    )?;
+    add(
+        &mut archive,
+        &path,
+        &format!("binaries/linux64/{identifier}.so"),
+        library,
+    )?;
+    add(
+        &mut archive,
+        &path,
+        "documentation/index.html",
+        documentation(declaration).as_bytes(),
+    )?;
+    finish(archive, &path)?;
+    Ok(path)
+}
+
+/// The SSP's components: (element name, model identifier).
+pub const SYSTEM_COMPONENTS: [(&str, &str); 3] = [
+    ("trajectory", "TrapezoidalTrajectory"),
+    ("controller", "SoftFingerController"),
+    ("hand", "SoftFingerHand"),
+];
+
+/// The connections of Fig. 2: (start element, start connector, end element, end connector).
+pub fn system_connections() -> Vec<(&'static str, String, &'static str, String)> {
+    let mut connections = Vec::new();
+    for name in ["x_d", "v_d", "a_d"] {
+        connections.push(("trajectory", name.to_owned(), "controller", name.to_owned()));
+    }
+    for i in 1..=FINGERS {
+        connections.push(("controller", format!("tau[{i}]"), "hand", format!("tau[{i}]")));
+    }
+    let mut measured = vec!["x_o".to_owned(), "v_o".to_owned()];
+    for name in ["phi_dot", "f_c", "contact"] {
+        measured.extend((1..=FINGERS).map(|i| format!("{name}[{i}]")));
+    }
+    for name in measured {
+        connections.push(("hand", name.clone(), "controller", name));
+    }
+    connections
+}
+
+/// The element of a value type in an SSP namespace, e.g. `ssc:Real`.
+fn typed(namespace: &str, kind: Kind) -> String {
+    format!("{namespace}:{}", kind.name())
+}
+
+/// SystemStructure.ssd: the three units, their inputs and outputs, case A parameters bound
+/// inline, and the connections of Fig. 2.
+pub fn system_structure() -> Result<String, BuildError> {
+    let mut writer = Writer::new_with_indent(Vec::new(), b' ', 2);
+    let mut components = Vec::new();
+    for (element, identifier) in SYSTEM_COMPONENTS {
+        let unit = unit_by_identifier(identifier).ok_or(BuildError::UnitMissing(identifier))?;
+        components.push((element, unit.declaration()));
+    }
+    let connections = system_connections();
+    let in_memory = |error: std::io::Error| BuildError::Io(PathBuf::from("SystemStructure.ssd"), error);
+    writer
+        .write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
+        .map_err(in_memory)?;
+    writer
+        .create_element("ssd:SystemStructureDescription")
+        .with_attributes([
+            ("xmlns:ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"),
+            ("xmlns:ssd", "http://ssp-standard.org/SSP1/SystemStructureDescription"),
+            ("xmlns:ssv", "http://ssp-standard.org/SSP1/SystemStructureParameterValues"),
+            ("version", "1.0"),
+            ("name", "SoftFingerSystem"),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("ssd:System")
+                .with_attributes([
+                    ("name", "SoftFingerSystem"),
+                    (
+                        "description",
+                        "Fig. 2 of Kim, Motion Analysis of Soft-Fingertip Manipulation Tasks: task \
+                         planner, dynamic manipulation controller and hand, case A",
+                    ),
+                ])
+                .write_inner_content(|w| {
+                    w.create_element("ssd:Elements").write_inner_content(|w| {
+                        for (element, declaration) in &components {
+                            let source =
+                                format!("resources/{}.fmu", declaration.model_identifier);
+                            w.create_element("ssd:Component")
+                                .with_attributes([
+                                    ("name", *element),
+                                    ("type", "application/x-fmu-sharedlibrary"),
+                                    ("source", source.as_str()),
+                                ])
+                                .write_inner_content(|w| {
+                                    write_component(w, element, declaration, &connections)
+                                })?;
+                        }
+                        Ok(())
+                    })?;
+                    w.create_element("ssd:Connections").write_inner_content(|w| {
+                        for (start, start_connector, end, end_connector) in &connections {
+                            w.create_element("ssd:Connection")
+                                .with_attributes([
+                                    ("startElement", *start),
+                                    ("startConnector", start_connector.as_str()),
+                                    ("endElement", *end),
+                                    ("endConnector", end_connector.as_str()),
+                                ])
+                                .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
+                    Ok(())
+                })?;
+            let (start, stop, _) = softfinger_fmu::model_description::DEFAULT_EXPERIMENT;
+            w.create_element("ssd:DefaultExperiment")
+                .with_attributes([
+                    ("startTime", start.to_string().as_str()),
+                    ("stopTime", stop.to_string().as_str()),
+                ])
+                .write_empty()?;
+            Ok(())
+        })
+        .map_err(in_memory)?;
+    let mut text = String::from_utf8_lossy(&writer.into_inner()).into_owned();
+    text.push('\n');
+    Ok(text)
+}
+
+/// The connectors (the connected inputs and outputs) and the case A parameters of one element.
+fn write_component(
+    w: &mut Writer<Vec<u8>>,
+    element: &str,
+    declaration: &Declaration,
+    connections: &[(&'static str, String, &'static str, String)],
+) -> std::io::Result<()> {
+    use softfinger_fmu::declaration::Causality;
+    let connected = |name: &str| {
+        connections.iter().any(|(start, start_connector, end, end_connector)| {
+            (*start == element && start_connector == name)
+                || (*end == element && end_connector == name)
+        })
+    };
+    w.create_element("ssd:Connectors").write_inner_content(|w| {
+        for variable in &declaration.variables {
+            if variable.causality == Causality::Parameter || !connected(&variable.name) {
+                continue;
+            }
+            w.create_element("ssd:Connector")
+                .with_attributes([
+                    ("name", variable.name.as_str()),
+                    ("kind", variable.causality.name()),
+                ])
+                .write_inner_content(|w| {
+                    w.create_element(typed("ssc", variable.kind)).write_empty()?;
+                    Ok(())
+                })?;
+        }
+        Ok(())
+    })?;
+    w.create_element("ssd:ParameterBindings").write_inner_content(|w| {
+        w.create_element("ssd:ParameterBinding").write_inner_content(|w| {
+            w.create_element("ssd:ParameterValues").write_inner_content(|w| {
+                w.create_element("ssv:ParameterSet")
+                    .with_attributes([("version", "1.0"), ("name", "caseA")])
+                    .write_inner_content(|w| {
+                        w.create_element("ssv:Parameters").write_inner_content(|w| {
+                            for variable in &declaration.variables {
+                                if variable.causality != Causality::Parameter {
+                                    continue;
+                                }
+                                let value = variable.start.unwrap_or_default();
+                                let text = match variable.kind {
+                                    Kind::Integer => (value as i32).to_string(),
+                                    Kind::Boolean => (value != 0.0).to_string(),
+                                    Kind::Real => value.to_string(),
+                                };
+                                w.create_element("ssv:Parameter")
+                                    .with_attribute(("name", variable.name.as_str()))
+                                    .write_inner_content(|w| {
+                                        w.create_element(typed("ssv", variable.kind))
+                                            .with_attribute(("value", text.as_str()))
+                                            .write_empty()?;
+                                        Ok(())
+                                    })?;
+                            }
+                            Ok(())
+                        })?;
+                        Ok(())
+                    })?;
+                Ok(())
+            })?;
+            Ok(())
+        })?;
+        Ok(())
+    })?;
+    Ok(())
+}
+
+/// Writes `<output>/SoftFingerSystem.ssp` from the unit FMUs already in `output`.
+pub fn write_ssp(output: &Path) -> Result<PathBuf, BuildError> {
+    let path = output.join("SoftFingerSystem.ssp");
+    let structure = system_structure()?;
+    let mut archive = create(&path)?;
+    add(&mut archive, &path, "SystemStructure.ssd", structure.as_bytes())?;
+    for (_, identifier) in SYSTEM_COMPONENTS {
+        let fmu = output.join(format!("{identifier}.fmu"));
+        let contents = std::fs::read(&fmu).map_err(|error| BuildError::Io(fmu.clone(), error))?;
+        add(&mut archive, &path, &format!("resources/{identifier}.fmu"), &contents)?;
+    }
+    finish(archive, &path)?;
+    Ok(path)
+}
+
+/// Builds the library and writes every FMU and the SSP into [`output_directory`].
+pub fn build_all() -> Result<Vec<PathBuf>, BuildError> {
+    let library_path = build_library()?;
+    let library =
+        std::fs::read(&library_path).map_err(|error| BuildError::Io(library_path.clone(), error))?;
+    let output = output_directory();
+    std::fs::create_dir_all(&output).map_err(|error| BuildError::Io(output.clone(), error))?;
+    let mut written = Vec::new();
+    for unit in units() {
+        written.push(write_fmu(unit.declaration(), &library, &output)?);
+    }
+    written.push(write_ssp(&output)?);
+    Ok(written)
+}

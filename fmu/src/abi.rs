@@ -1,0 +1,547 @@
+//! Every exported FMI 2.0 function (common and Co-Simulation), and nothing else. Each one
+//! answers NULL pointers, converts its arguments, catches panics (turning them into fmi2Fatal
+//! with the panic text logged) and delegates to [`Instance`].
+// The safety contract of every function here is the FMI 2.0 standard's: the master passes
+// pointers it got from this library or arrays of the stated lengths.
+#![allow(clippy::missing_safety_doc)]
+
+use std::any::Any;
+use std::ffi::{c_char, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use crate::declaration::Kind;
+use crate::ffi::*;
+use crate::instance::{
+    functions, CallResult, Failure, Function, Instance, InstantiateArguments, SavedState,
+};
+
+fn panic_text(payload: &(dyn Any + Send)) -> String {
+    if let Some(text) = payload.downcast_ref::<&str>() {
+        (*text).to_owned()
+    } else if let Some(text) = payload.downcast_ref::<String>() {
+        text.clone()
+    } else {
+        "panic without a message".to_owned()
+    }
+}
+
+/// Runs `body` on the instance behind `component` under the state table of `function`.
+unsafe fn with_instance(
+    component: fmi2Component,
+    function: Function,
+    body: impl FnOnce(&mut Instance) -> CallResult,
+) -> fmi2Status {
+    if component.is_null() {
+        return FMI2_ERROR;
+    }
+    let instance = component.cast::<Instance>();
+    match catch_unwind(AssertUnwindSafe(|| (*instance).call(function, body))) {
+        Ok(status) => status,
+        Err(payload) => (*instance).fatal(function, &panic_text(payload.as_ref())),
+    }
+}
+
+/// An input array of `count` elements; NULL is accepted only when empty.
+unsafe fn input_slice<'a, T>(pointer: *const T, count: usize, what: &str) -> CallResult<&'a [T]> {
+    if count == 0 {
+        Ok(&[])
+    } else if pointer.is_null() {
+        Err(Failure(format!("{what} is NULL")))
+    } else {
+        Ok(std::slice::from_raw_parts(pointer, count))
+    }
+}
+
+/// An output array of `count` elements; NULL is accepted only when empty.
+unsafe fn output_slice<'a, T>(
+    pointer: *mut T,
+    count: usize,
+    what: &str,
+) -> CallResult<&'a mut [T]> {
+    if count == 0 {
+        Ok(&mut [])
+    } else if pointer.is_null() {
+        Err(Failure(format!("{what} is NULL")))
+    } else {
+        Ok(std::slice::from_raw_parts_mut(pointer, count))
+    }
+}
+
+/// A C string argument, none when NULL.
+unsafe fn text<'a>(pointer: *const c_char) -> Option<&'a str> {
+    if pointer.is_null() {
+        None
+    } else {
+        CStr::from_ptr(pointer).to_str().ok()
+    }
+}
+
+fn not_supported(what: &str) -> CallResult {
+    Err(Failure(format!("not supported: {what}")))
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> fmi2String {
+    c"default".as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> fmi2String {
+    c"2.0".as_ptr()
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    component: fmi2Component,
+    logging_on: fmi2Boolean,
+    category_count: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    with_instance(component, functions::SET_DEBUG_LOGGING, |instance| {
+        let pointers = input_slice(categories, category_count, "categories")?;
+        let mut names = Vec::with_capacity(pointers.len());
+        for &pointer in pointers {
+            names.push(text(pointer).ok_or("a category is NULL or not UTF-8")?);
+        }
+        instance.set_debug_logging(logging_on != 0, &names)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    callbacks: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    if callbacks.is_null() {
+        return std::ptr::null_mut();
+    }
+    let instantiated = catch_unwind(AssertUnwindSafe(|| {
+        Instance::instantiate(InstantiateArguments {
+            instance_name: text(instance_name),
+            fmu_type,
+            guid: text(guid),
+            resource_location: text(resource_location),
+            callbacks: *callbacks,
+            logging_on: logging_on != 0,
+        })
+    }));
+    match instantiated {
+        Ok(Some(instance)) => Box::into_raw(instance).cast(),
+        _ => std::ptr::null_mut(),
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(component: fmi2Component) {
+    if component.is_null() {
+        return;
+    }
+    let instance = component.cast::<Instance>();
+    if functions::FREE_INSTANCE.allowed_in((*instance).lifecycle()) {
+        // Dropping owned memory cannot fail; a panic here could only come from a bug.
+        let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(instance))));
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    component: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    with_instance(component, functions::SETUP_EXPERIMENT, |instance| {
+        instance.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(component: fmi2Component) -> fmi2Status {
+    with_instance(
+        component,
+        functions::ENTER_INITIALIZATION_MODE,
+        |instance| instance.enter_initialization_mode(),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(component: fmi2Component) -> fmi2Status {
+    with_instance(component, functions::EXIT_INITIALIZATION_MODE, |instance| {
+        instance.exit_initialization_mode()
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(component: fmi2Component) -> fmi2Status {
+    with_instance(component, functions::TERMINATE, Instance::terminate)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(component: fmi2Component) -> fmi2Status {
+    with_instance(component, functions::RESET, Instance::reset)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    component: fmi2Component,
+    value_references: *const fmi2ValueReference,
+    count: usize,
+    values: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(component, functions::GET_REAL, |instance| {
+        let references = input_slice(value_references, count, "vr")?;
+        let values = output_slice(values, count, "value")?;
+        instance.get(Kind::Real, references, |index, value| values[index] = value)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    component: fmi2Component,
+    value_references: *const fmi2ValueReference,
+    count: usize,
+    values: *mut fmi2Integer,
+) -> fmi2Status {
+    with_instance(component, functions::GET_INTEGER, |instance| {
+        let references = input_slice(value_references, count, "vr")?;
+        let values = output_slice(values, count, "value")?;
+        instance.get(Kind::Integer, references, |index, value| {
+            values[index] = value as fmi2Integer
+        })
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    component: fmi2Component,
+    value_references: *const fmi2ValueReference,
+    count: usize,
+    values: *mut fmi2Boolean,
+) -> fmi2Status {
+    with_instance(component, functions::GET_BOOLEAN, |instance| {
+        let references = input_slice(value_references, count, "vr")?;
+        let values = output_slice(values, count, "value")?;
+        instance.get(Kind::Boolean, references, |index, value| {
+            values[index] = fmi2Boolean::from(value != 0.0)
+        })
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    component: fmi2Component,
+    value_references: *const fmi2ValueReference,
+    count: usize,
+    _values: *mut fmi2String,
+) -> fmi2Status {
+    with_instance(component, functions::GET_STRING, |instance| {
+        instance.strings(input_slice(value_references, count, "vr")?)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    component: fmi2Component,
+    value_references: *const fmi2ValueReference,
+    count: usize,
+    values: *const fmi2Real,
+) -> fmi2Status {
+    with_instance(component, functions::SET_REAL, |instance| {
+        let references = input_slice(value_references, count, "vr")?;
+        let values = input_slice(values, count, "value")?;
+        instance.set(Kind::Real, references, values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    component: fmi2Component,
+    value_references: *const fmi2ValueReference,
+    count: usize,
+    values: *const fmi2Integer,
+) -> fmi2Status {
+    with_instance(component, functions::SET_INTEGER, |instance| {
+        let references = input_slice(value_references, count, "vr")?;
+        let values: Vec<f64> = input_slice(values, count, "value")?
+            .iter()
+            .map(|&value| value.into())
+            .collect();
+        instance.set(Kind::Integer, references, &values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    component: fmi2Component,
+    value_references: *const fmi2ValueReference,
+    count: usize,
+    values: *const fmi2Boolean,
+) -> fmi2Status {
+    with_instance(component, functions::SET_BOOLEAN, |instance| {
+        let references = input_slice(value_references, count, "vr")?;
+        let values: Vec<f64> = input_slice(values, count, "value")?
+            .iter()
+            .map(|&value| if value != 0 { 1.0 } else { 0.0 })
+            .collect();
+        instance.set(Kind::Boolean, references, &values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    component: fmi2Component,
+    value_references: *const fmi2ValueReference,
+    count: usize,
+    _values: *const fmi2String,
+) -> fmi2Status {
+    with_instance(component, functions::SET_STRING, |instance| {
+        instance.strings(input_slice(value_references, count, "vr")?)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    component: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance(component, functions::GET_FMU_STATE, |instance| {
+        if state.is_null() {
+            return Err("FMUstate is NULL".into());
+        }
+        let saved = instance.get_state()?;
+        if (*state).is_null() {
+            *state = Box::into_raw(Box::new(saved)).cast();
+        } else {
+            *(*state).cast::<SavedState>() = saved;
+        }
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(
+    component: fmi2Component,
+    state: fmi2FMUstate,
+) -> fmi2Status {
+    with_instance(component, functions::SET_FMU_STATE, |instance| {
+        if state.is_null() {
+            return Err("FMUstate is NULL".into());
+        }
+        instance.set_state(&*state.cast::<SavedState>())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    component: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance(component, functions::FREE_FMU_STATE, |_| {
+        if state.is_null() {
+            return Err("FMUstate is NULL".into());
+        }
+        if !(*state).is_null() {
+            drop(Box::from_raw((*state).cast::<SavedState>()));
+            *state = std::ptr::null_mut();
+        }
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    component: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    with_instance(component, functions::SERIALIZED_FMU_STATE_SIZE, |_| {
+        if state.is_null() || size.is_null() {
+            return Err("FMUstate or size is NULL".into());
+        }
+        *size = (*state.cast::<SavedState>()).0.len();
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    component: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    with_instance(component, functions::SERIALIZE_FMU_STATE, |_| {
+        if state.is_null() {
+            return Err("FMUstate is NULL".into());
+        }
+        let saved = &(*state.cast::<SavedState>()).0;
+        if size < saved.len() {
+            return Err(
+                format!("size {size} is less than the {} bytes needed", saved.len()).into(),
+            );
+        }
+        let target = output_slice(bytes.cast::<u8>(), saved.len(), "serializedState")?;
+        target.copy_from_slice(saved);
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    component: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance(component, functions::DESERIALIZE_FMU_STATE, |instance| {
+        if state.is_null() {
+            return Err("FMUstate is NULL".into());
+        }
+        let saved = instance.check_serialized_state(input_slice(
+            bytes.cast::<u8>(),
+            size,
+            "serializedState",
+        )?)?;
+        if (*state).is_null() {
+            *state = Box::into_raw(Box::new(saved)).cast();
+        } else {
+            *(*state).cast::<SavedState>() = saved;
+        }
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    component: fmi2Component,
+    _unknowns: *const fmi2ValueReference,
+    _unknown_count: usize,
+    _knowns: *const fmi2ValueReference,
+    _known_count: usize,
+    _seed: *const fmi2Real,
+    _sensitivity: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(component, functions::GET_DIRECTIONAL_DERIVATIVE, |_| {
+        not_supported("providesDirectionalDerivative is false")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    component: fmi2Component,
+    _value_references: *const fmi2ValueReference,
+    _count: usize,
+    _orders: *const fmi2Integer,
+    _values: *const fmi2Real,
+) -> fmi2Status {
+    with_instance(component, functions::SET_REAL_INPUT_DERIVATIVES, |_| {
+        not_supported("canInterpolateInputs is false")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    component: fmi2Component,
+    _value_references: *const fmi2ValueReference,
+    _count: usize,
+    _orders: *const fmi2Integer,
+    _values: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(component, functions::GET_REAL_OUTPUT_DERIVATIVES, |_| {
+        not_supported("maxOutputDerivativeOrder is 0")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    component: fmi2Component,
+    current_communication_point: fmi2Real,
+    communication_step_size: fmi2Real,
+    _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+) -> fmi2Status {
+    with_instance(component, functions::DO_STEP, |instance| {
+        instance.do_step(current_communication_point, communication_step_size)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(component: fmi2Component) -> fmi2Status {
+    with_instance(component, functions::CANCEL_STEP, |_| {
+        not_supported("steps are synchronous")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(
+    component: fmi2Component,
+    _kind: fmi2StatusKind,
+    _value: *mut fmi2Status,
+) -> fmi2Status {
+    with_instance(component, functions::GET_STATUS, |_| {
+        not_supported("steps are synchronous, there is no pending status")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    component: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(component, functions::GET_REAL_STATUS, |instance| {
+        if kind != FMI2_LAST_SUCCESSFUL_TIME {
+            return not_supported("only fmi2LastSuccessfulTime is a Real status");
+        }
+        *output_slice(value, 1, "value")?
+            .first_mut()
+            .ok_or("value is NULL")? = instance.last_successful_time();
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    component: fmi2Component,
+    _kind: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
+    with_instance(component, functions::GET_INTEGER_STATUS, |_| {
+        not_supported("there is no Integer status")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    component: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    with_instance(component, functions::GET_BOOLEAN_STATUS, |_| {
+        if kind != FMI2_TERMINATED {
+            return not_supported("only fmi2Terminated is a Boolean status");
+        }
+        // The units never ask to end the simulation.
+        *output_slice(value, 1, "value")?
+            .first_mut()
+            .ok_or("value is NULL")? = 0;
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    component: fmi2Component,
+    _kind: fmi2StatusKind,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    with_instance(component, functions::GET_STRING_STATUS, |_| {
+        not_supported("steps are synchronous, there is no pending status")
+    })
+}

@@ -1,0 +1,803 @@
+//! The generic FMI 2.0 Co-Simulation instance: state machine, argument and value checks,
+//! logging, time keeping and FMU state snapshots, for any unit. The exported C functions in
+//! `abi` only convert pointers and delegate here.
+//!
+//! Every call is checked against the states it is allowed in (FMI 2.0 §4.2.4). Whenever a call
+//! fails with fmi2Error the instance enters the error state, where only what FMI 2.0 §2.1.3
+//! allows then is accepted: getting values and FMU states, restoring a saved FMU state,
+//! fmi2Reset and fmi2FreeInstance. After fmi2Fatal only fmi2FreeInstance is accepted.
+//! StepInProgress, StepFailed and StepCanceled are never entered: steps are synchronous and
+//! never discarded.
+
+use std::ffi::{c_int, CString};
+use std::path::PathBuf;
+
+use serde::{Deserialize, Serialize};
+
+use crate::declaration::{Causality, Declaration, Kind, Variable};
+use crate::ffi::{
+    fmi2CallbackFunctions, fmi2Status, FMI2_CO_SIMULATION, FMI2_ERROR, FMI2_FATAL, FMI2_OK,
+};
+use crate::registry::{unit_by_guid, units, RegisteredUnit, UnitState};
+
+/// Where an instance is in the FMI 2.0 Co-Simulation state machine.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Lifecycle {
+    /// After fmi2Instantiate or fmi2Reset.
+    Instantiated,
+    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
+    InitializationMode,
+    /// Ready for fmi2DoStep.
+    StepComplete,
+    /// After fmi2Terminate.
+    Terminated,
+    /// After a call returned fmi2Error.
+    Error,
+    /// After a call returned fmi2Fatal.
+    Fatal,
+}
+
+impl Lifecycle {
+    const fn bit(self) -> u8 {
+        match self {
+            Lifecycle::Instantiated => 1,
+            Lifecycle::InitializationMode => 2,
+            Lifecycle::StepComplete => 4,
+            Lifecycle::Terminated => 8,
+            Lifecycle::Error => 16,
+            Lifecycle::Fatal => 32,
+        }
+    }
+
+    /// The state's name in log lines.
+    pub fn name(self) -> &'static str {
+        match self {
+            Lifecycle::Instantiated => "Instantiated",
+            Lifecycle::InitializationMode => "InitializationMode",
+            Lifecycle::StepComplete => "StepComplete",
+            Lifecycle::Terminated => "Terminated",
+            Lifecycle::Error => "Error",
+            Lifecycle::Fatal => "Fatal",
+        }
+    }
+}
+
+const INSTANTIATED: u8 = Lifecycle::Instantiated.bit();
+const INITIALIZATION: u8 = Lifecycle::InitializationMode.bit();
+const STEP_COMPLETE: u8 = Lifecycle::StepComplete.bit();
+const TERMINATED: u8 = Lifecycle::Terminated.bit();
+const ERROR: u8 = Lifecycle::Error.bit();
+const FATAL: u8 = Lifecycle::Fatal.bit();
+/// Every state but Fatal.
+const ALIVE: u8 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE | TERMINATED | ERROR;
+const READABLE: u8 = INITIALIZATION | STEP_COMPLETE | TERMINATED | ERROR;
+const WRITABLE: u8 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE;
+
+/// An FMI function and the states it may be called in (FMI 2.0 §4.2.4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Function {
+    /// The C name, e.g. `fmi2DoStep`.
+    pub name: &'static str,
+    allowed: u8,
+}
+
+impl Function {
+    const fn new(name: &'static str, allowed: u8) -> Self {
+        Function { name, allowed }
+    }
+
+    /// Whether the function may be called in `state`.
+    pub fn allowed_in(self, state: Lifecycle) -> bool {
+        self.allowed & state.bit() != 0
+    }
+}
+
+/// The per-function table of allowed states.
+pub mod functions {
+    use super::*;
+
+    pub const SET_DEBUG_LOGGING: Function = Function::new("fmi2SetDebugLogging", ALIVE);
+    pub const FREE_INSTANCE: Function = Function::new("fmi2FreeInstance", ALIVE | FATAL);
+    pub const SETUP_EXPERIMENT: Function = Function::new("fmi2SetupExperiment", INSTANTIATED);
+    pub const ENTER_INITIALIZATION_MODE: Function =
+        Function::new("fmi2EnterInitializationMode", INSTANTIATED);
+    pub const EXIT_INITIALIZATION_MODE: Function =
+        Function::new("fmi2ExitInitializationMode", INITIALIZATION);
+    pub const TERMINATE: Function = Function::new("fmi2Terminate", STEP_COMPLETE);
+    pub const RESET: Function = Function::new("fmi2Reset", ALIVE);
+    pub const GET_REAL: Function = Function::new("fmi2GetReal", READABLE);
+    pub const GET_INTEGER: Function = Function::new("fmi2GetInteger", READABLE);
+    pub const GET_BOOLEAN: Function = Function::new("fmi2GetBoolean", READABLE);
+    pub const GET_STRING: Function = Function::new("fmi2GetString", READABLE);
+    pub const SET_REAL: Function = Function::new("fmi2SetReal", WRITABLE);
+    pub const SET_INTEGER: Function = Function::new("fmi2SetInteger", WRITABLE);
+    pub const SET_BOOLEAN: Function = Function::new("fmi2SetBoolean", WRITABLE);
+    pub const SET_STRING: Function = Function::new("fmi2SetString", WRITABLE);
+    pub const GET_FMU_STATE: Function = Function::new("fmi2GetFMUstate", ALIVE);
+    pub const SET_FMU_STATE: Function = Function::new("fmi2SetFMUstate", ALIVE);
+    pub const FREE_FMU_STATE: Function = Function::new("fmi2FreeFMUstate", ALIVE);
+    pub const SERIALIZED_FMU_STATE_SIZE: Function =
+        Function::new("fmi2SerializedFMUstateSize", ALIVE);
+    pub const SERIALIZE_FMU_STATE: Function = Function::new("fmi2SerializeFMUstate", ALIVE);
+    pub const DESERIALIZE_FMU_STATE: Function = Function::new("fmi2DeSerializeFMUstate", ALIVE);
+    pub const GET_DIRECTIONAL_DERIVATIVE: Function =
+        Function::new("fmi2GetDirectionalDerivative", READABLE);
+    pub const SET_REAL_INPUT_DERIVATIVES: Function =
+        Function::new("fmi2SetRealInputDerivatives", WRITABLE);
+    pub const GET_REAL_OUTPUT_DERIVATIVES: Function = Function::new(
+        "fmi2GetRealOutputDerivatives",
+        STEP_COMPLETE | TERMINATED | ERROR,
+    );
+    pub const DO_STEP: Function = Function::new("fmi2DoStep", STEP_COMPLETE);
+    /// Only allowed in StepInProgress, which is never entered.
+    pub const CANCEL_STEP: Function = Function::new("fmi2CancelStep", 0);
+    pub const GET_STATUS: Function = Function::new("fmi2GetStatus", STEP_COMPLETE | TERMINATED);
+    pub const GET_REAL_STATUS: Function =
+        Function::new("fmi2GetRealStatus", STEP_COMPLETE | TERMINATED);
+    pub const GET_INTEGER_STATUS: Function =
+        Function::new("fmi2GetIntegerStatus", STEP_COMPLETE | TERMINATED);
+    pub const GET_BOOLEAN_STATUS: Function =
+        Function::new("fmi2GetBooleanStatus", STEP_COMPLETE | TERMINATED);
+    pub const GET_STRING_STATUS: Function =
+        Function::new("fmi2GetStringStatus", STEP_COMPLETE | TERMINATED);
+}
+
+/// Log categories declared in modelDescription.xml: (name, description).
+pub const LOG_CATEGORIES: [(&str, &str); 3] = [
+    (
+        "logStatusError",
+        "Calls that return fmi2Error (always logged)",
+    ),
+    (
+        "logStatusFatal",
+        "Calls that return fmi2Fatal, with the panic text (always logged)",
+    ),
+    (
+        "logCalls",
+        "Every FMI call and its arguments (with debug logging on)",
+    ),
+];
+const CATEGORY_ERROR: &str = LOG_CATEGORIES[0].0;
+const CATEGORY_FATAL: &str = LOG_CATEGORIES[1].0;
+const CATEGORY_CALLS: &str = LOG_CATEGORIES[2].0;
+
+/// Why a call failed; the message is logged with the function's name in front.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure(pub String);
+
+impl<T: Into<String>> From<T> for Failure {
+    fn from(message: T) -> Self {
+        Failure(message.into())
+    }
+}
+
+/// Result of a checked call.
+pub type CallResult<T = ()> = Result<T, Failure>;
+
+/// The logger and environment of the master.
+#[derive(Clone, Copy, Debug)]
+struct Logger {
+    callbacks: fmi2CallbackFunctions,
+}
+
+// The environment pointer is only handed back to the master's logger, never dereferenced.
+unsafe impl Send for Logger {}
+
+impl Logger {
+    fn log(&self, instance_name: &CString, status: fmi2Status, category: &str, text: &str) {
+        let Some(logger) = self.callbacks.logger else {
+            return;
+        };
+        let text = CString::new(text.replace('\0', " ")).unwrap_or_default();
+        let category = CString::new(category).unwrap_or_default();
+        // SAFETY: the master gave this logger for this instance; the format "%s" consumes
+        // exactly the one string argument, and every pointer is a valid C string.
+        unsafe {
+            logger(
+                self.callbacks.component_environment,
+                instance_name.as_ptr(),
+                status,
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                text.as_ptr(),
+            );
+        }
+    }
+}
+
+/// The serialized FMU state (one snapshot); see [`Instance::get_state`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct SavedState(pub Vec<u8>);
+
+/// Snapshot magic, format version, then GUID and payload with their lengths.
+const SNAPSHOT_MAGIC: &[u8; 8] = b"SFFMUST\0";
+const SNAPSHOT_VERSION: u32 = 1;
+
+#[derive(Serialize, Deserialize)]
+struct Snapshot {
+    lifecycle: Lifecycle,
+    start_time: f64,
+    stop_time: Option<f64>,
+    time: f64,
+    values: Vec<f64>,
+    unit_state: Option<Vec<u8>>,
+}
+
+/// One instance of one unit.
+pub struct Instance {
+    name: CString,
+    unit: &'static dyn RegisteredUnit,
+    logger: Logger,
+    log_calls: bool,
+    resource_location: Option<String>,
+    lifecycle: Lifecycle,
+    start_time: f64,
+    stop_time: Option<f64>,
+    /// Current communication point (s).
+    time: f64,
+    /// Every variable's value, indexed by value reference.
+    values: Vec<f64>,
+    /// Whether the outputs in `values` belong to the current state and inputs.
+    outputs_current: bool,
+    state: Box<dyn UnitState>,
+}
+
+/// Arguments of fmi2Instantiate, already converted from C.
+pub struct InstantiateArguments<'a> {
+    /// instanceName.
+    pub instance_name: Option<&'a str>,
+    /// fmuType (1 is Co-Simulation).
+    pub fmu_type: c_int,
+    /// fmuGUID.
+    pub guid: Option<&'a str>,
+    /// fmuResourceLocation (a URI), may be absent.
+    pub resource_location: Option<&'a str>,
+    /// The master's callbacks.
+    pub callbacks: fmi2CallbackFunctions,
+    /// loggingOn.
+    pub logging_on: bool,
+}
+
+/// Decodes `%XX` escapes of a URI path.
+fn percent_decode(text: &str) -> Result<String, String> {
+    let bytes = text.as_bytes();
+    let mut decoded = Vec::with_capacity(bytes.len());
+    let mut index = 0;
+    while index < bytes.len() {
+        if bytes[index] == b'%' {
+            let escape = text
+                .get(index + 1..index + 3)
+                .and_then(|hex| u8::from_str_radix(hex, 16).ok())
+                .ok_or_else(|| format!("bad percent escape at byte {index} of {text:?}"))?;
+            decoded.push(escape);
+            index += 3;
+        } else {
+            decoded.push(bytes[index]);
+            index += 1;
+        }
+    }
+    String::from_utf8(decoded).map_err(|_| format!("{text:?} is not UTF-8 once decoded"))
+}
+
+/// The local directory of a `file:` resource URI: `file:///dir`, `file://localhost/dir` or
+/// `file:/dir`, with percent-encoding; a trailing slash is accepted.
+pub fn resource_directory(uri: &str) -> Result<PathBuf, String> {
+    let rest = uri
+        .strip_prefix("file:")
+        .ok_or_else(|| format!("resource location {uri:?} is not a file: URI"))?;
+    let path = if let Some(authority_and_path) = rest.strip_prefix("//") {
+        let slash = authority_and_path
+            .find('/')
+            .unwrap_or(authority_and_path.len());
+        let (host, path) = authority_and_path.split_at(slash);
+        if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
+            return Err(format!(
+                "resource location {uri:?} names a remote host {host:?}"
+            ));
+        }
+        path
+    } else {
+        rest
+    };
+    if !path.starts_with('/') {
+        return Err(format!("resource location {uri:?} has no absolute path"));
+    }
+    Ok(PathBuf::from(percent_decode(path)?))
+}
+
+impl Instance {
+    /// fmi2Instantiate: checks the fmuType and the GUID (logging why and returning none on a
+    /// mismatch) and copies the name and resource location.
+    pub fn instantiate(arguments: InstantiateArguments) -> Option<Box<Instance>> {
+        let logger = Logger {
+            callbacks: arguments.callbacks,
+        };
+        let name = CString::new(arguments.instance_name.unwrap_or("")).unwrap_or_default();
+        let refuse = |text: String| {
+            logger.log(
+                &name,
+                FMI2_ERROR,
+                CATEGORY_ERROR,
+                &format!("fmi2Instantiate: {text}"),
+            );
+            None
+        };
+        if arguments.instance_name.is_none_or(str::is_empty) {
+            return refuse("instanceName must be a non-empty string".into());
+        }
+        if arguments.fmu_type != FMI2_CO_SIMULATION {
+            return refuse(format!(
+                "fmuType {} is not supported: this library implements Co-Simulation (1) only",
+                arguments.fmu_type
+            ));
+        }
+        let Some(guid) = arguments.guid else {
+            return refuse("fmuGUID is NULL".into());
+        };
+        let Some(unit) = unit_by_guid(guid) else {
+            let known: Vec<String> = units()
+                .iter()
+                .map(|u| {
+                    let d = u.declaration();
+                    format!("{} {}", d.model_identifier, d.guid)
+                })
+                .collect();
+            return refuse(format!(
+                "fmuGUID {guid} matches no unit of this library (known: {})",
+                known.join(", ")
+            ));
+        };
+        let declaration = unit.declaration();
+        let instance = Box::new(Instance {
+            name,
+            unit,
+            logger,
+            log_calls: arguments.logging_on,
+            resource_location: arguments.resource_location.map(str::to_owned),
+            lifecycle: Lifecycle::Instantiated,
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            values: declaration.start_values(),
+            outputs_current: false,
+            state: unit.new_state(),
+        });
+        instance.trace(&format!(
+            "fmi2Instantiate: {} ({}), resources at {:?}",
+            declaration.model_identifier, declaration.guid, instance.resource_location
+        ));
+        Some(instance)
+    }
+
+    /// The unit's declaration.
+    pub fn declaration(&self) -> &'static Declaration {
+        self.unit.declaration()
+    }
+
+    /// The state the instance is in.
+    pub fn lifecycle(&self) -> Lifecycle {
+        self.lifecycle
+    }
+
+    /// The resource location URI as given to fmi2Instantiate.
+    pub fn resource_location(&self) -> Option<&str> {
+        self.resource_location.as_deref()
+    }
+
+    /// The current communication point (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    fn trace(&self, text: &str) {
+        if self.log_calls {
+            self.logger.log(&self.name, FMI2_OK, CATEGORY_CALLS, text);
+        }
+    }
+
+    /// Logs a failure of `function` and enters the error state.
+    pub fn fail(&mut self, function: Function, failure: &Failure) -> fmi2Status {
+        self.logger.log(
+            &self.name,
+            FMI2_ERROR,
+            CATEGORY_ERROR,
+            &format!("{}: {}", function.name, failure.0),
+        );
+        if self.lifecycle != Lifecycle::Fatal {
+            self.lifecycle = Lifecycle::Error;
+        }
+        FMI2_ERROR
+    }
+
+    /// Logs a panic caught in `function` and enters the fatal state.
+    pub fn fatal(&mut self, function: Function, text: &str) -> fmi2Status {
+        self.logger.log(
+            &self.name,
+            FMI2_FATAL,
+            CATEGORY_FATAL,
+            &format!("{}: internal error (panic): {text}", function.name),
+        );
+        self.lifecycle = Lifecycle::Fatal;
+        FMI2_FATAL
+    }
+
+    /// Runs `call` when `function` is allowed in the current state, and turns the outcome into
+    /// a status (logging and entering the error state on failure).
+    pub fn call(
+        &mut self,
+        function: Function,
+        call: impl FnOnce(&mut Instance) -> CallResult,
+    ) -> fmi2Status {
+        if !function.allowed_in(self.lifecycle) {
+            let failure = Failure(format!("illegal call in state {}", self.lifecycle.name()));
+            return self.fail(function, &failure);
+        }
+        if self.log_calls {
+            self.trace(function.name);
+        }
+        match call(self) {
+            Ok(()) => FMI2_OK,
+            Err(failure) => self.fail(function, &failure),
+        }
+    }
+
+    /// fmi2SetDebugLogging.
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> CallResult {
+        for category in categories {
+            if !LOG_CATEGORIES.iter().any(|(name, _)| name == category) {
+                return Err(format!("unknown log category {category:?}").into());
+            }
+        }
+        self.log_calls =
+            logging_on && (categories.is_empty() || categories.contains(&CATEGORY_CALLS));
+        Ok(())
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> CallResult {
+        if !start_time.is_finite() {
+            return Err(format!("startTime {start_time} must be finite").into());
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return Err(format!(
+                    "stopTime {stop} must be finite and >= startTime {start_time}"
+                )
+                .into());
+            }
+        }
+        self.start_time = start_time;
+        self.stop_time = stop_time;
+        self.time = start_time;
+        Ok(())
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
+        self.lifecycle = Lifecycle::InitializationMode;
+        self.outputs_current = false;
+        Ok(())
+    }
+
+    /// fmi2ExitInitializationMode: builds the model from the parameters (the core's
+    /// validation error on failure).
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        self.state
+            .prepare(&mut self.values)
+            .map_err(|error| Failure(format!("invalid parameters: {error}")))?;
+        self.lifecycle = Lifecycle::StepComplete;
+        self.outputs_current = false;
+        Ok(())
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> CallResult {
+        self.lifecycle = Lifecycle::Terminated;
+        Ok(())
+    }
+
+    /// fmi2Reset: back to the state after fmi2Instantiate, start values and time included.
+    pub fn reset(&mut self) -> CallResult {
+        self.values = self.declaration().start_values();
+        self.state.clear();
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.time = 0.0;
+        self.outputs_current = false;
+        self.lifecycle = Lifecycle::Instantiated;
+        Ok(())
+    }
+
+    fn variable(&self, value_reference: u32, kind: Kind) -> CallResult<&'static Variable> {
+        let variable = self
+            .declaration()
+            .variable(value_reference)
+            .ok_or_else(|| format!("unknown value reference {value_reference}"))?;
+        if variable.kind != kind {
+            return Err(format!(
+                "value reference {value_reference} ({}) is {}, not {}",
+                variable.name,
+                variable.kind.name(),
+                kind.name()
+            )
+            .into());
+        }
+        Ok(variable)
+    }
+
+    fn refresh_outputs(&mut self) -> CallResult {
+        if self.outputs_current {
+            return Ok(());
+        }
+        if self.lifecycle == Lifecycle::InitializationMode {
+            self.state
+                .prepare(&mut self.values)
+                .map_err(|error| Failure(format!("invalid parameters: {error}")))?;
+        }
+        if !self.state.is_prepared() {
+            return Err("outputs are not available: the unit was not initialized".into());
+        }
+        self.state
+            .evaluate(&mut self.values, self.time - self.start_time);
+        self.outputs_current = true;
+        Ok(())
+    }
+
+    /// Reads values of `kind`; outputs are computed for the current state and inputs, and an
+    /// output that is not finite is an error naming it.
+    pub fn get(
+        &mut self,
+        kind: Kind,
+        value_references: &[u32],
+        mut write: impl FnMut(usize, f64),
+    ) -> CallResult {
+        let mut needs_outputs = false;
+        for &value_reference in value_references {
+            needs_outputs |= self.variable(value_reference, kind)?.causality == Causality::Output;
+        }
+        if needs_outputs {
+            self.refresh_outputs()?;
+        }
+        for (index, &value_reference) in value_references.iter().enumerate() {
+            let value = self.values[value_reference as usize];
+            if !value.is_finite() {
+                let name = &self.declaration().variables[value_reference as usize].name;
+                return Err(format!("{name} is {value}: the unit cannot compute it").into());
+            }
+            write(index, value);
+        }
+        Ok(())
+    }
+
+    /// Writes values of `kind` after checking every one (causality, state, finiteness).
+    pub fn set(&mut self, kind: Kind, value_references: &[u32], values: &[f64]) -> CallResult {
+        for (&value_reference, &value) in value_references.iter().zip(values) {
+            let variable = self.variable(value_reference, kind)?;
+            match variable.causality {
+                Causality::Output => {
+                    return Err(format!("{} is an output and cannot be set", variable.name).into())
+                }
+                Causality::Parameter
+                    if !matches!(
+                        self.lifecycle,
+                        Lifecycle::Instantiated | Lifecycle::InitializationMode
+                    ) =>
+                {
+                    return Err(format!(
+                        "{} is a fixed parameter and cannot be set in state {}",
+                        variable.name,
+                        self.lifecycle.name()
+                    )
+                    .into())
+                }
+                _ => {}
+            }
+            if !value.is_finite() {
+                return Err(
+                    format!("{} = {value}: the value must be finite", variable.name).into(),
+                );
+            }
+        }
+        for (&value_reference, &value) in value_references.iter().zip(values) {
+            self.values[value_reference as usize] = value;
+        }
+        self.outputs_current = false;
+        Ok(())
+    }
+
+    /// fmi2DoStep: the step must continue the last one (relative tolerance 1e-9), be positive
+    /// and not pass the stop time.
+    pub fn do_step(&mut self, current_communication_point: f64, step: f64) -> CallResult {
+        if !(step.is_finite() && step > 0.0) {
+            return Err(format!("communicationStepSize {step} must be > 0").into());
+        }
+        let tolerance = 1e-9 * self.time.abs().max(step);
+        if !((current_communication_point - self.time).abs() <= tolerance) {
+            return Err(format!(
+                "currentCommunicationPoint {current_communication_point} does not continue the \
+                 last step, which ended at {}",
+                self.time
+            )
+            .into());
+        }
+        let end = current_communication_point + step;
+        if let Some(stop) = self.stop_time {
+            if end > stop + 1e-9 * stop.abs().max(step) {
+                return Err(format!("the step to {end} passes the stop time {stop}").into());
+            }
+        }
+        self.state
+            .step(
+                &mut self.values,
+                current_communication_point - self.start_time,
+                step,
+            )
+            .map_err(Failure)?;
+        self.time = end;
+        self.outputs_current = false;
+        Ok(())
+    }
+
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime): the end of the last step (s).
+    pub fn last_successful_time(&self) -> f64 {
+        self.time
+    }
+
+    /// fmi2GetFMUstate: a versioned snapshot tagged with the unit's GUID.
+    pub fn get_state(&self) -> CallResult<SavedState> {
+        let snapshot = Snapshot {
+            lifecycle: self.lifecycle,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            time: self.time,
+            values: self.values.clone(),
+            unit_state: self.state.save().map_err(Failure)?,
+        };
+        let payload =
+            postcard::to_stdvec(&snapshot).map_err(|e| format!("cannot encode the state: {e}"))?;
+        let guid = self.declaration().guid.as_bytes();
+        let mut bytes = Vec::with_capacity(8 + 4 + 4 + guid.len() + 8 + payload.len());
+        bytes.extend_from_slice(SNAPSHOT_MAGIC);
+        bytes.extend_from_slice(&SNAPSHOT_VERSION.to_le_bytes());
+        bytes.extend_from_slice(&(guid.len() as u32).to_le_bytes());
+        bytes.extend_from_slice(guid);
+        bytes.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+        bytes.extend_from_slice(&payload);
+        Ok(SavedState(bytes))
+    }
+
+    /// Checks a serialized state (magic, version, GUID, lengths) and decodes its snapshot.
+    fn decode(&self, bytes: &[u8]) -> CallResult<Snapshot> {
+        fn take<'a>(bytes: &mut &'a [u8], count: usize, what: &str) -> CallResult<&'a [u8]> {
+            if bytes.len() < count {
+                return Err(format!("the serialized state is truncated in its {what}").into());
+            }
+            let (head, tail) = bytes.split_at(count);
+            *bytes = tail;
+            Ok(head)
+        }
+        let mut rest = bytes;
+        if take(&mut rest, SNAPSHOT_MAGIC.len(), "header")? != SNAPSHOT_MAGIC {
+            return Err("the data is not a serialized softfinger FMU state".into());
+        }
+        let version = u32::from_le_bytes(
+            take(&mut rest, 4, "version")?
+                .try_into()
+                .unwrap_or_default(),
+        );
+        if version != SNAPSHOT_VERSION {
+            return Err(format!(
+                "serialized state format {version} is not the supported {SNAPSHOT_VERSION}"
+            )
+            .into());
+        }
+        let guid_length = u32::from_le_bytes(
+            take(&mut rest, 4, "GUID length")?
+                .try_into()
+                .unwrap_or_default(),
+        );
+        let guid = take(&mut rest, guid_length as usize, "GUID")?;
+        let own = self.declaration().guid.as_bytes();
+        if guid != own {
+            return Err(format!(
+                "the serialized state belongs to GUID {}, not to this unit's {}",
+                String::from_utf8_lossy(guid),
+                self.declaration().guid
+            )
+            .into());
+        }
+        let payload_length = u64::from_le_bytes(
+            take(&mut rest, 8, "payload length")?
+                .try_into()
+                .unwrap_or_default(),
+        );
+        let payload = take(&mut rest, payload_length as usize, "payload")?;
+        if !rest.is_empty() {
+            return Err(format!("the serialized state has {} trailing bytes", rest.len()).into());
+        }
+        let snapshot: Snapshot =
+            postcard::from_bytes(payload).map_err(|e| format!("corrupt serialized state: {e}"))?;
+        if snapshot.values.len() != self.values.len() {
+            return Err(format!(
+                "the serialized state has {} values, the unit {}",
+                snapshot.values.len(),
+                self.values.len()
+            )
+            .into());
+        }
+        Ok(snapshot)
+    }
+
+    /// fmi2DeSerializeFMUstate: accepts only a complete state of this unit.
+    pub fn check_serialized_state(&self, bytes: &[u8]) -> CallResult<SavedState> {
+        self.decode(bytes)?;
+        Ok(SavedState(bytes.to_vec()))
+    }
+
+    /// fmi2SetFMUstate: restores values, unit state, times and the lifecycle state.
+    pub fn set_state(&mut self, saved: &SavedState) -> CallResult {
+        let snapshot = self.decode(&saved.0)?;
+        let mut values = snapshot.values;
+        self.state
+            .restore(&mut values, snapshot.unit_state.as_deref())
+            .map_err(Failure)?;
+        self.values = values;
+        self.lifecycle = snapshot.lifecycle;
+        self.start_time = snapshot.start_time;
+        self.stop_time = snapshot.stop_time;
+        self.time = snapshot.time;
+        self.outputs_current = false;
+        Ok(())
+    }
+
+    /// fmi2GetString, fmi2SetString: the units have no String variables, so any value
+    /// reference is an error.
+    pub fn strings(&self, value_references: &[u32]) -> CallResult {
+        let Some(&value_reference) = value_references.first() else {
+            return Ok(());
+        };
+        Err(match self.declaration().variable(value_reference) {
+            Some(variable) => format!(
+                "value reference {value_reference} ({}) is {}, not String",
+                variable.name,
+                variable.kind.name()
+            ),
+            None => format!("unknown value reference {value_reference}"),
+        }
+        .into())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn resource_uris_of_every_form() {
+        let expected = PathBuf::from("/tmp/my fmu/resources");
+        for uri in [
+            "file:///tmp/my%20fmu/resources",
+            "file:/tmp/my%20fmu/resources",
+            "file://localhost/tmp/my%20fmu/resources",
+        ] {
+            assert_eq!(resource_directory(uri).unwrap(), expected, "{uri}");
+        }
+        assert!(resource_directory("http://host/x").is_err());
+        assert!(resource_directory("file://server/x").is_err());
+        assert!(resource_directory("file:///bad%2").is_err());
+    }
+
+    #[test]
+    fn allowed_states_follow_the_table() {
+        use functions::*;
+        assert!(DO_STEP.allowed_in(Lifecycle::StepComplete));
+        assert!(!DO_STEP.allowed_in(Lifecycle::InitializationMode));
+        assert!(!GET_REAL.allowed_in(Lifecycle::Instantiated));
+        assert!(GET_REAL.allowed_in(Lifecycle::Error));
+        assert!(RESET.allowed_in(Lifecycle::Error));
+        assert!(!RESET.allowed_in(Lifecycle::Fatal));
+        assert!(FREE_INSTANCE.allowed_in(Lifecycle::Fatal));
+        assert!(!CANCEL_STEP.allowed_in(Lifecycle::StepComplete));
+        assert!(!SET_REAL.allowed_in(Lifecycle::Terminated));
+    }
+}

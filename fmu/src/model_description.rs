@@ -1,0 +1,264 @@
+//! modelDescription.xml generated from a unit's declaration, with quick-xml's writer (the
+//! output is checked against the official FMI 2.0 XSD in the tests).
+
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+
+use crate::declaration::{Causality, Declaration, Kind};
+use crate::instance::LOG_CATEGORIES;
+
+/// Start, stop and step of the DefaultExperiment (s): the paper's 1.6 s move at T_c.
+pub const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 1.6, 0.002);
+
+/// An SI unit and its exponents of the base units (kg, m, s, rad).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct UnitDefinition {
+    /// Name as used in the variables' `unit` attribute.
+    pub name: &'static str,
+    /// Exponent of kg.
+    pub kilogram: i32,
+    /// Exponent of m.
+    pub metre: i32,
+    /// Exponent of s.
+    pub second: i32,
+    /// Exponent of rad.
+    pub radian: i32,
+}
+
+const fn unit(name: &'static str, kilogram: i32, metre: i32, second: i32, radian: i32) -> UnitDefinition {
+    UnitDefinition {
+        name,
+        kilogram,
+        metre,
+        second,
+        radian,
+    }
+}
+
+/// Every unit a variable may use.
+pub const UNIT_DEFINITIONS: [UnitDefinition; 16] = [
+    unit("1", 0, 0, 0, 0),
+    unit("m", 0, 1, 0, 0),
+    unit("m/s", 0, 1, -1, 0),
+    unit("m/s2", 0, 1, -2, 0),
+    unit("rad", 0, 0, 0, 1),
+    unit("rad/s", 0, 0, -1, 1),
+    unit("N", 1, 1, -2, 0),
+    unit("N/m", 1, 0, -2, 0),
+    unit("N.s/m", 1, 0, -1, 0),
+    unit("N.m", 1, 2, -2, 0),
+    unit("kg", 1, 0, 0, 0),
+    unit("kg.m2", 1, 2, 0, 0),
+    unit("m/rad", 0, 1, 0, -1),
+    unit("s", 0, 0, 1, 0),
+    unit("1/s", 0, 0, -1, 0),
+    unit("1/s2", 0, 0, -2, 0),
+];
+
+/// The definitions of the units `declaration` uses, in table order.
+pub fn used_units(declaration: &Declaration) -> Vec<UnitDefinition> {
+    UNIT_DEFINITIONS
+        .iter()
+        .filter(|definition| {
+            declaration
+                .variables
+                .iter()
+                .any(|v| v.unit == Some(definition.name))
+        })
+        .copied()
+        .collect()
+}
+
+fn number(value: f64) -> String {
+    format!("{value}")
+}
+
+fn indices(value_references: &[u32]) -> String {
+    value_references
+        .iter()
+        .map(|vr| (vr + 1).to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Result<()> {
+    writer.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let (start, stop, step) = DEFAULT_EXPERIMENT;
+    let identifier = declaration.model_identifier;
+    let generator = concat!("softfinger-fmu ", env!("CARGO_PKG_VERSION"));
+    writer
+        .create_element("fmiModelDescription")
+        .with_attributes([
+            ("fmiVersion", "2.0"),
+            ("modelName", identifier),
+            ("guid", declaration.guid.as_str()),
+            ("description", declaration.description),
+            ("version", env!("CARGO_PKG_VERSION")),
+            ("generationTool", generator),
+            ("variableNamingConvention", "structured"),
+            ("numberOfEventIndicators", "0"),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("CoSimulation")
+                .with_attributes([
+                    ("modelIdentifier", identifier),
+                    ("needsExecutionTool", "false"),
+                    ("canHandleVariableCommunicationStepSize", "true"),
+                    ("canInterpolateInputs", "false"),
+                    ("maxOutputDerivativeOrder", "0"),
+                    ("canRunAsynchronuously", "false"),
+                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                    ("canNotUseMemoryManagementFunctions", "true"),
+                    ("canGetAndSetFMUstate", "true"),
+                    ("canSerializeFMUstate", "true"),
+                    ("providesDirectionalDerivative", "false"),
+                ])
+                .write_empty()?;
+            w.create_element("UnitDefinitions")
+                .write_inner_content(|w| {
+                    for definition in used_units(declaration) {
+                        let element = w
+                            .create_element("Unit")
+                            .with_attribute(("name", definition.name));
+                        let exponents = [
+                            ("kg", definition.kilogram),
+                            ("m", definition.metre),
+                            ("s", definition.second),
+                            ("rad", definition.radian),
+                        ];
+                        let used: Vec<(&str, String)> = exponents
+                            .iter()
+                            .filter(|(_, exponent)| *exponent != 0)
+                            .map(|(name, exponent)| (*name, exponent.to_string()))
+                            .collect();
+                        if used.is_empty() {
+                            element.write_empty()?;
+                        } else {
+                            element.write_inner_content(|w| {
+                                w.create_element("BaseUnit")
+                                    .with_attributes(
+                                        used.iter().map(|(name, value)| (*name, value.as_str())),
+                                    )
+                                    .write_empty()?;
+                                Ok(())
+                            })?;
+                        }
+                    }
+                    Ok(())
+                })?;
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for (name, description) in LOG_CATEGORIES {
+                    w.create_element("Category")
+                        .with_attributes([("name", name), ("description", description)])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            w.create_element("DefaultExperiment")
+                .with_attributes([
+                    ("startTime", number(start).as_str()),
+                    ("stopTime", number(stop).as_str()),
+                    ("stepSize", number(step).as_str()),
+                ])
+                .write_empty()?;
+            w.create_element("ModelVariables").write_inner_content(|w| {
+                for (index, variable) in declaration.variables.iter().enumerate() {
+                    w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
+                        " index {} ",
+                        index + 1
+                    ))))?;
+                    let value_reference = index.to_string();
+                    let mut attributes = vec![
+                        ("name", variable.name.clone()),
+                        ("valueReference", value_reference),
+                        ("description", variable.description.clone()),
+                        ("causality", variable.causality.name().to_owned()),
+                        ("variability", variable.variability().to_owned()),
+                    ];
+                    if let Some(initial) = variable.initial() {
+                        attributes.push(("initial", initial.to_owned()));
+                    }
+                    w.create_element("ScalarVariable")
+                        .with_attributes(attributes.iter().map(|(k, v)| (*k, v.as_str())))
+                        .write_inner_content(|w| {
+                            let mut type_attributes: Vec<(&str, String)> = Vec::new();
+                            if let Some(unit) = variable.unit {
+                                type_attributes.push(("unit", unit.to_owned()));
+                            }
+                            if let Some(start) = variable.start {
+                                let text = match variable.kind {
+                                    Kind::Boolean => (start != 0.0).to_string(),
+                                    Kind::Integer => (start as i32).to_string(),
+                                    Kind::Real => number(start),
+                                };
+                                type_attributes.push(("start", text));
+                            }
+                            if let Some(min) = variable.min {
+                                type_attributes.push(("min", number(min)));
+                            }
+                            if let Some(max) = variable.max {
+                                type_attributes.push(("max", number(max)));
+                            }
+                            w.create_element(variable.kind.name())
+                                .with_attributes(
+                                    type_attributes.iter().map(|(k, v)| (*k, v.as_str())),
+                                )
+                                .write_empty()?;
+                            Ok(())
+                        })?;
+                }
+                Ok(())
+            })?;
+            w.create_element("ModelStructure").write_inner_content(|w| {
+                let outputs: Vec<usize> = declaration
+                    .variables
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, v)| v.causality == Causality::Output)
+                    .map(|(index, _)| index)
+                    .collect();
+                let parameters: Vec<u32> =
+                    declaration.parameters().map(|index| index as u32).collect();
+                w.create_element("Outputs").write_inner_content(|w| {
+                    for &index in &outputs {
+                        let dependencies = indices(&declaration.variables[index].depends_on);
+                        w.create_element("Unknown")
+                            .with_attributes([
+                                ("index", (index + 1).to_string().as_str()),
+                                ("dependencies", dependencies.as_str()),
+                            ])
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
+                w.create_element("InitialUnknowns").write_inner_content(|w| {
+                    for &index in &outputs {
+                        let mut knowns = parameters.clone();
+                        knowns.extend_from_slice(&declaration.variables[index].depends_on);
+                        knowns.sort_unstable();
+                        let dependencies = indices(&knowns);
+                        w.create_element("Unknown")
+                            .with_attributes([
+                                ("index", (index + 1).to_string().as_str()),
+                                ("dependencies", dependencies.as_str()),
+                            ])
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
+                Ok(())
+            })?;
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// The modelDescription.xml of a unit.
+pub fn generate(declaration: &Declaration) -> String {
+    let mut writer = Writer::new_with_indent(Vec::new(), b' ', 2);
+    // Writing into a Vec cannot fail.
+    write(declaration, &mut writer).expect("writing XML into memory");
+    let mut text = String::from_utf8(writer.into_inner()).expect("quick-xml writes UTF-8");
+    text.push('\n');
+    text
+}

@@ -1,0 +1,217 @@
+//! Every unit in the shared library, found by model identifier or GUID, and the type-erased
+//! per-instance model state that the generic layer drives.
+//!
+//! The registry is built once on first use and never changes: it is the only process-wide
+//! value, and it is immutable.
+
+use std::sync::OnceLock;
+
+use softfinger::ParameterError;
+
+use crate::declaration::{Declaration, Values};
+use crate::unit::Unit;
+use crate::units::controller::SoftFingerController;
+use crate::units::hand::SoftFingerHand;
+use crate::units::manipulation::SoftFingerManipulation;
+use crate::units::trajectory::TrapezoidalTrajectory;
+
+/// A unit's declaration and variable handles, behind a type-erased interface.
+pub trait RegisteredUnit: Send + Sync {
+    /// The unit's declaration.
+    fn declaration(&self) -> &Declaration;
+    /// A fresh model state for a new instance.
+    fn new_state(&'static self) -> Box<dyn UnitState>;
+}
+
+/// The part of an instance that depends on the unit: model, state and the hooks on them.
+pub trait UnitState: Send {
+    /// Builds the model when there is none or the parameters in `values` changed since, and
+    /// then starts a fresh state; keeps both otherwise.
+    fn prepare(&mut self, values: &mut [f64]) -> Result<(), ParameterError>;
+    /// Whether a state exists (after a successful [`UnitState::prepare`]).
+    fn is_prepared(&self) -> bool;
+    /// Writes the outputs for `time` (s since the start time). Requires a state.
+    fn evaluate(&mut self, values: &mut [f64], time: f64);
+    /// Advances from `time` by `step` (s). Requires a state.
+    fn step(&mut self, values: &mut [f64], time: f64, step: f64) -> Result<(), String>;
+    /// Drops model and state.
+    fn clear(&mut self);
+    /// The state in the snapshot encoding, when there is one.
+    fn save(&self) -> Result<Option<Vec<u8>>, String>;
+    /// Restores a state written by [`UnitState::save`] for the parameters in `values`.
+    fn restore(&mut self, values: &mut [f64], state: Option<&[u8]>) -> Result<(), String>;
+}
+
+struct Registered<U: Unit> {
+    declaration: Declaration,
+    variables: U::Variables,
+}
+
+struct Prepared<U: Unit> {
+    model: U::Model,
+    data: U::Data,
+    /// Parameter values the model was built from (compared bit for bit).
+    parameters: Vec<u64>,
+}
+
+struct State<U: Unit> {
+    unit: &'static Registered<U>,
+    prepared: Option<Prepared<U>>,
+}
+
+impl<U: Unit> Registered<U> {
+    fn parameter_bits(&self, values: &[f64]) -> Vec<u64> {
+        self.declaration
+            .parameters()
+            .map(|index| values[index].to_bits())
+            .collect()
+    }
+}
+
+impl<U: Unit> RegisteredUnit for Registered<U>
+where
+    U::Variables: Send + Sync,
+{
+    fn declaration(&self) -> &Declaration {
+        &self.declaration
+    }
+
+    fn new_state(&'static self) -> Box<dyn UnitState> {
+        Box::new(State::<U> {
+            unit: self,
+            prepared: None,
+        })
+    }
+}
+
+impl<U: Unit> State<U> {
+    fn build(&self, values: &mut [f64]) -> Result<U::Model, ParameterError> {
+        U::build(&self.unit.variables, &Values(values))
+    }
+}
+
+impl<U: Unit> UnitState for State<U> {
+    fn prepare(&mut self, values: &mut [f64]) -> Result<(), ParameterError> {
+        let parameters = self.unit.parameter_bits(values);
+        if self
+            .prepared
+            .as_ref()
+            .is_some_and(|prepared| prepared.parameters == parameters)
+        {
+            return Ok(());
+        }
+        self.prepared = None;
+        let model = self.build(values)?;
+        let data = U::initial_data(&model);
+        self.prepared = Some(Prepared {
+            model,
+            data,
+            parameters,
+        });
+        Ok(())
+    }
+
+    fn is_prepared(&self) -> bool {
+        self.prepared.is_some()
+    }
+
+    fn evaluate(&mut self, values: &mut [f64], time: f64) {
+        if let Some(prepared) = &mut self.prepared {
+            U::evaluate(
+                &self.unit.variables,
+                &prepared.model,
+                &mut prepared.data,
+                &mut Values(values),
+                time,
+            );
+        }
+    }
+
+    fn step(&mut self, values: &mut [f64], time: f64, step: f64) -> Result<(), String> {
+        let prepared = self
+            .prepared
+            .as_mut()
+            .ok_or("the model is not initialized")?;
+        U::step(
+            &self.unit.variables,
+            &prepared.model,
+            &mut prepared.data,
+            &Values(values),
+            time,
+            step,
+        )
+    }
+
+    fn clear(&mut self) {
+        self.prepared = None;
+    }
+
+    fn save(&self) -> Result<Option<Vec<u8>>, String> {
+        self.prepared
+            .as_ref()
+            .map(|prepared| postcard::to_stdvec(&prepared.data).map_err(|e| e.to_string()))
+            .transpose()
+    }
+
+    fn restore(&mut self, values: &mut [f64], state: Option<&[u8]>) -> Result<(), String> {
+        let Some(bytes) = state else {
+            self.prepared = None;
+            return Ok(());
+        };
+        let data: U::Data =
+            postcard::from_bytes(bytes).map_err(|e| format!("corrupt unit state: {e}"))?;
+        let parameters = self.unit.parameter_bits(values);
+        match &mut self.prepared {
+            Some(prepared) if prepared.parameters == parameters => prepared.data = data,
+            _ => {
+                let model = self.build(values).map_err(|e| e.to_string())?;
+                self.prepared = Some(Prepared {
+                    model,
+                    data,
+                    parameters,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+fn register<U: Unit>() -> Box<dyn RegisteredUnit>
+where
+    U::Variables: Send + Sync,
+{
+    let (declaration, variables) = U::declare();
+    Box::new(Registered::<U> {
+        declaration,
+        variables,
+    })
+}
+
+/// Every unit in the library, in a fixed order.
+pub fn units() -> &'static [Box<dyn RegisteredUnit>] {
+    static UNITS: OnceLock<Vec<Box<dyn RegisteredUnit>>> = OnceLock::new();
+    UNITS.get_or_init(|| {
+        vec![
+            register::<SoftFingerManipulation>(),
+            register::<SoftFingerHand>(),
+            register::<SoftFingerController>(),
+            register::<TrapezoidalTrajectory>(),
+        ]
+    })
+}
+
+/// The unit with this GUID.
+pub fn unit_by_guid(guid: &str) -> Option<&'static dyn RegisteredUnit> {
+    units()
+        .iter()
+        .find(|unit| unit.declaration().guid == guid)
+        .map(|unit| unit.as_ref())
+}
+
+/// The unit with this model identifier.
+pub fn unit_by_identifier(model_identifier: &str) -> Option<&'static dyn RegisteredUnit> {
+    units()
+        .iter()
+        .find(|unit| unit.declaration().model_identifier == model_identifier)
+        .map(|unit| unit.as_ref())
+}

@@ -1,0 +1,303 @@
+//! `SoftFingerController`: the dynamic manipulation controller of eq. (33) as a sampled unit.
+//!
+//! It samples at its own instants k T_c (counted from the start time), whatever communication
+//! step the master uses, and holds tau in between. At a sample instant the outputs follow the
+//! inputs set at that instant (direct feedthrough), computed from the memory as it was before
+//! the sample, so repeated gets give the same values; the memory is committed once, when the
+//! step leaves that instant. Sample instants strictly inside a communication step use the
+//! inputs held from the step's start.
+
+use serde::{Deserialize, Serialize};
+use softfinger::controller::{ControllerModel, ControllerState, Measurement};
+use softfinger::trajectory::Reference;
+use softfinger::{ParameterError, Parameters};
+
+use crate::declaration::{Boolean, Builder, Declaration, PerFinger, Real, Values, FINGERS};
+use crate::unit::Unit;
+use crate::units::{ContactParameters, ControlParameters, FingerParameters};
+
+/// A time counts as sample instant k when it is within this share of T_c of k T_c.
+const INSTANT_TOLERANCE: f64 = 1e-9;
+
+/// The controller's variables.
+#[derive(Debug)]
+pub struct ControllerVariables {
+    contact: ContactParameters,
+    fingers: FingerParameters,
+    control: ControlParameters,
+    /// x_o, measured object position (m).
+    object_position: Real,
+    /// v_o, measured object velocity (m/s).
+    object_velocity: Real,
+    /// phi_dot[i], measured motor velocity (rad/s).
+    angular_velocity: PerFinger<Real>,
+    /// f_c[i], measured contact force on the object (N).
+    contact_force: PerFinger<Real>,
+    /// contact[i], whether fingertip i touches the object.
+    in_contact: PerFinger<Boolean>,
+    /// x_d, desired object position (m).
+    desired_position: Real,
+    /// v_d, desired object velocity (m/s).
+    desired_velocity: Real,
+    /// a_d, desired object acceleration (m/s^2).
+    desired_acceleration: Real,
+    /// tau[i], commanded joint torque (N m).
+    torque: PerFinger<Real>,
+    /// tau_gamma[i], gamma compensation inside tau (N m).
+    tau_gamma: PerFinger<Real>,
+    /// e_o, tracking error x_d - x_o at the latest sample (m).
+    tracking_error: Real,
+}
+
+/// The controller and the fingers' transmissions D_i (m/rad) to turn phi_dot into fingertip
+/// velocities.
+#[derive(Debug)]
+pub struct ControllerUnitModel {
+    controller: ControllerModel,
+    transmission: PerFinger<f64>,
+}
+
+/// What the controller puts out from one sample until the next.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct HeldOutputs {
+    /// tau[i] (N m).
+    torque: PerFinger<f64>,
+    /// tau_gamma[i] (N m).
+    tau_gamma: PerFinger<f64>,
+    /// e_o (m).
+    tracking_error: f64,
+}
+
+/// The controller's state between communication points.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ControllerData {
+    /// Memory after the latest committed sample.
+    memory: ControllerState,
+    /// Index k of the latest committed sample; none before the first.
+    committed_sample: Option<u64>,
+    /// Outputs of the latest committed sample.
+    held: HeldOutputs,
+}
+
+impl ControllerUnitModel {
+    /// The sample index k when `time` (s) is a sample instant k T_c.
+    fn sample_instant(&self, time: f64) -> Option<u64> {
+        let period = self.controller.period();
+        let index = (time / period).round();
+        let on_instant = (time - index * period).abs() <= INSTANT_TOLERANCE * period;
+        (on_instant && index >= 0.0).then_some(index as u64)
+    }
+
+    /// Eq. (33) for the inputs in `values`, updating `memory`.
+    fn sample(
+        &self,
+        variables: &ControllerVariables,
+        memory: &mut ControllerState,
+        values: &Values,
+    ) -> HeldOutputs {
+        let finger_velocity: PerFinger<f64> = std::array::from_fn(|i| {
+            self.transmission[i] * values.real(variables.angular_velocity[i])
+        });
+        let contact_force: PerFinger<f64> =
+            std::array::from_fn(|i| values.real(variables.contact_force[i]));
+        let in_contact: PerFinger<bool> =
+            std::array::from_fn(|i| values.boolean(variables.in_contact[i]));
+        let measurement = Measurement {
+            object_position: values.real(variables.object_position),
+            object_velocity: values.real(variables.object_velocity),
+            finger_velocity: &finger_velocity,
+            contact_force: &contact_force,
+            in_contact: &in_contact,
+        };
+        let reference = Reference {
+            position: values.real(variables.desired_position),
+            velocity: values.real(variables.desired_velocity),
+            acceleration: values.real(variables.desired_acceleration),
+        };
+        let mut held = HeldOutputs::default();
+        let output = self.controller.compute(
+            memory,
+            &measurement,
+            &reference,
+            &mut held.torque,
+            &mut held.tau_gamma,
+        );
+        held.tracking_error = output.tracking_error;
+        held
+    }
+
+    /// Takes sample `index` with the inputs in `values` and keeps it.
+    fn commit(
+        &self,
+        variables: &ControllerVariables,
+        data: &mut ControllerData,
+        values: &Values,
+        index: u64,
+    ) {
+        data.held = self.sample(variables, &mut data.memory, values);
+        data.committed_sample = Some(index);
+    }
+}
+
+/// The `SoftFingerController` unit.
+#[derive(Debug)]
+pub struct SoftFingerController;
+
+impl Unit for SoftFingerController {
+    type Variables = ControllerVariables;
+    type Model = ControllerUnitModel;
+    type Data = ControllerData;
+
+    fn declare() -> (Declaration, ControllerVariables) {
+        let defaults = Parameters::paper_case_a();
+        let mut builder = Builder::default();
+        let contact = ContactParameters::declare(&mut builder, &defaults);
+        let fingers = FingerParameters::declare(&mut builder, &defaults);
+        let control = ControlParameters::declare(&mut builder, &defaults);
+        let object_position = builder.input("x_o", "m", "Measured object position", 0.0);
+        let object_velocity = builder.input("v_o", "m/s", "Measured object velocity", 0.0);
+        let angular_velocity = builder.per_finger(|b, i| {
+            b.input(
+                format!("phi_dot[{i}]"),
+                "rad/s",
+                format!("Measured motor angular velocity of finger {i}"),
+                0.0,
+            )
+        });
+        let contact_force = builder.per_finger(|b, i| {
+            b.input(
+                format!("f_c[{i}]"),
+                "N",
+                format!("Measured force of fingertip {i} on the object along +x"),
+                0.0,
+            )
+        });
+        let in_contact = builder.per_finger(|b, i| {
+            b.boolean_input(
+                format!("contact[{i}]"),
+                format!("Whether fingertip {i} touches the object"),
+                false,
+            )
+        });
+        let desired_position = builder.input("x_d", "m", "Desired object position", 0.0);
+        let desired_velocity = builder.input("v_d", "m/s", "Desired object velocity", 0.0);
+        let desired_acceleration = builder.input("a_d", "m/s2", "Desired object acceleration", 0.0);
+        let inputs = builder.inputs();
+        let torque = builder.per_finger(|b, i| {
+            b.output(
+                format!("tau[{i}]"),
+                "N.m",
+                format!("Joint torque command for finger {i}, eq. (33), held over T_c"),
+                &inputs,
+            )
+        });
+        let tau_gamma = builder.per_finger(|b, i| {
+            b.output(
+                format!("tau_gamma[{i}]"),
+                "N.m",
+                format!("Gamma compensation contained in tau[{i}] (per gamma_mode)"),
+                &inputs,
+            )
+        });
+        let tracking_error = builder.output(
+            "e_o",
+            "m",
+            "Tracking error x_d - x_o at the latest sample",
+            &[desired_position.0, object_position.0],
+        );
+        let variables = ControllerVariables {
+            contact,
+            fingers,
+            control,
+            object_position,
+            object_velocity,
+            angular_velocity,
+            contact_force,
+            in_contact,
+            desired_position,
+            desired_velocity,
+            desired_acceleration,
+            torque,
+            tau_gamma,
+            tracking_error,
+        };
+        let declaration = builder.finish(
+            "SoftFingerController",
+            "Dynamic manipulation controller of eq. (33), sampled every T_c with zero-order \
+             hold on tau, with the gamma compensation selected by gamma_mode",
+            "B.-H. Kim, Motion Analysis of Soft-Fingertip Manipulation Tasks: Sec. 3, eqs. \
+             (20)-(34), Fig. 2 (controller)",
+        );
+        (declaration, variables)
+    }
+
+    fn build(
+        variables: &ControllerVariables,
+        values: &Values,
+    ) -> Result<ControllerUnitModel, ParameterError> {
+        let mut parameters = Parameters::paper_case_a();
+        variables.contact.apply(values, &mut parameters);
+        variables.fingers.apply(values, &mut parameters);
+        variables.control.apply(values, &mut parameters)?;
+        parameters.validate()?;
+        Ok(ControllerUnitModel {
+            controller: ControllerModel::new(&parameters),
+            transmission: std::array::from_fn(|i| parameters.fingers[i].transmission),
+        })
+    }
+
+    fn initial_data(model: &ControllerUnitModel) -> ControllerData {
+        ControllerData {
+            memory: model.controller.initial_state(),
+            committed_sample: None,
+            held: HeldOutputs::default(),
+        }
+    }
+
+    fn evaluate(
+        variables: &ControllerVariables,
+        model: &ControllerUnitModel,
+        data: &mut ControllerData,
+        values: &mut Values,
+        time: f64,
+    ) {
+        let held = match model.sample_instant(time) {
+            Some(index) if data.committed_sample != Some(index) => {
+                let mut memory = data.memory.clone();
+                model.sample(variables, &mut memory, values)
+            }
+            _ => data.held,
+        };
+        for i in 0..FINGERS {
+            values.set_real(variables.torque[i], held.torque[i]);
+            values.set_real(variables.tau_gamma[i], held.tau_gamma[i]);
+        }
+        values.set_real(variables.tracking_error, held.tracking_error);
+    }
+
+    fn step(
+        variables: &ControllerVariables,
+        model: &ControllerUnitModel,
+        data: &mut ControllerData,
+        values: &Values,
+        time: f64,
+        step: f64,
+    ) -> Result<(), String> {
+        let mut index = match model.sample_instant(time) {
+            Some(index) => {
+                if data.committed_sample != Some(index) {
+                    model.commit(variables, data, values, index);
+                }
+                index + 1
+            }
+            None => (time / model.controller.period()).floor() as u64 + 1,
+        };
+        let period = model.controller.period();
+        let end = time + step;
+        while (index as f64) * period < end - INSTANT_TOLERANCE * period {
+            model.commit(variables, data, values, index);
+            index += 1;
+        }
+        Ok(())
+    }
+}

@@ -41,7 +41,8 @@ struct ConstraintModel {
     transition: Matrix2<f64>,
     /// Zero-order-hold input column over T_c.
     input: Vector2<f64>,
-    /// Dead-beat gain: delta_k = -gain y_k puts both sampled poles at z = 0.
+    /// Dead-beat gain: delta_k = -gain y_k restores the constraint in one period (damped
+    /// contacts) or two (undamped).
     gain: RowVector2<f64>,
 }
 
@@ -56,14 +57,25 @@ impl ConstraintModel {
         let exact = (generator * period).exp();
         let transition = exact.fixed_view::<2, 2>(0, 0).into_owned();
         let input = exact.fixed_view::<2, 1>(0, 2).into_owned();
-        let controllability = Matrix2::from_columns(&[input, transition * input]);
-        // Ackermann's formula for the characteristic polynomial z^2.
-        let gain = match controllability.try_inverse() {
-            Some(inverse) if stiffness_sum > 0.0 => {
-                RowVector2::new(0.0, 1.0) * inverse * transition * transition
-            }
-            // No stiffness in contact: the constraint cannot be shaped, nothing is applied.
-            _ => RowVector2::zeros(),
+        // The sampled zero of delta -> F - m_o a: with damping it lies near exp(-K T / B);
+        // without, it is the sampling zero near -1.
+        let zero = (transition[(1, 1)] * input[0] - transition[(0, 1)] * input[1]) / input[0];
+        let gain = if damping_sum > 0.0 && zero > -0.5 && zero < 1.0 {
+            // Differentiated once (B > 0): restore F = m_o a at the next sample; the remaining
+            // pole is the stable zero.
+            transition.row(0) / input[0]
+        } else if stiffness_sum > 0.0 {
+            // Differentiated twice (B = 0, or a damper too weak to use): dead-beat on
+            // [F - m_o a, S], Ackermann's formula for the characteristic polynomial z^2.
+            let controllability = Matrix2::from_columns(&[input, transition * input]);
+            controllability
+                .try_inverse()
+                .map_or(RowVector2::zeros(), |inverse| {
+                    RowVector2::new(0.0, 1.0) * inverse * transition * transition
+                })
+        } else {
+            // Nothing in contact: the constraint cannot be shaped, nothing is applied.
+            RowVector2::zeros()
         };
         ConstraintModel {
             transition,
@@ -271,12 +283,37 @@ mod tests {
     use super::*;
 
     #[test]
-    fn constraint_gain_is_dead_beat() {
-        for (stiffness, damping) in [(1000.0, 0.0), (850.0, 20.0), (4800.0, 0.0)] {
-            let model = ConstraintModel::new(stiffness, damping, 2.2, 0.002);
+    fn undamped_constraint_gain_is_dead_beat() {
+        for stiffness in [1000.0, 850.0, 4800.0] {
+            let model = ConstraintModel::new(stiffness, 0.0, 2.2, 0.002);
             let closed = model.transition - model.input * model.gain;
             let squared = closed * closed;
-            assert!(squared.norm() < 1e-9, "{stiffness} {damping}: {squared}");
+            assert!(squared.norm() < 1e-9, "{stiffness}: {squared}");
+        }
+    }
+
+    #[test]
+    fn damped_constraint_is_restored_in_one_period_with_moderate_effort() {
+        for (stiffness, damping) in [(850.0, 20.0), (600.0, 20.0), (5000.0, 20.0), (400.0, 2.0)] {
+            let model = ConstraintModel::new(stiffness, damping, 2.2, 0.002);
+            let closed = model.transition - model.input * model.gain;
+            // The force error is zero after one period whatever the state.
+            assert!(
+                closed.row(0).norm() < 1e-9,
+                "{stiffness} {damping}: {closed}"
+            );
+            // The other pole is the zero near exp(-K T / B), inside the unit circle.
+            let remaining = closed[(1, 1)];
+            assert!(
+                remaining.abs() < 1.0,
+                "{stiffness} {damping}: pole {remaining}"
+            );
+            // A force error of 1 N asks for about 1 / (B T) m/s^2, not orders more.
+            let effort = model.gain[0].abs() * damping * 0.002;
+            assert!(
+                (0.5..2.0).contains(&effort),
+                "{stiffness} {damping}: {effort}"
+            );
         }
     }
 

@@ -15,6 +15,7 @@ pub mod parameters;
 pub mod plant;
 pub mod scenario;
 pub mod simulation;
+pub mod sweep;
 pub mod trajectory;
 
 pub use parameters::{GammaMode, ParameterError, Parameters};

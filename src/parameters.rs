@@ -254,6 +254,23 @@ pub struct Parameters {
     pub trajectory: TrapezoidalTrajectory,
 }
 
+/// Parameters set per finger by [`Parameters::set_by_name`] (`l` is the object's half width at
+/// that finger's contact).
+pub const PER_FINGER_NAMES: [&str; 7] = ["K", "B", "d0", "m_f", "I_m", "D", "l"];
+/// Scalar parameters set by [`Parameters::set_by_name`].
+pub const SCALAR_NAMES: [&str; 10] = [
+    "m_o",
+    "r_tip",
+    "Kp",
+    "Kv",
+    "T_c",
+    "gamma_mode",
+    "x_travel",
+    "t_move",
+    "accel_fraction",
+    "t_start",
+];
+
 /// The planar model keeps one exact propagator table per contact set (2^n_f sets).
 pub const MAX_PLANAR_FINGERS: usize = 4;
 
@@ -346,6 +363,83 @@ impl Parameters {
             let stiffness = tip.normal_stiffness();
             ensure_positive(&format!("K[{i}]"), stiffness, "N/m (eq. 34 divides by it)")?;
             tip.initial_deformation[0] = force / stiffness;
+        }
+        Ok(())
+    }
+
+    /// Sets one parameter by its vocabulary name: a per-finger name with a 1-based index
+    /// (`K[2]`), a per-finger name alone for every finger (`K`), or a scalar (`m_o`, `Kp`,
+    /// `gamma_mode` as its Integer code, ...). The value is in the variable's SI unit. Nothing
+    /// is validated here: call [`Parameters::validate`] after the last change.
+    pub fn set_by_name(&mut self, name: &str, value: f64) -> Result<(), ParameterError> {
+        let unknown = || ParameterError::Inconsistent {
+            what: format!(
+                "unknown parameter `{name}`: use one of {} (with [i] or for every finger), or {}",
+                PER_FINGER_NAMES.join(", "),
+                SCALAR_NAMES.join(", ")
+            ),
+        };
+        let (base, index) = match name.split_once('[') {
+            Some((base, rest)) => {
+                let index: usize = rest
+                    .strip_suffix(']')
+                    .and_then(|digits| digits.parse().ok())
+                    .ok_or_else(unknown)?;
+                if index == 0 || index > self.fingers.len() {
+                    return Err(ParameterError::Inconsistent {
+                        what: format!("`{name}`: finger index must be 1 to {}", self.fingers.len()),
+                    });
+                }
+                (base, Some(index - 1))
+            }
+            None => (name, None),
+        };
+        if PER_FINGER_NAMES.contains(&base) {
+            let fingers = match index {
+                Some(i) => i..i + 1,
+                None => 0..self.fingers.len(),
+            };
+            for i in fingers {
+                let (finger, tip, contact) = (
+                    &mut self.fingers[i],
+                    &mut self.fingertips[i],
+                    &mut self.object.contacts[i],
+                );
+                match base {
+                    "K" => tip.stiffness[(0, 0)] = value,
+                    "B" => tip.damping[(0, 0)] = value,
+                    "d0" => tip.initial_deformation[0] = value,
+                    "m_f" => finger.mass = value,
+                    "I_m" => finger.motor_inertia = value,
+                    "D" => finger.transmission = value,
+                    _ => contact.half_width = value,
+                }
+            }
+            return Ok(());
+        }
+        if index.is_some() {
+            return Err(unknown());
+        }
+        match base {
+            "m_o" => self.object.mass = value,
+            "r_tip" => self
+                .fingertips
+                .iter_mut()
+                .for_each(|tip| tip.radius = value),
+            "Kp" => self.controller.position_gain = value,
+            "Kv" => self.controller.velocity_gain = value,
+            "T_c" => self.controller.period = value,
+            "gamma_mode" => {
+                if value.fract() != 0.0 {
+                    return Err(GammaMode::from_code(-1).unwrap_err());
+                }
+                self.controller.gamma_mode = GammaMode::from_code(value as i32)?;
+            }
+            "x_travel" => self.trajectory.x_travel = value,
+            "t_move" => self.trajectory.t_move = value,
+            "accel_fraction" => self.trajectory.accel_fraction = value,
+            "t_start" => self.trajectory.t_start = value,
+            _ => return Err(unknown()),
         }
         Ok(())
     }
@@ -476,6 +570,30 @@ mod tests {
             .set_initial_deformations_from_grasp_forces(&[4.0, -4.0])
             .unwrap_err();
         assert!(error.to_string().starts_with("K[2] = 0"));
+    }
+
+    #[test]
+    fn parameters_are_set_by_their_names() {
+        let mut p = Parameters::paper_case_a();
+        p.set_by_name("K", 425.0).unwrap();
+        p.set_by_name("B[2]", 10.0).unwrap();
+        p.set_by_name("gamma_mode", 2.0).unwrap();
+        p.set_by_name("Kv", 2.5).unwrap();
+        assert_eq!(p.fingertips[0].normal_stiffness(), 425.0);
+        assert_eq!(p.fingertips[1].normal_stiffness(), 425.0);
+        assert_eq!(p.fingertips[0].normal_damping(), 0.0);
+        assert_eq!(p.fingertips[1].normal_damping(), 10.0);
+        assert_eq!(p.controller.gamma_mode, GammaMode::Planned);
+        assert_eq!(p.controller.velocity_gain, 2.5);
+        let unknown = p.set_by_name("stiffness", 1.0).unwrap_err().to_string();
+        assert!(
+            unknown.starts_with("unknown parameter `stiffness`"),
+            "{unknown}"
+        );
+        let index = p.set_by_name("K[3]", 1.0).unwrap_err().to_string();
+        assert_eq!(index, "`K[3]`: finger index must be 1 to 2");
+        assert!(p.set_by_name("m_o[1]", 1.0).is_err());
+        assert!(p.set_by_name("gamma_mode", 1.5).is_err());
     }
 
     #[test]

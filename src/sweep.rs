@@ -1,0 +1,360 @@
+//! Parameter studies: a base scenario plus axes of parameters (by their vocabulary names), as a
+//! full grid or as seeded random samples; each run is simulated by the core and reduced to its
+//! [`Metrics`]. See `examples/sweeps/softness.toml`.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use serde::Deserialize;
+
+use crate::metrics::{Metrics, MetricsAccumulator};
+use crate::parameters::{GammaMode, ParameterError, Parameters};
+use crate::plant::ContactLaw;
+use crate::scenario::{Scenario, ScenarioError};
+use crate::simulation::ClosedLoop;
+
+/// A sweep file or run that cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum SweepError {
+    #[error("cannot read sweep {path}: {source}")]
+    Read {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("{path}: {source}")]
+    Syntax {
+        path: PathBuf,
+        source: Box<toml::de::Error>,
+    },
+    #[error("{path}: {what}")]
+    Invalid { path: PathBuf, what: String },
+    #[error("{path}: base scenario: {source}")]
+    Base {
+        path: PathBuf,
+        source: Box<ScenarioError>,
+    },
+    #[error("{path}: run {run} ({assignment}): {source}")]
+    Run {
+        path: PathBuf,
+        run: usize,
+        assignment: String,
+        source: ParameterError,
+    },
+}
+
+/// One value of an axis: a number in the variable's SI unit, or a gamma mode by name.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(untagged)]
+enum AxisValue {
+    Number(f64),
+    Name(String),
+}
+
+/// A grid axis: explicit values, or an evenly spaced (optionally logarithmic) range.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+enum GridAxis {
+    Values(Vec<AxisValue>),
+    Range(RangeAxis),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RangeAxis {
+    from: f64,
+    to: f64,
+    count: usize,
+    #[serde(default)]
+    logarithmic: bool,
+}
+
+/// A random axis: its distribution.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "snake_case")]
+enum Distribution {
+    /// Uniform on [low, high].
+    Uniform([f64; 2]),
+    /// Uniform in log on [low, high], both > 0.
+    LogUniform([f64; 2]),
+    /// Normal with [mean, standard deviation].
+    Normal([f64; 2]),
+    /// One of the listed values, each equally likely.
+    Choice(Vec<AxisValue>),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RandomSection {
+    samples: usize,
+    seed: u64,
+    axes: BTreeMap<String, Distribution>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SweepFile {
+    /// Base scenario, relative to the sweep file.
+    base: PathBuf,
+    /// Overrides the base scenario's t_stop (s).
+    #[serde(default)]
+    t_stop: Option<f64>,
+    #[serde(default)]
+    grid: Option<BTreeMap<String, GridAxis>>,
+    #[serde(default)]
+    random: Option<RandomSection>,
+}
+
+/// A validated sweep: the base scenario and the parameter assignment of every run.
+#[derive(Clone, Debug)]
+pub struct Sweep {
+    /// Where the sweep was read from (for messages).
+    pub path: PathBuf,
+    /// The base scenario.
+    pub base: Scenario,
+    /// End of every run (s).
+    pub t_stop: f64,
+    /// Names of the swept parameters, in column order.
+    pub axes: Vec<String>,
+    /// For each run, one value per axis (gamma modes as their Integer codes).
+    pub runs: Vec<Vec<f64>>,
+}
+
+/// The result of one run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunResult {
+    /// Index of the run in [`Sweep::runs`].
+    pub run: usize,
+    /// The run's axis values.
+    pub values: Vec<f64>,
+    /// Its metrics.
+    pub metrics: Metrics,
+}
+
+/// Upper bound on the number of runs one sweep may expand to.
+pub const MAX_RUNS: usize = 10_000_000;
+
+fn numeric(axis: &str, value: &AxisValue) -> Result<f64, String> {
+    match value {
+        AxisValue::Number(number) => Ok(*number),
+        AxisValue::Name(name) if axis == "gamma_mode" => GammaMode::ALL
+            .into_iter()
+            .find(|mode| mode.name() == name)
+            .map(|mode| mode.code() as f64)
+            .ok_or_else(|| {
+                format!("{axis}: unknown gamma mode `{name}` (none, model, planned, delayed)")
+            }),
+        AxisValue::Name(name) => Err(format!("{axis}: `{name}` is not a number")),
+    }
+}
+
+fn grid_values(axis: &str, grid: &GridAxis) -> Result<Vec<f64>, String> {
+    match grid {
+        GridAxis::Values(values) => {
+            if values.is_empty() {
+                return Err(format!("{axis}: no values"));
+            }
+            values.iter().map(|value| numeric(axis, value)).collect()
+        }
+        GridAxis::Range(range) => {
+            let RangeAxis {
+                from,
+                to,
+                count,
+                logarithmic,
+            } = *range;
+            if count < 2 || !from.is_finite() || !to.is_finite() {
+                return Err(format!(
+                    "{axis}: a range needs finite from, to and count >= 2"
+                ));
+            }
+            if logarithmic && (from <= 0.0 || to <= 0.0) {
+                return Err(format!("{axis}: a logarithmic range needs from, to > 0"));
+            }
+            Ok((0..count)
+                .map(|k| {
+                    let share = k as f64 / (count - 1) as f64;
+                    if logarithmic {
+                        (from.ln() + share * (to.ln() - from.ln())).exp()
+                    } else {
+                        from + share * (to - from)
+                    }
+                })
+                .collect())
+        }
+    }
+}
+
+fn sample(axis: &str, distribution: &Distribution, random: &mut ChaCha8Rng) -> Result<f64, String> {
+    match distribution {
+        Distribution::Uniform([low, high]) if low < high => Ok(random.gen_range(*low..=*high)),
+        Distribution::LogUniform([low, high]) if 0.0 < *low && low < high => {
+            Ok(random.gen_range(low.ln()..=high.ln()).exp())
+        }
+        Distribution::Normal([mean, deviation]) if *deviation > 0.0 => {
+            let normal = rand_distr::Normal::new(*mean, *deviation).map_err(|e| e.to_string())?;
+            Ok(random.sample(normal))
+        }
+        Distribution::Choice(values) if !values.is_empty() => {
+            numeric(axis, &values[random.gen_range(0..values.len())])
+        }
+        _ => Err(format!(
+            "{axis}: the distribution needs low < high (and low > 0 for log_uniform), a positive \
+             deviation, or a non-empty choice"
+        )),
+    }
+}
+
+impl Sweep {
+    /// Reads a sweep file and expands it into runs; each run's parameters are checked.
+    pub fn load(path: &Path) -> Result<Sweep, SweepError> {
+        let text = std::fs::read_to_string(path).map_err(|source| SweepError::Read {
+            path: path.to_owned(),
+            source,
+        })?;
+        let file: SweepFile = toml::from_str(&text).map_err(|source| SweepError::Syntax {
+            path: path.to_owned(),
+            source: Box::new(source),
+        })?;
+        let invalid = |what: String| SweepError::Invalid {
+            path: path.to_owned(),
+            what,
+        };
+        let base_path = path.parent().unwrap_or(Path::new(".")).join(&file.base);
+        let base = Scenario::load(&base_path).map_err(|source| SweepError::Base {
+            path: path.to_owned(),
+            source: Box::new(source),
+        })?;
+        let t_stop = file.t_stop.unwrap_or(base.t_stop);
+        if !(t_stop.is_finite() && t_stop > 0.0) {
+            return Err(invalid(format!("t_stop = {t_stop}: must be > 0 s")));
+        }
+        let (axes, runs) = match (&file.grid, &file.random) {
+            (Some(grid), None) => {
+                let mut axes = Vec::new();
+                let mut runs: Vec<Vec<f64>> = vec![Vec::new()];
+                for (axis, values) in grid {
+                    let values = grid_values(axis, values).map_err(invalid)?;
+                    if runs.len().saturating_mul(values.len()) > MAX_RUNS {
+                        return Err(invalid(format!("the grid has more than {MAX_RUNS} runs")));
+                    }
+                    runs = runs
+                        .iter()
+                        .flat_map(|run| {
+                            values.iter().map(move |&value| {
+                                let mut extended = run.clone();
+                                extended.push(value);
+                                extended
+                            })
+                        })
+                        .collect();
+                    axes.push(axis.clone());
+                }
+                (axes, runs)
+            }
+            (None, Some(random)) => {
+                if random.samples == 0 || random.samples > MAX_RUNS {
+                    return Err(invalid(format!(
+                        "random.samples = {}: must be 1 to {MAX_RUNS}",
+                        random.samples
+                    )));
+                }
+                let mut generator = ChaCha8Rng::seed_from_u64(random.seed);
+                let runs = (0..random.samples)
+                    .map(|_| {
+                        random
+                            .axes
+                            .iter()
+                            .map(|(axis, distribution)| sample(axis, distribution, &mut generator))
+                            .collect::<Result<Vec<f64>, String>>()
+                    })
+                    .collect::<Result<Vec<_>, String>>()
+                    .map_err(invalid)?;
+                (random.axes.keys().cloned().collect(), runs)
+            }
+            _ => return Err(invalid("give exactly one of [grid] and [random]".into())),
+        };
+        if axes.is_empty() {
+            return Err(invalid("the sweep has no axes".into()));
+        }
+        let sweep = Sweep {
+            path: path.to_owned(),
+            base,
+            t_stop,
+            axes,
+            runs,
+        };
+        for run in 0..sweep.runs.len() {
+            sweep.parameters(run)?;
+        }
+        Ok(sweep)
+    }
+
+    /// "K = 500, gamma_mode = 1" for a run.
+    pub fn assignment(&self, run: usize) -> String {
+        self.axes
+            .iter()
+            .zip(&self.runs[run])
+            .map(|(axis, value)| format!("{axis} = {value}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// The validated parameters of one run.
+    pub fn parameters(&self, run: usize) -> Result<Parameters, SweepError> {
+        let mut parameters = self.base.parameters.clone();
+        let error = |source| SweepError::Run {
+            path: self.path.clone(),
+            run,
+            assignment: self.assignment(run),
+            source,
+        };
+        for (axis, &value) in self.axes.iter().zip(&self.runs[run]) {
+            parameters.set_by_name(axis, value).map_err(error)?;
+        }
+        parameters.validate().map_err(error)?;
+        Ok(parameters)
+    }
+
+    /// Simulates one run.
+    pub fn simulate(&self, run: usize) -> Result<RunResult, SweepError> {
+        let parameters = self.parameters(run)?;
+        let closed_loop =
+            ClosedLoop::new(&parameters, ContactLaw::Unilateral).map_err(|source| {
+                SweepError::Run {
+                    path: self.path.clone(),
+                    run,
+                    assignment: self.assignment(run),
+                    source,
+                }
+            })?;
+        let mut accumulator = MetricsAccumulator::new(&parameters.trajectory);
+        let mut data = closed_loop.initial_data();
+        accumulator.add(&data.sample);
+        for _ in 0..(self.t_stop / closed_loop.period()).round() as u64 {
+            closed_loop.step(&mut data);
+            accumulator.add(&data.sample);
+        }
+        let metrics = accumulator.finish();
+        Ok(RunResult {
+            run,
+            values: self.runs[run].clone(),
+            metrics,
+        })
+    }
+
+    /// Simulates every run on all cores (rayon); `progress` is called once per finished run.
+    /// The results come back in run order.
+    pub fn simulate_all(&self, progress: impl Fn() + Sync) -> Result<Vec<RunResult>, SweepError> {
+        (0..self.runs.len())
+            .into_par_iter()
+            .map(|run| {
+                let result = self.simulate(run);
+                progress();
+                result
+            })
+            .collect()
+    }
+}

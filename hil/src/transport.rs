@@ -370,7 +370,7 @@ pub fn open_udp(address: &str) -> Result<Link, TransportError> {
     socket
         .connect(remote)
         .map_err(|source| TransportError::io("connect", source))?;
-    udp_link(socket, false, format!("udp:{remote}"))
+    udp_link(socket, Side::Host, format!("udp:{remote}"))
 }
 
 /// The board side of UDP: bound at `address`, it answers the first host that sends to it.
@@ -379,32 +379,52 @@ pub fn bind_udp_board(address: &str) -> Result<(Link, SocketAddr), TransportErro
     let local = socket
         .local_addr()
         .map_err(|source| TransportError::io("local_addr", source))?;
-    Ok((udp_link(socket, true, format!("udp:{local}"))?, local))
+    Ok((
+        udp_link(socket, Side::Board, format!("udp:{local}"))?,
+        local,
+    ))
 }
 
-fn udp_link(
-    socket: UdpSocket,
-    connect_to_first_peer: bool,
-    description: String,
-) -> Result<Link, TransportError> {
+/// Which end of a UDP link a socket is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Side {
+    /// Connected to the board: a refused port (ICMP port unreachable) means the board is gone.
+    Host,
+    /// Connects to the first host that sends; a refused port only loses that datagram (the
+    /// host may have closed its socket before a late answer), as any UDP loss would.
+    Board,
+}
+
+fn udp_link(socket: UdpSocket, side: Side, description: String) -> Result<Link, TransportError> {
     let writer = socket
         .try_clone()
         .map_err(|source| TransportError::io("dup", source))?;
     Ok(Link {
         reader: Box::new(UdpReader {
             socket,
-            connect_to_first_peer,
+            side,
+            connected: side == Side::Host,
         }),
-        writer: Box::new(UdpWriter { socket: writer }),
+        writer: Box::new(UdpWriter {
+            socket: writer,
+            side,
+        }),
         description,
     })
+}
+
+/// Whether an error only means that the peer's port was closed.
+fn refused(error: &io::Error) -> bool {
+    error.kind() == io::ErrorKind::ConnectionRefused
 }
 
 /// One datagram carries one frame with its delimiter.
 struct UdpReader {
     socket: UdpSocket,
-    /// Board side: connect to the sender of the first datagram (so replies go there).
-    connect_to_first_peer: bool,
+    side: Side,
+    /// Whether the socket has its peer (the host's from the start, the board's after the first
+    /// datagram).
+    connected: bool,
 }
 
 impl LinkReader for UdpReader {
@@ -413,17 +433,18 @@ impl LinkReader for UdpReader {
         self.socket
             .set_read_timeout(Some(timeout))
             .map_err(|source| TransportError::io("set_read_timeout", source))?;
-        let received = if self.connect_to_first_peer {
+        let received = if self.connected {
+            self.socket.recv(buffer)
+        } else {
             self.socket.recv_from(buffer).and_then(|(count, peer)| {
                 self.socket.connect(peer)?;
-                self.connect_to_first_peer = false;
+                self.connected = true;
                 Ok(count)
             })
-        } else {
-            self.socket.recv(buffer)
         };
         match received {
             Ok(count) => Ok(count),
+            Err(error) if self.side == Side::Board && refused(&error) => Ok(0),
             Err(error)
                 if matches!(
                     error.kind(),
@@ -441,14 +462,16 @@ impl LinkReader for UdpReader {
 
 struct UdpWriter {
     socket: UdpSocket,
+    side: Side,
 }
 
 impl LinkWriter for UdpWriter {
     fn write_frame(&mut self, frame: &[u8]) -> Result<(), TransportError> {
-        self.socket
-            .send(frame)
-            .map(|_| ())
-            .map_err(|source| TransportError::io("send", source))
+        match self.socket.send(frame) {
+            Ok(_) => Ok(()),
+            Err(error) if self.side == Side::Board && refused(&error) => Ok(()),
+            Err(error) => Err(TransportError::io("send", error)),
+        }
     }
 }
 

@@ -1,0 +1,127 @@
+//! Shared by the integration tests: an in-process emulator on a pseudo terminal or on UDP at
+//! 127.0.0.1, and a driver configuration with generous timeouts for a loaded machine.
+
+#![allow(dead_code)] // Each test file uses its own part of this module.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{self, Receiver};
+use std::sync::Arc;
+use std::thread::JoinHandle;
+use std::time::Duration;
+
+use softfinger_hil::emulator::{self, EmulatorConfig, EmulatorEvent, EmulatorReport, Mode};
+use softfinger_hil::transport::{bind_udp_board, open_pseudo_terminal};
+use softfinger_hil::{BoardDriver, Calibration, Device, DriverConfig, HandDriver};
+
+/// The board period of the experiment.
+pub const PERIOD: Duration = Duration::from_millis(2);
+/// Longest wait for anything the emulator is expected to report.
+pub const EVENT_TIMEOUT: Duration = Duration::from_secs(20);
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LinkKind {
+    PseudoTerminal,
+    Udp,
+}
+
+/// An emulator running in a thread of the test.
+pub struct RunningEmulator {
+    pub device: Device,
+    pub events: Receiver<EmulatorEvent>,
+    stop: Arc<AtomicBool>,
+    thread: Option<JoinHandle<EmulatorReport>>,
+}
+
+impl RunningEmulator {
+    /// Starts the emulator in lockstep with `config` on a new link of `kind`.
+    pub fn start(config: EmulatorConfig, kind: LinkKind) -> RunningEmulator {
+        let (link, device) = match kind {
+            LinkKind::PseudoTerminal => {
+                let (link, path) = open_pseudo_terminal(Duration::from_secs(5)).unwrap();
+                (
+                    link,
+                    Device::parse(&format!("serial:{path}?baud=1000000")).unwrap(),
+                )
+            }
+            LinkKind::Udp => {
+                let (link, local) = bind_udp_board("127.0.0.1:0").unwrap();
+                (link, Device::parse(&format!("udp:{local}")).unwrap())
+            }
+        };
+        let (sender, events) = mpsc::channel();
+        let stop = Arc::new(AtomicBool::new(false));
+        let thread_stop = Arc::clone(&stop);
+        let thread = std::thread::spawn(move || {
+            emulator::run(&config, link, &thread_stop, &mut |event| {
+                let _ = sender.send(*event);
+            })
+            .unwrap()
+        });
+        RunningEmulator {
+            device,
+            events,
+            stop,
+            thread: Some(thread),
+        }
+    }
+
+    /// Waits for the first event that `wanted` accepts; panics after [`EVENT_TIMEOUT`].
+    pub fn wait_for(&self, wanted: impl Fn(&EmulatorEvent) -> bool) -> EmulatorEvent {
+        let deadline = std::time::Instant::now() + EVENT_TIMEOUT;
+        loop {
+            let left = deadline.saturating_duration_since(std::time::Instant::now());
+            match self.events.recv_timeout(left) {
+                Ok(event) if wanted(&event) => return event,
+                Ok(_) => {}
+                Err(error) => panic!("no such emulator event within {EVENT_TIMEOUT:?}: {error}"),
+            }
+        }
+    }
+
+    /// Stops the emulator (if it has not ended by itself) and returns its report.
+    pub fn finish(mut self) -> EmulatorReport {
+        self.stop.store(true, Ordering::Relaxed);
+        self.thread.take().unwrap().join().unwrap()
+    }
+}
+
+impl Drop for RunningEmulator {
+    fn drop(&mut self) {
+        self.stop.store(true, Ordering::Relaxed);
+        if let Some(thread) = self.thread.take() {
+            let _ = thread.join();
+        }
+    }
+}
+
+/// The experiment's emulator in lockstep.
+pub fn lockstep_config() -> EmulatorConfig {
+    EmulatorConfig::experiment(Mode::Lockstep).unwrap()
+}
+
+/// Driver timing for tests: seconds, not periods.
+pub fn test_driver_config() -> DriverConfig {
+    DriverConfig {
+        period: PERIOD,
+        reply_timeout: Duration::from_secs(2),
+        handshake_timeout: Duration::from_secs(10),
+        write_timeout: Duration::from_secs(5),
+        board_watchdog: Duration::from_secs(10),
+    }
+}
+
+pub fn connect(emulator: &RunningEmulator, config: DriverConfig) -> BoardDriver {
+    BoardDriver::connect(
+        &emulator.device,
+        Calibration::shipped().unwrap(),
+        config,
+        None,
+    )
+    .unwrap()
+}
+
+/// Joint torques (N m) that hold the experiment's grasp (+-4 N through D = 1.59e-4 m/rad).
+pub fn grasp_torques() -> [f64; 2] {
+    let grasp = 4.0 * 1.59e-4;
+    [grasp, -grasp]
+}

@@ -1,0 +1,234 @@
+//! Handshake validation against fake boards: a wrong protocol version, a wrong finger count, a
+//! malformed frame, a mismatched calibration or period and a silent board each fail with the
+//! documented message.
+
+mod common;
+
+use std::net::UdpSocket;
+use std::time::{Duration, Instant};
+
+use common::test_driver_config;
+use softfinger_hil::driver::HandshakeError;
+use softfinger_hil::protocol::{BoardInfo, Message, MAX_FRAME_LENGTH};
+use softfinger_hil::transport::{open_pseudo_terminal, FrameReceiver};
+use softfinger_hil::{BoardDriver, Calibration, Device, DriverConfig, DriverError, HandDriver};
+
+/// What the emulator reports for the shipped calibration.
+fn good_info() -> BoardInfo {
+    BoardInfo {
+        protocol_version: 1,
+        finger_count: 2,
+        counts_per_revolution: 4096,
+        tactile_force_scale: 0.001,
+        tactile_centroid_scale: 0.0001,
+        current_limit: 1.0,
+        period_us: 2000,
+        board_id: 1,
+    }
+}
+
+fn frame_of(info: BoardInfo) -> Vec<u8> {
+    let mut frame = [0u8; MAX_FRAME_LENGTH];
+    let length = Message::BoardInfo(info).encode_frame(&mut frame);
+    frame[..length].to_vec()
+}
+
+/// A fake board on UDP that answers the Hello with `answer` (nothing when empty).
+fn connect_to_udp_board(answer: Vec<u8>, config: DriverConfig) -> Result<BoardDriver, DriverError> {
+    let board = UdpSocket::bind("127.0.0.1:0").unwrap();
+    let address = board.local_addr().unwrap();
+    let fake = std::thread::spawn(move || {
+        board.set_read_timeout(Some(common::EVENT_TIMEOUT)).unwrap();
+        let mut buffer = [0u8; MAX_FRAME_LENGTH];
+        let (length, host) = board.recv_from(&mut buffer).unwrap();
+        let hello = Message::decode_frame(&buffer[..length - 1]).unwrap();
+        assert_eq!(hello.name(), "hello");
+        if !answer.is_empty() {
+            board.send_to(&answer, host).unwrap();
+        }
+    });
+    let result = BoardDriver::connect(
+        &Device::parse(&format!("udp:{address}")).unwrap(),
+        Calibration::shipped().unwrap(),
+        config,
+        None,
+    );
+    fake.join().unwrap();
+    result
+}
+
+fn handshake_problem(answer: Vec<u8>) -> (HandshakeError, String) {
+    match connect_to_udp_board(answer, test_driver_config()) {
+        Err(error @ DriverError::Handshake { .. }) => {
+            let message = error.to_string();
+            let DriverError::Handshake { problem, .. } = error else {
+                unreachable!()
+            };
+            (problem, message)
+        }
+        Err(other) => panic!("expected a handshake error, got {other}"),
+        Ok(_) => panic!("the handshake succeeded"),
+    }
+}
+
+#[test]
+fn a_good_board_info_is_accepted() {
+    let driver = connect_to_udp_board(frame_of(good_info()), test_driver_config()).unwrap();
+    assert_eq!(*driver.board(), good_info());
+}
+
+#[test]
+fn a_wrong_protocol_version_is_named() {
+    let (problem, message) = handshake_problem(frame_of(BoardInfo {
+        protocol_version: 2,
+        ..good_info()
+    }));
+    assert!(matches!(
+        problem,
+        HandshakeError::ProtocolVersion { board: 2, host: 1 }
+    ));
+    assert!(
+        message
+            .ends_with("failed: the board speaks protocol version 2, this host speaks version 1"),
+        "{message}"
+    );
+}
+
+#[test]
+fn a_wrong_finger_count_is_named() {
+    let (problem, message) = handshake_problem(frame_of(BoardInfo {
+        finger_count: 3,
+        ..good_info()
+    }));
+    assert!(matches!(
+        problem,
+        HandshakeError::FingerCount {
+            board: 3,
+            calibration: 2
+        }
+    ));
+    assert!(
+        message.ends_with("the board has 3 fingers, the calibration 2"),
+        "{message}"
+    );
+}
+
+#[test]
+fn a_malformed_frame_is_named() {
+    let mut corrupted = frame_of(good_info());
+    // A payload byte (the protocol version), not a COBS code byte: the CRC must catch it.
+    corrupted[2] ^= 0x40;
+    let (problem, message) = handshake_problem(corrupted);
+    assert!(matches!(problem, HandshakeError::Malformed(_)));
+    assert!(
+        message.contains("malformed frame from the board: CRC mismatch"),
+        "{message}"
+    );
+    let (problem, _) = handshake_problem(vec![0x02, 0x17, 0x00]);
+    assert!(matches!(problem, HandshakeError::Malformed(_)), "{problem}");
+}
+
+#[test]
+fn a_mismatched_calibration_or_period_is_named() {
+    let (_, message) = handshake_problem(frame_of(BoardInfo {
+        counts_per_revolution: 2000,
+        ..good_info()
+    }));
+    assert!(
+        message.ends_with("the board reports counts_per_revolution = 2000, the host expects 4096"),
+        "{message}"
+    );
+    let (_, message) = handshake_problem(frame_of(BoardInfo {
+        period_us: 1000,
+        ..good_info()
+    }));
+    assert!(
+        message.ends_with("the board reports period = 1000 us, the host expects 2000 us"),
+        "{message}"
+    );
+    let (_, message) = handshake_problem(frame_of(BoardInfo {
+        tactile_force_scale: 0.002,
+        ..good_info()
+    }));
+    assert!(message.contains("tactile_force_scale = 0.002"), "{message}");
+}
+
+#[test]
+fn a_required_board_id_is_checked() {
+    let board = UdpSocket::bind("127.0.0.1:0").unwrap();
+    let address = board.local_addr().unwrap();
+    let fake = std::thread::spawn(move || {
+        let mut buffer = [0u8; MAX_FRAME_LENGTH];
+        board.set_read_timeout(Some(common::EVENT_TIMEOUT)).unwrap();
+        let (_, host) = board.recv_from(&mut buffer).unwrap();
+        board.send_to(&frame_of(good_info()), host).unwrap();
+    });
+    let mut calibration = Calibration::shipped().unwrap();
+    calibration.override_value("board_id", 42.0).unwrap();
+    let error = BoardDriver::connect(
+        &Device::parse(&format!("udp:{address}")).unwrap(),
+        calibration,
+        test_driver_config(),
+        None,
+    )
+    .err()
+    .unwrap();
+    fake.join().unwrap();
+    assert!(
+        error
+            .to_string()
+            .ends_with("the board reports board_id = 1, the host expects 42"),
+        "{error}"
+    );
+}
+
+#[test]
+fn a_silent_board_times_out_with_advice() {
+    let mut config = test_driver_config();
+    config.handshake_timeout = Duration::from_millis(300);
+    let error = connect_to_udp_board(Vec::new(), config).err().unwrap();
+    assert!(
+        error.to_string().ends_with(
+            "failed: no board info within 300ms: is the board powered, and is this its device?"
+        ),
+        "{error}"
+    );
+}
+
+#[test]
+fn a_wrong_finger_count_over_a_serial_line_is_named() {
+    let (link, path) = open_pseudo_terminal(Duration::from_secs(5)).unwrap();
+    let fake = std::thread::spawn(move || {
+        let mut receiver = FrameReceiver::new(link.reader);
+        let mut writer = link.writer;
+        let hello = receiver
+            .receive(Instant::now() + common::EVENT_TIMEOUT)
+            .unwrap()
+            .unwrap()
+            .unwrap();
+        assert_eq!(hello.name(), "hello");
+        writer
+            .write_frame(&frame_of(BoardInfo {
+                finger_count: 1,
+                ..good_info()
+            }))
+            .unwrap();
+        // Keep the pseudo terminal open until the host has read the answer.
+        let _ = receiver.receive(Instant::now() + Duration::from_millis(500));
+    });
+    let error = BoardDriver::connect(
+        &Device::parse(&format!("serial:{path}")).unwrap(),
+        Calibration::shipped().unwrap(),
+        test_driver_config(),
+        None,
+    )
+    .err()
+    .unwrap();
+    fake.join().unwrap();
+    assert_eq!(
+        error.to_string(),
+        format!(
+            "handshake with serial:{path}?baud=1000000 failed: the board has 1 fingers, the calibration 2"
+        )
+    );
+}

@@ -142,8 +142,6 @@ pub enum EmulatorEvent {
     BoardWatchdogTripped { board_time_us: u64 },
     /// The emulator closed the link (fault injection).
     LinkClosed { board_time_us: u64 },
-    /// The host end went away.
-    HostGone,
 }
 
 impl std::fmt::Display for EmulatorEvent {
@@ -174,7 +172,6 @@ impl std::fmt::Display for EmulatorEvent {
             EmulatorEvent::LinkClosed { board_time_us } => {
                 write!(formatter, "event link_closed board_time_us={board_time_us}")
             }
-            EmulatorEvent::HostGone => formatter.write_str("event host_gone"),
         }
     }
 }
@@ -518,8 +515,9 @@ impl<'a> Board<'a> {
     }
 }
 
-/// Runs the emulated board on `link` until `stop` is set, the link closes (injected or by the
-/// host) or the link fails; `events` sees each event as it happens.
+/// Runs the emulated board on `link` until `stop` is set or the injected close; a link failure
+/// ends it with an error. `events` sees each event as it happens. Commands that arrive before
+/// the first Hello are ignored (no answer), as a board that has not opened a session would.
 pub fn run(
     config: &EmulatorConfig,
     link: Link,
@@ -558,14 +556,7 @@ pub fn run(
         if let Some(pending) = board.outgoing.front() {
             deadline = deadline.min(pending.due);
         }
-        let frame = match receiver.receive(deadline) {
-            Ok(frame) => frame,
-            Err(TransportError::Closed(_)) => {
-                board.event(EmulatorEvent::HostGone, events);
-                return Ok(board.report);
-            }
-            Err(error) => return Err(error.into()),
-        };
+        let frame = receiver.receive(deadline)?;
         let now = Instant::now();
         match frame {
             None => {}
@@ -583,14 +574,7 @@ pub fn run(
                 board.report.rejected_frames += 1
             }
         }
-        match board.flush(writer.as_mut(), Instant::now()) {
-            Ok(()) => {}
-            Err(TransportError::Closed(_)) => {
-                board.event(EmulatorEvent::HostGone, events);
-                return Ok(board.report);
-            }
-            Err(error) => return Err(error.into()),
-        }
+        board.flush(writer.as_mut(), Instant::now())?;
     }
     let board_time_us = board.board_time_us;
     if !stop.load(Ordering::Relaxed) {

@@ -109,9 +109,16 @@ impl std::fmt::Display for Fault {
     }
 }
 
+/// What the control thread tells the watchdog thread.
+#[derive(Clone, Copy)]
+struct WatchdogState {
+    last_kick: Instant,
+    /// The watchdog is being dropped: the thread ends.
+    stopping: bool,
+}
+
 struct WatchdogShared {
-    /// Last kick, and whether the watchdog is being dropped.
-    state: Mutex<(Instant, bool)>,
+    state: Mutex<WatchdogState>,
     wake: Condvar,
     tripped: AtomicBool,
     safe_stop_error: Mutex<Option<String>>,
@@ -129,7 +136,10 @@ impl Watchdog {
     /// Starts the watchdog thread, armed from now.
     pub fn start(sender: SafeStopSender, timeout: Duration) -> std::io::Result<Watchdog> {
         let shared = Arc::new(WatchdogShared {
-            state: Mutex::new((Instant::now(), false)),
+            state: Mutex::new(WatchdogState {
+                last_kick: Instant::now(),
+                stopping: false,
+            }),
             wake: Condvar::new(),
             tripped: AtomicBool::new(false),
             safe_stop_error: Mutex::new(None),
@@ -147,7 +157,7 @@ impl Watchdog {
 
     /// Re-arms the watchdog for another `timeout`; allocation-free.
     pub fn kick(&self) {
-        lock(&self.shared.state).0 = Instant::now();
+        lock(&self.shared.state).last_kick = Instant::now();
     }
 
     /// Whether the watchdog has tripped (and sent the safe stop).
@@ -175,12 +185,11 @@ fn lock<T>(mutex: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
 fn watch(shared: &WatchdogShared, sender: &SafeStopSender, timeout: Duration) {
     let mut state = lock(&shared.state);
     loop {
-        let (last_kick, stopping) = *state;
-        if stopping {
+        if state.stopping {
             return;
         }
         let now = Instant::now();
-        let deadline = last_kick + timeout;
+        let deadline = state.last_kick + timeout;
         if shared.tripped.load(Ordering::Acquire) {
             // Latched: sleep until dropped.
             state = shared
@@ -206,7 +215,7 @@ fn watch(shared: &WatchdogShared, sender: &SafeStopSender, timeout: Duration) {
 
 impl Drop for Watchdog {
     fn drop(&mut self) {
-        lock(&self.shared.state).1 = true;
+        lock(&self.shared.state).stopping = true;
         self.shared.wake.notify_all();
         if let Some(thread) = self.thread.take() {
             // The thread never panics; a join error has nothing left to stop.

@@ -68,6 +68,22 @@ pub enum FrameError {
     ReservedBits { field: &'static str, value: u8 },
 }
 
+impl FrameError {
+    /// One word for the problem, as written in telemetry notes.
+    pub fn code(&self) -> &'static str {
+        match self {
+            FrameError::TooLong => "too_long",
+            FrameError::Cobs => "cobs",
+            FrameError::TooShort { .. } => "too_short",
+            FrameError::Crc { .. } => "crc",
+            FrameError::UnknownType(_) => "unknown_type",
+            FrameError::Length { .. } => "length",
+            FrameError::FingerCount { .. } => "finger_count",
+            FrameError::ReservedBits { .. } => "reserved_bits",
+        }
+    }
+}
+
 /// Flag byte of a [`Command`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct CommandFlags(pub u8);

@@ -186,19 +186,3 @@ impl Drop for Telemetry {
         let _ = self.file.sync_all();
     }
 }
-
-impl FrameError {
-    /// One word for the problem, as written in telemetry notes.
-    pub fn code(&self) -> &'static str {
-        match self {
-            FrameError::TooLong => "too_long",
-            FrameError::Cobs => "cobs",
-            FrameError::TooShort { .. } => "too_short",
-            FrameError::Crc { .. } => "crc",
-            FrameError::UnknownType(_) => "unknown_type",
-            FrameError::Length { .. } => "length",
-            FrameError::FingerCount { .. } => "finger_count",
-            FrameError::ReservedBits { .. } => "reserved_bits",
-        }
-    }
-}

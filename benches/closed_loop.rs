@@ -6,6 +6,9 @@ use std::hint::black_box;
 
 use softfinger::{ClosedLoop, ContactLaw, GammaMode, Parameters};
 
+#[path = "../tests/support/reference.rs"]
+mod reference;
+
 const PERIODS: u64 = 800;
 
 fn parameters(mode: GammaMode) -> Parameters {
@@ -61,5 +64,34 @@ fn whole_case(criterion: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, control_period, whole_case);
+/// The plant alone over one 2 ms period: the exact zero-order-hold propagation against the
+/// baseline of one classical RK4 step of the same equations (which, for case B's smooth motion,
+/// already stays within 1e-10 m of the exact solution over the move, but locates no contact
+/// event and loses accuracy as K or T grows).
+fn plant_period(criterion: &mut Criterion) {
+    let mut group = criterion.benchmark_group("plant_period");
+    let parameters = parameters(GammaMode::None);
+    let closed_loop = ClosedLoop::new(&parameters, ContactLaw::Unilateral).unwrap();
+    let plant = closed_loop.plant();
+    let mut state = closed_loop.initial_data().plant;
+    group.bench_function("exact_zoh", |bencher| {
+        bencher.iter(|| {
+            plant.advance(&mut state, 0.002).unwrap();
+            black_box(state.time)
+        })
+    });
+    let baseline = reference::Reference::of(plant);
+    let start = closed_loop.initial_data().sample;
+    let mut y = [start.x_f[0], start.x_f[1], 0.0, 0.0, start.x_o, 0.0];
+    let input = [0.0, 0.0];
+    group.bench_function("rk4_one_step_baseline", |bencher| {
+        bencher.iter(|| {
+            baseline.rk4(&mut y, black_box(&input), 0.002);
+            black_box(y[4])
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, control_period, whole_case, plant_period);
 criterion_main!(benches);

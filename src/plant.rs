@@ -354,14 +354,27 @@ impl PlantModel {
         Ok(())
     }
 
-    /// z <- product of the propagators for `ticks` in contact set `set`.
-    fn apply(&self, set: u32, z: &mut DVector<f64>, scratch: &mut DVector<f64>, ticks: u128) {
+    /// out <- (product of the propagators for `ticks` > 0 in contact set `set`) z.
+    fn apply(
+        &self,
+        set: u32,
+        z: &DVector<f64>,
+        out: &mut DVector<f64>,
+        scratch: &mut DVector<f64>,
+        ticks: u128,
+    ) {
         let mut bits = ticks;
         let mut level = 0;
+        let mut first = true;
         while bits > 0 {
             if bits & 1 == 1 {
-                scratch.gemv(1.0, self.propagator(set, level), z, 0.0);
-                std::mem::swap(z, scratch);
+                if first {
+                    out.gemv(1.0, self.propagator(set, level), z, 0.0);
+                    first = false;
+                } else {
+                    scratch.gemv(1.0, self.propagator(set, level), out, 0.0);
+                    std::mem::swap(out, scratch);
+                }
             }
             bits >>= 1;
             level += 1;
@@ -380,8 +393,7 @@ impl PlantModel {
             ..
         } = state;
         for _ in 0..MAX_EVENTS_PER_PERIOD {
-            bisection.copy_from(z);
-            self.apply(*contact_set, bisection, scratch, ticks);
+            self.apply(*contact_set, z, bisection, scratch, ticks);
             if self.contact_set_of(bisection) == *contact_set {
                 std::mem::swap(z, bisection);
                 return;
@@ -408,7 +420,8 @@ impl PlantModel {
                 return;
             }
         }
-        self.apply(*contact_set, z, scratch, ticks);
+        self.apply(*contact_set, z, bisection, scratch, ticks);
+        std::mem::swap(z, bisection);
         *contact_set = self.contact_set_of(z);
     }
 

@@ -4,6 +4,10 @@
 use softfinger::plant::{ContactLaw, PlantModel, PlantState};
 use softfinger::{ClosedLoop, Parameters, Sample};
 
+#[path = "support/reference.rs"]
+mod reference;
+use reference::Reference;
+
 const PERIOD: f64 = 0.002;
 
 fn paper_with(stiffness: f64, damping: f64) -> Parameters {
@@ -124,78 +128,15 @@ fn contact_opening_is_located_exactly() {
     assert!((object_position - object_expected).abs() < 1e-12);
 }
 
-/// Eqs. (2), (3), (15), (16), (35), (38) written again, independently of the plant, with the
-/// unilateral law as max/min of the spring-damper force.
-struct Reference {
-    effective_mass: [f64; 2],
-    stiffness: f64,
-    damping: f64,
-    offset: [f64; 2],
-    object_mass: f64,
-}
-
-impl Reference {
-    /// Derivative of [x_1, x_2, v_1, v_2, x_o, v_o] with fingertip forces u (N).
-    fn derivative(&self, y: &[f64; 6], u: &[f64; 2]) -> [f64; 6] {
-        let mut force = [0.0; 2];
-        for i in 0..2 {
-            let d = y[i] - y[4] - self.offset[i];
-            let spring = self.stiffness * d + self.damping * (y[2 + i] - y[5]);
-            force[i] = if i == 0 {
-                if d > 0.0 {
-                    spring.max(0.0)
-                } else {
-                    0.0
-                }
-            } else if d < 0.0 {
-                spring.min(0.0)
-            } else {
-                0.0
-            };
-        }
-        [
-            y[2],
-            y[3],
-            (u[0] - force[0]) / self.effective_mass[0],
-            (u[1] - force[1]) / self.effective_mass[1],
-            y[5],
-            (force[0] + force[1]) / self.object_mass,
-        ]
-    }
-
-    fn rk4(&self, y: &mut [f64; 6], u: &[f64; 2], h: f64) {
-        let shifted = |y: &[f64; 6], k: &[f64; 6], scale: f64| {
-            let mut out = *y;
-            for j in 0..6 {
-                out[j] += scale * k[j];
-            }
-            out
-        };
-        let k1 = self.derivative(y, u);
-        let k2 = self.derivative(&shifted(y, &k1, h / 2.0), u);
-        let k3 = self.derivative(&shifted(y, &k2, h / 2.0), u);
-        let k4 = self.derivative(&shifted(y, &k3, h), u);
-        for j in 0..6 {
-            y[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-        }
-    }
-}
-
-/// Replays the closed loop's held torques through RK4 with 2^12 steps per period.
-fn compare_with_reference_integration(parameters: &Parameters) -> f64 {
+/// Replays the closed loop's held torques through RK4 with `substeps` steps per period and
+/// returns the largest position difference (m).
+fn compare_with_reference_integration(parameters: &Parameters, substeps: usize) -> f64 {
     let closed_loop = ClosedLoop::new(parameters, ContactLaw::Unilateral).unwrap();
     let samples: Vec<Sample> = closed_loop.run(1.6);
     let plant = closed_loop.plant();
-    let reference = Reference {
-        effective_mass: [plant.effective_mass(0), plant.effective_mass(1)],
-        stiffness: plant.contact_constants(0).0,
-        damping: plant.contact_constants(0).1,
-        offset: [plant.offset(0), plant.offset(1)],
-        object_mass: plant.object_mass(),
-    };
+    let reference = Reference::of(plant);
     let first = &samples[0];
     let mut y = [first.x_f[0], first.x_f[1], 0.0, 0.0, first.x_o, 0.0];
-    let substeps = 4096;
     let mut worst: f64 = 0.0;
     for pair in samples.windows(2) {
         let u = [
@@ -216,7 +157,7 @@ fn compare_with_reference_integration(parameters: &Parameters) -> f64 {
 #[test]
 fn plant_matches_an_independent_rk4_integration() {
     for parameters in [paper_with(500.0, 0.0), paper_with(425.0, 10.0)] {
-        let worst = compare_with_reference_integration(&parameters);
+        let worst = compare_with_reference_integration(&parameters, 4096);
         assert!(worst <= 1e-10, "largest position difference {worst} m");
     }
 }

@@ -5,6 +5,7 @@
 //! follows on its own line (`event safe_stop_received sequence=12 board_time_us=24000`), and a
 //! `summary` line ends the run.
 
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::atomic::AtomicBool;
@@ -147,11 +148,16 @@ fn serve(arguments: &Arguments) -> Result<(), String> {
             stop.store(true, std::sync::atomic::Ordering::Relaxed);
         });
     }
-    let report = emulator::run(&config, link, &stop, &mut |event| println!("{event}"))
-        .map_err(|error| error.to_string())?;
-    println!(
+    // A reader of stdout that went away must not stop the board: event lines are best effort.
+    let report = emulator::run(&config, link, &stop, &mut |event| {
+        let _ = writeln!(std::io::stdout(), "{event}");
+    })
+    .map_err(|error| error.to_string())?;
+    let _ = writeln!(
+        std::io::stdout(),
         "summary commands={} rejected_frames={}",
-        report.commands, report.rejected_frames
+        report.commands,
+        report.rejected_frames
     );
     Ok(())
 }

@@ -46,7 +46,7 @@ fn parameter_line(parameters: &Parameters) -> String {
     let list = |values: Vec<f64>| {
         values
             .iter()
-            .map(|v| significant(*v, DIGITS))
+            .map(|v| brief(*v))
             .collect::<Vec<_>>()
             .join(", ")
     };
@@ -54,21 +54,18 @@ fn parameter_line(parameters: &Parameters) -> String {
     let controller = &parameters.controller;
     format!(
         "m_o = {} kg; K = {} N/m; B = {} N s/m; Kp = {} 1/s^2; Kv = {} 1/s; T_c = {} s",
-        significant(parameters.object.mass, DIGITS),
+        brief(parameters.object.mass),
         list(tips.iter().map(|t| t.normal_stiffness()).collect()),
         list(tips.iter().map(|t| t.normal_damping()).collect()),
-        significant(controller.position_gain, DIGITS),
-        significant(controller.velocity_gain, DIGITS),
-        significant(controller.period, DIGITS),
+        brief(controller.position_gain),
+        brief(controller.velocity_gain),
+        brief(controller.period),
     )
 }
 
 fn continuous_report(analysis: &ContinuousAnalysis) -> String {
     if analysis.coefficients.is_empty() {
-        return format!(
-            "  continuous loop: no characteristic polynomial ({})\n",
-            analysis.note
-        );
+        return format!("  continuous loop: {}\n", analysis.note);
     }
     let mut text = format!(
         "  continuous loop ({}):\n    {} = 0\n",
@@ -76,7 +73,7 @@ fn continuous_report(analysis: &ContinuousAnalysis) -> String {
         polynomial(&analysis.coefficients)
     );
     let roots: Vec<String> = conjugate_pairs(&analysis.roots)
-        .map(|root| complex(root, root.im != 0.0))
+        .map(|root| complex(root, root.im != 0.0, brief))
         .collect();
     let rightmost = analysis
         .roots
@@ -91,7 +88,7 @@ fn continuous_report(analysis: &ContinuousAnalysis) -> String {
     text += &format!(
         "    roots (1/s): {}\n    largest real part {} 1/s: {verdict}\n",
         roots.join(", "),
-        significant(rightmost, DIGITS)
+        brief(rightmost)
     );
     text
 }
@@ -106,9 +103,9 @@ fn sampled_report(analysis: &SampledAnalysis, period: f64) -> String {
         let paired = pole.im != 0.0;
         shown += if paired { 2 } else { 1 };
         table.push([
-            complex(pole, paired),
-            format!("{:.7}", pole.norm()),
-            complex(pole.ln() / period, paired),
+            complex(pole, paired, near_one),
+            near_one(pole.norm()),
+            complex(pole.ln() / period, paired, brief),
         ]);
     }
     let trend = if analysis.spectral_radius > 1.0 {
@@ -117,12 +114,12 @@ fn sampled_report(analysis: &SampledAnalysis, period: f64) -> String {
         "decays"
     };
     format!(
-        "  sampled-data loop at T_c = {} s: {shown} largest-modulus of {} poles\n{}    spectral radius {:.7}, growth rate {} 1/s: the sampled loop {trend}\n",
-        significant(period, DIGITS),
+        "  sampled-data loop at T_c = {} s: the {shown} largest-modulus of {} poles\n{}    spectral radius {}, growth rate {} 1/s: the sampled loop {trend}\n",
+        brief(period),
         analysis.poles.len(),
         table.to_text("    "),
-        analysis.spectral_radius,
-        significant(analysis.growth_rate, DIGITS),
+        near_one(analysis.spectral_radius),
+        brief(analysis.growth_rate),
     )
 }
 
@@ -132,17 +129,28 @@ fn conjugate_pairs(values: &[Complex<f64>]) -> impl Iterator<Item = Complex<f64>
     values.iter().copied().filter(|value| value.im >= 0.0)
 }
 
-/// `re ± im i` for a conjugate pair, otherwise `re + im i` (or just `re` when real).
-fn complex(value: Complex<f64>, pair: bool) -> String {
-    let real = significant(value.re, DIGITS);
+/// `re ± im i` for a conjugate pair, otherwise `re + im i` (or just `re` when real), each part
+/// written by `number`.
+fn complex(value: Complex<f64>, pair: bool, number: fn(f64) -> String) -> String {
+    let real = number(value.re);
     if value.im == 0.0 {
         real
     } else if pair {
-        format!("{real} ± {}i", significant(value.im.abs(), DIGITS))
+        format!("{real} ± {}i", number(value.im.abs()))
     } else {
         let sign = if value.im < 0.0 { '-' } else { '+' };
-        format!("{real} {sign} {}i", significant(value.im.abs(), DIGITS))
+        format!("{real} {sign} {}i", number(value.im.abs()))
     }
+}
+
+/// [`DIGITS`] significant digits.
+fn brief(value: f64) -> String {
+    significant(value, DIGITS)
+}
+
+/// Seven decimals: enough to tell apart poles that crowd around z = 1.
+fn near_one(value: f64) -> String {
+    format!("{value:.7}")
 }
 
 /// A polynomial in s from its coefficients, highest power first; zero terms are left out.
@@ -163,9 +171,9 @@ fn polynomial(coefficients: &[f64]) -> String {
         let factor = if magnitude == 1.0 && power > 0 {
             String::new()
         } else if power > 0 {
-            format!("{} ", significant(magnitude, DIGITS))
+            format!("{} ", brief(magnitude))
         } else {
-            significant(magnitude, DIGITS)
+            brief(magnitude)
         };
         let sign = if coefficient < 0.0 { "-" } else { "+" };
         if text.is_empty() {

@@ -260,16 +260,30 @@ pub fn draw(figure: &Figure, path: &Path) -> CliResult<()> {
     let failure = |cause: &dyn std::fmt::Display| CliError::file("write", path, cause);
     let root = BitMapBackend::new(path, size).into_drawing_area();
     root.fill(&WHITE).map_err(|e| failure(&e))?;
+    let title_font = title_font(&root, &figure.title).map_err(|e| failure(&e))?;
     let body = root
-        .titled(
-            &figure.title,
-            (FONT, FIGURE_TITLE_SIZE).into_font().style(FontStyle::Bold),
-        )
+        .titled(&figure.title, title_font)
         .map_err(|e| failure(&e))?;
     for (panel, area) in figure.panels.iter().zip(body.split_evenly((rows, columns))) {
         draw_panel(panel, &area).map_err(|e| failure(&e))?;
     }
     root.present().map_err(|e| failure(&e))
+}
+
+/// The title font at [`FIGURE_TITLE_SIZE`], or smaller if the title would not fit the width.
+fn title_font<'a, Backend: DrawingBackend>(
+    root: &DrawingArea<Backend, Shift>,
+    title: &str,
+) -> Result<TextStyle<'a>, DrawingAreaErrorKind<Backend::ErrorType>> {
+    let width = root.dim_in_pixel().0.saturating_sub(2 * PANEL_MARGIN);
+    let mut size = FIGURE_TITLE_SIZE;
+    loop {
+        let font = TextStyle::from((FONT, size).into_font().style(FontStyle::Bold));
+        if size <= TICK_LABEL_SIZE || root.estimate_text_size(title, &font)?.0 <= width {
+            return Ok(font);
+        }
+        size -= 1;
+    }
 }
 
 /// The line chart: axes fitted to the data, mesh, every series, legend in a corner clear of

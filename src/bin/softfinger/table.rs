@@ -72,8 +72,8 @@ impl Table {
     }
 }
 
-/// `value` with `digits` significant digits: plain decimals between 1e-3 and 1e6, otherwise
-/// scientific notation (`1.234e-5`).
+/// `value` with at most `digits` significant digits: plain decimals without trailing zeros
+/// between 1e-3 and 1e6, otherwise scientific notation (`1.234e-5`).
 pub fn significant(value: f64, digits: usize) -> String {
     let digits = digits.max(1);
     if value == 0.0 || !value.is_finite() {
@@ -82,7 +82,12 @@ pub fn significant(value: f64, digits: usize) -> String {
     let exponent = value.abs().log10().floor() as i32;
     if (-3..6).contains(&exponent) {
         let decimals = (digits as i32 - 1 - exponent).max(0) as usize;
-        format!("{value:.decimals$}")
+        let text = format!("{value:.decimals$}");
+        if text.contains('.') {
+            text.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            text
+        }
     } else {
         format!("{value:.*e}", digits - 1)
     }

@@ -285,7 +285,16 @@ impl<D: HandDriver> FailSafeHand<D> {
         }
         if let Some(watchdog) = &self.watchdog {
             if watchdog.tripped() {
-                let message = format!("no exchange within {:?}", watchdog.timeout());
+                let message = match watchdog.safe_stop_error() {
+                    None => format!(
+                        "no exchange within {:?}: the watchdog sent the safe stop",
+                        watchdog.timeout()
+                    ),
+                    Some(error) => format!(
+                        "no exchange within {:?}: the watchdog could not send the safe stop: {error}",
+                        watchdog.timeout()
+                    ),
+                };
                 return Err(self.fail(FaultCause::WatchdogTripped, message));
             }
             watchdog.kick();

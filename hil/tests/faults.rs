@@ -228,6 +228,11 @@ fn the_watchdog_sends_the_safe_stop_when_no_step_comes() {
     let fault = hand.step(&grasp_torques()).unwrap_err();
     assert_eq!(fault.cause, FaultCause::WatchdogTripped);
     assert_eq!(fault.cause.code(), 7);
+    assert_eq!(
+        fault.to_string(),
+        "hil fault 7 (WatchdogTripped): no exchange within 2s: the watchdog sent the safe stop; \
+         safe stop sent"
+    );
 }
 
 #[test]

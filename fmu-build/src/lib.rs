@@ -38,10 +38,16 @@ impl fmt::Display for BuildError {
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
         match self {
             BuildError::CargoNotFound(cargo, error) => {
-                write!(f, "cannot run {cargo:?} ({error}); is cargo installed and on PATH?")
+                write!(
+                    f,
+                    "cannot run {cargo:?} ({error}); is cargo installed and on PATH?"
+                )
             }
             BuildError::CargoFailed(status) => {
-                write!(f, "cargo build --release -p softfinger-fmu failed ({status})")
+                write!(
+                    f,
+                    "cargo build --release -p softfinger-fmu failed ({status})"
+                )
             }
             BuildError::LibraryMissing(path) => write!(
                 f,
@@ -91,7 +97,13 @@ pub fn output_directory() -> PathBuf {
 pub fn build_library() -> Result<PathBuf, BuildError> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
     let status = Command::new(&cargo)
-        .args(["build", "--release", "-p", "softfinger-fmu", "--manifest-path"])
+        .args([
+            "build",
+            "--release",
+            "-p",
+            "softfinger-fmu",
+            "--manifest-path",
+        ])
         .arg(workspace_root().join("Cargo.toml"))
         .env("CARGO_TARGET_DIR", target_directory())
         .status()
@@ -232,7 +244,12 @@ pub fn system_connections() -> Vec<(&'static str, String, &'static str, String)>
         connections.push(("trajectory", name.to_owned(), "controller", name.to_owned()));
     }
     for i in 1..=FINGERS {
-        connections.push(("controller", format!("tau[{i}]"), "hand", format!("tau[{i}]")));
+        connections.push((
+            "controller",
+            format!("tau[{i}]"),
+            "hand",
+            format!("tau[{i}]"),
+        ));
     }
     let mut measured = vec!["x_o".to_owned(), "v_o".to_owned()];
     for name in ["phi_dot", "f_c", "contact"] {
@@ -259,16 +276,26 @@ pub fn system_structure() -> Result<String, BuildError> {
         components.push((element, unit.declaration()));
     }
     let connections = system_connections();
-    let in_memory = |error: std::io::Error| BuildError::Io(PathBuf::from("SystemStructure.ssd"), error);
+    let in_memory =
+        |error: std::io::Error| BuildError::Io(PathBuf::from("SystemStructure.ssd"), error);
     writer
         .write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
         .map_err(in_memory)?;
     writer
         .create_element("ssd:SystemStructureDescription")
         .with_attributes([
-            ("xmlns:ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"),
-            ("xmlns:ssd", "http://ssp-standard.org/SSP1/SystemStructureDescription"),
-            ("xmlns:ssv", "http://ssp-standard.org/SSP1/SystemStructureParameterValues"),
+            (
+                "xmlns:ssc",
+                "http://ssp-standard.org/SSP1/SystemStructureCommon",
+            ),
+            (
+                "xmlns:ssd",
+                "http://ssp-standard.org/SSP1/SystemStructureDescription",
+            ),
+            (
+                "xmlns:ssv",
+                "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+            ),
             ("version", "1.0"),
             ("name", "SoftFingerSystem"),
         ])
@@ -338,64 +365,79 @@ fn write_component(
 ) -> std::io::Result<()> {
     use softfinger_fmu::declaration::Causality;
     let connected = |name: &str| {
-        connections.iter().any(|(start, start_connector, end, end_connector)| {
-            (*start == element && start_connector == name)
-                || (*end == element && end_connector == name)
-        })
+        connections
+            .iter()
+            .any(|(start, start_connector, end, end_connector)| {
+                (*start == element && start_connector == name)
+                    || (*end == element && end_connector == name)
+            })
     };
-    w.create_element("ssd:Connectors").write_inner_content(|w| {
-        for variable in &declaration.variables {
-            if variable.causality == Causality::Parameter || !connected(&variable.name) {
-                continue;
-            }
-            w.create_element("ssd:Connector")
-                .with_attributes([
-                    ("name", variable.name.as_str()),
-                    ("kind", variable.causality.name()),
-                ])
-                .write_inner_content(|w| {
-                    w.create_element(typed("ssc", variable.kind)).write_empty()?;
-                    Ok(())
-                })?;
-        }
-        Ok(())
-    })?;
-    w.create_element("ssd:ParameterBindings").write_inner_content(|w| {
-        w.create_element("ssd:ParameterBinding").write_inner_content(|w| {
-            w.create_element("ssd:ParameterValues").write_inner_content(|w| {
-                w.create_element("ssv:ParameterSet")
-                    .with_attributes([("version", "1.0"), ("name", "caseA")])
+    w.create_element("ssd:Connectors")
+        .write_inner_content(|w| {
+            for variable in &declaration.variables {
+                if variable.causality == Causality::Parameter || !connected(&variable.name) {
+                    continue;
+                }
+                w.create_element("ssd:Connector")
+                    .with_attributes([
+                        ("name", variable.name.as_str()),
+                        ("kind", variable.causality.name()),
+                    ])
                     .write_inner_content(|w| {
-                        w.create_element("ssv:Parameters").write_inner_content(|w| {
-                            for variable in &declaration.variables {
-                                if variable.causality != Causality::Parameter {
-                                    continue;
-                                }
-                                let value = variable.start.unwrap_or_default();
-                                let text = match variable.kind {
-                                    Kind::Integer => (value as i32).to_string(),
-                                    Kind::Boolean => (value != 0.0).to_string(),
-                                    Kind::Real => value.to_string(),
-                                };
-                                w.create_element("ssv:Parameter")
-                                    .with_attribute(("name", variable.name.as_str()))
-                                    .write_inner_content(|w| {
-                                        w.create_element(typed("ssv", variable.kind))
-                                            .with_attribute(("value", text.as_str()))
-                                            .write_empty()?;
-                                        Ok(())
-                                    })?;
-                            }
-                            Ok(())
-                        })?;
+                        w.create_element(typed("ssc", variable.kind))
+                            .write_empty()?;
                         Ok(())
                     })?;
-                Ok(())
-            })?;
+            }
             Ok(())
         })?;
-        Ok(())
-    })?;
+    w.create_element("ssd:ParameterBindings")
+        .write_inner_content(|w| {
+            w.create_element("ssd:ParameterBinding")
+                .write_inner_content(|w| {
+                    w.create_element("ssd:ParameterValues")
+                        .write_inner_content(|w| {
+                            w.create_element("ssv:ParameterSet")
+                                .with_attributes([("version", "1.0"), ("name", "caseA")])
+                                .write_inner_content(|w| {
+                                    w.create_element("ssv:Parameters").write_inner_content(
+                                        |w| {
+                                            for variable in &declaration.variables {
+                                                if variable.causality != Causality::Parameter {
+                                                    continue;
+                                                }
+                                                let value = variable.start.unwrap_or_default();
+                                                let text = match variable.kind {
+                                                    Kind::Integer => (value as i32).to_string(),
+                                                    Kind::Boolean => (value != 0.0).to_string(),
+                                                    Kind::Real => value.to_string(),
+                                                };
+                                                w.create_element("ssv:Parameter")
+                                                    .with_attribute((
+                                                        "name",
+                                                        variable.name.as_str(),
+                                                    ))
+                                                    .write_inner_content(|w| {
+                                                        w.create_element(typed(
+                                                            "ssv",
+                                                            variable.kind,
+                                                        ))
+                                                        .with_attribute(("value", text.as_str()))
+                                                        .write_empty()?;
+                                                        Ok(())
+                                                    })?;
+                                            }
+                                            Ok(())
+                                        },
+                                    )?;
+                                    Ok(())
+                                })?;
+                            Ok(())
+                        })?;
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
     Ok(())
 }
 
@@ -404,11 +446,21 @@ pub fn write_ssp(output: &Path) -> Result<PathBuf, BuildError> {
     let path = output.join("SoftFingerSystem.ssp");
     let structure = system_structure()?;
     let mut archive = create(&path)?;
-    add(&mut archive, &path, "SystemStructure.ssd", structure.as_bytes())?;
+    add(
+        &mut archive,
+        &path,
+        "SystemStructure.ssd",
+        structure.as_bytes(),
+    )?;
     for (_, identifier) in SYSTEM_COMPONENTS {
         let fmu = output.join(format!("{identifier}.fmu"));
         let contents = std::fs::read(&fmu).map_err(|error| BuildError::Io(fmu.clone(), error))?;
-        add(&mut archive, &path, &format!("resources/{identifier}.fmu"), &contents)?;
+        add(
+            &mut archive,
+            &path,
+            &format!("resources/{identifier}.fmu"),
+            &contents,
+        )?;
     }
     finish(archive, &path)?;
     Ok(path)
@@ -417,8 +469,8 @@ pub fn write_ssp(output: &Path) -> Result<PathBuf, BuildError> {
 /// Builds the library and writes every FMU and the SSP into [`output_directory`].
 pub fn build_all() -> Result<Vec<PathBuf>, BuildError> {
     let library_path = build_library()?;
-    let library =
-        std::fs::read(&library_path).map_err(|error| BuildError::Io(library_path.clone(), error))?;
+    let library = std::fs::read(&library_path)
+        .map_err(|error| BuildError::Io(library_path.clone(), error))?;
     let output = output_directory();
     std::fs::create_dir_all(&output).map_err(|error| BuildError::Io(output.clone(), error))?;
     let mut written = Vec::new();

@@ -6,7 +6,10 @@ use std::process::ExitCode;
 
 fn main() -> ExitCode {
     if std::env::args().len() > 1 {
-        eprintln!("fmu-build takes no arguments; it writes into {}", fmu_build::output_directory().display());
+        eprintln!(
+            "fmu-build takes no arguments; it writes into {}",
+            fmu_build::output_directory().display()
+        );
         return ExitCode::FAILURE;
     }
     match fmu_build::build_all() {

@@ -5,24 +5,24 @@
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 
+// The enumerations are C enums without negative values: `unsigned int` with gcc and clang.
+
 /// `fmi2Status`.
-pub type fmi2Status = c_int;
+pub type fmi2Status = c_uint;
 /// `fmi2OK`.
 pub const FMI2_OK: fmi2Status = 0;
-/// `fmi2Warning`.
-pub const FMI2_WARNING: fmi2Status = 1;
 /// `fmi2Error`.
 pub const FMI2_ERROR: fmi2Status = 3;
 /// `fmi2Fatal`.
 pub const FMI2_FATAL: fmi2Status = 4;
 
 /// `fmi2Type`: `fmi2ModelExchange` = 0, `fmi2CoSimulation` = 1.
-pub type fmi2Type = c_int;
+pub type fmi2Type = c_uint;
 /// `fmi2CoSimulation`.
 pub const FMI2_CO_SIMULATION: fmi2Type = 1;
 
 /// `fmi2StatusKind`.
-pub type fmi2StatusKind = c_int;
+pub type fmi2StatusKind = c_uint;
 /// `fmi2LastSuccessfulTime`.
 pub const FMI2_LAST_SUCCESSFUL_TIME: fmi2StatusKind = 2;
 /// `fmi2Terminated`.

@@ -9,14 +9,15 @@
 //! StepInProgress, StepFailed and StepCanceled are never entered: steps are synchronous and
 //! never discarded.
 
-use std::ffi::{c_int, CString};
+use std::ffi::CString;
 use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
 use crate::declaration::{Causality, Declaration, Kind, Variable};
 use crate::ffi::{
-    fmi2CallbackFunctions, fmi2Status, FMI2_CO_SIMULATION, FMI2_ERROR, FMI2_FATAL, FMI2_OK,
+    fmi2CallbackFunctions, fmi2Status, fmi2Type, FMI2_CO_SIMULATION, FMI2_ERROR, FMI2_FATAL,
+    FMI2_OK,
 };
 use crate::registry::{unit_by_guid, units, RegisteredUnit, UnitState};
 
@@ -247,7 +248,7 @@ pub struct InstantiateArguments<'a> {
     /// instanceName.
     pub instance_name: Option<&'a str>,
     /// fmuType (1 is Co-Simulation).
-    pub fmu_type: c_int,
+    pub fmu_type: fmi2Type,
     /// fmuGUID.
     pub guid: Option<&'a str>,
     /// fmuResourceLocation (a URI), may be absent.

@@ -25,7 +25,13 @@ pub struct UnitDefinition {
     pub radian: i32,
 }
 
-const fn unit(name: &'static str, kilogram: i32, metre: i32, second: i32, radian: i32) -> UnitDefinition {
+const fn unit(
+    name: &'static str,
+    kilogram: i32,
+    metre: i32,
+    second: i32,
+    radian: i32,
+) -> UnitDefinition {
     UnitDefinition {
         name,
         kilogram,
@@ -161,93 +167,95 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
                     ("stepSize", number(step).as_str()),
                 ])
                 .write_empty()?;
-            w.create_element("ModelVariables").write_inner_content(|w| {
-                for (index, variable) in declaration.variables.iter().enumerate() {
-                    w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
-                        " index {} ",
-                        index + 1
-                    ))))?;
-                    let value_reference = index.to_string();
-                    let mut attributes = vec![
-                        ("name", variable.name.clone()),
-                        ("valueReference", value_reference),
-                        ("description", variable.description.clone()),
-                        ("causality", variable.causality.name().to_owned()),
-                        ("variability", variable.variability().to_owned()),
-                    ];
-                    if let Some(initial) = variable.initial() {
-                        attributes.push(("initial", initial.to_owned()));
+            w.create_element("ModelVariables")
+                .write_inner_content(|w| {
+                    for (index, variable) in declaration.variables.iter().enumerate() {
+                        w.write_event(Event::Comment(quick_xml::events::BytesText::new(
+                            &format!(" index {} ", index + 1),
+                        )))?;
+                        let value_reference = index.to_string();
+                        let mut attributes = vec![
+                            ("name", variable.name.clone()),
+                            ("valueReference", value_reference),
+                            ("description", variable.description.clone()),
+                            ("causality", variable.causality.name().to_owned()),
+                            ("variability", variable.variability().to_owned()),
+                        ];
+                        if let Some(initial) = variable.initial() {
+                            attributes.push(("initial", initial.to_owned()));
+                        }
+                        w.create_element("ScalarVariable")
+                            .with_attributes(attributes.iter().map(|(k, v)| (*k, v.as_str())))
+                            .write_inner_content(|w| {
+                                let mut type_attributes: Vec<(&str, String)> = Vec::new();
+                                if let Some(unit) = variable.unit {
+                                    type_attributes.push(("unit", unit.to_owned()));
+                                }
+                                if let Some(start) = variable.start {
+                                    let text = match variable.kind {
+                                        Kind::Boolean => (start != 0.0).to_string(),
+                                        Kind::Integer => (start as i32).to_string(),
+                                        Kind::Real => number(start),
+                                    };
+                                    type_attributes.push(("start", text));
+                                }
+                                if let Some(min) = variable.min {
+                                    type_attributes.push(("min", number(min)));
+                                }
+                                if let Some(max) = variable.max {
+                                    type_attributes.push(("max", number(max)));
+                                }
+                                w.create_element(variable.kind.name())
+                                    .with_attributes(
+                                        type_attributes.iter().map(|(k, v)| (*k, v.as_str())),
+                                    )
+                                    .write_empty()?;
+                                Ok(())
+                            })?;
                     }
-                    w.create_element("ScalarVariable")
-                        .with_attributes(attributes.iter().map(|(k, v)| (*k, v.as_str())))
-                        .write_inner_content(|w| {
-                            let mut type_attributes: Vec<(&str, String)> = Vec::new();
-                            if let Some(unit) = variable.unit {
-                                type_attributes.push(("unit", unit.to_owned()));
-                            }
-                            if let Some(start) = variable.start {
-                                let text = match variable.kind {
-                                    Kind::Boolean => (start != 0.0).to_string(),
-                                    Kind::Integer => (start as i32).to_string(),
-                                    Kind::Real => number(start),
-                                };
-                                type_attributes.push(("start", text));
-                            }
-                            if let Some(min) = variable.min {
-                                type_attributes.push(("min", number(min)));
-                            }
-                            if let Some(max) = variable.max {
-                                type_attributes.push(("max", number(max)));
-                            }
-                            w.create_element(variable.kind.name())
-                                .with_attributes(
-                                    type_attributes.iter().map(|(k, v)| (*k, v.as_str())),
-                                )
+                    Ok(())
+                })?;
+            w.create_element("ModelStructure")
+                .write_inner_content(|w| {
+                    let outputs: Vec<usize> = declaration
+                        .variables
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, v)| v.causality == Causality::Output)
+                        .map(|(index, _)| index)
+                        .collect();
+                    let parameters: Vec<u32> =
+                        declaration.parameters().map(|index| index as u32).collect();
+                    w.create_element("Outputs").write_inner_content(|w| {
+                        for &index in &outputs {
+                            let dependencies = indices(&declaration.variables[index].depends_on);
+                            w.create_element("Unknown")
+                                .with_attributes([
+                                    ("index", (index + 1).to_string().as_str()),
+                                    ("dependencies", dependencies.as_str()),
+                                ])
                                 .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
+                    w.create_element("InitialUnknowns")
+                        .write_inner_content(|w| {
+                            for &index in &outputs {
+                                let mut knowns = parameters.clone();
+                                knowns.extend_from_slice(&declaration.variables[index].depends_on);
+                                knowns.sort_unstable();
+                                let dependencies = indices(&knowns);
+                                w.create_element("Unknown")
+                                    .with_attributes([
+                                        ("index", (index + 1).to_string().as_str()),
+                                        ("dependencies", dependencies.as_str()),
+                                    ])
+                                    .write_empty()?;
+                            }
                             Ok(())
                         })?;
-                }
-                Ok(())
-            })?;
-            w.create_element("ModelStructure").write_inner_content(|w| {
-                let outputs: Vec<usize> = declaration
-                    .variables
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, v)| v.causality == Causality::Output)
-                    .map(|(index, _)| index)
-                    .collect();
-                let parameters: Vec<u32> =
-                    declaration.parameters().map(|index| index as u32).collect();
-                w.create_element("Outputs").write_inner_content(|w| {
-                    for &index in &outputs {
-                        let dependencies = indices(&declaration.variables[index].depends_on);
-                        w.create_element("Unknown")
-                            .with_attributes([
-                                ("index", (index + 1).to_string().as_str()),
-                                ("dependencies", dependencies.as_str()),
-                            ])
-                            .write_empty()?;
-                    }
                     Ok(())
                 })?;
-                w.create_element("InitialUnknowns").write_inner_content(|w| {
-                    for &index in &outputs {
-                        let mut knowns = parameters.clone();
-                        knowns.extend_from_slice(&declaration.variables[index].depends_on);
-                        knowns.sort_unstable();
-                        let dependencies = indices(&knowns);
-                        w.create_element("Unknown")
-                            .with_attributes([
-                                ("index", (index + 1).to_string().as_str()),
-                                ("dependencies", dependencies.as_str()),
-                            ])
-                            .write_empty()?;
-                    }
-                    Ok(())
-                })?;
-                Ok(())
-            })?;
             Ok(())
         })?;
     Ok(())

@@ -39,7 +39,10 @@ fn committed_model_descriptions_are_current() {
 
 #[test]
 fn every_unit_has_its_own_guid_and_documented_variables() {
-    let mut guids: Vec<&str> = units().iter().map(|u| u.declaration().guid.as_str()).collect();
+    let mut guids: Vec<&str> = units()
+        .iter()
+        .map(|u| u.declaration().guid.as_str())
+        .collect();
     guids.sort_unstable();
     guids.dedup();
     assert_eq!(guids.len(), units().len());
@@ -61,7 +64,12 @@ fn controller_torque_depends_on_every_input_and_hand_outputs_on_none() {
             .declaration(),
     );
     // tau[1] is an output with a non-empty dependency list; e_o depends on x_d and x_o only.
-    assert!(controller.contains("<Unknown index=\"27\" dependencies=\"15 16 17 18 19 20 21 22 23 24 25\"/>") || controller.contains("dependencies=\"1"), "{controller}");
+    assert!(
+        controller
+            .contains("<Unknown index=\"27\" dependencies=\"15 16 17 18 19 20 21 22 23 24 25\"/>")
+            || controller.contains("dependencies=\"1"),
+        "{controller}"
+    );
     let hand = generate(
         softfinger_fmu::registry::unit_by_identifier("SoftFingerHand")
             .expect("hand registered")

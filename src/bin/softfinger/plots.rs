@@ -42,6 +42,9 @@ const LEGEND_CHARACTER_WIDTH: u32 = 9;
 const LINE_WIDTH: u32 = 2;
 /// Width of the line of finger 1 (px), see [`Series::per_finger`].
 const WIDE_LINE_WIDTH: u32 = 4;
+/// Dash and gap of a dashed line (px).
+const DASH_LENGTH: u32 = 10;
+const GAP_LENGTH: u32 = 6;
 /// Length of the line sample in the legend (px).
 const LEGEND_LINE_LENGTH: i32 = 30;
 /// Height of one legend entry (px).
@@ -305,8 +308,8 @@ fn draw_panel<Backend: DrawingBackend>(
     };
     let displayed: Vec<Vec<(f64, f64)>> = panel.series.iter().map(display_points).collect();
     let legend = Legend::place(panel, area.dim_in_pixel(), &x_axis, &y_axis, &displayed);
-    if legend.covered_points > 0 {
-        y_axis.clear_end(legend.upper, legend.height);
+    if legend.covered_points > 0 && legend.row != LegendRow::Middle {
+        y_axis.clear_end(legend.row == LegendRow::Upper, legend.height);
     }
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.caption, (FONT, CAPTION_SIZE))
@@ -332,18 +335,22 @@ fn draw_panel<Backend: DrawingBackend>(
         .draw()?;
     for (series, points) in panel.series.iter().zip(displayed) {
         let style = series.color.stroke_width(series.width);
-        let annotation = match series.stroke {
-            Stroke::Solid => chart.draw_series(LineSeries::new(points, style))?,
-            Stroke::Dashed => chart.draw_series(DashedLineSeries::new(points, 10, 6, style))?,
-        };
         let stroke = series.stroke;
+        let pieces = line_pieces(&points, stroke, |point| chart.backend_coord(point));
+        let annotation = chart.draw_series(
+            pieces
+                .into_iter()
+                .map(|piece| PathElement::new(piece.to_vec(), style)),
+        )?;
         annotation
             .label(series.label.as_str())
             .legend(move |(x, y)| {
                 let sample = vec![(x, y), (x + LEGEND_LINE_LENGTH, y)];
                 match stroke {
                     Stroke::Solid => PathElement::new(sample, style).into_dyn(),
-                    Stroke::Dashed => DashedPathElement::new(sample, 7, 5, style).into_dyn(),
+                    Stroke::Dashed => {
+                        DashedPathElement::new(sample, DASH_LENGTH, GAP_LENGTH, style).into_dyn()
+                    }
                 }
             });
     }
@@ -357,16 +364,68 @@ fn draw_panel<Backend: DrawingBackend>(
         .draw()
 }
 
-/// Where a panel's legend goes: the plot corner whose legend-sized box covers the fewest data
-/// points.
+/// The straight pieces that draw the polyline `points`: every segment on its own, because
+/// plotters mitres the joins of a wide polyline and a sharp reversal (a one-sample torque spike)
+/// then shoots a spike far out of the plot. A dashed stroke keeps only the parts of the
+/// segments that fall on a dash, measured along the line in pixels (`pixel` maps a point).
+fn line_pieces(
+    points: &[(f64, f64)],
+    stroke: Stroke,
+    pixel: impl Fn(&(f64, f64)) -> (i32, i32),
+) -> Vec<[(f64, f64); 2]> {
+    let segments = points.windows(2).map(|pair| [pair[0], pair[1]]);
+    if stroke == Stroke::Solid {
+        return segments.collect();
+    }
+    let period = f64::from(DASH_LENGTH + GAP_LENGTH);
+    let dash = f64::from(DASH_LENGTH);
+    let along = |[start, end]: [(f64, f64); 2], share: f64| {
+        (
+            start.0 + share * (end.0 - start.0),
+            start.1 + share * (end.1 - start.1),
+        )
+    };
+    let mut pieces = Vec::new();
+    // Distance along the line from the start of the current dash period (px).
+    let mut phase = 0.0;
+    for segment in segments {
+        let (from, to) = (pixel(&segment[0]), pixel(&segment[1]));
+        let length = f64::from(to.0 - from.0).hypot(f64::from(to.1 - from.1));
+        let mut covered = 0.0;
+        while covered < length {
+            let boundary = if phase < dash { dash } else { period };
+            let step = (boundary - phase).min(length - covered);
+            if phase < dash {
+                pieces.push([
+                    along(segment, covered / length),
+                    along(segment, (covered + step) / length),
+                ]);
+            }
+            covered += step;
+            phase = (phase + step) % period;
+        }
+    }
+    pieces
+}
+
+/// Where a panel's legend goes: the place along the plot's edge whose legend-sized box covers
+/// the fewest data points.
 struct Legend {
     position: SeriesLabelPosition,
-    /// Whether the corner is at the top of the plot.
-    upper: bool,
+    row: LegendRow,
     /// Height of the legend box as a share of the plot height.
     height: f64,
-    /// Data points under the box; when some are, the y range is widened to clear it.
+    /// Data points under the box; when some are at the top or bottom, the y range is widened
+    /// to clear the box.
     covered_points: usize,
+}
+
+/// The band of the plot a legend sits in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum LegendRow {
+    Upper,
+    Middle,
+    Lower,
 }
 
 impl Legend {
@@ -399,34 +458,36 @@ impl Legend {
             .flatten()
             .map(|&(x, y)| (x_axis.fraction(x), y_axis.fraction(y)))
             .collect();
-        let covered = |right: bool, upper: bool| {
+        let covered = |right: bool, row: LegendRow| {
+            let (bottom, top) = match row {
+                LegendRow::Upper => (1.0 - height, 1.0),
+                LegendRow::Middle => (0.5 - height / 2.0, 0.5 + height / 2.0),
+                LegendRow::Lower => (0.0, height),
+            };
             fractions
                 .iter()
                 .filter(|&&(x, y)| {
                     let inside_x = if right { x >= 1.0 - width } else { x <= width };
-                    let inside_y = if upper {
-                        y >= 1.0 - height
-                    } else {
-                        y <= height
-                    };
-                    inside_x && inside_y
+                    inside_x && (bottom..=top).contains(&y)
                 })
                 .count()
         };
         [
-            (SeriesLabelPosition::UpperLeft, false, true),
-            (SeriesLabelPosition::UpperRight, true, true),
-            (SeriesLabelPosition::LowerRight, true, false),
-            (SeriesLabelPosition::LowerLeft, false, false),
+            (SeriesLabelPosition::UpperLeft, false, LegendRow::Upper),
+            (SeriesLabelPosition::UpperRight, true, LegendRow::Upper),
+            (SeriesLabelPosition::LowerRight, true, LegendRow::Lower),
+            (SeriesLabelPosition::LowerLeft, false, LegendRow::Lower),
+            (SeriesLabelPosition::MiddleLeft, false, LegendRow::Middle),
+            (SeriesLabelPosition::MiddleRight, true, LegendRow::Middle),
         ]
         .into_iter()
-        .map(|(position, right, upper)| Legend {
+        .map(|(position, right, row)| Legend {
             position,
-            upper,
+            row,
             height,
-            covered_points: covered(right, upper),
+            covered_points: covered(right, row),
         })
         .min_by_key(|legend| legend.covered_points)
-        .expect("four corners")
+        .expect("six places")
     }
 }

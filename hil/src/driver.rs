@@ -1,5 +1,5 @@
 //! The driver layer: [`HandDriver`] (connect and handshake, exchange one period, safe stop) and
-//! its implementation [`BoardDriver`] over any [`Link`] (serial or UDP, see
+//! its implementation [`BoardDriver`] over any [`Link`](crate::transport::Link) (serial or UDP, see
 //! [`crate::transport`]). Torques in N m go out as motor currents in A, clamped; encoder counts
 //! and tactile counts come back as positions in m and forces in N, through the
 //! [`Calibration`].

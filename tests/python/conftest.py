@@ -1,0 +1,87 @@
+"""Shared set-up of the FMU tests: where the built FMUs are, the core's reference runs, and the
+mapping from a scenario file to the closed-loop FMU's start values (one vocabulary)."""
+
+import csv
+import os
+import subprocess
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+REPOSITORY = Path(__file__).resolve().parents[2]
+SCENARIOS = REPOSITORY / "examples" / "scenarios"
+UNITS = ["SoftFingerManipulation", "SoftFingerHand", "SoftFingerController", "TrapezoidalTrajectory"]
+GAMMA_MODES = {"none": 0, "model": 1, "planned": 2, "delayed": 3}
+
+
+def target_directory() -> Path:
+    """Cargo's target directory: CARGO_TARGET_DIR or <repository>/target."""
+    configured = os.environ.get("CARGO_TARGET_DIR")
+    return Path(configured).resolve() if configured else REPOSITORY / "target"
+
+
+@pytest.fixture(scope="session")
+def fmu_directory() -> Path:
+    directory = target_directory() / "fmu"
+    missing = [unit for unit in UNITS if not (directory / f"{unit}.fmu").is_file()]
+    if missing or not (directory / "SoftFingerSystem.ssp").is_file():
+        pytest.fail(f"{directory} lacks {missing or 'SoftFingerSystem.ssp'}: run `cargo run --release -p fmu-build` first")
+    return directory
+
+
+@pytest.fixture(scope="session")
+def softfinger_binary() -> Path:
+    """The core's CLI, built in release mode when missing."""
+    binary = target_directory() / "release" / "softfinger"
+    if not binary.is_file():
+        subprocess.run(
+            ["cargo", "build", "--release", "--bin", "softfinger"],
+            cwd=REPOSITORY,
+            check=True,
+        )
+    return binary
+
+
+def load_scenario(path: Path) -> dict:
+    with open(path, "rb") as file:
+        return tomllib.load(file)
+
+
+def start_values(scenario: dict) -> dict:
+    """The SoftFingerManipulation start values for a scenario (the names are the vocabulary)."""
+    values = {}
+    for key in ("m_f", "I_m", "D"):
+        for index, value in enumerate(scenario["hand"][key], start=1):
+            values[f"{key}[{index}]"] = value
+    tips = scenario["fingertips"]
+    values["r_tip"] = tips["r_tip"]
+    deformations = tips.get("d0") or [force / stiffness for force, stiffness in zip(tips["grasp_force"], tips["K"])]
+    for index, (stiffness, damping, deformation) in enumerate(zip(tips["K"], tips["B"], deformations), start=1):
+        values[f"K[{index}]"] = stiffness
+        values[f"B[{index}]"] = damping
+        values[f"d0[{index}]"] = deformation
+    hand_object = scenario["object"]
+    assert hand_object.get("x_o", 0.0) == 0.0 and hand_object["side"] == ["left", "right"], "the FMU starts at x_o = 0, finger 1 left"
+    values["m_o"] = hand_object["m_o"]
+    for index, half_width in enumerate(hand_object["l"], start=1):
+        values[f"l[{index}]"] = half_width
+    controller = scenario["controller"]
+    values.update(Kp=controller["Kp"], Kv=controller["Kv"], T_c=controller["T_c"])
+    values["gamma_mode"] = GAMMA_MODES[controller["gamma_mode"]]
+    trajectory = scenario["trajectory"]
+    for key in ("x_travel", "t_move", "accel_fraction", "t_start", "x_start"):
+        if key in trajectory:
+            values[key] = trajectory[key]
+    return values
+
+
+def core_run(binary: Path, scenario: Path, directory: Path) -> dict:
+    """The core's per-sample output for a scenario, column name -> array."""
+    output = directory / f"{scenario.stem}.csv"
+    subprocess.run([str(binary), "run", str(scenario), "--csv", str(output)], check=True, capture_output=True)
+    with open(output, newline="") as file:
+        rows = list(csv.reader(file))
+    header, body = rows[0], np.array(rows[1:], dtype=float)
+    return {name: body[:, column] for column, name in enumerate(header)}

@@ -31,6 +31,9 @@ pub const DEFAULT_SCENARIO: &str = include_str!("../../examples/scenarios/case-e
 
 /// Longest wait between two looks at the stop flag.
 const STOP_POLL: Duration = Duration::from_millis(50);
+/// Events kept in the report (all of them still reach the callback): a long real-time run
+/// with a periodic fault must not grow without bound.
+const REPORT_EVENT_LIMIT: usize = 10_000;
 /// Board watchdog timeout when the Hello leaves it to the board (µs).
 const DEFAULT_BOARD_WATCHDOG_US: u64 = 20_000;
 
@@ -179,10 +182,12 @@ impl std::fmt::Display for EmulatorEvent {
 /// What happened during a run.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct EmulatorReport {
-    /// Command frames received.
+    /// Command frames received and applied.
     pub commands: u32,
-    /// Frames received that failed to decode.
+    /// Frames received that failed to decode, were not for the board, or carried another
+    /// finger count than the board's.
     pub rejected_frames: u32,
+    /// The first events of the run (at most 10 000).
     pub events: Vec<EmulatorEvent>,
 }
 
@@ -339,7 +344,9 @@ impl<'a> Board<'a> {
 
     fn event(&mut self, event: EmulatorEvent, events: &mut dyn FnMut(&EmulatorEvent)) {
         events(&event);
-        self.report.events.push(event);
+        if self.report.events.len() < REPORT_EVENT_LIMIT {
+            self.report.events.push(event);
+        }
     }
 
     fn sample(&self, sequence: u32) -> State {
@@ -566,6 +573,11 @@ pub fn run(
                 let mut frame = [0u8; MAX_FRAME_LENGTH];
                 let length = info.encode_frame(&mut frame);
                 writer.write_frame(&frame[..length])?;
+            }
+            Some(Ok(Message::Command(command)))
+                if command.finger_count() != config.calibration.finger_count =>
+            {
+                board.report.rejected_frames += 1
             }
             Some(Ok(Message::Command(command))) if board.command(&command, now, events) => break,
             Some(Ok(Message::Command(_))) => {}

@@ -51,20 +51,34 @@ struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Run one scenario and print its metrics; optionally write the samples as CSV and a plot
+    #[command(
+        long_about = "Run one scenario through the closed loop (unilateral contacts) from \
+        t = 0 to t_stop and print the metrics over the move: max and RMS tracking error e_o, the \
+        deformation swing in the first and last 0.4 s of the move and its growth ratio, contact \
+        loss, and the peak joint torque and fundamental gamma."
+    )]
     Run(RunArguments),
     /// Run every case of the paper and write its figures, CSVs and a markdown summary
+    #[command(
+        long_about = "Run the cases case-a, case-b, case-c, case-c-gamma, case-d and case-e \
+        and write into DIR: each case's CSV, the PNG figures that correspond to the paper's Figs. \
+        4-11 and 14-16 (fig04-trajectory-k500.png ... fig16-deformation-experiment.png), and \
+        summary.md with the tracking, deformation and contact metrics and the sampled-data \
+        stability of every case. Prints the path of every file written."
+    )]
     Paper(PaperArguments),
     /// Print the linear analysis of a scenario's closed loop for every gamma mode
+    #[command(
+        long_about = "For the scenario's parameters and each gamma mode (none, model, \
+        planned, delayed): the continuous closed-loop characteristic polynomial with its roots, \
+        and the dominant sampled-data poles at T_c with their modulus and equivalent continuous \
+        s = ln(z)/T_c, the spectral radius and the growth rate. The scenario's own mode is \
+        marked."
+    )]
     Analyse(AnalyseArguments),
 }
 
 #[derive(Debug, Args)]
-#[command(
-    long_about = "Run one scenario through the closed loop (unilateral contacts) from \
-    t = 0 to t_stop and print the metrics over the move: max and RMS tracking error e_o, the \
-    deformation swing in the first and last 0.4 s of the move and its growth ratio, contact \
-    loss, and the peak joint torque and fundamental gamma."
-)]
 struct RunArguments {
     /// The scenario file (TOML), e.g. examples/scenarios/case-b.toml
     scenario: PathBuf,
@@ -82,13 +96,6 @@ struct RunArguments {
 }
 
 #[derive(Debug, Args)]
-#[command(
-    long_about = "Run the cases case-a, case-b, case-c, case-c-gamma, case-d and case-e \
-    and write into DIR: each case's CSV, the PNG figures that correspond to the paper's Figs. \
-    4-11 and 14-16 (fig04-trajectory-k500.png ... fig16-deformation-experiment.png), and \
-    summary.md with the tracking, deformation and contact metrics and the sampled-data \
-    stability of every case. Prints the path of every file written."
-)]
 struct PaperArguments {
     /// Directory for the figures, CSVs and summary.md (created if missing)
     #[arg(long, value_name = "DIR")]
@@ -99,13 +106,6 @@ struct PaperArguments {
 }
 
 #[derive(Debug, Args)]
-#[command(
-    long_about = "For the scenario's parameters and each gamma mode (none, model, \
-    planned, delayed): the continuous closed-loop characteristic polynomial with its roots, \
-    and the dominant sampled-data poles at T_c with their modulus and equivalent continuous \
-    s = ln(z)/T_c, the spectral radius and the growth rate. The scenario's own mode is \
-    marked."
-)]
 struct AnalyseArguments {
     /// The scenario file (TOML)
     scenario: PathBuf,

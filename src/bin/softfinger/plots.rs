@@ -261,6 +261,9 @@ pub fn draw(figure: &Figure, path: &Path) -> CliResult<()> {
         rows as u32 * PANEL_HEIGHT + TITLE_HEIGHT,
     );
     let failure = |cause: &dyn std::fmt::Display| CliError::file("write", path, cause);
+    // The backend reports a missing directory only as a nested image error; creating the
+    // file first gives the plain io error.
+    std::fs::File::create(path).map_err(|cause| failure(&cause))?;
     let root = BitMapBackend::new(path, size).into_drawing_area();
     root.fill(&WHITE).map_err(|e| failure(&e))?;
     let title_font = title_font(&root, &figure.title).map_err(|e| failure(&e))?;

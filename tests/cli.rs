@@ -1,0 +1,234 @@
+//! The command-line program, run as a separate process: `run`, `paper`, `analyse`, and the
+//! errors for a missing scenario file and an unknown key (exit code 2, message naming them).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use softfinger::{Sample, Scenario};
+
+const CASES: [&str; 6] = [
+    "case-a",
+    "case-b",
+    "case-c",
+    "case-c-gamma",
+    "case-d",
+    "case-e",
+];
+
+const FIGURES: [&str; 11] = [
+    "fig04-trajectory-k500.png",
+    "fig05-deformation-k500.png",
+    "fig06-gamma-k500.png",
+    "fig07-gamma-k425.png",
+    "fig08-trajectory-k425.png",
+    "fig09-deformation-k425.png",
+    "fig10-trajectory-damping.png",
+    "fig11-deformation-damping.png",
+    "fig14-trajectory-experiment.png",
+    "fig15-fingers-experiment.png",
+    "fig16-deformation-experiment.png",
+];
+
+fn scenario(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("examples/scenarios")
+        .join(format!("{name}.toml"))
+}
+
+/// A fresh, empty directory for one test.
+fn scratch_directory(test: &str) -> PathBuf {
+    let directory =
+        std::env::temp_dir().join(format!("softfinger-cli-{}-{test}", std::process::id()));
+    if directory.exists() {
+        std::fs::remove_dir_all(&directory).expect("remove the old scratch directory");
+    }
+    std::fs::create_dir_all(&directory).expect("create the scratch directory");
+    directory
+}
+
+fn softfinger(arguments: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_softfinger"))
+        .args(arguments)
+        .output()
+        .expect("the softfinger binary runs")
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+fn assert_success(output: &Output) {
+    assert!(
+        output.status.success(),
+        "exit {:?}\nstdout:\n{}\nstderr:\n{}",
+        output.status.code(),
+        text(&output.stdout),
+        text(&output.stderr)
+    );
+}
+
+/// Exit code 2, one `error: ...` message naming every `expected` piece, no panic.
+fn assert_user_error(output: &Output, expected: &[&str]) {
+    let stderr = text(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "stderr:\n{stderr}");
+    assert!(stderr.starts_with("error: "), "stderr:\n{stderr}");
+    assert!(!stderr.contains("panicked"), "stderr:\n{stderr}");
+    for piece in expected {
+        assert!(stderr.contains(piece), "`{piece}` missing from:\n{stderr}");
+    }
+}
+
+#[test]
+fn run_writes_one_csv_row_per_control_period_that_reads_back() {
+    let directory = scratch_directory("run");
+    let csv = directory.join("case-b.csv");
+    let plot = directory.join("case-b.png");
+    let output = softfinger(&[
+        "run",
+        scenario("case-b").to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+        "--plot",
+        plot.to_str().unwrap(),
+        "--t-stop",
+        "1.6",
+    ]);
+    assert_success(&output);
+    let stdout = text(&output.stdout);
+    assert!(stdout.contains("max |e_o| (m)"), "{stdout}");
+    assert!(stdout.contains("contact lost"), "{stdout}");
+
+    let mut reader = csv::Reader::from_path(&csv).expect("the CSV opens");
+    let header: Vec<String> = reader
+        .headers()
+        .expect("a header")
+        .iter()
+        .map(str::to_string)
+        .collect();
+    assert_eq!(header, Sample::column_names(2));
+    let rows: Vec<Vec<f64>> = reader
+        .records()
+        .map(|record| {
+            record
+                .expect("a record")
+                .iter()
+                .map(|cell| cell.parse::<f64>().expect("every value parses"))
+                .collect()
+        })
+        .collect();
+    assert_eq!(rows.len(), 801, "1.6 s at T_c = 2 ms, t = 0 included");
+    assert!(rows.iter().all(|row| row.len() == header.len()));
+    let time = header.iter().position(|name| name == "time").unwrap();
+    assert_eq!(rows[0][time], 0.0);
+    assert!((rows[800][time] - 1.6).abs() < 1e-12);
+
+    // Full precision: the CSV holds exactly the samples of the library's own run.
+    let loaded = Scenario::load(&scenario("case-b")).unwrap();
+    let closed_loop =
+        softfinger::ClosedLoop::new(&loaded.parameters, softfinger::ContactLaw::Unilateral)
+            .unwrap();
+    let samples = closed_loop.run(1.6);
+    for (row, sample) in rows.iter().zip(&samples) {
+        assert_eq!(row, &sample.values());
+    }
+    let png = std::fs::read(&plot).expect("the plot exists");
+    assert!(png.starts_with(b"\x89PNG"), "the plot is a PNG");
+}
+
+#[test]
+fn paper_writes_every_figure_csv_and_the_summary() {
+    let directory = scratch_directory("paper");
+    let scenarios = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenarios");
+    let output = softfinger(&[
+        "paper",
+        "--out",
+        directory.to_str().unwrap(),
+        "--scenarios",
+        scenarios.to_str().unwrap(),
+    ]);
+    assert_success(&output);
+    let stdout = text(&output.stdout);
+    let csvs = CASES.map(|case| format!("{case}.csv"));
+    let files = FIGURES
+        .iter()
+        .map(|figure| figure.to_string())
+        .chain(csvs)
+        .chain(["summary.md".to_string()]);
+    for file in files {
+        let path = directory.join(&file);
+        let size = std::fs::metadata(&path)
+            .unwrap_or_else(|_| panic!("{file} is written"))
+            .len();
+        assert!(size > 0, "{file} is empty");
+        assert!(
+            stdout.contains(path.to_str().unwrap()),
+            "{file} is not printed:\n{stdout}"
+        );
+    }
+    let summary = std::fs::read_to_string(directory.join("summary.md")).unwrap();
+    for case in CASES {
+        assert!(
+            summary.contains(&format!("| {case} ")),
+            "{case} is missing from summary.md:\n{summary}"
+        );
+    }
+    assert!(summary.contains("spectral radius"), "{summary}");
+}
+
+#[test]
+fn analyse_covers_every_gamma_mode() {
+    let output = softfinger(&["analyse", scenario("case-b").to_str().unwrap()]);
+    assert_success(&output);
+    let stdout = text(&output.stdout);
+    for mode in ["none", "model", "planned", "delayed"] {
+        assert!(
+            stdout.contains(&format!("gamma_mode = {mode}")),
+            "{mode} missing:\n{stdout}"
+        );
+    }
+    assert!(stdout.contains("spectral radius"), "{stdout}");
+    assert!(stdout.contains("this scenario's mode"), "{stdout}");
+}
+
+#[test]
+fn a_missing_scenario_file_is_an_error_that_names_it() {
+    let directory = scratch_directory("missing");
+    let missing = directory.join("no-such-scenario.toml");
+    let output = softfinger(&["run", missing.to_str().unwrap()]);
+    assert_user_error(&output, &["no-such-scenario.toml"]);
+    let output = softfinger(&["analyse", missing.to_str().unwrap()]);
+    assert_user_error(&output, &["no-such-scenario.toml"]);
+}
+
+#[test]
+fn an_unknown_key_is_an_error_that_names_file_key_and_line() {
+    let directory = scratch_directory("unknown-key");
+    let text = std::fs::read_to_string(scenario("case-b")).unwrap();
+    let edited = text.replacen("[fingertips]\n", "[fingertips]\nstiffnes = 3.0\n", 1);
+    assert_ne!(edited, text, "the [fingertips] table is in case-b.toml");
+    let line = edited
+        .lines()
+        .position(|line| line.starts_with("stiffnes"))
+        .unwrap()
+        + 1;
+    let path = directory.join("unknown-key.toml");
+    std::fs::write(&path, edited).unwrap();
+    let output = softfinger(&["run", path.to_str().unwrap()]);
+    assert_user_error(
+        &output,
+        &["unknown-key.toml", "stiffnes", &format!("line {line}")],
+    );
+}
+
+#[test]
+fn an_unwritable_output_is_an_error_that_names_the_path() {
+    let directory = scratch_directory("unwritable");
+    let csv = directory.join("no-such-directory").join("out.csv");
+    let output = softfinger(&[
+        "run",
+        scenario("case-b").to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert_user_error(&output, &[csv.to_str().unwrap()]);
+}

@@ -233,12 +233,30 @@ impl ScaledAxis {
     }
 }
 
-/// The factor and prefix that bring `magnitude` (SI base units) into [1, 1000).
-fn si_prefix(magnitude: f64) -> (f64, &'static str) {
-    [(1.0, ""), (1e-3, "m"), (1e-6, "µ"), (1e-9, "n")]
-        .into_iter()
-        .find(|&(factor, _)| magnitude >= factor)
-        .map_or((1.0, ""), |(factor, prefix)| (1.0 / factor, prefix))
+/// The factor and prefix that bring `magnitude` (SI base units) into [1, 1000): an SI prefix
+/// from nano to exa, beyond them a power of ten such as `1e21 `.
+fn si_prefix(magnitude: f64) -> (f64, String) {
+    const PREFIXES: [(i32, &str); 10] = [
+        (-9, "n"),
+        (-6, "µ"),
+        (-3, "m"),
+        (0, ""),
+        (3, "k"),
+        (6, "M"),
+        (9, "G"),
+        (12, "T"),
+        (15, "P"),
+        (18, "E"),
+    ];
+    if !(magnitude.is_finite() && magnitude > 0.0) {
+        return (1.0, String::new());
+    }
+    let exponent = (3 * (magnitude.log10() / 3.0).floor() as i32).max(-9);
+    let prefix = match PREFIXES.iter().find(|&&(power, _)| power == exponent) {
+        Some(&(_, prefix)) => prefix.to_string(),
+        None => format!("1e{exponent} "),
+    };
+    (10f64.powi(-exponent), prefix)
 }
 
 /// The fewest decimals that write a tick value exactly (key points are multiples of 1, 2 or 5

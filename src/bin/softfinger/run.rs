@@ -7,7 +7,7 @@ use softfinger::{ClosedLoop, ContactLaw, Sample, Scenario};
 
 use crate::error::{CliError, CliResult};
 use crate::plots::{self, Figure, Panel, Quantity, Series, Stroke, TIME};
-use crate::table::Table;
+use crate::table::{significant, Table};
 
 /// More samples than this would not fit in memory comfortably; `t_stop` is rejected instead.
 const MAX_SAMPLES: f64 = 1e7;
@@ -146,7 +146,7 @@ pub fn metric_cells(metrics: &Metrics) -> [String; 8] {
         format!("{:.3e}", metrics.rms_tracking_error),
         format!("{:.3e}", metrics.swing_first),
         format!("{:.3e}", metrics.swing_last),
-        format!("{:.3}", metrics.growth_ratio),
+        significant(metrics.growth_ratio, 4),
         metrics
             .contact_lost_at
             .map_or("no".to_string(), |time| format!("at {time:.3} s")),

@@ -183,7 +183,7 @@
       <Unknown index="28" dependencies="16 17 18 19 20 21 22 23 24 25 26"/>
       <Unknown index="29" dependencies="16 17 18 19 20 21 22 23 24 25 26"/>
       <Unknown index="30" dependencies="16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="31" dependencies="24 16"/>
+      <Unknown index="31" dependencies="16 24"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>

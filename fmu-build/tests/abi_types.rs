@@ -69,14 +69,6 @@ fn instantiate_and_callbacks_match_the_official_headers() {
         std::mem::align_of::<softfinger_fmu::ffi::fmi2CallbackFunctions>(),
         std::mem::align_of::<binding::fmi2CallbackFunctions>()
     );
-    let _: binding::fmi2CallbackLogger = None::<
-        unsafe extern "C" fn(
-            softfinger_fmu::ffi::fmi2ComponentEnvironment,
-            softfinger_fmu::ffi::fmi2String,
-            softfinger_fmu::ffi::fmi2Status,
-            softfinger_fmu::ffi::fmi2String,
-            softfinger_fmu::ffi::fmi2String,
-            ...
-        ),
-    >;
+    let logger: softfinger_fmu::ffi::fmi2CallbackLogger = None;
+    let _: binding::fmi2CallbackLogger = logger;
 }

@@ -613,7 +613,8 @@ impl Instance {
             return Err(format!("communicationStepSize {step} must be > 0").into());
         }
         let tolerance = 1e-9 * self.time.abs().max(step);
-        if !((current_communication_point - self.time).abs() <= tolerance) {
+        let gap = (current_communication_point - self.time).abs();
+        if gap.is_nan() || gap > tolerance {
             return Err(format!(
                 "currentCommunicationPoint {current_communication_point} does not continue the \
                  last step, which ended at {}",

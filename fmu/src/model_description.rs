@@ -79,8 +79,12 @@ fn number(value: f64) -> String {
     format!("{value}")
 }
 
+/// 1-based ModelVariables positions of `value_references`, ascending.
 fn indices(value_references: &[u32]) -> String {
-    value_references
+    let mut sorted = value_references.to_vec();
+    sorted.sort_unstable();
+    sorted.dedup();
+    sorted
         .iter()
         .map(|vr| (vr + 1).to_string())
         .collect::<Vec<_>>()

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use softfinger_fmu::declaration::Causality;
 use softfinger_fmu::model_description::generate;
-use softfinger_fmu::registry::units;
+use softfinger_fmu::registry::{unit_by_identifier, units};
 
 fn committed_path(model_identifier: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -56,30 +56,62 @@ fn every_unit_has_its_own_guid_and_documented_variables() {
     }
 }
 
-#[test]
-fn controller_torque_depends_on_every_input_and_hand_outputs_on_none() {
-    let controller = generate(
-        softfinger_fmu::registry::unit_by_identifier("SoftFingerController")
-            .expect("controller registered")
-            .declaration(),
-    );
-    // tau[1] is an output with a non-empty dependency list; e_o depends on x_d and x_o only.
-    assert!(
-        controller
-            .contains("<Unknown index=\"27\" dependencies=\"15 16 17 18 19 20 21 22 23 24 25\"/>")
-            || controller.contains("dependencies=\"1"),
-        "{controller}"
-    );
-    let hand = generate(
-        softfinger_fmu::registry::unit_by_identifier("SoftFingerHand")
-            .expect("hand registered")
-            .declaration(),
-    );
-    let outputs = hand
-        .split("<Outputs>")
+/// The `<Unknown>` line of variable `name` inside the `section` element of `document`.
+fn unknown_line<'a>(document: &'a str, section: &str, index: usize) -> &'a str {
+    let inside = document
+        .split(&format!("<{section}>"))
         .nth(1)
-        .and_then(|rest| rest.split("</Outputs>").next())
-        .expect("an Outputs element");
-    assert!(outputs.contains("dependencies=\"\""));
-    assert!(!outputs.contains("dependencies=\"1"));
+        .and_then(|rest| rest.split(&format!("</{section}>")).next())
+        .expect("the section exists");
+    let needle = format!("<Unknown index=\"{index}\"");
+    inside
+        .lines()
+        .find(|line| line.contains(&needle))
+        .expect("the unknown is listed")
+}
+
+#[test]
+fn direct_feedthrough_is_declared_with_one_based_indices() {
+    let controller = unit_by_identifier("SoftFingerController")
+        .expect("controller registered")
+        .declaration();
+    let document = generate(controller);
+    let index_of = |name: &str| {
+        1 + controller
+            .variables
+            .iter()
+            .position(|v| v.name == name)
+            .expect("declared")
+    };
+    let inputs: Vec<String> = controller
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Input)
+        .map(|(position, _)| (position + 1).to_string())
+        .collect();
+    assert_eq!(inputs.len(), 11);
+    let torque = unknown_line(&document, "Outputs", index_of("tau[1]"));
+    assert!(
+        torque.contains(&format!("dependencies=\"{}\"", inputs.join(" "))),
+        "{torque}"
+    );
+    let error = unknown_line(&document, "Outputs", index_of("e_o"));
+    let mut expected = [index_of("x_o"), index_of("x_d")];
+    expected.sort_unstable();
+    assert!(
+        error.contains(&format!("dependencies=\"{} {}\"", expected[0], expected[1])),
+        "{error}"
+    );
+    // The hand's outputs are states: no direct feedthrough, an empty list (not a missing one).
+    let hand = unit_by_identifier("SoftFingerHand")
+        .expect("hand registered")
+        .declaration();
+    let document = generate(hand);
+    for (position, variable) in hand.variables.iter().enumerate() {
+        if variable.causality == Causality::Output {
+            let line = unknown_line(&document, "Outputs", position + 1);
+            assert!(line.contains("dependencies=\"\""), "{line}");
+        }
+    }
 }

@@ -272,7 +272,7 @@ fn paper_figure(figure: &PaperFigure, cases: &Cases) -> Figure {
                 .collect();
             vec![
                 panel(
-                    "Object position x_o".into(),
+                    "Object position: desired x_d and actual x_o".into(),
                     Quantity::new("x", "m"),
                     positions,
                 ),

@@ -25,10 +25,10 @@ impl CaseRun {
         let scenario = Scenario::load(path)?;
         let t_stop = t_stop.unwrap_or(scenario.t_stop);
         let parameters = &scenario.parameters;
-        let samples = t_stop / parameters.controller.period;
-        if samples > MAX_SAMPLES {
+        let sample_count = t_stop / parameters.controller.period;
+        if sample_count > MAX_SAMPLES {
             return Err(CliError::new(format!(
-                "{}: t_stop = {t_stop} s at T_c = {} s gives {samples:.0} samples; at most {MAX_SAMPLES:.0}",
+                "{}: t_stop = {t_stop} s at T_c = {} s gives {sample_count:.0} samples; at most {MAX_SAMPLES:.0}",
                 path.display(),
                 parameters.controller.period
             )));

@@ -112,6 +112,8 @@ impl std::fmt::Display for Fault {
 /// What the control thread tells the watchdog thread.
 #[derive(Clone, Copy)]
 struct WatchdogState {
+    /// The thread is running (its start-up, which may allocate, is over).
+    started: bool,
     last_kick: Instant,
     /// The watchdog is being dropped: the thread ends.
     stopping: bool,
@@ -133,10 +135,11 @@ pub struct Watchdog {
 }
 
 impl Watchdog {
-    /// Starts the watchdog thread, armed from now.
+    /// Starts the watchdog thread and returns once it runs, armed from then.
     pub fn start(sender: SafeStopSender, timeout: Duration) -> std::io::Result<Watchdog> {
         let shared = Arc::new(WatchdogShared {
             state: Mutex::new(WatchdogState {
+                started: false,
                 last_kick: Instant::now(),
                 stopping: false,
             }),
@@ -148,6 +151,17 @@ impl Watchdog {
         let thread = std::thread::Builder::new()
             .name("hil-watchdog".into())
             .spawn(move || watch(&thread_shared, &sender, timeout))?;
+        // Return only once the thread runs, so that nothing of its start-up happens later on
+        // the real-time path; armed from then.
+        let mut state = lock(&shared.state);
+        while !state.started {
+            state = shared
+                .wake
+                .wait(state)
+                .unwrap_or_else(|poisoned| poisoned.into_inner());
+        }
+        state.last_kick = Instant::now();
+        drop(state);
         Ok(Watchdog {
             shared,
             thread: Some(thread),
@@ -184,6 +198,8 @@ fn lock<T>(mutex: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
 
 fn watch(shared: &WatchdogShared, sender: &SafeStopSender, timeout: Duration) {
     let mut state = lock(&shared.state);
+    state.started = true;
+    shared.wake.notify_all();
     loop {
         if state.stopping {
             return;

@@ -129,12 +129,7 @@ fn html(text: &str) -> String {
 pub fn documentation(declaration: &Declaration) -> String {
     let mut rows = String::new();
     for (index, variable) in declaration.variables.iter().enumerate() {
-        let start = match (variable.start, variable.kind) {
-            (None, _) => String::new(),
-            (Some(value), Kind::Boolean) => (value != 0.0).to_string(),
-            (Some(value), Kind::Integer) => (value as i32).to_string(),
-            (Some(value), Kind::Real) => value.to_string(),
-        };
+        let start = variable.start_text().unwrap_or_default();
         rows.push_str(&format!(
             "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             index,
@@ -170,6 +165,26 @@ pub fn documentation(declaration: &Declaration) -> String {
         fingers = FINGERS,
         reference = html(declaration.paper_reference),
     )
+}
+
+/// The variable table of a unit for docs/fmi.md (Markdown).
+pub fn variable_table(declaration: &Declaration) -> String {
+    let mut table = format!(
+        "#### {}\n\n| name | causality | type | unit | start | description |\n|---|---|---|---|---|---|\n",
+        declaration.model_identifier
+    );
+    for variable in &declaration.variables {
+        table.push_str(&format!(
+            "| `{}` | {} | {} | {} | {} | {} |\n",
+            variable.name,
+            variable.causality.name(),
+            variable.kind.name(),
+            variable.unit.unwrap_or(""),
+            variable.start_text().unwrap_or_default(),
+            variable.description.replace('|', "\\|")
+        ));
+    }
+    table
 }
 
 fn create(path: &Path) -> Result<ZipWriter<File>, BuildError> {
@@ -406,12 +421,8 @@ fn write_component(
                                                 if variable.causality != Causality::Parameter {
                                                     continue;
                                                 }
-                                                let value = variable.start.unwrap_or_default();
-                                                let text = match variable.kind {
-                                                    Kind::Integer => (value as i32).to_string(),
-                                                    Kind::Boolean => (value != 0.0).to_string(),
-                                                    Kind::Real => value.to_string(),
-                                                };
+                                                let text =
+                                                    variable.start_text().unwrap_or_default();
                                                 w.create_element("ssv:Parameter")
                                                     .with_attribute((
                                                         "name",

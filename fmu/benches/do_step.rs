@@ -23,8 +23,8 @@ use softfinger_fmu::ffi::*;
 use softfinger_fmu::registry::unit_by_identifier;
 
 /// Steps per timed batch and batches per measurement (the fastest batch counts).
-const STEPS: usize = 20_000;
-const BATCHES: usize = 7;
+const STEPS: usize = 10_000;
+const BATCHES: usize = 31;
 const PERIOD: f64 = 0.002;
 
 fn library_path() -> PathBuf {

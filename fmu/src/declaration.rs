@@ -89,6 +89,15 @@ impl Variable {
         }
     }
 
+    /// The start value as written in modelDescription.xml (`true`, `1`, `0.0025`), if any.
+    pub fn start_text(&self) -> Option<String> {
+        self.start.map(|start| match self.kind {
+            Kind::Boolean => (start != 0.0).to_string(),
+            Kind::Integer => (start as i32).to_string(),
+            Kind::Real => start.to_string(),
+        })
+    }
+
     /// `exact` for parameters, `calculated` for outputs, none for inputs.
     pub fn initial(&self) -> Option<&'static str> {
         match self.causality {

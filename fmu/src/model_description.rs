@@ -4,7 +4,7 @@
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
-use crate::declaration::{Causality, Declaration, Kind};
+use crate::declaration::{Causality, Declaration};
 use crate::instance::LOG_CATEGORIES;
 
 /// Start, stop and step of the DefaultExperiment (s): the paper's 1.6 s move at T_c.
@@ -195,13 +195,8 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
                                 if let Some(unit) = variable.unit {
                                     type_attributes.push(("unit", unit.to_owned()));
                                 }
-                                if let Some(start) = variable.start {
-                                    let text = match variable.kind {
-                                        Kind::Boolean => (start != 0.0).to_string(),
-                                        Kind::Integer => (start as i32).to_string(),
-                                        Kind::Real => number(start),
-                                    };
-                                    type_attributes.push(("start", text));
+                                if let Some(start) = variable.start_text() {
+                                    type_attributes.push(("start", start));
                                 }
                                 if let Some(min) = variable.min {
                                     type_attributes.push(("min", number(min)));

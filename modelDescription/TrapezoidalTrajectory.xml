@@ -17,6 +17,7 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
+    <Category name="logStatusWarning" description="Problems that do not stop the unit, e.g. an unusable resource location (always logged)"/>
     <Category name="logStatusError" description="Calls that return fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal, with the panic text (always logged)"/>
     <Category name="logCalls" description="Every FMI call and its arguments (with debug logging on)"/>

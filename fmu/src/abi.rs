@@ -545,3 +545,108 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
         not_supported("steps are synchronous, there is no pending status")
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::registry::unit_by_identifier;
+
+    fn no_callbacks() -> fmi2CallbackFunctions {
+        fmi2CallbackFunctions {
+            logger: None,
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: std::ptr::null_mut(),
+        }
+    }
+
+    unsafe fn instantiate(identifier: &str) -> fmi2Component {
+        let unit = unit_by_identifier(identifier).expect("registered");
+        let guid = std::ffi::CString::new(unit.declaration().guid.clone()).expect("no NUL");
+        let component = fmi2Instantiate(
+            c"abi-test".as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &no_callbacks(),
+            0,
+            0,
+        );
+        assert!(!component.is_null());
+        component
+    }
+
+    #[test]
+    fn a_panic_becomes_fmi2_fatal_and_only_free_remains() {
+        unsafe {
+            let component = instantiate("TrapezoidalTrajectory");
+            let status = with_instance(component, functions::RESET, |_| {
+                panic!("deliberate panic in a test")
+            });
+            assert_eq!(status, FMI2_FATAL);
+            assert_eq!(fmi2Reset(component), FMI2_ERROR);
+            assert_eq!(fmi2EnterInitializationMode(component), FMI2_ERROR);
+            fmi2FreeInstance(component);
+        }
+    }
+
+    #[test]
+    fn null_arrays_and_states_are_answered() {
+        unsafe {
+            let component = instantiate("SoftFingerHand");
+            assert_eq!(fmi2SetupExperiment(component, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);
+            assert_eq!(fmi2EnterInitializationMode(component), FMI2_OK);
+            assert_eq!(fmi2ExitInitializationMode(component), FMI2_OK);
+            let mut value = 0.0;
+            let reference = 0;
+            // Empty arrays may be NULL.
+            assert_eq!(
+                fmi2GetReal(component, std::ptr::null(), 0, std::ptr::null_mut()),
+                FMI2_OK
+            );
+            assert_eq!(
+                fmi2GetReal(component, std::ptr::null(), 1, &mut value),
+                FMI2_ERROR
+            );
+            assert_eq!(fmi2Reset(component), FMI2_OK);
+            assert_eq!(
+                fmi2SetReal(component, &reference, 1, std::ptr::null()),
+                FMI2_ERROR
+            );
+            assert_eq!(fmi2Reset(component), FMI2_OK);
+            assert_eq!(fmi2GetFMUstate(component, std::ptr::null_mut()), FMI2_ERROR);
+            assert_eq!(fmi2Reset(component), FMI2_OK);
+            assert_eq!(fmi2SetFMUstate(component, std::ptr::null_mut()), FMI2_ERROR);
+            assert_eq!(fmi2Reset(component), FMI2_OK);
+            let mut state: fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!(fmi2GetFMUstate(component, &mut state), FMI2_OK);
+            let mut size = 0;
+            assert_eq!(
+                fmi2SerializedFMUstateSize(component, state, &mut size),
+                FMI2_OK
+            );
+            let mut bytes = vec![0 as fmi2Byte; size - 1];
+            assert_eq!(
+                fmi2SerializeFMUstate(component, state, bytes.as_mut_ptr(), bytes.len()),
+                FMI2_ERROR
+            );
+            assert_eq!(fmi2Reset(component), FMI2_OK);
+            assert_eq!(fmi2FreeFMUstate(component, &mut state), FMI2_OK);
+            assert!(state.is_null());
+            assert_eq!(
+                fmi2GetDirectionalDerivative(
+                    component,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null(),
+                    std::ptr::null_mut()
+                ),
+                FMI2_ERROR
+            );
+            fmi2FreeInstance(component);
+        }
+    }
+}

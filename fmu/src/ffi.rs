@@ -11,6 +11,8 @@ use std::ffi::{c_char, c_int, c_uint, c_void};
 pub type fmi2Status = c_uint;
 /// `fmi2OK`.
 pub const FMI2_OK: fmi2Status = 0;
+/// `fmi2Warning`.
+pub const FMI2_WARNING: fmi2Status = 1;
 /// `fmi2Error`.
 pub const FMI2_ERROR: fmi2Status = 3;
 /// `fmi2Fatal`.

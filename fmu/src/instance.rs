@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 use crate::declaration::{Causality, Declaration, Kind, Variable};
 use crate::ffi::{
     fmi2CallbackFunctions, fmi2Status, fmi2Type, FMI2_CO_SIMULATION, FMI2_ERROR, FMI2_FATAL,
-    FMI2_OK,
+    FMI2_OK, FMI2_WARNING,
 };
 use crate::registry::{unit_by_guid, units, RegisteredUnit, UnitState};
 
@@ -144,7 +144,11 @@ pub mod functions {
 }
 
 /// Log categories declared in modelDescription.xml: (name, description).
-pub const LOG_CATEGORIES: [(&str, &str); 3] = [
+pub const LOG_CATEGORIES: [(&str, &str); 4] = [
+    (
+        "logStatusWarning",
+        "Problems that do not stop the unit, e.g. an unusable resource location (always logged)",
+    ),
     (
         "logStatusError",
         "Calls that return fmi2Error (always logged)",
@@ -158,9 +162,10 @@ pub const LOG_CATEGORIES: [(&str, &str); 3] = [
         "Every FMI call and its arguments (with debug logging on)",
     ),
 ];
-const CATEGORY_ERROR: &str = LOG_CATEGORIES[0].0;
-const CATEGORY_FATAL: &str = LOG_CATEGORIES[1].0;
-const CATEGORY_CALLS: &str = LOG_CATEGORIES[2].0;
+const CATEGORY_WARNING: &str = LOG_CATEGORIES[0].0;
+const CATEGORY_ERROR: &str = LOG_CATEGORIES[1].0;
+const CATEGORY_FATAL: &str = LOG_CATEGORIES[2].0;
+const CATEGORY_CALLS: &str = LOG_CATEGORIES[3].0;
 
 /// Why a call failed; the message is logged with the function's name in front.
 #[derive(Debug, Clone, PartialEq)]
@@ -230,7 +235,8 @@ pub struct Instance {
     unit: &'static dyn RegisteredUnit,
     logger: Logger,
     log_calls: bool,
-    resource_location: Option<String>,
+    /// The resource directory named by fmuResourceLocation, when it is a local file URI.
+    resource_directory: Option<PathBuf>,
     lifecycle: Lifecycle,
     start_time: f64,
     stop_time: Option<f64>,
@@ -349,12 +355,26 @@ impl Instance {
             ));
         };
         let declaration = unit.declaration();
+        // No unit reads resources, so a location that is not a local directory is only noted.
+        let resource_directory = match arguments.resource_location.map(resource_directory) {
+            Some(Ok(directory)) => Some(directory),
+            Some(Err(problem)) => {
+                logger.log(
+                    &name,
+                    FMI2_WARNING,
+                    CATEGORY_WARNING,
+                    &format!("fmi2Instantiate: {problem}; the unit uses no resources"),
+                );
+                None
+            }
+            None => None,
+        };
         let instance = Box::new(Instance {
             name,
             unit,
             logger,
             log_calls: arguments.logging_on,
-            resource_location: arguments.resource_location.map(str::to_owned),
+            resource_directory,
             lifecycle: Lifecycle::Instantiated,
             start_time: 0.0,
             stop_time: None,
@@ -365,7 +385,7 @@ impl Instance {
         });
         instance.trace(&format!(
             "fmi2Instantiate: {} ({}), resources at {:?}",
-            declaration.model_identifier, declaration.guid, instance.resource_location
+            declaration.model_identifier, declaration.guid, instance.resource_directory
         ));
         Some(instance)
     }
@@ -380,9 +400,9 @@ impl Instance {
         self.lifecycle
     }
 
-    /// The resource location URI as given to fmi2Instantiate.
-    pub fn resource_location(&self) -> Option<&str> {
-        self.resource_location.as_deref()
+    /// The local resource directory from fmuResourceLocation, if it named one.
+    pub fn resource_directory(&self) -> Option<&std::path::Path> {
+        self.resource_directory.as_deref()
     }
 
     /// The current communication point (s).
@@ -787,6 +807,56 @@ mod tests {
         assert!(resource_directory("http://host/x").is_err());
         assert!(resource_directory("file://server/x").is_err());
         assert!(resource_directory("file:///bad%2").is_err());
+    }
+
+    fn instantiate(guid: &str, resource_location: Option<&str>) -> Option<Box<Instance>> {
+        Instance::instantiate(InstantiateArguments {
+            instance_name: Some("test"),
+            fmu_type: FMI2_CO_SIMULATION,
+            guid: Some(guid),
+            resource_location,
+            callbacks: fmi2CallbackFunctions {
+                logger: None,
+                allocate_memory: None,
+                free_memory: None,
+                step_finished: None,
+                component_environment: std::ptr::null_mut(),
+            },
+            logging_on: false,
+        })
+    }
+
+    #[test]
+    fn instantiate_copies_the_resource_directory_and_checks_the_guid() {
+        let guid = units()[0].declaration().guid.clone();
+        let instance = instantiate(&guid, Some("file:///tmp/unit%20resources")).unwrap();
+        assert_eq!(
+            instance.resource_directory(),
+            Some(std::path::Path::new("/tmp/unit resources"))
+        );
+        assert_eq!(instance.lifecycle(), Lifecycle::Instantiated);
+        let instance = instantiate(&guid, Some("http://example.invalid/")).unwrap();
+        assert_eq!(instance.resource_directory(), None);
+        assert!(instantiate("{not-a-unit}", None).is_none());
+    }
+
+    #[test]
+    fn every_failure_enters_the_error_state() {
+        let guid = units()[1].declaration().guid.clone();
+        let mut instance = instantiate(&guid, None).unwrap();
+        let status = instance.call(functions::DO_STEP, |i| i.do_step(0.0, 0.002));
+        assert_eq!(
+            (status, instance.lifecycle()),
+            (FMI2_ERROR, Lifecycle::Error)
+        );
+        let status = instance.call(functions::RESET, Instance::reset);
+        assert_eq!(
+            (status, instance.lifecycle()),
+            (FMI2_OK, Lifecycle::Instantiated)
+        );
+        assert_eq!(instance.fatal(functions::DO_STEP, "boom"), FMI2_FATAL);
+        assert_eq!(instance.call(functions::RESET, Instance::reset), FMI2_ERROR);
+        assert_eq!(instance.lifecycle(), Lifecycle::Fatal);
     }
 
     #[test]

@@ -2,9 +2,9 @@
 //! full grid or as seeded random samples; each run is simulated by the core and reduced to its
 //! [`Metrics`]. See `examples/sweeps/softness.toml`.
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use indexmap::IndexMap;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -90,7 +90,7 @@ enum Distribution {
 struct RandomSection {
     samples: usize,
     seed: u64,
-    axes: BTreeMap<String, Distribution>,
+    axes: IndexMap<String, Distribution>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -102,7 +102,7 @@ struct SweepFile {
     #[serde(default)]
     t_stop: Option<f64>,
     #[serde(default)]
-    grid: Option<BTreeMap<String, GridAxis>>,
+    grid: Option<IndexMap<String, GridAxis>>,
     #[serde(default)]
     random: Option<RandomSection>,
 }

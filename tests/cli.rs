@@ -232,3 +232,57 @@ fn an_unwritable_output_is_an_error_that_names_the_path() {
     ]);
     assert_user_error(&output, &[csv.to_str().unwrap()]);
 }
+
+#[test]
+fn sweep_writes_one_row_per_run_and_nothing_half_written_on_error() {
+    let directory = scratch_directory("sweep");
+    let sweep = directory.join("small.toml");
+    let base = scenario("case-b");
+    std::fs::write(
+        &sweep,
+        format!(
+            "base = {:?}\n[grid]\nK = [425.0, 500.0]\ngamma_mode = [\"none\", \"model\"]\n",
+            base.to_str().unwrap()
+        ),
+    )
+    .unwrap();
+    let out = directory.join("out");
+    let output = softfinger(&[
+        "sweep",
+        sweep.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_success(&output);
+    let csv = std::fs::read_to_string(out.join("runs.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "run,K,gamma_mode,max_tracking_error,rms_tracking_error,swing_first,swing_last,\
+         growth_ratio,contact_lost,contact_lost_at,peak_torque,peak_gamma"
+    );
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 4);
+    // Run 1 is K = 425 with model gamma: the case C-gamma row of the paper.
+    assert!(rows[1].starts_with("1,425.0,1.0,5.60"), "{}", rows[1]);
+    assert!(out.join("sweep.png").is_file());
+    assert!(std::fs::read_to_string(out.join("summary.md"))
+        .unwrap()
+        .contains("4 runs"));
+
+    let bad = directory.join("bad.toml");
+    std::fs::write(
+        &bad,
+        format!("base = {:?}\n[grid]\nK = [-1.0]\n", base.to_str().unwrap()),
+    )
+    .unwrap();
+    let failed_out = directory.join("failed");
+    let output = softfinger(&[
+        "sweep",
+        bad.to_str().unwrap(),
+        "--out",
+        failed_out.to_str().unwrap(),
+    ]);
+    assert_user_error(&output, &["bad.toml", "K = -1", "must be >= 0 N/m"]);
+    assert!(!failed_out.join("runs.csv").exists());
+}

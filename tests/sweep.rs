@@ -105,7 +105,11 @@ fn random_sweeps_are_reproducible_from_their_seed() {
     let first = Sweep::load(&write_sweep("random.toml", text)).unwrap();
     let second = Sweep::load(&write_sweep("random-again.toml", text)).unwrap();
     assert_eq!(first.runs, second.runs);
-    assert_eq!(first.axes, vec!["K", "Kv", "gamma_mode"]);
+    assert_eq!(
+        first.axes,
+        vec!["K", "Kv", "gamma_mode"],
+        "in the order of the file"
+    );
     for run in &first.runs {
         assert!((300.0..=900.0).contains(&run[0]));
         assert!((0.01..=1.0).contains(&run[1]));

@@ -16,6 +16,8 @@ mod paper;
 mod plots;
 #[path = "softfinger/run.rs"]
 mod run;
+#[path = "softfinger/sweep.rs"]
+mod sweep;
 #[path = "softfinger/table.rs"]
 mod table;
 
@@ -76,6 +78,19 @@ enum Command {
         marked."
     )]
     Analyse(AnalyseArguments),
+    /// Run a parameter study (grid or seeded random samples) on all cores
+    #[command(
+        long_about = "Run the sweep file's base scenario once per combination of its axes \
+        (a [grid]) or per random sample (a [random] section with a seed), on all cores, with a \
+        progress bar and an ETA. Writes into DIR: runs.csv (one row per run: the run index, the \
+        axis values in SI units, gamma_mode as its code, and the metrics max_tracking_error (m), \
+        rms_tracking_error (m), swing_first (m), swing_last (m), growth_ratio (1), contact_lost \
+        (0 or 1), contact_lost_at (s, empty if never), peak_torque (N m), peak_gamma (N m)), \
+        sweep.png (the metrics against the first axis, one line per combination of the other \
+        axes) and summary.md. Files are written to a temporary name and renamed, so a failed \
+        run leaves nothing half-written. See examples/sweeps/softness.toml."
+    )]
+    Sweep(SweepArguments),
 }
 
 #[derive(Debug, Args)]
@@ -103,6 +118,15 @@ struct PaperArguments {
     /// Directory holding case-a.toml ... case-e.toml
     #[arg(long, value_name = "DIR", default_value = "examples/scenarios")]
     scenarios: PathBuf,
+}
+
+#[derive(Debug, Args)]
+struct SweepArguments {
+    /// The sweep file (TOML), e.g. examples/sweeps/softness.toml
+    sweep: PathBuf,
+    /// Directory for runs.csv, sweep.png and summary.md (created if missing)
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
 }
 
 #[derive(Debug, Args)]
@@ -142,6 +166,7 @@ fn execute(command: Command) -> CliResult<()> {
         )?),
         Command::Paper(arguments) => paper::command(&arguments.out, &arguments.scenarios, &print),
         Command::Analyse(arguments) => print(&analyse::command(&arguments.scenario)?),
+        Command::Sweep(arguments) => sweep::command(&arguments.sweep, &arguments.out, &print),
     }
 }
 

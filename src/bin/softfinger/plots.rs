@@ -3,6 +3,7 @@
 //! quantity in the SI prefix that keeps the tick labels between 1 and 1000 (a deformation of
 //! 0.0025 m is drawn as 2.5 mm), with as many decimals as the ticks need and no more.
 
+use std::borrow::Cow;
 use std::ops::Range;
 use std::path::Path;
 
@@ -81,15 +82,26 @@ pub struct Series {
 }
 
 /// A quantity on an axis: its symbol and its SI base unit, e.g. `d` in `m`.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct Quantity {
-    pub symbol: &'static str,
+    pub symbol: Cow<'static, str>,
     pub unit: &'static str,
 }
 
 impl Quantity {
     pub const fn new(symbol: &'static str, unit: &'static str) -> Quantity {
-        Quantity { symbol, unit }
+        Quantity {
+            symbol: Cow::Borrowed(symbol),
+            unit,
+        }
+    }
+
+    /// A quantity whose symbol is only known at run time (a sweep axis).
+    pub fn named(symbol: String, unit: &'static str) -> Quantity {
+        Quantity {
+            symbol: Cow::Owned(symbol),
+            unit,
+        }
     }
 }
 
@@ -172,7 +184,7 @@ struct ScaledAxis {
 impl ScaledAxis {
     /// Fits the axis to `values` (SI base units); `padding` is the share of the span added on
     /// each side.
-    fn fit(quantity: Quantity, values: impl Iterator<Item = f64>, padding: f64) -> ScaledAxis {
+    fn fit(quantity: &Quantity, values: impl Iterator<Item = f64>, padding: f64) -> ScaledAxis {
         let (low, high) = values
             .filter(|v| v.is_finite())
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(low, high), v| {
@@ -317,8 +329,8 @@ fn draw_panel<Backend: DrawingBackend>(
     area: &DrawingArea<Backend, Shift>,
 ) -> Result<(), DrawingAreaErrorKind<Backend::ErrorType>> {
     let all_points = || panel.series.iter().flat_map(|s| s.points.iter().copied());
-    let x_axis = ScaledAxis::fit(panel.x, all_points().map(|p| p.0), 0.0);
-    let mut y_axis = ScaledAxis::fit(panel.y, all_points().map(|p| p.1), 0.05);
+    let x_axis = ScaledAxis::fit(&panel.x, all_points().map(|p| p.0), 0.0);
+    let mut y_axis = ScaledAxis::fit(&panel.y, all_points().map(|p| p.1), 0.05);
     let display_points = |series: &Series| -> Vec<(f64, f64)> {
         series
             .points

@@ -1,0 +1,251 @@
+//! `softfinger sweep`: a parameter study on all cores through the core, with a progress bar, one
+//! CSV row per run, a figure of the metrics against the first axis and a markdown table.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use softfinger::metrics::{Metrics, METRIC_COLUMNS};
+use softfinger::sweep::{RunResult, Sweep};
+use softfinger::GammaMode;
+
+use crate::error::{CliError, CliResult};
+use crate::plots::{self, Figure, Panel, Quantity, Series, Stroke, FINGER_COLORS};
+use crate::table::{significant, Table};
+
+/// Writes `contents` to `path` through a temporary file in the same directory and a rename,
+/// so that an interrupted or failed run leaves no half-written file.
+fn write_atomically(path: &Path, contents: &[u8]) -> CliResult<()> {
+    let temporary = path.with_extension("partial");
+    std::fs::write(&temporary, contents)
+        .and_then(|()| std::fs::rename(&temporary, path))
+        .map_err(|cause| CliError::file("write", path, cause))
+}
+
+/// An axis value as the user wrote it: gamma modes by name.
+fn axis_value_text(axis: &str, value: f64) -> String {
+    match GammaMode::from_code(value as i32) {
+        Ok(mode) if axis == "gamma_mode" => mode.name().to_string(),
+        _ => significant(value, 6),
+    }
+}
+
+fn runs_csv(sweep: &Sweep, results: &[RunResult]) -> CliResult<Vec<u8>> {
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    let header = std::iter::once("run".to_string())
+        .chain(sweep.axes.iter().cloned())
+        .chain(METRIC_COLUMNS.iter().map(|(name, _)| name.to_string()));
+    let failure = |cause: csv::Error| CliError::new(format!("cannot format the CSV: {cause}"));
+    writer.write_record(header).map_err(failure)?;
+    for result in results {
+        let metrics = result.metrics.values();
+        let row = std::iter::once(result.run.to_string())
+            .chain(result.values.iter().map(|value| format!("{value:?}")))
+            .chain(
+                metrics
+                    .iter()
+                    .map(|value| value.map_or(String::new(), |v| format!("{v:?}"))),
+            );
+        writer.write_record(row).map_err(failure)?;
+    }
+    writer
+        .into_inner()
+        .map_err(|cause| CliError::new(format!("cannot format the CSV: {cause}")))
+}
+
+/// The runs grouped by the values of every axis but the first, each group ordered along the
+/// first axis.
+fn groups<'a>(sweep: &Sweep, results: &'a [RunResult]) -> BTreeMap<String, Vec<&'a RunResult>> {
+    let mut groups: BTreeMap<String, Vec<&RunResult>> = BTreeMap::new();
+    for result in results {
+        let label = sweep.axes[1..]
+            .iter()
+            .zip(&result.values[1..])
+            .map(|(axis, &value)| format!("{axis} = {}", axis_value_text(axis, value)))
+            .collect::<Vec<_>>()
+            .join(", ");
+        groups.entry(label).or_default().push(result);
+    }
+    for runs in groups.values_mut() {
+        runs.sort_by(|a, b| a.values[0].total_cmp(&b.values[0]));
+    }
+    groups
+}
+
+/// One panel: a metric against the first axis, one line per group.
+fn metric_panel(
+    sweep: &Sweep,
+    groups: &BTreeMap<String, Vec<&RunResult>>,
+    caption: &str,
+    quantity: Quantity,
+    metric: fn(&Metrics) -> f64,
+) -> Panel {
+    let palette = FINGER_COLORS
+        .iter()
+        .chain(&[plots::BLACK_LINE, plots::GREY_LINE]);
+    Panel {
+        caption: caption.to_string(),
+        x: Quantity::named(sweep.axes[0].clone(), axis_unit(&sweep.axes[0])),
+        y: quantity,
+        series: groups
+            .iter()
+            .zip(palette.cycle())
+            .map(|((label, runs), &color)| Series {
+                label: if label.is_empty() {
+                    "all runs".into()
+                } else {
+                    label.clone()
+                },
+                color,
+                stroke: if label.contains("gamma_mode = none") {
+                    Stroke::Dashed
+                } else {
+                    Stroke::Solid
+                },
+                width: 2,
+                points: runs
+                    .iter()
+                    .map(|r| (r.values[0], metric(&r.metrics)))
+                    .collect(),
+            })
+            .collect(),
+    }
+}
+
+/// The SI unit of a sweep axis, from its vocabulary name.
+fn axis_unit(axis: &str) -> &'static str {
+    let base = axis.split('[').next().unwrap_or(axis);
+    match base {
+        "K" => "N/m",
+        "B" => "N.s/m",
+        "m_o" | "m_f" => "kg",
+        "I_m" => "kg.m2",
+        "D" => "m/rad",
+        "l" | "r_tip" | "d0" | "x_travel" => "m",
+        "Kp" => "1/s2",
+        "Kv" => "1/s",
+        "T_c" | "t_move" | "t_start" => "s",
+        _ => "1",
+    }
+}
+
+fn figure(sweep: &Sweep, results: &[RunResult]) -> Figure {
+    let groups = groups(sweep, results);
+    Figure {
+        title: format!(
+            "Sweep {}: metrics against {}",
+            sweep.path.display(),
+            sweep.axes[0]
+        ),
+        columns: 2,
+        panels: vec![
+            metric_panel(
+                sweep,
+                &groups,
+                "Tracking: max |e_o| over the move (log10)",
+                Quantity::new("log10(max |e_o| / 1 m)", "1"),
+                |m| m.max_tracking_error.log10(),
+            ),
+            metric_panel(
+                sweep,
+                &groups,
+                "Deformation swing over the last 0.4 s of the move (log10)",
+                Quantity::new("log10(swing / 1 m)", "1"),
+                |m| m.swing_last.log10(),
+            ),
+            metric_panel(
+                sweep,
+                &groups,
+                "Growth of the deformation oscillation: swing last / first 0.4 s",
+                Quantity::new("growth ratio", "1"),
+                |m| m.growth_ratio,
+            ),
+            metric_panel(
+                sweep,
+                &groups,
+                "Peak joint torque over the move",
+                Quantity::new("max |tau|", "N.m"),
+                |m| m.peak_torque,
+            ),
+        ],
+    }
+}
+
+/// A markdown table: one row per value of the first axis, max |e_o| and the last swing for each
+/// group, and where contact was lost.
+fn summary(sweep: &Sweep, results: &[RunResult], seconds: f64) -> String {
+    let groups = groups(sweep, results);
+    let mut header = vec![format!("{} ({})", sweep.axes[0], axis_unit(&sweep.axes[0]))];
+    for label in groups.keys() {
+        header.push(format!("max abs(e_o) (m), {label}"));
+        header.push(format!("swing last 0.4 s (m), {label}"));
+    }
+    let mut table = Table::new(header);
+    let mut first_axis: Vec<f64> = results.iter().map(|r| r.values[0]).collect();
+    first_axis.sort_by(f64::total_cmp);
+    first_axis.dedup();
+    for value in first_axis {
+        let mut row = vec![axis_value_text(&sweep.axes[0], value)];
+        for runs in groups.values() {
+            match runs.iter().find(|r| r.values[0] == value) {
+                Some(run) => {
+                    let lost = run.metrics.contact_lost_at.map_or(String::new(), |t| {
+                        format!(" (contact lost at {} s)", significant(t, 3))
+                    });
+                    row.push(format!(
+                        "{}{lost}",
+                        significant(run.metrics.max_tracking_error, 3)
+                    ));
+                    row.push(significant(run.metrics.swing_last, 3));
+                }
+                None => row.extend(["".to_string(), "".to_string()]),
+            }
+        }
+        table.push(row);
+    }
+    format!(
+        "# Sweep {}\n\n{} runs of {} s on {} threads in {:.2} s ({:.0} runs/s).\n\n{}",
+        sweep.path.display(),
+        results.len(),
+        sweep.t_stop,
+        rayon::current_num_threads(),
+        seconds,
+        results.len() as f64 / seconds,
+        table.to_markdown()
+    )
+}
+
+/// Runs the sweep in `path` and writes runs.csv, sweep.png and summary.md into `out`.
+pub fn command(path: &Path, out: &Path, print: &dyn Fn(&str) -> CliResult<()>) -> CliResult<()> {
+    let sweep = Sweep::load(path).map_err(|error| CliError::new(error.to_string()))?;
+    std::fs::create_dir_all(out).map_err(|cause| CliError::file("create", out, cause))?;
+    let bar = ProgressBar::new(sweep.runs.len() as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {per_sec}, ETA {eta}")
+            .map_err(|cause| CliError::new(format!("progress bar: {cause}")))?,
+    );
+    let start = Instant::now();
+    let results = sweep
+        .simulate_all(|| bar.inc(1))
+        .map_err(|error| CliError::new(error.to_string()))?;
+    let seconds = start.elapsed().as_secs_f64();
+    bar.finish_and_clear();
+    let files: [PathBuf; 3] = [
+        out.join("runs.csv"),
+        out.join("sweep.png"),
+        out.join("summary.md"),
+    ];
+    write_atomically(&files[0], &runs_csv(&sweep, &results)?)?;
+    plots::draw(&figure(&sweep, &results), &files[1])?;
+    write_atomically(&files[2], summary(&sweep, &results, seconds).as_bytes())?;
+    for file in &files {
+        print(&format!("{}\n", file.display()))?;
+    }
+    print(&format!(
+        "{} runs in {:.2} s ({:.0} runs/s)\n",
+        results.len(),
+        seconds,
+        results.len() as f64 / seconds
+    ))
+}

@@ -5,18 +5,16 @@
 
 mod common;
 
-use std::io::{BufRead, BufReader};
-use std::process::{Command, Stdio};
-use std::sync::mpsc;
 use std::time::Duration;
 
 use common::{
-    connect, grasp_torques, lockstep_config, test_driver_config, LinkKind, RunningEmulator,
+    connect, grasp_torques, lockstep_config, test_driver_config, EmulatorProcess, LinkKind,
+    RunningEmulator,
 };
 use softfinger_hil::emulator::{EmulatorEvent, FaultInjection};
 use softfinger_hil::protocol::FaultFlags;
 use softfinger_hil::{
-    BoardDriver, Calibration, Device, FailSafeHand, FailSafePolicy, Fault, FaultCause, HandDriver,
+    BoardDriver, Calibration, FailSafeHand, FailSafePolicy, Fault, FaultCause, HandDriver,
 };
 
 /// Upper bound on the steps before an injected fault must have been seen.
@@ -263,37 +261,20 @@ fn the_fail_safe_hand_sends_the_safe_stop_when_dropped() {
 
 #[test]
 fn the_built_emulator_binary_injects_a_fault_flag() {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_softfinger-hand-emulator"))
-        .args([
-            "--udp",
-            "127.0.0.1:0",
-            "--mode",
-            "lockstep",
-            "--fault-flag",
-            "encoder-error",
-            "--fault-at",
-            "0.006",
-            "--run-for",
-            "60",
-        ])
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let (lines_sender, lines) = mpsc::channel();
-    let stdout = child.stdout.take().unwrap();
-    let reader = std::thread::spawn(move || {
-        for line in BufReader::new(stdout).lines().map_while(Result::ok) {
-            if lines_sender.send(line).is_err() {
-                break;
-            }
-        }
-    });
-    let first = lines.recv_timeout(common::EVENT_TIMEOUT).unwrap();
-    let address = first
-        .strip_prefix("udp ")
-        .unwrap_or_else(|| panic!("{first}"));
+    let emulator = EmulatorProcess::start(&[
+        "--udp",
+        "127.0.0.1:0",
+        "--mode",
+        "lockstep",
+        "--fault-flag",
+        "encoder-error",
+        "--fault-at",
+        "0.006",
+        "--run-for",
+        "60",
+    ]);
     let driver = BoardDriver::connect(
-        &Device::parse(&format!("udp:{address}")).unwrap(),
+        &emulator.device,
         Calibration::shipped().unwrap(),
         test_driver_config(),
         None,
@@ -306,21 +287,18 @@ fn the_built_emulator_binary_injects_a_fault_flag() {
         fault.message,
         "the board reports encoder-error at command 3"
     );
-    let received: Vec<String> = (0..10)
-        .map_while(|_| lines.recv_timeout(common::EVENT_TIMEOUT).ok())
-        .take_while(|line| !line.starts_with("event safe_stop_received"))
-        .collect();
+    let (before, safe_stop) = emulator.lines_until("event safe_stop_received", 10);
     assert_eq!(
-        received,
+        before,
         [
             "event handshake host_version=1",
             "event fault_injected fault=fault-flag sequence=3 board_time_us=6000",
         ]
     );
-    drop(hand);
-    child.kill().unwrap();
-    child.wait().unwrap();
-    reader.join().unwrap();
+    assert_eq!(
+        safe_stop,
+        "event safe_stop_received sequence=4 board_time_us=6000"
+    );
 }
 
 #[test]

@@ -4,17 +4,14 @@
 
 mod common;
 
-use std::io::{BufRead, BufReader};
-use std::process::{Command, Stdio};
-use std::sync::mpsc;
-
 use common::{
-    connect, grasp_torques, lockstep_config, test_driver_config, LinkKind, RunningEmulator,
+    connect, grasp_torques, lockstep_config, test_driver_config, EmulatorProcess, LinkKind,
+    RunningEmulator,
 };
 use softfinger::plant::PlantModel;
 use softfinger::ContactLaw;
 use softfinger_hil::protocol::BoardStatus;
-use softfinger_hil::{BoardDriver, Calibration, Device, HandDriver};
+use softfinger_hil::{BoardDriver, Calibration, HandDriver};
 
 const STEPS: usize = 400;
 
@@ -123,27 +120,9 @@ fn torques_beyond_the_limit_are_clamped() {
 
 #[test]
 fn the_built_emulator_binary_answers_in_lockstep() {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_softfinger-hand-emulator"))
-        .args(["--pty", "--mode", "lockstep", "--run-for", "60"])
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let (lines_sender, lines) = mpsc::channel();
-    let stdout = child.stdout.take().unwrap();
-    let reader = std::thread::spawn(move || {
-        for line in BufReader::new(stdout).lines().map_while(Result::ok) {
-            if lines_sender.send(line).is_err() {
-                break;
-            }
-        }
-    });
-    let first = lines.recv_timeout(common::EVENT_TIMEOUT).unwrap();
-    let path = first
-        .strip_prefix("pty ")
-        .unwrap_or_else(|| panic!("{first}"));
-    let device = Device::parse(&format!("serial:{path}")).unwrap();
+    let emulator = EmulatorProcess::start(&["--pty", "--mode", "lockstep", "--run-for", "60"]);
     let mut driver = BoardDriver::connect(
-        &device,
+        &emulator.device,
         Calibration::shipped().unwrap(),
         test_driver_config(),
         None,
@@ -151,10 +130,8 @@ fn the_built_emulator_binary_answers_in_lockstep() {
     .unwrap();
     follows_the_plant(&mut driver);
     driver.safe_stop().unwrap();
-    let safe_stop = (0..STEPS + 10)
-        .map_while(|_| lines.recv_timeout(common::EVENT_TIMEOUT).ok())
-        .find(|line| line.starts_with("event safe_stop_received"))
-        .unwrap();
+    let (before, safe_stop) = emulator.lines_until("event safe_stop_received", STEPS + 10);
+    assert_eq!(before, ["event handshake host_version=1"]);
     assert_eq!(
         safe_stop,
         format!(
@@ -163,7 +140,4 @@ fn the_built_emulator_binary_answers_in_lockstep() {
             STEPS * 2000
         )
     );
-    child.kill().unwrap();
-    child.wait().unwrap();
-    reader.join().unwrap();
 }

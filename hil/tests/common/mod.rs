@@ -3,6 +3,8 @@
 
 #![allow(dead_code)] // Each test file uses its own part of this module.
 
+use std::io::{BufRead, BufReader};
+use std::process::{Child, Command, Stdio};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{self, Receiver};
 use std::sync::Arc;
@@ -124,4 +126,71 @@ pub fn connect(emulator: &RunningEmulator, config: DriverConfig) -> BoardDriver 
 pub fn grasp_torques() -> [f64; 2] {
     let grasp = 4.0 * 1.59e-4;
     [grasp, -grasp]
+}
+
+/// The built `softfinger-hand-emulator` binary, its stdout read line by line in a thread.
+pub struct EmulatorProcess {
+    child: Child,
+    /// The stdout lines after the first.
+    pub lines: Receiver<String>,
+    reader: Option<JoinHandle<()>>,
+    /// The link from the first line: `serial:/dev/pts/N` or `udp:HOST:PORT`.
+    pub device: Device,
+}
+
+impl EmulatorProcess {
+    /// Starts the binary with `arguments` and reads the link it names.
+    pub fn start(arguments: &[&str]) -> EmulatorProcess {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_softfinger-hand-emulator"))
+            .args(arguments)
+            .stdout(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let (sender, lines) = mpsc::channel();
+        let stdout = child.stdout.take().unwrap();
+        let reader = std::thread::spawn(move || {
+            for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+                if sender.send(line).is_err() {
+                    break;
+                }
+            }
+        });
+        let first = lines.recv_timeout(EVENT_TIMEOUT).unwrap();
+        let device = match first.split_once(' ') {
+            Some(("pty", path)) => format!("serial:{path}"),
+            Some(("udp", address)) => format!("udp:{address}"),
+            _ => panic!("unexpected first line {first:?}"),
+        };
+        EmulatorProcess {
+            child,
+            lines,
+            reader: Some(reader),
+            device: Device::parse(&device).unwrap(),
+        }
+    }
+
+    /// Reads at most `limit` lines up to the first that starts with `prefix`; returns the
+    /// lines before it and that line. Panics if none comes within the limits.
+    pub fn lines_until(&self, prefix: &str, limit: usize) -> (Vec<String>, String) {
+        let mut before = Vec::new();
+        for _ in 0..limit {
+            let line = self.lines.recv_timeout(EVENT_TIMEOUT).unwrap();
+            if line.starts_with(prefix) {
+                return (before, line);
+            }
+            before.push(line);
+        }
+        panic!("no line starting with {prefix:?} in {limit} lines: {before:?}");
+    }
+}
+
+impl Drop for EmulatorProcess {
+    fn drop(&mut self) {
+        // The child of this test: killed by its handle, then reaped.
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+        if let Some(reader) = self.reader.take() {
+            let _ = reader.join();
+        }
+    }
 }

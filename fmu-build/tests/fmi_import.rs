@@ -1,10 +1,11 @@
 //! The built FMUs loaded through an independent importer, the `fmi` crate (FMI 2.0 import,
-//! bindings generated from the official headers). Run `cargo run --release -p fmu-build`
-//! first; the FMUs are read from `<target>/fmu`.
+//! bindings generated from the official headers). The first test to need them builds the FMUs
+//! as `cargo run --release -p fmu-build` does (an up-to-date build takes a second), into
+//! `<target>/fmu`.
 
 use std::collections::HashMap;
 use std::path::PathBuf;
-use std::sync::Mutex;
+use std::sync::{Mutex, OnceLock};
 
 use fmi::fmi2::binding;
 use fmi::fmi2::import::Fmi2Import;
@@ -55,14 +56,22 @@ const UNITS: [&str; 4] = [
     "TrapezoidalTrajectory",
 ];
 
+/// Builds the FMUs once per test run and returns where they are.
+fn fmu_directory() -> PathBuf {
+    static BUILT: OnceLock<Result<PathBuf, String>> = OnceLock::new();
+    BUILT
+        .get_or_init(|| {
+            fmu_build::build_all()
+                .map(|_| fmu_build::output_directory())
+                .map_err(|error| error.to_string())
+        })
+        .clone()
+        .unwrap_or_else(|error| panic!("building the FMUs failed: {error}"))
+}
+
 fn import(model_identifier: &str) -> Fmi2Import {
     capture_log();
-    let path: PathBuf = fmu_build::output_directory().join(format!("{model_identifier}.fmu"));
-    assert!(
-        path.is_file(),
-        "{} is missing: run `cargo run --release -p fmu-build` first",
-        path.display()
-    );
+    let path: PathBuf = fmu_directory().join(format!("{model_identifier}.fmu"));
     fmi::import::from_path(&path).expect("the fmi crate imports the FMU")
 }
 

@@ -24,10 +24,11 @@ def target_directory() -> Path:
 
 @pytest.fixture(scope="session")
 def fmu_directory() -> Path:
+    """The FMUs and the SSP, built (or brought up to date) once per session by fmu-build."""
+    subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build"], cwd=REPOSITORY, check=True, stdout=subprocess.DEVNULL)
     directory = target_directory() / "fmu"
     missing = [unit for unit in UNITS if not (directory / f"{unit}.fmu").is_file()]
-    if missing or not (directory / "SoftFingerSystem.ssp").is_file():
-        pytest.fail(f"{directory} lacks {missing or 'SoftFingerSystem.ssp'}: run `cargo run --release -p fmu-build` first")
+    assert not missing and (directory / "SoftFingerSystem.ssp").is_file(), f"fmu-build wrote no {missing or 'SoftFingerSystem.ssp'} into {directory}"
     return directory
 
 

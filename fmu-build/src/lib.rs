@@ -93,10 +93,15 @@ pub fn output_directory() -> PathBuf {
     target_directory().join("fmu")
 }
 
-/// Builds the shared library in release mode and returns its path.
+/// Builds the shared library in release mode with the cargo that runs this program (`CARGO`),
+/// or the one on PATH, and returns its path.
 pub fn build_library() -> Result<PathBuf, BuildError> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
-    let status = Command::new(&cargo)
+    build_library_with(&std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()))
+}
+
+/// Builds the shared library in release mode with the program `cargo`.
+pub fn build_library_with(cargo: &str) -> Result<PathBuf, BuildError> {
+    let status = Command::new(cargo)
         .args([
             "build",
             "--release",
@@ -107,7 +112,7 @@ pub fn build_library() -> Result<PathBuf, BuildError> {
         .arg(workspace_root().join("Cargo.toml"))
         .env("CARGO_TARGET_DIR", target_directory())
         .status()
-        .map_err(|error| BuildError::CargoNotFound(cargo.clone(), error))?;
+        .map_err(|error| BuildError::CargoNotFound(cargo.to_owned(), error))?;
     if !status.success() {
         return Err(BuildError::CargoFailed(status));
     }
@@ -490,4 +495,42 @@ pub fn build_all() -> Result<Vec<PathBuf>, BuildError> {
     }
     written.push(write_ssp(&output)?);
     Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_missing_cargo_is_a_clear_error() {
+        let error = build_library_with("/nonexistent/cargo").unwrap_err();
+        assert!(matches!(error, BuildError::CargoNotFound(..)));
+        assert!(error
+            .to_string()
+            .contains("is cargo installed and on PATH?"));
+    }
+
+    #[test]
+    fn a_missing_fmu_is_a_clear_error() {
+        let directory = std::env::temp_dir().join(format!("fmu-build-test-{}", std::process::id()));
+        std::fs::create_dir_all(&directory).expect("temporary directory");
+        let error = write_ssp(&directory).unwrap_err();
+        let _ = std::fs::remove_dir_all(&directory);
+        assert!(
+            error.to_string().contains("TrapezoidalTrajectory.fmu"),
+            "{error}"
+        );
+    }
+
+    #[test]
+    fn every_unit_is_documented_with_its_variables_and_the_paper() {
+        for unit in units() {
+            let declaration = unit.declaration();
+            let page = documentation(declaration);
+            assert!(page.contains(declaration.paper_reference));
+            for variable in &declaration.variables {
+                assert!(page.contains(&format!("<code>{}</code>", variable.name)));
+            }
+        }
+    }
 }

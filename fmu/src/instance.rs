@@ -405,11 +405,6 @@ impl Instance {
         self.resource_directory.as_deref()
     }
 
-    /// The current communication point (s).
-    pub fn time(&self) -> f64 {
-        self.time
-    }
-
     fn trace(&self, text: &str) {
         if self.log_calls {
             self.logger.log(&self.name, FMI2_OK, CATEGORY_CALLS, text);
@@ -453,9 +448,7 @@ impl Instance {
             let failure = Failure(format!("illegal call in state {}", self.lifecycle.name()));
             return self.fail(function, &failure);
         }
-        if self.log_calls {
-            self.trace(function.name);
-        }
+        self.trace(function.name);
         match call(self) {
             Ok(()) => FMI2_OK,
             Err(failure) => self.fail(function, &failure),

@@ -127,6 +127,10 @@ struct SweepArguments {
     /// Directory for runs.csv, sweep.png and summary.md (created if missing)
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
+    /// Only expand the sweep: write plan.csv (run index and axis values, one row per run) and
+    /// simulate nothing; other engines (the Dask engine in python/) run that plan
+    #[arg(long)]
+    plan_only: bool,
 }
 
 #[derive(Debug, Args)]
@@ -166,6 +170,9 @@ fn execute(command: Command) -> CliResult<()> {
         )?),
         Command::Paper(arguments) => paper::command(&arguments.out, &arguments.scenarios, &print),
         Command::Analyse(arguments) => print(&analyse::command(&arguments.scenario)?),
+        Command::Sweep(arguments) if arguments.plan_only => {
+            sweep::plan(&arguments.sweep, &arguments.out, &print)
+        }
         Command::Sweep(arguments) => sweep::command(&arguments.sweep, &arguments.out, &print),
     }
 }

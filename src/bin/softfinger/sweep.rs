@@ -31,20 +31,28 @@ fn axis_value_text(axis: &str, value: f64) -> String {
     }
 }
 
-fn runs_csv(sweep: &Sweep, results: &[RunResult]) -> CliResult<Vec<u8>> {
+/// A CSV with the run index and the axis values of every run, then the metric columns when
+/// results are given. Numbers are written so that they read back exactly.
+fn runs_csv(sweep: &Sweep, results: Option<&[RunResult]>) -> CliResult<Vec<u8>> {
     let mut writer = csv::Writer::from_writer(Vec::new());
+    let metric_names = METRIC_COLUMNS.iter().map(|(name, _)| name.to_string());
     let header = std::iter::once("run".to_string())
         .chain(sweep.axes.iter().cloned())
-        .chain(METRIC_COLUMNS.iter().map(|(name, _)| name.to_string()));
+        .chain(metric_names.take(if results.is_some() {
+            METRIC_COLUMNS.len()
+        } else {
+            0
+        }));
     let failure = |cause: csv::Error| CliError::new(format!("cannot format the CSV: {cause}"));
     writer.write_record(header).map_err(failure)?;
-    for result in results {
-        let metrics = result.metrics.values();
-        let row = std::iter::once(result.run.to_string())
-            .chain(result.values.iter().map(|value| format!("{value:?}")))
+    for (run, values) in sweep.runs.iter().enumerate() {
+        let metrics = results.map(|results| results[run].metrics.values());
+        let row = std::iter::once(run.to_string())
+            .chain(values.iter().map(|value| format!("{value:?}")))
             .chain(
                 metrics
                     .iter()
+                    .flatten()
                     .map(|value| value.map_or(String::new(), |v| format!("{v:?}"))),
             );
         writer.write_record(row).map_err(failure)?;
@@ -52,6 +60,19 @@ fn runs_csv(sweep: &Sweep, results: &[RunResult]) -> CliResult<Vec<u8>> {
     writer
         .into_inner()
         .map_err(|cause| CliError::new(format!("cannot format the CSV: {cause}")))
+}
+
+/// Expands the sweep in `path` and writes its runs to `out`/plan.csv.
+pub fn plan(path: &Path, out: &Path, print: &dyn Fn(&str) -> CliResult<()>) -> CliResult<()> {
+    let sweep = Sweep::load(path).map_err(|error| CliError::new(error.to_string()))?;
+    std::fs::create_dir_all(out).map_err(|cause| CliError::file("create", out, cause))?;
+    let file = out.join("plan.csv");
+    write_atomically(&file, &runs_csv(&sweep, None)?)?;
+    print(&format!(
+        "{}\n{} runs planned\n",
+        file.display(),
+        sweep.runs.len()
+    ))
 }
 
 /// The runs grouped by the values of every axis but the first, each group ordered along the
@@ -236,7 +257,7 @@ pub fn command(path: &Path, out: &Path, print: &dyn Fn(&str) -> CliResult<()>) -
         out.join("sweep.png"),
         out.join("summary.md"),
     ];
-    write_atomically(&files[0], &runs_csv(&sweep, &results)?)?;
+    write_atomically(&files[0], &runs_csv(&sweep, Some(&results))?)?;
     plots::draw(&figure(&sweep, &results), &files[1])?;
     write_atomically(&files[2], summary(&sweep, &results, seconds).as_bytes())?;
     for file in &files {

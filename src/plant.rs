@@ -354,27 +354,14 @@ impl PlantModel {
         Ok(())
     }
 
-    /// out <- (product of the propagators for `ticks` > 0 in contact set `set`) z.
-    fn apply(
-        &self,
-        set: u32,
-        z: &DVector<f64>,
-        out: &mut DVector<f64>,
-        scratch: &mut DVector<f64>,
-        ticks: u128,
-    ) {
+    /// z <- product of the propagators for `ticks` in contact set `set`.
+    fn apply(&self, set: u32, z: &mut DVector<f64>, scratch: &mut DVector<f64>, ticks: u128) {
         let mut bits = ticks;
         let mut level = 0;
-        let mut first = true;
         while bits > 0 {
             if bits & 1 == 1 {
-                if first {
-                    out.gemv(1.0, self.propagator(set, level), z, 0.0);
-                    first = false;
-                } else {
-                    scratch.gemv(1.0, self.propagator(set, level), out, 0.0);
-                    std::mem::swap(out, scratch);
-                }
+                scratch.gemv(1.0, self.propagator(set, level), z, 0.0);
+                std::mem::swap(z, scratch);
             }
             bits >>= 1;
             level += 1;
@@ -393,7 +380,8 @@ impl PlantModel {
             ..
         } = state;
         for _ in 0..MAX_EVENTS_PER_PERIOD {
-            self.apply(*contact_set, z, bisection, scratch, ticks);
+            bisection.copy_from(z);
+            self.apply(*contact_set, bisection, scratch, ticks);
             if self.contact_set_of(bisection) == *contact_set {
                 std::mem::swap(z, bisection);
                 return;
@@ -420,8 +408,7 @@ impl PlantModel {
                 return;
             }
         }
-        self.apply(*contact_set, z, bisection, scratch, ticks);
-        std::mem::swap(z, bisection);
+        self.apply(*contact_set, z, scratch, ticks);
         *contact_set = self.contact_set_of(z);
     }
 

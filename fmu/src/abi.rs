@@ -499,9 +499,10 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
         if kind != FMI2_LAST_SUCCESSFUL_TIME {
             return not_supported("only fmi2LastSuccessfulTime is a Real status");
         }
-        *output_slice(value, 1, "value")?
-            .first_mut()
-            .ok_or("value is NULL")? = instance.last_successful_time();
+        if value.is_null() {
+            return Err("value is NULL".into());
+        }
+        *value = instance.last_successful_time();
         Ok(())
     })
 }
@@ -528,9 +529,10 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
             return not_supported("only fmi2Terminated is a Boolean status");
         }
         // The units never ask to end the simulation.
-        *output_slice(value, 1, "value")?
-            .first_mut()
-            .ok_or("value is NULL")? = 0;
+        if value.is_null() {
+            return Err("value is NULL".into());
+        }
+        *value = 0;
         Ok(())
     })
 }

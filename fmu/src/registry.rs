@@ -68,10 +68,7 @@ impl<U: Unit> Registered<U> {
     }
 }
 
-impl<U: Unit> RegisteredUnit for Registered<U>
-where
-    U::Variables: Send + Sync,
-{
+impl<U: Unit> RegisteredUnit for Registered<U> {
     fn declaration(&self) -> &Declaration {
         &self.declaration
     }
@@ -176,10 +173,7 @@ impl<U: Unit> UnitState for State<U> {
     }
 }
 
-fn register<U: Unit>() -> Box<dyn RegisteredUnit>
-where
-    U::Variables: Send + Sync,
-{
+fn register<U: Unit>() -> Box<dyn RegisteredUnit> {
     let (declaration, variables) = U::declare();
     Box::new(Registered::<U> {
         declaration,

@@ -191,3 +191,51 @@ def test_communication_step_study(fmu_directory):
     # Model compensation is dead-beat on the measured forces: fine at T_c / 10, unstable
     # when the forces arrive a whole period late.
     assert study["model"]["0.2 ms"] < TOLERANCE and not study["model"]["2 ms"] < 1.0
+
+
+def gauss_seidel_over_fmpy(fmu_directory, mode, step):
+    """A Gauss-Seidel master: at each communication point the planner's and the hand's outputs
+    go to the controller first, then the controller's torque to the hand, then all step."""
+    units = {
+        "trajectory": load_unit(fmu_directory, "TrapezoidalTrajectory", "trajectory"),
+        "controller": load_unit(fmu_directory, "SoftFingerController", "controller"),
+        "hand": load_unit(fmu_directory, "SoftFingerHand", "hand"),
+    }
+    for name, (unit, variables) in units.items():
+        unit.instantiate()
+        unit.setupExperiment(startTime=0.0)
+        if name == "controller":
+            unit.setInteger([variables["gamma_mode"][0]], [mode])
+        unit.enterInitializationMode()
+        unit.exitInitializationMode()
+
+    def transfer(start, start_name, end, end_name):
+        (source, source_variables), (sink, sink_variables) = units[start], units[end]
+        (reference, kind), (target, _) = source_variables[start_name], sink_variables[end_name]
+        if kind == "Real":
+            sink.setReal([target], source.getReal([reference]))
+        else:
+            sink.setBoolean([target], source.getBoolean([reference]))
+
+    to_controller = [c for c in CONNECTIONS if c[2] == "controller"]
+    to_hand = [c for c in CONNECTIONS if c[2] == "hand"]
+    samples = []
+    for index in range(round(STOP / step)):
+        for connection in to_controller + to_hand:
+            transfer(*connection)
+        for unit, _ in units.values():
+            unit.doStep(currentCommunicationPoint=index * step, communicationStepSize=step)
+        samples.append(units["hand"][0].getReal([units["hand"][1]["x_o"][0]])[0])
+    for unit, _ in units.values():
+        unit.terminate()
+        unit.freeInstance()
+    return samples
+
+
+@pytest.mark.parametrize("mode", [0, 1, 2])
+def test_gauss_seidel_at_the_control_period_is_the_closed_loop(fmu_directory, mode):
+    """With the measurements passed to the controller before the torque goes to the hand, the
+    three units at h = T_c are the closed loop: only the round trip phi_dot = v / D, v = D phi_dot
+    and the hand's own propagation differ in the last bits."""
+    samples = gauss_seidel_over_fmpy(fmu_directory, mode, PERIOD)
+    assert worst_error(samples, closed_loop_positions(fmu_directory, mode)) <= 1e-12

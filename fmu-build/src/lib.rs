@@ -192,8 +192,15 @@ pub fn variable_table(declaration: &Declaration) -> String {
     table
 }
 
+/// Where an archive is written before it is renamed to `path`: unique per process, so that
+/// builds running at the same time (parallel test processes) never expose a half-written file.
+fn temporary(path: &Path) -> PathBuf {
+    path.with_extension(format!("{}.partial", std::process::id()))
+}
+
 fn create(path: &Path) -> Result<ZipWriter<File>, BuildError> {
-    let file = File::create(path).map_err(|error| BuildError::Io(path.to_path_buf(), error))?;
+    let temporary = temporary(path);
+    let file = File::create(&temporary).map_err(|error| BuildError::Io(temporary, error))?;
     Ok(ZipWriter::new(file))
 }
 
@@ -216,7 +223,9 @@ fn finish(archive: ZipWriter<File>, archive_path: &Path) -> Result<(), BuildErro
     archive
         .finish()
         .map(drop)
-        .map_err(|error| BuildError::Archive(archive_path.to_path_buf(), error))
+        .map_err(|error| BuildError::Archive(archive_path.to_path_buf(), error))?;
+    std::fs::rename(temporary(archive_path), archive_path)
+        .map_err(|error| BuildError::Io(archive_path.to_path_buf(), error))
 }
 
 /// Writes `<output>/<Id>.fmu` for one unit and returns its path.

@@ -12,11 +12,13 @@ use crate::parameters::{
 };
 use crate::trajectory::TrapezoidalTrajectory;
 
-/// A scenario that cannot be used.
+/// A TOML file (scenario, sweep) that cannot be read or does not have the expected keys and
+/// types; the parse error names the key and the line.
 #[derive(Debug, thiserror::Error)]
-pub enum ScenarioError {
-    #[error("cannot read scenario {path}: {source}")]
+pub enum TomlFileError {
+    #[error("cannot read {kind} {path}: {source}")]
     Read {
+        kind: &'static str,
         path: PathBuf,
         source: std::io::Error,
     },
@@ -25,6 +27,33 @@ pub enum ScenarioError {
         path: PathBuf,
         source: Box<toml::de::Error>,
     },
+}
+
+/// Reads the `kind` file (e.g. "scenario") at `path`.
+pub(crate) fn read_file(kind: &'static str, path: &Path) -> Result<String, TomlFileError> {
+    std::fs::read_to_string(path).map_err(|source| TomlFileError::Read {
+        kind,
+        path: path.to_owned(),
+        source,
+    })
+}
+
+/// Parses TOML text read from `path` (used in the messages).
+pub(crate) fn parse_toml<T: serde::de::DeserializeOwned>(
+    text: &str,
+    path: &Path,
+) -> Result<T, TomlFileError> {
+    toml::from_str(text).map_err(|source| TomlFileError::Syntax {
+        path: path.to_owned(),
+        source: Box::new(source),
+    })
+}
+
+/// A scenario that cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum ScenarioError {
+    #[error(transparent)]
+    File(#[from] TomlFileError),
     #[error("{path}: {what}")]
     Invalid { path: PathBuf, what: String },
     #[error("{path}: {source}")]
@@ -119,19 +148,13 @@ pub struct Scenario {
 impl Scenario {
     /// Reads and validates a scenario file.
     pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
-            path: path.to_owned(),
-            source,
-        })?;
+        let text = read_file("scenario", path)?;
         Scenario::parse(&text, path)
     }
 
     /// Parses and validates scenario text; `path` is used in the messages.
     pub fn parse(text: &str, path: &Path) -> Result<Scenario, ScenarioError> {
-        let file: ScenarioFile = toml::from_str(text).map_err(|source| ScenarioError::Syntax {
-            path: path.to_owned(),
-            source: Box::new(source),
-        })?;
+        let file: ScenarioFile = parse_toml(text, path)?;
         let invalid = |what: String| ScenarioError::Invalid {
             path: path.to_owned(),
             what,

@@ -13,22 +13,14 @@ use serde::Deserialize;
 use crate::metrics::{Metrics, MetricsAccumulator};
 use crate::parameters::{GammaMode, ParameterError, Parameters};
 use crate::plant::ContactLaw;
-use crate::scenario::{Scenario, ScenarioError};
+use crate::scenario::{parse_toml, read_file, Scenario, ScenarioError, TomlFileError};
 use crate::simulation::ClosedLoop;
 
 /// A sweep file or run that cannot be used.
 #[derive(Debug, thiserror::Error)]
 pub enum SweepError {
-    #[error("cannot read sweep {path}: {source}")]
-    Read {
-        path: PathBuf,
-        source: std::io::Error,
-    },
-    #[error("{path}: {source}")]
-    Syntax {
-        path: PathBuf,
-        source: Box<toml::de::Error>,
-    },
+    #[error(transparent)]
+    File(#[from] TomlFileError),
     #[error("{path}: {what}")]
     Invalid { path: PathBuf, what: String },
     #[error("{path}: base scenario: {source}")]
@@ -210,14 +202,8 @@ fn sample(axis: &str, distribution: &Distribution, random: &mut ChaCha8Rng) -> R
 impl Sweep {
     /// Reads a sweep file and expands it into runs; each run's parameters are checked.
     pub fn load(path: &Path) -> Result<Sweep, SweepError> {
-        let text = std::fs::read_to_string(path).map_err(|source| SweepError::Read {
-            path: path.to_owned(),
-            source,
-        })?;
-        let file: SweepFile = toml::from_str(&text).map_err(|source| SweepError::Syntax {
-            path: path.to_owned(),
-            source: Box::new(source),
-        })?;
+        let text = read_file("sweep", path)?;
+        let file: SweepFile = parse_toml(&text, path)?;
         let invalid = |what: String| SweepError::Invalid {
             path: path.to_owned(),
             what,

@@ -2,7 +2,9 @@
 //! for the planar hand (W R = 1, beta = 0), and its four ways of treating gamma. The discrete
 //! formulas are derived in `docs/model.md`.
 
-use nalgebra::{Matrix2, Matrix3, RowVector2, Vector2};
+use nalgebra::{
+    DMatrix, Matrix2, Matrix3, RowVector2, RowVector3, SMatrix, SVector, Vector2, Vector3,
+};
 
 use crate::parameters::{GammaMode, Parameters};
 use crate::trajectory::Reference;
@@ -31,56 +33,119 @@ pub struct ControlOutput {
     pub tracking_error: f64,
 }
 
-/// The sampled model of the contact constraint sum f = m_o a used by the `model` and
-/// `planned` modes for one contact set: y = [F - m_o a, S] with F = sum f_i (N) and
-/// S = sum K_i d_i' (N/s), driven by the common deformation acceleration delta (m/s^2):
-/// y' = [[-b, 1], [-w^2, 0]] y + [B_S, K_S] delta, b = B_S / m_o, w^2 = K_S / m_o.
+/// The sampled model of the contact constraint sum f = m_o a for one contact set, with
+/// F = sum f_i (N), S = sum K_i d_i' (N/s) and the common deformation acceleration delta
+/// (m/s^2) as input, the commanded acceleration a held:
+/// y = [F - m_o a, S],  y' = [[-b, 1], [-w^2, 0]] y + [B_S, K_S] delta,
+/// b = B_S / m_o, w^2 = K_S / m_o. The `model` mode adds the momentum error
+/// P = m_o (v_o - v_c) (N s), v_c the integral of the commanded accelerations, with P' = F - m_o a.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct ConstraintModel {
-    /// Zero-order-hold transition over T_c.
+    /// Zero-order-hold transition of y over T_c.
     transition: Matrix2<f64>,
-    /// Zero-order-hold input column over T_c.
+    /// Zero-order-hold input column of y over T_c.
     input: Vector2<f64>,
-    /// Dead-beat gain: delta_k = -gain y_k restores the constraint in one period (damped
+    /// `planned`: delta_k = -gain y_k restores the modelled constraint in one period (damped
     /// contacts) or two (undamped).
     gain: RowVector2<f64>,
+    /// `model`: delta_k = -momentum_gain [P, y]_k restores the constraint and the momentum lost
+    /// while it was violated, in two periods (damped) or three (undamped).
+    momentum_gain: RowVector3<f64>,
+}
+
+/// exp([[A, g], [0, 0]] T) of a linear system x' = A x + g delta with delta held over T: the
+/// transition and input blocks (N = the state's dimension; the generator is N + 1 square).
+fn zero_order_hold<const N: usize>(
+    generator: &[f64],
+    period: f64,
+) -> (SMatrix<f64, N, N>, SVector<f64, N>) {
+    let exact = (DMatrix::from_row_slice(N + 1, N + 1, generator) * period).exp();
+    (
+        exact.fixed_view::<N, N>(0, 0).into_owned(),
+        exact.fixed_view::<N, 1>(0, N).into_owned(),
+    )
+}
+
+/// The generator of [P, F - m_o a, S] with delta as the last column (row-major, 4 x 4).
+fn momentum_generator(b: f64, w2: f64, damping_sum: f64, stiffness_sum: f64) -> [f64; 16] {
+    [
+        0.0,
+        1.0,
+        0.0,
+        0.0, //
+        0.0,
+        -b,
+        1.0,
+        damping_sum, //
+        0.0,
+        -w2,
+        0.0,
+        stiffness_sum, //
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ]
 }
 
 impl ConstraintModel {
     fn new(stiffness_sum: f64, damping_sum: f64, object_mass: f64, period: f64) -> Self {
-        let mut generator = Matrix3::zeros();
-        generator[(0, 0)] = -damping_sum / object_mass;
-        generator[(0, 1)] = 1.0;
-        generator[(1, 0)] = -stiffness_sum / object_mass;
-        generator[(0, 2)] = damping_sum;
-        generator[(1, 2)] = stiffness_sum;
-        let exact = (generator * period).exp();
-        let transition = exact.fixed_view::<2, 2>(0, 0).into_owned();
-        let input = exact.fixed_view::<2, 1>(0, 2).into_owned();
+        let (b, w2) = (damping_sum / object_mass, stiffness_sum / object_mass);
+        let (transition, input) = zero_order_hold::<2>(
+            &[-b, 1.0, damping_sum, -w2, 0.0, stiffness_sum, 0.0, 0.0, 0.0],
+            period,
+        );
         // The sampled zero of delta -> F - m_o a: with damping it lies near exp(-K T / B);
-        // without, it is the sampling zero near -1.
+        // without, it is the sampling zero near -1, which must not be cancelled.
         let zero = (transition[(1, 1)] * input[0] - transition[(0, 1)] * input[1]) / input[0];
-        let gain = if damping_sum > 0.0 && zero > -0.5 && zero < 1.0 {
-            // Differentiated once (B > 0): restore F = m_o a at the next sample; the remaining
-            // pole is the stable zero.
+        let cancel_zero = damping_sum > 0.0 && zero > -0.5 && zero < 1.0;
+        if stiffness_sum <= 0.0 && !cancel_zero {
+            // Nothing in contact: the constraint cannot be shaped, nothing is applied.
+            return ConstraintModel {
+                transition,
+                input,
+                gain: RowVector2::zeros(),
+                momentum_gain: RowVector3::zeros(),
+            };
+        }
+        let gain = if cancel_zero {
+            // Differentiated once (B > 0): F = m_o a at the next sample; the other pole is the
+            // stable zero.
             transition.row(0) / input[0]
-        } else if stiffness_sum > 0.0 {
-            // Differentiated twice (B = 0, or a damper too weak to use): dead-beat on
-            // [F - m_o a, S], Ackermann's formula for the characteristic polynomial z^2.
-            let controllability = Matrix2::from_columns(&[input, transition * input]);
-            controllability
+        } else {
+            // Differentiated twice (B = 0, or a damper too weak to use): Ackermann's formula for
+            // the characteristic polynomial z^2.
+            Matrix2::from_columns(&[input, transition * input])
                 .try_inverse()
                 .map_or(RowVector2::zeros(), |inverse| {
                     RowVector2::new(0.0, 1.0) * inverse * transition * transition
                 })
-        } else {
-            // Nothing in contact: the constraint cannot be shaped, nothing is applied.
-            RowVector2::zeros()
         };
+        let (momentum_transition, momentum_input) = zero_order_hold::<3>(
+            &momentum_generator(b, w2, damping_sum, stiffness_sum),
+            period,
+        );
+        // Ackermann's formula for z^3, or z^2 (z - zero) when the damped zero is cancelled.
+        let squared = momentum_transition * momentum_transition;
+        let characteristic = if cancel_zero {
+            squared * (momentum_transition - Matrix3::identity() * zero)
+        } else {
+            squared * momentum_transition
+        };
+        let momentum_gain = Matrix3::from_columns(&[
+            momentum_input,
+            momentum_transition * momentum_input,
+            squared * momentum_input,
+        ])
+        .try_inverse()
+        .map_or(RowVector3::zeros(), |inverse| {
+            RowVector3::new(0.0, 0.0, 1.0) * inverse * characteristic
+        });
         ConstraintModel {
             transition,
             input,
             gain,
+            momentum_gain,
         }
     }
 }
@@ -116,6 +181,9 @@ pub struct ControllerState {
     planned_constraint: Vector2<f64>,
     /// False until the first sample has initialised the memory from a measurement.
     started: bool,
+    /// `model`: the integral v_c of the commanded accelerations, from the first measured object
+    /// velocity (m/s).
+    commanded_velocity: f64,
 }
 
 impl ControllerModel {
@@ -172,16 +240,19 @@ impl ControllerModel {
             previous_deformation_rate: vec![0.0; self.alpha.len()],
             planned_constraint: Vector2::zeros(),
             started: false,
+            commanded_velocity: 0.0,
         }
     }
 
     /// The memory of a running controller that its gamma mode uses, as numbers:
-    /// `delayed` [d'_prev (n)] (m/s), `planned` [F_plan (N), S_plan (N/s)], otherwise nothing.
+    /// `delayed` [d'_prev (n)] (m/s), `planned` [F_plan (N), S_plan (N/s)], `model` [v_c] (m/s),
+    /// `none` nothing.
     pub fn memory_values(&self, state: &ControllerState, values: &mut Vec<f64>) {
         match self.gamma_mode {
             GammaMode::Delayed => values.extend_from_slice(&state.previous_deformation_rate),
             GammaMode::Planned => values.extend_from_slice(state.planned_constraint.as_slice()),
-            GammaMode::None | GammaMode::Model => {}
+            GammaMode::Model => values.push(state.commanded_velocity),
+            GammaMode::None => {}
         }
     }
 
@@ -191,7 +262,8 @@ impl ControllerModel {
         match self.gamma_mode {
             GammaMode::Delayed => state.previous_deformation_rate.copy_from_slice(values),
             GammaMode::Planned => state.planned_constraint = Vector2::new(values[0], values[1]),
-            GammaMode::None | GammaMode::Model => {}
+            GammaMode::Model => state.commanded_velocity = values[0],
+            GammaMode::None => {}
         }
         state.started = true;
     }
@@ -239,12 +311,26 @@ impl ControllerModel {
                 state.previous_deformation_rate[i] = deformation_rate(i);
             }
             state.started = true;
+            state.commanded_velocity = measurement.object_velocity;
         }
         // The common deformation acceleration delta (m/s^2) the compensation asks for.
         let common = match self.gamma_mode {
             GammaMode::Model => {
-                let offset = Vector2::new(self.object_mass * commanded_acceleration, 0.0);
-                -(self.constraint[contact_set as usize].gain * (measured_constraint - offset))[0]
+                let momentum =
+                    self.object_mass * (measurement.object_velocity - state.commanded_velocity);
+                // With no fingertip on the object there is no constraint to keep: the momentum
+                // error starts afresh at the next contact.
+                state.commanded_velocity = if contact_set == 0 {
+                    measurement.object_velocity
+                } else {
+                    state.commanded_velocity
+                } + commanded_acceleration * self.period;
+                let w = Vector3::new(
+                    momentum,
+                    total_force - self.object_mass * commanded_acceleration,
+                    stiffness_rate,
+                );
+                -(self.constraint[contact_set as usize].momentum_gain * w)[0]
             }
             GammaMode::Planned => {
                 let model = &self.constraint[(1usize << n) - 1];
@@ -314,6 +400,35 @@ mod tests {
                 (0.5..2.0).contains(&effort),
                 "{stiffness} {damping}: {effort}"
             );
+        }
+    }
+
+    #[test]
+    fn momentum_gain_is_dead_beat() {
+        for (stiffness, damping) in [(1000.0, 0.0), (850.0, 0.0), (850.0, 20.0), (400.0, 2.0)] {
+            let model = ConstraintModel::new(stiffness, damping, 2.2, 0.002);
+            let generator = momentum_generator(damping / 2.2, stiffness / 2.2, damping, stiffness);
+            let (transition, input) = zero_order_hold::<3>(&generator, 0.002);
+            let closed = transition - input * model.momentum_gain;
+            // Undamped: nilpotent of order 3. Damped: two poles at 0, the third at the stable
+            // zero near exp(-K T / B).
+            let mut moduli: Vec<f64> = closed
+                .complex_eigenvalues()
+                .iter()
+                .map(|z| z.norm())
+                .collect();
+            moduli.sort_by(f64::total_cmp);
+            if damping == 0.0 {
+                assert!(
+                    (closed * closed * closed).norm() < 1e-6,
+                    "{stiffness}: {closed}"
+                );
+            } else {
+                assert!(
+                    moduli[1] < 1e-3 && moduli[2] < 1.0,
+                    "{stiffness} {damping}: {moduli:?}"
+                );
+            }
         }
     }
 

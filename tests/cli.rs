@@ -264,7 +264,7 @@ fn sweep_writes_one_row_per_run_and_nothing_half_written_on_error() {
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), 4);
     // Run 1 is K = 425 with model gamma: the case C-gamma row of the paper.
-    assert!(rows[1].starts_with("1,425.0,1.0,5.60"), "{}", rows[1]);
+    assert!(rows[1].starts_with("1,425.0,1.0,6.885"), "{}", rows[1]);
     assert!(out.join("sweep.png").is_file());
     assert!(std::fs::read_to_string(out.join("summary.md"))
         .unwrap()

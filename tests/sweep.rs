@@ -53,13 +53,9 @@ fn softness_sweep_shows_the_papers_conclusion() {
     ] {
         for (without, with) in none.iter().zip(model.iter()) {
             assert_eq!(value_of(&sweep, without, "K"), value_of(&sweep, with, "K"));
-            // Model gamma is better at every K, and ten times better over the paper's range
-            // (K <= 600 N/m): with stiffer tips the uncompensated error shrinks towards the
-            // compensated loop's own floor (see docs/model.md).
             let stiffness = value_of(&sweep, with, "K");
-            let factor = if stiffness <= 600.0 { 10.0 } else { 1.5 };
             assert!(
-                with.metrics.max_tracking_error * factor <= without.metrics.max_tracking_error,
+                with.metrics.max_tracking_error * 10.0 <= without.metrics.max_tracking_error,
                 "K = {stiffness}: model gamma {} m vs none {} m",
                 with.metrics.max_tracking_error,
                 without.metrics.max_tracking_error

@@ -217,7 +217,8 @@ pub struct SavedState(pub Vec<u8>);
 
 /// Snapshot magic, format version, then GUID and payload with their lengths.
 const SNAPSHOT_MAGIC: &[u8; 8] = b"SFFMUST\0";
-const SNAPSHOT_VERSION: u32 = 1;
+/// 2: the controller memory holds the commanded velocity of the `model` gamma mode.
+const SNAPSHOT_VERSION: u32 = 2;
 
 #[derive(Serialize, Deserialize)]
 struct Snapshot {

@@ -55,14 +55,15 @@ def test_ssd_is_valid_and_wired_as_fig_2(fmu_directory):
 def test_fmpy_ssp_master(fmu_directory):
     """fmpy's SSP master starts every connection at 0.0 instead of the units' initial outputs,
     so the controller's first sample sees no contact and no forces: that first period costs
-    about 17 um more than a master that passes initial values (see the tests below)."""
+    about 17 um more than a master that passes initial values (see the tests below), still
+    within the requirement."""
     step = PERIOD / 10
     result = simulate_ssp(str(fmu_directory / "SoftFingerSystem.ssp"), stop_time=STOP, step_size=step)
     # Row n holds the outputs after the step from n h to (n + 1) h.
     samples = result["hand.x_o"][9::10]
     error = worst_error(samples, closed_loop_positions(fmu_directory, 1))
     assert np.all(np.isfinite(result["hand.x_o"]))
-    assert error < 30e-6, error
+    assert error < TOLERANCE, error
 
 
 def load_unit(fmu_directory, identifier, instance_name):

@@ -266,6 +266,9 @@ fn sweep_writes_one_row_per_run_and_nothing_half_written_on_error() {
     // Run 1 is K = 425 with model gamma: the case C-gamma row of the paper.
     assert!(rows[1].starts_with("1,425.0,1.0,6.885"), "{}", rows[1]);
     assert!(out.join("sweep.png").is_file());
+    // Two axes: one stability map (growth ratio over K x gamma_mode).
+    assert!(out.join("stability-map-1.png").is_file());
+    assert!(!out.join("stability-map-2.png").exists());
     assert!(std::fs::read_to_string(out.join("summary.md"))
         .unwrap()
         .contains("4 runs"));

@@ -10,6 +10,8 @@
 mod analyse;
 #[path = "softfinger/error.rs"]
 mod error;
+#[path = "softfinger/heat_map.rs"]
+mod heat_map;
 #[path = "softfinger/paper.rs"]
 mod paper;
 #[path = "softfinger/plots.rs"]
@@ -87,7 +89,8 @@ enum Command {
         rms_tracking_error (m), swing_first (m), swing_last (m), growth_ratio (1), contact_lost \
         (0 or 1), contact_lost_at (s, empty if never), peak_torque (N m), peak_gamma (N m)), \
         sweep.png (the metrics against the first axis, one line per combination of the other \
-        axes) and summary.md. Files are written to a temporary name and renamed, so a failed \
+        axes), summary.md and, for grids of two or more axes, stability-map-N.png (the growth \
+        ratio over the first two axes, one map per combination of the others). Files are written to a temporary name and renamed, so a failed \
         run leaves nothing half-written. See examples/sweeps/softness.toml."
     )]
     Sweep(SweepArguments),

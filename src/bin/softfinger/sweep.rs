@@ -11,6 +11,7 @@ use softfinger::sweep::{RunResult, Sweep};
 use softfinger::GammaMode;
 
 use crate::error::{CliError, CliResult};
+use crate::heat_map::{self, HeatMap};
 use crate::plots::{self, Figure, Panel, Quantity, Series, Stroke, FINGER_COLORS};
 use crate::table::{significant, Table};
 
@@ -23,11 +24,11 @@ fn write_atomically(path: &Path, contents: &[u8]) -> CliResult<()> {
         .map_err(|cause| CliError::file("write", path, cause))
 }
 
-/// An axis value as the user wrote it: gamma modes by name.
-fn axis_value_text(axis: &str, value: f64) -> String {
+/// An axis value as the user wrote it, to `digits` significant digits: gamma modes by name.
+fn axis_value_text(axis: &str, value: f64, digits: usize) -> String {
     match GammaMode::from_code(value as i32) {
         Ok(mode) if axis == "gamma_mode" => mode.name().to_string(),
-        _ => significant(value, 6),
+        _ => significant(value, digits),
     }
 }
 
@@ -83,7 +84,7 @@ fn groups<'a>(sweep: &Sweep, results: &'a [RunResult]) -> BTreeMap<String, Vec<&
         let label = sweep.axes[1..]
             .iter()
             .zip(&result.values[1..])
-            .map(|(axis, &value)| format!("{axis} = {}", axis_value_text(axis, value)))
+            .map(|(axis, &value)| format!("{axis} = {}", axis_value_text(axis, value, 6)))
             .collect::<Vec<_>>()
             .join(", ");
         groups.entry(label).or_default().push(result);
@@ -193,6 +194,73 @@ fn figure(sweep: &Sweep, results: &[RunResult]) -> Figure {
     }
 }
 
+/// The distinct values of axis `index` over `runs`, in increasing order.
+fn distinct(runs: &[&RunResult], index: usize) -> Vec<f64> {
+    let mut values: Vec<f64> = runs.iter().map(|r| r.values[index]).collect();
+    values.sort_by(f64::total_cmp);
+    values.dedup();
+    values
+}
+
+/// Stability maps: the growth ratio over the first two axes, one map per combination of the
+/// other axes, for the groups whose runs cover that grid exactly (grid sweeps).
+fn stability_maps(sweep: &Sweep, results: &[RunResult]) -> Vec<HeatMap> {
+    if sweep.axes.len() < 2 {
+        return Vec::new();
+    }
+    let mut groups: BTreeMap<String, Vec<&RunResult>> = BTreeMap::new();
+    for result in results {
+        let label = sweep.axes[2..]
+            .iter()
+            .zip(&result.values[2..])
+            .map(|(axis, &value)| format!("{axis} = {}", axis_value_text(axis, value, 6)))
+            .collect::<Vec<_>>()
+            .join(", ");
+        groups.entry(label).or_default().push(result);
+    }
+    let described =
+        |index: usize| format!("{} ({})", sweep.axes[index], axis_unit(&sweep.axes[index]));
+    groups
+        .into_iter()
+        .filter_map(|(label, runs)| {
+            let (columns, rows) = (distinct(&runs, 0), distinct(&runs, 1));
+            if columns.len() * rows.len() != runs.len() {
+                return None;
+            }
+            let position = |values: &[f64], value: f64| values.iter().position(|&v| v == value);
+            let mut values = vec![vec![f64::NAN; columns.len()]; rows.len()];
+            for run in &runs {
+                let (column, row) = (
+                    position(&columns, run.values[0])?,
+                    position(&rows, run.values[1])?,
+                );
+                values[row][column] = run.metrics.growth_ratio;
+            }
+            let text = |index: usize, values: &[f64]| {
+                values
+                    .iter()
+                    .map(|&v| axis_value_text(&sweep.axes[index], v, 3))
+                    .collect()
+            };
+            Some(HeatMap {
+                title: format!(
+                    "Stability map: growth of the deformation oscillation{}",
+                    if label.is_empty() {
+                        String::new()
+                    } else {
+                        format!(", {label}")
+                    }
+                ),
+                x_description: described(0),
+                columns: text(0, &columns),
+                y_description: described(1),
+                rows: text(1, &rows),
+                values,
+            })
+        })
+        .collect()
+}
+
 /// A markdown table: one row per value of the first axis, max |e_o| and the last swing for each
 /// group, and where contact was lost.
 fn summary(sweep: &Sweep, results: &[RunResult], seconds: f64) -> String {
@@ -207,7 +275,7 @@ fn summary(sweep: &Sweep, results: &[RunResult], seconds: f64) -> String {
     first_axis.sort_by(f64::total_cmp);
     first_axis.dedup();
     for value in first_axis {
-        let mut row = vec![axis_value_text(&sweep.axes[0], value)];
+        let mut row = vec![axis_value_text(&sweep.axes[0], value, 6)];
         for runs in groups.values() {
             match runs.iter().find(|r| r.values[0] == value) {
                 Some(run) => {
@@ -261,6 +329,11 @@ pub fn command(path: &Path, out: &Path, print: &dyn Fn(&str) -> CliResult<()>) -
     plots::draw(&figure(&sweep, &results), &files[1])?;
     write_atomically(&files[2], summary(&sweep, &results, seconds).as_bytes())?;
     for file in &files {
+        print(&format!("{}\n", file.display()))?;
+    }
+    for (index, map) in stability_maps(&sweep, &results).iter().enumerate() {
+        let file = out.join(format!("stability-map-{}.png", index + 1));
+        heat_map::draw(map, &file)?;
         print(&format!("{}\n", file.display()))?;
     }
     print(&format!(

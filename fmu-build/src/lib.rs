@@ -17,6 +17,8 @@ use softfinger_fmu::registry::{unit_by_identifier, units};
 use zip::write::SimpleFileOptions;
 use zip::ZipWriter;
 
+pub mod cross_check;
+
 /// Why packaging failed.
 #[derive(Debug)]
 pub enum BuildError {
@@ -32,6 +34,10 @@ pub enum BuildError {
     Archive(PathBuf, zip::result::ZipError),
     /// A unit the SSP needs is not registered.
     UnitMissing(&'static str),
+    /// A cross-check reference has no value for a declared variable: (model, variable).
+    MissingReference(&'static str, String),
+    /// The case the cross-check references simulate is rejected by the physics core.
+    InvalidCase(String),
 }
 
 impl fmt::Display for BuildError {
@@ -57,6 +63,13 @@ impl fmt::Display for BuildError {
             BuildError::Io(path, error) => write!(f, "{}: {error}", path.display()),
             BuildError::Archive(path, error) => write!(f, "{}: {error}", path.display()),
             BuildError::UnitMissing(name) => write!(f, "unit {name} is not in the library"),
+            BuildError::MissingReference(model, variable) => write!(
+                f,
+                "the cross-check reference of {model} has no value for its variable {variable}"
+            ),
+            BuildError::InvalidCase(reason) => {
+                write!(f, "the cross-check case cannot be simulated: {reason}")
+            }
         }
     }
 }
@@ -491,7 +504,8 @@ pub fn write_ssp(output: &Path) -> Result<PathBuf, BuildError> {
     Ok(path)
 }
 
-/// Builds the library and writes every FMU and the SSP into [`output_directory`].
+/// Builds the library, writes every FMU and the SSP into [`output_directory`] and the
+/// cross-check references into [`cross_check::cross_check_directory`].
 pub fn build_all() -> Result<Vec<PathBuf>, BuildError> {
     let library_path = build_library()?;
     let library = std::fs::read(&library_path)
@@ -503,6 +517,10 @@ pub fn build_all() -> Result<Vec<PathBuf>, BuildError> {
         written.push(write_fmu(unit.declaration(), &library, &output)?);
     }
     written.push(write_ssp(&output)?);
+    written.extend(cross_check::write_cross_check(
+        &output,
+        &cross_check::cross_check_directory(),
+    )?);
     Ok(written)
 }
 

@@ -1,6 +1,6 @@
 //! `cargo run --release -p fmu-build`: builds the shared library and writes every unit's FMU
-//! and `SoftFingerSystem.ssp` into `<target>/fmu` (`<target>` is `CARGO_TARGET_DIR` or
-//! `<workspace>/target`).
+//! and `SoftFingerSystem.ssp` into `<target>/fmu`, and the FMI cross-check reference results
+//! into `<target>/cross-check` (`<target>` is `CARGO_TARGET_DIR` or `<workspace>/target`).
 
 use std::process::ExitCode;
 

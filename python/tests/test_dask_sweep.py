@@ -38,6 +38,19 @@ def local_rows(sweep, out):
         return list(csv.DictReader(handle))
 
 
+def written_rows(directory, axes, rows):
+    """The Dask engine's rows as its result file holds them."""
+    path = directory / "dask" / "runs.csv"
+    dask_sweep.write_rows(path, axes, rows)
+    with open(path, newline="") as handle:
+        return list(csv.DictReader(handle))
+
+
+def dask_rows(client, sweep, directory):
+    axes, rows = dask_sweep.run_sweep(client, FMU, sweep, SOFTFINGER, directory / "dask")
+    return written_rows(directory, axes, rows)
+
+
 @pytest.fixture(scope="module")
 def client():
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
@@ -66,12 +79,7 @@ def test_dask_rows_equal_the_local_engine_run_by_run(client, tmp_path):
         'base = "BASE"\n[grid]\nK = [250.0, 425.0, 500.0, 2500.0]\nB = [0.0, 10.0]\n'
         'gamma_mode = ["none", "model"]\n',
     )
-    local = local_rows(sweep, tmp_path / "local")
-    axes, rows = dask_sweep.run_sweep(client, FMU, sweep, SOFTFINGER, tmp_path / "dask")
-    dask_sweep.write_rows(tmp_path / "dask" / "runs.csv", axes, rows)
-    with open(tmp_path / "dask" / "runs.csv", newline="") as handle:
-        remote = list(csv.DictReader(handle))
-    assert_same_rows(local, remote)
+    assert_same_rows(local_rows(sweep, tmp_path / "local"), dask_rows(client, sweep, tmp_path))
 
 
 def test_random_sweeps_use_the_local_engines_samples(client, tmp_path):
@@ -80,11 +88,7 @@ def test_random_sweeps_use_the_local_engines_samples(client, tmp_path):
         'base = "BASE"\n[random]\nsamples = 6\nseed = 11\n[random.axes]\n'
         '"K[1]" = { uniform = [400.0, 900.0] }\nKv = { log_uniform = [0.01, 1.0] }\n',
     )
-    local = local_rows(sweep, tmp_path / "local")
-    axes, rows = dask_sweep.run_sweep(client, FMU, sweep, SOFTFINGER, tmp_path / "dask")
-    dask_sweep.write_rows(tmp_path / "dask" / "runs.csv", axes, rows)
-    with open(tmp_path / "dask" / "runs.csv", newline="") as handle:
-        assert_same_rows(local, list(csv.DictReader(handle)))
+    assert_same_rows(local_rows(sweep, tmp_path / "local"), dask_rows(client, sweep, tmp_path))
 
 
 def test_a_worker_killed_mid_sweep_loses_no_run(tmp_path):
@@ -109,8 +113,6 @@ def test_a_worker_killed_mid_sweep_loses_no_run(tmp_path):
             axes, rows = dask_sweep.run_sweep(client, FMU, sweep, SOFTFINGER, tmp_path / "dask",
                                               kill_once)
             assert killed, "the sweep finished before a worker could be killed"
-    dask_sweep.write_rows(tmp_path / "dask" / "runs.csv", axes, rows)
-    with open(tmp_path / "dask" / "runs.csv", newline="") as handle:
-        remote = list(csv.DictReader(handle))
+    remote = written_rows(tmp_path, axes, rows)
     assert [row["run"] for row in remote] == [str(run) for run in range(60)]
     assert_same_rows(local, remote)

@@ -268,11 +268,6 @@ impl ControllerModel {
         state.started = true;
     }
 
-    /// The gamma mode.
-    pub fn gamma_mode(&self) -> GammaMode {
-        self.gamma_mode
-    }
-
     /// Control period T_c (s).
     pub fn period(&self) -> f64 {
         self.period

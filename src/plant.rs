@@ -67,10 +67,6 @@ impl Layout {
     pub fn dimension(self) -> usize {
         3 * self.fingers + 3
     }
-    /// Length of the physical state (positions and velocities only).
-    pub fn physical_dimension(self) -> usize {
-        2 * self.fingers + 2
-    }
 }
 
 /// The immutable plant: per-finger constants and the propagator tables.
@@ -463,19 +459,9 @@ impl PlantModel {
     }
 
     /// The fundamental gamma_i = (I*_i / D_i) d_i'' (N m), eq. (28), from the actual
-    /// deformation acceleration with the torque held now.
-    pub fn fundamental_gamma(&self, state: &PlantState, i: usize) -> f64 {
-        self.gamma_given(
-            state,
-            i,
-            self.contact_force(state, i),
-            self.object_acceleration(state),
-        )
-    }
-
-    /// [`PlantModel::fundamental_gamma`] from the already known contact force f_i (N) and
-    /// object acceleration (m/s^2).
-    pub fn gamma_given(
+    /// deformation acceleration with the torque held now, given the contact force f_i (N) and
+    /// the object acceleration (m/s^2) at this state.
+    pub fn fundamental_gamma(
         &self,
         state: &PlantState,
         i: usize,
@@ -543,11 +529,6 @@ impl PlantState {
         let n = self.z.len() - 1;
         self.z.as_mut_slice()[..n].copy_from_slice(&values[..n]);
         self.contact_set = model.contact_set_of(&self.z);
-    }
-
-    /// Bit i set when fingertip i touches the object.
-    pub fn contact_set(&self) -> u32 {
-        self.contact_set
     }
 }
 

@@ -160,11 +160,6 @@ impl ClosedLoop {
         &self.plant
     }
 
-    /// The controller model.
-    pub fn controller(&self) -> &ControllerModel {
-        &self.controller
-    }
-
     /// The trajectory the task planner follows.
     pub fn trajectory(&self) -> &TrapezoidalTrajectory {
         &self.parameters.trajectory
@@ -287,7 +282,7 @@ impl ClosedLoop {
             sample.d[i] = plant.deformation_of(state, i).0;
             sample.contact[i] = plant.in_contact(state, i);
             sample.tau[i] = plant.torque(state, i);
-            sample.gamma[i] = plant.gamma_given(state, i, sample.f_c[i], sample.a_o);
+            sample.gamma[i] = plant.fundamental_gamma(state, i, sample.f_c[i], sample.a_o);
         }
     }
 

@@ -79,9 +79,9 @@ def load_unit(fmu_directory, identifier, instance_name):
     return unit, variables
 
 
-def jacobi_over_fmpy(fmu_directory, mode, step):
-    """A Jacobi master over fmpy's FMU2Slave that passes the initial outputs before the first
-    step, as OSP and ecos do."""
+def initialized_units(fmu_directory, mode):
+    """The three units of the SSP system, instantiated and initialised (controller in `mode`),
+    by instance name."""
     units = {
         "trajectory": load_unit(fmu_directory, "TrapezoidalTrajectory", "trajectory"),
         "controller": load_unit(fmu_directory, "SoftFingerController", "controller"),
@@ -94,6 +94,13 @@ def jacobi_over_fmpy(fmu_directory, mode, step):
             unit.setInteger([variables["gamma_mode"][0]], [mode])
         unit.enterInitializationMode()
         unit.exitInitializationMode()
+    return units
+
+
+def jacobi_over_fmpy(fmu_directory, mode, step):
+    """A Jacobi master over fmpy's FMU2Slave that passes the initial outputs before the first
+    step, as OSP and ecos do."""
+    units = initialized_units(fmu_directory, mode)
 
     def get(name, variable):
         unit, variables = units[name]
@@ -197,18 +204,7 @@ def test_communication_step_study(fmu_directory):
 def gauss_seidel_over_fmpy(fmu_directory, mode, step):
     """A Gauss-Seidel master: at each communication point the planner's and the hand's outputs
     go to the controller first, then the controller's torque to the hand, then all step."""
-    units = {
-        "trajectory": load_unit(fmu_directory, "TrapezoidalTrajectory", "trajectory"),
-        "controller": load_unit(fmu_directory, "SoftFingerController", "controller"),
-        "hand": load_unit(fmu_directory, "SoftFingerHand", "hand"),
-    }
-    for name, (unit, variables) in units.items():
-        unit.instantiate()
-        unit.setupExperiment(startTime=0.0)
-        if name == "controller":
-            unit.setInteger([variables["gamma_mode"][0]], [mode])
-        unit.enterInitializationMode()
-        unit.exitInitializationMode()
+    units = initialized_units(fmu_directory, mode)
 
     def transfer(start, start_name, end, end_name):
         (source, source_variables), (sink, sink_variables) = units[start], units[end]

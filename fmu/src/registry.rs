@@ -173,8 +173,8 @@ impl<U: Unit> UnitState for State<U> {
     }
 }
 
-fn register<U: Unit>() -> Box<dyn RegisteredUnit> {
-    let (declaration, variables) = U::declare();
+fn register<U: Unit>(configuration: &U::Configuration) -> Box<dyn RegisteredUnit> {
+    let (declaration, variables) = U::declare(configuration);
     Box::new(Registered::<U> {
         declaration,
         variables,
@@ -186,10 +186,10 @@ pub fn units() -> &'static [Box<dyn RegisteredUnit>] {
     static UNITS: OnceLock<Vec<Box<dyn RegisteredUnit>>> = OnceLock::new();
     UNITS.get_or_init(|| {
         vec![
-            register::<SoftFingerManipulation>(),
-            register::<SoftFingerHand>(),
-            register::<SoftFingerController>(),
-            register::<TrapezoidalTrajectory>(),
+            register::<SoftFingerManipulation>(&()),
+            register::<SoftFingerHand>(&()),
+            register::<SoftFingerController>(&()),
+            register::<TrapezoidalTrajectory>(&()),
         ]
     })
 }

@@ -9,6 +9,9 @@ use crate::declaration::{Declaration, Values};
 /// One FMU: a declaration of its variables and the hooks that compute with them. Times given to
 /// the hooks are measured from the experiment's start time (s).
 pub trait Unit: 'static {
+    /// What the declaration depends on besides the unit itself: `()` for the paper's units,
+    /// the hand for the units generated from a hand description file.
+    type Configuration: Send + Sync + 'static;
     /// The handles of the unit's variables, returned by [`Unit::declare`].
     type Variables: Send + Sync + 'static;
     /// The immutable model built from the parameters.
@@ -17,7 +20,7 @@ pub trait Unit: 'static {
     type Data: Clone + Send + Serialize + DeserializeOwned + 'static;
 
     /// Declares every variable once and finishes the declaration.
-    fn declare() -> (Declaration, Self::Variables);
+    fn declare(configuration: &Self::Configuration) -> (Declaration, Self::Variables);
 
     /// Builds the model from the parameter values; the error is the core's validation error.
     fn build(variables: &Self::Variables, values: &Values) -> Result<Self::Model, ParameterError>;

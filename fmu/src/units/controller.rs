@@ -144,11 +144,12 @@ impl ControllerUnitModel {
 pub struct SoftFingerController;
 
 impl Unit for SoftFingerController {
+    type Configuration = ();
     type Variables = ControllerVariables;
     type Model = ControllerUnitModel;
     type Data = ControllerData;
 
-    fn declare() -> (Declaration, ControllerVariables) {
+    fn declare(_: &()) -> (Declaration, ControllerVariables) {
         let defaults = Parameters::paper_case_a();
         let mut builder = Builder::default();
         let contact = ContactParameters::declare(&mut builder, &defaults);

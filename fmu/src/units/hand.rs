@@ -138,11 +138,12 @@ pub struct HandModel {
 pub struct SoftFingerHand;
 
 impl Unit for SoftFingerHand {
+    type Configuration = ();
     type Variables = HandVariables;
     type Model = HandModel;
     type Data = PlantState;
 
-    fn declare() -> (Declaration, HandVariables) {
+    fn declare(_: &()) -> (Declaration, HandVariables) {
         let defaults = Parameters::paper_case_a();
         let mut builder = Builder::default();
         let variables = HandVariables {

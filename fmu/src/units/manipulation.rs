@@ -57,11 +57,12 @@ pub struct ManipulationData {
 pub struct SoftFingerManipulation;
 
 impl Unit for SoftFingerManipulation {
+    type Configuration = ();
     type Variables = ManipulationVariables;
     type Model = ClosedLoop;
     type Data = ManipulationData;
 
-    fn declare() -> (Declaration, ManipulationVariables) {
+    fn declare(_: &()) -> (Declaration, ManipulationVariables) {
         let defaults = Parameters::paper_case_a();
         let mut builder = Builder::default();
         let variables = ManipulationVariables {

@@ -54,11 +54,12 @@ pub struct TrajectoryVariables {
 pub struct TrapezoidalTrajectory;
 
 impl Unit for TrapezoidalTrajectory {
+    type Configuration = ();
     type Variables = TrajectoryVariables;
     type Model = Planner;
     type Data = ();
 
-    fn declare() -> (Declaration, TrajectoryVariables) {
+    fn declare(_: &()) -> (Declaration, TrajectoryVariables) {
         let defaults = Parameters::paper_case_a();
         let mut builder = Builder::default();
         let variables = TrajectoryVariables {

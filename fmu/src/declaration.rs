@@ -302,7 +302,27 @@ impl Builder {
         description: &'static str,
         paper_reference: &'static str,
     ) -> Declaration {
-        let guid = guid_of(model_identifier, &self.variables);
+        self.finish_with_content(model_identifier, description, paper_reference, "")
+    }
+
+    /// Finishes the declaration of a unit whose behaviour also depends on `content` that is not
+    /// a variable (a hand description file), so that the GUID changes with it too.
+    pub fn finish_with_content(
+        self,
+        model_identifier: &'static str,
+        description: &'static str,
+        paper_reference: &'static str,
+        content: &str,
+    ) -> Declaration {
+        let mut guid_text = self.variables_text(model_identifier);
+        if !content.is_empty() {
+            guid_text.push_str("\ncontent|");
+            guid_text.push_str(content);
+        }
+        let guid = format!(
+            "{{{}}}",
+            Uuid::new_v5(&GUID_NAMESPACE, guid_text.as_bytes()).hyphenated()
+        );
         Declaration {
             model_identifier,
             description,
@@ -355,27 +375,27 @@ impl Declaration {
 /// Namespace of the unit GUIDs (UUID v5 of the URL of the FMI standard's GUID attribute text).
 const GUID_NAMESPACE: Uuid = Uuid::NAMESPACE_URL;
 
-fn guid_of(model_identifier: &str, variables: &[Variable]) -> String {
-    let mut text = format!("urn:softfinger-fmu:{model_identifier}");
-    for v in variables {
-        text.push_str(&format!(
-            "\n{}|{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{}",
-            v.name,
-            v.kind.name(),
-            v.causality.name(),
-            v.unit,
-            v.start.map(f64::to_bits),
-            v.min,
-            v.max,
-            v.depends_on,
-            v.initial(),
-            v.description
-        ));
+impl Builder {
+    /// Every attribute of every variable, one line each: what the GUID is a hash of.
+    fn variables_text(&self, model_identifier: &str) -> String {
+        let mut text = format!("urn:softfinger-fmu:{model_identifier}");
+        for v in &self.variables {
+            text.push_str(&format!(
+                "\n{}|{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{}",
+                v.name,
+                v.kind.name(),
+                v.causality.name(),
+                v.unit,
+                v.start.map(f64::to_bits),
+                v.min,
+                v.max,
+                v.depends_on,
+                v.initial(),
+                v.description
+            ));
+        }
+        text
     }
-    format!(
-        "{{{}}}",
-        Uuid::new_v5(&GUID_NAMESPACE, text.as_bytes()).hyphenated()
-    )
 }
 
 /// Reads and writes a unit's values by handle; the storage is the instance's value vector.

@@ -239,10 +239,16 @@ pub unsafe extern "C" fn fmi2GetString(
     component: fmi2Component,
     value_references: *const fmi2ValueReference,
     count: usize,
-    _values: *mut fmi2String,
+    values: *mut fmi2String,
 ) -> fmi2Status {
     with_instance(component, functions::GET_STRING, |instance| {
-        instance.strings(input_slice(value_references, count, "vr")?)
+        let references = input_slice(value_references, count, "vr")?;
+        let values = output_slice(values, count, "value")?;
+        instance.get_texts(references, |index, text| {
+            // The instance keeps NUL-terminated copies of its texts, valid until they change
+            // (FMI 2.0 requires them until the next call on the instance).
+            values[index] = text.as_ptr()
+        })
     })
 }
 
@@ -299,10 +305,20 @@ pub unsafe extern "C" fn fmi2SetString(
     component: fmi2Component,
     value_references: *const fmi2ValueReference,
     count: usize,
-    _values: *const fmi2String,
+    values: *const fmi2String,
 ) -> fmi2Status {
     with_instance(component, functions::SET_STRING, |instance| {
-        instance.strings(input_slice(value_references, count, "vr")?)
+        let references = input_slice(value_references, count, "vr")?;
+        let pointers = input_slice(values, count, "value")?;
+        let mut texts = Vec::with_capacity(pointers.len());
+        for (&reference, &pointer) in references.iter().zip(pointers) {
+            texts.push(text(pointer).ok_or_else(|| {
+                Failure(format!(
+                    "the value for value reference {reference} is NULL or not UTF-8"
+                ))
+            })?);
+        }
+        instance.set_texts(references, &texts)
     })
 }
 
@@ -524,15 +540,14 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(component, functions::GET_BOOLEAN_STATUS, |_| {
+    with_instance(component, functions::GET_BOOLEAN_STATUS, |instance| {
         if kind != FMI2_TERMINATED {
             return not_supported("only fmi2Terminated is a Boolean status");
         }
-        // The units never ask to end the simulation.
         if value.is_null() {
             return Err("value is NULL".into());
         }
-        *value = 0;
+        *value = fmi2Boolean::from(instance.terminated_by_unit());
         Ok(())
     })
 }

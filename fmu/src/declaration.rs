@@ -2,8 +2,9 @@
 //! value storage and the get/set checks of the generic layer, the modelDescription.xml, the
 //! GUID and the documentation page.
 //!
-//! Value references are the 0-based positions in `ModelVariables`, unique across types, and
-//! every value is stored as an `f64` (Integer and Boolean values are exact in it).
+//! Value references are the 0-based positions in `ModelVariables`, unique across types. Real,
+//! Integer and Boolean values are stored as `f64` (Integer and Boolean values are exact in it);
+//! String values (parameters only) are stored beside them, one text per value reference.
 
 use uuid::Uuid;
 
@@ -19,6 +20,8 @@ pub enum Kind {
     Integer,
     /// `Boolean` (`fmi2Boolean`).
     Boolean,
+    /// `String` (`fmi2String`); only fixed parameters have this type here.
+    String,
 }
 
 impl Kind {
@@ -28,6 +31,7 @@ impl Kind {
             Kind::Real => "Real",
             Kind::Integer => "Integer",
             Kind::Boolean => "Boolean",
+            Kind::String => "String",
         }
     }
 }
@@ -68,8 +72,11 @@ pub struct Variable {
     pub unit: Option<&'static str>,
     /// What the variable is, with the paper's equation where it has one.
     pub description: String,
-    /// Start value: required for parameters and inputs, absent for calculated outputs.
+    /// Start value: required for parameters and inputs, absent for calculated outputs (for a
+    /// String variable see [`Variable::text_start`]).
     pub start: Option<f64>,
+    /// Start value of a String variable.
+    pub text_start: Option<String>,
     /// Smallest legal value (Integer only here).
     pub min: Option<f64>,
     /// Largest legal value (Integer only here).
@@ -89,12 +96,16 @@ impl Variable {
         }
     }
 
-    /// The start value as written in modelDescription.xml (`true`, `1`, `0.0025`), if any.
+    /// The start value as written in modelDescription.xml (`true`, `1`, `0.0025`, a text), if
+    /// any.
     pub fn start_text(&self) -> Option<String> {
+        if self.kind == Kind::String {
+            return self.text_start.clone();
+        }
         self.start.map(|start| match self.kind {
             Kind::Boolean => (start != 0.0).to_string(),
             Kind::Integer => (start as i32).to_string(),
-            Kind::Real => start.to_string(),
+            Kind::Real | Kind::String => start.to_string(),
         })
     }
 
@@ -117,6 +128,9 @@ pub struct Integer(pub u32);
 /// Handle of a Boolean variable: its value reference.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Boolean(pub u32);
+/// Handle of a String variable: its value reference.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Text(pub u32);
 
 /// Handles of one variable per finger, in finger order.
 pub type PerFinger<T> = [T; FINGERS];
@@ -154,6 +168,7 @@ impl Builder {
             unit: Some(unit),
             description,
             start,
+            text_start: None,
             min: None,
             max: None,
             depends_on,
@@ -194,6 +209,7 @@ impl Builder {
             unit: None,
             description: description.into(),
             start: Some(start.into()),
+            text_start: None,
             min: Some(range.0.into()),
             max: Some(range.1.into()),
             depends_on: Vec::new(),
@@ -233,6 +249,7 @@ impl Builder {
             unit: None,
             description: description.into(),
             start: Some(if start { 1.0 } else { 0.0 }),
+            text_start: None,
             min: None,
             max: None,
             depends_on: Vec::new(),
@@ -271,6 +288,69 @@ impl Builder {
             unit: None,
             description: description.into(),
             start: None,
+            text_start: None,
+            min: None,
+            max: None,
+            depends_on: Vec::new(),
+        }))
+    }
+
+    /// An Integer output without direct feedthrough.
+    pub fn integer_output(
+        &mut self,
+        name: impl Into<String>,
+        description: impl Into<String>,
+    ) -> Integer {
+        Integer(self.push(Variable {
+            name: name.into(),
+            kind: Kind::Integer,
+            causality: Causality::Output,
+            unit: None,
+            description: description.into(),
+            start: None,
+            text_start: None,
+            min: None,
+            max: None,
+            depends_on: Vec::new(),
+        }))
+    }
+
+    /// A fixed Boolean parameter.
+    pub fn boolean_parameter(
+        &mut self,
+        name: impl Into<String>,
+        description: impl Into<String>,
+        start: bool,
+    ) -> Boolean {
+        Boolean(self.push(Variable {
+            name: name.into(),
+            kind: Kind::Boolean,
+            causality: Causality::Parameter,
+            unit: None,
+            description: description.into(),
+            start: Some(if start { 1.0 } else { 0.0 }),
+            text_start: None,
+            min: None,
+            max: None,
+            depends_on: Vec::new(),
+        }))
+    }
+
+    /// A fixed String parameter.
+    pub fn string_parameter(
+        &mut self,
+        name: impl Into<String>,
+        description: impl Into<String>,
+        start: impl Into<String>,
+    ) -> Text {
+        Text(self.push(Variable {
+            name: name.into(),
+            kind: Kind::String,
+            causality: Causality::Parameter,
+            unit: None,
+            description: description.into(),
+            start: None,
+            text_start: Some(start.into()),
             min: None,
             max: None,
             depends_on: Vec::new(),
@@ -329,6 +409,7 @@ impl Builder {
             paper_reference,
             variables: self.variables,
             guid,
+            capabilities: Capabilities::SIMULATION,
         }
     }
 }
@@ -346,6 +427,29 @@ pub struct Declaration {
     pub variables: Vec<Variable>,
     /// `{…}` GUID: UUID version 5 of the declaration, so it changes whenever the interface does.
     pub guid: String,
+    /// What the generic layer and the modelDescription.xml promise for this unit.
+    pub capabilities: Capabilities,
+}
+
+/// The Co-Simulation capability flags that differ between units.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Capabilities {
+    /// `canHandleVariableCommunicationStepSize`.
+    pub variable_step_size: bool,
+    /// `canBeInstantiatedOnlyOncePerProcess`: the generic layer refuses a second live instance.
+    pub once_per_process: bool,
+    /// `canGetAndSetFMUstate` and `canSerializeFMUstate`: without them the FMU state functions
+    /// answer fmi2Error.
+    pub fmu_state: bool,
+}
+
+impl Capabilities {
+    /// A pure simulation unit: any step size, any number of instances, FMU states.
+    pub const SIMULATION: Capabilities = Capabilities {
+        variable_step_size: true,
+        once_per_process: false,
+        fmu_state: true,
+    };
 }
 
 impl Declaration {
@@ -363,12 +467,26 @@ impl Declaration {
             .map(|(index, _)| index)
     }
 
-    /// Start values of every variable, NaN for the calculated outputs.
+    /// Start values of every variable, NaN for the calculated outputs and the String variables.
     pub fn start_values(&self) -> Vec<f64> {
         self.variables
             .iter()
             .map(|v| v.start.unwrap_or(f64::NAN))
             .collect()
+    }
+
+    /// Start texts of every variable, empty for all but the String variables.
+    pub fn start_texts(&self) -> Vec<String> {
+        self.variables
+            .iter()
+            .map(|v| v.text_start.clone().unwrap_or_default())
+            .collect()
+    }
+
+    /// With these capabilities instead of [`Capabilities::SIMULATION`].
+    pub fn with_capabilities(mut self, capabilities: Capabilities) -> Declaration {
+        self.capabilities = capabilities;
+        self
     }
 }
 
@@ -393,39 +511,62 @@ impl Builder {
                 v.initial(),
                 v.description
             ));
+            // Only String variables have a start text: the other units' GUIDs are unchanged.
+            if let Some(start) = &v.text_start {
+                text.push_str(&format!("|{start:?}"));
+            }
         }
         text
     }
 }
 
-/// Reads and writes a unit's values by handle; the storage is the instance's value vector.
+/// Reads and writes a unit's values by handle; the storage is the instance's value vector and
+/// its texts (String values, by value reference).
 #[derive(Debug)]
-pub struct Values<'a>(pub &'a mut [f64]);
+pub struct Values<'a> {
+    numbers: &'a mut [f64],
+    texts: &'a [String],
+}
 
-impl Values<'_> {
+impl<'a> Values<'a> {
+    /// Values over the instance's storage.
+    pub fn new(numbers: &'a mut [f64], texts: &'a [String]) -> Values<'a> {
+        Values { numbers, texts }
+    }
+
+    /// Value of a String variable.
+    pub fn text(&self, handle: Text) -> &str {
+        &self.texts[handle.0 as usize]
+    }
+
     /// Value of a Real variable.
     pub fn real(&self, handle: Real) -> f64 {
-        self.0[handle.0 as usize]
+        self.numbers[handle.0 as usize]
     }
 
     /// Value of an Integer variable.
     pub fn integer(&self, handle: Integer) -> i32 {
-        self.0[handle.0 as usize] as i32
+        self.numbers[handle.0 as usize] as i32
     }
 
     /// Value of a Boolean variable.
     pub fn boolean(&self, handle: Boolean) -> bool {
-        self.0[handle.0 as usize] != 0.0
+        self.numbers[handle.0 as usize] != 0.0
     }
 
     /// Writes a Real output.
     pub fn set_real(&mut self, handle: Real, value: f64) {
-        self.0[handle.0 as usize] = value;
+        self.numbers[handle.0 as usize] = value;
+    }
+
+    /// Writes an Integer output.
+    pub fn set_integer(&mut self, handle: Integer, value: i32) {
+        self.numbers[handle.0 as usize] = value.into();
     }
 
     /// Writes a Boolean output.
     pub fn set_boolean(&mut self, handle: Boolean, value: bool) {
-        self.0[handle.0 as usize] = if value { 1.0 } else { 0.0 };
+        self.numbers[handle.0 as usize] = if value { 1.0 } else { 0.0 };
     }
 }
 

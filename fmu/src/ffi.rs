@@ -13,6 +13,8 @@ pub type fmi2Status = c_uint;
 pub const FMI2_OK: fmi2Status = 0;
 /// `fmi2Warning`.
 pub const FMI2_WARNING: fmi2Status = 1;
+/// `fmi2Discard`.
+pub const FMI2_DISCARD: fmi2Status = 2;
 /// `fmi2Error`.
 pub const FMI2_ERROR: fmi2Status = 3;
 /// `fmi2Fatal`.

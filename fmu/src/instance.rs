@@ -6,20 +6,30 @@
 //! fails with fmi2Error the instance enters the error state, where only what FMI 2.0 §2.1.3
 //! allows then is accepted: getting values and FMU states, restoring a saved FMU state,
 //! fmi2Reset and fmi2FreeInstance. After fmi2Fatal only fmi2FreeInstance is accepted.
-//! StepInProgress, StepFailed and StepCanceled are never entered: steps are synchronous and
-//! never discarded.
+//! StepFailed is entered when a unit ends a step with [`StepOutcome::Terminate`] (fmi2Discard,
+//! fmi2Terminated true); StepInProgress and StepCanceled are never entered: steps are
+//! synchronous.
+//!
+//! Before any call returns fmi2Error or fmi2Fatal, and on fmi2Terminate, fmi2Reset and
+//! fmi2FreeInstance, the unit's safe-state hook runs first ([`Unit::safe_state`]), so that a
+//! unit that drives hardware is safe even under masters that call nothing after an error.
+//!
+//! [`Unit::safe_state`]: crate::unit::Unit::safe_state
 
 use std::ffi::CString;
+use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
+use std::sync::Mutex;
 
 use serde::{Deserialize, Serialize};
 
 use crate::declaration::{Causality, Declaration, Kind, Variable};
 use crate::ffi::{
-    fmi2CallbackFunctions, fmi2Status, fmi2Type, FMI2_CO_SIMULATION, FMI2_ERROR, FMI2_FATAL,
-    FMI2_OK, FMI2_WARNING,
+    fmi2CallbackFunctions, fmi2Status, fmi2Type, FMI2_CO_SIMULATION, FMI2_DISCARD, FMI2_ERROR,
+    FMI2_FATAL, FMI2_OK, FMI2_WARNING,
 };
 use crate::registry::{unit_by_guid, units, RegisteredUnit, UnitState};
+use crate::unit::{Environment, SafeStateReason, StepOutcome};
 
 /// Where an instance is in the FMI 2.0 Co-Simulation state machine.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -36,6 +46,8 @@ pub enum Lifecycle {
     Error,
     /// After a call returned fmi2Fatal.
     Fatal,
+    /// After a step returned fmi2Discard because the unit asked to end the simulation.
+    StepFailed,
 }
 
 impl Lifecycle {
@@ -47,6 +59,7 @@ impl Lifecycle {
             Lifecycle::Terminated => 8,
             Lifecycle::Error => 16,
             Lifecycle::Fatal => 32,
+            Lifecycle::StepFailed => 64,
         }
     }
 
@@ -59,6 +72,7 @@ impl Lifecycle {
             Lifecycle::Terminated => "Terminated",
             Lifecycle::Error => "Error",
             Lifecycle::Fatal => "Fatal",
+            Lifecycle::StepFailed => "StepFailed",
         }
     }
 }
@@ -69,9 +83,12 @@ const STEP_COMPLETE: u8 = Lifecycle::StepComplete.bit();
 const TERMINATED: u8 = Lifecycle::Terminated.bit();
 const ERROR: u8 = Lifecycle::Error.bit();
 const FATAL: u8 = Lifecycle::Fatal.bit();
+const STEP_FAILED: u8 = Lifecycle::StepFailed.bit();
 /// Every state but Fatal.
-const ALIVE: u8 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE | TERMINATED | ERROR;
-const READABLE: u8 = INITIALIZATION | STEP_COMPLETE | TERMINATED | ERROR;
+const ALIVE: u8 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE | TERMINATED | ERROR | STEP_FAILED;
+const READABLE: u8 = INITIALIZATION | STEP_COMPLETE | TERMINATED | ERROR | STEP_FAILED;
+/// Where the status getters may be called (FMI 2.0 §4.2.4: also after a discarded step).
+const STATUS: u8 = STEP_COMPLETE | TERMINATED | STEP_FAILED;
 const WRITABLE: u8 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE;
 
 /// An FMI function and the states it may be called in (FMI 2.0 §4.2.4).
@@ -104,7 +121,7 @@ pub mod functions {
         Function::new("fmi2EnterInitializationMode", INSTANTIATED);
     pub const EXIT_INITIALIZATION_MODE: Function =
         Function::new("fmi2ExitInitializationMode", INITIALIZATION);
-    pub const TERMINATE: Function = Function::new("fmi2Terminate", STEP_COMPLETE);
+    pub const TERMINATE: Function = Function::new("fmi2Terminate", STEP_COMPLETE | STEP_FAILED);
     pub const RESET: Function = Function::new("fmi2Reset", ALIVE);
     pub const GET_REAL: Function = Function::new("fmi2GetReal", READABLE);
     pub const GET_INTEGER: Function = Function::new("fmi2GetInteger", READABLE);
@@ -132,15 +149,11 @@ pub mod functions {
     pub const DO_STEP: Function = Function::new("fmi2DoStep", STEP_COMPLETE);
     /// Only allowed in StepInProgress, which is never entered.
     pub const CANCEL_STEP: Function = Function::new("fmi2CancelStep", 0);
-    pub const GET_STATUS: Function = Function::new("fmi2GetStatus", STEP_COMPLETE | TERMINATED);
-    pub const GET_REAL_STATUS: Function =
-        Function::new("fmi2GetRealStatus", STEP_COMPLETE | TERMINATED);
-    pub const GET_INTEGER_STATUS: Function =
-        Function::new("fmi2GetIntegerStatus", STEP_COMPLETE | TERMINATED);
-    pub const GET_BOOLEAN_STATUS: Function =
-        Function::new("fmi2GetBooleanStatus", STEP_COMPLETE | TERMINATED);
-    pub const GET_STRING_STATUS: Function =
-        Function::new("fmi2GetStringStatus", STEP_COMPLETE | TERMINATED);
+    pub const GET_STATUS: Function = Function::new("fmi2GetStatus", STATUS);
+    pub const GET_REAL_STATUS: Function = Function::new("fmi2GetRealStatus", STATUS);
+    pub const GET_INTEGER_STATUS: Function = Function::new("fmi2GetIntegerStatus", STATUS);
+    pub const GET_BOOLEAN_STATUS: Function = Function::new("fmi2GetBooleanStatus", STATUS);
+    pub const GET_STRING_STATUS: Function = Function::new("fmi2GetStringStatus", STATUS);
 }
 
 /// Log categories declared in modelDescription.xml: (name, description).
@@ -211,6 +224,21 @@ impl Logger {
     }
 }
 
+/// The warning and note loggers a unit gets in its [`Environment`].
+fn unit_log<'a>(
+    logger: &'a Logger,
+    name: &'a CString,
+    log_calls: bool,
+) -> (impl Fn(&str) + 'a, impl Fn(&str) + 'a) {
+    let warn = move |text: &str| logger.log(name, FMI2_WARNING, CATEGORY_WARNING, text);
+    let note = move |text: &str| {
+        if log_calls {
+            logger.log(name, FMI2_OK, CATEGORY_CALLS, text);
+        }
+    };
+    (warn, note)
+}
+
 /// The serialized FMU state (one snapshot); see [`Instance::get_state`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct SavedState(pub Vec<u8>);
@@ -218,7 +246,8 @@ pub struct SavedState(pub Vec<u8>);
 /// Snapshot magic, format version, then GUID and payload with their lengths.
 const SNAPSHOT_MAGIC: &[u8; 8] = b"SFFMUST\0";
 /// 2: the controller memory holds the commanded velocity of the `model` gamma mode.
-const SNAPSHOT_VERSION: u32 = 2;
+/// 3: String values.
+const SNAPSHOT_VERSION: u32 = 3;
 
 #[derive(Serialize, Deserialize)]
 struct Snapshot {
@@ -227,6 +256,7 @@ struct Snapshot {
     stop_time: Option<f64>,
     time: f64,
     values: Vec<f64>,
+    texts: Vec<String>,
     unit_state: Option<Vec<u8>>,
 }
 
@@ -245,6 +275,15 @@ pub struct Instance {
     time: f64,
     /// Every variable's value, indexed by value reference.
     values: Vec<f64>,
+    /// Every String variable's value, indexed by value reference (empty for the others).
+    texts: Vec<String>,
+    /// `texts` NUL-terminated, for fmi2GetString (valid until the texts change).
+    c_texts: Vec<CString>,
+    /// Set by a step that ended with [`StepOutcome::Terminate`]: why, until [`Instance::call`]
+    /// turns it into fmi2Discard.
+    discarded: Option<String>,
+    /// Whether the unit asked to end the simulation (fmi2GetBooleanStatus(fmi2Terminated)).
+    terminated: bool,
     /// Whether the outputs in `values` belong to the current state and inputs.
     outputs_current: bool,
     state: Box<dyn UnitState>,
@@ -313,6 +352,17 @@ pub fn resource_directory(uri: &str) -> Result<PathBuf, String> {
     Ok(PathBuf::from(percent_decode(path)?))
 }
 
+/// Model identifiers of the live instances of units that can be instantiated only once per
+/// process (`canBeInstantiatedOnlyOncePerProcess`).
+static SINGLE_INSTANCES: Mutex<Vec<&'static str>> = Mutex::new(Vec::new());
+
+fn single_instances() -> std::sync::MutexGuard<'static, Vec<&'static str>> {
+    // The list stays consistent even if a holder panicked: keep using it.
+    SINGLE_INSTANCES
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
 impl Instance {
     /// fmi2Instantiate: checks the fmuType and the GUID (logging why and returning none on a
     /// mismatch) and copies the name and resource location.
@@ -356,7 +406,8 @@ impl Instance {
             ));
         };
         let declaration = unit.declaration();
-        // No unit reads resources, so a location that is not a local directory is only noted.
+        // Only a unit that reads resources fails without them, at initialisation, naming them;
+        // here a location that is not a local directory is only noted.
         let resource_directory = match arguments.resource_location.map(resource_directory) {
             Some(Ok(directory)) => Some(directory),
             Some(Err(problem)) => {
@@ -364,13 +415,28 @@ impl Instance {
                     &name,
                     FMI2_WARNING,
                     CATEGORY_WARNING,
-                    &format!("fmi2Instantiate: {problem}; the unit uses no resources"),
+                    &format!(
+                        "fmi2Instantiate: {problem}; a unit that reads its resources will not \
+                         find them"
+                    ),
                 );
                 None
             }
             None => None,
         };
-        let instance = Box::new(Instance {
+        if declaration.capabilities.once_per_process {
+            let mut live = single_instances();
+            if live.contains(&declaration.model_identifier) {
+                return refuse(format!(
+                    "{} is already instantiated in this process and can be instantiated only \
+                     once per process (canBeInstantiatedOnlyOncePerProcess); free the other \
+                     instance first",
+                    declaration.model_identifier
+                ));
+            }
+            live.push(declaration.model_identifier);
+        }
+        let mut instance = Box::new(Instance {
             name,
             unit,
             logger,
@@ -381,9 +447,14 @@ impl Instance {
             stop_time: None,
             time: 0.0,
             values: declaration.start_values(),
+            texts: declaration.start_texts(),
+            c_texts: Vec::new(),
+            discarded: None,
+            terminated: false,
             outputs_current: false,
             state: unit.new_state(),
         });
+        instance.texts_changed();
         instance.trace(&format!(
             "fmi2Instantiate: {} ({}), resources at {:?}",
             declaration.model_identifier, declaration.guid, instance.resource_directory
@@ -412,8 +483,22 @@ impl Instance {
         }
     }
 
-    /// Logs a failure of `function` and enters the error state.
+    /// Runs the unit's safe-state hook; a panic in it is caught (and only noted, since this
+    /// runs on the way to an error or out of the instance).
+    fn safe_state(&self, reason: SafeStateReason) {
+        if catch_unwind(AssertUnwindSafe(|| self.state.safe_state(reason))).is_err() {
+            self.logger.log(
+                &self.name,
+                FMI2_FATAL,
+                CATEGORY_FATAL,
+                &format!("the unit's safe-state hook panicked ({reason:?})"),
+            );
+        }
+    }
+
+    /// Logs a failure of `function` and enters the error state, after the unit's safe state.
     pub fn fail(&mut self, function: Function, failure: &Failure) -> fmi2Status {
+        self.safe_state(SafeStateReason::Error);
         self.logger.log(
             &self.name,
             FMI2_ERROR,
@@ -426,8 +511,10 @@ impl Instance {
         FMI2_ERROR
     }
 
-    /// Logs a panic caught in `function` and enters the fatal state.
+    /// Logs a panic caught in `function` and enters the fatal state, after the unit's safe
+    /// state.
     pub fn fatal(&mut self, function: Function, text: &str) -> fmi2Status {
+        self.safe_state(SafeStateReason::Error);
         self.logger.log(
             &self.name,
             FMI2_FATAL,
@@ -451,7 +538,24 @@ impl Instance {
         }
         self.trace(function.name);
         match call(self) {
-            Ok(()) => FMI2_OK,
+            Ok(()) => match self.discarded.take() {
+                None => FMI2_OK,
+                Some(reason) => {
+                    self.safe_state(SafeStateReason::Terminated);
+                    self.logger.log(
+                        &self.name,
+                        FMI2_DISCARD,
+                        CATEGORY_WARNING,
+                        &format!(
+                            "{}: {reason}; the unit asks to end the simulation (fmi2Discard, \
+                             fmi2Terminated)",
+                            function.name
+                        ),
+                    );
+                    self.lifecycle = Lifecycle::StepFailed;
+                    FMI2_DISCARD
+                }
+            },
             Err(failure) => self.fail(function, &failure),
         }
     }
@@ -494,26 +598,49 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2ExitInitializationMode: builds the model from the parameters (the core's
-    /// validation error on failure).
-    pub fn exit_initialization_mode(&mut self) -> CallResult {
+    /// Builds the model from the parameters unless it is current (the core's validation error
+    /// or the unit's own on failure).
+    fn prepare(&mut self) -> CallResult {
+        let (warn, note) = unit_log(&self.logger, &self.name, self.log_calls);
+        let environment = Environment {
+            resource_directory: self.resource_directory.as_deref(),
+            warn: &warn,
+            note: &note,
+        };
         self.state
-            .prepare(&mut self.values)
-            .map_err(|error| Failure(format!("invalid parameters: {error}")))?;
+            .prepare(&mut self.values, &self.texts, &environment)
+            .map_err(|error| Failure(error.to_string()))
+    }
+
+    /// fmi2ExitInitializationMode: builds the model from the parameters.
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        self.prepare()?;
         self.lifecycle = Lifecycle::StepComplete;
         self.outputs_current = false;
         Ok(())
     }
 
-    /// fmi2Terminate.
+    /// fmi2Terminate: the unit's safe state first.
     pub fn terminate(&mut self) -> CallResult {
+        self.safe_state(SafeStateReason::Terminate);
         self.lifecycle = Lifecycle::Terminated;
         Ok(())
     }
 
-    /// fmi2Reset: back to the state after fmi2Instantiate, start values and time included.
+    /// Whether the unit asked to end the simulation (fmi2GetBooleanStatus(fmi2Terminated)).
+    pub fn terminated_by_unit(&self) -> bool {
+        self.terminated
+    }
+
+    /// fmi2Reset: the unit's safe state first, then back to the state after fmi2Instantiate,
+    /// start values and time included.
     pub fn reset(&mut self) -> CallResult {
+        self.safe_state(SafeStateReason::Reset);
         self.values = self.declaration().start_values();
+        self.texts = self.declaration().start_texts();
+        self.texts_changed();
+        self.terminated = false;
+        self.discarded = None;
         self.state.clear();
         self.start_time = 0.0;
         self.stop_time = None;
@@ -545,15 +672,13 @@ impl Instance {
             return Ok(());
         }
         if self.lifecycle == Lifecycle::InitializationMode {
-            self.state
-                .prepare(&mut self.values)
-                .map_err(|error| Failure(format!("invalid parameters: {error}")))?;
+            self.prepare()?;
         }
         if !self.state.is_prepared() {
             return Err("outputs are not available: the unit was not initialized".into());
         }
         self.state
-            .evaluate(&mut self.values, self.time - self.start_time);
+            .evaluate(&mut self.values, &self.texts, self.time - self.start_time);
         self.outputs_current = true;
         Ok(())
     }
@@ -584,29 +709,74 @@ impl Instance {
         Ok(())
     }
 
+    /// Checks that `variable` may be set now.
+    fn settable(&self, variable: &Variable) -> CallResult {
+        match variable.causality {
+            Causality::Output => {
+                Err(format!("{} is an output and cannot be set", variable.name).into())
+            }
+            Causality::Parameter
+                if !matches!(
+                    self.lifecycle,
+                    Lifecycle::Instantiated | Lifecycle::InitializationMode
+                ) =>
+            {
+                Err(format!(
+                    "{} is a fixed parameter and cannot be set in state {}",
+                    variable.name,
+                    self.lifecycle.name()
+                )
+                .into())
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// Refreshes the NUL-terminated copies after the texts changed.
+    fn texts_changed(&mut self) {
+        // A text set through the C API cannot hold a NUL; a start text never does.
+        self.c_texts = self
+            .texts
+            .iter()
+            .map(|text| CString::new(text.as_str()).unwrap_or_default())
+            .collect();
+    }
+
+    /// fmi2GetString: the texts of String variables, NUL-terminated and valid until the texts
+    /// change.
+    pub fn get_texts(
+        &self,
+        value_references: &[u32],
+        mut write: impl FnMut(usize, &std::ffi::CStr),
+    ) -> CallResult {
+        for &value_reference in value_references {
+            self.variable(value_reference, Kind::String)?;
+        }
+        for (index, &value_reference) in value_references.iter().enumerate() {
+            write(index, &self.c_texts[value_reference as usize]);
+        }
+        Ok(())
+    }
+
+    /// fmi2SetString: checks every value reference, then writes the texts.
+    pub fn set_texts(&mut self, value_references: &[u32], texts: &[&str]) -> CallResult {
+        for &value_reference in value_references {
+            let variable = self.variable(value_reference, Kind::String)?;
+            self.settable(variable)?;
+        }
+        for (&value_reference, &text) in value_references.iter().zip(texts) {
+            self.texts[value_reference as usize] = text.to_owned();
+        }
+        self.texts_changed();
+        self.outputs_current = false;
+        Ok(())
+    }
+
     /// Writes values of `kind` after checking every one (causality, state, finiteness).
     pub fn set(&mut self, kind: Kind, value_references: &[u32], values: &[f64]) -> CallResult {
         for (&value_reference, &value) in value_references.iter().zip(values) {
             let variable = self.variable(value_reference, kind)?;
-            match variable.causality {
-                Causality::Output => {
-                    return Err(format!("{} is an output and cannot be set", variable.name).into())
-                }
-                Causality::Parameter
-                    if !matches!(
-                        self.lifecycle,
-                        Lifecycle::Instantiated | Lifecycle::InitializationMode
-                    ) =>
-                {
-                    return Err(format!(
-                        "{} is a fixed parameter and cannot be set in state {}",
-                        variable.name,
-                        self.lifecycle.name()
-                    )
-                    .into())
-                }
-                _ => {}
-            }
+            self.settable(variable)?;
             if !value.is_finite() {
                 return Err(
                     format!("{} = {value}: the value must be finite", variable.name).into(),
@@ -642,15 +812,21 @@ impl Instance {
                 return Err(format!("the step to {end} passes the stop time {stop}").into());
             }
         }
-        self.state
-            .step(
-                &mut self.values,
-                current_communication_point - self.start_time,
-                step,
-            )
-            .map_err(Failure)?;
-        self.time = end;
+        let outcome = self.state.step(
+            &mut self.values,
+            &self.texts,
+            current_communication_point - self.start_time,
+            step,
+        );
+        // The outputs change even when the step fails (a unit reports why in them).
         self.outputs_current = false;
+        match outcome.map_err(Failure)? {
+            StepOutcome::Completed => self.time = end,
+            StepOutcome::Terminate(reason) => {
+                self.terminated = true;
+                self.discarded = Some(reason);
+            }
+        }
         Ok(())
     }
 
@@ -659,14 +835,30 @@ impl Instance {
         self.time
     }
 
+    /// Refuses the FMU state functions for a unit without `canGetAndSetFMUstate`.
+    fn check_fmu_state_capability(&self) -> CallResult {
+        if self.declaration().capabilities.fmu_state {
+            Ok(())
+        } else {
+            Err(format!(
+                "not supported: {} declares canGetAndSetFMUstate=\"false\" (its state is outside \
+                 the process)",
+                self.declaration().model_identifier
+            )
+            .into())
+        }
+    }
+
     /// fmi2GetFMUstate: a versioned snapshot tagged with the unit's GUID.
     pub fn get_state(&self) -> CallResult<SavedState> {
+        self.check_fmu_state_capability()?;
         let snapshot = Snapshot {
             lifecycle: self.lifecycle,
             start_time: self.start_time,
             stop_time: self.stop_time,
             time: self.time,
             values: self.values.clone(),
+            texts: self.texts.clone(),
             unit_state: self.state.save().map_err(Failure)?,
         };
         let payload =
@@ -684,6 +876,7 @@ impl Instance {
 
     /// Checks a serialized state (magic, version, GUID, lengths) and decodes its snapshot.
     fn decode(&self, bytes: &[u8]) -> CallResult<Snapshot> {
+        self.check_fmu_state_capability()?;
         fn take<'a>(bytes: &mut &'a [u8], count: usize, what: &str) -> CallResult<&'a [u8]> {
             if bytes.len() < count {
                 return Err(format!("the serialized state is truncated in its {what}").into());
@@ -733,7 +926,7 @@ impl Instance {
         }
         let snapshot: Snapshot =
             postcard::from_bytes(payload).map_err(|e| format!("corrupt serialized state: {e}"))?;
-        if snapshot.values.len() != self.values.len() {
+        if snapshot.values.len() != self.values.len() || snapshot.texts.len() != self.texts.len() {
             return Err(format!(
                 "the serialized state has {} values, the unit {}",
                 snapshot.values.len(),
@@ -754,10 +947,25 @@ impl Instance {
     pub fn set_state(&mut self, saved: &SavedState) -> CallResult {
         let snapshot = self.decode(&saved.0)?;
         let mut values = snapshot.values;
-        self.state
-            .restore(&mut values, snapshot.unit_state.as_deref())
-            .map_err(Failure)?;
+        {
+            let (warn, note) = unit_log(&self.logger, &self.name, self.log_calls);
+            let environment = Environment {
+                resource_directory: self.resource_directory.as_deref(),
+                warn: &warn,
+                note: &note,
+            };
+            self.state
+                .restore(
+                    &mut values,
+                    &snapshot.texts,
+                    &environment,
+                    snapshot.unit_state.as_deref(),
+                )
+                .map_err(Failure)?;
+        }
         self.values = values;
+        self.texts = snapshot.texts;
+        self.texts_changed();
         self.lifecycle = snapshot.lifecycle;
         self.start_time = snapshot.start_time;
         self.stop_time = snapshot.stop_time;
@@ -765,22 +973,16 @@ impl Instance {
         self.outputs_current = false;
         Ok(())
     }
+}
 
-    /// fmi2GetString, fmi2SetString: the units have no String variables, so any value
-    /// reference is an error.
-    pub fn strings(&self, value_references: &[u32]) -> CallResult {
-        let Some(&value_reference) = value_references.first() else {
-            return Ok(());
-        };
-        Err(match self.declaration().variable(value_reference) {
-            Some(variable) => format!(
-                "value reference {value_reference} ({}) is {}, not String",
-                variable.name,
-                variable.kind.name()
-            ),
-            None => format!("unknown value reference {value_reference}"),
+impl Drop for Instance {
+    /// fmi2FreeInstance: the unit's safe state first, then the instance's memory.
+    fn drop(&mut self) {
+        self.safe_state(SafeStateReason::Free);
+        let declaration = self.declaration();
+        if declaration.capabilities.once_per_process {
+            single_instances().retain(|&live| live != declaration.model_identifier);
         }
-        .into())
     }
 }
 

@@ -96,6 +96,8 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
     let (start, stop, step) = DEFAULT_EXPERIMENT;
     let identifier = declaration.model_identifier;
     let generator = concat!("softfinger-fmu ", env!("CARGO_PKG_VERSION"));
+    let capabilities = declaration.capabilities;
+    let flag = |value: bool| if value { "true" } else { "false" };
     writer
         .create_element("fmiModelDescription")
         .with_attributes([
@@ -113,14 +115,20 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
                 .with_attributes([
                     ("modelIdentifier", identifier),
                     ("needsExecutionTool", "false"),
-                    ("canHandleVariableCommunicationStepSize", "true"),
+                    (
+                        "canHandleVariableCommunicationStepSize",
+                        flag(capabilities.variable_step_size),
+                    ),
                     ("canInterpolateInputs", "false"),
                     ("maxOutputDerivativeOrder", "0"),
                     ("canRunAsynchronuously", "false"),
-                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                    (
+                        "canBeInstantiatedOnlyOncePerProcess",
+                        flag(capabilities.once_per_process),
+                    ),
                     ("canNotUseMemoryManagementFunctions", "true"),
-                    ("canGetAndSetFMUstate", "true"),
-                    ("canSerializeFMUstate", "true"),
+                    ("canGetAndSetFMUstate", flag(capabilities.fmu_state)),
+                    ("canSerializeFMUstate", flag(capabilities.fmu_state)),
                     ("providesDirectionalDerivative", "false"),
                 ])
                 .write_empty()?;

@@ -6,10 +6,8 @@
 
 use std::sync::OnceLock;
 
-use softfinger::ParameterError;
-
 use crate::declaration::{Declaration, Values};
-use crate::unit::Unit;
+use crate::unit::{BuildError, Environment, SafeStateReason, StepOutcome, Unit};
 use crate::units::controller::SoftFingerController;
 use crate::units::hand::SoftFingerHand;
 use crate::units::manipulation::SoftFingerManipulation;
@@ -25,21 +23,40 @@ pub trait RegisteredUnit: Send + Sync {
 
 /// The part of an instance that depends on the unit: model, state and the hooks on them.
 pub trait UnitState: Send {
-    /// Builds the model when there is none or the parameters in `values` changed since, and
-    /// then starts a fresh state; keeps both otherwise.
-    fn prepare(&mut self, values: &mut [f64]) -> Result<(), ParameterError>;
+    /// Builds the model when there is none or the parameters in `values` and `texts` changed
+    /// since, and then starts a fresh state; keeps both otherwise.
+    fn prepare(
+        &mut self,
+        values: &mut [f64],
+        texts: &[String],
+        environment: &Environment,
+    ) -> Result<(), BuildError>;
     /// Whether a state exists (after a successful [`UnitState::prepare`]).
     fn is_prepared(&self) -> bool;
     /// Writes the outputs for `time` (s since the start time). Requires a state.
-    fn evaluate(&mut self, values: &mut [f64], time: f64);
+    fn evaluate(&mut self, values: &mut [f64], texts: &[String], time: f64);
     /// Advances from `time` by `step` (s). Requires a state.
-    fn step(&mut self, values: &mut [f64], time: f64, step: f64) -> Result<(), String>;
+    fn step(
+        &mut self,
+        values: &mut [f64],
+        texts: &[String],
+        time: f64,
+        step: f64,
+    ) -> Result<StepOutcome, String>;
+    /// Runs the unit's safe-state hook when there is a model.
+    fn safe_state(&self, reason: SafeStateReason);
     /// Drops model and state.
     fn clear(&mut self);
     /// The state in the snapshot encoding, when there is one.
     fn save(&self) -> Result<Option<Vec<u8>>, String>;
     /// Restores a state written by [`UnitState::save`] for the parameters in `values`.
-    fn restore(&mut self, values: &mut [f64], state: Option<&[u8]>) -> Result<(), String>;
+    fn restore(
+        &mut self,
+        values: &mut [f64],
+        texts: &[String],
+        environment: &Environment,
+        state: Option<&[u8]>,
+    ) -> Result<(), String>;
 }
 
 struct Registered<U: Unit> {
@@ -50,9 +67,12 @@ struct Registered<U: Unit> {
 struct Prepared<U: Unit> {
     model: U::Model,
     data: U::Data,
-    /// Parameter values the model was built from (compared bit for bit).
-    parameters: Vec<u64>,
+    /// Parameter values the model was built from (compared bit for bit, texts as they are).
+    parameters: ParameterValues,
 }
+
+/// The parameter values of an instance: numbers as bits, and texts.
+type ParameterValues = (Vec<u64>, Vec<String>);
 
 struct State<U: Unit> {
     unit: &'static Registered<U>,
@@ -60,11 +80,11 @@ struct State<U: Unit> {
 }
 
 impl<U: Unit> Registered<U> {
-    fn parameter_bits(&self, values: &[f64]) -> Vec<u64> {
+    fn parameter_values(&self, values: &[f64], texts: &[String]) -> ParameterValues {
         self.declaration
             .parameters()
-            .map(|index| values[index].to_bits())
-            .collect()
+            .map(|index| (values[index].to_bits(), texts[index].clone()))
+            .unzip()
     }
 }
 
@@ -82,14 +102,28 @@ impl<U: Unit> RegisteredUnit for Registered<U> {
 }
 
 impl<U: Unit> State<U> {
-    fn build(&self, values: &mut [f64]) -> Result<U::Model, ParameterError> {
-        U::build(&self.unit.variables, &Values(values))
+    fn build(
+        &self,
+        values: &mut [f64],
+        texts: &[String],
+        environment: &Environment,
+    ) -> Result<U::Model, BuildError> {
+        U::build(
+            &self.unit.variables,
+            &Values::new(values, texts),
+            environment,
+        )
     }
 }
 
 impl<U: Unit> UnitState for State<U> {
-    fn prepare(&mut self, values: &mut [f64]) -> Result<(), ParameterError> {
-        let parameters = self.unit.parameter_bits(values);
+    fn prepare(
+        &mut self,
+        values: &mut [f64],
+        texts: &[String],
+        environment: &Environment,
+    ) -> Result<(), BuildError> {
+        let parameters = self.unit.parameter_values(values, texts);
         if self
             .prepared
             .as_ref()
@@ -97,8 +131,9 @@ impl<U: Unit> UnitState for State<U> {
         {
             return Ok(());
         }
+        // The old model goes first: it may hold a device the new one opens again.
         self.prepared = None;
-        let model = self.build(values)?;
+        let model = self.build(values, texts, environment)?;
         let data = U::initial_data(&model);
         self.prepared = Some(Prepared {
             model,
@@ -112,19 +147,25 @@ impl<U: Unit> UnitState for State<U> {
         self.prepared.is_some()
     }
 
-    fn evaluate(&mut self, values: &mut [f64], time: f64) {
+    fn evaluate(&mut self, values: &mut [f64], texts: &[String], time: f64) {
         if let Some(prepared) = &mut self.prepared {
             U::evaluate(
                 &self.unit.variables,
                 &prepared.model,
                 &mut prepared.data,
-                &mut Values(values),
+                &mut Values::new(values, texts),
                 time,
             );
         }
     }
 
-    fn step(&mut self, values: &mut [f64], time: f64, step: f64) -> Result<(), String> {
+    fn step(
+        &mut self,
+        values: &mut [f64],
+        texts: &[String],
+        time: f64,
+        step: f64,
+    ) -> Result<StepOutcome, String> {
         let prepared = self
             .prepared
             .as_mut()
@@ -133,10 +174,16 @@ impl<U: Unit> UnitState for State<U> {
             &self.unit.variables,
             &prepared.model,
             &mut prepared.data,
-            &Values(values),
+            &Values::new(values, texts),
             time,
             step,
         )
+    }
+
+    fn safe_state(&self, reason: SafeStateReason) {
+        if let Some(prepared) = &self.prepared {
+            U::safe_state(&prepared.model, reason);
+        }
     }
 
     fn clear(&mut self) {
@@ -150,18 +197,27 @@ impl<U: Unit> UnitState for State<U> {
             .transpose()
     }
 
-    fn restore(&mut self, values: &mut [f64], state: Option<&[u8]>) -> Result<(), String> {
+    fn restore(
+        &mut self,
+        values: &mut [f64],
+        texts: &[String],
+        environment: &Environment,
+        state: Option<&[u8]>,
+    ) -> Result<(), String> {
         let Some(bytes) = state else {
             self.prepared = None;
             return Ok(());
         };
         let data: U::Data =
             postcard::from_bytes(bytes).map_err(|e| format!("corrupt unit state: {e}"))?;
-        let parameters = self.unit.parameter_bits(values);
+        let parameters = self.unit.parameter_values(values, texts);
         match &mut self.prepared {
             Some(prepared) if prepared.parameters == parameters => prepared.data = data,
             _ => {
-                let model = self.build(values).map_err(|e| e.to_string())?;
+                self.prepared = None;
+                let model = self
+                    .build(values, texts, environment)
+                    .map_err(|e| e.to_string())?;
                 self.prepared = Some(Prepared {
                     model,
                     data,

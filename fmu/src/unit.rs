@@ -1,10 +1,74 @@
 //! What a unit provides to the generic layer: its declaration and a few hooks. The generic
 //! layer (`instance`) owns the values, the state machine, the checks and the snapshots.
 
+use std::path::Path;
+
 use serde::{de::DeserializeOwned, Serialize};
 use softfinger::ParameterError;
 
 use crate::declaration::{Declaration, Values};
+
+/// Why a model could not be built; logged by fmi2ExitInitializationMode.
+#[derive(Debug, Clone, PartialEq)]
+pub enum BuildError {
+    /// The core rejected the parameter values.
+    Parameters(ParameterError),
+    /// Anything else the unit needs at initialisation failed (a file, a device), with the
+    /// complete message.
+    Unit(String),
+}
+
+impl From<ParameterError> for BuildError {
+    fn from(error: ParameterError) -> Self {
+        BuildError::Parameters(error)
+    }
+}
+
+impl std::fmt::Display for BuildError {
+    fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            BuildError::Parameters(error) => write!(formatter, "invalid parameters: {error}"),
+            BuildError::Unit(message) => formatter.write_str(message),
+        }
+    }
+}
+
+/// How a step ended when it did not fail.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum StepOutcome {
+    /// The state advanced by the whole step.
+    Completed,
+    /// The unit cannot go on and asks the master to end the simulation: the step returns
+    /// fmi2Discard, fmi2GetBooleanStatus(fmi2Terminated) answers true, and the time stays at the
+    /// step's start. The text says why (logged as a warning).
+    Terminate(String),
+}
+
+/// Why the generic layer asks a unit to put what it drives into a safe state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SafeStateReason {
+    /// A call is about to return fmi2Error or fmi2Fatal (masters such as fmpy then call
+    /// nothing else).
+    Error,
+    /// The unit asked to end the simulation (a step returned fmi2Discard, terminated).
+    Terminated,
+    /// fmi2Terminate.
+    Terminate,
+    /// fmi2Reset.
+    Reset,
+    /// fmi2FreeInstance.
+    Free,
+}
+
+/// What the instance offers a unit while it builds its model.
+pub struct Environment<'a> {
+    /// The FMU's resources/ directory, when fmuResourceLocation named a local one.
+    pub resource_directory: Option<&'a Path>,
+    /// Logs a warning (category logStatusWarning, always logged).
+    pub warn: &'a dyn Fn(&str),
+    /// Logs a note (category logCalls, logged with debug logging on).
+    pub note: &'a dyn Fn(&str),
+}
 
 /// One FMU: a declaration of its variables and the hooks that compute with them. Times given to
 /// the hooks are measured from the experiment's start time (s).
@@ -22,8 +86,12 @@ pub trait Unit: 'static {
     /// Declares every variable once and finishes the declaration.
     fn declare(configuration: &Self::Configuration) -> (Declaration, Self::Variables);
 
-    /// Builds the model from the parameter values; the error is the core's validation error.
-    fn build(variables: &Self::Variables, values: &Values) -> Result<Self::Model, ParameterError>;
+    /// Builds the model from the parameter values.
+    fn build(
+        variables: &Self::Variables,
+        values: &Values,
+        environment: &Environment,
+    ) -> Result<Self::Model, BuildError>;
 
     /// The state at the start time.
     fn initial_data(model: &Self::Model) -> Self::Data;
@@ -46,5 +114,10 @@ pub trait Unit: 'static {
         values: &Values,
         time: f64,
         step: f64,
-    ) -> Result<(), String>;
+    ) -> Result<StepOutcome, String>;
+
+    /// Puts whatever the unit drives outside the process into a safe state. Called first on
+    /// every path that ends or suspends stepping (see [`SafeStateReason`]); must not block for
+    /// long and may be called more than once. Simulation units have nothing to do.
+    fn safe_state(_model: &Self::Model, _reason: SafeStateReason) {}
 }

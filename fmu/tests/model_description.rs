@@ -51,7 +51,12 @@ fn every_unit_has_its_own_guid_and_documented_variables() {
         for variable in &declaration.variables {
             assert!(!variable.description.is_empty(), "{}", variable.name);
             let required = variable.causality != Causality::Output;
-            assert_eq!(variable.start.is_some(), required, "{}", variable.name);
+            assert_eq!(
+                variable.start_text().is_some(),
+                required,
+                "{}",
+                variable.name
+            );
         }
     }
 }

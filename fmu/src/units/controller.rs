@@ -10,10 +10,10 @@
 use serde::{Deserialize, Serialize};
 use softfinger::controller::{ControllerModel, ControllerState, Measurement};
 use softfinger::trajectory::Reference;
-use softfinger::{ParameterError, Parameters};
+use softfinger::Parameters;
 
 use crate::declaration::{Boolean, Builder, Declaration, PerFinger, Real, Values, FINGERS};
-use crate::unit::Unit;
+use crate::unit::{BuildError, Environment, StepOutcome, Unit};
 use crate::units::{ContactParameters, ControlParameters, FingerParameters};
 
 /// A time counts as sample instant k when it is within this share of T_c of k T_c.
@@ -235,7 +235,8 @@ impl Unit for SoftFingerController {
     fn build(
         variables: &ControllerVariables,
         values: &Values,
-    ) -> Result<ControllerUnitModel, ParameterError> {
+        _environment: &Environment,
+    ) -> Result<ControllerUnitModel, BuildError> {
         let mut parameters = Parameters::paper_case_a();
         variables.contact.apply(values, &mut parameters);
         variables.fingers.apply(values, &mut parameters);
@@ -283,7 +284,7 @@ impl Unit for SoftFingerController {
         values: &Values,
         time: f64,
         step: f64,
-    ) -> Result<(), String> {
+    ) -> Result<StepOutcome, String> {
         let mut index = match model.sample_instant(time) {
             Some(index) => {
                 if data.committed_sample != Some(index) {
@@ -299,6 +300,6 @@ impl Unit for SoftFingerController {
             model.commit(variables, data, values, index);
             index += 1;
         }
-        Ok(())
+        Ok(StepOutcome::Completed)
     }
 }

@@ -3,10 +3,10 @@
 //! over each communication step (zero-order hold).
 
 use softfinger::plant::{PlantModel, PlantState};
-use softfinger::{ContactLaw, ParameterError, Parameters};
+use softfinger::{ContactLaw, Parameters};
 
 use crate::declaration::{Boolean, Builder, Declaration, PerFinger, Real, Values};
-use crate::unit::Unit;
+use crate::unit::{BuildError, Environment, StepOutcome, Unit};
 use crate::units::{ContactParameters, FingerParameters, GeometryParameters};
 
 /// Durations are resolved exactly to this period / 2^40 (s): the paper's control period.
@@ -170,7 +170,11 @@ impl Unit for SoftFingerHand {
         (declaration, variables)
     }
 
-    fn build(variables: &HandVariables, values: &Values) -> Result<HandModel, ParameterError> {
+    fn build(
+        variables: &HandVariables,
+        values: &Values,
+        _environment: &Environment,
+    ) -> Result<HandModel, BuildError> {
         let mut parameters = Parameters::paper_case_a();
         variables.contact.apply(values, &mut parameters);
         variables.fingers.apply(values, &mut parameters);
@@ -200,10 +204,14 @@ impl Unit for SoftFingerHand {
         values: &Values,
         _time: f64,
         step: f64,
-    ) -> Result<(), String> {
+    ) -> Result<StepOutcome, String> {
         for (i, &torque) in variables.torque.iter().enumerate() {
             model.plant.set_torque(data, i, values.real(torque));
         }
-        model.plant.advance(data, step).map_err(|e| e.to_string())
+        model
+            .plant
+            .advance(data, step)
+            .map(|()| StepOutcome::Completed)
+            .map_err(|e| e.to_string())
     }
 }

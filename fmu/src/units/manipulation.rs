@@ -7,10 +7,10 @@
 //! instant are bit-identical for every communication step.
 
 use serde::{Deserialize, Serialize};
-use softfinger::{ClosedLoop, ClosedLoopData, ContactLaw, ParameterError, Parameters, Sample};
+use softfinger::{ClosedLoop, ClosedLoopData, ContactLaw, Parameters, Sample};
 
 use crate::declaration::{Builder, Declaration, PerFinger, Real, Values, FINGERS};
-use crate::unit::Unit;
+use crate::unit::{BuildError, Environment, StepOutcome, Unit};
 use crate::units::hand::HandOutputs;
 use crate::units::trajectory::TrajectoryOutputs;
 use crate::units::{
@@ -114,14 +114,15 @@ impl Unit for SoftFingerManipulation {
     fn build(
         variables: &ManipulationVariables,
         values: &Values,
-    ) -> Result<ClosedLoop, ParameterError> {
+        _environment: &Environment,
+    ) -> Result<ClosedLoop, BuildError> {
         let mut parameters = Parameters::paper_case_a();
         variables.contact.apply(values, &mut parameters);
         variables.fingers.apply(values, &mut parameters);
         variables.geometry.apply(values, &mut parameters);
         variables.control.apply(values, &mut parameters)?;
         variables.trajectory.apply(values, &mut parameters);
-        ClosedLoop::new(&parameters, ContactLaw::Unilateral)
+        Ok(ClosedLoop::new(&parameters, ContactLaw::Unilateral)?)
     }
 
     fn initial_data(model: &ClosedLoop) -> ManipulationData {
@@ -166,7 +167,7 @@ impl Unit for SoftFingerManipulation {
         _values: &Values,
         time: f64,
         step: f64,
-    ) -> Result<(), String> {
+    ) -> Result<StepOutcome, String> {
         let target = time + step;
         let period = model.period();
         let tolerance = INSTANT_TOLERANCE * period;
@@ -183,6 +184,6 @@ impl Unit for SoftFingerManipulation {
         } else {
             None
         };
-        Ok(())
+        Ok(StepOutcome::Completed)
     }
 }

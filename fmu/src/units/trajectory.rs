@@ -2,10 +2,10 @@
 //! move with a trapezoidal velocity profile.
 
 use softfinger::trajectory::{Reference, TrapezoidalTrajectory as Planner};
-use softfinger::{ParameterError, Parameters};
+use softfinger::Parameters;
 
 use crate::declaration::{Builder, Declaration, Real, Values};
-use crate::unit::Unit;
+use crate::unit::{BuildError, Environment, StepOutcome, Unit};
 use crate::units::TrajectoryParameters;
 
 /// The desired motion x_d, v_d, a_d, shared with the closed loop's declaration.
@@ -75,7 +75,11 @@ impl Unit for TrapezoidalTrajectory {
         (declaration, variables)
     }
 
-    fn build(variables: &TrajectoryVariables, values: &Values) -> Result<Planner, ParameterError> {
+    fn build(
+        variables: &TrajectoryVariables,
+        values: &Values,
+        _environment: &Environment,
+    ) -> Result<Planner, BuildError> {
         let mut parameters = Parameters::paper_case_a();
         variables.parameters.apply(values, &mut parameters);
         parameters.trajectory.validate()?;
@@ -101,7 +105,7 @@ impl Unit for TrapezoidalTrajectory {
         _values: &Values,
         _time: f64,
         _step: f64,
-    ) -> Result<(), String> {
-        Ok(())
+    ) -> Result<StepOutcome, String> {
+        Ok(StepOutcome::Completed)
     }
 }

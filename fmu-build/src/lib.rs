@@ -172,8 +172,8 @@ pub fn documentation(declaration: &Declaration) -> String {
          <h2>Paper</h2>\n<p>{reference}</p>\n\
          <h2>Variables</h2>\n<table>\n<tr><th>value reference</th><th>name</th><th>causality</th>\
          <th>type</th><th>unit</th><th>start</th><th>description</th></tr>\n{rows}</table>\n\
-         <h2>Capabilities</h2>\n<p>Variable communication step size; FMU state get, set and \
-         serialize; no directional derivatives. Errors are logged with the function name.</p>\n\
+         <h2>Capabilities</h2>\n<p>{capabilities}; no directional derivatives. Errors are logged \
+         with the function name.</p>\n\
          </body>\n</html>\n",
         id = html(declaration.model_identifier),
         description = html(declaration.description),
@@ -182,7 +182,27 @@ pub fn documentation(declaration: &Declaration) -> String {
         units = html(&units.join(", ")),
         fingers = FINGERS,
         reference = html(declaration.paper_reference),
+        capabilities = capability_text(declaration),
     )
+}
+
+/// The capability flags of a unit in words.
+fn capability_text(declaration: &Declaration) -> String {
+    let capabilities = declaration.capabilities;
+    let mut parts = vec![if capabilities.variable_step_size {
+        "Variable communication step size"
+    } else {
+        "Fixed communication step size (DefaultExperiment stepSize)"
+    }];
+    parts.push(if capabilities.fmu_state {
+        "FMU state get, set and serialize"
+    } else {
+        "no FMU states"
+    });
+    if capabilities.once_per_process {
+        parts.push("one instance per process");
+    }
+    parts.join("; ")
 }
 
 /// The variable table of a unit for docs/fmi.md (Markdown).
@@ -268,6 +288,14 @@ pub fn write_fmu(
         "documentation/index.html",
         documentation(declaration).as_bytes(),
     )?;
+    for (name, contents) in &declaration.resources {
+        add(
+            &mut archive,
+            &path,
+            &format!("resources/{name}"),
+            contents.as_bytes(),
+        )?;
+    }
     finish(archive, &path)?;
     Ok(path)
 }

@@ -410,6 +410,7 @@ impl Builder {
             variables: self.variables,
             guid,
             capabilities: Capabilities::SIMULATION,
+            resources: Vec::new(),
         }
     }
 }
@@ -429,6 +430,8 @@ pub struct Declaration {
     pub guid: String,
     /// What the generic layer and the modelDescription.xml promise for this unit.
     pub capabilities: Capabilities,
+    /// Files the FMU carries in resources/: (file name, contents).
+    pub resources: Vec<(&'static str, &'static str)>,
 }
 
 /// The Co-Simulation capability flags that differ between units.
@@ -481,6 +484,12 @@ impl Declaration {
             .iter()
             .map(|v| v.text_start.clone().unwrap_or_default())
             .collect()
+    }
+
+    /// With the file `name` in the FMU's resources/ directory.
+    pub fn with_resource(mut self, name: &'static str, contents: &'static str) -> Declaration {
+        self.resources.push((name, contents));
+        self
     }
 
     /// With these capabilities instead of [`Capabilities::SIMULATION`].

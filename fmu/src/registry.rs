@@ -10,6 +10,7 @@ use crate::declaration::{Declaration, Values};
 use crate::unit::{BuildError, Environment, SafeStateReason, StepOutcome, Unit};
 use crate::units::controller::SoftFingerController;
 use crate::units::hand::SoftFingerHand;
+use crate::units::hand_hil::SoftFingerHandHIL;
 use crate::units::manipulation::SoftFingerManipulation;
 use crate::units::trajectory::TrapezoidalTrajectory;
 
@@ -246,6 +247,7 @@ pub fn units() -> &'static [Box<dyn RegisteredUnit>] {
             register::<SoftFingerHand>(&()),
             register::<SoftFingerController>(&()),
             register::<TrapezoidalTrajectory>(&()),
+            register::<SoftFingerHandHIL>(&()),
         ]
     })
 }

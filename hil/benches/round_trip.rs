@@ -11,61 +11,14 @@ use std::io::{BufRead, BufReader};
 use std::process::{Child, ChildStdout, Command, Stdio};
 use std::time::Duration;
 
+use softfinger_hil::realtime::{
+    current_thread, monotonic_nanoseconds, set_scheduling, sleep_until,
+};
 use softfinger_hil::{
     BoardDriver, Calibration, Device, DriverConfig, FailSafeHand, FailSafePolicy, HandDriver,
 };
 
 const PERIOD: Duration = Duration::from_millis(2);
-
-fn now() -> libc::timespec {
-    let mut time = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: writes one timespec through a valid pointer.
-    unsafe { libc::clock_gettime(libc::CLOCK_MONOTONIC, &mut time) };
-    time
-}
-
-fn nanoseconds(time: &libc::timespec) -> i128 {
-    i128::from(time.tv_sec) * 1_000_000_000 + i128::from(time.tv_nsec)
-}
-
-fn timespec(nanoseconds: i128) -> libc::timespec {
-    libc::timespec {
-        tv_sec: (nanoseconds / 1_000_000_000) as libc::time_t,
-        tv_nsec: (nanoseconds % 1_000_000_000) as libc::c_long,
-    }
-}
-
-/// Sleeps until the absolute monotonic time `deadline` (ns).
-fn sleep_until(deadline: i128) {
-    let target = timespec(deadline);
-    // SAFETY: a valid timespec; the remaining-time pointer may be null with TIMER_ABSTIME.
-    while unsafe {
-        libc::clock_nanosleep(
-            libc::CLOCK_MONOTONIC,
-            libc::TIMER_ABSTIME,
-            &target,
-            std::ptr::null_mut(),
-        )
-    } == libc::EINTR
-    {}
-}
-
-/// Switches this thread to SCHED_FIFO at `priority` (or back to SCHED_OTHER at 0).
-fn set_fifo(priority: i32) -> bool {
-    let policy = if priority > 0 {
-        libc::SCHED_FIFO
-    } else {
-        libc::SCHED_OTHER
-    };
-    let parameter = libc::sched_param {
-        sched_priority: priority,
-    };
-    // SAFETY: a valid sched_param for the calling thread (pid 0).
-    unsafe { libc::sched_setscheduler(0, policy, &parameter) == 0 }
-}
 
 fn percentiles(label: &str, samples: &mut [i128]) {
     samples.sort_unstable();
@@ -118,14 +71,14 @@ fn run(device: &str, seconds: f64, fifo: bool) {
     let periods = (seconds / PERIOD.as_secs_f64()) as usize;
     let mut wake_ups = Vec::with_capacity(periods);
     let mut round_trips = Vec::with_capacity(periods);
-    let fifo_active = fifo && set_fifo(10);
+    let fifo_active = fifo && set_scheduling(current_thread(), 10).is_ok();
     let torques = [6.36e-4, -6.36e-4];
     let period = PERIOD.as_nanos() as i128;
-    let mut deadline = nanoseconds(&now()) + period;
+    let mut deadline = monotonic_nanoseconds() + period;
     let mut missed = 0;
     for _ in 0..periods {
         sleep_until(deadline);
-        wake_ups.push(nanoseconds(&now()) - deadline);
+        wake_ups.push(monotonic_nanoseconds() - deadline);
         match hand.step(&torques) {
             Ok(Some(reading)) => round_trips.push(reading.round_trip.as_nanos() as i128),
             Ok(None) => missed += 1,
@@ -137,7 +90,9 @@ fn run(device: &str, seconds: f64, fifo: bool) {
         deadline += period;
     }
     if fifo_active {
-        set_fifo(0);
+        // Back to SCHED_OTHER; failing to leave SCHED_FIFO is not possible for an unprivileged
+        // lowering of the policy.
+        let _ = set_scheduling(current_thread(), 0);
     }
     println!(
         "{device} {} ({} periods, {missed} missed):",

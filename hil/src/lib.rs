@@ -4,13 +4,15 @@
 //! primitives ([`failsafe`]), telemetry ([`telemetry`]) and the hand emulator ([`emulator`],
 //! binary `softfinger-hand-emulator`).
 //!
-//! Unsafe code is confined to the `libc` calls of [`transport`] (termios, openpty, ppoll).
+//! Unsafe code is confined to the `libc` calls of [`transport`] (termios, openpty, ppoll) and
+//! [`realtime`] (clock_nanosleep, sched_setscheduler, mlockall).
 
 pub mod calibration;
 pub mod driver;
 pub mod emulator;
 pub mod failsafe;
 pub mod protocol;
+pub mod realtime;
 pub mod telemetry;
 pub mod transport;
 

@@ -8,6 +8,7 @@ use crate::declaration::{Builder, Integer, PerFinger, Real, Values};
 
 pub mod controller;
 pub mod hand;
+pub mod hand_hil;
 pub mod manipulation;
 pub mod trajectory;
 

@@ -1,0 +1,757 @@
+//! `SoftFingerHandHIL`: the drop-in replacement of `SoftFingerHand` that drives the real
+//! two-fingered hand (Kim, Sec. 4.2, Fig. 12) through its I/O board (docs/hil-protocol.md).
+//! Same inputs and outputs as `SoftFingerHand`, plus the diagnostics `hil_round_trip`,
+//! `hil_late_steps` and `hil_fault`.
+//!
+//! - **Initialisation** (fmi2ExitInitializationMode) loads the calibration (resources/
+//!   `softfinger-hand.toml` unless `calibration_file` names another, then `D[i]` as the
+//!   transmission, then `calibration_overrides`), connects to `device`, shakes hands, starts the
+//!   host watchdog and exchanges one period with zero torque to read the initial outputs (in
+//!   the emulator's lockstep mode that advances the emulated hand by one period). With
+//!   `realtime` it also tries mlockall and SCHED_FIFO for the calling thread and logs a warning
+//!   naming what was not permitted.
+//! - **Each fmi2DoStep** is one board period (`T_c`; any other step size is fmi2Error): with
+//!   `realtime` it first sleeps until the step's absolute deadline on CLOCK_MONOTONIC
+//!   (clock_nanosleep, TIMER_ABSTIME; the deadlines are `start + k T_c`, so lateness does not
+//!   accumulate), then exchanges the torques for the state frame. A step is late when its state
+//!   frame arrives after the start of the next period, or when the answer was invalid within
+//!   `invalid_frame_limit` (the outputs then hold their previous values); it is counted in
+//!   `hil_late_steps`. Later than `late_tolerance` is a deadline overrun (fault 8). This path
+//!   allocates nothing (fmu/tests/hil_no_allocation.rs).
+//! - **Faults** (`FaultCause` codes in `hil_fault`): the hand is put in safe stop first, then
+//!   the step returns fmi2Error with the fault in the log, or for the board's emergency stop
+//!   fmi2Discard with fmi2Terminated = true. fmi2Terminate, fmi2Reset, fmi2FreeInstance, every
+//!   other fmi2Error, and the process's exit (an atexit handler over every live instance) send
+//!   the safe stop too; on SIGKILL nothing runs on the host, and the board's own watchdog (set in
+//!   the Hello to `watchdog_periods + 1` periods) stops the drivers.
+//! - **The object's motion** is not measured by the board. It is estimated from each finger
+//!   that touches (its pad reads a force): the deformation `d_i = f_i / K_i` (eq. 2 with
+//!   B_i = 0; with damping the estimate lags by the damping force) and eq. (3) give
+//!   `x_o,i = x_i - Delta_i - d_i`, `Delta_1 = -(l_1 + r_tip)`, `Delta_2 = l_2 + r_tip`; `x_o` is
+//!   their mean (held while no finger touches), `v_o` and the finger velocities are backward
+//!   differences over the board's own clock between two readings, and `a_o = (f_1 + f_2) / m_o`
+//!   (eq. 35). The parameters `B[i]`, `m_f[i]`, `I_m[i]` and `d0[i]` are accepted for the
+//!   drop-in and not used: the real hand has its own.
+
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Mutex, MutexGuard, Once};
+use std::time::{Duration, Instant};
+
+use serde::{Deserialize, Serialize};
+use softfinger::Parameters;
+use softfinger_hil::calibration::SHIPPED_CALIBRATION;
+use softfinger_hil::driver::SafeStopSender;
+use softfinger_hil::realtime::{
+    current_thread, lock_memory, monotonic_nanoseconds, set_scheduling, sleep_until, unlock_memory,
+};
+use softfinger_hil::telemetry::Telemetry;
+use softfinger_hil::{
+    BoardDriver, Calibration, Device, DriverConfig, FailSafeHand, FailSafePolicy, FaultCause,
+    HandDriver, HandReading,
+};
+
+use crate::declaration::{
+    Boolean, Builder, Capabilities, Declaration, Integer, PerFinger, Real, Text, Values, FINGERS,
+};
+use crate::unit::{BuildError, Environment, SafeStateReason, StepOutcome, Unit};
+use crate::units::hand::HandOutputs;
+use crate::units::{ContactParameters, FingerParameters, GeometryParameters};
+
+/// The calibration file in the FMU's resources/ directory.
+pub const CALIBRATION_RESOURCE: &str = "softfinger-hand.toml";
+/// Side of each finger along x: finger 1 presses from the left, finger 2 from the right.
+const SIDE: [f64; FINGERS] = [-1.0, 1.0];
+
+/// The HIL unit's variables.
+#[derive(Debug)]
+pub struct HilVariables {
+    contact: ContactParameters,
+    fingers: FingerParameters,
+    geometry: GeometryParameters,
+    /// T_c, board period = the fixed communication step (s).
+    period: Real,
+    device: Text,
+    realtime: Boolean,
+    realtime_priority: Integer,
+    /// late_tolerance (s).
+    late_tolerance: Real,
+    watchdog_periods: Integer,
+    invalid_frame_limit: Integer,
+    telemetry_file: Text,
+    calibration_file: Text,
+    calibration_overrides: Text,
+    /// tau[i], joint torque input (N m).
+    torque: PerFinger<Real>,
+    outputs: HandOutputs,
+    /// hil_round_trip (s).
+    round_trip: Real,
+    /// hil_wake_up (s).
+    wake_up: Real,
+    late_steps: Integer,
+    fault: Integer,
+}
+
+/// What the unit puts out, from the latest reading; the FMU-state payload (never saved: the
+/// unit has no FMU states, its state is the hand's).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct HilData {
+    /// Fingertip positions x_i (m).
+    finger_position: [f64; FINGERS],
+    /// Fingertip velocities (m/s), backward differences.
+    finger_velocity: [f64; FINGERS],
+    /// Pad forces on the object along +x (N).
+    contact_force: [f64; FINGERS],
+    contact: [bool; FINGERS],
+    /// Estimated object position (m) and velocity (m/s).
+    object_position: f64,
+    object_velocity: f64,
+    /// Board clock of the latest reading (s).
+    board_time: f64,
+    /// Round trip of the latest exchange (s).
+    round_trip: f64,
+    /// How late the latest step woke after its deadline (s).
+    wake_up: f64,
+    late_steps: i32,
+    fault: i32,
+}
+
+/// The hand's geometry and stiffness the estimate uses.
+#[derive(Clone, Copy, Debug)]
+struct Estimator {
+    /// K_i (N/m).
+    stiffness: [f64; FINGERS],
+    /// Delta_i, the undeformed contact offsets of eq. (3) (m).
+    offset: [f64; FINGERS],
+    /// D_i (m/rad).
+    transmission: [f64; FINGERS],
+    /// m_o (kg).
+    object_mass: f64,
+}
+
+impl Estimator {
+    /// Updates `data` from a reading: positions and forces as measured, the object's motion
+    /// estimated (see the module documentation).
+    fn update(&self, data: &mut HilData, reading: &HandReading) {
+        let elapsed = reading.board_time - data.board_time;
+        let mut sum = 0.0;
+        let mut touching = 0;
+        for (i, finger) in reading.fingers().iter().enumerate().take(FINGERS) {
+            if elapsed > 0.0 {
+                data.finger_velocity[i] = (finger.position - data.finger_position[i]) / elapsed;
+            }
+            data.finger_position[i] = finger.position;
+            data.contact_force[i] = finger.tactile_force;
+            data.contact[i] = finger.in_contact;
+            if finger.in_contact {
+                sum += finger.position - self.offset[i] - finger.tactile_force / self.stiffness[i];
+                touching += 1;
+            }
+        }
+        if touching > 0 {
+            let position = sum / f64::from(touching);
+            if elapsed > 0.0 {
+                data.object_velocity = (position - data.object_position) / elapsed;
+            }
+            data.object_position = position;
+        }
+        if elapsed > 0.0 {
+            data.board_time = reading.board_time;
+        }
+        data.round_trip = reading.round_trip.as_secs_f64();
+    }
+}
+
+/// What real-time mode changed in the process, undone when the session ends.
+#[derive(Debug)]
+struct RealTime {
+    /// The thread put under SCHED_FIFO, if permitted.
+    fifo_thread: Option<libc::pid_t>,
+    memory_locked: bool,
+    /// Absolute deadline of the next step's start (ns on CLOCK_MONOTONIC); none before the
+    /// first step.
+    next_deadline: Option<i128>,
+}
+
+impl Drop for RealTime {
+    fn drop(&mut self) {
+        if let Some(thread) = self.fifo_thread {
+            // Lowering the policy needs no privilege; a thread that ended has nothing to undo.
+            let _ = set_scheduling(thread, 0);
+        }
+        if self.memory_locked {
+            unlock_memory();
+        }
+    }
+}
+
+/// The connection to the hand.
+struct Session {
+    /// Key in [`LIVE_SESSIONS`].
+    id: u64,
+    hand: FailSafeHand<BoardDriver>,
+    realtime: Option<RealTime>,
+}
+
+impl Drop for Session {
+    fn drop(&mut self) {
+        live_sessions().retain(|(id, _)| *id != self.id);
+        // `hand` drops next and sends the safe stop once more.
+    }
+}
+
+/// Every live session's safe-stop sender, for the process-exit handler.
+static LIVE_SESSIONS: Mutex<Vec<(u64, SafeStopSender)>> = Mutex::new(Vec::new());
+static NEXT_SESSION: AtomicU64 = AtomicU64::new(1);
+static EXIT_HANDLER: Once = Once::new();
+
+fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
+    // What a panicking holder left is still usable: senders and plain numbers.
+    mutex
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+fn live_sessions() -> MutexGuard<'static, Vec<(u64, SafeStopSender)>> {
+    lock(&LIVE_SESSIONS)
+}
+
+/// Runs at exit(3) (and when the library is unloaded): the safe stop for every live session.
+extern "C" fn safe_stop_every_session() {
+    let senders: Vec<SafeStopSender> = live_sessions()
+        .iter()
+        .map(|(_, sender)| sender.clone())
+        .collect();
+    for sender in senders {
+        // Nobody is left to report a failure to; the board's watchdog is the fallback.
+        let _ = sender.send();
+    }
+}
+
+/// The HIL unit's model: the session behind a mutex (a step needs it mutable; FMI calls on one
+/// instance never overlap, so the lock is never contended and allocates nothing).
+pub struct HilModel {
+    session: Mutex<Session>,
+    initial: HilData,
+    estimator: Estimator,
+    /// T_c (s).
+    period: f64,
+    /// late_tolerance (ns).
+    late_tolerance: i128,
+}
+
+impl std::fmt::Debug for HilModel {
+    fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        formatter
+            .debug_struct("HilModel")
+            .field("period", &self.period)
+            .finish_non_exhaustive()
+    }
+}
+
+/// The `SoftFingerHandHIL` unit.
+#[derive(Debug)]
+pub struct SoftFingerHandHIL;
+
+fn unit_error(message: impl Into<String>) -> BuildError {
+    BuildError::Unit(message.into())
+}
+
+/// Applies `key=value` pairs separated by `;` (calibration keys, e.g. `torque_constant[2]=0.03`).
+fn apply_overrides(calibration: &mut Calibration, overrides: &str) -> Result<(), BuildError> {
+    for pair in overrides
+        .split(';')
+        .map(str::trim)
+        .filter(|p| !p.is_empty())
+    {
+        let (key, value) = pair.split_once('=').ok_or_else(|| {
+            unit_error(format!(
+                "calibration_overrides: {pair:?} is not key=value (pairs separated by ';')"
+            ))
+        })?;
+        let key = key.trim();
+        if key.starts_with("transmission") {
+            return Err(unit_error(format!(
+                "calibration_overrides: {key} is the parameter D[i] of this unit; set that instead"
+            )));
+        }
+        let value: f64 = value.trim().parse().map_err(|_| {
+            unit_error(format!(
+                "calibration_overrides: {key} = {:?} is not a number",
+                value.trim()
+            ))
+        })?;
+        calibration
+            .override_value(key, value)
+            .map_err(|error| unit_error(format!("calibration_overrides: {error}")))?;
+    }
+    Ok(())
+}
+
+impl HilVariables {
+    /// The calibration: the file, D[i] as the transmission, then the overrides.
+    fn calibration(
+        &self,
+        values: &Values,
+        parameters: &Parameters,
+        environment: &Environment,
+    ) -> Result<Calibration, BuildError> {
+        let file = values.text(self.calibration_file);
+        let path = if file.is_empty() {
+            environment
+                .resource_directory
+                .map(|directory| directory.join(CALIBRATION_RESOURCE))
+                .ok_or_else(|| {
+                    unit_error(format!(
+                        "no resources/ directory to read {CALIBRATION_RESOURCE} from (the \
+                         fmuResourceLocation is not a local file: URI); set calibration_file"
+                    ))
+                })?
+        } else {
+            std::path::PathBuf::from(file)
+        };
+        let mut calibration =
+            Calibration::load(&path).map_err(|error| unit_error(error.to_string()))?;
+        if calibration.finger_count != FINGERS {
+            return Err(unit_error(format!(
+                "calibration {}: finger_count = {}, this unit has {FINGERS} fingers",
+                path.display(),
+                calibration.finger_count
+            )));
+        }
+        for (i, finger) in parameters.fingers.iter().enumerate() {
+            calibration
+                .override_value(&format!("transmission[{}]", i + 1), finger.transmission)
+                .map_err(|error| unit_error(format!("D[{}]: {error}", i + 1)))?;
+        }
+        apply_overrides(&mut calibration, values.text(self.calibration_overrides))?;
+        Ok(calibration)
+    }
+}
+
+/// Tries mlockall and SCHED_FIFO at `priority` (none at 0) for the calling thread; warns about
+/// what is not permitted.
+fn enter_real_time(environment: &Environment, priority: i32) -> RealTime {
+    let memory_locked = match lock_memory() {
+        Ok(()) => true,
+        Err(error) => {
+            (environment.warn)(&format!(
+                "real time: mlockall not permitted ({error}; raise RLIMIT_MEMLOCK, e.g. ulimit -l \
+                 unlimited): page faults may delay steps"
+            ));
+            false
+        }
+    };
+    let thread = current_thread();
+    let fifo_thread = match set_scheduling(thread, priority) {
+        _ if priority == 0 => None,
+        Ok(()) => Some(thread),
+        Err(error) => {
+            (environment.warn)(&format!(
+                "real time: SCHED_FIFO priority {priority} not permitted ({error}; needs \
+                 CAP_SYS_NICE or RLIMIT_RTPRIO >= {priority}): steps run under \
+                 SCHED_OTHER and their wake-up jitter follows the machine's load"
+            ));
+            None
+        }
+    };
+    (environment.note)(&format!(
+        "real time: memory locked {memory_locked}, SCHED_FIFO {} for thread {thread} (the thread \
+         that initialised the unit; step on the same thread)",
+        fifo_thread.is_some()
+    ));
+    RealTime {
+        fifo_thread,
+        memory_locked,
+        next_deadline: None,
+    }
+}
+
+impl Unit for SoftFingerHandHIL {
+    type Configuration = ();
+    type Variables = HilVariables;
+    type Model = HilModel;
+    type Data = HilData;
+
+    fn declare(_: &()) -> (Declaration, HilVariables) {
+        let defaults = Parameters::paper_case_a();
+        let mut builder = Builder::default();
+        let contact = ContactParameters::declare(&mut builder, &defaults);
+        let fingers = FingerParameters::declare(&mut builder, &defaults);
+        let geometry = GeometryParameters::declare(&mut builder, &defaults);
+        let period = builder.parameter(
+            "T_c",
+            "s",
+            "Board control period: the fixed communication step; the board must report it at \
+             handshake",
+            defaults.controller.period,
+        );
+        let device = builder.string_parameter(
+            "device",
+            "The board's link: serial:PATH[?baud=N] (e.g. serial:/dev/ttyACM0?baud=1000000) or \
+             udp:HOST:PORT",
+            "udp:127.0.0.1:7000",
+        );
+        let realtime = builder.boolean_parameter(
+            "realtime",
+            "Pace each fmi2DoStep to the wall clock on absolute deadlines k T_c (clock_nanosleep), \
+             with SCHED_FIFO and mlockall when permitted; false steps as fast as the master calls \
+             (the emulator's lockstep mode)",
+            true,
+        );
+        let realtime_priority = builder.integer_parameter(
+            "realtime_priority",
+            "SCHED_FIFO priority of the stepping thread in real-time mode (1 lowest, 99 \
+             highest); 0 keeps SCHED_OTHER",
+            10,
+            (0, 99),
+        );
+        let late_tolerance = builder.parameter(
+            "late_tolerance",
+            "s",
+            "How late a step's state frame may arrive after its period ended before it is a \
+             deadline overrun (fault 8); real-time mode only",
+            0.002,
+        );
+        let watchdog_periods = builder.integer_parameter(
+            "watchdog_periods",
+            "Safe stop when no fmi2DoStep arrives within this many periods (host watchdog; the \
+             board's is one period longer); also bounds every call's wait on the board",
+            10,
+            (2, 1_000_000),
+        );
+        let invalid_frame_limit = builder.integer_parameter(
+            "invalid_frame_limit",
+            "Consecutive invalid state frames (CRC, framing, length) counted as late steps; one \
+             more is fault 4",
+            1,
+            (0, 1000),
+        );
+        let telemetry_file = builder.string_parameter(
+            "telemetry_file",
+            "CSV file of every frame sent and received with host and board times \
+             (docs/hil-protocol.md, Telemetry); empty for none",
+            "",
+        );
+        let calibration_file = builder.string_parameter(
+            "calibration_file",
+            "Calibration TOML of the hand; empty for the FMU's resources/softfinger-hand.toml",
+            "",
+        );
+        let calibration_overrides = builder.string_parameter(
+            "calibration_overrides",
+            "Calibration values to override, key=value separated by ';' with the calibration's \
+             keys (torque_constant[2]=0.0255; zero_position[1]=-0.0401); D[i] is the \
+             transmission",
+            "",
+        );
+        let torque = builder.per_finger(|b, i| {
+            b.input(
+                format!("tau[{i}]"),
+                "N.m",
+                format!("Joint torque of the motor of finger {i}, held over the step"),
+                0.0,
+            )
+        });
+        let outputs = HandOutputs::declare(&mut builder);
+        let round_trip = builder.output(
+            "hil_round_trip",
+            "s",
+            "Time from writing the latest command frame to decoding its state frame",
+            &[],
+        );
+        let wake_up = builder.output(
+            "hil_wake_up",
+            "s",
+            "How late the latest step woke after its absolute deadline (real time; 0 otherwise)",
+            &[],
+        );
+        let late_steps = builder.integer_output(
+            "hil_late_steps",
+            "Steps whose state frame came after their period ended (real time) or was invalid \
+             within invalid_frame_limit",
+        );
+        let fault = builder.integer_output(
+            "hil_fault",
+            "Latched fault: 0 none, 1 transport, 2 link closed, 3 reply timeout, 4 invalid \
+             frames, 5 board fault, 6 emergency stop, 7 watchdog, 8 deadline overrun, 9 invalid \
+             input, 10 telemetry, 11 handshake (docs/hil-protocol.md)",
+        );
+        let variables = HilVariables {
+            contact,
+            fingers,
+            geometry,
+            period,
+            device,
+            realtime,
+            realtime_priority,
+            late_tolerance,
+            watchdog_periods,
+            invalid_frame_limit,
+            telemetry_file,
+            calibration_file,
+            calibration_overrides,
+            torque,
+            outputs,
+            round_trip,
+            wake_up,
+            late_steps,
+            fault,
+        };
+        let declaration = builder
+            .finish(
+                "SoftFingerHandHIL",
+                "The real two-finger hand through its I/O board (hardware in the loop): a drop-in \
+                 replacement of SoftFingerHand, with the object's motion estimated from the \
+                 finger positions and the pad forces",
+                "B.-H. Kim, Motion Analysis of Soft-Fingertip Manipulation Tasks: Sec. 4.2, \
+                 Fig. 12 (experimental hand); eqs. (2), (3), (35) for the estimate",
+            )
+            .with_capabilities(Capabilities {
+                variable_step_size: false,
+                once_per_process: true,
+                fmu_state: false,
+            })
+            .with_resource(CALIBRATION_RESOURCE, SHIPPED_CALIBRATION);
+        (declaration, variables)
+    }
+
+    fn build(
+        variables: &HilVariables,
+        values: &Values,
+        environment: &Environment,
+    ) -> Result<HilModel, BuildError> {
+        let mut parameters = Parameters::paper_case_a();
+        variables.contact.apply(values, &mut parameters);
+        variables.fingers.apply(values, &mut parameters);
+        variables.geometry.apply(values, &mut parameters);
+        parameters.validate()?;
+        let period_seconds = values.real(variables.period);
+        let late_tolerance = values.real(variables.late_tolerance);
+        if !(period_seconds > 0.0 && (period_seconds * 1e6).fract().abs() < 1e-6) {
+            return Err(unit_error(format!(
+                "T_c = {period_seconds} s: must be > 0 and a whole number of microseconds"
+            )));
+        }
+        if late_tolerance < 0.0 {
+            return Err(unit_error(format!(
+                "late_tolerance = {late_tolerance} s: must be >= 0 s"
+            )));
+        }
+        let device_text = values.text(variables.device);
+        let device =
+            Device::parse(device_text).map_err(|error| unit_error(format!("device: {error}")))?;
+        let calibration = variables.calibration(values, &parameters, environment)?;
+        let period = Duration::from_micros((period_seconds * 1e6).round() as u64);
+        let watchdog_periods = values.integer(variables.watchdog_periods).max(2) as u32;
+        let watchdog = period * watchdog_periods;
+        // Every call waits at most the watchdog timeout plus one period: a step sleeps at most
+        // one period until its deadline, then writes within one period and waits for the
+        // answer for the rest of the watchdog timeout.
+        let config = DriverConfig {
+            period,
+            reply_timeout: (watchdog - period).max(period),
+            handshake_timeout: watchdog,
+            write_timeout: period,
+            board_watchdog: watchdog + period,
+        };
+        let telemetry_path = values.text(variables.telemetry_file);
+        let telemetry = if telemetry_path.is_empty() {
+            None
+        } else {
+            Some(
+                Telemetry::create(
+                    std::path::Path::new(telemetry_path),
+                    FINGERS,
+                    Instant::now(),
+                )
+                .map_err(|error| {
+                    unit_error(format!(
+                        "hil fault {} ({:?}): telemetry_file {telemetry_path:?}: {error}",
+                        FaultCause::Telemetry.code(),
+                        FaultCause::Telemetry
+                    ))
+                })?,
+            )
+        };
+        let driver =
+            BoardDriver::connect(&device, calibration, config, telemetry).map_err(|error| {
+                let cause = FaultCause::of(&error);
+                unit_error(format!(
+                    "hil fault {} ({cause:?}): {error}; nothing was sent to the hand but the Hello",
+                    cause.code()
+                ))
+            })?;
+        let sender = driver.safe_stop_sender();
+        let policy = FailSafePolicy {
+            invalid_frame_limit: values.integer(variables.invalid_frame_limit).max(0) as u32,
+            watchdog_periods,
+        };
+        let mut hand = FailSafeHand::new(driver, policy, period)
+            .map_err(|error| unit_error(format!("cannot start the watchdog thread: {error}")))?;
+        let id = NEXT_SESSION.fetch_add(1, Ordering::Relaxed);
+        EXIT_HANDLER.call_once(|| {
+            // SAFETY: registers a function without arguments that never unwinds (its body
+            // only sends frames and ignores failures).
+            if unsafe { libc::atexit(safe_stop_every_session) } != 0 {
+                (environment.warn)(
+                    "cannot register the process-exit safe stop (atexit failed): only \
+                     fmi2Terminate, fmi2FreeInstance and the board's watchdog stop the hand",
+                );
+            }
+        });
+        live_sessions().push((id, sender));
+        let estimator = Estimator {
+            stiffness: std::array::from_fn(|i| parameters.fingertips[i].normal_stiffness()),
+            offset: std::array::from_fn(|i| {
+                SIDE[i]
+                    * (parameters.object.contacts[i].half_width + parameters.fingertips[i].radius)
+            }),
+            transmission: std::array::from_fn(|i| parameters.fingers[i].transmission),
+            object_mass: parameters.object.mass,
+        };
+        // The initial outputs: one period with zero torque (retried over invalid answers
+        // within the limit, which the fail-safe hand counts).
+        let mut initial = HilData::default();
+        let reading = loop {
+            match hand.step(&[0.0; FINGERS]) {
+                Ok(Some(reading)) => break reading,
+                Ok(None) => initial.late_steps += 1,
+                Err(fault) => {
+                    // `hand` and the session entry go with this error: the safe stop was
+                    // sent, and dropping sends it again.
+                    live_sessions().retain(|(live, _)| *live != id);
+                    return Err(unit_error(format!("reading the initial state: {fault}")));
+                }
+            }
+        };
+        initial.board_time = reading.board_time;
+        estimator.update(&mut initial, &reading);
+        // Before the first step nothing has moved as far as the unit knows.
+        initial.finger_velocity = [0.0; FINGERS];
+        initial.object_velocity = 0.0;
+        let realtime = values
+            .boolean(variables.realtime)
+            .then(|| enter_real_time(environment, values.integer(variables.realtime_priority)));
+        (environment.note)(&format!(
+            "connected to {device_text}: board {:?}, watchdog {watchdog:?}",
+            hand.driver().board()
+        ));
+        Ok(HilModel {
+            session: Mutex::new(Session { id, hand, realtime }),
+            initial,
+            estimator,
+            period: period_seconds,
+            late_tolerance: (late_tolerance * 1e9).round() as i128,
+        })
+    }
+
+    fn initial_data(model: &HilModel) -> HilData {
+        model.initial.clone()
+    }
+
+    fn evaluate(
+        variables: &HilVariables,
+        model: &HilModel,
+        data: &mut HilData,
+        values: &mut Values,
+        _time: f64,
+    ) {
+        let outputs = &variables.outputs;
+        let estimator = &model.estimator;
+        values.set_real(outputs.object_position, data.object_position);
+        values.set_real(outputs.object_velocity, data.object_velocity);
+        values.set_real(
+            outputs.object_acceleration,
+            data.contact_force.iter().sum::<f64>() / estimator.object_mass,
+        );
+        for i in 0..FINGERS {
+            let transmission = estimator.transmission[i];
+            values.set_real(outputs.finger_position[i], data.finger_position[i]);
+            values.set_real(outputs.angle[i], data.finger_position[i] / transmission);
+            values.set_real(
+                outputs.angular_velocity[i],
+                data.finger_velocity[i] / transmission,
+            );
+            values.set_real(
+                outputs.deformation[i],
+                data.contact_force[i] / estimator.stiffness[i],
+            );
+            values.set_real(outputs.contact_force[i], data.contact_force[i]);
+            values.set_boolean(outputs.contact[i], data.contact[i]);
+        }
+        values.set_real(variables.round_trip, data.round_trip);
+        values.set_real(variables.wake_up, data.wake_up);
+        values.set_integer(variables.late_steps, data.late_steps);
+        values.set_integer(variables.fault, data.fault);
+    }
+
+    fn step(
+        variables: &HilVariables,
+        model: &HilModel,
+        data: &mut HilData,
+        values: &Values,
+        _time: f64,
+        step: f64,
+    ) -> Result<StepOutcome, String> {
+        let mut session = lock(&model.session);
+        if (step - model.period).abs() > 1e-9 * model.period {
+            let message = format!(
+                "communicationStepSize {step} s is not the board period T_c = {} s: this unit \
+                 advances the real hand by exactly one period per fmi2DoStep \
+                 (canHandleVariableCommunicationStepSize=\"false\")",
+                model.period
+            );
+            let fault = session.hand.fail(FaultCause::InvalidInput, message);
+            data.fault = fault.cause.code();
+            return Err(fault.to_string());
+        }
+        let torques: [f64; FINGERS] = std::array::from_fn(|i| values.real(variables.torque[i]));
+        let period = (model.period * 1e9).round() as i128;
+        let deadline = session.realtime.as_mut().map(|realtime| {
+            let deadline = realtime.next_deadline.unwrap_or_else(monotonic_nanoseconds);
+            sleep_until(deadline);
+            realtime.next_deadline = Some(deadline + period);
+            data.wake_up = (monotonic_nanoseconds() - deadline) as f64 * 1e-9;
+            deadline
+        });
+        let outcome = session.hand.step(&torques);
+        let lateness = deadline.map(|deadline| monotonic_nanoseconds() - (deadline + period));
+        match outcome {
+            Ok(Some(reading)) => {
+                model.estimator.update(data, &reading);
+                if lateness.is_some_and(|late| late > 0) {
+                    data.late_steps += 1;
+                }
+            }
+            Ok(None) => data.late_steps += 1,
+            Err(fault) => {
+                data.fault = fault.cause.code();
+                return if fault.cause == FaultCause::EmergencyStop {
+                    Ok(StepOutcome::Terminate(fault.to_string()))
+                } else {
+                    Err(fault.to_string())
+                };
+            }
+        }
+        if let Some(late) = lateness.filter(|&late| late > model.late_tolerance) {
+            let fault = session.hand.fail(
+                FaultCause::DeadlineOverrun,
+                format!(
+                    "the state frame came {:.3} ms after the period ended, more than \
+                     late_tolerance = {} s",
+                    late as f64 / 1e6,
+                    model.late_tolerance as f64 / 1e9
+                ),
+            );
+            data.fault = fault.cause.code();
+            return Err(fault.to_string());
+        }
+        Ok(StepOutcome::Completed)
+    }
+
+    fn safe_state(model: &HilModel, _reason: SafeStateReason) {
+        // Best effort: a failure to send is what the board's own watchdog is for, and the
+        // fault that caused an error is already in the log.
+        let _ = lock(&model.session).hand.safe_stop();
+    }
+}

@@ -1,0 +1,426 @@
+//! SoftFingerHandHIL through the library's C ABI against the `softfinger-hand-emulator` binary
+//! (UDP loopback and pseudo terminals only): it reproduces SoftFingerHand within the encoder and
+//! tactile quantisation in lockstep; every injected fault ends in a safe stop within two
+//! periods, seen by the emulator and in the unit's status, `hil_fault` and log; bad boards fail
+//! at initialisation with clear errors; terminate, reset and free stop the hand; the watchdog
+//! stops it when the master goes quiet; real-time pacing keeps the wall clock.
+
+#[path = "support/hil.rs"]
+mod support;
+
+use std::net::UdpSocket;
+use std::sync::{Mutex, MutexGuard};
+use std::time::{Duration, Instant};
+
+use softfinger_fmu::ffi::{FMI2_DISCARD, FMI2_ERROR, FMI2_OK};
+use softfinger_hil::emulator::{EmulatorConfig, Mode};
+use softfinger_hil::protocol::{BoardInfo, Message, MAX_FRAME_LENGTH};
+use softfinger_hil::Calibration;
+use support::{hil_unit, set_case_e, Emulator, Unit};
+
+const PERIOD: f64 = 0.002;
+
+/// The unit can be instantiated once per process: tests that share a process take turns.
+fn exclusive() -> MutexGuard<'static, ()> {
+    static TURN: Mutex<()> = Mutex::new(());
+    TURN.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+fn udp_lockstep(extra: &[&str]) -> Emulator {
+    let mut arguments = vec!["--udp", "127.0.0.1:0", "--mode", "lockstep"];
+    arguments.extend_from_slice(extra);
+    Emulator::start(&arguments)
+}
+
+/// The torque sequence of the comparison (N m): the experiment's grasp, squeezed and shifted
+/// sinusoidally so that the object moves and the contacts deform.
+fn torques(step: usize) -> [f64; 2] {
+    let time = step as f64 * PERIOD;
+    let grasp = 4.0 * 1.59e-4;
+    let push = 2.0e-4 * (std::f64::consts::TAU * 1.5 * time).sin();
+    let squeeze = 1.0e-4 * (std::f64::consts::TAU * 4.0 * time).sin();
+    [grasp + squeeze + push, -(grasp + squeeze) + push]
+}
+
+/// The torque the emulated board applies for `torque`: the current the host sends is an f32
+/// (docs/hil-protocol.md, Command), the board turns it back with the torque constant.
+fn applied(calibration: &Calibration, finger: usize, torque: f64) -> f64 {
+    let command = calibration
+        .current_for_torque(finger, torque, 1.0)
+        .expect("finite torque");
+    calibration.torque_for_current(finger, f64::from(command.current as f32))
+}
+
+#[test]
+fn lockstep_reproduces_soft_finger_hand_within_the_quantisation() {
+    let _turn = exclusive();
+    let calibration = Calibration::shipped().unwrap();
+    let emulator = udp_lockstep(&[]);
+    let mut hil = hil_unit("hil", &emulator.device);
+    assert_eq!(hil.initialize(), FMI2_OK, "{:?}", hil.log());
+    let mut hand = Unit::instantiate("SoftFingerHand", "hand").unwrap();
+    set_case_e(&mut hand);
+    assert_eq!(hand.initialize(), FMI2_OK);
+    // The HIL unit's initial reading is one period with zero torque on the emulated hand.
+    assert_eq!(hand.step(0.0, PERIOD), FMI2_OK);
+
+    let stiffness = [2500.0, 2300.0];
+    let position_bound = calibration.metres_per_count(0) / 2.0;
+    let force_bound = calibration.tactile_force_scale / 2.0;
+    let deformation_bound: Vec<f64> = stiffness.iter().map(|k| force_bound / k).collect();
+    let object_bound = position_bound + (deformation_bound[0] + deformation_bound[1]) / 2.0;
+    // Round-off of the two propagations on top of the quantisation.
+    let slack = 1e-12;
+    let mut worst = [0.0f64; 5];
+    let mut previous = (hand.get("x_o"), hil.get("x_o"));
+    for step in 0..400 {
+        let time = step as f64 * PERIOD;
+        for (i, &torque) in torques(step).iter().enumerate() {
+            let name = format!("tau[{}]", i + 1);
+            assert_eq!(hil.set(&name, torque), FMI2_OK);
+            assert_eq!(hand.set(&name, applied(&calibration, i, torque)), FMI2_OK);
+        }
+        assert_eq!(hil.step(time, PERIOD), FMI2_OK, "{:?}", hil.log());
+        assert_eq!(hand.step(time + PERIOD, PERIOD), FMI2_OK);
+        for i in 1..=2 {
+            let position = (hil.get(&format!("x_f[{i}]")) - hand.get(&format!("x_f[{i}]"))).abs();
+            let force = (hil.get(&format!("f_c[{i}]")) - hand.get(&format!("f_c[{i}]"))).abs();
+            let deformation = (hil.get(&format!("d[{i}]")) - hand.get(&format!("d[{i}]"))).abs();
+            assert!(
+                position <= position_bound + slack,
+                "x_f[{i}] step {step}: {position}"
+            );
+            assert!(
+                force <= force_bound + slack,
+                "f_c[{i}] step {step}: {force}"
+            );
+            assert!(
+                deformation <= deformation_bound[i - 1] + slack,
+                "d[{i}] step {step}: {deformation}"
+            );
+            assert_eq!(hil.get(&format!("contact[{i}]")), 1.0);
+            worst[0] = worst[0].max(position);
+            worst[1] = worst[1].max(force);
+        }
+        let (hand_x, hil_x) = (hand.get("x_o"), hil.get("x_o"));
+        let object = (hil_x - hand_x).abs();
+        assert!(object <= object_bound + slack, "x_o step {step}: {object}");
+        // v_o is a backward difference: compare it with the simulated one's, within twice the
+        // position bound over the period.
+        let velocity = ((hil_x - previous.1) - (hand_x - previous.0)).abs() / PERIOD;
+        assert!(
+            (hil.get("v_o") - (hil_x - previous.1) / PERIOD).abs() < 1e-9,
+            "v_o is the backward difference over the board's clock"
+        );
+        assert!(
+            velocity <= 2.0 * object_bound / PERIOD + 1e-9,
+            "v_o step {step}"
+        );
+        let acceleration = (hil.get("a_o") - hand.get("a_o")).abs();
+        assert!(
+            acceleration <= 2.0 * force_bound / 2.2 + slack,
+            "a_o step {step}"
+        );
+        worst[2] = worst[2].max(object);
+        worst[3] = worst[3].max(velocity);
+        worst[4] = worst[4].max(acceleration);
+        previous = (hand_x, hil_x);
+    }
+    assert_eq!(hil.get("hil_fault"), 0.0);
+    assert_eq!(hil.get("hil_late_steps"), 0.0);
+    // The run must have moved the object, or the comparison says little.
+    assert!(hand.get("x_o").abs() > 1e-5, "{}", hand.get("x_o"));
+    println!(
+        "bounds: x_f {position_bound:.3e} m, f_c {force_bound:.3e} N, x_o {object_bound:.3e} m; \
+         measured max: x_f {:.3e} m, f_c {:.3e} N, x_o {:.3e} m, v_o (vs. backward difference) \
+         {:.3e} m/s, a_o {:.3e} m/s2",
+        worst[0], worst[1], worst[2], worst[3], worst[4]
+    );
+}
+
+/// What one injected fault must end in.
+struct Expected {
+    status: u32,
+    code: f64,
+    cause: &'static str,
+}
+
+/// Steps the unit until a step does not return fmi2OK; returns that status.
+fn run_until_fault(unit: &mut Unit, steps: usize) -> u32 {
+    for step in 0..steps {
+        let status = unit.step(step as f64 * PERIOD, PERIOD);
+        if status != FMI2_OK {
+            return status;
+        }
+    }
+    panic!("no fault within {steps} steps: {:?}", unit.log());
+}
+
+/// Checks the FMU side of a fault and returns the periods from the first faulty answer to the
+/// safe stop the emulator received (from its event lines).
+fn check_fault(emulator: &mut Emulator, unit: &mut Unit, status: u32, expected: &Expected) -> u64 {
+    assert_eq!(status, expected.status, "{:?}", unit.log());
+    assert_eq!(unit.get("hil_fault"), expected.code);
+    let wanted = format!("hil fault {} ({})", expected.code, expected.cause);
+    let log = unit.log();
+    assert!(
+        log.iter()
+            .any(|line| line.contains(&wanted) && line.contains("safe stop sent")),
+        "{wanted}: {log:?}"
+    );
+    let faulty = emulator.field("event fault_injected", "sequence");
+    let stopped = emulator.field("event safe_stop_received", "sequence");
+    assert!(
+        stopped > faulty && stopped - faulty <= 2,
+        "{faulty} -> {stopped}"
+    );
+    stopped - faulty
+}
+
+#[test]
+fn every_injected_fault_ends_in_a_safe_stop_within_two_periods() {
+    let _turn = exclusive();
+    let error = |code, cause| Expected {
+        status: FMI2_ERROR,
+        code,
+        cause,
+    };
+    let cases: [(&str, &[&str], Expected); 6] = [
+        ("drop", &["--drop-every", "20"], error(3.0, "ReplyTimeout")),
+        (
+            "corrupt CRC",
+            &["--corrupt-crc-every", "20"],
+            error(4.0, "InvalidFrames"),
+        ),
+        (
+            "stall",
+            &["--stall-after", "0.04"],
+            error(3.0, "ReplyTimeout"),
+        ),
+        (
+            "fault flag",
+            &["--fault-flag", "overcurrent", "--fault-at", "0.04"],
+            error(5.0, "BoardFault"),
+        ),
+        (
+            "e-stop",
+            &["--fault-flag", "emergency-stop", "--fault-at", "0.04"],
+            Expected {
+                status: FMI2_DISCARD,
+                code: 6.0,
+                cause: "EmergencyStop",
+            },
+        ),
+        (
+            "delay",
+            &["--delay-ms", "20"],
+            error(8.0, "DeadlineOverrun"),
+        ),
+    ];
+    for (name, arguments, expected) in cases {
+        let mut emulator = udp_lockstep(arguments);
+        let mut unit = hil_unit(name, &emulator.device);
+        // A reply timeout of 0.1 s, and one invalid frame is a fault.
+        assert_eq!(unit.set("watchdog_periods", 51.0), FMI2_OK);
+        assert_eq!(unit.set("invalid_frame_limit", 0.0), FMI2_OK);
+        if name == "delay" {
+            // Every answer is 20 ms late: in real time the first step overruns its deadline.
+            assert_eq!(unit.set("realtime", 1.0), FMI2_OK);
+            assert_eq!(unit.set("realtime_priority", 0.0), FMI2_OK);
+        }
+        assert_eq!(unit.initialize(), FMI2_OK, "{name}: {:?}", unit.log());
+        let status = run_until_fault(&mut unit, 200);
+        let periods = check_fault(&mut emulator, &mut unit, status, &expected);
+        if expected.status == FMI2_DISCARD {
+            assert!(unit.terminated(), "e-stop: fmi2Terminated");
+            assert_eq!(unit.terminate(), FMI2_OK);
+        }
+        println!("{name}: safe stop {periods} period(s) after the first faulty answer");
+        unit.free();
+    }
+}
+
+#[test]
+fn a_closed_link_is_a_fault_and_the_stop_is_reported_unsendable() {
+    let _turn = exclusive();
+    let emulator = Emulator::start(&["--pty", "--mode", "lockstep", "--close-at", "0.04"]);
+    let mut unit = hil_unit("closed", &emulator.device);
+    assert_eq!(unit.initialize(), FMI2_OK, "{:?}", unit.log());
+    let status = run_until_fault(&mut unit, 200);
+    assert_eq!(status, FMI2_ERROR);
+    // The board closed the link at board time 0.04 s = command 20: the step that sent it saw
+    // the hang-up.
+    assert_eq!(unit.get("hil_fault"), 2.0);
+    let log = unit.log();
+    assert!(
+        log.iter()
+            .any(|line| line.contains("hil fault 2 (LinkClosed)")
+                && line.contains("safe stop could not be sent")),
+        "{log:?}"
+    );
+}
+
+#[test]
+fn the_watchdog_stops_the_hand_when_no_step_arrives() {
+    let _turn = exclusive();
+    let mut emulator = udp_lockstep(&[]);
+    let mut unit = hil_unit("watchdog", &emulator.device);
+    assert_eq!(unit.set("watchdog_periods", 25.0), FMI2_OK);
+    assert_eq!(unit.initialize(), FMI2_OK, "{:?}", unit.log());
+    for step in 0..5 {
+        assert_eq!(unit.step(step as f64 * PERIOD, PERIOD), FMI2_OK);
+    }
+    let quiet = Instant::now();
+    emulator.line("event safe_stop_received");
+    assert!(quiet.elapsed() >= Duration::from_millis(50));
+    assert_eq!(unit.step(5.0 * PERIOD, PERIOD), FMI2_ERROR);
+    assert_eq!(unit.get("hil_fault"), 7.0);
+    assert!(unit
+        .log()
+        .iter()
+        .any(|line| line.contains("hil fault 7 (WatchdogTripped)")));
+}
+
+#[test]
+fn terminate_reset_and_free_stop_the_hand() {
+    let _turn = exclusive();
+    for ending in ["terminate", "reset", "free"] {
+        let mut emulator = udp_lockstep(&[]);
+        let mut unit = hil_unit(ending, &emulator.device);
+        assert_eq!(unit.initialize(), FMI2_OK, "{:?}", unit.log());
+        for step in 0..5 {
+            assert_eq!(unit.step(step as f64 * PERIOD, PERIOD), FMI2_OK);
+        }
+        match ending {
+            "terminate" => assert_eq!(unit.terminate(), FMI2_OK),
+            "reset" => assert_eq!(unit.reset(), FMI2_OK),
+            _ => unit.free(),
+        }
+        // Command 1 is the initial reading, 2 to 6 the steps: the safe stop is command 7.
+        assert_eq!(
+            emulator.field("event safe_stop_received", "sequence"),
+            7,
+            "{ending}"
+        );
+    }
+}
+
+#[test]
+fn a_wrong_step_size_is_an_error_after_a_safe_stop() {
+    let _turn = exclusive();
+    let mut emulator = udp_lockstep(&[]);
+    let mut unit = hil_unit("step size", &emulator.device);
+    assert_eq!(unit.initialize(), FMI2_OK, "{:?}", unit.log());
+    assert_eq!(unit.step(0.0, 0.001), FMI2_ERROR);
+    assert_eq!(emulator.field("event safe_stop_received", "sequence"), 2);
+    assert!(unit
+        .log()
+        .iter()
+        .any(|line| line
+            .contains("communicationStepSize 0.001 s is not the board period T_c = 0.002 s")));
+}
+
+#[test]
+fn only_one_instance_per_process() {
+    let _turn = exclusive();
+    let first = Unit::instantiate("SoftFingerHandHIL", "first").unwrap();
+    assert!(Unit::instantiate("SoftFingerHandHIL", "second").is_none());
+    assert!(support::logged("second")
+        .iter()
+        .any(|line| line.contains("can be instantiated only once per process")));
+    first.free();
+    Unit::instantiate("SoftFingerHandHIL", "third")
+        .expect("free releases it")
+        .free();
+}
+
+/// A fake board on UDP that answers the first datagram with `answer` (a whole frame).
+fn fake_board(answer: Vec<u8>) -> String {
+    let socket = UdpSocket::bind("127.0.0.1:0").unwrap();
+    let address = socket.local_addr().unwrap();
+    std::thread::spawn(move || {
+        let mut buffer = [0u8; 256];
+        if let Ok((_, host)) = socket.recv_from(&mut buffer) {
+            let _ = socket.send_to(&answer, host);
+        }
+    });
+    format!("udp:{address}")
+}
+
+fn board_info_frame(change: impl FnOnce(&mut BoardInfo)) -> Vec<u8> {
+    let mut info = EmulatorConfig::experiment(Mode::Lockstep)
+        .and_then(|config| config.board_info())
+        .expect("the emulator's board info");
+    change(&mut info);
+    let mut frame = [0u8; MAX_FRAME_LENGTH];
+    let length = Message::BoardInfo(info).encode_frame(&mut frame);
+    frame[..length].to_vec()
+}
+
+#[test]
+fn bad_boards_fail_at_initialisation_with_clear_errors() {
+    let _turn = exclusive();
+    let cases = [
+        (
+            board_info_frame(|info| info.protocol_version = 2),
+            "the board speaks protocol version 2, this host speaks version 1",
+        ),
+        (
+            board_info_frame(|info| info.finger_count = 3),
+            "the board has 3 fingers, the calibration 2",
+        ),
+        (
+            vec![0x05, 0x81, 0x01, 0x02, 0x03, 0x00],
+            "malformed frame from the board",
+        ),
+        (
+            board_info_frame(|info| info.period_us = 1000),
+            "the board reports period = 1000 us, the host expects 2000 us",
+        ),
+    ];
+    for (answer, message) in cases {
+        let device = fake_board(answer);
+        let mut unit = hil_unit("bad board", &device);
+        assert_eq!(unit.initialize(), FMI2_ERROR);
+        let log = unit.log();
+        assert!(
+            log.iter()
+                .any(|line| line.contains("hil fault 11 (Handshake)")
+                    && line.contains(message)
+                    && line.contains(&device[4..])),
+            "{message}: {log:?}"
+        );
+        unit.free();
+    }
+}
+
+#[test]
+fn real_time_pacing_keeps_the_wall_clock() {
+    let _turn = exclusive();
+    let emulator = udp_lockstep(&[]);
+    let mut unit = hil_unit("pacing", &emulator.device);
+    assert_eq!(unit.set("realtime", 1.0), FMI2_OK);
+    // Generous: a loaded test machine must not turn this into a fault.
+    assert_eq!(unit.set("late_tolerance", 1.0), FMI2_OK);
+    assert_eq!(unit.initialize(), FMI2_OK, "{:?}", unit.log());
+    let steps = 250;
+    let start = Instant::now();
+    let mut worst_wake_up = 0.0f64;
+    for step in 0..steps {
+        assert_eq!(unit.step(step as f64 * PERIOD, PERIOD), FMI2_OK);
+        worst_wake_up = worst_wake_up.max(unit.get("hil_wake_up"));
+    }
+    let elapsed = start.elapsed().as_secs_f64();
+    // Absolute deadlines: step k never starts before k periods after the first; the upper bound
+    // is only a sanity check (numbers are in docs/performance.md).
+    assert!(elapsed >= (steps - 1) as f64 * PERIOD, "{elapsed} s");
+    assert!(elapsed < 20.0, "{elapsed} s");
+    assert!(worst_wake_up >= 0.0);
+    println!(
+        "{steps} paced steps in {elapsed:.4} s (nominal {:.3} s), worst wake-up {:.1} us, late \
+         steps {}",
+        steps as f64 * PERIOD,
+        worst_wake_up * 1e6,
+        unit.get("hil_late_steps")
+    );
+}

@@ -1,0 +1,94 @@
+//! Real-time primitives for the host's control loop, through `libc`: the monotonic clock in
+//! nanoseconds, sleeping until an absolute deadline (clock_nanosleep with TIMER_ABSTIME, so the
+//! period does not drift with the time spent in each step), SCHED_FIFO for a thread and
+//! mlockall. None of them allocates.
+
+use std::io;
+
+/// Now on CLOCK_MONOTONIC (ns since an arbitrary origin, the same for every thread).
+pub fn monotonic_nanoseconds() -> i128 {
+    let mut time = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: writes one timespec through a valid pointer; CLOCK_MONOTONIC always exists.
+    unsafe { libc::clock_gettime(libc::CLOCK_MONOTONIC, &mut time) };
+    i128::from(time.tv_sec) * 1_000_000_000 + i128::from(time.tv_nsec)
+}
+
+/// Sleeps until `deadline` on CLOCK_MONOTONIC (ns, as [`monotonic_nanoseconds`]); returns at
+/// once when it has passed. Signals do not shorten the sleep.
+pub fn sleep_until(deadline: i128) {
+    let target = libc::timespec {
+        tv_sec: (deadline.div_euclid(1_000_000_000)) as libc::time_t,
+        tv_nsec: (deadline.rem_euclid(1_000_000_000)) as libc::c_long,
+    };
+    // SAFETY: a valid timespec; the remaining-time pointer may be null with TIMER_ABSTIME.
+    while unsafe {
+        libc::clock_nanosleep(
+            libc::CLOCK_MONOTONIC,
+            libc::TIMER_ABSTIME,
+            &target,
+            std::ptr::null_mut(),
+        )
+    } == libc::EINTR
+    {}
+}
+
+/// The kernel's id of the calling thread (for [`set_scheduling`] from another thread).
+pub fn current_thread() -> libc::pid_t {
+    // SAFETY: gettid has no preconditions.
+    unsafe { libc::gettid() }
+}
+
+/// Puts `thread` under SCHED_FIFO at `priority` (1 to 99), or back under SCHED_OTHER when
+/// `priority` is 0. Fails with EPERM without CAP_SYS_NICE or a sufficient RLIMIT_RTPRIO.
+pub fn set_scheduling(thread: libc::pid_t, priority: i32) -> io::Result<()> {
+    let policy = if priority > 0 {
+        libc::SCHED_FIFO
+    } else {
+        libc::SCHED_OTHER
+    };
+    let parameter = libc::sched_param {
+        sched_priority: priority,
+    };
+    // SAFETY: a valid sched_param for a thread id (0 is the calling thread).
+    if unsafe { libc::sched_setscheduler(thread, policy, &parameter) } == 0 {
+        Ok(())
+    } else {
+        Err(io::Error::last_os_error())
+    }
+}
+
+/// Locks every present and future page of the process in memory (mlockall), so that no page
+/// fault delays a step. Fails with EPERM or ENOMEM under a small RLIMIT_MEMLOCK.
+pub fn lock_memory() -> io::Result<()> {
+    // SAFETY: mlockall takes flags only.
+    if unsafe { libc::mlockall(libc::MCL_CURRENT | libc::MCL_FUTURE) } == 0 {
+        Ok(())
+    } else {
+        Err(io::Error::last_os_error())
+    }
+}
+
+/// Undoes [`lock_memory`].
+pub fn unlock_memory() {
+    // SAFETY: munlockall has no arguments; failing leaves the pages locked, which is harmless.
+    unsafe { libc::munlockall() };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sleeping_until_an_absolute_deadline_never_wakes_early() {
+        let start = monotonic_nanoseconds();
+        let deadline = start + 3_000_000;
+        sleep_until(deadline);
+        assert!(monotonic_nanoseconds() >= deadline);
+        // A deadline in the past returns at once (well within a second even on a loaded host).
+        sleep_until(start);
+        assert!(monotonic_nanoseconds() - start < 1_000_000_000);
+    }
+}

@@ -10,7 +10,7 @@ from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
 from conftest import REPOSITORY, SCENARIOS, load_scenario, start_values, target_directory
-from test_system import CONNECTIONS, PERIOD, STOP, load_unit
+from test_system import CONNECTIONS, PERIOD, STOP, load_unit, transfer
 
 CASE_E = load_scenario(SCENARIOS / "case-e.toml")
 HAND_PARAMETERS = ["K[1]", "K[2]", "B[1]", "B[2]", "m_o", "m_f[1]", "m_f[2]", "I_m[1]", "I_m[2]", "D[1]", "D[2]", "l[1]", "l[2]", "r_tip", "d0[1]", "d0[2]"]
@@ -87,14 +87,6 @@ def closed_loop(fmu_directory, hand_identifier, hand_values):
         unit.enterInitializationMode()
         unit.exitInitializationMode()
 
-    def transfer(start, start_name, end, end_name):
-        (source, source_variables), (sink, sink_variables) = units[start], units[end]
-        (reference, kind), (target, _) = source_variables[start_name], sink_variables[end_name]
-        if kind == "Real":
-            sink.setReal([target], source.getReal([reference]))
-        else:
-            sink.setBoolean([target], source.getBoolean([reference]))
-
     to_controller = [c for c in CONNECTIONS if c[2] == "controller"]
     to_hand = [c for c in CONNECTIONS if c[2] == "hand"]
     hand, hand_variables = units["hand"]
@@ -102,7 +94,7 @@ def closed_loop(fmu_directory, hand_identifier, hand_values):
     positions, desired, faults = [], [], []
     for index in range(round(STOP / PERIOD)):
         for connection in to_controller + to_hand:
-            transfer(*connection)
+            transfer(units, *connection)
         for unit, _ in units.values():
             unit.doStep(currentCommunicationPoint=index * PERIOD, communicationStepSize=PERIOD)
         positions.append(hand.getReal([hand_variables["x_o"][0]])[0])

@@ -201,25 +201,26 @@ def test_communication_step_study(fmu_directory):
     assert study["model"]["0.2 ms"] < TOLERANCE and not study["model"]["2 ms"] < 1.0
 
 
+def transfer(units, start, start_name, end, end_name):
+    """Copies one connection's value between two units (by instance name) of `units`."""
+    (source, source_variables), (sink, sink_variables) = units[start], units[end]
+    (reference, kind), (target, _) = source_variables[start_name], sink_variables[end_name]
+    if kind == "Real":
+        sink.setReal([target], source.getReal([reference]))
+    else:
+        sink.setBoolean([target], source.getBoolean([reference]))
+
+
 def gauss_seidel_over_fmpy(fmu_directory, mode, step):
     """A Gauss-Seidel master: at each communication point the planner's and the hand's outputs
     go to the controller first, then the controller's torque to the hand, then all step."""
     units = initialized_units(fmu_directory, mode)
-
-    def transfer(start, start_name, end, end_name):
-        (source, source_variables), (sink, sink_variables) = units[start], units[end]
-        (reference, kind), (target, _) = source_variables[start_name], sink_variables[end_name]
-        if kind == "Real":
-            sink.setReal([target], source.getReal([reference]))
-        else:
-            sink.setBoolean([target], source.getBoolean([reference]))
-
     to_controller = [c for c in CONNECTIONS if c[2] == "controller"]
     to_hand = [c for c in CONNECTIONS if c[2] == "hand"]
     samples = []
     for index in range(round(STOP / step)):
         for connection in to_controller + to_hand:
-            transfer(*connection)
+            transfer(units, *connection)
         for unit, _ in units.values():
             unit.doStep(currentCommunicationPoint=index * step, communicationStepSize=step)
         samples.append(units["hand"][0].getReal([units["hand"][1]["x_o"][0]])[0])

@@ -10,6 +10,7 @@
 
 pub mod analysis;
 pub mod controller;
+pub mod general;
 pub mod metrics;
 pub mod parameters;
 pub mod plant;

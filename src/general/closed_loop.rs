@@ -1,0 +1,114 @@
+//! The closed loop of Fig. 2 for any hand: the task planner (trapezoidal moves per active
+//! DOF), the sampled controller of eq. (33) and the general plant, torques held over each
+//! control period.
+
+use super::controller::{GeneralController, GeneralMeasurement, GeneralReference};
+use super::hand::Hand;
+use super::plant::GeneralPlant;
+use super::GeneralError;
+
+/// Plant, controller and desired trajectory of one hand, with their buffers.
+#[derive(Clone, Debug)]
+pub struct GeneralClosedLoop {
+    hand: Hand,
+    plant: GeneralPlant,
+    controller: GeneralController,
+    sample_index: u64,
+    desired: Vec<f64>,
+    desired_velocity: Vec<f64>,
+    desired_acceleration: Vec<f64>,
+    forces: Vec<f64>,
+}
+
+impl GeneralClosedLoop {
+    /// The loop at t = 0 with the first sample taken (the torques for [0, T_c) are set).
+    pub fn new(hand: &Hand) -> Result<GeneralClosedLoop, GeneralError> {
+        let m = hand.object_degrees_of_freedom().len();
+        let mut closed_loop = GeneralClosedLoop {
+            hand: hand.clone(),
+            plant: GeneralPlant::new(hand),
+            controller: GeneralController::new(hand),
+            sample_index: 0,
+            desired: vec![0.0; m],
+            desired_velocity: vec![0.0; m],
+            desired_acceleration: vec![0.0; m],
+            forces: vec![0.0; 4 * hand.finger_count()],
+        };
+        closed_loop.take_sample()?;
+        Ok(closed_loop)
+    }
+
+    /// One control period: the plant under the held torques, then the next sample.
+    pub fn step(&mut self) -> Result<(), GeneralError> {
+        let period = self.hand.control_period();
+        self.plant
+            .step(&self.hand, self.controller.torques(), period)?;
+        self.sample_index += 1;
+        self.take_sample()
+    }
+
+    fn take_sample(&mut self) -> Result<(), GeneralError> {
+        let time = self.time();
+        for r in 0..self.desired.len() {
+            let reference = self.hand.trajectory(r).evaluate(time);
+            self.desired[r] = reference.position;
+            self.desired_velocity[r] = reference.velocity;
+            self.desired_acceleration[r] = reference.acceleration;
+        }
+        self.plant.contact_force_vector(&mut self.forces);
+        let measurement = GeneralMeasurement {
+            joint_positions: self.plant.joint_positions(),
+            joint_velocities: self.plant.joint_velocities(),
+            object_pose: self.plant.object_pose(),
+            object_twist: self.plant.object_twist(),
+            contact_forces: Some(&self.forces),
+        };
+        let reference = GeneralReference {
+            position: &self.desired,
+            velocity: &self.desired_velocity,
+            acceleration: &self.desired_acceleration,
+        };
+        self.controller
+            .compute(&self.hand, &measurement, &reference)
+    }
+
+    /// Time of the latest sample, k T_c (s).
+    pub fn time(&self) -> f64 {
+        self.sample_index as f64 * self.hand.control_period()
+    }
+
+    /// The hand.
+    pub fn hand(&self) -> &Hand {
+        &self.hand
+    }
+
+    /// The plant.
+    pub fn plant(&self) -> &GeneralPlant {
+        &self.plant
+    }
+
+    /// The controller.
+    pub fn controller(&self) -> &GeneralController {
+        &self.controller
+    }
+
+    /// Desired coordinates of the active DOFs at the latest sample.
+    pub fn desired(&self) -> &[f64] {
+        &self.desired
+    }
+
+    /// Joint torques held from the latest sample (N m or N).
+    pub fn torques(&self) -> &[f64] {
+        self.controller.torques()
+    }
+
+    /// Friction margin per fingertip at the latest sample.
+    pub fn friction_margins(&self) -> &[f64] {
+        self.controller.friction_margins()
+    }
+
+    /// Slip-risk flag per fingertip at the latest sample.
+    pub fn slip_risk(&self) -> &[bool] {
+        self.controller.slip_risk()
+    }
+}

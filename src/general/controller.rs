@@ -1,0 +1,802 @@
+//! The controller of eq. (33) for any hand, sampled: tau = alpha (u_o_ddot^d + K_v e_dot +
+//! K_p e) + beta + tau_phic, plus the gamma compensation of the chosen mode (as in the planar core,
+//! generalised to the active object DOFs), the optional regulation of the internal grasp
+//! forces of the generalised eq. (34), and the friction margin of every soft-finger contact.
+
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, UnitQuaternion, Vector3, Vector4};
+
+use super::dense::{cholesky_solve, lu_solve_in_place, Exponential};
+use super::hand::Hand;
+use super::plant::object_coordinates_full;
+use super::terms::{inertia_inverse, map_rate_parts, quadratic, GraspSolver, HandWork, Twist};
+use super::{ensure_length, GeneralError, ObjectPose};
+use crate::parameters::GammaMode;
+
+/// What the controller measures at a sample.
+#[derive(Clone, Copy, Debug)]
+pub struct GeneralMeasurement<'a> {
+    /// Joint positions (rad or m), in the order of [`Hand::joints`].
+    pub joint_positions: &'a [f64],
+    /// Joint velocities (rad/s or m/s).
+    pub joint_velocities: &'a [f64],
+    /// Object pose.
+    pub object_pose: ObjectPose,
+    /// Object twist [v (m/s), omega (rad/s)], world frame.
+    pub object_twist: [f64; 6],
+    /// Measured contact forces ON the object, 4 per finger in the contact frame (N, N, N,
+    /// N m), as the planar controller uses the sampled force; None: computed from the
+    /// kinematic deformation (with the controller's own estimate of the torsional
+    /// deformation, integrated from the measured rates).
+    pub contact_forces: Option<&'a [f64]>,
+}
+
+/// The desired motion of the active object DOFs at a sample (coordinates as in
+/// [`super::GeneralPlant::object_coordinates`]; rates are twist components).
+#[derive(Clone, Copy, Debug)]
+pub struct GeneralReference<'a> {
+    pub position: &'a [f64],
+    pub velocity: &'a [f64],
+    pub acceleration: &'a [f64],
+}
+
+/// The sampled-data model of the contact constraint in the active DOFs (controller
+/// workspace): states [P, y, S] = [M (nu - v_c), w + g - M a, sum A^T K d_dot].
+#[derive(Clone, Debug)]
+struct ConstraintWork {
+    m: usize,
+    stiffness: DMatrix<f64>,
+    damping: DMatrix<f64>,
+    /// M^-1 Bc and M^-1 Kc.
+    scaled_damping: DMatrix<f64>,
+    scaled_stiffness: DMatrix<f64>,
+    augmented: DMatrix<f64>,
+    exponential: DMatrix<f64>,
+    expm: Exponential,
+    transition: DMatrix<f64>,
+    input: DMatrix<f64>,
+    controllability: DMatrix<f64>,
+    polynomial: DMatrix<f64>,
+    product: DMatrix<f64>,
+    product2: DMatrix<f64>,
+    small: DMatrix<f64>,
+    small_rhs: DMatrix<f64>,
+    zero_x: DMatrix<f64>,
+    zero_z: DMatrix<f64>,
+    y_transition: DMatrix<f64>,
+    y_input: DMatrix<f64>,
+    y_lhs: DMatrix<f64>,
+    y_rhs: DMatrix<f64>,
+    y_product: DMatrix<f64>,
+    y_gain: DMatrix<f64>,
+    gain: DMatrix<f64>,
+    gain_ok: bool,
+}
+
+impl ConstraintWork {
+    fn new(m: usize) -> Self {
+        let n = 3 * m;
+        ConstraintWork {
+            m,
+            stiffness: DMatrix::zeros(m, m),
+            damping: DMatrix::zeros(m, m),
+            scaled_damping: DMatrix::zeros(m, m),
+            scaled_stiffness: DMatrix::zeros(m, m),
+            augmented: DMatrix::zeros(n + m, n + m),
+            exponential: DMatrix::zeros(n + m, n + m),
+            expm: Exponential::new(n + m),
+            transition: DMatrix::zeros(n, n),
+            input: DMatrix::zeros(n, m),
+            controllability: DMatrix::zeros(n, n),
+            polynomial: DMatrix::zeros(n, n),
+            product: DMatrix::zeros(n, n),
+            product2: DMatrix::zeros(n, n),
+            small: DMatrix::zeros(m, m),
+            small_rhs: DMatrix::zeros(m, 2 * m),
+            zero_x: DMatrix::zeros(m, m),
+            zero_z: DMatrix::zeros(m, m),
+            y_transition: DMatrix::zeros(2 * m, 2 * m),
+            y_input: DMatrix::zeros(2 * m, m),
+            y_lhs: DMatrix::zeros(2 * m, 2 * m),
+            y_rhs: DMatrix::zeros(2 * m, 2 * m),
+            y_product: DMatrix::zeros(2 * m, m),
+            y_gain: DMatrix::zeros(m, 2 * m),
+            gain: DMatrix::zeros(m, n),
+            gain_ok: false,
+        }
+    }
+
+    /// Kc, Bc from the contacts (all, or the closed ones).
+    fn set_contacts(&mut self, hand: &Hand, work: &HandWork, closed_only: bool) {
+        self.stiffness.fill(0.0);
+        self.damping.fill(0.0);
+        for (i, finger) in hand.fingers.iter().enumerate() {
+            let contact = &work.contacts[i];
+            if closed_only && !contact.closed {
+                continue;
+            }
+            for (column, &b) in work.active.iter().enumerate() {
+                let x = contact.map.column(b).into_owned();
+                let local = to_contact(&contact.frame, &x);
+                for (matrix, target) in [
+                    (&finger.stiffness, &mut self.stiffness),
+                    (&finger.damping, &mut self.damping),
+                ] {
+                    let world = to_world(&contact.frame, &(matrix * local));
+                    let wrench = contact.map.transpose() * world;
+                    for (row, &a) in work.active.iter().enumerate() {
+                        target[(row, column)] += wrench[a];
+                    }
+                }
+            }
+        }
+    }
+
+    /// Exact ZOH of the 3m model over `period` into transition and input.
+    fn discretise(&mut self, work: &HandWork, period: f64) {
+        let m = self.m;
+        for (source, target) in [
+            (&self.damping, &mut self.scaled_damping),
+            (&self.stiffness, &mut self.scaled_stiffness),
+        ] {
+            target.copy_from(source);
+            for c in 0..m {
+                let mut column: [f64; 6] = [0.0; 6];
+                for r in 0..m {
+                    column[r] = target[(r, c)];
+                }
+                cholesky_solve(&work.object_mass_factor, &mut column[..m]);
+                for r in 0..m {
+                    target[(r, c)] = column[r];
+                }
+            }
+        }
+        let a = &mut self.augmented;
+        a.fill(0.0);
+        for r in 0..m {
+            a[(r, m + r)] = 1.0;
+            a[(m + r, 2 * m + r)] = 1.0;
+            for c in 0..m {
+                // (Bc M^-1)[r, c] = (M^-1 Bc)[c, r] for symmetric Bc and M.
+                a[(m + r, m + c)] = -self.scaled_damping[(c, r)];
+                a[(2 * m + r, m + c)] = -self.scaled_stiffness[(c, r)];
+                a[(m + r, 3 * m + c)] = self.damping[(r, c)];
+                a[(2 * m + r, 3 * m + c)] = self.stiffness[(r, c)];
+            }
+        }
+        *a *= period;
+        self.expm.compute(&self.augmented, &mut self.exponential);
+        let n = 3 * m;
+        self.transition
+            .copy_from(&self.exponential.view((0, 0), (n, n)));
+        self.input.copy_from(&self.exponential.view((0, n), (n, m)));
+    }
+
+    /// The sampled zero of delta -> y when it may be cancelled: the mean eigenvalue of the
+    /// zero-dynamics matrix Z = Phi_SS - Gamma_S Gamma_y^-1 Phi_yS, used when the dampers act,
+    /// Z is nearly a multiple of I (within 0.05) and the zero lies in (-0.5, 1), as the planar
+    /// rule.
+    fn cancellable_zero(&mut self) -> Option<f64> {
+        let m = self.m;
+        if self.damping.amax() <= 0.0 {
+            return None;
+        }
+        // X = Gamma_y^-1 Phi_yS, then Z = Phi_SS - Gamma_S X.
+        self.small.copy_from(&self.input.view((m, 0), (m, m)));
+        self.zero_x
+            .copy_from(&self.transition.view((m, 2 * m), (m, m)));
+        if !lu_solve_in_place(&mut self.small, &mut self.zero_x) {
+            return None;
+        }
+        self.zero_z
+            .copy_from(&self.transition.view((2 * m, 2 * m), (m, m)));
+        self.zero_z.gemm(
+            -1.0,
+            &self.input.view((2 * m, 0), (m, m)),
+            &self.zero_x,
+            1.0,
+        );
+        let mean = self.zero_z.trace() / m as f64;
+        let mut spread: f64 = 0.0;
+        for r in 0..m {
+            for c in 0..m {
+                let identity = if r == c { mean } else { 0.0 };
+                spread = spread.max((self.zero_z[(r, c)] - identity).abs());
+            }
+        }
+        (spread < 0.05 && mean > -0.5 && mean < 1.0).then_some(mean)
+    }
+
+    /// The planned mode's dead-beat gain of the y-model (lower-right 2m block): with a
+    /// cancellable zero Gamma_y^-1 Phi_y[y rows] (force restored in one period), otherwise
+    /// [0 I] [Gamma_y, Phi_y Gamma_y]^-1 Phi_y^2 (two periods), as the planar core.
+    fn planned_gain(&mut self) -> bool {
+        let m = self.m;
+        self.y_transition
+            .copy_from(&self.transition.view((m, m), (2 * m, 2 * m)));
+        self.y_input.copy_from(&self.input.rows(m, 2 * m));
+        if self.cancellable_zero().is_some() {
+            self.small.copy_from(&self.y_input.rows(0, m));
+            self.small_rhs.copy_from(&self.y_transition.rows(0, m));
+            if !lu_solve_in_place(&mut self.small, &mut self.small_rhs) {
+                return false;
+            }
+            self.y_gain.copy_from(&self.small_rhs);
+        } else {
+            self.y_lhs.columns_mut(0, m).copy_from(&self.y_input);
+            self.y_product
+                .gemm(1.0, &self.y_transition, &self.y_input, 0.0);
+            self.y_lhs.columns_mut(m, m).copy_from(&self.y_product);
+            self.y_rhs
+                .gemm(1.0, &self.y_transition, &self.y_transition, 0.0);
+            if !lu_solve_in_place(&mut self.y_lhs, &mut self.y_rhs) {
+                return false;
+            }
+            self.y_gain.copy_from(&self.y_rhs.rows(m, m));
+        }
+        true
+    }
+
+    /// Block Ackermann: gain = [0 0 I] [Gamma, Phi Gamma, Phi^2 Gamma]^-1 p(Phi), p(z) = z^3
+    /// or z^2 (z - z0): (Phi - Gamma gain) then satisfies p, i.e. it is dead-beat in the
+    /// momentum, the force and the stiffness rate (or the first two, the third decaying as
+    /// z0). The same formula as the planar core for one DOF.
+    fn momentum_gain(&mut self) {
+        let m = self.m;
+        let n = 3 * m;
+        let zero = self.cancellable_zero();
+        // Controllability matrix.
+        self.controllability
+            .columns_mut(0, m)
+            .copy_from(&self.input);
+        self.product
+            .gemm(1.0, &self.transition, &self.transition, 0.0);
+        self.controllability
+            .columns_mut(m, m)
+            .gemm(1.0, &self.transition, &self.input, 0.0);
+        self.controllability
+            .columns_mut(2 * m, m)
+            .gemm(1.0, &self.product, &self.input, 0.0);
+        // p(Phi)
+        match zero {
+            Some(z0) => {
+                self.product2.copy_from(&self.transition);
+                for k in 0..n {
+                    self.product2[(k, k)] -= z0;
+                }
+                self.polynomial
+                    .gemm(1.0, &self.product, &self.product2, 0.0);
+            }
+            None => self
+                .polynomial
+                .gemm(1.0, &self.product, &self.transition, 0.0),
+        }
+        self.gain_ok = lu_solve_in_place(&mut self.controllability, &mut self.polynomial);
+        if self.gain_ok {
+            self.gain.copy_from(&self.polynomial.rows(2 * m, m));
+        }
+    }
+}
+
+fn to_contact(frame: &Matrix3<f64>, world: &Vector4<f64>) -> Vector4<f64> {
+    let linear = frame.transpose() * world.fixed_rows::<3>(0);
+    Vector4::new(linear.x, linear.y, linear.z, world[3])
+}
+
+fn to_world(frame: &Matrix3<f64>, local: &Vector4<f64>) -> Vector4<f64> {
+    let linear = frame * local.fixed_rows::<3>(0);
+    Vector4::new(linear.x, linear.y, linear.z, local[3])
+}
+
+/// The controller with its memory and workspace.
+#[derive(Clone, Debug)]
+pub struct GeneralController {
+    mode: GammaMode,
+    period: f64,
+    work: HandWork,
+    grasp: GraspSolver,
+    constraint: ConstraintWork,
+    /// Planned mode: its own y-model with all contacts closed.
+    planned_model: ConstraintWork,
+    /// K^-1 on each contact's active directions (contact frame), for the grasp regulation.
+    compliance: Vec<Option<Matrix4<f64>>>,
+    torques: Vec<f64>,
+    gamma_torques: Vec<f64>,
+    margins: Vec<f64>,
+    slip: Vec<bool>,
+    commanded: Vec<f64>,
+    errors: Vec<f64>,
+    // Memory.
+    started: bool,
+    commanded_velocity: Vec<f64>,
+    previous_rate: Vec<Vector4<f64>>,
+    planned: DVector<f64>,
+    torsion: Vec<f64>,
+    // Scratch.
+    scratch: Vec<f64>,
+    velocity: Vec<f64>,
+    coriolis: Vec<f64>,
+    part: Vec<f64>,
+    state: DVector<f64>,
+    delta: Vec<f64>,
+    offset: Vec<f64>,
+    deviation: Vec<f64>,
+    centres: Vec<Vector3<f64>>,
+    force_error: Vec<Vector4<f64>>,
+    force_rate: Vec<Vector4<f64>>,
+}
+
+impl GeneralController {
+    /// A fresh controller for a hand.
+    pub fn new(hand: &Hand) -> GeneralController {
+        let m = hand.object_degrees_of_freedom().len();
+        let n = hand.joint_count();
+        let f = hand.finger_count();
+        let largest = hand
+            .fingers
+            .iter()
+            .map(|f| f.joint_count())
+            .max()
+            .unwrap_or(1);
+        let compliance = hand
+            .fingers
+            .iter()
+            .map(|finger| {
+                let active: Vec<usize> = (0..4).filter(|&d| finger.active[d]).collect();
+                let k = active.len();
+                let mut lhs =
+                    DMatrix::from_fn(k, k, |r, c| finger.stiffness[(active[r], active[c])]);
+                let mut rhs = DMatrix::identity(k, k);
+                lu_solve_in_place(&mut lhs, &mut rhs).then(|| {
+                    let mut inverse = Matrix4::zeros();
+                    for (r, &a) in active.iter().enumerate() {
+                        for (c, &b) in active.iter().enumerate() {
+                            inverse[(a, b)] = rhs[(r, c)];
+                        }
+                    }
+                    inverse
+                })
+            })
+            .collect();
+        GeneralController {
+            mode: hand.settings.gamma_mode,
+            period: hand.control_period(),
+            work: HandWork::new(hand),
+            grasp: GraspSolver::new(hand),
+            constraint: ConstraintWork::new(m),
+            planned_model: ConstraintWork::new(m),
+            compliance,
+            torques: vec![0.0; n],
+            gamma_torques: vec![0.0; n],
+            margins: vec![1.0; f],
+            slip: vec![false; f],
+            commanded: vec![0.0; m],
+            errors: vec![0.0; m],
+            started: false,
+            commanded_velocity: vec![0.0; m],
+            previous_rate: vec![Vector4::zeros(); f],
+            planned: DVector::zeros(2 * m),
+            torsion: hand.initial.torsion.clone(),
+            scratch: vec![0.0; largest],
+            velocity: vec![0.0; largest],
+            coriolis: vec![0.0; largest],
+            part: vec![0.0; largest],
+            state: DVector::zeros(3 * m),
+            delta: vec![0.0; m],
+            offset: vec![0.0; 2 * m],
+            deviation: vec![0.0; 2 * m],
+            centres: vec![Vector3::zeros(); f],
+            force_error: vec![Vector4::zeros(); f],
+            force_rate: vec![Vector4::zeros(); f],
+        }
+    }
+
+    /// Forgets the memory (the next sample starts afresh).
+    pub fn reset(&mut self, hand: &Hand) {
+        self.started = false;
+        self.torsion.copy_from_slice(&hand.initial.torsion);
+    }
+
+    /// Joint torques of the latest sample (N m or N), to hold until the next.
+    pub fn torques(&self) -> &[f64] {
+        &self.torques
+    }
+
+    /// The gamma compensation they contain.
+    pub fn gamma_torques(&self) -> &[f64] {
+        &self.gamma_torques
+    }
+
+    /// Friction margin per fingertip: 1 - max(|f_t| / (mu f_n), |m_n| / (mu_t f_n)); 0 for an
+    /// open contact (the grasp assumption is broken there too).
+    pub fn friction_margins(&self) -> &[f64] {
+        &self.margins
+    }
+
+    /// Margin below the hand's slip threshold.
+    pub fn slip_risk(&self) -> &[bool] {
+        &self.slip
+    }
+
+    /// The commanded object acceleration u_o_ddot^d + K_v e_dot + K_p e (active DOFs).
+    pub fn commanded_acceleration(&self) -> &[f64] {
+        &self.commanded
+    }
+
+    /// The tracking error e_o (active DOFs; rotations as rotation-vector components).
+    pub fn tracking_error(&self) -> &[f64] {
+        &self.errors
+    }
+
+    /// Eq. (33) at one sample; the torques are then [`GeneralController::torques`].
+    pub fn compute(
+        &mut self,
+        hand: &Hand,
+        measurement: &GeneralMeasurement,
+        reference: &GeneralReference,
+    ) -> Result<(), GeneralError> {
+        let n = hand.joint_count();
+        let m = hand.object_degrees_of_freedom().len();
+        ensure_length("joint positions", measurement.joint_positions, n)?;
+        ensure_length("joint velocities", measurement.joint_velocities, n)?;
+        ensure_length("object position", &measurement.object_pose.position, 3)?;
+        ensure_length(
+            "object orientation",
+            &measurement.object_pose.orientation,
+            4,
+        )?;
+        ensure_length("object twist", &measurement.object_twist, 6)?;
+        ensure_length("desired position", reference.position, m)?;
+        ensure_length("desired velocity", reference.velocity, m)?;
+        ensure_length("desired acceleration", reference.acceleration, m)?;
+        if let Some(forces) = measurement.contact_forces {
+            ensure_length("contact forces", forces, 4 * hand.finger_count())?;
+        }
+        let rotation = measurement.object_pose.rotation();
+        let rotation_matrix = rotation.to_rotation_matrix().into_inner();
+        let position = Vector3::from(measurement.object_pose.position);
+        let twist = Twist::from_column_slice(&measurement.object_twist);
+        self.work.configure(
+            hand,
+            measurement.joint_positions,
+            measurement.joint_velocities,
+            &position,
+            &rotation_matrix,
+            &twist,
+            &self.torsion,
+        );
+        match measurement.contact_forces {
+            Some(forces) => {
+                for i in 0..hand.finger_count() {
+                    let force = Vector4::from_column_slice(&forces[4 * i..4 * i + 4]);
+                    self.work.contacts[i].force = force;
+                    self.work.contacts[i].closed = force != Vector4::zeros();
+                    self.work.update_world_force(i);
+                }
+            }
+            None => self.work.set_forces(hand, None),
+        }
+        self.tracking(hand, &measurement.object_pose, &rotation, &twist, reference);
+        let wrench = self.work.contact_wrench() + self.work.bias_wrench;
+        let any_closed = self.work.contacts.iter().any(|c| c.closed);
+        if !self.started {
+            for (r, &a) in self.work.active.iter().enumerate() {
+                self.commanded_velocity[r] = twist[a];
+                self.planned[r] = wrench[a];
+            }
+            self.set_stiffness_rate(hand, false);
+            self.planned
+                .rows_mut(m, m)
+                .copy_from(&self.state.rows(2 * m, m));
+            for (i, contact) in self.work.contacts.iter().enumerate() {
+                self.previous_rate[i] = contact.rate_world;
+            }
+            self.started = true;
+        }
+        self.delta.fill(0.0);
+        match self.mode {
+            GammaMode::Model => {
+                self.set_stiffness_rate(hand, true);
+                for (r, &a) in self.work.active.iter().enumerate() {
+                    self.state[r] = twist[a] - self.commanded_velocity[r];
+                    self.state[m + r] = wrench[a];
+                }
+                // P = M (nu - v_c), y = w + g - M a.
+                let mass = &self.work.object_mass;
+                for r in 0..m {
+                    let (mut p, mut y) = (0.0, 0.0);
+                    for c in 0..m {
+                        p += mass[(r, c)]
+                            * (twist[self.work.active[c]] - self.commanded_velocity[c]);
+                        y += mass[(r, c)] * self.commanded[c];
+                    }
+                    self.state[r] = p;
+                    self.state[m + r] -= y;
+                }
+                for r in 0..m {
+                    let base = if any_closed {
+                        self.commanded_velocity[r]
+                    } else {
+                        twist[self.work.active[r]]
+                    };
+                    self.commanded_velocity[r] = base + self.commanded[r] * self.period;
+                }
+                self.constraint.set_contacts(hand, &self.work, true);
+                self.constraint.discretise(&self.work, self.period);
+                self.constraint.momentum_gain();
+                if self.constraint.gain_ok {
+                    for r in 0..m {
+                        self.delta[r] = -(0..3 * m)
+                            .map(|c| self.constraint.gain[(r, c)] * self.state[c])
+                            .sum::<f64>();
+                    }
+                }
+            }
+            GammaMode::Planned => {
+                self.planned_model.set_contacts(hand, &self.work, false);
+                self.planned_model.discretise(&self.work, self.period);
+                self.planned_delta(reference);
+            }
+            GammaMode::None | GammaMode::Delayed => {}
+        }
+        self.assemble(hand, &twist, &position);
+        self.friction(hand);
+        // The torsion estimate for force-free measurements.
+        for (i, contact) in self.work.contacts.iter().enumerate() {
+            self.torsion[i] += self.period * contact.rate_world[3];
+        }
+        if let Some((index, value)) = self
+            .torques
+            .iter()
+            .enumerate()
+            .find(|(_, t)| !t.is_finite())
+        {
+            return Err(GeneralError::NotFinite {
+                what: format!("controller torque[{}]", index + 1),
+                value: *value,
+            });
+        }
+        Ok(())
+    }
+
+    /// state[2m..3m] <- S = S^T sum A^T K_w d_dot over the contacts (closed ones only, or all).
+    fn set_stiffness_rate(&mut self, hand: &Hand, closed_only: bool) {
+        let m = self.commanded.len();
+        self.state.rows_mut(2 * m, m).fill(0.0);
+        for (i, finger) in hand.fingers.iter().enumerate() {
+            let contact = &self.work.contacts[i];
+            if closed_only && !contact.closed {
+                continue;
+            }
+            let world = to_world(&contact.frame, &(finger.stiffness * contact.rate));
+            let wrench = contact.map.transpose() * world;
+            for (r, &a) in self.work.active.iter().enumerate() {
+                self.state[2 * m + r] += wrench[a];
+            }
+        }
+    }
+
+    /// Errors and the commanded acceleration.
+    fn tracking(
+        &mut self,
+        hand: &Hand,
+        pose: &ObjectPose,
+        rotation: &UnitQuaternion<f64>,
+        twist: &Twist,
+        reference: &GeneralReference,
+    ) {
+        let actual = object_coordinates_full(hand, pose);
+        let mut desired_rotation = Vector3::zeros();
+        for (r, dof) in hand.object_degrees_of_freedom().iter().enumerate() {
+            if dof.is_rotation() {
+                desired_rotation[dof.twist_index() - 3] = reference.position[r];
+            }
+        }
+        let desired =
+            UnitQuaternion::from_scaled_axis(desired_rotation) * hand.initial.object_rotation;
+        let rotation_error = (desired * rotation.inverse()).scaled_axis();
+        for (r, dof) in hand.object_degrees_of_freedom().iter().enumerate() {
+            let a = dof.twist_index();
+            self.errors[r] = if dof.is_rotation() {
+                rotation_error[a - 3]
+            } else {
+                reference.position[r] - actual[a]
+            };
+            self.commanded[r] = reference.acceleration[r]
+                + hand.settings.velocity_gain[r] * (reference.velocity[r] - twist[a])
+                + hand.settings.position_gain[r] * self.errors[r];
+        }
+    }
+
+    /// Feed-forward along the plan: the y-model with all contacts closed run open loop towards
+    /// M a_d (the planar `planned` mode).
+    fn planned_delta(&mut self, reference: &GeneralReference) {
+        let m = self.commanded.len();
+        let model = &mut self.planned_model;
+        if !model.planned_gain() {
+            return;
+        }
+        // deviation = yhat - [M a_d, 0]; delta = -L deviation;
+        // yhat <- Phi (deviation) + Gamma delta + [M a_d, 0].
+        for r in 0..m {
+            self.offset[r] = (0..m)
+                .map(|c| self.work.object_mass[(r, c)] * reference.acceleration[c])
+                .sum::<f64>();
+        }
+        for r in 0..2 * m {
+            self.deviation[r] = self.planned[r] - self.offset[r];
+        }
+        for r in 0..m {
+            self.delta[r] = -(0..2 * m)
+                .map(|c| model.y_gain[(r, c)] * self.deviation[c])
+                .sum::<f64>();
+        }
+        for r in 0..2 * m {
+            self.planned[r] = (0..2 * m)
+                .map(|c| model.y_transition[(r, c)] * self.deviation[c])
+                .sum::<f64>()
+                + (0..m)
+                    .map(|c| model.y_input[(r, c)] * self.delta[c])
+                    .sum::<f64>()
+                + self.offset[r];
+        }
+    }
+
+    /// tau = alpha (a + delta) + beta + tau_c + mode terms + grasp regulation.
+    fn assemble(&mut self, hand: &Hand, twist: &Twist, object_position: &Vector3<f64>) {
+        let m = self.commanded.len();
+        let mut target = [0.0; 6];
+        for r in 0..m {
+            target[self.work.active[r]] = self.commanded[r] + self.delta[r];
+        }
+        let target = Twist::from_column_slice(&target);
+        let mut delta_only = [0.0; 6];
+        for r in 0..m {
+            delta_only[self.work.active[r]] = self.delta[r];
+        }
+        let delta_only = Twist::from_column_slice(&delta_only);
+        let regulate = hand.settings.grasp_bandwidth > 0.0;
+        if regulate {
+            self.regulate_grasp(hand, object_position);
+        }
+        for (i, finger) in hand.fingers.iter().enumerate() {
+            let k = finger.joint_count();
+            let start = finger.first_joint;
+            let fw = &self.work.fingers[i];
+            let contact = &self.work.contacts[i];
+            let (scratch, velocity, coriolis, part) = (
+                &mut self.scratch[..k],
+                &mut self.velocity[..k],
+                &mut self.coriolis[..k],
+                &mut self.part[..k],
+            );
+            let torque = &mut self.torques[start..start + k];
+            let gamma = &mut self.gamma_torques[start..start + k];
+            gamma.fill(0.0);
+            // alpha (a + delta)
+            inertia_inverse(fw, &(contact.map * target), scratch, torque);
+            // beta
+            let rigid_rate = contact.map * twist;
+            let (rigid, deformation) = map_rate_parts(fw, contact, object_position, twist);
+            inertia_inverse(fw, &rigid, scratch, part);
+            for j in 0..k {
+                torque[j] += part[j] - fw.gravity_torque[j];
+            }
+            quadratic(finger, fw, &rigid_rate, velocity, coriolis, part);
+            for j in 0..k {
+                torque[j] += part[j];
+            }
+            // tau_phic
+            fw.jacobian_transpose_times(&contact.force_world, part);
+            for j in 0..k {
+                torque[j] += part[j];
+            }
+            // The delta part of alpha (a + delta) is the compensation of gamma1.
+            inertia_inverse(fw, &(contact.map * delta_only), scratch, part);
+            for j in 0..k {
+                gamma[j] += part[j];
+            }
+            match self.mode {
+                GammaMode::Model => {
+                    // gamma2 + gamma3 from the measured deformation rate: Q(A nu + d_dot) -
+                    // Q(A nu) + I* G^+ [omega x d_dot; 0].
+                    quadratic(
+                        finger,
+                        fw,
+                        &(rigid_rate + contact.rate_world),
+                        velocity,
+                        coriolis,
+                        part,
+                    );
+                    for j in 0..k {
+                        gamma[j] += part[j];
+                        torque[j] += part[j];
+                    }
+                    quadratic(finger, fw, &rigid_rate, velocity, coriolis, part);
+                    for j in 0..k {
+                        gamma[j] -= part[j];
+                        torque[j] -= part[j];
+                    }
+                    inertia_inverse(fw, &deformation, scratch, part);
+                    for j in 0..k {
+                        gamma[j] += part[j];
+                        torque[j] += part[j];
+                    }
+                }
+                GammaMode::Delayed => {
+                    let acceleration = (contact.rate_world - self.previous_rate[i]) / self.period;
+                    self.previous_rate[i] = contact.rate_world;
+                    inertia_inverse(fw, &acceleration, scratch, part);
+                    for j in 0..k {
+                        gamma[j] += part[j];
+                        torque[j] += part[j];
+                    }
+                }
+                GammaMode::None | GammaMode::Planned => {}
+            }
+            if regulate {
+                let command = to_world(&contact.frame, &self.force_error[i]);
+                inertia_inverse(fw, &command, scratch, part);
+                for j in 0..k {
+                    torque[j] += part[j];
+                }
+            }
+        }
+    }
+
+    /// The generalised eq. (34) with regulation: desired contact forces for the commanded
+    /// object acceleration plus internal forces; the internal part of the force error and of
+    /// the force rate drive a deformation acceleration K^-1 (w^2 e - 2 w f_dot) in the null
+    /// space of the grasp map. Leaves the command (contact frame) in `force_error`.
+    fn regulate_grasp(&mut self, hand: &Hand, object_position: &Vector3<f64>) {
+        for (i, fw) in self.work.fingers.iter().enumerate() {
+            self.centres[i] = fw.tip_position;
+        }
+        let rotation = self.work.object_rotation;
+        self.grasp
+            .set_geometry(hand, &self.centres, object_position, &rotation);
+        let mut required = [0.0; 6];
+        for (r, &a) in self.work.active.iter().enumerate() {
+            required[a] = (0..self.commanded.len())
+                .map(|c| self.work.object_mass[(r, c)] * self.commanded[c])
+                .sum::<f64>()
+                - self.work.bias_wrench[a];
+        }
+        let desired = self
+            .grasp
+            .desired_forces(hand, &Twist::from_column_slice(&required));
+        for (i, finger) in hand.fingers.iter().enumerate() {
+            let contact = &self.work.contacts[i];
+            self.force_error[i] = desired[i] - contact.force;
+            self.force_rate[i] = finger.stiffness * contact.rate;
+        }
+        self.grasp.project_internal(&mut self.force_error);
+        self.grasp.project_internal(&mut self.force_rate);
+        let w = hand.settings.grasp_bandwidth;
+        for (i, compliance) in self.compliance.iter().enumerate() {
+            self.force_error[i] = match compliance {
+                Some(c) => c * (self.force_error[i] * (w * w) - self.force_rate[i] * (2.0 * w)),
+                None => Vector4::zeros(),
+            };
+        }
+    }
+
+    /// Friction margins and slip flags from the contact forces.
+    fn friction(&mut self, hand: &Hand) {
+        for (i, finger) in hand.fingers.iter().enumerate() {
+            let force = self.work.contacts[i].force;
+            let normal = force[0];
+            self.margins[i] = if self.work.contacts[i].closed && normal > 0.0 {
+                let tangential = force[1].hypot(force[2]) / (finger.friction * normal);
+                let torsional = if force[3] == 0.0 {
+                    0.0
+                } else {
+                    force[3].abs() / (finger.torsional_friction * normal)
+                };
+                (1.0 - tangential.max(torsional)).max(-1e6)
+            } else {
+                0.0
+            };
+            self.slip[i] = self.margins[i] < hand.settings.slip_threshold;
+        }
+    }
+}

@@ -1,0 +1,169 @@
+//! Small dense linear algebra on preallocated nalgebra matrices, so that a step allocates
+//! nothing (nalgebra's decompositions of dynamic matrices allocate their results).
+
+use nalgebra::DMatrix;
+
+/// Solves a X = b in place by Gaussian elimination with partial pivoting: `a` is destroyed,
+/// `b` becomes X. Returns false (leaving garbage) when `a` is singular to working precision.
+pub(crate) fn lu_solve_in_place(a: &mut DMatrix<f64>, b: &mut DMatrix<f64>) -> bool {
+    let n = a.nrows();
+    debug_assert_eq!(a.ncols(), n);
+    debug_assert_eq!(b.nrows(), n);
+    let scale = a.amax();
+    if scale.is_nan() || scale <= 0.0 || !scale.is_finite() {
+        return false;
+    }
+    for column in 0..n {
+        let mut pivot = column;
+        for row in column + 1..n {
+            if a[(row, column)].abs() > a[(pivot, column)].abs() {
+                pivot = row;
+            }
+        }
+        if a[(pivot, column)].abs() <= 1e-13 * scale {
+            return false;
+        }
+        if pivot != column {
+            a.swap_rows(pivot, column);
+            b.swap_rows(pivot, column);
+        }
+        let diagonal = a[(column, column)];
+        for row in column + 1..n {
+            let factor = a[(row, column)] / diagonal;
+            if factor == 0.0 {
+                continue;
+            }
+            for k in column..n {
+                a[(row, k)] -= factor * a[(column, k)];
+            }
+            for k in 0..b.ncols() {
+                b[(row, k)] -= factor * b[(column, k)];
+            }
+        }
+    }
+    for k in 0..b.ncols() {
+        for row in (0..n).rev() {
+            let mut value = b[(row, k)];
+            for j in row + 1..n {
+                value -= a[(row, j)] * b[(j, k)];
+            }
+            b[(row, k)] = value / a[(row, row)];
+        }
+    }
+    true
+}
+
+/// Cholesky factorisation in place (lower triangle holds L); false if not positive definite.
+pub(crate) fn cholesky_in_place(a: &mut DMatrix<f64>) -> bool {
+    let n = a.nrows();
+    for j in 0..n {
+        let mut diagonal = a[(j, j)];
+        for k in 0..j {
+            diagonal -= a[(j, k)] * a[(j, k)];
+        }
+        if diagonal.is_nan() || diagonal <= 0.0 {
+            return false;
+        }
+        let root = diagonal.sqrt();
+        a[(j, j)] = root;
+        for i in j + 1..n {
+            let mut value = a[(i, j)];
+            for k in 0..j {
+                value -= a[(i, k)] * a[(j, k)];
+            }
+            a[(i, j)] = value / root;
+        }
+    }
+    true
+}
+
+/// Solves L L^T x = b in place with the factor of [`cholesky_in_place`].
+pub(crate) fn cholesky_solve(factor: &DMatrix<f64>, b: &mut [f64]) {
+    let n = factor.nrows();
+    for i in 0..n {
+        let mut value = b[i];
+        for k in 0..i {
+            value -= factor[(i, k)] * b[k];
+        }
+        b[i] = value / factor[(i, i)];
+    }
+    for i in (0..n).rev() {
+        let mut value = b[i];
+        for k in i + 1..n {
+            value -= factor[(k, i)] * b[k];
+        }
+        b[i] = value / factor[(i, i)];
+    }
+}
+
+/// Workspace for the matrix exponential of an n x n matrix.
+#[derive(Clone, Debug)]
+pub(crate) struct Exponential {
+    term: DMatrix<f64>,
+    scratch: DMatrix<f64>,
+}
+
+impl Exponential {
+    pub(crate) fn new(n: usize) -> Self {
+        Exponential {
+            term: DMatrix::zeros(n, n),
+            scratch: DMatrix::zeros(n, n),
+        }
+    }
+
+    /// result = exp(m) by scaling and squaring with an 18-term Taylor series (the scaled
+    /// norm is below 1/2, so the truncation is below 1e-22 relative); `m` is not changed.
+    pub(crate) fn compute(&mut self, m: &DMatrix<f64>, result: &mut DMatrix<f64>) {
+        let mut one_norm: f64 = 0.0;
+        for j in 0..m.ncols() {
+            let mut sum = 0.0;
+            for i in 0..m.nrows() {
+                sum += m[(i, j)].abs();
+            }
+            one_norm = one_norm.max(sum);
+        }
+        let squarings = if one_norm > 0.5 {
+            (one_norm / 0.5).log2().ceil() as i32
+        } else {
+            0
+        };
+        let scale = 0.5f64.powi(squarings);
+        result.fill_with_identity();
+        self.term.fill_with_identity();
+        for k in 1..=18 {
+            // term <- term * m * scale / k
+            self.scratch.gemm(scale / k as f64, &self.term, m, 0.0);
+            std::mem::swap(&mut self.term, &mut self.scratch);
+            *result += &self.term;
+        }
+        for _ in 0..squarings {
+            self.scratch.gemm(1.0, result, result, 0.0);
+            std::mem::swap(result, &mut self.scratch);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn solves_and_exponentiates() {
+        let a = DMatrix::from_row_slice(3, 3, &[4.0, 1.0, 0.5, 1.0, 3.0, 0.2, 0.5, 0.2, 2.0]);
+        let x = DMatrix::from_row_slice(3, 2, &[1.0, -1.0, 2.0, 0.5, -0.3, 3.0]);
+        let mut b = &a * &x;
+        let mut lu = a.clone();
+        assert!(lu_solve_in_place(&mut lu, &mut b));
+        assert!((b - &x).amax() < 1e-14);
+        let mut factor = a.clone();
+        assert!(cholesky_in_place(&mut factor));
+        let mut column = (&a * x.column(0)).iter().copied().collect::<Vec<_>>();
+        cholesky_solve(&factor, &mut column);
+        assert!((column[1] - 2.0).abs() < 1e-14);
+        let m = DMatrix::from_row_slice(2, 2, &[0.0, 3.0, -3.0, 0.0]);
+        let mut result = DMatrix::zeros(2, 2);
+        Exponential::new(2).compute(&m, &mut result);
+        assert!((result[(0, 0)] - 3f64.cos()).abs() < 1e-14);
+        assert!((result[(0, 1)] - 3f64.sin()).abs() < 1e-14);
+    }
+}

@@ -1,0 +1,529 @@
+//! The general plant: joint-space dynamics of every finger with motors (eq. 15), the rigid
+//! object's Newton-Euler equations in its active DOFs under the contact wrenches A^T T_fc and
+//! gravity, and the 4-DOF unilateral soft contacts (eq. 2). Integrated by RK4 with a fixed
+//! number of substeps per control period, torques held (zero-order hold), the quaternion
+//! renormalised after every substep. The contact set is frozen within a substep; when it
+//! changes over a substep, the change is located by bisection of the substep length to
+//! 2^-20 of a substep and the rest of the substep runs with the new set.
+
+use nalgebra::{DVector, Matrix3, Quaternion, UnitQuaternion, Vector3, Vector4};
+
+use super::hand::Hand;
+use super::terms::{HandWork, Twist};
+use super::{ensure_length, GeneralError, ObjectPose};
+
+/// Bisection steps that locate a contact change inside a substep (2^-20 of it).
+const BISECTIONS: usize = 20;
+/// Contact changes handled inside one substep before the rest runs with the state's set.
+const MAX_EVENTS_PER_SUBSTEP: usize = 8;
+
+/// State layout: [phi (n), phi_dot (n), p_o (3), q_o (4: w, x, y, z), nu (6), psi (n_f)].
+#[derive(Clone, Copy, Debug)]
+struct Layout {
+    joints: usize,
+    fingers: usize,
+}
+
+impl Layout {
+    fn velocity(self) -> usize {
+        self.joints
+    }
+    fn position(self) -> usize {
+        2 * self.joints
+    }
+    fn orientation(self) -> usize {
+        2 * self.joints + 3
+    }
+    fn twist(self) -> usize {
+        2 * self.joints + 7
+    }
+    fn torsion(self) -> usize {
+        2 * self.joints + 13
+    }
+    fn dimension(self) -> usize {
+        2 * self.joints + 13 + self.fingers
+    }
+}
+
+/// The mutable plant: state, held torques, contact set and workspace.
+#[derive(Clone, Debug)]
+pub struct GeneralPlant {
+    layout: Layout,
+    state: DVector<f64>,
+    torques: Vec<f64>,
+    closed: Vec<bool>,
+    trial: Vec<bool>,
+    time: f64,
+    contact_events: u64,
+    // Workspace.
+    work: HandWork,
+    start: DVector<f64>,
+    stage: DVector<f64>,
+    k: [DVector<f64>; 4],
+    accelerations: Vec<f64>,
+    object_acceleration: Vec<f64>,
+    forces: Vec<Vector4<f64>>,
+}
+
+impl GeneralPlant {
+    /// The plant at the description's initial state: fingers placed at the initial
+    /// deformations, everything at rest, zero torque.
+    pub fn new(hand: &Hand) -> GeneralPlant {
+        let layout = Layout {
+            joints: hand.joint_count(),
+            fingers: hand.finger_count(),
+        };
+        let mut state = DVector::zeros(layout.dimension());
+        state
+            .rows_mut(0, layout.joints)
+            .copy_from_slice(&hand.initial.joint_positions);
+        state
+            .fixed_rows_mut::<3>(layout.position())
+            .copy_from(&hand.initial.object_position);
+        let q = hand.initial.object_rotation.quaternion();
+        state
+            .fixed_rows_mut::<4>(layout.orientation())
+            .copy_from_slice(&[q.w, q.i, q.j, q.k]);
+        state
+            .rows_mut(layout.torsion(), layout.fingers)
+            .copy_from_slice(&hand.initial.torsion);
+        let n_o = hand.object_degrees_of_freedom().len();
+        let dimension = layout.dimension();
+        let mut plant = GeneralPlant {
+            layout,
+            start: state.clone(),
+            stage: state.clone(),
+            state,
+            torques: vec![0.0; layout.joints],
+            closed: vec![false; layout.fingers],
+            trial: vec![false; layout.fingers],
+            time: 0.0,
+            contact_events: 0,
+            work: HandWork::new(hand),
+            k: std::array::from_fn(|_| DVector::zeros(dimension)),
+            accelerations: vec![0.0; layout.joints],
+            object_acceleration: vec![0.0; n_o],
+            forces: vec![Vector4::zeros(); layout.fingers],
+        };
+        plant.refresh(hand);
+        plant
+    }
+
+    /// Re-evaluates the contact set and forces at the current state.
+    fn refresh(&mut self, hand: &Hand) {
+        configure(&mut self.work, hand, self.layout, &self.state);
+        self.work.set_forces(hand, None);
+        for (i, contact) in self.work.contacts.iter().enumerate() {
+            self.closed[i] = contact.closed;
+            self.forces[i] = contact.force;
+        }
+    }
+
+    /// Advances `duration` seconds (>= 0) with the joint torques held (N m for revolute, N for
+    /// prismatic joints), in steps of at most T_c / substeps.
+    pub fn step(
+        &mut self,
+        hand: &Hand,
+        joint_torques: &[f64],
+        duration: f64,
+    ) -> Result<(), GeneralError> {
+        if !(duration.is_finite() && duration >= 0.0) {
+            return Err(GeneralError::InvalidDuration(duration));
+        }
+        ensure_length("joint torques", joint_torques, self.layout.joints)?;
+        self.torques.copy_from_slice(joint_torques);
+        let largest = hand.control_period() / hand.integrator_substeps() as f64;
+        // A duration within 1e-9 of a whole number of substeps is that number.
+        let count = ((duration / largest) * (1.0 - 1e-9)).ceil().max(0.0) as usize;
+        if count > 0 {
+            let h = duration / count as f64;
+            for _ in 0..count {
+                self.substep(hand, h);
+            }
+        }
+        self.time += duration;
+        if !self.state.iter().all(|v| v.is_finite()) {
+            return Err(GeneralError::Diverged { time: self.time });
+        }
+        self.refresh(hand);
+        Ok(())
+    }
+
+    /// One RK4 substep of length h with the contact set frozen, the set change located by
+    /// bisection.
+    fn substep(&mut self, hand: &Hand, h: f64) {
+        let mut remaining = h;
+        for _ in 0..MAX_EVENTS_PER_SUBSTEP {
+            self.start.copy_from(&self.state);
+            self.rk4(hand, remaining);
+            if self.contact_set_matches(hand) {
+                return;
+            }
+            // Largest fraction of `remaining` over which the set is unchanged.
+            let (mut low, mut high) = (0.0, remaining);
+            for _ in 0..BISECTIONS {
+                let middle = 0.5 * (low + high);
+                self.state.copy_from(&self.start);
+                self.rk4(hand, middle);
+                if self.contact_set_matches(hand) {
+                    low = middle;
+                } else {
+                    high = middle;
+                }
+            }
+            self.state.copy_from(&self.start);
+            self.rk4(hand, high);
+            remaining -= high;
+            self.contact_events += 1;
+            configure(&mut self.work, hand, self.layout, &self.state);
+            self.work.set_forces(hand, None);
+            for (i, contact) in self.work.contacts.iter().enumerate() {
+                self.closed[i] = contact.closed;
+            }
+            if remaining <= 0.0 {
+                return;
+            }
+        }
+        self.rk4(hand, remaining);
+    }
+
+    fn contact_set_matches(&mut self, hand: &Hand) -> bool {
+        configure(&mut self.work, hand, self.layout, &self.state);
+        self.work.set_forces(hand, None);
+        for (i, contact) in self.work.contacts.iter().enumerate() {
+            self.trial[i] = contact.closed;
+        }
+        self.trial == self.closed
+    }
+
+    /// state <- RK4 step of length h from state, with the current contact set.
+    fn rk4(&mut self, hand: &Hand, h: f64) {
+        let dimension = self.layout.dimension();
+        self.stage.copy_from(&self.state);
+        for stage in 0..4 {
+            let mut derivative = std::mem::replace(&mut self.k[stage], DVector::zeros(0));
+            self.derivative(hand, &mut derivative);
+            if stage < 3 {
+                let factor = if stage == 2 { h } else { 0.5 * h };
+                for j in 0..dimension {
+                    self.stage[j] = self.state[j] + factor * derivative[j];
+                }
+                normalise(&mut self.stage, self.layout);
+            }
+            self.k[stage] = derivative;
+        }
+        for j in 0..dimension {
+            self.state[j] +=
+                h / 6.0 * (self.k[0][j] + 2.0 * self.k[1][j] + 2.0 * self.k[2][j] + self.k[3][j]);
+        }
+        normalise(&mut self.state, self.layout);
+        self.stage.copy_from(&self.state);
+    }
+
+    /// Time derivative at `self.stage` with the frozen contact set.
+    fn derivative(&mut self, hand: &Hand, out: &mut DVector<f64>) {
+        let layout = self.layout;
+        configure(&mut self.work, hand, layout, &self.stage);
+        self.work.set_forces(hand, Some(&self.closed));
+        dynamics(
+            hand,
+            &self.work,
+            &self.torques,
+            &mut self.accelerations,
+            &mut self.object_acceleration,
+        );
+        let n = layout.joints;
+        for j in 0..n {
+            out[j] = self.stage[layout.velocity() + j];
+            out[layout.velocity() + j] = self.accelerations[j];
+        }
+        let twist = self.work.twist;
+        for a in 0..3 {
+            out[layout.position() + a] = twist[a];
+        }
+        let o = layout.orientation();
+        let q = Quaternion::new(
+            self.stage[o],
+            self.stage[o + 1],
+            self.stage[o + 2],
+            self.stage[o + 3],
+        );
+        let rate = Quaternion::new(0.0, twist[3], twist[4], twist[5]) * q * 0.5;
+        out[o] = rate.w;
+        out[o + 1] = rate.i;
+        out[o + 2] = rate.j;
+        out[o + 3] = rate.k;
+        let acceleration = self.work.expand(&self.object_acceleration);
+        for a in 0..6 {
+            out[layout.twist() + a] = acceleration[a];
+        }
+        for (i, contact) in self.work.contacts.iter().enumerate() {
+            out[layout.torsion() + i] = contact.rate_world[3];
+        }
+    }
+
+    /// Work, joint accelerations and active object accelerations at the current state with
+    /// the held torques and the current contact set (allocates; for [`super::model_terms`]).
+    pub(crate) fn evaluate(&self, hand: &Hand) -> (HandWork, Vec<f64>, Vec<f64>) {
+        let mut work = HandWork::new(hand);
+        configure(&mut work, hand, self.layout, &self.state);
+        work.set_forces(hand, Some(&self.closed));
+        let mut accelerations = vec![0.0; self.layout.joints];
+        let mut object = vec![0.0; hand.object_degrees_of_freedom().len()];
+        dynamics(hand, &work, &self.torques, &mut accelerations, &mut object);
+        (work, accelerations, object)
+    }
+
+    /// Simulated time (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Contact changes located since the start.
+    pub fn contact_events(&self) -> u64 {
+        self.contact_events
+    }
+
+    /// Joint positions phi (rad or m).
+    pub fn joint_positions(&self) -> &[f64] {
+        &self.state.as_slice()[..self.layout.joints]
+    }
+
+    /// Joint velocities (rad/s or m/s).
+    pub fn joint_velocities(&self) -> &[f64] {
+        &self.state.as_slice()[self.layout.joints..2 * self.layout.joints]
+    }
+
+    /// The held joint torques.
+    pub fn joint_torques(&self) -> &[f64] {
+        &self.torques
+    }
+
+    /// Object pose.
+    pub fn object_pose(&self) -> ObjectPose {
+        let (position, rotation) = pose(&self.state, self.layout);
+        ObjectPose::new(position, rotation)
+    }
+
+    /// Object twist [v_o (m/s), omega_o (rad/s)], world frame, v_o of the centre of mass.
+    pub fn object_twist(&self) -> [f64; 6] {
+        let mut twist = [0.0; 6];
+        twist.copy_from_slice(&self.state.as_slice()[self.layout.twist()..self.layout.twist() + 6]);
+        twist
+    }
+
+    /// Active object coordinates, in the order of [`Hand::object_degrees_of_freedom`]:
+    /// positions of the centre of mass (m) and, for rotations, the components of the rotation
+    /// vector of R_o R_o(0)^T (world frame, rad; exact angles for rotations about one axis).
+    pub fn object_coordinates<'a>(&self, hand: &'a Hand) -> impl Iterator<Item = f64> + 'a {
+        let full = object_coordinates_full(hand, &self.object_pose());
+        hand.object_degrees_of_freedom()
+            .iter()
+            .map(move |dof| full[dof.twist_index()])
+    }
+
+    /// Contact force of fingertip `finger` (1-based) ON the object in its contact frame
+    /// [normal, tangent 1, tangent 2 (N), moment about the normal (N m)]; zero when open.
+    pub fn contact_forces(&self, finger: usize) -> [f64; 4] {
+        let f = self.forces[finger - 1];
+        [f[0], f[1], f[2], f[3]]
+    }
+
+    /// Whether fingertip `finger` (1-based) touches the object.
+    pub fn in_contact(&self, finger: usize) -> bool {
+        self.closed[finger - 1]
+    }
+
+    /// Deformation of fingertip `finger` (1-based) in its contact frame (m, m, m, rad), eq. (3).
+    pub fn deformation(&self, finger: usize) -> [f64; 4] {
+        let d = self.work.contacts[finger - 1].deformation;
+        [d[0], d[1], d[2], d[3]]
+    }
+
+    /// All measured contact forces, 4 per finger, contact frame (for the controller).
+    pub fn contact_force_vector(&self, out: &mut [f64]) {
+        for (i, f) in self.forces.iter().enumerate() {
+            out[4 * i..4 * i + 4].copy_from_slice(f.as_slice());
+        }
+    }
+
+    /// Kinetic energy of fingers (with motors) and object plus the elastic energy of the
+    /// closed contacts and the gravitational potential (J).
+    pub fn energy(&self, hand: &Hand) -> f64 {
+        let work = &self.work;
+        let qd = self.joint_velocities();
+        let mut energy = 0.0;
+        for (i, finger) in hand.fingers.iter().enumerate() {
+            let range = finger.first_joint..finger.first_joint + finger.joint_count();
+            let v = &qd[range.clone()];
+            let fw = &work.fingers[i];
+            for k in 0..v.len() {
+                for l in 0..v.len() {
+                    energy += 0.5 * v[k] * fw.mass[(k, l)] * v[l];
+                }
+            }
+            let contact = &work.contacts[i];
+            if contact.closed {
+                energy += 0.5
+                    * contact
+                        .deformation
+                        .dot(&(finger.stiffness * contact.deformation));
+            }
+        }
+        let twist = Twist::from_column_slice(&self.object_twist());
+        let linear = twist.fixed_rows::<3>(0);
+        let omega = twist.fixed_rows::<3>(3);
+        let rotation = work.object_rotation;
+        energy += 0.5 * hand.object.mass * linear.norm_squared()
+            + 0.5 * omega.dot(&(rotation * hand.object.inertia * rotation.transpose() * omega));
+        energy -= hand.object.mass * hand.gravity.dot(&work.object_position);
+        energy - finger_potential(hand, self)
+    }
+
+    /// Linear momentum of the object and the prismatic joints' moving masses along their
+    /// axes is not conserved in general (the finger bases react); this is the object's
+    /// linear momentum plus, for fingers that are a single prismatic joint, their momentum
+    /// along that axis (kg m/s): conserved with tau = 0 for hands like the paper's.
+    pub fn linear_momentum(&self, hand: &Hand) -> [f64; 3] {
+        let twist = self.object_twist();
+        let mut momentum = Vector3::new(twist[0], twist[1], twist[2]) * hand.object.mass;
+        let qd = self.joint_velocities();
+        for finger in &hand.fingers {
+            if finger.joint_count() == 1 && finger.joints[0].kind == super::JointKind::Prismatic {
+                let joint = &finger.joints[0];
+                let axis = finger.base_rotation * joint.axis;
+                let mass = joint.mass + joint.reflected_inertia;
+                momentum += axis * mass * qd[finger.first_joint];
+            }
+        }
+        [momentum.x, momentum.y, momentum.z]
+    }
+
+    /// The raw state vector (for tests and snapshots): [phi, phi_dot, p_o, q_o, nu, psi].
+    pub fn state_values(&self) -> &[f64] {
+        self.state.as_slice()
+    }
+
+    /// Restores a state written by [`GeneralPlant::state_values`].
+    pub fn set_state_values(&mut self, hand: &Hand, values: &[f64]) -> Result<(), GeneralError> {
+        ensure_length("plant state", values, self.layout.dimension())?;
+        self.state.copy_from_slice(values);
+        normalise(&mut self.state, self.layout);
+        self.refresh(hand);
+        Ok(())
+    }
+}
+
+fn finger_potential(hand: &Hand, plant: &GeneralPlant) -> f64 {
+    if hand.gravity == Vector3::zeros() {
+        return 0.0;
+    }
+    // sum m_j g . c_j, the links' centres of mass from the kinematics.
+    let mut potential = 0.0;
+    for finger in &hand.fingers {
+        let range = finger.first_joint..finger.first_joint + finger.joint_count();
+        let mut rotation = finger.base_rotation;
+        let mut position = finger.base_position;
+        for (j, joint) in finger.joints.iter().enumerate() {
+            let q = plant.joint_positions()[range.start + j];
+            let origin = position + rotation * joint.offset;
+            match joint.kind {
+                super::JointKind::Revolute => {
+                    rotation *= nalgebra::Rotation3::from_axis_angle(
+                        &nalgebra::Unit::new_unchecked(joint.axis),
+                        q,
+                    )
+                    .matrix();
+                    position = origin;
+                }
+                super::JointKind::Prismatic => position = origin + rotation * joint.axis * q,
+            }
+            potential += joint.mass
+                * hand
+                    .gravity
+                    .dot(&(position + rotation * joint.center_of_mass));
+        }
+    }
+    potential
+}
+
+fn pose(state: &DVector<f64>, layout: Layout) -> (Vector3<f64>, UnitQuaternion<f64>) {
+    let p = layout.position();
+    let o = layout.orientation();
+    (
+        Vector3::new(state[p], state[p + 1], state[p + 2]),
+        UnitQuaternion::new_unchecked(Quaternion::new(
+            state[o],
+            state[o + 1],
+            state[o + 2],
+            state[o + 3],
+        )),
+    )
+}
+
+fn normalise(state: &mut DVector<f64>, layout: Layout) {
+    let o = layout.orientation();
+    let norm = (0..4)
+        .map(|k| state[o + k] * state[o + k])
+        .sum::<f64>()
+        .sqrt();
+    if norm > 0.0 {
+        for k in 0..4 {
+            state[o + k] /= norm;
+        }
+    }
+}
+
+fn configure(work: &mut HandWork, hand: &Hand, layout: Layout, state: &DVector<f64>) {
+    let (position, rotation) = pose(state, layout);
+    let rotation: Matrix3<f64> = rotation.to_rotation_matrix().into_inner();
+    let twist = Twist::from_column_slice(&state.as_slice()[layout.twist()..layout.twist() + 6]);
+    let s = state.as_slice();
+    work.configure(
+        hand,
+        &s[..layout.joints],
+        &s[layout.velocity()..layout.velocity() + layout.joints],
+        &position,
+        &rotation,
+        &twist,
+        &s[layout.torsion()..layout.torsion() + layout.fingers],
+    );
+}
+
+/// Joint accelerations I*^-1 (tau + tau_gravity - P* terms - G^T T_fc) per finger and the
+/// active object accelerations.
+fn dynamics(
+    hand: &Hand,
+    work: &HandWork,
+    torques: &[f64],
+    accelerations: &mut [f64],
+    object: &mut [f64],
+) {
+    for (i, finger) in hand.fingers.iter().enumerate() {
+        let n = finger.joint_count();
+        let start = finger.first_joint;
+        let fw = &work.fingers[i];
+        let contact = &work.contacts[i];
+        let out = &mut accelerations[start..start + n];
+        fw.jacobian_transpose_times(&contact.force_world, out);
+        for k in 0..n {
+            out[k] = torques[start + k] + fw.gravity_torque[k] - work.coriolis[start + k] - out[k];
+        }
+        super::dense::cholesky_solve(&fw.mass_factor, out);
+    }
+    work.object_acceleration(object);
+}
+
+/// All six object coordinates: position (m) and the rotation vector of R R(0)^T (rad).
+pub(crate) fn object_coordinates_full(hand: &Hand, pose: &ObjectPose) -> [f64; 6] {
+    let relative = pose.rotation() * hand.initial.object_rotation.inverse();
+    let rotation = relative.scaled_axis();
+    [
+        pose.position[0],
+        pose.position[1],
+        pose.position[2],
+        rotation.x,
+        rotation.y,
+        rotation.z,
+    ]
+}

@@ -8,7 +8,7 @@ use super::plant::GeneralPlant;
 use super::GeneralError;
 
 /// Plant, controller and desired trajectory of one hand, with their buffers.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct GeneralClosedLoop {
     hand: Hand,
     plant: GeneralPlant,

@@ -41,7 +41,7 @@ pub struct GeneralReference<'a> {
 
 /// The sampled-data model of the contact constraint in the active DOFs (controller
 /// workspace): states [P, y, S] = [M (nu - v_c), w + g - M a, sum A^T K d_dot].
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 struct ConstraintWork {
     m: usize,
     stiffness: DMatrix<f64>,
@@ -288,7 +288,7 @@ fn to_world(frame: &Matrix3<f64>, local: &Vector4<f64>) -> Vector4<f64> {
 }
 
 /// The controller with its memory and workspace.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct GeneralController {
     mode: GammaMode,
     period: f64,

@@ -97,7 +97,7 @@ pub(crate) fn cholesky_solve(factor: &DMatrix<f64>, b: &mut [f64]) {
 }
 
 /// Workspace for the matrix exponential of an n x n matrix.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub(crate) struct Exponential {
     term: DMatrix<f64>,
     scratch: DMatrix<f64>,

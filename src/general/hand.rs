@@ -15,7 +15,7 @@ use crate::parameters::GammaMode;
 use crate::trajectory::TrapezoidalTrajectory;
 
 /// One joint of a chain, in SI units, axis normalised.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub(crate) struct Joint {
     pub kind: JointKind,
     /// Unit axis in the frame before the joint.
@@ -31,7 +31,7 @@ pub(crate) struct Joint {
 }
 
 /// One finger with its fingertip and contact.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub(crate) struct Finger {
     pub base_position: Vector3<f64>,
     pub base_rotation: Matrix3<f64>,
@@ -79,7 +79,7 @@ impl Finger {
 }
 
 /// The object.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub(crate) struct ObjectModel {
     pub mass: f64,
     /// Inertia about the centre of mass, object frame (kg m^2).
@@ -87,7 +87,7 @@ pub(crate) struct ObjectModel {
 }
 
 /// Controller settings from the description.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub(crate) struct ControllerSettings {
     pub position_gain: Vec<f64>,
     pub velocity_gain: Vec<f64>,
@@ -98,7 +98,7 @@ pub(crate) struct ControllerSettings {
 }
 
 /// Initial state of the plant.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub(crate) struct InitialState {
     pub joint_positions: Vec<f64>,
     pub torsion: Vec<f64>,
@@ -107,7 +107,7 @@ pub(crate) struct InitialState {
 }
 
 /// The immutable model of a hand, built and validated from a [`HandDescription`].
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct Hand {
     description: HandDescription,
     joints: Vec<JointInfo>,
@@ -123,7 +123,7 @@ pub struct Hand {
 }
 
 /// Kinematics and dynamics of one finger at one state (allocating; for tests and tools).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct FingerKinematics {
     /// Fingertip sphere centre in the world (m).
     pub tip_position: Vector3<f64>,
@@ -146,7 +146,7 @@ pub struct FingerKinematics {
 }
 
 /// The per-finger workspace: everything at one configuration and velocity.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub(crate) struct FingerWork {
     n: usize,
     origin: Vec<Vector3<f64>>,
@@ -176,7 +176,7 @@ pub(crate) struct FingerWork {
 }
 
 /// Output of one velocity pass.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub(crate) struct VelocityTerms {
     /// G phi_dot (world components, rotation about the tip axis last).
     pub tip_velocity: Vector4<f64>,

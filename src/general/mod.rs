@@ -43,7 +43,7 @@ pub enum JointKind {
 }
 
 /// One joint of the hand, in the order of the joint vector phi (finger by finger, base to tip).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct JointInfo {
     /// Finger number, 1-based.
     pub finger: usize,

@@ -18,7 +18,7 @@ const BISECTIONS: usize = 20;
 const MAX_EVENTS_PER_SUBSTEP: usize = 8;
 
 /// State layout: [phi (n), phi_dot (n), p_o (3), q_o (4: w, x, y, z), nu (6), psi (n_f)].
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
 struct Layout {
     joints: usize,
     fingers: usize,
@@ -46,7 +46,7 @@ impl Layout {
 }
 
 /// The mutable plant: state, held torques, contact set and workspace.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct GeneralPlant {
     layout: Layout,
     state: DVector<f64>,

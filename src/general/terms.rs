@@ -12,7 +12,7 @@ pub(crate) type Twist = SMatrix<f64, 6, 1>;
 pub(crate) type ContactMap = SMatrix<f64, 4, 6>;
 
 /// Per-contact quantities at one state.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub(crate) struct ContactWork {
     /// Contact frame in the world (columns inward normal, tangent 1, tangent 2).
     pub frame: Matrix3<f64>,
@@ -34,7 +34,7 @@ pub(crate) struct ContactWork {
 }
 
 /// Everything the plant and the controller evaluate at one state, preallocated.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub(crate) struct HandWork {
     pub fingers: Vec<FingerWork>,
     pub contacts: Vec<ContactWork>,
@@ -244,7 +244,7 @@ pub(crate) fn map_rate_parts(
 
 /// The terms of eq. (20) at one plant state, tau - tau_phic = alpha nu_dot_o + beta + gamma1
 /// + gamma2 + gamma3, with the plant's own accelerations.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct ModelTerms {
     /// alpha = I* G^+ A S (eq. 21), n_phi x n_o.
     pub alpha: DMatrix<f64>,
@@ -397,7 +397,7 @@ pub fn model_terms(hand: &Hand, plant: &GeneralPlant) -> ModelTerms {
 /// The generalised eq. (34): contact forces that give a required object wrench (least
 /// norm, through the grasp map) plus internal forces in the grasp map's null space with the
 /// configured mean normal magnitude. Preallocated; contact-frame forces.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub(crate) struct GraspSolver {
     /// (finger, direction) of each column of the grasp map: the active contact directions.
     columns: Vec<(usize, usize)>,

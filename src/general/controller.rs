@@ -5,7 +5,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, UnitQuaternion, Vector3, Vector4};
 
-use super::dense::{cholesky_solve, lu_solve_in_place, Exponential};
+use super::dense::{cholesky_solve, lu_solve_in_place, multiply, Exponential};
 use super::hand::Hand;
 use super::plant::object_coordinates_full;
 use super::terms::{inertia_inverse, map_rate_parts, quadratic, GraspSolver, HandWork, Twist};
@@ -189,7 +189,8 @@ impl ConstraintWork {
         }
         self.zero_z
             .copy_from(&self.transition.view((2 * m, 2 * m), (m, m)));
-        self.zero_z.gemm(
+        multiply(
+            &mut self.zero_z,
             -1.0,
             &self.input.view((2 * m, 0), (m, m)),
             &self.zero_x,
@@ -223,11 +224,21 @@ impl ConstraintWork {
             self.y_gain.copy_from(&self.small_rhs);
         } else {
             self.y_lhs.columns_mut(0, m).copy_from(&self.y_input);
-            self.y_product
-                .gemm(1.0, &self.y_transition, &self.y_input, 0.0);
+            multiply(
+                &mut self.y_product,
+                1.0,
+                &self.y_transition,
+                &self.y_input,
+                0.0,
+            );
             self.y_lhs.columns_mut(m, m).copy_from(&self.y_product);
-            self.y_rhs
-                .gemm(1.0, &self.y_transition, &self.y_transition, 0.0);
+            multiply(
+                &mut self.y_rhs,
+                1.0,
+                &self.y_transition,
+                &self.y_transition,
+                0.0,
+            );
             if !lu_solve_in_place(&mut self.y_lhs, &mut self.y_rhs) {
                 return false;
             }
@@ -248,14 +259,27 @@ impl ConstraintWork {
         self.controllability
             .columns_mut(0, m)
             .copy_from(&self.input);
-        self.product
-            .gemm(1.0, &self.transition, &self.transition, 0.0);
-        self.controllability
-            .columns_mut(m, m)
-            .gemm(1.0, &self.transition, &self.input, 0.0);
-        self.controllability
-            .columns_mut(2 * m, m)
-            .gemm(1.0, &self.product, &self.input, 0.0);
+        multiply(
+            &mut self.product,
+            1.0,
+            &self.transition,
+            &self.transition,
+            0.0,
+        );
+        multiply(
+            &mut self.controllability.columns_mut(m, m),
+            1.0,
+            &self.transition,
+            &self.input,
+            0.0,
+        );
+        multiply(
+            &mut self.controllability.columns_mut(2 * m, m),
+            1.0,
+            &self.product,
+            &self.input,
+            0.0,
+        );
         // p(Phi)
         match zero {
             Some(z0) => {
@@ -263,12 +287,21 @@ impl ConstraintWork {
                 for k in 0..n {
                     self.product2[(k, k)] -= z0;
                 }
-                self.polynomial
-                    .gemm(1.0, &self.product, &self.product2, 0.0);
+                multiply(
+                    &mut self.polynomial,
+                    1.0,
+                    &self.product,
+                    &self.product2,
+                    0.0,
+                );
             }
-            None => self
-                .polynomial
-                .gemm(1.0, &self.product, &self.transition, 0.0),
+            None => multiply(
+                &mut self.polynomial,
+                1.0,
+                &self.product,
+                &self.transition,
+                0.0,
+            ),
         }
         self.gain_ok = lu_solve_in_place(&mut self.controllability, &mut self.polynomial);
         if self.gain_ok {

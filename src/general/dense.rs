@@ -1,7 +1,39 @@
 //! Small dense linear algebra on preallocated nalgebra matrices, so that a step allocates
 //! nothing (nalgebra's decompositions of dynamic matrices allocate their results).
 
-use nalgebra::DMatrix;
+use nalgebra::storage::{RawStorage, RawStorageMut};
+use nalgebra::{DMatrix, Dim, Matrix};
+
+/// out = alpha a b + beta out, by plain loops: nalgebra's gemm hands matrices above a small
+/// size to matrixmultiply, which allocates packing buffers on every call.
+pub(crate) fn multiply<R1, C1, S1, R2, C2, S2, R3, C3, S3>(
+    out: &mut Matrix<f64, R3, C3, S3>,
+    alpha: f64,
+    a: &Matrix<f64, R1, C1, S1>,
+    b: &Matrix<f64, R2, C2, S2>,
+    beta: f64,
+) where
+    R1: Dim,
+    C1: Dim,
+    S1: RawStorage<f64, R1, C1>,
+    R2: Dim,
+    C2: Dim,
+    S2: RawStorage<f64, R2, C2>,
+    R3: Dim,
+    C3: Dim,
+    S3: RawStorageMut<f64, R3, C3>,
+{
+    debug_assert_eq!(a.ncols(), b.nrows());
+    for j in 0..out.ncols() {
+        for i in 0..out.nrows() {
+            let mut sum = 0.0;
+            for k in 0..a.ncols() {
+                sum += a[(i, k)] * b[(k, j)];
+            }
+            out[(i, j)] = alpha * sum + if beta == 0.0 { 0.0 } else { beta * out[(i, j)] };
+        }
+    }
+}
 
 /// Solves a X = b in place by Gaussian elimination with partial pivoting: `a` is destroyed,
 /// `b` becomes X. Returns false (leaving garbage) when `a` is singular to working precision.
@@ -132,12 +164,12 @@ impl Exponential {
         self.term.fill_with_identity();
         for k in 1..=18 {
             // term <- term * m * scale / k
-            self.scratch.gemm(scale / k as f64, &self.term, m, 0.0);
+            multiply(&mut self.scratch, scale / k as f64, &self.term, m, 0.0);
             std::mem::swap(&mut self.term, &mut self.scratch);
             *result += &self.term;
         }
         for _ in 0..squarings {
-            self.scratch.gemm(1.0, result, result, 0.0);
+            multiply(&mut self.scratch, 1.0, result, result, 0.0);
             std::mem::swap(result, &mut self.scratch);
         }
     }

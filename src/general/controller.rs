@@ -516,7 +516,8 @@ impl GeneralController {
                 self.commanded_velocity[r] = twist[a];
                 self.planned[r] = wrench[a];
             }
-            self.set_stiffness_rate(hand, false);
+            // As the planar core: the measured S over the closed contacts.
+            self.set_stiffness_rate(hand, true);
             self.planned
                 .rows_mut(m, m)
                 .copy_from(&self.state.rows(2 * m, m));

@@ -439,8 +439,6 @@ impl GraspSolver {
         object_position: &Vector3<f64>,
         object_rotation: &Matrix3<f64>,
     ) {
-        let active: Vec<usize> = Vec::new();
-        let _ = active;
         for (column, &(i, d)) in self.columns.iter().enumerate() {
             let finger = &hand.fingers[i];
             let frame = finger.contact_frame(object_rotation);

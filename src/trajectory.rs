@@ -17,7 +17,7 @@ pub struct Reference {
 
 /// A rest-to-rest move along x with a trapezoidal velocity profile: accelerate for
 /// `accel_fraction * t_move`, cruise, brake for the same time as the acceleration.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TrapezoidalTrajectory {
     /// Position where the move starts, x_d before `t_start` (m).
     pub x_start: f64,

@@ -411,6 +411,7 @@ impl Builder {
             guid,
             capabilities: Capabilities::SIMULATION,
             resources: Vec::new(),
+            default_experiment: crate::model_description::DEFAULT_EXPERIMENT,
         }
     }
 }
@@ -432,6 +433,8 @@ pub struct Declaration {
     pub capabilities: Capabilities,
     /// Files the FMU carries in resources/: (file name, contents).
     pub resources: Vec<(&'static str, &'static str)>,
+    /// DefaultExperiment (start time, stop time, step size) (s).
+    pub default_experiment: (f64, f64, f64),
 }
 
 /// The Co-Simulation capability flags that differ between units.
@@ -489,6 +492,13 @@ impl Declaration {
     /// With the file `name` in the FMU's resources/ directory.
     pub fn with_resource(mut self, name: &'static str, contents: &'static str) -> Declaration {
         self.resources.push((name, contents));
+        self
+    }
+
+    /// With this DefaultExperiment (start time, stop time, step size) (s) instead of the
+    /// paper's case.
+    pub fn with_default_experiment(mut self, experiment: (f64, f64, f64)) -> Declaration {
+        self.default_experiment = experiment;
         self
     }
 

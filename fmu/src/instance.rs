@@ -28,7 +28,7 @@ use crate::ffi::{
     fmi2CallbackFunctions, fmi2Status, fmi2Type, FMI2_CO_SIMULATION, FMI2_DISCARD, FMI2_ERROR,
     FMI2_FATAL, FMI2_OK, FMI2_WARNING,
 };
-use crate::registry::{unit_by_guid, units, RegisteredUnit, UnitState};
+use crate::registry::{find_unit, RegisteredUnit, UnitState};
 use crate::unit::{Environment, SafeStateReason, StepOutcome};
 
 /// Where an instance is in the FMI 2.0 Co-Simulation state machine.
@@ -392,22 +392,8 @@ impl Instance {
         let Some(guid) = arguments.guid else {
             return refuse("fmuGUID is NULL".into());
         };
-        let Some(unit) = unit_by_guid(guid) else {
-            let known: Vec<String> = units()
-                .iter()
-                .map(|u| {
-                    let d = u.declaration();
-                    format!("{} {}", d.model_identifier, d.guid)
-                })
-                .collect();
-            return refuse(format!(
-                "fmuGUID {guid} matches no unit of this library (known: {})",
-                known.join(", ")
-            ));
-        };
-        let declaration = unit.declaration();
-        // Only a unit that reads resources fails without them, at initialisation, naming them;
-        // here a location that is not a local directory is only noted.
+        // Only a unit that reads resources fails without them, naming them; here a location
+        // that is not a local directory is only noted.
         let resource_directory = match arguments.resource_location.map(resource_directory) {
             Some(Ok(directory)) => Some(directory),
             Some(Err(problem)) => {
@@ -424,6 +410,11 @@ impl Instance {
             }
             None => None,
         };
+        let unit = match find_unit(guid, resource_directory.as_deref()) {
+            Ok(unit) => unit,
+            Err(problem) => return refuse(problem),
+        };
+        let declaration = unit.declaration();
         if declaration.capabilities.once_per_process {
             let mut live = single_instances();
             if live.contains(&declaration.model_identifier) {
@@ -989,6 +980,7 @@ impl Drop for Instance {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::registry::units;
 
     #[test]
     fn resource_uris_of_every_form() {

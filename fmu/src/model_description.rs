@@ -42,13 +42,14 @@ const fn unit(
 }
 
 /// Every unit a variable may use.
-pub const UNIT_DEFINITIONS: [UnitDefinition; 16] = [
+pub const UNIT_DEFINITIONS: [UnitDefinition; 17] = [
     unit("1", 0, 0, 0, 0),
     unit("m", 0, 1, 0, 0),
     unit("m/s", 0, 1, -1, 0),
     unit("m/s2", 0, 1, -2, 0),
     unit("rad", 0, 0, 0, 1),
     unit("rad/s", 0, 0, -1, 1),
+    unit("rad/s2", 0, 0, -2, 1),
     unit("N", 1, 1, -2, 0),
     unit("N/m", 1, 0, -2, 0),
     unit("N.s/m", 1, 0, -1, 0),
@@ -93,7 +94,7 @@ fn indices(value_references: &[u32]) -> String {
 
 fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Result<()> {
     writer.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let (start, stop, step) = DEFAULT_EXPERIMENT;
+    let (start, stop, step) = declaration.default_experiment;
     let identifier = declaration.model_identifier;
     let generator = concat!("softfinger-fmu ", env!("CARGO_PKG_VERSION"));
     let capabilities = declaration.capabilities;

@@ -4,11 +4,13 @@
 //! The registry is built once on first use and never changes: it is the only process-wide
 //! value, and it is immutable.
 
+use std::path::Path;
 use std::sync::OnceLock;
 
 use crate::declaration::{Declaration, Values};
 use crate::unit::{BuildError, Environment, SafeStateReason, StepOutcome, Unit};
 use crate::units::controller::SoftFingerController;
+use crate::units::general::{hand_units, HAND_FILE};
 use crate::units::hand::SoftFingerHand;
 use crate::units::hand_hil::SoftFingerHandHIL;
 use crate::units::manipulation::SoftFingerManipulation;
@@ -230,7 +232,8 @@ impl<U: Unit> UnitState for State<U> {
     }
 }
 
-fn register<U: Unit>(configuration: &U::Configuration) -> Box<dyn RegisteredUnit> {
+/// Declares unit `U` for `configuration`.
+pub(crate) fn register<U: Unit>(configuration: &U::Configuration) -> Box<dyn RegisteredUnit> {
     let (declaration, variables) = U::declare(configuration);
     Box::new(Registered::<U> {
         declaration,
@@ -258,6 +261,53 @@ pub fn unit_by_guid(guid: &str) -> Option<&'static dyn RegisteredUnit> {
         .iter()
         .find(|unit| unit.declaration().guid == guid)
         .map(|unit| unit.as_ref())
+}
+
+/// The unit with this GUID: one of the paper's, or one generated from the hand file
+/// ([`HAND_FILE`]) in the FMU's resources, which is read, validated and declared on first use.
+pub fn find_unit(
+    guid: &str,
+    resource_directory: Option<&Path>,
+) -> Result<&'static dyn RegisteredUnit, String> {
+    if let Some(unit) = unit_by_guid(guid) {
+        return Ok(unit);
+    }
+    let known = |units: &[Box<dyn RegisteredUnit>]| {
+        units
+            .iter()
+            .map(|u| {
+                format!(
+                    "{} {}",
+                    u.declaration().model_identifier,
+                    u.declaration().guid
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let hand_file = resource_directory
+        .map(|directory| directory.join(HAND_FILE))
+        .filter(|path| path.is_file());
+    let Some(path) = hand_file else {
+        return Err(format!(
+            "fmuGUID {guid} matches no unit of this library (known: {}) and the resources              hold no {HAND_FILE}",
+            known(units())
+        ));
+    };
+    let origin = path.display().to_string();
+    let text = std::fs::read_to_string(&path)
+        .map_err(|error| format!("fmuGUID {guid}: cannot read {origin}: {error}"))?;
+    let hand_units = hand_units(&text, &origin)?;
+    hand_units
+        .iter()
+        .find(|unit| unit.declaration().guid == guid)
+        .map(|unit| unit.as_ref())
+        .ok_or_else(|| {
+            format!(
+                "fmuGUID {guid} matches no unit of the hand file {origin} (it declares: {});                  the modelDescription and the resources come from different builds",
+                known(hand_units)
+            )
+        })
 }
 
 /// The unit with this model identifier.

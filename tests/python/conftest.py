@@ -32,6 +32,28 @@ def fmu_directory() -> Path:
     return directory
 
 
+HANDS = REPOSITORY / "examples" / "hands"
+# Model-identifier prefix of each shipped hand file's units (CamelCase of its `name`).
+SHIPPED_HANDS = {
+    "kim-two-finger.toml": "KimTwoFinger",
+    "planar-three-finger.toml": "PlanarThreeFinger",
+    "spatial-three-finger.toml": "SpatialThreeFinger",
+}
+HAND_UNIT_KINDS = ["Hand", "Controller", "Task", "Manipulation"]
+
+
+@pytest.fixture(scope="session")
+def hand_fmu_directory(fmu_directory) -> Path:
+    """The FMUs of every shipped hand file, written by `fmu-build --hand FILE`."""
+    arguments = []
+    for file in SHIPPED_HANDS:
+        arguments += ["--hand", str(HANDS / file)]
+    subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", *arguments], cwd=REPOSITORY, check=True, stdout=subprocess.DEVNULL)
+    missing = [f"{prefix}{kind}" for prefix in SHIPPED_HANDS.values() for kind in HAND_UNIT_KINDS if not (fmu_directory / f"{prefix}{kind}.fmu").is_file()]
+    assert not missing, f"fmu-build --hand wrote no {missing} into {fmu_directory}"
+    return fmu_directory
+
+
 @pytest.fixture(scope="session")
 def softfinger_binary() -> Path:
     """The core's CLI, built in release mode when missing."""

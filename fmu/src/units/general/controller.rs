@@ -1,0 +1,272 @@
+//! `<Hand>Controller`: eq. (33) for a hand file, with its gamma mode, the generalised eq. (34)
+//! grasp forces and the friction check. It samples its inputs at the start of every
+//! communication step, which must be the control period, and holds the torques over it.
+
+use serde::{Deserialize, Serialize};
+use softfinger::general::{GeneralController, GeneralMeasurement, GeneralReference, Hand};
+
+use crate::declaration::{Builder, Capabilities, Declaration, Real, Values};
+use crate::unit::{BuildError, Environment, StepOutcome, Unit};
+
+use super::{
+    joint_name, torque_signals, Direction, FrictionOutputs, HandConfiguration, HandParameters,
+    JointSignals, ObjectSignals, ReferenceSignals,
+};
+
+/// Relative tolerance on the communication step against the control period.
+const STEP_TOLERANCE: f64 = 1e-9;
+
+/// The controller's variables.
+#[derive(Debug)]
+pub struct ControllerVariables {
+    configuration: &'static HandConfiguration,
+    parameters: HandParameters,
+    joints: JointSignals,
+    object: ObjectSignals,
+    /// Measured contact force on the object per finger, contact frame (N, N, N, N m).
+    contact_force: Vec<[Real; 4]>,
+    reference: ReferenceSignals,
+    /// Generalised force per joint (N m or N), eq. (33).
+    torque: Vec<Real>,
+    /// The gamma compensation in it, per joint (N m or N).
+    gamma_torque: Vec<Real>,
+    /// e_o per active object coordinate (m or rad).
+    tracking_error: Vec<Real>,
+    friction: FrictionOutputs,
+}
+
+/// The controller's memory and the measurement buffers it is called with.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct ControllerData {
+    /// The memory after the latest committed sample.
+    controller: GeneralController,
+    /// A copy that answers output requests before a sample is committed.
+    trial: GeneralController,
+    joint_positions: Vec<f64>,
+    joint_velocities: Vec<f64>,
+    contact_forces: Vec<f64>,
+    desired: Vec<f64>,
+    desired_velocity: Vec<f64>,
+    desired_acceleration: Vec<f64>,
+}
+
+/// The controller unit of a hand file.
+#[derive(Debug)]
+pub struct GeneralControllerUnit;
+
+impl ControllerData {
+    /// Copies the inputs into the buffers.
+    fn read(&mut self, variables: &ControllerVariables, values: &Values) {
+        let copy = |buffer: &mut [f64], handles: &[Real]| {
+            for (value, handle) in buffer.iter_mut().zip(handles) {
+                *value = values.real(*handle);
+            }
+        };
+        copy(&mut self.joint_positions, &variables.joints.position);
+        copy(&mut self.joint_velocities, &variables.joints.velocity);
+        copy(&mut self.desired, &variables.reference.position);
+        copy(&mut self.desired_velocity, &variables.reference.velocity);
+        copy(
+            &mut self.desired_acceleration,
+            &variables.reference.acceleration,
+        );
+        for (forces, handles) in self
+            .contact_forces
+            .chunks_mut(4)
+            .zip(&variables.contact_force)
+        {
+            copy(forces, handles);
+        }
+    }
+
+    /// Eq. (33) for the buffered inputs, on the committed memory or on the trial copy.
+    fn compute(
+        &mut self,
+        hand: &Hand,
+        variables: &ControllerVariables,
+        values: &Values,
+        commit: bool,
+    ) -> Result<(), String> {
+        let (object_pose, object_twist) = variables.object.read(values);
+        let measurement = GeneralMeasurement {
+            joint_positions: &self.joint_positions,
+            joint_velocities: &self.joint_velocities,
+            object_pose,
+            object_twist,
+            contact_forces: Some(&self.contact_forces),
+        };
+        let reference = GeneralReference {
+            position: &self.desired,
+            velocity: &self.desired_velocity,
+            acceleration: &self.desired_acceleration,
+        };
+        let controller = if commit {
+            &mut self.controller
+        } else {
+            self.trial.clone_from(&self.controller);
+            &mut self.trial
+        };
+        controller
+            .compute(hand, &measurement, &reference)
+            .map_err(|error| error.to_string())
+    }
+}
+
+impl Unit for GeneralControllerUnit {
+    type Configuration = &'static HandConfiguration;
+    type Variables = ControllerVariables;
+    type Model = Hand;
+    type Data = ControllerData;
+
+    fn declare(configuration: &&'static HandConfiguration) -> (Declaration, ControllerVariables) {
+        let configuration = *configuration;
+        let hand = &configuration.hand;
+        let mut builder = Builder::default();
+        let parameters = HandParameters::declare(&mut builder, configuration, true);
+        let joints = JointSignals::declare(&mut builder, hand, Direction::Input);
+        let object = ObjectSignals::declare(&mut builder, hand, Direction::Input);
+        let contact_force = (1..=hand.finger_count())
+            .map(|i| {
+                std::array::from_fn(|k| {
+                    builder.input(
+                        format!("finger[{i}].contact_force[{}]", k + 1),
+                        super::plant::FORCE_UNITS[k],
+                        format!(
+                            "Measured contact force on the object of fingertip {i}, {}",
+                            super::plant::CONTACT_AXES[k]
+                        ),
+                        0.0,
+                    )
+                })
+            })
+            .collect();
+        let reference = ReferenceSignals::declare(&mut builder, hand, Direction::Input);
+        let inputs = builder.inputs();
+        let torque = torque_signals(&mut builder, hand, Direction::Output, &inputs);
+        let gamma_torque = (0..hand.joint_count())
+            .map(|j| {
+                builder.output(
+                    format!("{}.tau_gamma", joint_name(hand, j)),
+                    hand.joints()[j].torque_unit(),
+                    format!("Gamma compensation in the force of {}", joint_name(hand, j)),
+                    &inputs,
+                )
+            })
+            .collect();
+        let tracking_error = hand
+            .object_degrees_of_freedom()
+            .iter()
+            .map(|dof| {
+                builder.output(
+                    format!("tracking_error.{}", dof.name()),
+                    dof.unit(),
+                    format!("e_o = u_o^d - u_o of object coordinate {}", dof.name()),
+                    &inputs,
+                )
+            })
+            .collect();
+        let friction = FrictionOutputs::declare(&mut builder, hand, &inputs);
+        let variables = ControllerVariables {
+            configuration,
+            parameters,
+            joints,
+            object,
+            contact_force,
+            reference,
+            torque,
+            gamma_torque,
+            tracking_error,
+            friction,
+        };
+        let declaration = configuration
+            .finish(
+                builder,
+                "Controller",
+                format!(
+                    "Dynamic manipulation controller (eq. 33) of hand {}, sampled every {} s: \
+                     one sample per communication step",
+                    hand.name(),
+                    hand.control_period()
+                ),
+            )
+            .with_capabilities(Capabilities {
+                variable_step_size: false,
+                ..Capabilities::SIMULATION
+            });
+        (declaration, variables)
+    }
+
+    fn build(
+        variables: &ControllerVariables,
+        values: &Values,
+        _environment: &Environment,
+    ) -> Result<Hand, BuildError> {
+        variables.parameters.build(variables.configuration, values)
+    }
+
+    fn initial_data(hand: &Hand) -> ControllerData {
+        let controller = GeneralController::new(hand);
+        let (joints, coordinates) = (hand.joint_count(), hand.object_degrees_of_freedom().len());
+        ControllerData {
+            trial: controller.clone(),
+            controller,
+            joint_positions: vec![0.0; joints],
+            joint_velocities: vec![0.0; joints],
+            contact_forces: vec![0.0; 4 * hand.finger_count()],
+            desired: vec![0.0; coordinates],
+            desired_velocity: vec![0.0; coordinates],
+            desired_acceleration: vec![0.0; coordinates],
+        }
+    }
+
+    fn evaluate(
+        variables: &ControllerVariables,
+        hand: &Hand,
+        data: &mut ControllerData,
+        values: &mut Values,
+        _time: f64,
+    ) {
+        data.read(variables, values);
+        // A non-finite input is refused by the generic layer; what remains is reported by
+        // the step that commits the sample.
+        if data.compute(hand, variables, values, false).is_err() {
+            return;
+        }
+        let trial = &data.trial;
+        for (j, (&torque, &gamma)) in trial
+            .torques()
+            .iter()
+            .zip(trial.gamma_torques())
+            .enumerate()
+        {
+            values.set_real(variables.torque[j], torque);
+            values.set_real(variables.gamma_torque[j], gamma);
+        }
+        for (handle, &error) in variables.tracking_error.iter().zip(trial.tracking_error()) {
+            values.set_real(*handle, error);
+        }
+        variables
+            .friction
+            .write(values, trial.friction_margins(), trial.slip_risk());
+    }
+
+    fn step(
+        variables: &ControllerVariables,
+        hand: &Hand,
+        data: &mut ControllerData,
+        values: &Values,
+        _time: f64,
+        step: f64,
+    ) -> Result<StepOutcome, String> {
+        let period = hand.control_period();
+        if (step - period).abs() > STEP_TOLERANCE * period {
+            return Err(format!(
+                "communication step {step} s differs from the control period {period} s: the \
+                 controller takes one sample per step"
+            ));
+        }
+        data.read(variables, values);
+        data.compute(hand, variables, values, true)?;
+        Ok(StepOutcome::Completed)
+    }
+}

@@ -1,0 +1,96 @@
+//! `<Hand>Task`: the desired object motion of a hand file's task section (trapezoidal moves per
+//! object coordinate, the planar planner's profile).
+
+use softfinger::general::Hand;
+
+use crate::declaration::{Builder, Declaration, Values};
+use crate::unit::{BuildError, Environment, StepOutcome, Unit};
+
+use super::{Direction, HandConfiguration, ReferenceSignals};
+
+/// The task's variables.
+#[derive(Debug)]
+pub struct TaskVariables {
+    configuration: &'static HandConfiguration,
+    reference: ReferenceSignals,
+}
+
+/// The task unit of a hand file.
+#[derive(Debug)]
+pub struct GeneralTaskUnit;
+
+impl Unit for GeneralTaskUnit {
+    type Configuration = &'static HandConfiguration;
+    type Variables = TaskVariables;
+    type Model = &'static Hand;
+    type Data = ();
+
+    fn declare(configuration: &&'static HandConfiguration) -> (Declaration, TaskVariables) {
+        let configuration = *configuration;
+        let hand = &configuration.hand;
+        let mut builder = Builder::default();
+        let reference = ReferenceSignals::declare(&mut builder, hand, Direction::Output);
+        let declaration = configuration.finish(
+            builder,
+            "Task",
+            format!(
+                "Task planner of hand {}: the desired motion of the object coordinates {}",
+                hand.name(),
+                coordinate_list(hand)
+            ),
+        );
+        (
+            declaration,
+            TaskVariables {
+                configuration,
+                reference,
+            },
+        )
+    }
+
+    fn build(
+        variables: &TaskVariables,
+        _values: &Values,
+        _environment: &Environment,
+    ) -> Result<&'static Hand, BuildError> {
+        Ok(&variables.configuration.hand)
+    }
+
+    fn initial_data(_model: &&'static Hand) {}
+
+    fn evaluate(
+        variables: &TaskVariables,
+        hand: &&'static Hand,
+        _data: &mut (),
+        values: &mut Values,
+        time: f64,
+    ) {
+        let reference = &variables.reference;
+        for r in 0..hand.object_degrees_of_freedom().len() {
+            let desired = hand.trajectory(r).evaluate(time);
+            values.set_real(reference.position[r], desired.position);
+            values.set_real(reference.velocity[r], desired.velocity);
+            values.set_real(reference.acceleration[r], desired.acceleration);
+        }
+    }
+
+    fn step(
+        _variables: &TaskVariables,
+        _hand: &&'static Hand,
+        _data: &mut (),
+        _values: &Values,
+        _time: f64,
+        _step: f64,
+    ) -> Result<StepOutcome, String> {
+        Ok(StepOutcome::Completed)
+    }
+}
+
+/// "x, y, rz".
+pub(super) fn coordinate_list(hand: &Hand) -> String {
+    hand.object_degrees_of_freedom()
+        .iter()
+        .map(|dof| dof.name())
+        .collect::<Vec<_>>()
+        .join(", ")
+}

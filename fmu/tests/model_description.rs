@@ -4,25 +4,58 @@
 
 use std::path::PathBuf;
 
-use softfinger_fmu::declaration::Causality;
+use softfinger_fmu::declaration::{Causality, Declaration};
 use softfinger_fmu::model_description::generate;
 use softfinger_fmu::registry::{unit_by_identifier, units};
+use softfinger_fmu::units::general::hand_units;
 
-fn committed_path(model_identifier: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../modelDescription")
-        .join(format!("{model_identifier}.xml"))
+/// The shipped hand files whose generated units' descriptions are kept in
+/// `modelDescription/hands/`.
+const SHIPPED_HANDS: [&str; 3] = [
+    "kim-two-finger.toml",
+    "planar-three-finger.toml",
+    "spatial-three-finger.toml",
+];
+
+fn repository() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// Every declaration with the path of its committed copy: the paper's units in
+/// `modelDescription/`, the shipped hands' units in `modelDescription/hands/`.
+fn declarations_and_copies() -> Vec<(&'static Declaration, PathBuf)> {
+    let directory = repository().join("modelDescription");
+    let mut pairs: Vec<(&'static Declaration, PathBuf)> = units()
+        .iter()
+        .map(|unit| {
+            let declaration = unit.declaration();
+            let path = directory.join(format!("{}.xml", declaration.model_identifier));
+            (declaration, path)
+        })
+        .collect();
+    for file in SHIPPED_HANDS {
+        let path = repository().join("examples/hands").join(file);
+        let text = std::fs::read_to_string(&path).expect("shipped hand file");
+        for unit in hand_units(&text, file).expect("valid shipped hand") {
+            let declaration = unit.declaration();
+            let copy = directory
+                .join("hands")
+                .join(format!("{}.xml", declaration.model_identifier));
+            pairs.push((declaration, copy));
+        }
+    }
+    pairs
 }
 
 #[test]
 fn committed_model_descriptions_are_current() {
     let bless = std::env::var_os("SOFTFINGER_BLESS").is_some();
     let mut stale = Vec::new();
-    for unit in units() {
-        let declaration = unit.declaration();
+    for (declaration, path) in declarations_and_copies() {
         let generated = generate(declaration);
-        let path = committed_path(declaration.model_identifier);
         if bless {
+            std::fs::create_dir_all(path.parent().expect("a directory"))
+                .expect("modelDescription/");
             std::fs::write(&path, &generated).expect("writing modelDescription/");
             continue;
         }
@@ -39,15 +72,15 @@ fn committed_model_descriptions_are_current() {
 
 #[test]
 fn every_unit_has_its_own_guid_and_documented_variables() {
-    let mut guids: Vec<&str> = units()
-        .iter()
-        .map(|u| u.declaration().guid.as_str())
+    let declarations: Vec<&Declaration> = declarations_and_copies()
+        .into_iter()
+        .map(|(declaration, _)| declaration)
         .collect();
+    let mut guids: Vec<&str> = declarations.iter().map(|d| d.guid.as_str()).collect();
     guids.sort_unstable();
     guids.dedup();
-    assert_eq!(guids.len(), units().len());
-    for unit in units() {
-        let declaration = unit.declaration();
+    assert_eq!(guids.len(), declarations.len());
+    for declaration in declarations {
         for variable in &declaration.variables {
             assert!(!variable.description.is_empty(), "{}", variable.name);
             let required = variable.causality != Causality::Output;

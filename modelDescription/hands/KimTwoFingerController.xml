@@ -1,0 +1,261 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="KimTwoFingerController" guid="{e1e748dd-c9c6-5e06-a23d-0e8e4ee2ff57}" description="Dynamic manipulation controller (eq. 33) of hand kim_two_finger, sampled every 0.002 s: one sample per communication step" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="KimTwoFingerController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1"/>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Problems that do not stop the unit, e.g. an unusable resource location (always logged)"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error (always logged)"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal, with the panic text (always logged)"/>
+    <Category name="logCalls" description="Every FMI call and its arguments (with debug logging on)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1.6" stepSize="0.002"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="object.mass" valueReference="0" description="Mass of the grasped object" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="2.2"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="finger[1].stiffness_normal" valueReference="1" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="500"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="finger[2].stiffness_normal" valueReference="2" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="500"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="finger[1].damping_normal" valueReference="3" description="Normal damping B_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="finger[2].damping_normal" valueReference="4" description="Normal damping B_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="Kp.x" valueReference="5" description="Kp of object coordinate x, eq. (33)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" start="50"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="Kv.x" valueReference="6" description="Kv of object coordinate x, eq. (33)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.012"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="gamma_mode" valueReference="7" description="Treatment of the deformation effect gamma: 0 none, 1 model, 2 planned, 3 delayed" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="3"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="finger[1].friction" valueReference="8" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="finger[2].friction" valueReference="9" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="finger[1].joint[1].phi" valueReference="10" description="Position of finger[1].joint[1]" causality="input" variability="continuous">
+      <Real unit="m" start="-0.0375"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="finger[2].joint[1].phi" valueReference="11" description="Position of finger[2].joint[1]" causality="input" variability="continuous">
+      <Real unit="m" start="0.0375"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="finger[1].joint[1].phi_dot" valueReference="12" description="Velocity of finger[1].joint[1]" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="finger[2].joint[1].phi_dot" valueReference="13" description="Velocity of finger[2].joint[1]" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="object.position[1]" valueReference="14" description="Object centre of mass, world x" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="object.position[2]" valueReference="15" description="Object centre of mass, world y" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="object.position[3]" valueReference="16" description="Object centre of mass, world z" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="object.orientation[1]" valueReference="17" description="Object orientation quaternion (object to world), component w" causality="input" variability="continuous">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="object.orientation[2]" valueReference="18" description="Object orientation quaternion (object to world), component x" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="object.orientation[3]" valueReference="19" description="Object orientation quaternion (object to world), component y" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="object.orientation[4]" valueReference="20" description="Object orientation quaternion (object to world), component z" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="object.velocity[1]" valueReference="21" description="Object linear velocity, world x" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="object.velocity[2]" valueReference="22" description="Object linear velocity, world y" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="object.velocity[3]" valueReference="23" description="Object linear velocity, world z" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="object.angular_velocity[1]" valueReference="24" description="Object angular velocity about world x" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="object.angular_velocity[2]" valueReference="25" description="Object angular velocity about world y" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="object.angular_velocity[3]" valueReference="26" description="Object angular velocity about world z" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="finger[1].contact_force[1]" valueReference="27" description="Measured contact force on the object of fingertip 1, normal" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="finger[1].contact_force[2]" valueReference="28" description="Measured contact force on the object of fingertip 1, tangent 1" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="finger[1].contact_force[3]" valueReference="29" description="Measured contact force on the object of fingertip 1, tangent 2" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="finger[1].contact_force[4]" valueReference="30" description="Measured contact force on the object of fingertip 1, about the normal" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="finger[2].contact_force[1]" valueReference="31" description="Measured contact force on the object of fingertip 2, normal" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="finger[2].contact_force[2]" valueReference="32" description="Measured contact force on the object of fingertip 2, tangent 1" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="finger[2].contact_force[3]" valueReference="33" description="Measured contact force on the object of fingertip 2, tangent 2" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="finger[2].contact_force[4]" valueReference="34" description="Measured contact force on the object of fingertip 2, about the normal" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="desired.x" valueReference="35" description="Desired value u_o^d of object coordinate x" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="desired_velocity.x" valueReference="36" description="Desired rate of object coordinate x" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="desired_acceleration.x" valueReference="37" description="Desired acceleration of object coordinate x" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.06666666666666665"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="finger[1].joint[1].tau" valueReference="38" description="Generalised force of finger[1].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="finger[2].joint[1].tau" valueReference="39" description="Generalised force of finger[2].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="finger[1].joint[1].tau_gamma" valueReference="40" description="Gamma compensation in the force of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="finger[2].joint[1].tau_gamma" valueReference="41" description="Gamma compensation in the force of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="tracking_error.x" valueReference="42" description="e_o = u_o^d - u_o of object coordinate x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="finger[1].friction_margin" valueReference="43" description="Friction margin of fingertip 1: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="finger[2].friction_margin" valueReference="44" description="Friction margin of fingertip 2: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="finger[1].slip_risk" valueReference="45" description="Whether fingertip 1&apos;s friction margin is below the slip threshold" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="finger[2].slip_risk" valueReference="46" description="Whether fingertip 2&apos;s friction margin is below the slip threshold" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="39" dependencies="11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="40" dependencies="11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="41" dependencies="11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="42" dependencies="11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="43" dependencies="11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="44" dependencies="11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="45" dependencies="11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

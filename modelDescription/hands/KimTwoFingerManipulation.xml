@@ -1,0 +1,143 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="KimTwoFingerManipulation" guid="{278c96cf-ce8c-5113-8929-161f0ea9731e}" description="Closed loop of hand kim_two_finger (task planner, eq. 33 controller, plant) moving the object coordinates x; communication steps are whole control periods of 0.002 s" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="KimTwoFingerManipulation" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1"/>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Problems that do not stop the unit, e.g. an unusable resource location (always logged)"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error (always logged)"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal, with the panic text (always logged)"/>
+    <Category name="logCalls" description="Every FMI call and its arguments (with debug logging on)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1.6" stepSize="0.002"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="object.mass" valueReference="0" description="Mass of the grasped object" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="2.2"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="finger[1].stiffness_normal" valueReference="1" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="500"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="finger[2].stiffness_normal" valueReference="2" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="500"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="finger[1].damping_normal" valueReference="3" description="Normal damping B_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="finger[2].damping_normal" valueReference="4" description="Normal damping B_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="Kp.x" valueReference="5" description="Kp of object coordinate x, eq. (33)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" start="50"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="Kv.x" valueReference="6" description="Kv of object coordinate x, eq. (33)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.012"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="gamma_mode" valueReference="7" description="Treatment of the deformation effect gamma: 0 none, 1 model, 2 planned, 3 delayed" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="3"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="finger[1].friction" valueReference="8" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="finger[2].friction" valueReference="9" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="object.x" valueReference="10" description="Object coordinate x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="desired.x" valueReference="11" description="Desired object coordinate x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="finger[1].joint[1].tau" valueReference="12" description="Generalised force of finger[1].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="finger[2].joint[1].tau" valueReference="13" description="Generalised force of finger[2].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="finger[1].normal_force" valueReference="14" description="Normal contact force of fingertip 1 on the object; 0 when open" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="finger[2].normal_force" valueReference="15" description="Normal contact force of fingertip 2 on the object; 0 when open" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="finger[1].friction_margin" valueReference="16" description="Friction margin of fingertip 1: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="finger[2].friction_margin" valueReference="17" description="Friction margin of fingertip 2: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="finger[1].slip_risk" valueReference="18" description="Whether fingertip 1&apos;s friction margin is below the slip threshold" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="finger[2].slip_risk" valueReference="19" description="Whether fingertip 2&apos;s friction margin is below the slip threshold" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="11" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="12" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="13" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="14" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="15" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="16" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="17" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="18" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,497 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="SpatialThreeFingerHand" guid="{028ea6ad-ffe1-5d8a-85eb-9021ee68db92}" description="Plant of hand spatial_three_finger: 3 fingers with motors, 4-DOF soft fingertips (unilateral spring-damper contact) and a rigid object" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="SpatialThreeFingerHand" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1"/>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Problems that do not stop the unit, e.g. an unusable resource location (always logged)"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error (always logged)"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal, with the panic text (always logged)"/>
+    <Category name="logCalls" description="Every FMI call and its arguments (with debug logging on)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1.5" stepSize="0.002"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="object.mass" valueReference="0" description="Mass of the grasped object" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.2"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="finger[1].stiffness_normal" valueReference="1" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="1000"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="finger[2].stiffness_normal" valueReference="2" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="1000"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="finger[3].stiffness_normal" valueReference="3" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="1000"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="finger[1].damping_normal" valueReference="4" description="Normal damping B_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="finger[2].damping_normal" valueReference="5" description="Normal damping B_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="finger[3].damping_normal" valueReference="6" description="Normal damping B_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="finger[1].joint[1].tau" valueReference="7" description="Generalised force of finger[1].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="finger[1].joint[2].tau" valueReference="8" description="Generalised force of finger[1].joint[2] (motor torque / D), held over each step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="finger[1].joint[3].tau" valueReference="9" description="Generalised force of finger[1].joint[3] (motor torque / D), held over each step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="finger[2].joint[1].tau" valueReference="10" description="Generalised force of finger[2].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="finger[2].joint[2].tau" valueReference="11" description="Generalised force of finger[2].joint[2] (motor torque / D), held over each step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="finger[2].joint[3].tau" valueReference="12" description="Generalised force of finger[2].joint[3] (motor torque / D), held over each step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="finger[3].joint[1].tau" valueReference="13" description="Generalised force of finger[3].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="finger[3].joint[2].tau" valueReference="14" description="Generalised force of finger[3].joint[2] (motor torque / D), held over each step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="finger[3].joint[3].tau" valueReference="15" description="Generalised force of finger[3].joint[3] (motor torque / D), held over each step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="finger[1].joint[1].phi" valueReference="16" description="Position of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="finger[1].joint[2].phi" valueReference="17" description="Position of finger[1].joint[2]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="finger[1].joint[3].phi" valueReference="18" description="Position of finger[1].joint[3]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="finger[2].joint[1].phi" valueReference="19" description="Position of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="finger[2].joint[2].phi" valueReference="20" description="Position of finger[2].joint[2]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="finger[2].joint[3].phi" valueReference="21" description="Position of finger[2].joint[3]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="finger[3].joint[1].phi" valueReference="22" description="Position of finger[3].joint[1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="finger[3].joint[2].phi" valueReference="23" description="Position of finger[3].joint[2]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="finger[3].joint[3].phi" valueReference="24" description="Position of finger[3].joint[3]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="finger[1].joint[1].phi_dot" valueReference="25" description="Velocity of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="finger[1].joint[2].phi_dot" valueReference="26" description="Velocity of finger[1].joint[2]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="finger[1].joint[3].phi_dot" valueReference="27" description="Velocity of finger[1].joint[3]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="finger[2].joint[1].phi_dot" valueReference="28" description="Velocity of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="finger[2].joint[2].phi_dot" valueReference="29" description="Velocity of finger[2].joint[2]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="finger[2].joint[3].phi_dot" valueReference="30" description="Velocity of finger[2].joint[3]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="finger[3].joint[1].phi_dot" valueReference="31" description="Velocity of finger[3].joint[1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="finger[3].joint[2].phi_dot" valueReference="32" description="Velocity of finger[3].joint[2]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="finger[3].joint[3].phi_dot" valueReference="33" description="Velocity of finger[3].joint[3]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="object.position[1]" valueReference="34" description="Object centre of mass, world x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="object.position[2]" valueReference="35" description="Object centre of mass, world y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="object.position[3]" valueReference="36" description="Object centre of mass, world z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="object.orientation[1]" valueReference="37" description="Object orientation quaternion (object to world), component w" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="object.orientation[2]" valueReference="38" description="Object orientation quaternion (object to world), component x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="object.orientation[3]" valueReference="39" description="Object orientation quaternion (object to world), component y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="object.orientation[4]" valueReference="40" description="Object orientation quaternion (object to world), component z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="object.velocity[1]" valueReference="41" description="Object linear velocity, world x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="object.velocity[2]" valueReference="42" description="Object linear velocity, world y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="object.velocity[3]" valueReference="43" description="Object linear velocity, world z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="object.angular_velocity[1]" valueReference="44" description="Object angular velocity about world x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="object.angular_velocity[2]" valueReference="45" description="Object angular velocity about world y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="object.angular_velocity[3]" valueReference="46" description="Object angular velocity about world z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="object.x" valueReference="47" description="Object coordinate x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="object.y" valueReference="48" description="Object coordinate y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="object.z" valueReference="49" description="Object coordinate z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="object.rx" valueReference="50" description="Object coordinate rx" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="object.ry" valueReference="51" description="Object coordinate ry" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="object.rz" valueReference="52" description="Object coordinate rz" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="finger[1].contact_force[1]" valueReference="53" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, normal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="finger[1].contact_force[2]" valueReference="54" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, tangent 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="finger[1].contact_force[3]" valueReference="55" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, tangent 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="finger[1].contact_force[4]" valueReference="56" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, about the normal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="finger[2].contact_force[1]" valueReference="57" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, normal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="finger[2].contact_force[2]" valueReference="58" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, tangent 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="finger[2].contact_force[3]" valueReference="59" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, tangent 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="finger[2].contact_force[4]" valueReference="60" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, about the normal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="finger[3].contact_force[1]" valueReference="61" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, normal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="finger[3].contact_force[2]" valueReference="62" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, tangent 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="finger[3].contact_force[3]" valueReference="63" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, tangent 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="finger[3].contact_force[4]" valueReference="64" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, about the normal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="finger[1].deformation[1]" valueReference="65" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, normal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="finger[1].deformation[2]" valueReference="66" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, tangent 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="finger[1].deformation[3]" valueReference="67" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, tangent 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="finger[1].deformation[4]" valueReference="68" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, about the normal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="finger[2].deformation[1]" valueReference="69" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, normal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="finger[2].deformation[2]" valueReference="70" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, tangent 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="finger[2].deformation[3]" valueReference="71" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, tangent 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="finger[2].deformation[4]" valueReference="72" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, about the normal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="finger[3].deformation[1]" valueReference="73" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, normal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="finger[3].deformation[2]" valueReference="74" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, tangent 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="finger[3].deformation[3]" valueReference="75" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, tangent 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="finger[3].deformation[4]" valueReference="76" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, about the normal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="finger[1].contact" valueReference="77" description="Whether fingertip 1 touches the object (unilateral contact)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="finger[2].contact" valueReference="78" description="Whether fingertip 2 touches the object (unilateral contact)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="finger[3].contact" valueReference="79" description="Whether fingertip 3 touches the object (unilateral contact)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="17" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="18" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

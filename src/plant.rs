@@ -2,6 +2,12 @@
 //! unilateral spring-damper contact, and a rigid object on a line, eqs. (2), (3), (15), (16),
 //! (35), (38).
 //!
+//! The equations of motion are not written here: they are the general model's (`src/general`,
+//! eqs. 1-32 for any hand) on `HandDescription::from_planar`, sampled once per contact set into
+//! the generator of the linear system they form for this hand. What this module adds is the
+//! exact integration that linearity allows, and the contact law (eq. 2) evaluated on the
+//! planar state for the event check and the outputs:
+//!
 //! Between contact events the plant is linear with the joint torques held, so it is advanced
 //! with exact zero-order-hold propagators exp(M h) of the augmented system (state, held input,
 //! constant 1). They are built once per contact set for durations h = 2^j T / 2^40, so any
@@ -11,6 +17,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
+use crate::general::{GeneralError, GeneralPlant, Hand, HandDescription};
 use crate::parameters::{ParameterError, Parameters};
 
 /// Whether a fingertip can pull on the object.
@@ -168,8 +175,16 @@ impl PlantModel {
             ContactLaw::Unilateral => (0..1u32 << n).collect(),
             ContactLaw::Bilateral => vec![0],
         };
+        let inconsistent = |error: String| ParameterError::Inconsistent {
+            what: format!("the planar hand as a general hand: {error}"),
+        };
+        let hand = Hand::new(&HandDescription::from_planar(parameters))
+            .map_err(|error| inconsistent(error.to_string()))?;
+        let mut general = GeneralPlant::new(&hand);
         for set in sets {
-            let generator = model.generator(model.effective_set(set));
+            let generator = model
+                .generator(&hand, &mut general, model.effective_set(set))
+                .map_err(|error| inconsistent(error.to_string()))?;
             model
                 .propagators
                 .extend(propagator_levels(&generator, base_period));
@@ -237,40 +252,63 @@ impl PlantModel {
         }
     }
 
-    /// The generator M of z' = M z for a contact set.
-    fn generator(&self, set: u32) -> DMatrix<f64> {
-        let layout = self.layout;
-        let dimension = layout.dimension();
-        let mut m = DMatrix::zeros(dimension, dimension);
-        let (xo, vo, one) = (
-            layout.object_position(),
-            layout.object_velocity(),
-            layout.constant(),
-        );
-        m[(xo, vo)] = 1.0;
-        for i in 0..layout.fingers {
-            let (x, v) = (layout.finger_position(i), layout.finger_velocity(i));
-            m[(x, v)] = 1.0;
-            let mass = self.effective_mass[i];
-            m[(v, layout.input(i))] = 1.0 / mass;
-            if set & (1 << i) == 0 {
-                continue;
-            }
-            // f_i = K (x_i - x_o - Delta_i) + B (v_i - v_o), on the object; -f_i on the finger.
-            let (k, b) = (self.stiffness[i], self.damping[i]);
-            let force_row = [
-                (x, k),
-                (xo, -k),
-                (v, b),
-                (vo, -b),
-                (one, -k * self.offset[i]),
-            ];
-            for (column, coefficient) in force_row {
-                m[(v, column)] -= coefficient / mass;
-                m[(vo, column)] += coefficient / self.object_mass;
-            }
+    /// The generator M of z' = M z for a contact set: the general model's equations of motion
+    /// (`src/general`) for this hand. For the planar hand (prismatic fingers along x, an
+    /// object that only translates in x, no gravity) they are affine in the state within a
+    /// contact set, so the columns M e_j = f(e_j) - f(0) and the constant column f(0) are exact.
+    fn generator(
+        &self,
+        hand: &Hand,
+        general: &mut GeneralPlant,
+        set: u32,
+    ) -> Result<DMatrix<f64>, GeneralError> {
+        let dimension = self.layout.dimension();
+        let origin = self.general_rate(hand, general, set, &DVector::zeros(dimension))?;
+        let mut generator = DMatrix::zeros(dimension, dimension);
+        generator.set_column(self.layout.constant(), &origin);
+        for column in 0..self.layout.constant() {
+            let mut unit = DVector::zeros(dimension);
+            unit[column] = 1.0;
+            let rate = self.general_rate(hand, general, set, &unit)?;
+            generator.set_column(column, &(rate - &origin));
         }
-        m
+        Ok(generator)
+    }
+
+    /// z' for the augmented planar state z in contact set `set`, from the general plant's
+    /// equations of motion: joint i is fingertip i's position x_i (m) and its generalised
+    /// force the held u_i = tau_i / D_i (N); the object's x is the general object's x.
+    fn general_rate(
+        &self,
+        hand: &Hand,
+        general: &mut GeneralPlant,
+        set: u32,
+        z: &DVector<f64>,
+    ) -> Result<DVector<f64>, GeneralError> {
+        let layout = self.layout;
+        let n = layout.fingers;
+        // The general state: [phi (n), phi_dot (n), p_o (3), q_o (4), nu (6), psi (n)].
+        let (object_position, object_velocity) = (2 * n, 2 * n + 7);
+        let mut values = general.state_values().to_vec();
+        values[object_velocity..object_velocity + 6].fill(0.0);
+        for i in 0..n {
+            values[i] = z[layout.finger_position(i)];
+            values[n + i] = z[layout.finger_velocity(i)];
+        }
+        values[object_position] = z[layout.object_position()];
+        values[object_velocity] = z[layout.object_velocity()];
+        let torques: Vec<f64> = (0..n).map(|i| z[layout.input(i)]).collect();
+        let closed: Vec<bool> = (0..n).map(|i| set & (1 << i) != 0).collect();
+        let mut derivative = vec![0.0; values.len()];
+        general.state_derivative(hand, &values, &torques, &closed, &mut derivative)?;
+        let mut rate = DVector::zeros(layout.dimension());
+        for i in 0..n {
+            rate[layout.finger_position(i)] = derivative[i];
+            rate[layout.finger_velocity(i)] = derivative[n + i];
+        }
+        rate[layout.object_position()] = derivative[object_position];
+        rate[layout.object_velocity()] = derivative[object_velocity];
+        Ok(rate)
     }
 
     /// Deformation d_i (m) and its rate (m/s) in state z, eq. (3).
@@ -536,11 +574,84 @@ impl PlantState {
 mod tests {
     use super::*;
 
+    /// The paper's planar equations (35), (38) with eq. (2) written out: x_i' = v_i,
+    /// m_i v_i' = u_i - f_i, m_o v_o' = sum f_i, f_i = K_i (x_i - x_o - Delta_i) + B_i (v_i - v_o)
+    /// for the closed contacts.
+    fn planar_generator(model: &PlantModel, set: u32) -> DMatrix<f64> {
+        let layout = model.layout;
+        let mut m = DMatrix::zeros(layout.dimension(), layout.dimension());
+        let (xo, vo, one) = (
+            layout.object_position(),
+            layout.object_velocity(),
+            layout.constant(),
+        );
+        m[(xo, vo)] = 1.0;
+        for i in 0..layout.fingers {
+            let (x, v) = (layout.finger_position(i), layout.finger_velocity(i));
+            let mass = model.effective_mass[i];
+            m[(x, v)] = 1.0;
+            m[(v, layout.input(i))] = 1.0 / mass;
+            if set & (1 << i) != 0 {
+                let (k, b) = (model.stiffness[i], model.damping[i]);
+                let force = [
+                    (x, k),
+                    (xo, -k),
+                    (v, b),
+                    (vo, -b),
+                    (one, -k * model.offset[i]),
+                ];
+                for (column, coefficient) in force {
+                    m[(v, column)] -= coefficient / mass;
+                    m[(vo, column)] += coefficient / model.object_mass;
+                }
+            }
+        }
+        m
+    }
+
+    #[test]
+    fn the_general_models_equations_of_motion_are_the_papers_planar_ones() {
+        let mut damped = Parameters::paper_case_a();
+        damped.fingertips[0].stiffness[(0, 0)] = 425.0;
+        for tip in &mut damped.fingertips {
+            tip.damping[(0, 0)] = 3.0;
+        }
+        for parameters in [Parameters::paper_case_a(), damped] {
+            let model = PlantModel::new(&parameters, ContactLaw::Unilateral, 0.002).unwrap();
+            let hand = Hand::new(&HandDescription::from_planar(&parameters)).unwrap();
+            let mut general = GeneralPlant::new(&hand);
+            for set in 0..4 {
+                let derived = model.generator(&hand, &mut general, set).unwrap();
+                let written = planar_generator(&model, set);
+                let scale = written.abs().max();
+                let difference = (&derived - &written).abs().max();
+                assert!(
+                    difference <= 1e-12 * scale,
+                    "set {set}: {difference} of {scale}"
+                );
+                // Affine: the generator also gives the general rate at an arbitrary state.
+                let z = DVector::from_fn(model.layout.dimension(), |j, _| {
+                    if j == model.layout.constant() {
+                        1.0
+                    } else {
+                        0.01 * (j as f64 + 1.0).sin()
+                    }
+                });
+                let rate = model.general_rate(&hand, &mut general, set, &z).unwrap();
+                let difference = (&derived * &z - &rate).abs().max();
+                assert!(
+                    difference <= 1e-12 * scale * z.abs().max(),
+                    "set {set}: {difference}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn squared_levels_match_the_matrix_exponential() {
         let parameters = Parameters::paper_case_a();
         let model = PlantModel::new(&parameters, ContactLaw::Bilateral, 0.002).unwrap();
-        let generator = model.generator(model.effective_set(0));
+        let generator = planar_generator(&model, model.effective_set(0));
         let levels = propagator_levels(&generator, 0.002);
         for level in [0usize, 13, 30, 39, 40] {
             let duration = 0.002 * 2f64.powi(level as i32 - FRACTION_BITS as i32);

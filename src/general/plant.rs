@@ -262,6 +262,46 @@ impl GeneralPlant {
         }
     }
 
+    /// The equations of motion: writes to `rate` the time derivative of the state `values`
+    /// (the layout of [`GeneralPlant::state_values`]) with the joint forces `torques` (N m or N)
+    /// held and the contact set `closed` imposed. The plant's own state, torques and contact
+    /// set are left as they were.
+    pub fn state_derivative(
+        &mut self,
+        hand: &Hand,
+        values: &[f64],
+        torques: &[f64],
+        closed: &[bool],
+        rate: &mut [f64],
+    ) -> Result<(), GeneralError> {
+        let dimension = self.layout.dimension();
+        ensure_length("plant state", values, dimension)?;
+        ensure_length("joint torques", torques, self.layout.joints)?;
+        for (what, expected, got) in [
+            ("contact set", self.layout.fingers, closed.len()),
+            ("state derivative", dimension, rate.len()),
+        ] {
+            if got != expected {
+                return Err(GeneralError::WrongLength {
+                    what,
+                    expected,
+                    got,
+                });
+            }
+        }
+        let held_torques = std::mem::replace(&mut self.torques, torques.to_vec());
+        let held_set = std::mem::replace(&mut self.closed, closed.to_vec());
+        self.stage.copy_from_slice(values);
+        let mut derivative = std::mem::replace(&mut self.k[0], DVector::zeros(0));
+        self.derivative(hand, &mut derivative);
+        rate.copy_from_slice(derivative.as_slice());
+        self.k[0] = derivative;
+        self.torques = held_torques;
+        self.closed = held_set;
+        self.stage.copy_from(&self.state);
+        Ok(())
+    }
+
     /// Work, joint accelerations and active object accelerations at the current state with
     /// the held torques and the current contact set (allocates; for [`super::model_terms`]).
     pub(crate) fn evaluate(&self, hand: &Hand) -> (HandWork, Vec<f64>, Vec<f64>) {

@@ -1,5 +1,6 @@
-//! The command-line program, run as a separate process: `run`, `paper`, `analyse`, and the
-//! errors for a missing scenario file and an unknown key (exit code 2, message naming them).
+//! The command-line program, run as a separate process: `run`, `paper`, `analyse`, `sweep`,
+//! `hand`, and the errors for missing files, unknown keys and bad values (exit code 2, message
+//! naming them).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -288,4 +289,151 @@ fn sweep_writes_one_row_per_run_and_nothing_half_written_on_error() {
     ]);
     assert_user_error(&output, &["bad.toml", "K = -1", "must be >= 0 N/m"]);
     assert!(!failed_out.join("runs.csv").exists());
+}
+
+fn hand_file(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("examples/hands")
+        .join(format!("{name}.toml"))
+}
+
+/// The rows of a CSV written by `softfinger hand`: header and values.
+fn read_hand_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut reader = csv::Reader::from_path(path).expect("the CSV opens");
+    let header = reader
+        .headers()
+        .expect("a header")
+        .iter()
+        .map(String::from)
+        .collect();
+    let rows = reader
+        .records()
+        .map(|record| {
+            record
+                .expect("a record")
+                .iter()
+                .map(|cell| cell.parse::<f64>().expect("a number"))
+                .collect()
+        })
+        .collect();
+    (header, rows)
+}
+
+/// The largest |value| of a column over the rows.
+fn column_maximum(header: &[String], rows: &[Vec<f64>], column: &str) -> f64 {
+    let index = header
+        .iter()
+        .position(|name| name == column)
+        .unwrap_or_else(|| panic!("no column {column} in {header:?}"));
+    rows.iter().map(|row| row[index].abs()).fold(0.0, f64::max)
+}
+
+#[test]
+fn hand_runs_a_hand_file_and_shows_what_gamma_compensation_buys() {
+    let directory = scratch_directory("hand");
+    let file = hand_file("planar-three-finger");
+    let mut errors = Vec::new();
+    for mode in ["model", "none"] {
+        let output = softfinger(&[
+            "hand",
+            file.to_str().unwrap(),
+            "--out",
+            directory.to_str().unwrap(),
+            "--gamma",
+            mode,
+        ]);
+        assert_success(&output);
+        let stdout = text(&output.stdout);
+        assert!(stdout.contains("max |e|"), "{stdout}");
+        assert!(!stdout.contains("DIVERGED"), "{stdout}");
+        let csv = directory.join(format!("planar_three_finger-{mode}.csv"));
+        let png = directory.join(format!("planar_three_finger-{mode}.png"));
+        assert!(std::fs::metadata(&png).expect("the plot").len() > 10_000);
+        let (header, rows) = read_hand_csv(&csv);
+        // The task's 1.2 s at T_c = 2 ms, the first sample at t = 0 included.
+        assert_eq!(rows.len(), 601);
+        let expected_columns = 1 + 3 * 3 + 3 * 3 + 6;
+        assert_eq!(header.len(), expected_columns, "{header:?}");
+        assert!(rows.iter().all(|row| row.len() == expected_columns));
+        for column in [
+            "x_d",
+            "e_x",
+            "e_rz",
+            "f_n[3]",
+            "friction_margin[1]",
+            "tau[3.2]",
+        ] {
+            assert!(header.iter().any(|name| name == column), "{column}");
+        }
+        // The move reaches its end: 10 mm in x.
+        let last = rows.last().unwrap();
+        assert!(
+            (last[1] - 0.010).abs() < 1e-12,
+            "x_d at the end: {}",
+            last[1]
+        );
+        errors.push((
+            column_maximum(&header, &rows, "e_x"),
+            column_maximum(&header, &rows, "e_rz"),
+        ));
+    }
+    let ((model_x, model_rz), (none_x, none_rz)) = (errors[0], errors[1]);
+    // docs/general-model.md, Sec. 9: 2.6e-7 m / 2.1e-6 rad with model gamma, 2.0e-5 m /
+    // 3.5e-4 rad without.
+    assert!(
+        model_x < 1e-6 && model_rz < 1e-5,
+        "{model_x} m, {model_rz} rad"
+    );
+    assert!(none_x > 20.0 * model_x, "{none_x} m against {model_x} m");
+    assert!(
+        none_rz > 20.0 * model_rz,
+        "{none_rz} rad against {model_rz} rad"
+    );
+}
+
+#[test]
+fn hand_reports_a_diverged_loop_and_keeps_its_rows() {
+    let directory = scratch_directory("hand-diverged");
+    let output = softfinger(&[
+        "hand",
+        hand_file("spatial-three-finger").to_str().unwrap(),
+        "--out",
+        directory.to_str().unwrap(),
+        "--gamma",
+        "none",
+    ]);
+    assert_success(&output);
+    let stdout = text(&output.stdout);
+    assert!(stdout.contains("DIVERGED at t = 0.98"), "{stdout}");
+    let (_, rows) = read_hand_csv(&directory.join("spatial_three_finger-none.csv"));
+    assert!(rows.len() > 400 && rows.len() < 751, "{} rows", rows.len());
+    assert!(rows.iter().flatten().all(|value| value.is_finite()));
+}
+
+#[test]
+fn hand_names_a_bad_key_a_bad_mode_and_a_missing_file() {
+    let directory = scratch_directory("hand-errors");
+    let bad = directory.join("bad.toml");
+    let contents = std::fs::read_to_string(hand_file("planar-three-finger"))
+        .unwrap()
+        .replacen("control_period = 0.002", "control_period = -0.002", 1);
+    assert!(contents.contains("control_period = -0.002"));
+    std::fs::write(&bad, contents).unwrap();
+    let out = directory.to_str().unwrap();
+    let output = softfinger(&["hand", bad.to_str().unwrap(), "--out", out]);
+    assert_user_error(&output, &["bad.toml", "control_period"]);
+    let missing = directory.join("missing.toml");
+    let output = softfinger(&["hand", missing.to_str().unwrap(), "--out", out]);
+    assert_user_error(&output, &["missing.toml"]);
+    let file = hand_file("planar-three-finger");
+    let output = softfinger(&[
+        "hand",
+        file.to_str().unwrap(),
+        "--out",
+        out,
+        "--gamma",
+        "max",
+    ]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(text(&output.stderr).contains("`max` is not a gamma mode"));
 }

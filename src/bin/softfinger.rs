@@ -1,6 +1,7 @@
 //! `softfinger`: the command-line program of the soft-fingertip manipulation core. It runs a
 //! scenario file through the closed loop of Fig. 2 (CSV, plot, metrics), reproduces the paper's
-//! figures and summary for every case, and prints the linear analysis of a scenario.
+//! figures and summary for every case, prints the linear analysis of a scenario, runs parameter
+//! studies, and runs any hand file through the general n_f-finger model.
 #![forbid(unsafe_code)]
 
 // The crate root is src/bin/softfinger.rs (Cargo.toml), so its modules live in
@@ -10,6 +11,8 @@
 mod analyse;
 #[path = "softfinger/error.rs"]
 mod error;
+#[path = "softfinger/hand.rs"]
+mod hand;
 #[path = "softfinger/heat_map.rs"]
 mod heat_map;
 #[path = "softfinger/paper.rs"]
@@ -94,6 +97,36 @@ enum Command {
         run leaves nothing half-written. See examples/sweeps/softness.toml."
     )]
     Sweep(SweepArguments),
+    /// Run a hand file (any number of fingers) through the general closed loop
+    #[command(
+        long_about = "Run a hand description file (TOML, see examples/hands/ and \
+        docs/general-model.md) through the general closed loop: task planner, the controller of \
+        eq. (33) in the file's gamma mode (or --gamma), and the n_f-finger plant with 4-DOF soft \
+        contacts, over the file's task duration (or --t-stop). Prints the largest and final \
+        tracking error per object DOF and, per fingertip, the smallest normal force and \
+        friction margin and the samples at slip risk; says so if the integration diverged. \
+        Writes into DIR <name>-<gamma>.csv (one row per control period: time (s); per active \
+        object DOF <dof>_d, <dof>, e_<dof> (m or rad); per fingertip f_n[i] (N), \
+        friction_margin[i] (1), slip_risk[i] (0 or 1); per joint tau[finger.joint] (N m or N)) \
+        and <name>-<gamma>.png (motion, tracking error, normal forces, friction margins, joint \
+        forces)."
+    )]
+    Hand(HandArguments),
+}
+
+#[derive(Debug, Args)]
+struct HandArguments {
+    /// The hand file (TOML), e.g. examples/hands/planar-three-finger.toml
+    hand: PathBuf,
+    /// Directory for the CSV and the plot (created if missing)
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// Gamma mode instead of the file's: none, model, planned or delayed
+    #[arg(long, value_name = "MODE", value_parser = gamma_mode)]
+    gamma: Option<softfinger::GammaMode>,
+    /// End of the run (s) instead of the task's duration
+    #[arg(long, value_name = "SECONDS", value_parser = positive_seconds)]
+    t_stop: Option<f64>,
 }
 
 #[derive(Debug, Args)]
@@ -154,6 +187,14 @@ fn positive_seconds(text: &str) -> Result<f64, String> {
     }
 }
 
+/// Parses a gamma mode by its name.
+fn gamma_mode(text: &str) -> Result<softfinger::GammaMode, String> {
+    softfinger::GammaMode::ALL
+        .into_iter()
+        .find(|mode| mode.name() == text)
+        .ok_or_else(|| format!("`{text}` is not a gamma mode: none, model, planned or delayed"))
+}
+
 /// Writes `text` to standard output.
 fn print(text: &str) -> CliResult<()> {
     let mut stdout = std::io::stdout().lock();
@@ -177,6 +218,12 @@ fn execute(command: Command) -> CliResult<()> {
             sweep::plan(&arguments.sweep, &arguments.out, &print)
         }
         Command::Sweep(arguments) => sweep::command(&arguments.sweep, &arguments.out, &print),
+        Command::Hand(arguments) => print(&hand::command(
+            &arguments.hand,
+            &arguments.out,
+            arguments.gamma,
+            arguments.t_stop,
+        )?),
     }
 }
 

@@ -126,7 +126,23 @@ pub struct Figure {
 }
 
 impl Series {
-    /// A series of one output over time.
+    /// A line of the normal width through `points` (SI base units).
+    pub fn line(
+        label: impl Into<String>,
+        color: RGBColor,
+        stroke: Stroke,
+        points: Vec<(f64, f64)>,
+    ) -> Series {
+        Series {
+            label: label.into(),
+            color,
+            stroke,
+            width: LINE_WIDTH,
+            points,
+        }
+    }
+
+    /// A series of one output of the planar loop over time.
     pub fn over_time(
         label: impl Into<String>,
         color: RGBColor,
@@ -134,13 +150,8 @@ impl Series {
         samples: &[Sample],
         value: impl Fn(&Sample) -> f64,
     ) -> Series {
-        Series {
-            label: label.into(),
-            color,
-            stroke,
-            width: LINE_WIDTH,
-            points: samples.iter().map(|s| (s.time, value(s))).collect(),
-        }
+        let points = samples.iter().map(|s| (s.time, value(s))).collect();
+        Series::line(label, color, stroke, points)
     }
 
     /// One series per finger over time, labelled `symbol[i]` (1-based), in [`FINGER_COLORS`];
@@ -191,7 +202,12 @@ impl ScaledAxis {
                 (low.min(v), high.max(v))
             });
         let (low, high) = if low > high { (0.0, 0.0) } else { (low, high) };
-        let (scale, prefix) = si_prefix(low.abs().max(high.abs()));
+        // A dimensionless quantity ("1") keeps its plain numbers: "m1" would read as a unit.
+        let (scale, prefix) = if quantity.unit == "1" {
+            (1.0, String::new())
+        } else {
+            si_prefix(low.abs().max(high.abs()))
+        };
         let (low, high) = (low * scale, high * scale);
         let span = high - low;
         let range = if span > 1e-9 * low.abs().max(high.abs()) {

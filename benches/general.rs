@@ -1,11 +1,17 @@
 //! Cost of one 2 ms control period of the general closed loop (controller with model gamma
 //! and the plant's 32 RK4 substeps) for generated hands of n_f = 2, 3, 4, 8, 16 three-joint
-//! fingers around a sphere. Run with `cargo bench --bench general`.
+//! fingers around a sphere; and one sample of the general controller on the paper's hand
+//! against a whole period of the planar core's closed loop in the same process. Run with
+//! `cargo bench --bench general`.
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
 use std::hint::black_box;
 
-use softfinger::general::{GeneralClosedLoop, Hand, HandDescription};
+use softfinger::general::{
+    GeneralClosedLoop, GeneralController, GeneralMeasurement, GeneralReference, Hand,
+    HandDescription,
+};
+use softfinger::{ClosedLoop, ContactLaw, Parameters};
 
 const PERIODS: u64 = 50;
 
@@ -33,5 +39,56 @@ fn control_period(criterion: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, control_period);
+/// Why the planar core keeps its own controller: one sample of the general controller (eq. 33,
+/// model gamma) on `HandDescription::from_planar(paper case A)`, against the baseline of one
+/// whole control period (plant, controller, trajectory, outputs) of the planar core's loop.
+fn paper_hand_controller(criterion: &mut Criterion) {
+    let mut group = criterion.benchmark_group("paper_hand");
+    let parameters = Parameters::paper_case_a();
+    let planar = ClosedLoop::new(&parameters, ContactLaw::Unilateral).unwrap();
+    let mut data = planar.initial_data();
+    group.bench_function("planar_core_control_period", |bencher| {
+        bencher.iter_batched_ref(
+            || data.clone(),
+            |data| {
+                planar.step(data);
+                black_box(data.sample.x_o)
+            },
+            BatchSize::SmallInput,
+        )
+    });
+    let hand = Hand::new(&HandDescription::from_planar(&parameters)).unwrap();
+    let mut closed_loop = GeneralClosedLoop::new(&hand).unwrap();
+    for _ in 0..100 {
+        closed_loop.step().unwrap();
+        planar.step(&mut data);
+    }
+    let plant = closed_loop.plant();
+    let mut forces = vec![0.0; 4 * hand.finger_count()];
+    plant.contact_force_vector(&mut forces);
+    let desired = closed_loop.desired().to_vec();
+    let zeros = vec![0.0; desired.len()];
+    let mut controller = closed_loop.controller().clone();
+    group.bench_function("general_controller_sample", |bencher| {
+        bencher.iter(|| {
+            let measurement = GeneralMeasurement {
+                joint_positions: plant.joint_positions(),
+                joint_velocities: plant.joint_velocities(),
+                object_pose: plant.object_pose(),
+                object_twist: plant.object_twist(),
+                contact_forces: Some(&forces),
+            };
+            let reference = GeneralReference {
+                position: &desired,
+                velocity: &zeros,
+                acceleration: &zeros,
+            };
+            controller.compute(&hand, &measurement, &reference).unwrap();
+            black_box(GeneralController::torques(&controller)[0])
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, control_period, paper_hand_controller);
 criterion_main!(benches);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SoftFingerHandHIL" guid="{df98d28b-013a-5471-a4df-b9c751c2107f}" description="The real two-finger hand through its I/O board (hardware in the loop): a drop-in replacement of SoftFingerHand, with the object&apos;s motion estimated from the finger positions and the pad forces" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SoftFingerHandHIL" guid="{b99300c0-d370-57bc-b66b-696c80bdf8f0}" description="The real two-finger hand through its I/O board (hardware in the loop): a drop-in replacement of SoftFingerHand, with the object&apos;s motion estimated from the finger positions and the pad forces" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SoftFingerHandHIL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -127,7 +127,7 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="realtime_priority" valueReference="19" description="SCHED_FIFO priority of the stepping thread in real-time mode (1 lowest, 99 highest); 0 keeps SCHED_OTHER" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="realtime_priority" valueReference="19" description="SCHED_FIFO priority of the stepping thread in real-time mode (1 lowest, 99 highest; the watchdog thread runs one above it); 0 keeps SCHED_OTHER" causality="parameter" variability="fixed" initial="exact">
       <Integer start="10" min="0" max="99"/>
     </ScalarVariable>
     <!-- index 21 -->

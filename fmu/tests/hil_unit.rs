@@ -424,3 +424,57 @@ fn real_time_pacing_keeps_the_wall_clock() {
         unit.get("hil_late_steps")
     );
 }
+
+/// The kernel ids of this process's threads named `name`.
+fn threads_named(name: &str) -> Vec<libc::pid_t> {
+    std::fs::read_dir("/proc/self/task")
+        .expect("/proc/self/task lists the threads")
+        .filter_map(|entry| {
+            let path = entry.ok()?.path();
+            let comm = std::fs::read_to_string(path.join("comm")).ok()?;
+            (comm.trim() == name).then(|| path.file_name()?.to_str()?.parse().ok())?
+        })
+        .collect()
+}
+
+/// (policy, priority) of a thread (0: the calling one).
+fn scheduling(thread: libc::pid_t) -> (i32, i32) {
+    let mut parameter = libc::sched_param { sched_priority: 0 };
+    // SAFETY: a valid out-pointer for a thread id.
+    let policy = unsafe { libc::sched_getscheduler(thread) };
+    assert_eq!(unsafe { libc::sched_getparam(thread, &mut parameter) }, 0);
+    (policy, parameter.sched_priority)
+}
+
+#[test]
+fn in_real_time_the_watchdog_thread_runs_above_the_stepping_thread() {
+    let _turn = exclusive();
+    let emulator = udp_lockstep(&[]);
+    let mut unit = hil_unit("watchdog priority", &emulator.device);
+    assert_eq!(unit.set("realtime", 1.0), FMI2_OK);
+    assert_eq!(unit.set("late_tolerance", 1.0), FMI2_OK);
+    assert_eq!(unit.initialize(), FMI2_OK, "{:?}", unit.log());
+    let watchdogs = threads_named("hil-watchdog");
+    assert_eq!(watchdogs.len(), 1, "{watchdogs:?}");
+    // The default realtime_priority is 10; the unit was initialised on this thread.
+    if scheduling(0) == (libc::SCHED_FIFO, 10) {
+        assert_eq!(scheduling(watchdogs[0]), (libc::SCHED_FIFO, 11));
+    } else {
+        // Without the privilege the log says so (a warning), and both stay under SCHED_OTHER.
+        let log = unit.log();
+        assert!(
+            log.iter()
+                .any(|line| line.contains("for the watchdog thread")
+                    && line.contains("not permitted")),
+            "{log:?}"
+        );
+        assert_eq!(scheduling(watchdogs[0]).0, libc::SCHED_OTHER);
+    }
+    for step in 0..10 {
+        assert_eq!(unit.step(step as f64 * PERIOD, PERIOD), FMI2_OK);
+    }
+    unit.free();
+    // The session's end puts the stepping thread back; the watchdog thread has ended.
+    assert_eq!(scheduling(0).0, libc::SCHED_OTHER);
+    assert!(threads_named("hil-watchdog").is_empty());
+}

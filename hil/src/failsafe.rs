@@ -114,6 +114,8 @@ impl std::fmt::Display for Fault {
 struct WatchdogState {
     /// The thread is running (its start-up, which may allocate, is over).
     started: bool,
+    /// The kernel's id of the watchdog thread, once started (for its scheduling policy).
+    thread: libc::pid_t,
     last_kick: Instant,
     /// The watchdog is being dropped: the thread ends.
     stopping: bool,
@@ -140,6 +142,7 @@ impl Watchdog {
         let shared = Arc::new(WatchdogShared {
             state: Mutex::new(WatchdogState {
                 started: false,
+                thread: 0,
                 last_kick: Instant::now(),
                 stopping: false,
             }),
@@ -179,6 +182,11 @@ impl Watchdog {
         self.shared.tripped.load(Ordering::Acquire)
     }
 
+    /// The kernel's id of the watchdog thread (to raise its priority in real-time mode).
+    pub fn thread_id(&self) -> libc::pid_t {
+        lock(&self.shared.state).thread
+    }
+
     /// The timeout it was started with.
     pub fn timeout(&self) -> Duration {
         self.timeout
@@ -199,6 +207,7 @@ fn lock<T>(mutex: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
 fn watch(shared: &WatchdogShared, sender: &SafeStopSender, timeout: Duration) {
     let mut state = lock(&shared.state);
     state.started = true;
+    state.thread = crate::realtime::current_thread();
     shared.wake.notify_all();
     loop {
         if state.stopping {
@@ -286,6 +295,11 @@ impl<D: HandDriver> FailSafeHand<D> {
     /// The driver.
     pub fn driver(&self) -> &D {
         &self.driver
+    }
+
+    /// The watchdog, unless the policy has none.
+    pub fn watchdog(&self) -> Option<&Watchdog> {
+        self.watchdog.as_ref()
     }
 
     /// The latched fault, if any.

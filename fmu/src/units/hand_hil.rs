@@ -164,8 +164,8 @@ impl Estimator {
 /// What real-time mode changed in the process, undone when the session ends.
 #[derive(Debug)]
 struct RealTime {
-    /// The thread put under SCHED_FIFO, if permitted.
-    fifo_thread: Option<libc::pid_t>,
+    /// The threads put under SCHED_FIFO (the stepping thread, the watchdog), as permitted.
+    fifo_threads: Vec<libc::pid_t>,
     memory_locked: bool,
     /// Absolute deadline of the next step's start (ns on CLOCK_MONOTONIC); none before the
     /// first step.
@@ -174,7 +174,7 @@ struct RealTime {
 
 impl Drop for RealTime {
     fn drop(&mut self) {
-        if let Some(thread) = self.fifo_thread {
+        for &thread in &self.fifo_threads {
             // Lowering the policy needs no privilege; a thread that ended has nothing to undo.
             let _ = set_scheduling(thread, 0);
         }
@@ -328,9 +328,14 @@ impl HilVariables {
     }
 }
 
-/// Tries mlockall and SCHED_FIFO at `priority` (none at 0) for the calling thread; warns about
-/// what is not permitted.
-fn enter_real_time(environment: &Environment, priority: i32) -> RealTime {
+/// Tries mlockall, SCHED_FIFO at `priority` (none at 0) for the calling thread and one level
+/// above it for the watchdog thread, so that a stepping thread that never yields cannot starve
+/// the safe stop; warns about what is not permitted.
+fn enter_real_time(
+    environment: &Environment,
+    priority: i32,
+    watchdog_thread: Option<libc::pid_t>,
+) -> RealTime {
     let memory_locked = match lock_memory() {
         Ok(()) => true,
         Err(error) => {
@@ -342,25 +347,30 @@ fn enter_real_time(environment: &Environment, priority: i32) -> RealTime {
         }
     };
     let thread = current_thread();
-    let fifo_thread = match set_scheduling(thread, priority) {
-        _ if priority == 0 => None,
-        Ok(()) => Some(thread),
-        Err(error) => {
-            (environment.warn)(&format!(
-                "real time: SCHED_FIFO priority {priority} not permitted ({error}; needs \
-                 CAP_SYS_NICE or RLIMIT_RTPRIO >= {priority}): steps run under \
-                 SCHED_OTHER and their wake-up jitter follows the machine's load"
-            ));
-            None
+    let mut fifo_threads = Vec::new();
+    if priority > 0 {
+        let stepping = (thread, "the stepping thread", priority);
+        let watchdog =
+            watchdog_thread.map(|id| (id, "the watchdog thread", (priority + 1).min(99)));
+        for (id, role, level) in std::iter::once(stepping).chain(watchdog) {
+            match set_scheduling(id, level) {
+                Ok(()) => fifo_threads.push(id),
+                Err(error) => (environment.warn)(&format!(
+                    "real time: SCHED_FIFO priority {level} for {role} ({id}) not permitted \
+                     ({error}; needs CAP_SYS_NICE or RLIMIT_RTPRIO >= {level}): it runs under \
+                     SCHED_OTHER, and its timing follows the machine's load"
+                )),
+            }
         }
-    };
+    }
     (environment.note)(&format!(
         "real time: memory locked {memory_locked}, SCHED_FIFO {} for thread {thread} (the thread \
-         that initialised the unit; step on the same thread)",
-        fifo_thread.is_some()
+         that initialised the unit; step on the same thread), SCHED_FIFO {} for the watchdog",
+        fifo_threads.contains(&thread),
+        watchdog_thread.is_some_and(|id| fifo_threads.contains(&id)),
     ));
     RealTime {
-        fifo_thread,
+        fifo_threads,
         memory_locked,
         next_deadline: None,
     }
@@ -401,7 +411,7 @@ impl Unit for SoftFingerHandHIL {
         let realtime_priority = builder.integer_parameter(
             "realtime_priority",
             "SCHED_FIFO priority of the stepping thread in real-time mode (1 lowest, 99 \
-             highest); 0 keeps SCHED_OTHER",
+             highest; the watchdog thread runs one above it); 0 keeps SCHED_OTHER",
             10,
             (0, 99),
         );
@@ -629,9 +639,14 @@ impl Unit for SoftFingerHandHIL {
         // Before the first step nothing has moved as far as the unit knows.
         initial.finger_velocity = [0.0; FINGERS];
         initial.object_velocity = 0.0;
-        let realtime = values
-            .boolean(variables.realtime)
-            .then(|| enter_real_time(environment, values.integer(variables.realtime_priority)));
+        let realtime = values.boolean(variables.realtime).then(|| {
+            let watchdog = hand.watchdog().map(|watchdog| watchdog.thread_id());
+            enter_real_time(
+                environment,
+                values.integer(variables.realtime_priority),
+                watchdog,
+            )
+        });
         (environment.note)(&format!(
             "connected to {device_text}: board {:?}, watchdog {watchdog:?}",
             hand.driver().board()

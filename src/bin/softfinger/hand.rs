@@ -6,9 +6,9 @@
 use std::path::{Path, PathBuf};
 
 use plotters::style::RGBColor;
-use softfinger::general::GeneralError;
 use softfinger::general::{
-    GeneralClosedLoop, Hand, HandDescription, JointInfo, JointKind, ObjectDegreeOfFreedom,
+    GeneralClosedLoop, GeneralError, Hand, HandDescription, JointInfo, JointKind,
+    ObjectDegreeOfFreedom,
 };
 use softfinger::GammaMode;
 
@@ -359,10 +359,12 @@ impl HandRun {
     }
 }
 
+/// `tau[finger.joint]`, both 1-based.
 fn torque_label(joint: &JointInfo) -> String {
     format!("tau[{}.{}]", joint.finger, joint.index)
 }
 
+/// The loop's outputs at its latest sample.
 fn row(closed_loop: &GeneralClosedLoop) -> Row {
     let hand = closed_loop.hand();
     let plant = closed_loop.plant();

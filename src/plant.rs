@@ -287,13 +287,15 @@ impl PlantModel {
     ) -> Result<DVector<f64>, GeneralError> {
         let layout = self.layout;
         let n = layout.fingers;
-        // The general state: [phi (n), phi_dot (n), p_o (3), q_o (4), nu (6), psi (n)].
-        let (object_position, object_velocity) = (2 * n, 2 * n + 7);
+        let general_layout = general.layout();
+        let joint_velocity = general_layout.velocity();
+        let (object_position, object_velocity) =
+            (general_layout.position(), general_layout.twist());
         let mut values = general.state_values().to_vec();
         values[object_velocity..object_velocity + 6].fill(0.0);
         for i in 0..n {
             values[i] = z[layout.finger_position(i)];
-            values[n + i] = z[layout.finger_velocity(i)];
+            values[joint_velocity + i] = z[layout.finger_velocity(i)];
         }
         values[object_position] = z[layout.object_position()];
         values[object_velocity] = z[layout.object_velocity()];
@@ -304,7 +306,7 @@ impl PlantModel {
         let mut rate = DVector::zeros(layout.dimension());
         for i in 0..n {
             rate[layout.finger_position(i)] = derivative[i];
-            rate[layout.finger_velocity(i)] = derivative[n + i];
+            rate[layout.finger_velocity(i)] = derivative[joint_velocity + i];
         }
         rate[layout.object_position()] = derivative[object_position];
         rate[layout.object_velocity()] = derivative[object_velocity];

@@ -19,22 +19,25 @@ const MAX_EVENTS_PER_SUBSTEP: usize = 8;
 
 /// State layout: [phi (n), phi_dot (n), p_o (3), q_o (4: w, x, y, z), nu (6), psi (n_f)].
 #[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
-struct Layout {
+pub(crate) struct Layout {
     joints: usize,
     fingers: usize,
 }
 
 impl Layout {
-    fn velocity(self) -> usize {
+    /// Start of phi_dot.
+    pub(crate) fn velocity(self) -> usize {
         self.joints
     }
-    fn position(self) -> usize {
+    /// Start of p_o.
+    pub(crate) fn position(self) -> usize {
         2 * self.joints
     }
     fn orientation(self) -> usize {
         2 * self.joints + 3
     }
-    fn twist(self) -> usize {
+    /// Start of nu = [v_o, omega_o].
+    pub(crate) fn twist(self) -> usize {
         2 * self.joints + 7
     }
     fn torsion(self) -> usize {
@@ -265,7 +268,7 @@ impl GeneralPlant {
     /// The equations of motion: writes to `rate` the time derivative of the state `values`
     /// (the layout of [`GeneralPlant::state_values`]) with the joint forces `torques` (N m or N)
     /// held and the contact set `closed` imposed. The plant's own state, torques and contact
-    /// set are left as they were.
+    /// set are left as they were (allocates; for linearising the plant).
     pub fn state_derivative(
         &mut self,
         hand: &Hand,
@@ -437,6 +440,11 @@ impl GeneralPlant {
             }
         }
         [momentum.x, momentum.y, momentum.z]
+    }
+
+    /// Where each part of [`GeneralPlant::state_values`] starts.
+    pub(crate) fn layout(&self) -> Layout {
+        self.layout
     }
 
     /// The raw state vector (for tests and snapshots): [phi, phi_dot, p_o, q_o, nu, psi].

@@ -14,10 +14,9 @@ use softfinger::GammaMode;
 
 use crate::error::{CliError, CliResult};
 use crate::plots::{self, Figure, Panel, Quantity, Series, Stroke, TIME};
+use crate::run::{check_sample_count, write_values_csv};
 use crate::table::Table;
 
-/// More samples than this would not fit in memory comfortably; `t_stop` is rejected instead.
-const MAX_SAMPLES: f64 = 1e7;
 /// One colour per object DOF in the order x, y, z (and rx, ry, rz).
 const AXIS_COLORS: [RGBColor; 3] = [plots::BLUE_LINE, plots::RED_LINE, plots::GREEN_LINE];
 
@@ -62,14 +61,8 @@ impl HandRun {
         }
         let hand = Hand::new(&description).map_err(|error| CliError::new(error.to_string()))?;
         let t_stop = t_stop.unwrap_or(hand.task_duration());
+        check_sample_count(path, t_stop, hand.control_period())?;
         let periods = (t_stop / hand.control_period()).round();
-        if periods > MAX_SAMPLES {
-            return Err(CliError::new(format!(
-                "{}: t_stop = {t_stop} s at T_c = {} s gives {periods:.0} samples; at most {MAX_SAMPLES:.0}",
-                path.display(),
-                hand.control_period()
-            )));
-        }
         let failure = |error: GeneralError| CliError::new(format!("{}: {error}", path.display()));
         let mut closed_loop = GeneralClosedLoop::new(&hand).map_err(failure)?;
         let mut rows = vec![row(&closed_loop)];
@@ -127,10 +120,7 @@ impl HandRun {
 
     /// Writes one row per sample in the shortest form that reads back to the same f64.
     pub fn write_csv(&self, path: &Path) -> CliResult<()> {
-        let failure = |cause: csv::Error| CliError::file("write", path, cause);
-        let mut writer = csv::Writer::from_path(path).map_err(failure)?;
-        writer.write_record(self.column_names()).map_err(failure)?;
-        for row in &self.rows {
+        let rows = self.rows.iter().map(|row| {
             let mut values = vec![row.time];
             for (desired, actual) in row.desired.iter().zip(&row.actual) {
                 values.extend([*desired, *actual, desired - actual]);
@@ -143,13 +133,9 @@ impl HandRun {
                 ]);
             }
             values.extend(&row.torques);
-            writer
-                .write_record(values.iter().map(|value| format!("{value:?}")))
-                .map_err(failure)?;
-        }
-        writer
-            .flush()
-            .map_err(|cause| CliError::file("write", path, cause))
+            values
+        });
+        write_values_csv(path, self.column_names(), rows)
     }
 
     /// The active DOFs that are rotations (`true`) or translations (`false`), with their

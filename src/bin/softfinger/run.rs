@@ -12,6 +12,39 @@ use crate::table::{significant, Table};
 /// More samples than this would not fit in memory comfortably; `t_stop` is rejected instead.
 const MAX_SAMPLES: f64 = 1e7;
 
+/// The error for a run of `t_stop` (s) at `period` (s) that would hold more than
+/// [`MAX_SAMPLES`] samples.
+pub fn check_sample_count(path: &Path, t_stop: f64, period: f64) -> CliResult<()> {
+    let sample_count = t_stop / period;
+    if sample_count > MAX_SAMPLES {
+        return Err(CliError::new(format!(
+            "{}: t_stop = {t_stop} s at T_c = {period} s gives {sample_count:.0} samples; at most {MAX_SAMPLES:.0}",
+            path.display(),
+        )));
+    }
+    Ok(())
+}
+
+/// Writes a CSV of numbers: the header, then one row per item, every value in the shortest
+/// form that reads back to the same f64.
+pub fn write_values_csv<Row: AsRef<[f64]>>(
+    path: &Path,
+    header: impl IntoIterator<Item = impl AsRef<[u8]>>,
+    rows: impl IntoIterator<Item = Row>,
+) -> CliResult<()> {
+    let failure = |cause: csv::Error| CliError::file("write", path, cause);
+    let mut writer = csv::Writer::from_path(path).map_err(failure)?;
+    writer.write_record(header).map_err(failure)?;
+    for row in rows {
+        writer
+            .write_record(row.as_ref().iter().map(|value| format!("{value:?}")))
+            .map_err(failure)?;
+    }
+    writer
+        .flush()
+        .map_err(|cause| CliError::file("write", path, cause))
+}
+
 /// A scenario and the closed-loop run it produced.
 pub struct CaseRun {
     pub scenario: Scenario,
@@ -25,14 +58,7 @@ impl CaseRun {
         let scenario = Scenario::load(path)?;
         let t_stop = t_stop.unwrap_or(scenario.t_stop);
         let parameters = &scenario.parameters;
-        let sample_count = t_stop / parameters.controller.period;
-        if sample_count > MAX_SAMPLES {
-            return Err(CliError::new(format!(
-                "{}: t_stop = {t_stop} s at T_c = {} s gives {sample_count:.0} samples; at most {MAX_SAMPLES:.0}",
-                path.display(),
-                parameters.controller.period
-            )));
-        }
+        check_sample_count(path, t_stop, parameters.controller.period)?;
         let closed_loop = ClosedLoop::new(parameters, ContactLaw::Unilateral)
             .map_err(|error| CliError::new(format!("{}: {error}", path.display())))?;
         let samples = closed_loop.run(t_stop);
@@ -52,19 +78,11 @@ impl CaseRun {
     /// Writes one row per sample, header `Sample::column_names`, every value in the shortest
     /// form that reads back to the same f64.
     pub fn write_csv(&self, path: &Path) -> CliResult<()> {
-        let failure = |cause: csv::Error| CliError::file("write", path, cause);
-        let mut writer = csv::Writer::from_path(path).map_err(failure)?;
-        writer
-            .write_record(Sample::column_names(self.finger_count()))
-            .map_err(failure)?;
-        for sample in &self.samples {
-            writer
-                .write_record(sample.values().iter().map(|value| format!("{value:?}")))
-                .map_err(failure)?;
-        }
-        writer
-            .flush()
-            .map_err(|cause| CliError::file("write", path, cause))
+        write_values_csv(
+            path,
+            Sample::column_names(self.finger_count()),
+            self.samples.iter().map(Sample::values),
+        )
     }
 
     /// Every output of the run, one panel per quantity.

@@ -404,7 +404,15 @@ fn hand_reports_a_diverged_loop_and_keeps_its_rows() {
     ]);
     assert_success(&output);
     let stdout = text(&output.stdout);
-    assert!(stdout.contains("DIVERGED at t = 0.98"), "{stdout}");
+    // The loop is unstable (docs/general-model.md Sec. 10): when its growth overwhelms the
+    // grasp depends on round-off, about 1 s in.
+    let time: f64 = stdout
+        .split("DIVERGED at t = ")
+        .nth(1)
+        .and_then(|rest| rest.split(' ').next())
+        .and_then(|value| value.parse().ok())
+        .unwrap_or_else(|| panic!("no divergence reported: {stdout}"));
+    assert!((0.8..1.3).contains(&time), "{stdout}");
     let (_, rows) = read_hand_csv(&directory.join("spatial_three_finger-none.csv"));
     assert!(rows.len() > 400 && rows.len() < 751, "{} rows", rows.len());
     assert!(rows.iter().flatten().all(|value| value.is_finite()));

@@ -10,7 +10,8 @@ fn conservative(name: &str, substeps: usize) -> Hand {
     let path = format!("{}/examples/hands/{name}.toml", env!("CARGO_MANIFEST_DIR"));
     let mut description = HandDescription::load(std::path::Path::new(&path)).unwrap();
     description.gravity = false;
-    description.integrator_substeps = substeps;
+    description.integrator_tolerance = None;
+    description.integrator_substeps = Some(substeps);
     for finger in &mut description.fingers {
         finger.fingertip.damping = [[0.0; 4]; 4];
     }

@@ -42,7 +42,7 @@ fn shipped_hand_files_are_valid() {
 
 #[test]
 fn each_bad_value_names_its_key() {
-    let cases: [(&str, &str, &str); 20] = [
+    let cases: [(&str, &str, &str); 22] = [
         // Syntax and types: the parser names the key and the line.
         ("name = ", "colour = \"red\"\nname = ", "colour"),
         ("mass = 0.3", "mass = \"heavy\"", "mass"),
@@ -65,8 +65,18 @@ fn each_bad_value_names_its_key() {
             "`control_period`",
         ),
         (
-            "integrator_substeps = 32",
+            "integrator_tolerance = 1e-10",
+            "integrator_tolerance = 0.1",
+            "`integrator_tolerance`",
+        ),
+        (
+            "integrator_tolerance = 1e-10",
             "integrator_substeps = 0",
+            "`integrator_substeps`",
+        ),
+        (
+            "integrator_tolerance = 1e-10",
+            "integrator_tolerance = 1e-10\nintegrator_substeps = 32",
             "`integrator_substeps`",
         ),
         ("mass = 0.3", "mass = nan", "`object.mass`"),

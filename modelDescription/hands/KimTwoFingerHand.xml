@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KimTwoFingerHand" guid="{cbb07f47-b89c-5b05-9ebe-7344d653b5ac}" description="Plant of hand kim_two_finger: 2 fingers with motors, 4-DOF soft fingertips (unilateral spring-damper contact) and a rigid object" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KimTwoFingerHand" guid="{7b0471cb-1c4d-569c-95ce-bc135fdd708b}" description="Plant of hand kim_two_finger: 2 fingers with motors, 4-DOF soft fingertips (unilateral spring-damper contact) and a rigid object" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KimTwoFingerHand" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>

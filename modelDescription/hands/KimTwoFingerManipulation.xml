@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KimTwoFingerManipulation" guid="{278c96cf-ce8c-5113-8929-161f0ea9731e}" description="Closed loop of hand kim_two_finger (task planner, eq. 33 controller, plant) moving the object coordinates x; communication steps are whole control periods of 0.002 s" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KimTwoFingerManipulation" guid="{097cfcb7-86d5-5979-a6e7-54e21558bbbc}" description="Closed loop of hand kim_two_finger (task planner, eq. 33 controller, plant) moving the object coordinates x; communication steps are whole control periods of 0.002 s" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KimTwoFingerManipulation" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>

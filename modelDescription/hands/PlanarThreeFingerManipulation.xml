@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PlanarThreeFingerManipulation" guid="{527e8d44-09e5-5d16-bb91-5edb821acbe3}" description="Closed loop of hand planar_three_finger (task planner, eq. 33 controller, plant) moving the object coordinates x, y, rz; communication steps are whole control periods of 0.002 s" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PlanarThreeFingerManipulation" guid="{a72901d1-5662-559d-8907-2fc4395a23bc}" description="Closed loop of hand planar_three_finger (task planner, eq. 33 controller, plant) moving the object coordinates x, y, rz; communication steps are whole control periods of 0.002 s" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PlanarThreeFingerManipulation" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpatialThreeFingerTask" guid="{e5ee2e19-12b4-5c0c-b385-1f6321e96d31}" description="Task planner of hand spatial_three_finger: the desired motion of the object coordinates x, y, z, rx, ry, rz" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SpatialThreeFingerTask" guid="{3f81d255-e4b4-5def-b7d6-0e4d07ba7cf5}" description="Task planner of hand spatial_three_finger: the desired motion of the object coordinates x, y, z, rx, ry, rz" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SpatialThreeFingerTask" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">

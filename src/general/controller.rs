@@ -6,7 +6,8 @@
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, UnitQuaternion, Vector3, Vector4};
 
 use super::dense::{cholesky_solve, lu_solve_in_place, multiply, Exponential};
-use super::hand::Hand;
+use super::hand::{Hand, Inverse};
+use super::modal::ModalConstraint;
 use super::plant::object_coordinates_full;
 use super::terms::{inertia_inverse, map_rate_parts, quadratic, GraspSolver, HandWork, Twist};
 use super::{ensure_length, GeneralError, ObjectPose};
@@ -70,6 +71,8 @@ struct ConstraintWork {
     y_gain: DMatrix<f64>,
     gain: DMatrix<f64>,
     gain_ok: bool,
+    /// The undamped model's modal form (the fast path when no damper acts).
+    modal: ModalConstraint,
 }
 
 impl ConstraintWork {
@@ -102,6 +105,7 @@ impl ConstraintWork {
             y_gain: DMatrix::zeros(m, 2 * m),
             gain: DMatrix::zeros(m, n),
             gain_ok: false,
+            modal: ModalConstraint::new(m),
         }
     }
 
@@ -127,6 +131,47 @@ impl ConstraintWork {
                         target[(row, column)] += wrench[a];
                     }
                 }
+            }
+        }
+    }
+
+    /// Whether the modal form applies: no damper acts and K_c is symmetric (the hand file's
+    /// stiffness matrices are), so every block of the model is a function of K_c M^-1.
+    fn undamped(&self) -> bool {
+        let scale = self.stiffness.amax();
+        self.damping.amax() <= 0.0
+            && (0..self.m).all(|r| {
+                (0..r).all(|c| {
+                    (self.stiffness[(r, c)] - self.stiffness[(c, r)]).abs() <= 1e-12 * scale
+                })
+            })
+    }
+
+    /// The `model` mode's delta for the constraint state [P, y, S] (zero when the constraint
+    /// cannot be shaped): the modal form without dampers, the exponential and the block
+    /// Ackermann formula with them.
+    fn momentum_correction(
+        &mut self,
+        work: &HandWork,
+        period: f64,
+        state: &DVector<f64>,
+        delta: &mut [f64],
+    ) {
+        delta.fill(0.0);
+        if self.undamped() {
+            if self.modal.update(&work.object_mass_factor, &self.stiffness) {
+                self.modal
+                    .momentum_correction(period, state.as_slice(), delta);
+            }
+            return;
+        }
+        self.discretise(work, period);
+        self.momentum_gain();
+        if self.gain_ok {
+            for (r, value) in delta.iter_mut().enumerate() {
+                *value = -(0..3 * self.m)
+                    .map(|c| self.gain[(r, c)] * state[c])
+                    .sum::<f64>();
             }
         }
     }
@@ -349,6 +394,7 @@ pub struct GeneralController {
     velocity: Vec<f64>,
     coriolis: Vec<f64>,
     part: Vec<f64>,
+    rigid_quadratic: Vec<f64>,
     state: DVector<f64>,
     delta: Vec<f64>,
     offset: Vec<f64>,
@@ -413,6 +459,7 @@ impl GeneralController {
             velocity: vec![0.0; largest],
             coriolis: vec![0.0; largest],
             part: vec![0.0; largest],
+            rigid_quadratic: vec![0.0; largest],
             state: DVector::zeros(3 * m),
             delta: vec![0.0; m],
             offset: vec![0.0; 2 * m],
@@ -496,6 +543,7 @@ impl GeneralController {
             &rotation_matrix,
             &twist,
             &self.torsion,
+            Inverse::Needed,
         );
         match measurement.contact_forces {
             Some(forces) => {
@@ -555,19 +603,15 @@ impl GeneralController {
                     self.commanded_velocity[r] = base + self.commanded[r] * self.period;
                 }
                 self.constraint.set_contacts(hand, &self.work, true);
-                self.constraint.discretise(&self.work, self.period);
-                self.constraint.momentum_gain();
-                if self.constraint.gain_ok {
-                    for r in 0..m {
-                        self.delta[r] = -(0..3 * m)
-                            .map(|c| self.constraint.gain[(r, c)] * self.state[c])
-                            .sum::<f64>();
-                    }
-                }
+                self.constraint.momentum_correction(
+                    &self.work,
+                    self.period,
+                    &self.state,
+                    &mut self.delta,
+                );
             }
             GammaMode::Planned => {
                 self.planned_model.set_contacts(hand, &self.work, false);
-                self.planned_model.discretise(&self.work, self.period);
                 self.planned_delta(reference);
             }
             GammaMode::None | GammaMode::Delayed => {}
@@ -642,15 +686,10 @@ impl GeneralController {
     }
 
     /// Feed-forward along the plan: the y-model with all contacts closed run open loop towards
-    /// M a_d (the planar `planned` mode).
+    /// M a_d (the planar `planned` mode): deviation = yhat - [M a_d, 0], delta = -L deviation,
+    /// yhat <- Phi deviation + Gamma delta + [M a_d, 0].
     fn planned_delta(&mut self, reference: &GeneralReference) {
         let m = self.commanded.len();
-        let model = &mut self.planned_model;
-        if !model.planned_gain() {
-            return;
-        }
-        // deviation = yhat - [M a_d, 0]; delta = -L deviation;
-        // yhat <- Phi (deviation) + Gamma delta + [M a_d, 0].
         for r in 0..m {
             self.offset[r] = (0..m)
                 .map(|c| self.work.object_mass[(r, c)] * reference.acceleration[c])
@@ -658,6 +697,26 @@ impl GeneralController {
         }
         for r in 0..2 * m {
             self.deviation[r] = self.planned[r] - self.offset[r];
+        }
+        let model = &mut self.planned_model;
+        if model.undamped() {
+            if model
+                .modal
+                .update(&self.work.object_mass_factor, &model.stiffness)
+            {
+                model.modal.planned_step(
+                    self.period,
+                    &self.deviation,
+                    &self.offset,
+                    &mut self.delta,
+                    self.planned.as_mut_slice(),
+                );
+            }
+            return;
+        }
+        model.discretise(&self.work, self.period);
+        if !model.planned_gain() {
+            return;
         }
         for r in 0..m {
             self.delta[r] = -(0..2 * m)
@@ -703,6 +762,8 @@ impl GeneralController {
                 &mut self.coriolis[..k],
                 &mut self.part[..k],
             );
+            // Q(A nu), in beta, and subtracted again from Q(A nu + d_dot) in the model mode.
+            let rigid_quadratic = &mut self.rigid_quadratic[..k];
             let torque = &mut self.torques[start..start + k];
             let gamma = &mut self.gamma_torques[start..start + k];
             gamma.fill(0.0);
@@ -715,9 +776,9 @@ impl GeneralController {
             for j in 0..k {
                 torque[j] += part[j] - fw.gravity_torque[j];
             }
-            quadratic(finger, fw, &rigid_rate, velocity, coriolis, part);
+            quadratic(finger, fw, &rigid_rate, velocity, coriolis, rigid_quadratic);
             for j in 0..k {
-                torque[j] += part[j];
+                torque[j] += rigid_quadratic[j];
             }
             // tau_phic
             fw.jacobian_transpose_times(&contact.force_world, part);
@@ -742,13 +803,8 @@ impl GeneralController {
                         part,
                     );
                     for j in 0..k {
-                        gamma[j] += part[j];
-                        torque[j] += part[j];
-                    }
-                    quadratic(finger, fw, &rigid_rate, velocity, coriolis, part);
-                    for j in 0..k {
-                        gamma[j] -= part[j];
-                        torque[j] -= part[j];
+                        gamma[j] += part[j] - rigid_quadratic[j];
+                        torque[j] += part[j] - rigid_quadratic[j];
                     }
                     inertia_inverse(fw, &deformation, scratch, part);
                     for j in 0..k {
@@ -831,6 +887,117 @@ impl GeneralController {
                 0.0
             };
             self.slip[i] = self.margins[i] < hand.settings.slip_threshold;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::general::{GeneralClosedLoop, HandDescription};
+
+    /// The modal form of the undamped constraint model gives the general path's (exponential
+    /// and block Ackermann) corrections, in the `model` and `planned` modes, along a run of
+    /// every shipped hand.
+    #[test]
+    fn modal_form_equals_the_exponential_path_without_dampers() {
+        for file in [
+            "kim-two-finger.toml",
+            "planar-three-finger.toml",
+            "spatial-three-finger.toml",
+        ] {
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("examples/hands")
+                .join(file);
+            let hand = Hand::new(&HandDescription::load(&path).unwrap()).unwrap();
+            let mut closed_loop = GeneralClosedLoop::new(&hand).unwrap();
+            let m = hand.object_degrees_of_freedom().len();
+            for period in 0..60 {
+                closed_loop.step().unwrap();
+                if period % 20 != 19 {
+                    continue;
+                }
+                let mut controller = closed_loop.controller().clone();
+                // A state with every part non-zero, of the size of the run's.
+                let scale = controller.state.amax().max(1e-3);
+                for (k, value) in controller.state.iter_mut().enumerate() {
+                    *value += scale * (0.3 + 0.1 * k as f64);
+                }
+                let work = controller.work.clone();
+                let state = controller.state.clone();
+                let model = &mut controller.constraint;
+                model.set_contacts(&hand, &work, true);
+                assert!(model.undamped(), "{file}");
+                let mut modal = vec![0.0; m];
+                model.momentum_correction(&work, hand.control_period(), &state, &mut modal);
+                model.discretise(&work, hand.control_period());
+                model.momentum_gain();
+                assert!(model.gain_ok, "{file}");
+                let general: Vec<f64> = (0..m)
+                    .map(|r| {
+                        -(0..3 * m)
+                            .map(|c| model.gain[(r, c)] * state[c])
+                            .sum::<f64>()
+                    })
+                    .collect();
+                let largest = general.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+                for r in 0..m {
+                    assert!(
+                        (modal[r] - general[r]).abs() <= 1e-9 * largest,
+                        "{file} model delta[{r}]: {} vs {}",
+                        modal[r],
+                        general[r]
+                    );
+                }
+                // The planned mode's step from a deviation.
+                let deviation: Vec<f64> =
+                    (0..2 * m).map(|k| scale * (1.0 - 0.2 * k as f64)).collect();
+                let offset = vec![0.0; 2 * m];
+                let planned_model = &mut controller.planned_model;
+                planned_model.set_contacts(&hand, &work, false);
+                let (mut delta, mut next) = (vec![0.0; m], vec![0.0; 2 * m]);
+                assert!(planned_model
+                    .modal
+                    .update(&work.object_mass_factor, &planned_model.stiffness));
+                assert!(planned_model.modal.planned_step(
+                    hand.control_period(),
+                    &deviation,
+                    &offset,
+                    &mut delta,
+                    &mut next
+                ));
+                planned_model.discretise(&work, hand.control_period());
+                assert!(planned_model.planned_gain());
+                let general_delta: Vec<f64> = (0..m)
+                    .map(|r| {
+                        -(0..2 * m)
+                            .map(|c| planned_model.y_gain[(r, c)] * deviation[c])
+                            .sum::<f64>()
+                    })
+                    .collect();
+                let largest = general_delta.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+                for r in 0..m {
+                    assert!(
+                        (delta[r] - general_delta[r]).abs() <= 1e-9 * largest,
+                        "{file} planned delta[{r}]: {} vs {}",
+                        delta[r],
+                        general_delta[r]
+                    );
+                }
+                for r in 0..2 * m {
+                    let general_next = (0..2 * m)
+                        .map(|c| planned_model.y_transition[(r, c)] * deviation[c])
+                        .sum::<f64>()
+                        + (0..m)
+                            .map(|c| planned_model.y_input[(r, c)] * general_delta[c])
+                            .sum::<f64>();
+                    assert!(
+                        (next[r] - general_next).abs() <= 1e-9 * scale * 10.0,
+                        "{file} planned next[{r}]: {} vs {general_next}",
+                        next[r]
+                    );
+                }
+            }
         }
     }
 }

@@ -17,9 +17,10 @@ pub type Matrix3Field = [[f64; 3]; 3];
 /// A 4x4 matrix in a TOML file, row by row (contact frame: x = normal, y, z, phi).
 pub type Matrix4Field = [[f64; 4]; 4];
 
-fn default_substeps() -> usize {
-    32
-}
+/// The plant's default local error bound: every shipped hand's object pose stays within
+/// 1e-9 m and 1e-8 rad of a converged reference over its task (docs/general-model.md Sec. 6).
+pub const DEFAULT_INTEGRATOR_TOLERANCE: f64 = 1e-10;
+
 fn default_gravity() -> Vector3Field {
     [0.0, 0.0, -9.81]
 }
@@ -41,9 +42,15 @@ pub struct HandDescription {
     pub description: String,
     /// Control period T_c (s): sample and zero-order hold of the joint torques.
     pub control_period: f64,
-    /// RK4 substeps per control period (1-4096, default 32).
-    #[serde(default = "default_substeps")]
-    pub integrator_substeps: usize,
+    /// Local error bound of the plant's adaptive integrator (Dormand-Prince 5(4)), mixed
+    /// absolute and relative per state component (1e-14 to 1e-3; default
+    /// [`DEFAULT_INTEGRATOR_TOLERANCE`]). Not with `integrator_substeps`.
+    #[serde(default)]
+    pub integrator_tolerance: Option<f64>,
+    /// Fixed RK4 substeps per control period instead (1-4096), for studies of the integration
+    /// error. Not with `integrator_tolerance`.
+    #[serde(default)]
+    pub integrator_substeps: Option<usize>,
     /// Whether gravity acts on the object and the finger links.
     #[serde(default)]
     pub gravity: bool,
@@ -339,12 +346,30 @@ impl HandDescription {
             self.control_period > 0.0,
             "must be > 0 s",
         )?;
-        if !(1..=4096).contains(&self.integrator_substeps) {
-            return Err(invalid(
+        match (self.integrator_tolerance, self.integrator_substeps) {
+            (Some(_), Some(_)) => {
+                return Err(invalid(
+                    origin,
+                    "integrator_substeps",
+                    "give either integrator_tolerance (adaptive steps) or integrator_substeps \
+                     (fixed RK4 steps), not both",
+                ))
+            }
+            (Some(tolerance), None) => check_range(
                 origin,
-                "integrator_substeps",
-                format!("{}: must lie in 1..=4096", self.integrator_substeps),
-            ));
+                "integrator_tolerance",
+                tolerance,
+                (1e-14..=1e-3).contains(&tolerance),
+                "must lie in [1e-14, 1e-3]",
+            )?,
+            (None, Some(substeps)) if !(1..=4096).contains(&substeps) => {
+                return Err(invalid(
+                    origin,
+                    "integrator_substeps",
+                    format!("{substeps}: must lie in 1..=4096"),
+                ))
+            }
+            _ => {}
         }
         check_finite(origin, "gravity_acceleration", &self.gravity_acceleration)?;
         let object = &self.object;
@@ -662,7 +687,8 @@ impl HandDescription {
             name: "kim_two_finger".into(),
             description: "The paper's two-finger hand (Sec. 4.1, Fig. 3) as a general hand".into(),
             control_period: controller.period,
-            integrator_substeps: 64,
+            integrator_tolerance: None,
+            integrator_substeps: None,
             gravity: false,
             gravity_acceleration: default_gravity(),
             object: ObjectDescription {
@@ -766,7 +792,8 @@ impl HandDescription {
             name: format!("sphere_{finger_count}_fingers"),
             description: "generated: fingers around a sphere".into(),
             control_period: 0.002,
-            integrator_substeps: 32,
+            integrator_tolerance: None,
+            integrator_substeps: None,
             gravity: false,
             gravity_acceleration: default_gravity(),
             object: ObjectDescription {

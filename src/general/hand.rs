@@ -9,8 +9,8 @@ use nalgebra::{
 };
 
 use super::dense::{cholesky_in_place, cholesky_solve, lu_solve_in_place};
-use super::description::{invalid, HandDescription};
-use super::{HandFileError, JointInfo, JointKind, ObjectDegreeOfFreedom, ObjectPose};
+use super::description::{invalid, HandDescription, DEFAULT_INTEGRATOR_TOLERANCE};
+use super::{HandFileError, Integrator, JointInfo, JointKind, ObjectDegreeOfFreedom, ObjectPose};
 use crate::parameters::GammaMode;
 use crate::trajectory::TrapezoidalTrajectory;
 
@@ -170,9 +170,19 @@ pub(crate) struct FingerWork {
     /// Cholesky factor of G^T W G (W: the active contact directions).
     gram_factor: DMatrix<f64>,
     pub gram_ok: bool,
+    /// Whether the Gram factor belongs to the current configuration.
+    inverse_ready: bool,
     /// Weight on the world fingertip components: the active contact directions.
     weight: Matrix4<f64>,
     pub gravity_torque: DVector<f64>,
+}
+
+/// Whether a configuration also factors the weighted Gram matrix behind G^+ (the controller
+/// and eq. 20's terms need it; the plant's dynamics do not).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Inverse {
+    Needed,
+    NotNeeded,
 }
 
 /// Output of one velocity pass.
@@ -209,6 +219,7 @@ impl FingerWork {
             mass_ok: false,
             gram_factor: DMatrix::zeros(n, n),
             gram_ok: false,
+            inverse_ready: false,
             weight: Matrix4::identity(),
             gravity_torque: DVector::zeros(n),
         }
@@ -228,15 +239,16 @@ impl FingerWork {
         }
     }
 
-    /// Frames, Jacobians, I*, gravity forces and the factor of the weighted Gram matrix at
-    /// joint positions `q`; `contact_frame` is the contact frame in the world (it sets which
-    /// world directions are active).
+    /// Frames, Jacobians, I*, gravity forces and, when asked, the factor of the weighted Gram
+    /// matrix at joint positions `q`; `contact_frame` is the contact frame in the world (it
+    /// sets which world directions are active).
     pub fn configure(
         &mut self,
         finger: &Finger,
         q: &[f64],
         gravity: &Vector3<f64>,
         contact_frame: &Matrix3<f64>,
+        inverse: Inverse,
     ) {
         let n = self.n;
         let mut rotation = finger.base_rotation;
@@ -290,12 +302,21 @@ impl FingerWork {
         self.gravity_torque.fill(0.0);
         for (j, joint) in finger.joints.iter().enumerate() {
             self.mass[(j, j)] += joint.reflected_inertia;
+            let mut inertia_columns = [Vector3::zeros(); 4];
+            for l in 0..=j {
+                inertia_columns[l] = self.inertia_world[j] * self.jw[j * n + l];
+            }
             for k in 0..=j {
                 self.gravity_torque[k] += joint.mass * self.jv[j * n + k].dot(gravity);
-                for l in 0..=j {
+                for l in 0..=k {
                     self.mass[(k, l)] += joint.mass * self.jv[j * n + k].dot(&self.jv[j * n + l])
-                        + self.jw[j * n + k].dot(&(self.inertia_world[j] * self.jw[j * n + l]));
+                        + self.jw[j * n + k].dot(&inertia_columns[l]);
                 }
+            }
+        }
+        for k in 0..n {
+            for l in k + 1..n {
+                self.mass[(k, l)] = self.mass[(l, k)];
             }
         }
         self.mass_factor.copy_from(&self.mass);
@@ -312,16 +333,22 @@ impl FingerWork {
         }
         weight[(3, 3)] = if finger.active[3] { 1.0 } else { 0.0 };
         self.weight = weight;
+        self.inverse_ready = inverse == Inverse::Needed;
+        if !self.inverse_ready {
+            return;
+        }
         let scale = self.jacobian.amax().max(1e-300);
+        // G^T (W G).
+        let mut weighted = [[0.0; 4]; 4];
+        for (a, row) in weighted.iter_mut().enumerate() {
+            for (l, value) in row.iter_mut().enumerate().take(n) {
+                *value = (0..4).map(|b| weight[(a, b)] * self.jacobian[(b, l)]).sum();
+            }
+        }
         for k in 0..n {
             for l in 0..n {
-                let mut sum = 0.0;
-                for a in 0..4 {
-                    for b in 0..4 {
-                        sum += self.jacobian[(a, k)] * weight[(a, b)] * self.jacobian[(b, l)];
-                    }
-                }
-                self.gram_factor[(k, l)] = sum;
+                self.gram_factor[(k, l)] =
+                    (0..4).map(|a| self.jacobian[(a, k)] * weighted[a][l]).sum();
             }
         }
         let largest = (0..n).map(|k| self.gram_factor[(k, k)]).fold(0.0, f64::max);
@@ -334,6 +361,10 @@ impl FingerWork {
     /// out = G^+ x, the generalised inverse weighted by the active contact directions
     /// ((G^T W G)^-1 G^T W x): exact, G^+ G = I, for a full-rank weighted G.
     pub fn pseudo_inverse(&self, x: &Vector4<f64>, out: &mut [f64]) {
+        debug_assert!(
+            self.inverse_ready,
+            "configured without the generalised inverse"
+        );
         let weighted = self.weight * x;
         for k in 0..self.n {
             out[k] = (0..4).map(|a| self.jacobian[(a, k)] * weighted[a]).sum();
@@ -726,7 +757,7 @@ impl Hand {
             let rows: Vec<usize> = (0..3).filter(|&d| finger.active[d]).collect();
             let mut residual = f64::INFINITY;
             for _ in 0..100 {
-                work.configure(finger, &q, &self.gravity, &frame);
+                work.configure(finger, &q, &self.gravity, &frame, Inverse::Needed);
                 let deformation =
                     finger.deformation_position(&work.tip_position, &object_position, &rotation);
                 let error: Vec<f64> = rows.iter().map(|&d| target[d] - deformation[d]).collect();
@@ -763,7 +794,7 @@ impl Hand {
                     ),
                 ));
             }
-            work.configure(finger, &q, &self.gravity, &frame);
+            work.configure(finger, &q, &self.gravity, &frame, Inverse::Needed);
             if !work.mass_ok {
                 return Err(invalid(
                     origin,
@@ -821,9 +852,17 @@ impl Hand {
         self.description.control_period
     }
 
-    /// RK4 substeps per control period.
-    pub fn integrator_substeps(&self) -> usize {
-        self.description.integrator_substeps
+    /// How the plant integrates between samples.
+    pub fn integrator(&self) -> Integrator {
+        match self.description.integrator_substeps {
+            Some(substeps) => Integrator::FixedSteps { substeps },
+            None => Integrator::Adaptive {
+                tolerance: self
+                    .description
+                    .integrator_tolerance
+                    .unwrap_or(DEFAULT_INTEGRATOR_TOLERANCE),
+            },
+        }
     }
 
     /// Length of the task (s).
@@ -888,7 +927,13 @@ impl Hand {
         let model = &self.fingers[finger];
         let mut work = FingerWork::new(model);
         let frame = self.contact_frame(finger, object_pose);
-        work.configure(model, joint_positions, &self.gravity, &frame);
+        work.configure(
+            model,
+            joint_positions,
+            &self.gravity,
+            &frame,
+            Inverse::Needed,
+        );
         let mut coriolis = vec![0.0; model.joint_count()];
         let terms = work.velocity_pass(model, joint_velocities, &mut coriolis);
         FingerKinematics {
@@ -916,7 +961,13 @@ impl Hand {
         let model = &self.fingers[finger];
         let mut work = FingerWork::new(model);
         let frame = self.contact_frame(finger, object_pose);
-        work.configure(model, joint_positions, &self.gravity, &frame);
+        work.configure(
+            model,
+            joint_positions,
+            &self.gravity,
+            &frame,
+            Inverse::Needed,
+        );
         let mut out = vec![0.0; model.joint_count()];
         work.pseudo_inverse(x, &mut out);
         DVector::from_vec(out)

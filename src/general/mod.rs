@@ -17,6 +17,7 @@ mod controller;
 mod dense;
 mod description;
 mod hand;
+mod modal;
 mod plant;
 mod terms;
 
@@ -25,12 +26,29 @@ pub use controller::{GeneralController, GeneralMeasurement, GeneralReference};
 pub use description::{
     ContactDescription, ControllerDescription, FingerDescription, FingertipDescription,
     HandDescription, JointDescription, MoveDescription, ObjectDescription, TaskDescription,
+    DEFAULT_INTEGRATOR_TOLERANCE,
 };
 pub use hand::{FingerKinematics, Hand};
 pub use plant::GeneralPlant;
 pub use terms::{model_terms, ModelTerms};
 
 use serde::{Deserialize, Serialize};
+
+/// How the general plant integrates between control samples (torques held).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Integrator {
+    /// Dormand-Prince 5(4) with error control: each step's local error estimate, per state
+    /// component, stays below `tolerance` (1 + |x|) in the root-mean-square over the state.
+    Adaptive {
+        /// Mixed absolute (SI units of each state component) and relative error bound.
+        tolerance: f64,
+    },
+    /// Classic RK4 with this many equal substeps per control period.
+    FixedSteps {
+        /// Substeps per control period.
+        substeps: usize,
+    },
+}
 
 /// Joint type of one joint of a finger's serial chain.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -201,7 +219,7 @@ pub enum GeneralError {
     },
     #[error("{what} is not finite ({value})")]
     NotFinite { what: String, value: f64 },
-    #[error("the plant state became non-finite at t = {time} s (the integration diverged: more integrator substeps, or a stiffer/softer hand than the step can resolve)")]
+    #[error("the plant state diverged at t = {time} s (an unstable closed loop leaving the grasp, or a hand stiffer than the integrator resolves within its step limits)")]
     Diverged { time: f64 },
 }
 

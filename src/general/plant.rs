@@ -1,21 +1,95 @@
 //! The general plant: joint-space dynamics of every finger with motors (eq. 15), the rigid
 //! object's Newton-Euler equations in its active DOFs under the contact wrenches A^T T_fc and
-//! gravity, and the 4-DOF unilateral soft contacts (eq. 2). Integrated by RK4 with a fixed
-//! number of substeps per control period, torques held (zero-order hold), the quaternion
-//! renormalised after every substep. The contact set is frozen within a substep; when it
-//! changes over a substep, the change is located by bisection of the substep length to
-//! 2^-20 of a substep and the rest of the substep runs with the new set.
+//! gravity, and the 4-DOF unilateral soft contacts (eq. 2). Integrated with the torques held
+//! (zero-order hold) by an explicit Runge-Kutta method: Dormand-Prince 5(4) with error control
+//! by default, or classic RK4 in fixed substeps ([`Integrator`]); the quaternion is
+//! renormalised after every stage. The contact set is frozen within a step; when the state at
+//! the end of a step implies another set, the change is located by bisection of the step
+//! length to 2^-20 of it and the rest of the period runs with the new set.
 
 use nalgebra::{DVector, Matrix3, Quaternion, UnitQuaternion, Vector3, Vector4};
 
-use super::hand::Hand;
+use super::hand::{Hand, Inverse};
 use super::terms::{HandWork, Twist};
-use super::{ensure_length, GeneralError, ObjectPose};
+use super::{ensure_length, GeneralError, Integrator, ObjectPose};
 
-/// Bisection steps that locate a contact change inside a substep (2^-20 of it).
+/// Bisection steps that locate a contact change inside a step (2^-20 of it).
 const BISECTIONS: usize = 20;
-/// Contact changes handled inside one substep before the rest runs with the state's set.
-const MAX_EVENTS_PER_SUBSTEP: usize = 8;
+/// Contact changes located in one call of [`GeneralPlant::step`] before the rest runs with the
+/// state's set (a chattering contact cannot stall the plant).
+const MAX_EVENTS_PER_STEP: usize = 64;
+/// The adaptive step never shrinks below this share of the control period, and a control
+/// period takes at most this many steps: a solution that needs more is blowing up.
+const SMALLEST_STEP: f64 = 1e-9;
+const MAX_STEPS_PER_PERIOD: f64 = 4096.0;
+
+/// An explicit Runge-Kutta method: stages k_0..k_{s-1} with k_0 = f(x), the new state
+/// x + h sum b_r k_r, and for an embedded pair the error weights of k_0..k_{s-1} and of
+/// f(new state) (first same as last).
+struct Tableau {
+    nodes: &'static [&'static [f64]],
+    weights: &'static [f64],
+    error: Option<(&'static [f64], f64)>,
+    order: f64,
+}
+
+/// Dormand and Prince (1980), RK5(4)7M.
+const DORMAND_PRINCE: Tableau = Tableau {
+    nodes: &[
+        &[],
+        &[1.0 / 5.0],
+        &[3.0 / 40.0, 9.0 / 40.0],
+        &[44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0],
+        &[
+            19372.0 / 6561.0,
+            -25360.0 / 2187.0,
+            64448.0 / 6561.0,
+            -212.0 / 729.0,
+        ],
+        &[
+            9017.0 / 3168.0,
+            -355.0 / 33.0,
+            46732.0 / 5247.0,
+            49.0 / 176.0,
+            -5103.0 / 18656.0,
+        ],
+    ],
+    weights: &[
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
+    error: Some((
+        &[
+            71.0 / 57600.0,
+            0.0,
+            -71.0 / 16695.0,
+            71.0 / 1920.0,
+            -17253.0 / 339200.0,
+            22.0 / 525.0,
+        ],
+        -1.0 / 40.0,
+    )),
+    order: 5.0,
+};
+
+/// The classic fourth-order method.
+const CLASSIC_RK4: Tableau = Tableau {
+    nodes: &[&[], &[0.5], &[0.0, 0.5], &[0.0, 0.0, 1.0]],
+    weights: &[1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0],
+    error: None,
+    order: 4.0,
+};
+
+/// Which state vector the workspace was configured at.
+#[derive(Clone, Copy)]
+enum Source {
+    State,
+    Stage,
+}
 
 /// State layout: [phi (n), phi_dot (n), p_o (3), q_o (4: w, x, y, z), nu (6), psi (n_f)].
 #[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
@@ -55,14 +129,18 @@ pub struct GeneralPlant {
     state: DVector<f64>,
     torques: Vec<f64>,
     closed: Vec<bool>,
-    trial: Vec<bool>,
     time: f64,
     contact_events: u64,
+    /// The adaptive integrator's next step length (s).
+    step_size: f64,
     // Workspace.
+    /// Whether `work` holds the kinematics at `state` (kinematics do not depend on the torques,
+    /// so a period starts from the previous period's last evaluation).
+    work_at_state: bool,
     work: HandWork,
     start: DVector<f64>,
     stage: DVector<f64>,
-    k: [DVector<f64>; 4],
+    k: [DVector<f64>; 7],
     accelerations: Vec<f64>,
     object_acceleration: Vec<f64>,
     forces: Vec<Vector4<f64>>,
@@ -99,9 +177,10 @@ impl GeneralPlant {
             state,
             torques: vec![0.0; layout.joints],
             closed: vec![false; layout.fingers],
-            trial: vec![false; layout.fingers],
             time: 0.0,
             contact_events: 0,
+            step_size: hand.control_period(),
+            work_at_state: false,
             work: HandWork::new(hand),
             k: std::array::from_fn(|_| DVector::zeros(dimension)),
             accelerations: vec![0.0; layout.joints],
@@ -114,16 +193,24 @@ impl GeneralPlant {
 
     /// Re-evaluates the contact set and forces at the current state.
     fn refresh(&mut self, hand: &Hand) {
-        configure(&mut self.work, hand, self.layout, &self.state);
+        configure(
+            &mut self.work,
+            hand,
+            self.layout,
+            &self.state,
+            Inverse::NotNeeded,
+        );
         self.work.set_forces(hand, None);
         for (i, contact) in self.work.contacts.iter().enumerate() {
             self.closed[i] = contact.closed;
             self.forces[i] = contact.force;
         }
+        self.work_at_state = true;
     }
 
     /// Advances `duration` seconds (>= 0) with the joint torques held (N m for revolute, N for
-    /// prismatic joints), in steps of at most T_c / substeps.
+    /// prismatic joints): adaptive steps under the hand's tolerance, or RK4 steps of at most
+    /// T_c / substeps.
     pub fn step(
         &mut self,
         hand: &Hand,
@@ -135,98 +222,209 @@ impl GeneralPlant {
         }
         ensure_length("joint torques", joint_torques, self.layout.joints)?;
         self.torques.copy_from_slice(joint_torques);
-        let largest = hand.control_period() / hand.integrator_substeps() as f64;
-        // A duration within 1e-9 of a whole number of substeps is that number.
-        let count = ((duration / largest) * (1.0 - 1e-9)).ceil().max(0.0) as usize;
-        if count > 0 {
-            let h = duration / count as f64;
-            for _ in 0..count {
-                self.substep(hand, h);
+        match hand.integrator() {
+            Integrator::Adaptive { tolerance } => {
+                self.integrate_adaptive(hand, duration, tolerance)?
+            }
+            Integrator::FixedSteps { substeps } => {
+                let largest = hand.control_period() / substeps as f64;
+                // A duration within 1e-9 of a whole number of substeps is that number.
+                let count = ((duration / largest) * (1.0 - 1e-9)).ceil().max(0.0) as usize;
+                let mut events = 0;
+                let mut remaining = duration;
+                for index in 0..count {
+                    let h = duration / count as f64;
+                    let mut left = if index + 1 == count { remaining } else { h };
+                    // A step cut short by a contact change continues in the new set.
+                    while left > 0.0 {
+                        let (_, advanced) =
+                            self.advance(hand, left, &CLASSIC_RK4, None, &mut events);
+                        left -= advanced;
+                        remaining -= advanced;
+                    }
+                }
             }
         }
         self.time += duration;
         if !self.state.iter().all(|v| v.is_finite()) {
             return Err(GeneralError::Diverged { time: self.time });
         }
-        self.refresh(hand);
+        if !self.work_at_state {
+            self.refresh(hand);
+        }
+        for (i, contact) in self.work.contacts.iter().enumerate() {
+            self.forces[i] = contact.force;
+        }
         Ok(())
     }
 
-    /// One RK4 substep of length h with the contact set frozen, the set change located by
-    /// bisection.
-    fn substep(&mut self, hand: &Hand, h: f64) {
-        let mut remaining = h;
-        for _ in 0..MAX_EVENTS_PER_SUBSTEP {
-            self.start.copy_from(&self.state);
-            self.rk4(hand, remaining);
-            if self.contact_set_matches(hand) {
-                return;
+    /// Dormand-Prince steps over `duration`, each step's error estimate within `tolerance`.
+    fn integrate_adaptive(
+        &mut self,
+        hand: &Hand,
+        duration: f64,
+        tolerance: f64,
+    ) -> Result<(), GeneralError> {
+        let smallest = SMALLEST_STEP * hand.control_period();
+        let exponent = -1.0 / DORMAND_PRINCE.order;
+        let mut remaining = duration;
+        let mut events = 0;
+        let mut budget =
+            (MAX_STEPS_PER_PERIOD * (duration / hand.control_period()).max(1.0)) as u64;
+        while remaining > 0.0 {
+            budget = budget.saturating_sub(1);
+            if budget == 0 {
+                return Err(GeneralError::Diverged {
+                    time: self.time + duration - remaining,
+                });
             }
-            // Largest fraction of `remaining` over which the set is unchanged.
-            let (mut low, mut high) = (0.0, remaining);
-            for _ in 0..BISECTIONS {
-                let middle = 0.5 * (low + high);
-                self.state.copy_from(&self.start);
-                self.rk4(hand, middle);
-                if self.contact_set_matches(hand) {
-                    low = middle;
+            let clipped = self.step_size >= remaining;
+            let h = if clipped { remaining } else { self.step_size };
+            let (error, advanced) =
+                self.advance(hand, h, &DORMAND_PRINCE, Some(tolerance), &mut events);
+            let factor = if error.is_finite() {
+                (0.9 * error.max(1e-12).powf(exponent)).clamp(0.2, 5.0)
+            } else {
+                0.2
+            };
+            if error <= 1.0 {
+                remaining -= advanced;
+                let proposal = (h * factor).min(hand.control_period());
+                // The last sliver of a period does not shrink the step of the next.
+                self.step_size = if clipped {
+                    proposal.max(self.step_size.min(hand.control_period()))
                 } else {
-                    high = middle;
+                    proposal
+                };
+            } else {
+                // Rejected (or NaN): the state is unchanged; retry shorter.
+                self.step_size = h * factor;
+                if self.step_size < smallest {
+                    return Err(GeneralError::Diverged {
+                        time: self.time + duration - remaining,
+                    });
                 }
             }
-            self.state.copy_from(&self.start);
-            self.rk4(hand, high);
-            remaining -= high;
-            self.contact_events += 1;
-            configure(&mut self.work, hand, self.layout, &self.state);
-            self.work.set_forces(hand, None);
-            for (i, contact) in self.work.contacts.iter().enumerate() {
-                self.closed[i] = contact.closed;
+        }
+        Ok(())
+    }
+    /// One step of `tableau` over at most `h` from the state with the contact set frozen.
+    /// Returns the error estimate in units of the tolerance (0 without one; above 1: rejected,
+    /// the state unchanged) and how far the state advanced: `h`, or less when the step's end
+    /// implies another contact set, then the set changes where the bisection located it.
+    fn advance(
+        &mut self,
+        hand: &Hand,
+        h: f64,
+        tableau: &Tableau,
+        tolerance: Option<f64>,
+        events: &mut usize,
+    ) -> (f64, f64) {
+        // k_0 = f(state): the kinematics of the previous step's end, when they are at hand.
+        let mut first = std::mem::replace(&mut self.k[0], DVector::zeros(0));
+        if self.work_at_state {
+            self.rate_from_work(hand, Source::State, &mut first);
+        } else {
+            self.stage.copy_from(&self.state);
+            self.derivative(hand, &mut first);
+            self.work_at_state = true;
+        }
+        self.k[0] = first;
+        self.stages(hand, h, tableau);
+        let error = match (tolerance, tableau.error) {
+            (Some(tolerance), Some((weights, last))) => {
+                let stages = tableau.weights.len();
+                let mut sum = 0.0;
+                for j in 0..self.layout.dimension() {
+                    let mut estimate = last * self.k[stages][j];
+                    for (r, &weight) in weights.iter().enumerate() {
+                        estimate += weight * self.k[r][j];
+                    }
+                    let scale = tolerance * (1.0 + self.state[j].abs().max(self.stage[j].abs()));
+                    sum += (h * estimate / scale).powi(2);
+                }
+                (sum / self.layout.dimension() as f64).sqrt()
             }
-            if remaining <= 0.0 {
-                return;
+            _ => 0.0,
+        };
+        self.work_at_state = false;
+        let accepted = error <= 1.0;
+        if !accepted {
+            return (error, 0.0);
+        }
+        if self.implied_set_matches(hand) || *events >= MAX_EVENTS_PER_STEP {
+            std::mem::swap(&mut self.state, &mut self.stage);
+            if self.implied_set_matches(hand) {
+                self.work_at_state = true;
+            } else {
+                self.refresh(hand);
+            }
+            return (error, h);
+        }
+        // Largest share of h over which the set is unchanged.
+        let (mut low, mut high) = (0.0, h);
+        for _ in 0..BISECTIONS {
+            let middle = 0.5 * (low + high);
+            self.stages(hand, middle, tableau);
+            if self.implied_set_matches(hand) {
+                low = middle;
+            } else {
+                high = middle;
             }
         }
-        self.rk4(hand, remaining);
+        self.stages(hand, high, tableau);
+        std::mem::swap(&mut self.state, &mut self.stage);
+        self.refresh(hand);
+        *events += 1;
+        self.contact_events += 1;
+        (error, high)
     }
 
-    fn contact_set_matches(&mut self, hand: &Hand) -> bool {
-        configure(&mut self.work, hand, self.layout, &self.state);
-        self.work.set_forces(hand, None);
-        for (i, contact) in self.work.contacts.iter().enumerate() {
-            self.trial[i] = contact.closed;
-        }
-        self.trial == self.closed
-    }
-
-    /// state <- RK4 step of length h from state, with the current contact set.
-    fn rk4(&mut self, hand: &Hand, h: f64) {
+    /// The stages of `tableau` over h from the state (k_0 set): the new state in `stage`, and
+    /// f of it, with the frozen set, in k[stages] (its kinematics stay in `work`).
+    fn stages(&mut self, hand: &Hand, h: f64, tableau: &Tableau) {
         let dimension = self.layout.dimension();
-        self.stage.copy_from(&self.state);
-        for stage in 0..4 {
+        let count = tableau.weights.len();
+        for stage in 1..=count {
+            let coefficients = if stage < count {
+                tableau.nodes[stage]
+            } else {
+                tableau.weights
+            };
+            for j in 0..dimension {
+                let mut increment = 0.0;
+                for (r, &coefficient) in coefficients.iter().enumerate() {
+                    increment += coefficient * self.k[r][j];
+                }
+                self.stage[j] = self.state[j] + h * increment;
+            }
+            normalise(&mut self.stage, self.layout);
             let mut derivative = std::mem::replace(&mut self.k[stage], DVector::zeros(0));
             self.derivative(hand, &mut derivative);
-            if stage < 3 {
-                let factor = if stage == 2 { h } else { 0.5 * h };
-                for j in 0..dimension {
-                    self.stage[j] = self.state[j] + factor * derivative[j];
-                }
-                normalise(&mut self.stage, self.layout);
-            }
             self.k[stage] = derivative;
         }
-        for j in 0..dimension {
-            self.state[j] +=
-                h / 6.0 * (self.k[0][j] + 2.0 * self.k[1][j] + 2.0 * self.k[2][j] + self.k[3][j]);
-        }
-        normalise(&mut self.state, self.layout);
-        self.stage.copy_from(&self.state);
+    }
+
+    /// Whether the state whose kinematics `work` holds implies the frozen contact set.
+    fn implied_set_matches(&self, hand: &Hand) -> bool {
+        (0..self.layout.fingers).all(|i| self.work.implied_closed(hand, i) == self.closed[i])
     }
 
     /// Time derivative at `self.stage` with the frozen contact set.
     fn derivative(&mut self, hand: &Hand, out: &mut DVector<f64>) {
+        configure(
+            &mut self.work,
+            hand,
+            self.layout,
+            &self.stage,
+            Inverse::NotNeeded,
+        );
+        self.rate_from_work(hand, Source::Stage, out);
+    }
+
+    /// Time derivative from the kinematics in `work`, configured at `source`.
+    fn rate_from_work(&mut self, hand: &Hand, source: Source, out: &mut DVector<f64>) {
         let layout = self.layout;
-        configure(&mut self.work, hand, layout, &self.stage);
         self.work.set_forces(hand, Some(&self.closed));
         dynamics(
             hand,
@@ -235,9 +433,13 @@ impl GeneralPlant {
             &mut self.accelerations,
             &mut self.object_acceleration,
         );
+        let values = match source {
+            Source::State => &self.state,
+            Source::Stage => &self.stage,
+        };
         let n = layout.joints;
         for j in 0..n {
-            out[j] = self.stage[layout.velocity() + j];
+            out[j] = values[layout.velocity() + j];
             out[layout.velocity() + j] = self.accelerations[j];
         }
         let twist = self.work.twist;
@@ -245,12 +447,7 @@ impl GeneralPlant {
             out[layout.position() + a] = twist[a];
         }
         let o = layout.orientation();
-        let q = Quaternion::new(
-            self.stage[o],
-            self.stage[o + 1],
-            self.stage[o + 2],
-            self.stage[o + 3],
-        );
+        let q = Quaternion::new(values[o], values[o + 1], values[o + 2], values[o + 3]);
         let rate = Quaternion::new(0.0, twist[3], twist[4], twist[5]) * q * 0.5;
         out[o] = rate.w;
         out[o + 1] = rate.i;
@@ -302,6 +499,7 @@ impl GeneralPlant {
         self.torques = held_torques;
         self.closed = held_set;
         self.stage.copy_from(&self.state);
+        self.work_at_state = false;
         Ok(())
     }
 
@@ -309,7 +507,7 @@ impl GeneralPlant {
     /// the held torques and the current contact set (allocates; for [`super::model_terms`]).
     pub(crate) fn evaluate(&self, hand: &Hand) -> (HandWork, Vec<f64>, Vec<f64>) {
         let mut work = HandWork::new(hand);
-        configure(&mut work, hand, self.layout, &self.state);
+        configure(&mut work, hand, self.layout, &self.state, Inverse::Needed);
         work.set_forces(hand, Some(&self.closed));
         let mut accelerations = vec![0.0; self.layout.joints];
         let mut object = vec![0.0; hand.object_degrees_of_freedom().len()];
@@ -458,6 +656,9 @@ impl GeneralPlant {
         self.state.copy_from_slice(values);
         normalise(&mut self.state, self.layout);
         self.refresh(hand);
+        for (i, contact) in self.work.contacts.iter().enumerate() {
+            self.forces[i] = contact.force;
+        }
         Ok(())
     }
 }
@@ -522,7 +723,13 @@ fn normalise(state: &mut DVector<f64>, layout: Layout) {
     }
 }
 
-fn configure(work: &mut HandWork, hand: &Hand, layout: Layout, state: &DVector<f64>) {
+fn configure(
+    work: &mut HandWork,
+    hand: &Hand,
+    layout: Layout,
+    state: &DVector<f64>,
+    inverse: Inverse,
+) {
     let (position, rotation) = pose(state, layout);
     let rotation: Matrix3<f64> = rotation.to_rotation_matrix().into_inner();
     let twist = Twist::from_column_slice(&state.as_slice()[layout.twist()..layout.twist() + 6]);
@@ -535,6 +742,7 @@ fn configure(work: &mut HandWork, hand: &Hand, layout: Layout, state: &DVector<f
         &rotation,
         &twist,
         &s[layout.torsion()..layout.torsion() + layout.fingers],
+        inverse,
     );
 }
 

@@ -5,7 +5,9 @@
 use nalgebra::{DMatrix, DVector, Matrix3, SMatrix, Vector3, Vector4};
 
 use super::dense::{cholesky_in_place, cholesky_solve};
-use super::hand::{contact_map, contact_map_rate, Finger, FingerWork, Hand, VelocityTerms};
+use super::hand::{
+    contact_map, contact_map_rate, Finger, FingerWork, Hand, Inverse, VelocityTerms,
+};
 use super::plant::GeneralPlant;
 
 pub(crate) type Twist = SMatrix<f64, 6, 1>;
@@ -93,6 +95,7 @@ impl HandWork {
         object_rotation: &Matrix3<f64>,
         twist: &Twist,
         torsion: &[f64],
+        inverse: Inverse,
     ) {
         self.object_position = *object_position;
         self.object_rotation = *object_rotation;
@@ -102,7 +105,13 @@ impl HandWork {
             let work = &mut self.fingers[i];
             let contact = &mut self.contacts[i];
             contact.frame = finger.contact_frame(object_rotation);
-            work.configure(finger, &q[range.clone()], &hand.gravity, &contact.frame);
+            work.configure(
+                finger,
+                &q[range.clone()],
+                &hand.gravity,
+                &contact.frame,
+                inverse,
+            );
             contact.velocity =
                 work.velocity_pass(finger, &qd[range.clone()], &mut self.coriolis[range]);
             let normal = contact.frame.column(0).into_owned();
@@ -143,12 +152,13 @@ impl HandWork {
     /// normal spring-damper force pushes.
     pub fn set_forces(&mut self, hand: &Hand, closed: Option<&[bool]>) {
         for (i, finger) in hand.fingers.iter().enumerate() {
-            let contact = &mut self.contacts[i];
-            let force = finger.stiffness * contact.deformation + finger.damping * contact.rate;
-            contact.closed = match closed {
+            let closed = match closed {
                 Some(set) => set[i],
-                None => contact.deformation[0] > 0.0 && force[0] >= 0.0,
+                None => self.implied_closed(hand, i),
             };
+            let contact = &mut self.contacts[i];
+            contact.closed = closed;
+            let force = finger.stiffness * contact.deformation + finger.damping * contact.rate;
             contact.force = if contact.closed {
                 force
             } else {
@@ -156,6 +166,18 @@ impl HandWork {
             };
             self.update_world_force(i);
         }
+    }
+
+    /// Whether contact i's deformation implies a closed contact: compressive along the normal,
+    /// and the normal spring-damper force pushes (no adhesion).
+    pub fn implied_closed(&self, hand: &Hand, i: usize) -> bool {
+        let (finger, contact) = (&hand.fingers[i], &self.contacts[i]);
+        let normal_force = finger
+            .stiffness
+            .row(0)
+            .dot(&contact.deformation.transpose())
+            + finger.damping.row(0).dot(&contact.rate.transpose());
+        contact.deformation[0] > 0.0 && normal_force >= 0.0
     }
 
     /// force_world from force.

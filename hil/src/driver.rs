@@ -4,7 +4,7 @@
 //! and tactile counts come back as positions in m and forces in N, through the
 //! [`Calibration`].
 
-use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 
@@ -168,8 +168,17 @@ pub trait HandDriver: Send {
     /// commands and waits for the answering state frame.
     fn exchange(&mut self, torques: &[f64]) -> Result<HandReading, DriverError>;
 
-    /// Sends the safe-stop command (zero currents, drivers off, stop latched on the board).
-    fn safe_stop(&mut self) -> Result<(), DriverError>;
+    /// One period with the drivers off (ENABLE clear, zero currents): reads the hand without
+    /// driving it, for the initial outputs.
+    fn read_disabled(&mut self) -> Result<HandReading, DriverError>;
+
+    /// Sends the safe-stop command (zero currents, drivers off, stop latched on the board),
+    /// once per session: the board keeps it latched until the next Hello, so a later request
+    /// sends nothing.
+    fn safe_stop(&mut self, reason: SafeStopReason) -> Result<(), DriverError>;
+
+    /// Records a host event (a fault and its reason) in the telemetry, if any.
+    fn record_event(&mut self, event: HostEvent, text: &str) -> Result<(), DriverError>;
 
     /// A handle that sends the safe-stop command from another thread (the watchdog's).
     fn safe_stop_sender(&self) -> SafeStopSender;
@@ -182,19 +191,65 @@ fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
         .unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
+/// Why a safe stop is sent; its word is the note of the command's telemetry row.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SafeStopReason {
+    /// A fault (the fault's own telemetry row says which).
+    Fault,
+    /// The host watchdog saw no control period within its timeout.
+    Watchdog,
+    /// The unit was terminated, reset or freed, or the master ended the run.
+    SessionEnd,
+    /// The process is exiting (an atexit handler).
+    ProcessExit,
+}
+
+impl SafeStopReason {
+    /// The telemetry note of the safe-stop command.
+    pub fn word(self) -> &'static str {
+        match self {
+            SafeStopReason::Fault => "safe_stop:fault",
+            SafeStopReason::Watchdog => "safe_stop:watchdog",
+            SafeStopReason::SessionEnd => "safe_stop:session_end",
+            SafeStopReason::ProcessExit => "safe_stop:process_exit",
+        }
+    }
+}
+
+/// A telemetry row that is not a frame: what happened on the host, with its reason.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum HostEvent {
+    /// A fault was latched (the note has its code, cause and message; a closed link is
+    /// `LinkClosed`).
+    Fault,
+    /// The safe stop could not be sent (the note says why).
+    SafeStopFailed,
+}
+
+impl HostEvent {
+    /// The telemetry `message` column of the row.
+    pub fn name(self) -> &'static str {
+        match self {
+            HostEvent::Fault => "fault",
+            HostEvent::SafeStopFailed => "safe_stop_failed",
+        }
+    }
+}
+
 /// The sending side shared by the control thread and the watchdog: one writer, one sequence
-/// counter, one telemetry file.
+/// counter, one telemetry file, and whether this session's safe stop has gone out.
 #[derive(Clone)]
 struct CommandChannel {
     writer: Arc<Mutex<Box<dyn LinkWriter>>>,
     sequence: Arc<AtomicU32>,
+    stop_sent: Arc<AtomicBool>,
     telemetry: Option<Arc<Mutex<Telemetry>>>,
     device: String,
 }
 
 impl CommandChannel {
-    /// Sends `message` as one frame and records it; returns when it was written.
-    fn send(&self, message: &Message) -> Result<Instant, DriverError> {
+    /// Sends `message` as one frame and records it with `note`; returns when it was written.
+    fn send(&self, message: &Message, note: &str) -> Result<Instant, DriverError> {
         let mut frame = [0u8; MAX_FRAME_LENGTH];
         let length = message.encode_frame(&mut frame);
         let sent = {
@@ -207,7 +262,7 @@ impl CommandChannel {
                 })?;
             Instant::now()
         };
-        self.record(sent, Direction::Sent, message, "")?;
+        self.record(sent, Direction::Sent, message, note)?;
         Ok(sent)
     }
 
@@ -221,6 +276,15 @@ impl CommandChannel {
         match &self.telemetry {
             Some(telemetry) => lock(telemetry)
                 .record(at, direction, message, note)
+                .map_err(DriverError::Telemetry),
+            None => Ok(()),
+        }
+    }
+
+    fn record_event(&self, event: HostEvent, text: &str) -> Result<(), DriverError> {
+        match &self.telemetry {
+            Some(telemetry) => lock(telemetry)
+                .record_event(Instant::now(), event.name(), text)
                 .map_err(DriverError::Telemetry),
             None => Ok(()),
         }
@@ -248,12 +312,34 @@ pub struct SafeStopSender {
 }
 
 impl SafeStopSender {
-    /// Sends zero currents with ENABLE clear and STOP set, as one frame.
-    pub fn send(&self) -> Result<(), DriverError> {
+    /// Sends zero currents with ENABLE clear and STOP set, as one frame, unless this session's
+    /// safe stop has already gone out (the board latches it until the next Hello; one stop per
+    /// session keeps the watchdog and a fault from sending two). A failed send is recorded and
+    /// may be retried.
+    pub fn send(&self, reason: SafeStopReason) -> Result<(), DriverError> {
+        if self.channel.stop_sent.swap(true, Ordering::AcqRel) {
+            return Ok(());
+        }
         let sequence = self.channel.next_sequence();
         let command = Command::safe_stop(sequence, self.finger_count)
             .map_err(|_| DriverError::TooManyFingers(self.finger_count))?;
-        self.channel.send(&Message::Command(command)).map(|_| ())
+        let result = self
+            .channel
+            .send(&Message::Command(command), reason.word())
+            .map(|_| ());
+        if let Err(error) = &result {
+            self.channel.stop_sent.store(false, Ordering::Release);
+            // The error itself goes to the caller; the row only keeps the file complete.
+            let _ = self
+                .channel
+                .record_event(HostEvent::SafeStopFailed, &error.to_string());
+        }
+        result
+    }
+
+    /// Whether this session's safe stop has been sent.
+    pub fn sent(&self) -> bool {
+        self.channel.stop_sent.load(Ordering::Acquire)
     }
 }
 
@@ -292,10 +378,13 @@ impl BoardDriver {
         };
         let watchdog_timeout_us =
             u32::try_from(config.board_watchdog.as_micros()).unwrap_or(u32::MAX);
-        channel.send(&Message::Hello(Hello {
-            protocol_version: PROTOCOL_VERSION,
-            watchdog_timeout_us,
-        }))?;
+        channel.send(
+            &Message::Hello(Hello {
+                protocol_version: PROTOCOL_VERSION,
+                watchdog_timeout_us,
+            }),
+            "",
+        )?;
         let deadline = Instant::now() + config.handshake_timeout;
         let info = loop {
             let frame = receiver
@@ -419,6 +508,7 @@ impl HandDriver for BoardDriver {
         let channel = CommandChannel {
             writer: Arc::new(Mutex::new(link.writer)),
             sequence: Arc::new(AtomicU32::new(1)),
+            stop_sent: Arc::new(AtomicBool::new(false)),
             telemetry: telemetry.map(|telemetry| Arc::new(Mutex::new(telemetry))),
             device: link.description,
         };
@@ -438,6 +528,34 @@ impl HandDriver for BoardDriver {
     }
 
     fn exchange(&mut self, torques: &[f64]) -> Result<HandReading, DriverError> {
+        self.exchange_with(torques, CommandFlags::ENABLE)
+    }
+
+    fn read_disabled(&mut self) -> Result<HandReading, DriverError> {
+        let count = self.calibration.finger_count;
+        self.exchange_with(&[0.0; MAX_FINGERS][..count], 0)
+    }
+
+    fn safe_stop(&mut self, reason: SafeStopReason) -> Result<(), DriverError> {
+        self.safe_stop_sender().send(reason)
+    }
+
+    fn record_event(&mut self, event: HostEvent, text: &str) -> Result<(), DriverError> {
+        self.channel.record_event(event, text)
+    }
+
+    fn safe_stop_sender(&self) -> SafeStopSender {
+        SafeStopSender {
+            channel: self.channel.clone(),
+            finger_count: self.calibration.finger_count,
+        }
+    }
+}
+
+impl BoardDriver {
+    /// One period with `flags` (ENABLE or none): converts the torques (N m), sends the command
+    /// and waits for its state frame.
+    fn exchange_with(&mut self, torques: &[f64], flags: u8) -> Result<HandReading, DriverError> {
         let count = self.calibration.finger_count;
         if torques.len() != count {
             return Err(DriverError::FingerCount {
@@ -461,9 +579,9 @@ impl HandDriver for BoardDriver {
             fingers[finger].current_clamped = command.clamped;
         }
         let sequence = self.channel.next_sequence();
-        let command = Command::new(sequence, CommandFlags::ENABLE, &currents[..count])
+        let command = Command::new(sequence, flags, &currents[..count])
             .map_err(|_| DriverError::TooManyFingers(count))?;
-        let sent = self.channel.send(&Message::Command(command))?;
+        let sent = self.channel.send(&Message::Command(command), "")?;
         let deadline = sent + self.config.reply_timeout;
         let state = loop {
             let frame = self
@@ -509,19 +627,6 @@ impl HandDriver for BoardDriver {
         self.measure(sent, state, fingers)
     }
 
-    fn safe_stop(&mut self) -> Result<(), DriverError> {
-        self.safe_stop_sender().send()
-    }
-
-    fn safe_stop_sender(&self) -> SafeStopSender {
-        SafeStopSender {
-            channel: self.channel.clone(),
-            finger_count: self.calibration.finger_count,
-        }
-    }
-}
-
-impl BoardDriver {
     /// Converts a state frame to SI units.
     fn measure(
         &self,

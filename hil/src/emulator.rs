@@ -225,6 +225,10 @@ struct Board<'a> {
     torques: [f64; MAX_FINGERS],
     /// Motor drivers on (ENABLE, no stop latched, no fault).
     enabled: bool,
+    /// Whether the hand has started to move: in real time the plant holds the scenario's
+    /// initial grasp until the drivers are first enabled (the hand is placed in its grasp for
+    /// the run), so the time a host takes to connect does not matter.
+    moving: bool,
     stop_latched: bool,
     session_open: bool,
     board_watchdog_us: u64,
@@ -276,6 +280,7 @@ impl<'a> Board<'a> {
             plant,
             torques: [0.0; MAX_FINGERS],
             enabled: false,
+            moving: false,
             stop_latched: false,
             session_open: false,
             board_watchdog_us: DEFAULT_BOARD_WATCHDOG_US,
@@ -310,8 +315,14 @@ impl<'a> Board<'a> {
         FaultFlags(self.injected_flags().0 | watchdog)
     }
 
-    /// Advances the plant by one period with the held torques.
+    /// Advances the board clock by one period, and the plant with the held torques once the
+    /// hand moves (always in lockstep).
     fn advance_period(&mut self) {
+        self.moving |= self.enabled || self.config.mode == Mode::Lockstep;
+        if !self.moving {
+            self.board_time_us += self.period_us();
+            return;
+        }
         let drive = self.enabled && self.fault_flags().0 == 0;
         for finger in 0..self.model.finger_count() {
             let torque = if drive { self.torques[finger] } else { 0.0 };
@@ -324,11 +335,13 @@ impl<'a> Board<'a> {
         self.board_time_us += self.period_us();
     }
 
-    /// Real time: the board's own watchdog.
+    /// Real time: the board's own watchdog, armed while the drivers are on (with them off
+    /// there is nothing to stop, and a host may take its time between its first reading and
+    /// its first control period).
     fn check_board_watchdog(&mut self, events: &mut dyn FnMut(&EmulatorEvent)) {
         if self.session_open
             && !self.board_watchdog_tripped
-            && self.report.commands > 0
+            && self.enabled
             && self.board_time_us.saturating_sub(self.last_command_us) > self.board_watchdog_us
         {
             self.board_watchdog_tripped = true;

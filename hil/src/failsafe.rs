@@ -7,7 +7,9 @@ use std::sync::{Arc, Condvar, Mutex};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use crate::driver::{DriverError, HandDriver, HandReading, SafeStopSender};
+use crate::driver::{
+    DriverError, HandDriver, HandReading, HostEvent, SafeStopReason, SafeStopSender,
+};
 use crate::protocol::FaultFlags;
 use crate::transport::TransportError;
 
@@ -116,7 +118,8 @@ struct WatchdogState {
     started: bool,
     /// The kernel's id of the watchdog thread, once started (for its scheduling policy).
     thread: libc::pid_t,
-    last_kick: Instant,
+    /// The latest kick; none before the first (the watchdog is not armed yet).
+    last_kick: Option<Instant>,
     /// The watchdog is being dropped: the thread ends.
     stopping: bool,
 }
@@ -129,7 +132,8 @@ struct WatchdogShared {
 }
 
 /// A thread that sends the safe stop once when [`Watchdog::kick`] is not called for `timeout`.
-/// Tripping latches: later kicks do not re-arm it.
+/// It is armed by the first kick (the first control period: before it the hand's drivers are
+/// off and there is nothing to stop), and tripping latches: later kicks do not re-arm it.
 pub struct Watchdog {
     shared: Arc<WatchdogShared>,
     thread: Option<JoinHandle<()>>,
@@ -137,13 +141,13 @@ pub struct Watchdog {
 }
 
 impl Watchdog {
-    /// Starts the watchdog thread and returns once it runs, armed from then.
+    /// Starts the watchdog thread and returns once it runs, not armed until the first kick.
     pub fn start(sender: SafeStopSender, timeout: Duration) -> std::io::Result<Watchdog> {
         let shared = Arc::new(WatchdogShared {
             state: Mutex::new(WatchdogState {
                 started: false,
                 thread: 0,
-                last_kick: Instant::now(),
+                last_kick: None,
                 stopping: false,
             }),
             wake: Condvar::new(),
@@ -155,7 +159,7 @@ impl Watchdog {
             .name("hil-watchdog".into())
             .spawn(move || watch(&thread_shared, &sender, timeout))?;
         // Return only once the thread runs, so that nothing of its start-up happens later on
-        // the real-time path; armed from then.
+        // the real-time path.
         let mut state = lock(&shared.state);
         while !state.started {
             state = shared
@@ -163,7 +167,6 @@ impl Watchdog {
                 .wait(state)
                 .unwrap_or_else(|poisoned| poisoned.into_inner());
         }
-        state.last_kick = Instant::now();
         drop(state);
         Ok(Watchdog {
             shared,
@@ -172,9 +175,16 @@ impl Watchdog {
         })
     }
 
-    /// Re-arms the watchdog for another `timeout`; allocation-free.
+    /// Arms the watchdog (first kick) or re-arms it for another `timeout`; allocation-free.
     pub fn kick(&self) {
-        lock(&self.shared.state).last_kick = Instant::now();
+        let first = lock(&self.shared.state)
+            .last_kick
+            .replace(Instant::now())
+            .is_none();
+        if first {
+            // The thread waits without a timeout until armed.
+            self.shared.wake.notify_all();
+        }
     }
 
     /// Whether the watchdog has tripped (and sent the safe stop).
@@ -214,26 +224,26 @@ fn watch(shared: &WatchdogShared, sender: &SafeStopSender, timeout: Duration) {
             return;
         }
         let now = Instant::now();
-        let deadline = state.last_kick + timeout;
-        if shared.tripped.load(Ordering::Acquire) {
-            // Latched: sleep until dropped.
+        let deadline = state.last_kick.map(|kick| kick + timeout);
+        if shared.tripped.load(Ordering::Acquire) || deadline.is_none() {
+            // Latched (sleep until dropped) or not armed yet (sleep until the first kick).
             state = shared
                 .wake
                 .wait(state)
                 .unwrap_or_else(|poisoned| poisoned.into_inner());
-        } else if now >= deadline {
-            drop(state);
-            if let Err(error) = sender.send() {
-                *lock(&shared.safe_stop_error) = Some(error.to_string());
-            }
-            shared.tripped.store(true, Ordering::Release);
-            state = lock(&shared.state);
-        } else {
+        } else if let Some(deadline) = deadline.filter(|&deadline| now < deadline) {
             state = shared
                 .wake
                 .wait_timeout(state, deadline - now)
                 .unwrap_or_else(|poisoned| poisoned.into_inner())
                 .0;
+        } else {
+            drop(state);
+            if let Err(error) = sender.send(SafeStopReason::Watchdog) {
+                *lock(&shared.safe_stop_error) = Some(error.to_string());
+            }
+            shared.tripped.store(true, Ordering::Release);
+            state = lock(&shared.state);
         }
     }
 }
@@ -270,7 +280,8 @@ pub struct FailSafeHand<D: HandDriver> {
 }
 
 impl<D: HandDriver> FailSafeHand<D> {
-    /// Wraps a connected driver and starts the watchdog at `watchdog_periods` x `period`.
+    /// Wraps a connected driver and starts the watchdog at `watchdog_periods` x `period`,
+    /// armed by the first [`FailSafeHand::step`].
     pub fn new(
         driver: D,
         policy: FailSafePolicy,
@@ -307,8 +318,19 @@ impl<D: HandDriver> FailSafeHand<D> {
         self.latched.as_ref()
     }
 
-    /// One period: kicks the watchdog, exchanges the torques (N m) and checks the answer.
-    /// Ok(None) is a missed period: the answer was invalid, within the policy's tolerance.
+    /// One period with the drivers off, for the initial outputs: the watchdog stays unarmed
+    /// (nothing is driven), a fault is handled as in [`FailSafeHand::step`].
+    pub fn read_disabled(&mut self) -> Result<Option<HandReading>, Fault> {
+        if let Some(fault) = &self.latched {
+            return Err(fault.clone());
+        }
+        let outcome = self.driver.read_disabled();
+        self.check(outcome)
+    }
+
+    /// One period: kicks (at the first, arms) the watchdog, exchanges the torques (N m) and
+    /// checks the answer. Ok(None) is a missed period: the answer was invalid, within the
+    /// policy's tolerance.
     pub fn step(&mut self, torques: &[f64]) -> Result<Option<HandReading>, Fault> {
         if let Some(fault) = &self.latched {
             return Err(fault.clone());
@@ -329,7 +351,16 @@ impl<D: HandDriver> FailSafeHand<D> {
             }
             watchdog.kick();
         }
-        match self.driver.exchange(torques) {
+        let outcome = self.driver.exchange(torques);
+        self.check(outcome)
+    }
+
+    /// The fault, if any, of an exchange's outcome.
+    fn check(
+        &mut self,
+        outcome: Result<HandReading, DriverError>,
+    ) -> Result<Option<HandReading>, Fault> {
+        match outcome {
             Ok(reading) => {
                 self.consecutive_invalid = 0;
                 let flags = reading.fault_flags;
@@ -360,22 +391,34 @@ impl<D: HandDriver> FailSafeHand<D> {
         }
     }
 
-    /// Sends the safe stop, then latches `cause`; for faults the unit finds itself (a deadline
-    /// overrun). Returns the latched fault. A fault already latched is kept.
+    /// Sends the safe stop, then latches `cause` and records it in the telemetry (a row with
+    /// the fault's text, so the file says how the run ended); for faults the unit finds itself
+    /// (a deadline overrun). Returns the latched fault. A fault already latched is kept.
     pub fn fail(&mut self, cause: FaultCause, message: String) -> Fault {
-        let safe_stop_error = self.driver.safe_stop().err().map(|error| error.to_string());
-        self.latched
-            .get_or_insert(Fault {
-                cause,
-                message,
-                safe_stop_error,
-            })
-            .clone()
+        let safe_stop_error = self
+            .driver
+            .safe_stop(SafeStopReason::Fault)
+            .err()
+            .map(|error| error.to_string());
+        if let Some(latched) = &self.latched {
+            return latched.clone();
+        }
+        let fault = Fault {
+            cause,
+            message,
+            safe_stop_error,
+        };
+        // A telemetry failure cannot replace the fault being reported.
+        let _ = self
+            .driver
+            .record_event(HostEvent::Fault, &fault.to_string());
+        self.latched = Some(fault.clone());
+        fault
     }
 
     /// Sends the safe stop without latching a fault (fmi2Terminate, fmi2Reset).
     pub fn safe_stop(&mut self) -> Result<(), DriverError> {
-        self.driver.safe_stop()
+        self.driver.safe_stop(SafeStopReason::SessionEnd)
     }
 }
 
@@ -383,6 +426,6 @@ impl<D: HandDriver> Drop for FailSafeHand<D> {
     fn drop(&mut self) {
         self.watchdog = None;
         // Best effort on the way out: a failure has nobody left to report to.
-        let _ = self.driver.safe_stop();
+        let _ = self.driver.safe_stop(SafeStopReason::SessionEnd);
     }
 }

@@ -17,6 +17,8 @@ pub mod telemetry;
 pub mod transport;
 
 pub use calibration::Calibration;
-pub use driver::{BoardDriver, DriverConfig, DriverError, HandDriver, HandReading};
+pub use driver::{
+    BoardDriver, DriverConfig, DriverError, HandDriver, HandReading, HostEvent, SafeStopReason,
+};
 pub use failsafe::{FailSafeHand, FailSafePolicy, Fault, FaultCause, Watchdog};
 pub use transport::Device;

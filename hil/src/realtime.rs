@@ -77,6 +77,19 @@ pub fn unlock_memory() {
     unsafe { libc::munlockall() };
 }
 
+/// Touches `BYTES` of the calling thread's stack below this frame, so that the pages are
+/// present (and, after [`lock_memory`], locked) before a real-time loop needs them.
+#[inline(never)]
+pub fn prefault_stack<const BYTES: usize>() {
+    let mut pages = [0u8; BYTES];
+    // Volatile writes, one per 4 KiB page: the compiler may not drop them.
+    for offset in (0..BYTES).step_by(4096) {
+        // SAFETY: `offset` is within `pages`.
+        unsafe { std::ptr::write_volatile(pages.as_mut_ptr().add(offset), 1) };
+    }
+    std::hint::black_box(&pages);
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

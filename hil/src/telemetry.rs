@@ -12,11 +12,13 @@ use std::time::Instant;
 
 use crate::protocol::{FrameError, Message};
 
-/// Whether a row is a frame the host sent or received.
+/// Whether a row is a frame the host sent or received, or something that happened on the
+/// host (a fault, with its reason).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Direction {
     Sent,
     Received,
+    Host,
 }
 
 impl Direction {
@@ -24,6 +26,7 @@ impl Direction {
         match self {
             Direction::Sent => "sent",
             Direction::Received => "received",
+            Direction::Host => "host",
         }
     }
 }
@@ -167,6 +170,21 @@ impl Telemetry {
                 write!(self.line, ",{note}")?;
             }
         }
+        self.line.push(b'\n');
+        self.flush_line()
+    }
+
+    /// Records a host event (`message`: `fault`, `safe_stop_failed`) with its reason as the
+    /// note; commas and line breaks in `reason` become ';' and ' ' so the row stays one CSV row.
+    pub fn record_event(&mut self, at: Instant, message: &str, reason: &str) -> io::Result<()> {
+        self.start_row(at, Direction::Host, message)?;
+        self.empty_columns(5 + 5 * self.finger_count);
+        self.line.push(b',');
+        self.line.extend(reason.bytes().map(|byte| match byte {
+            b',' => b';',
+            b'\n' | b'\r' => b' ',
+            other => other,
+        }));
         self.line.push(b'\n');
         self.flush_line()
     }

@@ -396,6 +396,9 @@ enum Side {
 }
 
 fn udp_link(socket: UdpSocket, side: Side, description: String) -> Result<Link, TransportError> {
+    socket
+        .set_nonblocking(true)
+        .map_err(|source| TransportError::io("set_nonblocking", source))?;
     let writer = socket
         .try_clone()
         .map_err(|source| TransportError::io("dup", source))?;
@@ -429,10 +432,11 @@ struct UdpReader {
 
 impl LinkReader for UdpReader {
     fn read_some(&mut self, buffer: &mut [u8], timeout: Duration) -> Result<usize, TransportError> {
-        let timeout = timeout.max(Duration::from_micros(1));
-        self.socket
-            .set_read_timeout(Some(timeout))
-            .map_err(|source| TransportError::io("set_read_timeout", source))?;
+        // ppoll waits to the nanosecond (SO_RCVTIMEO rounds up to the kernel's tick, several
+        // ms past a reply deadline); the socket is non-blocking, so the read never waits.
+        if !wait_ready(self.socket.as_raw_fd(), libc::POLLIN, timeout)? {
+            return Ok(0);
+        }
         let received = if self.connected {
             self.socket.recv(buffer)
         } else {
@@ -448,9 +452,7 @@ impl LinkReader for UdpReader {
             Err(error)
                 if matches!(
                     error.kind(),
-                    io::ErrorKind::WouldBlock
-                        | io::ErrorKind::TimedOut
-                        | io::ErrorKind::Interrupted
+                    io::ErrorKind::WouldBlock | io::ErrorKind::Interrupted
                 ) =>
             {
                 Ok(0)

@@ -15,6 +15,7 @@ use softfinger_hil::emulator::{EmulatorEvent, FaultInjection};
 use softfinger_hil::protocol::FaultFlags;
 use softfinger_hil::{
     BoardDriver, Calibration, FailSafeHand, FailSafePolicy, Fault, FaultCause, HandDriver,
+    SafeStopReason,
 };
 
 /// Upper bound on the steps before an injected fault must have been seen.
@@ -243,11 +244,6 @@ fn the_fail_safe_hand_sends_the_safe_stop_when_dropped() {
     )
     .unwrap();
     hand.step(&grasp_torques()).unwrap().unwrap();
-    hand.fail(FaultCause::DeadlineOverrun, "step 1 ended 3 ms late".into());
-    assert_eq!(
-        hand.latched().unwrap().to_string(),
-        "hil fault 8 (DeadlineOverrun): step 1 ended 3 ms late; safe stop sent"
-    );
     drop(hand);
     emulator.wait_for(|event| {
         *event
@@ -256,7 +252,42 @@ fn the_fail_safe_hand_sends_the_safe_stop_when_dropped() {
                 board_time_us: 2000,
             }
     });
-    emulator.wait_for(|event| matches!(event, EmulatorEvent::SafeStopReceived { sequence: 3, .. }));
+}
+
+#[test]
+fn a_session_sends_one_safe_stop_however_many_ways_it_ends() {
+    let emulator = RunningEmulator::start(lockstep_config(), LinkKind::Udp);
+    let mut hand = FailSafeHand::new(
+        connect(&emulator, test_driver_config()),
+        POLICY,
+        common::PERIOD,
+    )
+    .unwrap();
+    hand.step(&grasp_torques()).unwrap().unwrap();
+    hand.fail(FaultCause::DeadlineOverrun, "step 1 ended 3 ms late".into());
+    assert_eq!(
+        hand.latched().unwrap().to_string(),
+        "hil fault 8 (DeadlineOverrun): step 1 ended 3 ms late; safe stop sent"
+    );
+    // The board latched the first stop until the next Hello: the later requests send nothing.
+    hand.safe_stop().unwrap();
+    drop(hand);
+    emulator.wait_for(|event| matches!(event, EmulatorEvent::SafeStopReceived { .. }));
+    // Anything more the host sent would arrive within this on loopback.
+    std::thread::sleep(std::time::Duration::from_millis(200));
+    let report = emulator.finish();
+    let stops: Vec<&EmulatorEvent> = report
+        .events
+        .iter()
+        .filter(|event| matches!(event, EmulatorEvent::SafeStopReceived { .. }))
+        .collect();
+    assert_eq!(
+        stops,
+        [&EmulatorEvent::SafeStopReceived {
+            sequence: 2,
+            board_time_us: 2000,
+        }]
+    );
 }
 
 #[test]
@@ -306,7 +337,7 @@ fn a_safe_stop_sender_works_from_another_thread() {
     let emulator = RunningEmulator::start(lockstep_config(), LinkKind::PseudoTerminal);
     let driver = connect(&emulator, test_driver_config());
     let sender = driver.safe_stop_sender();
-    std::thread::spawn(move || sender.send().unwrap())
+    std::thread::spawn(move || sender.send(SafeStopReason::SessionEnd).unwrap())
         .join()
         .unwrap();
     emulator.wait_for(|event| matches!(event, EmulatorEvent::SafeStopReceived { sequence: 1, .. }));

@@ -11,7 +11,7 @@ use common::{
 use softfinger::plant::PlantModel;
 use softfinger::ContactLaw;
 use softfinger_hil::protocol::BoardStatus;
-use softfinger_hil::{BoardDriver, Calibration, HandDriver};
+use softfinger_hil::{BoardDriver, Calibration, HandDriver, SafeStopReason};
 
 const STEPS: usize = 400;
 
@@ -129,7 +129,7 @@ fn the_built_emulator_binary_answers_in_lockstep() {
     )
     .unwrap();
     follows_the_plant(&mut driver);
-    driver.safe_stop().unwrap();
+    driver.safe_stop(SafeStopReason::SessionEnd).unwrap();
     let (before, safe_stop) = emulator.lines_until("event safe_stop_received", STEPS + 10);
     assert_eq!(before, ["event handshake host_version=1"]);
     assert_eq!(

@@ -8,7 +8,7 @@ use std::time::Instant;
 use common::{grasp_torques, lockstep_config, test_driver_config, LinkKind, RunningEmulator};
 use softfinger_hil::emulator::EmulatorEvent;
 use softfinger_hil::telemetry::Telemetry;
-use softfinger_hil::{BoardDriver, Calibration, HandDriver};
+use softfinger_hil::{BoardDriver, Calibration, HandDriver, SafeStopReason};
 
 fn rows(path: &std::path::Path) -> Vec<Vec<String>> {
     std::fs::read_to_string(path)
@@ -42,7 +42,7 @@ fn every_frame_is_a_row_on_disk_before_the_exchange_returns() {
         }
     }
     assert_eq!(answered, 4, "the 4th answer has a corrupted CRC");
-    driver.safe_stop().unwrap();
+    driver.safe_stop(SafeStopReason::SessionEnd).unwrap();
     // Read while the driver (and its file) is still open: nothing waits in a buffer.
     let table = rows(&path);
     let header = &table[0];

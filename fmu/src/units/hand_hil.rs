@@ -40,9 +40,10 @@ use std::time::{Duration, Instant};
 use serde::{Deserialize, Serialize};
 use softfinger::Parameters;
 use softfinger_hil::calibration::SHIPPED_CALIBRATION;
-use softfinger_hil::driver::SafeStopSender;
+use softfinger_hil::driver::{SafeStopReason, SafeStopSender};
 use softfinger_hil::realtime::{
-    current_thread, lock_memory, monotonic_nanoseconds, set_scheduling, sleep_until, unlock_memory,
+    current_thread, lock_memory, monotonic_nanoseconds, prefault_stack, set_scheduling,
+    sleep_until, unlock_memory,
 };
 use softfinger_hil::telemetry::Telemetry;
 use softfinger_hil::{
@@ -223,7 +224,7 @@ extern "C" fn safe_stop_every_session() {
         .collect();
     for sender in senders {
         // Nobody is left to report a failure to; the board's watchdog is the fallback.
-        let _ = sender.send();
+        let _ = sender.send(SafeStopReason::ProcessExit);
     }
 }
 
@@ -328,51 +329,81 @@ impl HilVariables {
     }
 }
 
-/// Tries mlockall, SCHED_FIFO at `priority` (none at 0) for the calling thread and one level
-/// above it for the watchdog thread, so that a stepping thread that never yields cannot starve
-/// the safe stop; warns about what is not permitted.
-fn enter_real_time(
-    environment: &Environment,
-    priority: i32,
-    watchdog_thread: Option<libc::pid_t>,
-) -> RealTime {
-    let memory_locked = match lock_memory() {
-        Ok(()) => true,
-        Err(error) => {
-            (environment.warn)(&format!(
-                "real time: mlockall not permitted ({error}; raise RLIMIT_MEMLOCK, e.g. ulimit -l \
-                 unlimited): page faults may delay steps"
-            ));
-            false
-        }
-    };
-    let thread = current_thread();
-    let mut fifo_threads = Vec::new();
-    if priority > 0 {
-        let stepping = (thread, "the stepping thread", priority);
-        let watchdog =
-            watchdog_thread.map(|id| (id, "the watchdog thread", (priority + 1).min(99)));
-        for (id, role, level) in std::iter::once(stepping).chain(watchdog) {
-            match set_scheduling(id, level) {
-                Ok(()) => fifo_threads.push(id),
-                Err(error) => (environment.warn)(&format!(
-                    "real time: SCHED_FIFO priority {level} for {role} ({id}) not permitted \
-                     ({error}; needs CAP_SYS_NICE or RLIMIT_RTPRIO >= {level}): it runs under \
-                     SCHED_OTHER, and its timing follows the machine's load"
-                )),
+/// Stack the stepping thread touches before the link opens (bytes): what a step, its logging
+/// and the master's own frames use, so that no stack page fault lands on the real-time path.
+const PREFAULTED_STACK: usize = 256 * 1024;
+
+impl RealTime {
+    /// Sets up the stepping (calling) thread before the link is opened, so that none of it
+    /// (mlockall takes 17-32 ms in a Python process) runs while the hand is driven: mlockall,
+    /// the stack pre-faulted, and SCHED_FIFO at `priority` (none at 0). Warns about what is not
+    /// permitted; the unit then runs without it.
+    fn enter(environment: &Environment, priority: i32) -> RealTime {
+        let memory_locked = match lock_memory() {
+            Ok(()) => true,
+            Err(error) => {
+                (environment.warn)(&format!(
+                    "real time: mlockall not permitted ({error}; raise RLIMIT_MEMLOCK, e.g. \
+                     ulimit -l unlimited): page faults may delay steps"
+                ));
+                false
             }
+        };
+        prefault_stack::<PREFAULTED_STACK>();
+        let mut realtime = RealTime {
+            fifo_threads: Vec::new(),
+            memory_locked,
+            next_deadline: None,
+        };
+        if priority > 0 {
+            realtime.schedule(
+                environment,
+                current_thread(),
+                "the stepping thread",
+                priority,
+            );
+        }
+        realtime
+    }
+
+    /// SCHED_FIFO at `priority` for `thread`, or a warning naming `role` when not permitted.
+    fn schedule(
+        &mut self,
+        environment: &Environment,
+        thread: libc::pid_t,
+        role: &str,
+        priority: i32,
+    ) {
+        match set_scheduling(thread, priority) {
+            Ok(()) => self.fifo_threads.push(thread),
+            Err(error) => (environment.warn)(&format!(
+                "real time: SCHED_FIFO priority {priority} for {role} ({thread}) not permitted \
+                 ({error}; needs CAP_SYS_NICE or RLIMIT_RTPRIO >= {priority}): it runs under \
+                 SCHED_OTHER, and its timing follows the machine's load"
+            )),
         }
     }
-    (environment.note)(&format!(
-        "real time: memory locked {memory_locked}, SCHED_FIFO {} for thread {thread} (the thread \
-         that initialised the unit; step on the same thread), SCHED_FIFO {} for the watchdog",
-        fifo_threads.contains(&thread),
-        watchdog_thread.is_some_and(|id| fifo_threads.contains(&id)),
-    ));
-    RealTime {
-        fifo_threads,
-        memory_locked,
-        next_deadline: None,
+
+    /// SCHED_FIFO one level above the stepping thread for the watchdog thread, so that a
+    /// stepping thread that never yields cannot starve the safe stop; then notes the outcome.
+    fn add_watchdog(
+        &mut self,
+        environment: &Environment,
+        priority: i32,
+        watchdog_thread: Option<libc::pid_t>,
+    ) {
+        if let Some(thread) = watchdog_thread.filter(|_| priority > 0) {
+            let level = (priority + 1).min(99);
+            self.schedule(environment, thread, "the watchdog thread", level);
+        }
+        let stepping = current_thread();
+        (environment.note)(&format!(
+            "real time: memory locked {}, SCHED_FIFO {} for thread {stepping} (the thread that \
+             initialised the unit; step on the same thread), SCHED_FIFO {} for the watchdog",
+            self.memory_locked,
+            self.fifo_threads.contains(&stepping),
+            watchdog_thread.is_some_and(|id| self.fifo_threads.contains(&id)),
+        ));
     }
 }
 
@@ -564,6 +595,11 @@ impl Unit for SoftFingerHandHIL {
             write_timeout: period,
             board_watchdog: watchdog + period,
         };
+        let priority = values.integer(variables.realtime_priority);
+        // Before the link opens: nothing of the set-up may run while the hand is driven.
+        let mut realtime = values
+            .boolean(variables.realtime)
+            .then(|| RealTime::enter(environment, priority));
         let telemetry_path = values.text(variables.telemetry_file);
         let telemetry = if telemetry_path.is_empty() {
             None
@@ -598,6 +634,10 @@ impl Unit for SoftFingerHandHIL {
         };
         let mut hand = FailSafeHand::new(driver, policy, period)
             .map_err(|error| unit_error(format!("cannot start the watchdog thread: {error}")))?;
+        if let Some(realtime) = &mut realtime {
+            let watchdog = hand.watchdog().map(|watchdog| watchdog.thread_id());
+            realtime.add_watchdog(environment, priority, watchdog);
+        }
         let id = NEXT_SESSION.fetch_add(1, Ordering::Relaxed);
         EXIT_HANDLER.call_once(|| {
             // SAFETY: registers a function without arguments that never unwinds (its body
@@ -619,11 +659,12 @@ impl Unit for SoftFingerHandHIL {
             transmission: std::array::from_fn(|i| parameters.fingers[i].transmission),
             object_mass: parameters.object.mass,
         };
-        // The initial outputs: one period with zero torque (retried over invalid answers
-        // within the limit, which the fail-safe hand counts).
+        // The initial outputs: one period with the drivers off (retried over invalid answers
+        // within the limit, which the fail-safe hand counts). The hand stays off, and the
+        // watchdogs unarmed, until the first fmi2DoStep drives it.
         let mut initial = HilData::default();
         let reading = loop {
-            match hand.step(&[0.0; FINGERS]) {
+            match hand.read_disabled() {
                 Ok(Some(reading)) => break reading,
                 Ok(None) => initial.late_steps += 1,
                 Err(fault) => {
@@ -639,14 +680,6 @@ impl Unit for SoftFingerHandHIL {
         // Before the first step nothing has moved as far as the unit knows.
         initial.finger_velocity = [0.0; FINGERS];
         initial.object_velocity = 0.0;
-        let realtime = values.boolean(variables.realtime).then(|| {
-            let watchdog = hand.watchdog().map(|watchdog| watchdog.thread_id());
-            enter_real_time(
-                environment,
-                values.integer(variables.realtime_priority),
-                watchdog,
-            )
-        });
         (environment.note)(&format!(
             "connected to {device_text}: board {:?}, watchdog {watchdog:?}",
             hand.driver().board()

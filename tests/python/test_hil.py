@@ -1,12 +1,15 @@
-"""SoftFingerHandHIL in fmpy against the hand emulator (UDP loopback, lockstep): fmpy's validator
-finds no problem, simulate_fmu runs it, and the closed loop of Fig. 2 with the HIL hand tracks
-case E (the experiment's hand, which the emulator emulates) like the pure simulation."""
+"""SoftFingerHandHIL in fmpy and in a C master against the hand emulator (UDP loopback): fmpy's
+validator finds no problem, simulate_fmu runs it, the closed loop of Fig. 2 with the HIL hand
+tracks case E (the experiment's hand, which the emulator emulates) like the pure simulation in
+lockstep, and with every parameter at its default but `device` a real-time run against the
+real-time emulator completes the move and tracks within twice the lockstep run's error."""
 
+import shutil
 import subprocess
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu
+from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
 from conftest import REPOSITORY, SCENARIOS, load_scenario, start_values, target_directory
@@ -24,14 +27,31 @@ def emulator_binary():
     return target_directory() / "release" / "softfinger-hand-emulator"
 
 
+def start_emulator(binary, mode):
+    """An emulator of the experiment's hand in `mode` on a free UDP port: (process, device)."""
+    process = subprocess.Popen([str(binary), "--udp", "127.0.0.1:0", "--mode", mode, "--run-for", "120"], stdout=subprocess.PIPE, text=True)
+    kind, address = process.stdout.readline().split()
+    assert kind == "udp"
+    return process, f"udp:{address}"
+
+
 @pytest.fixture
 def emulator(emulator_binary):
     """A lockstep emulator of the experiment's hand on a free UDP port; yields the device."""
-    process = subprocess.Popen([str(emulator_binary), "--udp", "127.0.0.1:0", "--mode", "lockstep", "--run-for", "120"], stdout=subprocess.PIPE, text=True)
+    process, device = start_emulator(emulator_binary, "lockstep")
     try:
-        kind, address = process.stdout.readline().split()
-        assert kind == "udp"
-        yield f"udp:{address}"
+        yield device
+    finally:
+        process.kill()
+        process.wait()
+
+
+@pytest.fixture
+def realtime_emulator(emulator_binary):
+    """A real-time emulator of the experiment's hand on a free UDP port; yields the device."""
+    process, device = start_emulator(emulator_binary, "realtime")
+    try:
+        yield device
     finally:
         process.kill()
         process.wait()
@@ -127,3 +147,84 @@ def test_closed_loop_with_the_hil_hand_tracks_case_e_like_the_simulation(fmu_dir
     # and its tracking error is within 25 % of the simulated one.
     assert difference < 0.5 * tracking["simulated"]
     assert abs(tracking["HIL"] - tracking["simulated"]) < 0.25 * tracking["simulated"]
+
+
+def case_e_hand_values():
+    return {name: value for name, value in start_values(CASE_E).items() if name in HAND_PARAMETERS}
+
+
+@pytest.fixture
+def lockstep_tracking(fmu_directory, emulator):
+    """max |e_o| of the case E closed loop with the HIL hand against the lockstep emulator."""
+    measured, desired, faults = closed_loop(fmu_directory, "SoftFingerHandHIL", hil_start_values(emulator))
+    assert faults and max(faults) == 0
+    return float(np.max(np.abs(measured - desired)))
+
+
+def test_the_defaults_run_case_e_in_real_time_in_fmpy(fmu_directory, realtime_emulator, lockstep_tracking):
+    """Every HIL parameter at its default but `device` (realtime = true, watchdog_periods = 10,
+    SCHED_FIFO when permitted): the run completes 1.6 s and tracks within 2x of lockstep."""
+    values = case_e_hand_values()
+    values["device"] = realtime_emulator
+    measured, desired, faults = closed_loop(fmu_directory, "SoftFingerHandHIL", values)
+    assert len(measured) == round(STOP / PERIOD) and max(faults) == 0
+    tracking = float(np.max(np.abs(measured - desired)))
+    print(f"case E, defaults, real time in fmpy: max |e_o| = {tracking:.3e} m; lockstep {lockstep_tracking:.3e} m")
+    assert tracking <= 2.0 * lockstep_tracking
+
+
+def c_master(tmp_path):
+    """tests/c/fmi2_master.c compiled with the C compiler."""
+    compiler = shutil.which("gcc") or shutil.which("cc")
+    if compiler is None:
+        pytest.skip("no C compiler (gcc or cc) on PATH")
+    binary = tmp_path / "fmi2_master"
+    subprocess.run([compiler, "-std=c11", "-Wall", "-Wextra", "-Werror", "-O2", "-o", str(binary), str(REPOSITORY / "tests" / "c" / "fmi2_master.c"), "-ldl"], check=True)
+    return binary
+
+
+def c_master_arguments(fmu_directory, tmp_path, hand_values):
+    """The C master's command line for the case E closed loop (Gauss-Seidel at h = T_c, as
+    `closed_loop`), watching x_o and hil_fault of the hand and x_d of the trajectory."""
+    case = start_values(CASE_E)
+    names = ("trajectory", "controller", "hand")
+    identifiers = ("TrapezoidalTrajectory", "SoftFingerController", "SoftFingerHandHIL")
+    settings = (
+        {name: case[name] for name in ("x_travel", "t_move", "accel_fraction", "t_start") if name in case},
+        {name: case[name] for name in CONTROLLER_PARAMETERS},
+        hand_values,
+    )
+    kinds = {"Real": "r", "Integer": "i", "Boolean": "b", "String": "s"}
+    arguments, variables = [str(STOP), str(PERIOD)], {}
+    for index, (name, identifier, setting) in enumerate(zip(names, identifiers, settings)):
+        path = str(fmu_directory / f"{identifier}.fmu")
+        description = read_model_description(path)
+        variables[name] = {v.name: (v.valueReference, kinds[v.type]) for v in description.modelVariables}
+        arguments += ["unit", name, extract(path, unzipdir=str(tmp_path / name)), identifier, description.guid]
+        for variable, value in setting.items():
+            reference, kind = variables[name][variable]
+            arguments += ["set", kind, str(reference), str(int(value) if kind in "ib" else value)]
+    index = {name: position for position, name in enumerate(names)}
+    to_controller = [c for c in CONNECTIONS if c[2] == "controller"]
+    to_hand = [c for c in CONNECTIONS if c[2] == "hand"]
+    for start, start_name, end, end_name in to_controller + to_hand:
+        reference, kind = variables[start][start_name]
+        arguments += ["connect", kind, str(index[start]), str(reference), str(index[end]), str(variables[end][end_name][0])]
+    for name, variable in (("hand", "x_o"), ("trajectory", "x_d"), ("hand", "hil_fault")):
+        reference, kind = variables[name][variable]
+        arguments += ["watch", kind, str(index[name]), str(reference)]
+    return arguments
+
+
+def test_the_defaults_run_case_e_in_real_time_in_a_c_master(fmu_directory, realtime_emulator, lockstep_tracking, tmp_path):
+    """The same run through tests/c/fmi2_master.c, a plain C master (dlopen, the FMI 2.0 C API)."""
+    binary = c_master(tmp_path)
+    values = case_e_hand_values()
+    values["device"] = realtime_emulator
+    run = subprocess.run([str(binary), *c_master_arguments(fmu_directory, tmp_path, values)], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    rows = np.array([[float(field) for field in line.split()] for line in run.stdout.splitlines()])
+    assert rows.shape == (round(STOP / PERIOD), 4) and np.all(rows[:, 3] == 0), run.stderr
+    tracking = float(np.max(np.abs(rows[:, 1] - rows[:, 2])))
+    print(f"case E, defaults, real time in the C master: max |e_o| = {tracking:.3e} m; lockstep {lockstep_tracking:.3e} m")
+    assert tracking <= 2.0 * lockstep_tracking

@@ -450,8 +450,10 @@ impl Unit for SoftFingerHandHIL {
             "late_tolerance",
             "s",
             "How late a step's state frame may arrive after its period ended before it is a \
-             deadline overrun (fault 8); real-time mode only",
-            0.002,
+             deadline overrun (fault 8); a later one within it counts in hil_late_steps. The \
+             default, 10 ms, is above the worst lateness measured on a loaded 2-core host \
+             (docs/hil-protocol.md) and half the default watchdog; real-time mode only",
+            0.01,
         );
         let watchdog_periods = builder.integer_parameter(
             "watchdog_periods",

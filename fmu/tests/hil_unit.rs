@@ -478,3 +478,71 @@ fn in_real_time_the_watchdog_thread_runs_above_the_stepping_thread() {
     assert_eq!(scheduling(0).0, libc::SCHED_OTHER);
     assert!(threads_named("hil-watchdog").is_empty());
 }
+
+/// The documented bound on a failing step (docs/hil-protocol.md, "Bounds on blocking"):
+/// watchdog_periods x T_c + one period, at the default watchdog_periods = 10.
+const FAILING_STEP_BOUND: Duration = Duration::from_millis(10 * 2 + 2);
+
+#[test]
+fn after_a_stall_the_failing_step_ends_within_the_bound_with_one_safe_stop() {
+    let _turn = exclusive();
+    for link in ["--udp", "--pty"] {
+        let mut durations = Vec::new();
+        for repetition in 0..20 {
+            let mut arguments = vec![link];
+            if link == "--udp" {
+                arguments.push("127.0.0.1:0");
+            }
+            arguments.extend([
+                "--mode",
+                "lockstep",
+                "--stall-after",
+                "0.02",
+                "--priority",
+                "20",
+            ]);
+            let mut emulator = Emulator::start(&arguments);
+            let name = format!("stall {link} {repetition}");
+            let mut unit = Unit::instantiate("SoftFingerHandHIL", &name).expect("instantiates");
+            assert_eq!(unit.set_text("device", &emulator.device), FMI2_OK);
+            set_case_e(&mut unit);
+            // Real time and watchdog_periods = 10 as by default; the steps before the stall
+            // may be answered late on a loaded machine (a pseudo terminal's data goes through
+            // a kernel worker), which this test is not about.
+            assert_eq!(unit.set("late_tolerance", 1.0), FMI2_OK);
+            assert_eq!(unit.initialize(), FMI2_OK, "{:?}", unit.log());
+            let mut step = 0;
+            let failing = loop {
+                let start = Instant::now();
+                let status = unit.step(step as f64 * PERIOD, PERIOD);
+                if status != FMI2_OK {
+                    assert_eq!(status, FMI2_ERROR);
+                    break start.elapsed();
+                }
+                step += 1;
+                assert!(step < 100, "{name}: no fault: {:?}", unit.log());
+            };
+            // A reply timeout, not the watchdog: the wait stayed within its bound.
+            assert_eq!(unit.get("hil_fault"), 3.0, "{name}: {:?}", unit.log());
+            assert!(
+                !unit.log().iter().any(|line| line.contains("watchdog")),
+                "{name}: {:?}",
+                unit.log()
+            );
+            unit.free();
+            let stops = emulator.lines_within(Duration::from_millis(200), "event safe_stop");
+            assert_eq!(stops.len(), 1, "{name}: {stops:?}");
+            durations.push(failing);
+        }
+        durations.sort();
+        let worst = durations[durations.len() - 1];
+        println!(
+            "{link}: failing step after a stall over 20 runs: median {:.3} ms, worst {:.3} ms \
+             (bound {:.0} ms)",
+            durations[10].as_secs_f64() * 1e3,
+            worst.as_secs_f64() * 1e3,
+            FAILING_STEP_BOUND.as_secs_f64() * 1e3
+        );
+        assert!(worst <= FAILING_STEP_BOUND, "{link}: {durations:?}");
+    }
+}

@@ -28,8 +28,10 @@ def emulator_binary():
 
 
 def start_emulator(binary, mode):
-    """An emulator of the experiment's hand in `mode` on a free UDP port: (process, device)."""
-    process = subprocess.Popen([str(binary), "--udp", "127.0.0.1:0", "--mode", mode, "--run-for", "120"], stdout=subprocess.PIPE, text=True)
+    """An emulator of the experiment's hand in `mode` on a free UDP port: (process, device). In
+    real time its loop runs under SCHED_FIFO when permitted, as a board's firmware runs alone."""
+    priority = ["--priority", "20"] if mode == "realtime" else []
+    process = subprocess.Popen([str(binary), "--udp", "127.0.0.1:0", "--mode", mode, "--run-for", "120", *priority], stdout=subprocess.PIPE, text=True)
     kind, address = process.stdout.readline().split()
     assert kind == "udp"
     return process, f"udp:{address}"

@@ -120,6 +120,23 @@ impl Emulator {
         }
     }
 
+    /// Every line that arrives within `duration`, added to [`Emulator::seen`]; then the lines
+    /// seen so far that start with `prefix`.
+    pub fn lines_within(&mut self, duration: Duration, prefix: &str) -> Vec<String> {
+        let deadline = std::time::Instant::now() + duration;
+        while let Some(left) = deadline.checked_duration_since(std::time::Instant::now()) {
+            match self.lines.recv_timeout(left) {
+                Ok(line) => self.seen.push(line),
+                Err(_) => break,
+            }
+        }
+        self.seen
+            .iter()
+            .filter(|line| line.starts_with(prefix))
+            .cloned()
+            .collect()
+    }
+
     /// The number after `key=` in the first line starting with `prefix`.
     pub fn field(&mut self, prefix: &str, key: &str) -> u64 {
         let line = self.line(prefix);

@@ -17,6 +17,7 @@ use clap::{Parser, ValueEnum};
 use softfinger::Scenario;
 use softfinger_hil::emulator::{self, EmulatorConfig, FaultInjection, Mode};
 use softfinger_hil::protocol::FaultFlags;
+use softfinger_hil::realtime::set_scheduling;
 use softfinger_hil::transport::{bind_udp_board, open_pseudo_terminal};
 use softfinger_hil::Calibration;
 
@@ -76,6 +77,10 @@ struct Arguments {
     /// Close the link at this board time (s).
     #[arg(long, value_name = "SECONDS")]
     close_at: Option<f64>,
+    /// SCHED_FIFO priority of the board loop (1-99; 0 keeps SCHED_OTHER), as a board's firmware
+    /// runs alone on its microcontroller; a warning on stderr when not permitted.
+    #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(i32).range(0..=99))]
+    priority: i32,
     /// End the run after this much wall time (s).
     #[arg(long, value_name = "SECONDS")]
     run_for: Option<f64>,
@@ -138,6 +143,15 @@ fn serve(arguments: &Arguments) -> Result<(), String> {
             link
         }
     };
+    if arguments.priority > 0 {
+        if let Err(error) = set_scheduling(0, arguments.priority) {
+            eprintln!(
+                "softfinger-hand-emulator: SCHED_FIFO priority {} not permitted ({error}): the \
+                 board loop runs under SCHED_OTHER and may answer late on a loaded machine",
+                arguments.priority
+            );
+        }
+    }
     let stop = Arc::new(AtomicBool::new(false));
     if let Some(seconds) = arguments.run_for {
         let duration = Duration::try_from_secs_f64(seconds)

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SoftFingerHandHIL" guid="{b99300c0-d370-57bc-b66b-696c80bdf8f0}" description="The real two-finger hand through its I/O board (hardware in the loop): a drop-in replacement of SoftFingerHand, with the object&apos;s motion estimated from the finger positions and the pad forces" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SoftFingerHandHIL" guid="{37cd586d-8743-586e-9770-14e765054550}" description="The real two-finger hand through its I/O board (hardware in the loop): a drop-in replacement of SoftFingerHand, with the object&apos;s motion estimated from the finger positions and the pad forces" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SoftFingerHandHIL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -131,8 +131,8 @@
       <Integer start="10" min="0" max="99"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="late_tolerance" valueReference="20" description="How late a step&apos;s state frame may arrive after its period ended before it is a deadline overrun (fault 8); real-time mode only" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.002"/>
+    <ScalarVariable name="late_tolerance" valueReference="20" description="How late a step&apos;s state frame may arrive after its period ended before it is a deadline overrun (fault 8); a later one within it counts in hil_late_steps. The default, 10 ms, is above the worst lateness measured on a loaded 2-core host (docs/hil-protocol.md) and half the default watchdog; real-time mode only" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.01"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="watchdog_periods" valueReference="21" description="Safe stop when no fmi2DoStep arrives within this many periods (host watchdog; the board&apos;s is one period longer); also bounds every call&apos;s wait on the board" causality="parameter" variability="fixed" initial="exact">
@@ -235,7 +235,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="hil_fault" valueReference="46" description="Latched fault: 0 none, 1 transport, 2 link closed, 3 reply timeout, 4 invalid frames, 5 board fault, 6 emergency stop, 7 watchdog, 8 deadline overrun, 9 invalid input, 10 telemetry, 11 handshake (docs/hil-protocol.md)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="hil_fault" valueReference="46" description="Latched fault: 0 none, 1 transport, 2 link closed, 3 reply timeout, 4 invalid frames, 5 board fault, 6 emergency stop, 7 watchdog, 8 deadline overrun, 9 invalid input, 10 telemetry, 11 handshake, 12 session refused, 13 board locked (docs/hil-protocol.md)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>

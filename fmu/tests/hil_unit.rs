@@ -334,47 +334,57 @@ fn only_one_instance_per_process() {
         .free();
 }
 
-/// A fake board on UDP that answers the first datagram with `answer` (a whole frame).
-fn fake_board(answer: Vec<u8>) -> String {
+/// A fake board on UDP that answers the first datagram, a Hello, with the frame `answer`
+/// makes for the Hello's session.
+fn fake_board(answer: impl FnOnce(u32) -> Vec<u8> + Send + 'static) -> String {
     let socket = UdpSocket::bind("127.0.0.1:0").unwrap();
     let address = socket.local_addr().unwrap();
     std::thread::spawn(move || {
         let mut buffer = [0u8; 256];
-        if let Ok((_, host)) = socket.recv_from(&mut buffer) {
-            let _ = socket.send_to(&answer, host);
+        if let Ok((length, host)) = socket.recv_from(&mut buffer) {
+            if let Ok(Message::Hello(hello)) = Message::decode_frame(&buffer[..length - 1]) {
+                let _ = socket.send_to(&answer(hello.session_id), host);
+            }
         }
     });
     format!("udp:{address}")
 }
 
-fn board_info_frame(change: impl FnOnce(&mut BoardInfo)) -> Vec<u8> {
-    let mut info = EmulatorConfig::experiment(Mode::Lockstep)
-        .and_then(|config| config.board_info())
-        .expect("the emulator's board info");
-    change(&mut info);
-    let mut frame = [0u8; MAX_FRAME_LENGTH];
-    let length = Message::BoardInfo(info).encode_frame(&mut frame);
-    frame[..length].to_vec()
+/// The emulator's board info for `session`, changed by `change`, as a frame.
+fn board_info_frame(
+    change: impl FnOnce(&mut BoardInfo) + Send + 'static,
+) -> impl FnOnce(u32) -> Vec<u8> + Send + 'static {
+    move |session| {
+        let mut info = EmulatorConfig::experiment(Mode::Lockstep)
+            .and_then(|config| config.board_info())
+            .expect("the emulator's board info");
+        info.session_id = session;
+        change(&mut info);
+        let mut frame = [0u8; MAX_FRAME_LENGTH];
+        let length = Message::BoardInfo(info).encode_frame(&mut frame);
+        frame[..length].to_vec()
+    }
 }
 
 #[test]
 fn bad_boards_fail_at_initialisation_with_clear_errors() {
     let _turn = exclusive();
-    let cases = [
+    type Answer = Box<dyn FnOnce(u32) -> Vec<u8> + Send>;
+    let cases: [(Answer, &str); 4] = [
         (
-            board_info_frame(|info| info.protocol_version = 2),
-            "the board speaks protocol version 2, this host speaks version 1",
+            Box::new(board_info_frame(|info| info.protocol_version = 1)),
+            "the board speaks protocol version 1, this host speaks version 2",
         ),
         (
-            board_info_frame(|info| info.finger_count = 3),
+            Box::new(board_info_frame(|info| info.finger_count = 3)),
             "the board has 3 fingers, the calibration 2",
         ),
         (
-            vec![0x05, 0x81, 0x01, 0x02, 0x03, 0x00],
+            Box::new(|_| vec![0x05, 0x81, 0x01, 0x02, 0x03, 0x00]),
             "malformed frame from the board",
         ),
         (
-            board_info_frame(|info| info.period_us = 1000),
+            Box::new(board_info_frame(|info| info.period_us = 1000)),
             "the board reports period = 1000 us, the host expects 2000 us",
         ),
     ];

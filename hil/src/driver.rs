@@ -9,6 +9,7 @@ use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 
 use crate::calibration::Calibration;
+use crate::lock::{HostLock, LockError};
 use crate::protocol::{
     BoardInfo, BoardStatus, Command, CommandFlags, FaultFlags, FrameError, Hello, Message, State,
     MAX_FINGERS, MAX_FRAME_LENGTH, PROTOCOL_VERSION,
@@ -54,6 +55,12 @@ pub enum HandshakeError {
     Malformed(FrameError),
     #[error("the board sent a {0} frame where its board info was expected")]
     UnexpectedMessage(&'static str),
+    #[error(
+        "the board is in session {active:08x} with another host, whose last frame came {idle:?} \
+         ago: one host per board; it accepts a new session once that one has ended (safe stop) \
+         or been silent for its watchdog timeout"
+    )]
+    SessionRefused { active: u32, idle: Duration },
     #[error("the board speaks protocol version {board}, this host speaks version {host}")]
     ProtocolVersion { board: u16, host: u16 },
     #[error("the board has {board} fingers, the calibration {calibration}")]
@@ -108,6 +115,8 @@ pub enum DriverError {
     InvalidTorque { finger: usize, value: f64 },
     #[error("telemetry write failed: {0}")]
     Telemetry(std::io::Error),
+    #[error("{0}")]
+    Locked(#[from] LockError),
 }
 
 /// What one finger measured, in SI units.
@@ -350,6 +359,8 @@ pub struct BoardDriver {
     board: BoardInfo,
     calibration: Calibration,
     config: DriverConfig,
+    /// Last, so dropped last: the board stays this host's until the link is closed.
+    _lock: HostLock,
 }
 
 impl BoardDriver {
@@ -378,10 +389,12 @@ impl BoardDriver {
         };
         let watchdog_timeout_us =
             u32::try_from(config.board_watchdog.as_micros()).unwrap_or(u32::MAX);
+        let session_id = new_session_id();
         channel.send(
             &Message::Hello(Hello {
                 protocol_version: PROTOCOL_VERSION,
                 watchdog_timeout_us,
+                session_id,
             }),
             "",
         )?;
@@ -403,9 +416,23 @@ impl BoardDriver {
                 Some(Ok(message)) => {
                     channel.record(now, Direction::Received, &message, "")?;
                     match message {
-                        Message::BoardInfo(info) => break info,
-                        // A late answer to a previous session's command: not for us.
-                        Message::State(_) => continue,
+                        // A board of another protocol version may not echo the session.
+                        Message::BoardInfo(info)
+                            if info.session_id == session_id
+                                || info.protocol_version != PROTOCOL_VERSION =>
+                        {
+                            break info
+                        }
+                        Message::SessionRefused(refused) if refused.session_id == session_id => {
+                            return Err(failed(HandshakeError::SessionRefused {
+                                active: refused.active_session_id,
+                                idle: Duration::from_micros(u64::from(refused.idle_us)),
+                            }))
+                        }
+                        // Late answers to a previous session's Hello or commands: not for us.
+                        Message::BoardInfo(_) | Message::SessionRefused(_) | Message::State(_) => {
+                            continue
+                        }
                         other => {
                             return Err(failed(HandshakeError::UnexpectedMessage(other.name())))
                         }
@@ -416,6 +443,17 @@ impl BoardDriver {
         check_board(&info, calibration, config).map_err(failed)?;
         Ok(info)
     }
+}
+
+/// A session id for a new Hello: nonzero, and different for every session of every host
+/// (the standard library's per-process random hash keys, the process id and a counter).
+fn new_session_id() -> u32 {
+    use std::hash::{BuildHasher, Hasher};
+    static COUNTER: AtomicU32 = AtomicU32::new(0);
+    let mut hasher = std::collections::hash_map::RandomState::new().build_hasher();
+    hasher.write_u32(std::process::id());
+    hasher.write_u32(COUNTER.fetch_add(1, Ordering::Relaxed));
+    (hasher.finish() as u32).max(1)
 }
 
 /// The board info against this host's protocol, calibration and period.
@@ -499,6 +537,7 @@ impl HandDriver for BoardDriver {
         config: DriverConfig,
         telemetry: Option<Telemetry>,
     ) -> Result<BoardDriver, DriverError> {
+        let lock = HostLock::acquire(device)?;
         let link = device
             .open(config.write_timeout)
             .map_err(|source| DriverError::Transport {
@@ -515,6 +554,7 @@ impl HandDriver for BoardDriver {
         let mut receiver = FrameReceiver::new(link.reader);
         let board = BoardDriver::handshake(&mut receiver, &channel, &calibration, &config)?;
         Ok(BoardDriver {
+            _lock: lock,
             receiver,
             channel,
             board,

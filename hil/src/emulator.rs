@@ -12,6 +12,7 @@
 //! board time, raise fault flags from a board time, close the link at a board time.
 
 use std::collections::VecDeque;
+use std::net::SocketAddr;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
@@ -21,10 +22,10 @@ use softfinger::{ContactLaw, Parameters, Scenario};
 
 use crate::calibration::Calibration;
 use crate::protocol::{
-    BoardInfo, BoardStatus, Command, CommandFlags, FaultFlags, FingerReading, Message, State,
-    MAX_FINGERS, MAX_FRAME_LENGTH, PROTOCOL_VERSION,
+    BoardInfo, BoardStatus, Command, CommandFlags, FaultFlags, FingerReading, Hello, Message,
+    SessionRefused, State, MAX_FINGERS, MAX_FRAME_LENGTH, PROTOCOL_VERSION,
 };
-use crate::transport::{FrameReceiver, Link, LinkWriter, TransportError};
+use crate::transport::{FrameReceiver, LatestSender, Link, LinkWriter, TransportError};
 
 /// The experiment's hand (case E: K = 2500 / 2300 N/m, grasp +-4 N), the emulator's default.
 pub const DEFAULT_SCENARIO: &str = include_str!("../../examples/scenarios/case-e.toml");
@@ -124,6 +125,7 @@ impl EmulatorConfig {
             period_us: u32::try_from(self.period.as_micros())
                 .map_err(|_| EmulatorError::Invalid(format!("period {:?}", self.period)))?,
             board_id: self.board_id,
+            session_id: 0,
         })
     }
 }
@@ -131,8 +133,12 @@ impl EmulatorConfig {
 /// Something the emulated board saw or did; printed one per line by the binary.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum EmulatorEvent {
-    /// A Hello arrived (session opened, stop latch cleared).
-    Handshake { host_version: u16 },
+    /// A Hello arrived and opened session `session` (stop latch cleared).
+    Handshake { host_version: u16, session: u32 },
+    /// A Hello for `session` was refused: session `active` of another host is live.
+    SessionRefused { session: u32, active: u32 },
+    /// A command came from a host that is not the session's (UDP) and was ignored.
+    ForeignCommand { sequence: u32 },
     /// A fault was injected on the answer to command `sequence`.
     FaultInjected {
         fault: &'static str,
@@ -150,8 +156,19 @@ pub enum EmulatorEvent {
 impl std::fmt::Display for EmulatorEvent {
     fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            EmulatorEvent::Handshake { host_version } => {
-                write!(formatter, "event handshake host_version={host_version}")
+            EmulatorEvent::Handshake {
+                host_version,
+                session,
+            } => write!(
+                formatter,
+                "event handshake host_version={host_version} session={session:08x}"
+            ),
+            EmulatorEvent::SessionRefused { session, active } => write!(
+                formatter,
+                "event session_refused session={session:08x} active={active:08x}"
+            ),
+            EmulatorEvent::ForeignCommand { sequence } => {
+                write!(formatter, "event foreign_command sequence={sequence}")
             }
             EmulatorEvent::FaultInjected {
                 fault,
@@ -216,6 +233,16 @@ struct Pending {
     frame: [u8; MAX_FRAME_LENGTH],
 }
 
+/// The session the board serves.
+#[derive(Clone, Copy, Debug)]
+struct BoardSession {
+    id: u32,
+    /// The host's address (UDP); none on a serial line, which has one peer.
+    host: Option<SocketAddr>,
+    /// When the latest frame of the session's host arrived.
+    last_frame: Instant,
+}
+
 /// The emulated board.
 struct Board<'a> {
     config: &'a EmulatorConfig,
@@ -230,7 +257,7 @@ struct Board<'a> {
     /// the run), so the time a host takes to connect does not matter.
     moving: bool,
     stop_latched: bool,
-    session_open: bool,
+    session: Option<BoardSession>,
     board_watchdog_us: u64,
     board_watchdog_tripped: bool,
     /// Board clock (µs): periods advanced x period.
@@ -282,7 +309,7 @@ impl<'a> Board<'a> {
             enabled: false,
             moving: false,
             stop_latched: false,
-            session_open: false,
+            session: None,
             board_watchdog_us: DEFAULT_BOARD_WATCHDOG_US,
             board_watchdog_tripped: false,
             board_time_us: 0,
@@ -339,7 +366,7 @@ impl<'a> Board<'a> {
     /// there is nothing to stop, and a host may take its time between its first reading and
     /// its first control period).
     fn check_board_watchdog(&mut self, events: &mut dyn FnMut(&EmulatorEvent)) {
-        if self.session_open
+        if self.session.is_some()
             && !self.board_watchdog_tripped
             && self.enabled
             && self.board_time_us.saturating_sub(self.last_command_us) > self.board_watchdog_us
@@ -394,16 +421,24 @@ impl<'a> Board<'a> {
         .unwrap_or_else(|_| unreachable!("the plant has 1 to {MAX_FINGERS} fingers"))
     }
 
-    /// Applies a command; returns whether to close the link.
+    /// Applies a command from `sender` (UDP); returns whether to close the link.
     fn command(
         &mut self,
         command: &Command,
+        sender: Option<SocketAddr>,
         now: Instant,
         events: &mut dyn FnMut(&EmulatorEvent),
     ) -> bool {
-        if !self.session_open {
+        let Some(session) = &mut self.session else {
+            return false;
+        };
+        if session.host != sender {
+            self.report.rejected_frames += 1;
+            let sequence = command.sequence;
+            self.event(EmulatorEvent::ForeignCommand { sequence }, events);
             return false;
         }
+        session.last_frame = now;
         self.report.commands += 1;
         let sequence = command.sequence;
         if command.flags.contains(CommandFlags::STOP) {
@@ -516,22 +551,64 @@ impl<'a> Board<'a> {
         Ok(())
     }
 
+    /// Whether the session has ended (a safe stop, the board's watchdog) or timed out (its
+    /// host silent for the session's watchdog timeout): a new session may then open.
+    fn session_over(&self, now: Instant) -> bool {
+        self.session.is_none_or(|session| {
+            self.stop_latched
+                || self.board_watchdog_tripped
+                || now.duration_since(session.last_frame)
+                    > Duration::from_micros(self.board_watchdog_us)
+        })
+    }
+
+    /// A Hello from `sender`: opens its session, or names the live session it is refused for.
     fn hello(
         &mut self,
-        host_version: u16,
-        watchdog_timeout_us: u32,
+        hello: &Hello,
+        sender: Option<SocketAddr>,
+        now: Instant,
         events: &mut dyn FnMut(&EmulatorEvent),
-    ) {
-        self.session_open = true;
+    ) -> Result<(), SessionRefused> {
+        if let Some(active) = self.session {
+            if active.id != hello.session_id && !self.session_over(now) {
+                let refused = SessionRefused {
+                    session_id: hello.session_id,
+                    active_session_id: active.id,
+                    idle_us: u32::try_from(now.duration_since(active.last_frame).as_micros())
+                        .unwrap_or(u32::MAX),
+                };
+                self.event(
+                    EmulatorEvent::SessionRefused {
+                        session: hello.session_id,
+                        active: active.id,
+                    },
+                    events,
+                );
+                return Err(refused);
+            }
+        }
+        self.session = Some(BoardSession {
+            id: hello.session_id,
+            host: sender,
+            last_frame: now,
+        });
         self.stop_latched = false;
         self.board_watchdog_tripped = false;
         self.enabled = false;
-        self.board_watchdog_us = match watchdog_timeout_us {
+        self.board_watchdog_us = match hello.watchdog_timeout_us {
             0 => DEFAULT_BOARD_WATCHDOG_US,
             timeout => u64::from(timeout),
         };
         self.last_command_us = self.board_time_us;
-        self.event(EmulatorEvent::Handshake { host_version }, events);
+        self.event(
+            EmulatorEvent::Handshake {
+                host_version: hello.protocol_version,
+                session: hello.session_id,
+            },
+            events,
+        );
+        Ok(())
     }
 }
 
@@ -545,11 +622,16 @@ pub fn run(
     events: &mut dyn FnMut(&EmulatorEvent),
 ) -> Result<EmulatorReport, EmulatorError> {
     let mut board = Board::new(config)?;
-    let info = Message::BoardInfo(config.board_info()?);
+    let info = config.board_info()?;
     let Link {
-        reader, mut writer, ..
+        reader,
+        mut writer,
+        sender,
+        ..
     } = link;
     let mut receiver = FrameReceiver::new(reader);
+    // Who sent the frame just received (UDP; one frame per datagram).
+    let peer = || sender.as_ref().and_then(LatestSender::get);
     let start = Instant::now();
     let mut next_tick = start + config.period;
     while !stop.load(Ordering::Relaxed) {
@@ -582,9 +664,15 @@ pub fn run(
             None => {}
             Some(Err(_)) => board.report.rejected_frames += 1,
             Some(Ok(Message::Hello(hello))) => {
-                board.hello(hello.protocol_version, hello.watchdog_timeout_us, events);
+                let answer = match board.hello(&hello, peer(), now, events) {
+                    Ok(()) => Message::BoardInfo(BoardInfo {
+                        session_id: hello.session_id,
+                        ..info
+                    }),
+                    Err(refused) => Message::SessionRefused(refused),
+                };
                 let mut frame = [0u8; MAX_FRAME_LENGTH];
-                let length = info.encode_frame(&mut frame);
+                let length = answer.encode_frame(&mut frame);
                 writer.write_frame(&frame[..length])?;
             }
             Some(Ok(Message::Command(command)))
@@ -592,10 +680,12 @@ pub fn run(
             {
                 board.report.rejected_frames += 1
             }
-            Some(Ok(Message::Command(command))) if board.command(&command, now, events) => break,
+            Some(Ok(Message::Command(command))) if board.command(&command, peer(), now, events) => {
+                break
+            }
             Some(Ok(Message::Command(_))) => {}
             // Board-to-host messages looped back: not for the board.
-            Some(Ok(Message::BoardInfo(_) | Message::State(_))) => {
+            Some(Ok(Message::BoardInfo(_) | Message::State(_) | Message::SessionRefused(_))) => {
                 board.report.rejected_frames += 1
             }
         }

@@ -8,7 +8,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::driver::{
-    DriverError, HandDriver, HandReading, HostEvent, SafeStopReason, SafeStopSender,
+    DriverError, HandDriver, HandReading, HandshakeError, HostEvent, SafeStopReason, SafeStopSender,
 };
 use crate::protocol::FaultFlags;
 use crate::transport::TransportError;
@@ -38,11 +38,15 @@ pub enum FaultCause {
     Telemetry,
     /// Connect or handshake failed.
     Handshake,
+    /// The board refused the session: it is in a live session with another host.
+    SessionRefused,
+    /// Another instance on this machine holds the board (the host lock).
+    BoardLocked,
 }
 
 impl FaultCause {
     /// Every cause with its code; 0 means no fault.
-    pub const ALL: [FaultCause; 11] = [
+    pub const ALL: [FaultCause; 13] = [
         FaultCause::Transport,
         FaultCause::LinkClosed,
         FaultCause::ReplyTimeout,
@@ -54,9 +58,11 @@ impl FaultCause {
         FaultCause::InvalidInput,
         FaultCause::Telemetry,
         FaultCause::Handshake,
+        FaultCause::SessionRefused,
+        FaultCause::BoardLocked,
     ];
 
-    /// The documented code (docs/hil-protocol.md, "Fault codes"), 1 to 11.
+    /// The documented code (docs/hil-protocol.md, "Fault codes"), 1 to 13.
     pub fn code(self) -> i32 {
         Self::ALL
             .iter()
@@ -72,7 +78,12 @@ impl FaultCause {
                 ..
             } => FaultCause::LinkClosed,
             DriverError::Transport { .. } => FaultCause::Transport,
+            DriverError::Handshake {
+                problem: HandshakeError::SessionRefused { .. },
+                ..
+            } => FaultCause::SessionRefused,
             DriverError::Handshake { .. } => FaultCause::Handshake,
+            DriverError::Locked(_) => FaultCause::BoardLocked,
             DriverError::Timeout { .. } => FaultCause::ReplyTimeout,
             DriverError::InvalidFrame { .. }
             | DriverError::UnexpectedMessage { .. }

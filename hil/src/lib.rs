@@ -5,12 +5,13 @@
 //! binary `softfinger-hand-emulator`).
 //!
 //! Unsafe code is confined to the `libc` calls of [`transport`] (termios, openpty, ppoll) and
-//! [`realtime`] (clock_nanosleep, sched_setscheduler, mlockall).
+//! [`realtime`] (clock_nanosleep, sched_setscheduler, mlockall) and the flock of [`lock`].
 
 pub mod calibration;
 pub mod driver;
 pub mod emulator;
 pub mod failsafe;
+pub mod lock;
 pub mod protocol;
 pub mod realtime;
 pub mod telemetry;

@@ -1,4 +1,4 @@
-//! The board protocol (docs/hil-protocol.md): four messages, byte-exact little-endian payloads,
+//! The board protocol (docs/hil-protocol.md): five messages, byte-exact little-endian payloads,
 //! a CRC-32/ISO-HDLC per frame and COBS framing with a 0x00 delimiter.
 //!
 //! Every decode returns a [`FrameError`] naming what is wrong; nothing here panics on bytes from
@@ -7,7 +7,7 @@
 use crc::{Crc, CRC_32_ISO_HDLC};
 
 /// The protocol version this crate speaks; the board reports its own in [`BoardInfo`].
-pub const PROTOCOL_VERSION: u16 = 1;
+pub const PROTOCOL_VERSION: u16 = 2;
 /// Largest finger count a frame can carry.
 pub const MAX_FINGERS: usize = 8;
 
@@ -19,11 +19,15 @@ pub const COMMAND_TYPE: u8 = 0x02;
 pub const BOARD_INFO_TYPE: u8 = 0x81;
 /// Message type byte of [`State`] (board to host).
 pub const STATE_TYPE: u8 = 0x82;
+/// Message type byte of [`SessionRefused`] (board to host).
+pub const SESSION_REFUSED_TYPE: u8 = 0x83;
 
 /// Payload length of [`Hello`] (bytes).
-pub const HELLO_LENGTH: usize = 7;
+pub const HELLO_LENGTH: usize = 11;
 /// Payload length of [`BoardInfo`] (bytes).
-pub const BOARD_INFO_LENGTH: usize = 28;
+pub const BOARD_INFO_LENGTH: usize = 32;
+/// Payload length of [`SessionRefused`] (bytes).
+pub const SESSION_REFUSED_LENGTH: usize = 13;
 /// Payload length of a [`Command`] before its per-finger currents (bytes).
 pub const COMMAND_HEADER_LENGTH: usize = 6;
 /// Bytes per finger in a [`Command`]: one f32 current.
@@ -179,8 +183,22 @@ pub struct Hello {
     /// The host's protocol version.
     pub protocol_version: u16,
     /// The board disables its drivers and raises WATCHDOG_TRIPPED when no command arrives
-    /// for this long (µs); 0 leaves the board's default.
+    /// for this long while they are enabled (µs); 0 leaves the board's default. A session whose
+    /// host is silent for this long has timed out.
     pub watchdog_timeout_us: u32,
+    /// The session the host opens, nonzero, chosen afresh by each host session.
+    pub session_id: u32,
+}
+
+/// Board to host, the answer to a [`Hello`] while another host's session is live.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SessionRefused {
+    /// The session of the refused Hello.
+    pub session_id: u32,
+    /// The live session.
+    pub active_session_id: u32,
+    /// How long the live session's host has been silent (µs).
+    pub idle_us: u32,
 }
 
 /// Board to host, the answer to a [`Hello`]: what the board is.
@@ -202,6 +220,8 @@ pub struct BoardInfo {
     pub period_us: u32,
     /// Serial number of the board.
     pub board_id: u32,
+    /// The session opened: the Hello's.
+    pub session_id: u32,
 }
 
 /// Host to board, once per control period.
@@ -312,6 +332,7 @@ pub enum Message {
     BoardInfo(BoardInfo),
     Command(Command),
     State(State),
+    SessionRefused(SessionRefused),
 }
 
 impl Message {
@@ -322,6 +343,7 @@ impl Message {
             Message::BoardInfo(_) => "board_info",
             Message::Command(_) => "command",
             Message::State(_) => "state",
+            Message::SessionRefused(_) => "session_refused",
         }
     }
 }
@@ -392,6 +414,7 @@ impl Message {
                 writer.put(&[HELLO_TYPE]);
                 writer.put(&hello.protocol_version.to_le_bytes());
                 writer.put(&hello.watchdog_timeout_us.to_le_bytes());
+                writer.put(&hello.session_id.to_le_bytes());
             }
             Message::BoardInfo(info) => {
                 writer.put(&[BOARD_INFO_TYPE]);
@@ -403,6 +426,13 @@ impl Message {
                 writer.put(&info.current_limit.to_le_bytes());
                 writer.put(&info.period_us.to_le_bytes());
                 writer.put(&info.board_id.to_le_bytes());
+                writer.put(&info.session_id.to_le_bytes());
+            }
+            Message::SessionRefused(refused) => {
+                writer.put(&[SESSION_REFUSED_TYPE]);
+                writer.put(&refused.session_id.to_le_bytes());
+                writer.put(&refused.active_session_id.to_le_bytes());
+                writer.put(&refused.idle_us.to_le_bytes());
             }
             Message::Command(command) => {
                 writer.put(&[COMMAND_TYPE]);
@@ -461,14 +491,15 @@ impl Message {
         };
         match message_type {
             HELLO_TYPE => {
-                fixed("hello", HELLO_LENGTH, "7")?;
+                fixed("hello", HELLO_LENGTH, "11")?;
                 Ok(Message::Hello(Hello {
                     protocol_version: reader.u16(),
                     watchdog_timeout_us: reader.u32(),
+                    session_id: reader.u32(),
                 }))
             }
             BOARD_INFO_TYPE => {
-                fixed("board info", BOARD_INFO_LENGTH, "28")?;
+                fixed("board info", BOARD_INFO_LENGTH, "32")?;
                 Ok(Message::BoardInfo(BoardInfo {
                     protocol_version: reader.u16(),
                     finger_count: reader.u8(),
@@ -478,6 +509,15 @@ impl Message {
                     current_limit: reader.f32(),
                     period_us: reader.u32(),
                     board_id: reader.u32(),
+                    session_id: reader.u32(),
+                }))
+            }
+            SESSION_REFUSED_TYPE => {
+                fixed("session refused", SESSION_REFUSED_LENGTH, "13")?;
+                Ok(Message::SessionRefused(SessionRefused {
+                    session_id: reader.u32(),
+                    active_session_id: reader.u32(),
+                    idle_us: reader.u32(),
                 }))
             }
             COMMAND_TYPE => {

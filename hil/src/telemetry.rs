@@ -113,8 +113,8 @@ impl Telemetry {
                 self.empty_columns(5 + 5 * fingers);
                 write!(
                     self.line,
-                    ",version={} watchdog_us={}",
-                    hello.protocol_version, hello.watchdog_timeout_us
+                    ",version={} watchdog_us={} session={:08x}",
+                    hello.protocol_version, hello.watchdog_timeout_us, hello.session_id
                 )?;
             }
             Message::BoardInfo(info) => {
@@ -122,7 +122,7 @@ impl Telemetry {
                 write!(
                     self.line,
                     ",version={} fingers={} counts_per_revolution={} force_scale={} \
-                     centroid_scale={} current_limit={} period_us={} board_id={}",
+                     centroid_scale={} current_limit={} period_us={} board_id={} session={:08x}",
                     info.protocol_version,
                     info.finger_count,
                     info.counts_per_revolution,
@@ -130,7 +130,16 @@ impl Telemetry {
                     info.tactile_centroid_scale,
                     info.current_limit,
                     info.period_us,
-                    info.board_id
+                    info.board_id,
+                    info.session_id
+                )?;
+            }
+            Message::SessionRefused(refused) => {
+                self.empty_columns(5 + 5 * fingers);
+                write!(
+                    self.line,
+                    ",session={:08x} active_session={:08x} idle_us={}",
+                    refused.session_id, refused.active_session_id, refused.idle_us
                 )?;
             }
             Message::Command(command) => {

@@ -6,6 +6,7 @@
 use std::io;
 use std::net::{IpAddr, Ipv4Addr, Ipv6Addr, SocketAddr, ToSocketAddrs, UdpSocket};
 use std::os::fd::{AsRawFd, FromRawFd, OwnedFd, RawFd};
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use crate::protocol::{Deframer, FrameError, Message, MAX_FRAME_LENGTH};
@@ -51,6 +52,31 @@ pub struct Link {
     pub writer: Box<dyn LinkWriter>,
     /// Where the link goes, for messages.
     pub description: String,
+    /// The board side of UDP: who sent the latest datagram (and gets the next answer); none
+    /// on links with a single peer.
+    pub sender: Option<LatestSender>,
+}
+
+/// The address of the latest datagram's sender on the board side of UDP, which the writer
+/// answers; shared by the link's reader and writer, read by the board for its session's host.
+#[derive(Clone, Debug, Default)]
+pub struct LatestSender(Arc<Mutex<Option<SocketAddr>>>);
+
+impl LatestSender {
+    /// The sender of the latest datagram, if any came.
+    pub fn get(&self) -> Option<SocketAddr> {
+        *self
+            .0
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner())
+    }
+
+    fn set(&self, address: SocketAddr) {
+        *self
+            .0
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner()) = Some(address);
+    }
 }
 
 /// Where the board is: `serial:/dev/ttyACM0?baud=1000000` or `udp:127.0.0.1:7000`.
@@ -253,6 +279,7 @@ fn fd_link(
             timeout: write_timeout,
         }),
         description,
+        sender: None,
     })
 }
 
@@ -373,7 +400,8 @@ pub fn open_udp(address: &str) -> Result<Link, TransportError> {
     udp_link(socket, Side::Host, format!("udp:{remote}"))
 }
 
-/// The board side of UDP: bound at `address`, it answers the first host that sends to it.
+/// The board side of UDP: bound at `address`, it answers the sender of the latest datagram
+/// (the board decides whom it serves: docs/hil-protocol.md, Session).
 pub fn bind_udp_board(address: &str) -> Result<(Link, SocketAddr), TransportError> {
     let socket = UdpSocket::bind(address).map_err(|source| TransportError::io("bind", source))?;
     let local = socket
@@ -402,17 +430,20 @@ fn udp_link(socket: UdpSocket, side: Side, description: String) -> Result<Link, 
     let writer = socket
         .try_clone()
         .map_err(|source| TransportError::io("dup", source))?;
+    let sender = (side == Side::Board).then(LatestSender::default);
     Ok(Link {
         reader: Box::new(UdpReader {
             socket,
             side,
-            connected: side == Side::Host,
+            sender: sender.clone(),
         }),
         writer: Box::new(UdpWriter {
             socket: writer,
             side,
+            sender: sender.clone(),
         }),
         description,
+        sender,
     })
 }
 
@@ -425,9 +456,8 @@ fn refused(error: &io::Error) -> bool {
 struct UdpReader {
     socket: UdpSocket,
     side: Side,
-    /// Whether the socket has its peer (the host's from the start, the board's after the first
-    /// datagram).
-    connected: bool,
+    /// The board side records each datagram's sender; the host's socket is connected.
+    sender: Option<LatestSender>,
 }
 
 impl LinkReader for UdpReader {
@@ -437,14 +467,12 @@ impl LinkReader for UdpReader {
         if !wait_ready(self.socket.as_raw_fd(), libc::POLLIN, timeout)? {
             return Ok(0);
         }
-        let received = if self.connected {
-            self.socket.recv(buffer)
-        } else {
-            self.socket.recv_from(buffer).and_then(|(count, peer)| {
-                self.socket.connect(peer)?;
-                self.connected = true;
-                Ok(count)
-            })
+        let received = match &self.sender {
+            None => self.socket.recv(buffer),
+            Some(sender) => self.socket.recv_from(buffer).map(|(count, peer)| {
+                sender.set(peer);
+                count
+            }),
         };
         match received {
             Ok(count) => Ok(count),
@@ -465,11 +493,20 @@ impl LinkReader for UdpReader {
 struct UdpWriter {
     socket: UdpSocket,
     side: Side,
+    sender: Option<LatestSender>,
 }
 
 impl LinkWriter for UdpWriter {
     fn write_frame(&mut self, frame: &[u8]) -> Result<(), TransportError> {
-        match self.socket.send(frame) {
+        let sent = match &self.sender {
+            None => self.socket.send(frame),
+            Some(sender) => match sender.get() {
+                Some(peer) => self.socket.send_to(frame, peer),
+                // Nobody has sent anything yet: nobody to answer.
+                None => Ok(0),
+            },
+        };
+        match sent {
             Ok(_) => Ok(()),
             Err(error) if self.side == Side::Board && refused(&error) => Ok(()),
             Err(error) => Err(TransportError::io("send", error)),

@@ -28,8 +28,9 @@ fn the_emulator_ignores_garbage_and_commands_for_the_wrong_finger_count() {
         Message::decode_frame(&buffer[..length - 1]).unwrap()
     };
     send(Message::Hello(Hello {
-        protocol_version: 1,
+        protocol_version: 2,
         watchdog_timeout_us: 0,
+        session_id: 1,
     }));
     assert_eq!(receive().name(), "board_info");
     host.send(&[0x13, 0x37, 0x00]).unwrap();

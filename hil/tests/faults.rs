@@ -319,12 +319,14 @@ fn the_built_emulator_binary_injects_a_fault_flag() {
         "the board reports encoder-error at command 3"
     );
     let (before, safe_stop) = emulator.lines_until("event safe_stop_received", 10);
+    assert_eq!(before.len(), 2, "{before:?}");
+    assert!(
+        before[0].starts_with("event handshake host_version=2 session="),
+        "{before:?}"
+    );
     assert_eq!(
-        before,
-        [
-            "event handshake host_version=1",
-            "event fault_injected fault=fault-flag sequence=3 board_time_us=6000",
-        ]
+        before[1],
+        "event fault_injected fault=fault-flag sequence=3 board_time_us=6000"
     );
     assert_eq!(
         safe_stop,

@@ -16,7 +16,7 @@ use softfinger_hil::{BoardDriver, Calibration, Device, DriverConfig, DriverError
 /// What the emulator reports for the shipped calibration.
 fn good_info() -> BoardInfo {
     BoardInfo {
-        protocol_version: 1,
+        protocol_version: 2,
         finger_count: 2,
         counts_per_revolution: 4096,
         tactile_force_scale: 0.001,
@@ -24,6 +24,7 @@ fn good_info() -> BoardInfo {
         current_limit: 1.0,
         period_us: 2000,
         board_id: 1,
+        session_id: 0,
     }
 }
 
@@ -31,6 +32,24 @@ fn frame_of(info: BoardInfo) -> Vec<u8> {
     let mut frame = [0u8; MAX_FRAME_LENGTH];
     let length = Message::BoardInfo(info).encode_frame(&mut frame);
     frame[..length].to_vec()
+}
+
+/// What a fake board sends for `hello`: `answer`, with the Hello's session when `answer` is a
+/// valid board info (as a board echoes it), else as it is.
+fn answer_to(hello: &[u8], answer: &[u8]) -> Vec<u8> {
+    let Ok(Message::Hello(hello)) = Message::decode_frame(&hello[..hello.len() - 1]) else {
+        panic!("expected a Hello")
+    };
+    match answer
+        .split_last()
+        .map(|(_, body)| Message::decode_frame(body))
+    {
+        Some(Ok(Message::BoardInfo(info))) => frame_of(BoardInfo {
+            session_id: hello.session_id,
+            ..info
+        }),
+        _ => answer.to_vec(),
+    }
 }
 
 /// A fake board on UDP that answers the Hello with `answer` (nothing when empty).
@@ -41,10 +60,10 @@ fn connect_to_udp_board(answer: Vec<u8>, config: DriverConfig) -> Result<BoardDr
         board.set_read_timeout(Some(common::EVENT_TIMEOUT)).unwrap();
         let mut buffer = [0u8; MAX_FRAME_LENGTH];
         let (length, host) = board.recv_from(&mut buffer).unwrap();
-        let hello = Message::decode_frame(&buffer[..length - 1]).unwrap();
-        assert_eq!(hello.name(), "hello");
         if !answer.is_empty() {
-            board.send_to(&answer, host).unwrap();
+            board
+                .send_to(&answer_to(&buffer[..length], &answer), host)
+                .unwrap();
         }
     });
     let result = BoardDriver::connect(
@@ -74,22 +93,29 @@ fn handshake_problem(answer: Vec<u8>) -> (HandshakeError, String) {
 #[test]
 fn a_good_board_info_is_accepted() {
     let driver = connect_to_udp_board(frame_of(good_info()), test_driver_config()).unwrap();
-    assert_eq!(*driver.board(), good_info());
+    assert_eq!(
+        BoardInfo {
+            session_id: 0,
+            ..*driver.board()
+        },
+        good_info()
+    );
+    assert_ne!(driver.board().session_id, 0);
 }
 
 #[test]
 fn a_wrong_protocol_version_is_named() {
     let (problem, message) = handshake_problem(frame_of(BoardInfo {
-        protocol_version: 2,
+        protocol_version: 1,
         ..good_info()
     }));
     assert!(matches!(
         problem,
-        HandshakeError::ProtocolVersion { board: 2, host: 1 }
+        HandshakeError::ProtocolVersion { board: 1, host: 2 }
     ));
     assert!(
         message
-            .ends_with("failed: the board speaks protocol version 2, this host speaks version 1"),
+            .ends_with("failed: the board speaks protocol version 1, this host speaks version 2"),
         "{message}"
     );
 }
@@ -160,8 +186,9 @@ fn a_required_board_id_is_checked() {
     let fake = std::thread::spawn(move || {
         let mut buffer = [0u8; MAX_FRAME_LENGTH];
         board.set_read_timeout(Some(common::EVENT_TIMEOUT)).unwrap();
-        let (_, host) = board.recv_from(&mut buffer).unwrap();
-        board.send_to(&frame_of(good_info()), host).unwrap();
+        let (length, host) = board.recv_from(&mut buffer).unwrap();
+        let answer = answer_to(&buffer[..length], &frame_of(good_info()));
+        board.send_to(&answer, host).unwrap();
     });
     let mut calibration = Calibration::shipped().unwrap();
     calibration.override_value("board_id", 42.0).unwrap();
@@ -201,15 +228,18 @@ fn a_wrong_finger_count_over_a_serial_line_is_named() {
     let fake = std::thread::spawn(move || {
         let mut receiver = FrameReceiver::new(link.reader);
         let mut writer = link.writer;
-        let hello = receiver
+        let Message::Hello(hello) = receiver
             .receive(Instant::now() + common::EVENT_TIMEOUT)
             .unwrap()
             .unwrap()
-            .unwrap();
-        assert_eq!(hello.name(), "hello");
+            .unwrap()
+        else {
+            panic!("expected a Hello")
+        };
         writer
             .write_frame(&frame_of(BoardInfo {
                 finger_count: 1,
+                session_id: hello.session_id,
                 ..good_info()
             }))
             .unwrap();

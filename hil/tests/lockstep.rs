@@ -131,7 +131,10 @@ fn the_built_emulator_binary_answers_in_lockstep() {
     follows_the_plant(&mut driver);
     driver.safe_stop(SafeStopReason::SessionEnd).unwrap();
     let (before, safe_stop) = emulator.lines_until("event safe_stop_received", STEPS + 10);
-    assert_eq!(before, ["event handshake host_version=1"]);
+    assert!(
+        before.len() == 1 && before[0].starts_with("event handshake host_version=2 session="),
+        "{before:?}"
+    );
     assert_eq!(
         safe_stop,
         format!(

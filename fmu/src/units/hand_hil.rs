@@ -517,7 +517,8 @@ impl Unit for SoftFingerHandHIL {
             "hil_fault",
             "Latched fault: 0 none, 1 transport, 2 link closed, 3 reply timeout, 4 invalid \
              frames, 5 board fault, 6 emergency stop, 7 watchdog, 8 deadline overrun, 9 invalid \
-             input, 10 telemetry, 11 handshake (docs/hil-protocol.md)",
+             input, 10 telemetry, 11 handshake, 12 session refused, 13 board locked \
+             (docs/hil-protocol.md)",
         );
         let variables = HilVariables {
             contact,

@@ -1,0 +1,137 @@
+//! One host per board per machine: an exclusive lock on the board's device, taken before the
+//! Hello and held for the whole session. The lock is a file in `/run/lock` (the temporary
+//! directory when that does not exist) locked with flock(2): the kernel releases it when the
+//! holder exits or crashes, so it never goes stale, and a second open of the file, in another
+//! process or in the same one (a second copy of the library, as two extractions of one FMU
+//! give), is refused. The file holds the holder's process id, in the UUCP lock-file format
+//! (ten digits and a newline), for the refusal's message.
+//!
+//! Serial lines use the UUCP name `LCK..<device>` (`/dev/ttyACM0` -> `LCK..ttyACM0`,
+//! `/dev/pts/7` -> `LCK..pts_7`, symbolic links resolved), on top of the terminal's exclusive
+//! mode (TIOCEXCL); UDP boards `softfinger-hil-udp-<address>.lock`, keyed by the resolved
+//! address (`udp:localhost:7000` and `udp:127.0.0.1:7000` are the same board).
+
+use std::fs::{File, OpenOptions};
+use std::io::{self, Read, Seek, Write};
+use std::net::ToSocketAddrs;
+use std::os::fd::AsRawFd;
+use std::path::{Path, PathBuf};
+
+use crate::transport::Device;
+
+/// Why the lock was not taken.
+#[derive(Debug, thiserror::Error)]
+pub enum LockError {
+    #[error(
+        "{device} is in use by process {holder} on this machine (lock {path}): one host per \
+         board; end that session first"
+    )]
+    Held {
+        device: String,
+        holder: String,
+        path: PathBuf,
+    },
+    #[error("{device}: cannot take the lock {path}: {source}")]
+    Io {
+        device: String,
+        path: PathBuf,
+        source: io::Error,
+    },
+}
+
+/// The lock on one board, released when dropped.
+#[derive(Debug)]
+pub struct HostLock {
+    file: File,
+    path: PathBuf,
+}
+
+/// Where the lock files are.
+fn lock_directory() -> PathBuf {
+    let run_lock = Path::new("/run/lock");
+    if run_lock.is_dir() {
+        run_lock.to_path_buf()
+    } else {
+        std::env::temp_dir()
+    }
+}
+
+/// The lock file's name for `device`.
+fn lock_name(device: &Device) -> io::Result<String> {
+    Ok(match device {
+        Device::Serial { path, .. } => {
+            let resolved = std::fs::canonicalize(path).unwrap_or_else(|_| PathBuf::from(path));
+            let name = resolved.to_string_lossy();
+            let name = name.strip_prefix("/dev/").unwrap_or(&name);
+            format!("LCK..{}", name.trim_start_matches('/').replace('/', "_"))
+        }
+        Device::Udp { address } => {
+            let resolved = address.to_socket_addrs()?.next().ok_or_else(|| {
+                io::Error::new(io::ErrorKind::NotFound, format!("{address}: no address"))
+            })?;
+            format!("softfinger-hil-udp-{resolved}.lock")
+        }
+    })
+}
+
+impl HostLock {
+    /// Takes the lock on `device`, or names the process that holds it.
+    pub fn acquire(device: &Device) -> Result<HostLock, LockError> {
+        let io_error = |path: &Path, source| LockError::Io {
+            device: device.to_string(),
+            path: path.to_path_buf(),
+            source,
+        };
+        let directory = lock_directory();
+        let name = lock_name(device).map_err(|source| io_error(&directory, source))?;
+        let path = directory.join(name);
+        let mut file = OpenOptions::new()
+            .read(true)
+            .write(true)
+            .create(true)
+            .truncate(false)
+            .open(&path)
+            .map_err(|source| io_error(&path, source))?;
+        // SAFETY: flock on a descriptor this function owns.
+        if unsafe { libc::flock(file.as_raw_fd(), libc::LOCK_EX | libc::LOCK_NB) } != 0 {
+            let error = io::Error::last_os_error();
+            if error.kind() != io::ErrorKind::WouldBlock {
+                return Err(io_error(&path, error));
+            }
+            let mut contents = String::new();
+            // The holder may be between its lock and its write: then its id is unknown.
+            let _ = file.read_to_string(&mut contents);
+            let holder = match contents.trim() {
+                "" => "(not yet written)".to_owned(),
+                pid if pid == std::process::id().to_string() => {
+                    format!("{pid} (this process: another instance, e.g. from a second copy of the FMU)")
+                }
+                pid => pid.to_owned(),
+            };
+            return Err(LockError::Held {
+                device: device.to_string(),
+                holder,
+                path,
+            });
+        }
+        let written = file
+            .set_len(0)
+            .and_then(|()| file.rewind())
+            .and_then(|()| writeln!(file, "{:>10}", std::process::id()));
+        written.map_err(|source| io_error(&path, source))?;
+        Ok(HostLock { file, path })
+    }
+
+    /// The lock file.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+}
+
+impl Drop for HostLock {
+    fn drop(&mut self) {
+        // Emptied before closing (which releases the flock), so that UUCP-style tools do not
+        // find a dead process id in it; a failure leaves a harmless stale id.
+        let _ = self.file.set_len(0);
+    }
+}

@@ -230,3 +230,42 @@ def test_the_defaults_run_case_e_in_real_time_in_a_c_master(fmu_directory, realt
     tracking = float(np.max(np.abs(rows[:, 1] - rows[:, 2])))
     print(f"case E, defaults, real time in the C master: max |e_o| = {tracking:.3e} m; lockstep {lockstep_tracking:.3e} m")
     assert tracking <= 2.0 * lockstep_tracking
+
+
+def initialised_hil_unit(fmu_directory, name, device):
+    """A HIL unit from its own extraction of the FMU (fmpy's default), set up for `device` and
+    taken through fmi2ExitInitializationMode; the exception of a failed initialisation."""
+    unit, variables = load_unit(fmu_directory, "SoftFingerHandHIL", name)
+    unit.instantiate()
+    unit.setupExperiment(startTime=0.0)
+    for variable, value in hil_start_values(device).items():
+        reference, kind = variables[variable]
+        {"Real": unit.setReal, "Integer": unit.setInteger, "Boolean": unit.setBoolean, "String": unit.setString}[kind]([reference], [value])
+    unit.enterInitializationMode()
+    try:
+        unit.exitInitializationMode()
+    except Exception as error:
+        unit.freeInstance()
+        return None, error
+    return unit, None
+
+
+def test_one_host_per_board_across_copies_of_the_fmu_and_a_new_session_after_the_first(fmu_directory, emulator, capsys):
+    """Two extractions of the FMU are two copies of the library in one process: the host lock
+    refuses the second, naming this process; once the first has ended, a new session opens."""
+    import os
+
+    first, error = initialised_hil_unit(fmu_directory, "first", emulator)
+    assert error is None, error
+    first.doStep(currentCommunicationPoint=0.0, communicationStepSize=PERIOD)
+    second, error = initialised_hil_unit(fmu_directory, "second", emulator)
+    assert second is None and error is not None
+    output = capsys.readouterr().out
+    assert f"is in use by process {os.getpid()} (this process" in output and "hil fault 13 (BoardLocked)" in output, output
+    first.terminate()
+    first.freeInstance()
+    third, error = initialised_hil_unit(fmu_directory, "third", emulator)
+    assert error is None, error
+    third.doStep(currentCommunicationPoint=0.0, communicationStepSize=PERIOD)
+    third.terminate()
+    third.freeInstance()

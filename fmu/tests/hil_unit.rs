@@ -217,9 +217,16 @@ fn every_injected_fault_ends_in_a_safe_stop_within_two_periods() {
             error(8.0, "DeadlineOverrun"),
         ),
     ];
+    let directory = std::env::temp_dir().join(format!("softfinger-faults-{}", std::process::id()));
+    std::fs::create_dir_all(&directory).unwrap();
     for (name, arguments, expected) in cases {
         let mut emulator = udp_lockstep(arguments);
         let mut unit = hil_unit(name, &emulator.device);
+        let telemetry = directory.join(format!("{}.csv", name.replace(' ', "-")));
+        assert_eq!(
+            unit.set_text("telemetry_file", telemetry.to_str().unwrap()),
+            FMI2_OK
+        );
         // A reply timeout of 0.1 s, and one invalid frame is a fault.
         assert_eq!(unit.set("watchdog_periods", 51.0), FMI2_OK);
         assert_eq!(unit.set("invalid_frame_limit", 0.0), FMI2_OK);
@@ -237,7 +244,18 @@ fn every_injected_fault_ends_in_a_safe_stop_within_two_periods() {
         }
         println!("{name}: safe stop {periods} period(s) after the first faulty answer");
         unit.free();
+        // The file alone says how the run ended: the fault's row with its reason, and the safe
+        // stop's command row with its own.
+        let rows = std::fs::read_to_string(&telemetry).unwrap();
+        let wanted = format!("hil fault {} ({})", expected.code, expected.cause);
+        assert!(
+            rows.lines()
+                .any(|row| row.contains(",host,fault,") && row.contains(&wanted)),
+            "{name}: {rows}"
+        );
+        assert!(rows.contains(",safe_stop:fault\n"), "{name}: {rows}");
     }
+    std::fs::remove_dir_all(&directory).unwrap();
 }
 
 #[test]
@@ -245,6 +263,12 @@ fn a_closed_link_is_a_fault_and_the_stop_is_reported_unsendable() {
     let _turn = exclusive();
     let emulator = Emulator::start(&["--pty", "--mode", "lockstep", "--close-at", "0.04"]);
     let mut unit = hil_unit("closed", &emulator.device);
+    let telemetry =
+        std::env::temp_dir().join(format!("softfinger-closed-{}.csv", std::process::id()));
+    assert_eq!(
+        unit.set_text("telemetry_file", telemetry.to_str().unwrap()),
+        FMI2_OK
+    );
     assert_eq!(unit.initialize(), FMI2_OK, "{:?}", unit.log());
     let status = run_until_fault(&mut unit, 200);
     assert_eq!(status, FMI2_ERROR);
@@ -258,6 +282,16 @@ fn a_closed_link_is_a_fault_and_the_stop_is_reported_unsendable() {
                 && line.contains("safe stop could not be sent")),
         "{log:?}"
     );
+    // The telemetry says why the run stopped: the link loss, and the safe stop that failed.
+    let rows = std::fs::read_to_string(&telemetry).unwrap();
+    assert!(
+        rows.lines()
+            .any(|row| row.contains(",host,fault,") && row.contains("hil fault 2 (LinkClosed)"))
+            && rows.contains(",host,safe_stop_failed,"),
+        "{rows}"
+    );
+    unit.free();
+    std::fs::remove_file(&telemetry).unwrap();
 }
 
 #[test]
@@ -555,4 +589,71 @@ fn after_a_stall_the_failing_step_ends_within_the_bound_with_one_safe_stop() {
         );
         assert!(worst <= FAILING_STEP_BOUND, "{link}: {durations:?}");
     }
+}
+
+/// Set in the child process of the test below, which runs without privileges.
+const UNPRIVILEGED_CHILD: &str = "SOFTFINGER_HIL_UNPRIVILEGED_CHILD";
+
+#[test]
+fn without_the_privileges_real_time_warns_and_the_unit_still_runs() {
+    let name = "without_the_privileges_real_time_warns_and_the_unit_still_runs";
+    if std::env::var_os(UNPRIVILEGED_CHILD).is_none() {
+        // This test again, in a child with every capability dropped (no CAP_IPC_LOCK, no
+        // CAP_SYS_NICE) and RLIMIT_MEMLOCK = 64 KiB, RLIMIT_RTPRIO = 0: an unprivileged user.
+        let output = std::process::Command::new("prlimit")
+            .args(["--memlock=65536", "--rtprio=0", "--", "setpriv"])
+            .args(["--bounding-set=-all", "--inh-caps=-all", "--"])
+            .arg(std::env::current_exe().expect("the test binary"))
+            .args(["--exact", name, "--nocapture"])
+            .env(UNPRIVILEGED_CHILD, "1")
+            .output()
+            .expect("prlimit and setpriv (util-linux) run");
+        let stdout = String::from_utf8_lossy(&output.stdout);
+        assert!(
+            output.status.success() && stdout.contains("1 passed"),
+            "{stdout}{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        println!(
+            "{}",
+            stdout
+                .lines()
+                .find(|l| l.starts_with("unprivileged"))
+                .unwrap_or("")
+        );
+        return;
+    }
+    let _turn = exclusive();
+    let emulator = udp_lockstep(&[]);
+    let mut unit = hil_unit("unprivileged", &emulator.device);
+    assert_eq!(unit.set("realtime", 1.0), FMI2_OK);
+    // A loaded test machine must not turn this into a deadline overrun.
+    assert_eq!(unit.set("late_tolerance", 1.0), FMI2_OK);
+    assert_eq!(unit.initialize(), FMI2_OK, "{:?}", unit.log());
+    let log = unit.log();
+    for warning in [
+        "real time: mlockall not permitted",
+        "real time: SCHED_FIFO priority 10 for the stepping thread",
+        "real time: SCHED_FIFO priority 11 for the watchdog thread",
+    ] {
+        assert!(
+            log.iter().any(|line| line.contains(warning)),
+            "{warning}: {log:?}"
+        );
+    }
+    assert_eq!(scheduling(0).0, libc::SCHED_OTHER);
+    for step in 0..50 {
+        assert_eq!(
+            unit.step(step as f64 * PERIOD, PERIOD),
+            FMI2_OK,
+            "{:?}",
+            unit.log()
+        );
+    }
+    assert_eq!(unit.get("hil_fault"), 0.0);
+    println!(
+        "unprivileged: 50 paced steps under SCHED_OTHER without mlockall, {} late",
+        unit.get("hil_late_steps")
+    );
+    unit.free();
 }

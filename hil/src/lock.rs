@@ -4,7 +4,8 @@
 //! holder exits or crashes, so it never goes stale, and a second open of the file, in another
 //! process or in the same one (a second copy of the library, as two extractions of one FMU
 //! give), is refused. The file holds the holder's process id, in the UUCP lock-file format
-//! (ten digits and a newline), for the refusal's message.
+//! (ten digits and a newline), for the refusal's message, and is removed when the lock is
+//! released.
 //!
 //! Serial lines use the UUCP name `LCK..<device>` (`/dev/ttyACM0` -> `LCK..ttyACM0`,
 //! `/dev/pts/7` -> `LCK..pts_7`, symbolic links resolved), on top of the terminal's exclusive
@@ -15,6 +16,7 @@ use std::fs::{File, OpenOptions};
 use std::io::{self, Read, Seek, Write};
 use std::net::ToSocketAddrs;
 use std::os::fd::AsRawFd;
+use std::os::unix::fs::{MetadataExt, OpenOptionsExt, PermissionsExt};
 use std::path::{Path, PathBuf};
 
 use crate::transport::Device;
@@ -77,6 +79,16 @@ fn lock_name(device: &Device) -> io::Result<String> {
 impl HostLock {
     /// Takes the lock on `device`, or names the process that holds it.
     pub fn acquire(device: &Device) -> Result<HostLock, LockError> {
+        loop {
+            if let Some(lock) = Self::try_acquire(device)? {
+                return Ok(lock);
+            }
+        }
+    }
+
+    /// One attempt: None when the file was removed by its previous holder between our open and
+    /// our flock (we then hold a lock on a file nobody else sees, and must open it afresh).
+    fn try_acquire(device: &Device) -> Result<Option<HostLock>, LockError> {
         let io_error = |path: &Path, source| LockError::Io {
             device: device.to_string(),
             path: path.to_path_buf(),
@@ -85,13 +97,25 @@ impl HostLock {
         let directory = lock_directory();
         let name = lock_name(device).map_err(|source| io_error(&directory, source))?;
         let path = directory.join(name);
-        let mut file = OpenOptions::new()
-            .read(true)
-            .write(true)
-            .create(true)
-            .truncate(false)
-            .open(&path)
-            .map_err(|source| io_error(&path, source))?;
+        // Opened without O_CREAT when it exists (fs.protected_regular refuses O_CREAT on
+        // another user's file in the sticky /run/lock), created readable and writable by every
+        // user otherwise, so that users take turns on one board.
+        let mut file = match OpenOptions::new().read(true).write(true).open(&path) {
+            Err(error) if error.kind() == io::ErrorKind::NotFound => OpenOptions::new()
+                .read(true)
+                .write(true)
+                .create(true)
+                .truncate(false)
+                .mode(0o666)
+                .open(&path)
+                .and_then(|file| {
+                    // The umask may have taken write access from the others.
+                    file.set_permissions(std::fs::Permissions::from_mode(0o666))?;
+                    Ok(file)
+                }),
+            opened => opened,
+        }
+        .map_err(|source| io_error(&path, source))?;
         // SAFETY: flock on a descriptor this function owns.
         if unsafe { libc::flock(file.as_raw_fd(), libc::LOCK_EX | libc::LOCK_NB) } != 0 {
             let error = io::Error::last_os_error();
@@ -114,12 +138,17 @@ impl HostLock {
                 path,
             });
         }
+        let current = std::fs::metadata(&path).map(|metadata| metadata.ino()).ok();
+        let ours = file.metadata().map(|metadata| metadata.ino()).ok();
+        if current.is_none() || current != ours {
+            return Ok(None);
+        }
         let written = file
             .set_len(0)
             .and_then(|()| file.rewind())
             .and_then(|()| writeln!(file, "{:>10}", std::process::id()));
         written.map_err(|source| io_error(&path, source))?;
-        Ok(HostLock { file, path })
+        Ok(Some(HostLock { file, path }))
     }
 
     /// The lock file.
@@ -130,8 +159,9 @@ impl HostLock {
 
 impl Drop for HostLock {
     fn drop(&mut self) {
-        // Emptied before closing (which releases the flock), so that UUCP-style tools do not
-        // find a dead process id in it; a failure leaves a harmless stale id.
-        let _ = self.file.set_len(0);
+        // Removed while still locked (closing the file releases the flock): a waiter that had
+        // opened it sees that its inode is no longer the path's and opens afresh. A failure
+        // leaves an unlocked file, which the next holder takes.
+        let _ = std::fs::remove_file(&self.path);
     }
 }

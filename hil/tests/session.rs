@@ -66,7 +66,10 @@ fn a_second_session_opens_after_the_first_ended() {
             _ => None,
         })
         .collect();
-    assert!(sessions.len() == 2 && sessions[0] != sessions[1], "{sessions:?}");
+    assert!(
+        sessions.len() == 2 && sessions[0] != sessions[1],
+        "{sessions:?}"
+    );
 }
 
 #[test]
@@ -88,7 +91,10 @@ fn a_concurrent_session_is_refused_and_a_silent_one_times_out() {
     );
     assert!(refused.idle_us < 200_000, "{refused:?}");
     // The first host's own Hello again (a retry) is its session, not a new one.
-    assert!(matches!(first.hello(0x0bad_f00d, 200_000), Message::BoardInfo(_)));
+    assert!(matches!(
+        first.hello(0x0bad_f00d, 200_000),
+        Message::BoardInfo(_)
+    ));
     // Silent for longer than its watchdog timeout, the first session has timed out.
     std::thread::sleep(Duration::from_millis(300));
     let Message::BoardInfo(info) = second.hello(0x1234_abcd, 20_000) else {
@@ -101,7 +107,10 @@ fn a_concurrent_session_is_refused_and_a_silent_one_times_out() {
 fn the_driver_names_a_refused_session() {
     let emulator = RunningEmulator::start(lockstep_config(), LinkKind::Udp);
     let other = RawHost::new(&emulator.device);
-    assert!(matches!(other.hello(0x0bad_f00d, 5_000_000), Message::BoardInfo(_)));
+    assert!(matches!(
+        other.hello(0x0bad_f00d, 5_000_000),
+        Message::BoardInfo(_)
+    ));
     let error = BoardDriver::connect(
         &emulator.device,
         Calibration::shipped().unwrap(),

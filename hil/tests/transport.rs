@@ -119,3 +119,35 @@ fn a_board_that_went_away_on_udp_is_a_closed_link() {
         "{result:?}"
     );
 }
+
+/// Runs `script` under `sh` with every capability dropped (setpriv), as an unprivileged
+/// process of this machine would; root's CAP_SYS_ADMIN would pass over the exclusive mode.
+fn shell_without_capabilities(script: &str, argument: &str) -> std::process::Output {
+    std::process::Command::new("setpriv")
+        .args(["--bounding-set=-all", "--inh-caps=-all", "--", "sh", "-c"])
+        .args([script, "sh", argument])
+        .output()
+        .expect("setpriv (util-linux) runs")
+}
+
+#[test]
+fn a_second_opener_of_an_exclusive_serial_line_is_refused_with_ebusy() {
+    let (_board, path) = open_pseudo_terminal(Duration::from_secs(1)).unwrap();
+    let open = "exec 3<> \"$1\"";
+    // Before the host has it, an unprivileged open succeeds: what refuses it below is the
+    // exclusive mode, not a permission.
+    let opened = shell_without_capabilities(open, &path);
+    assert!(
+        opened.status.success(),
+        "{}",
+        String::from_utf8_lossy(&opened.stderr)
+    );
+    let _host = open_serial(&path, 1_000_000, Duration::from_millis(10)).unwrap();
+    let refused = shell_without_capabilities(open, &path);
+    let message = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        !refused.status.success() && message.contains("Device or resource busy"),
+        "{:?}: {message}",
+        refused.status
+    );
+}

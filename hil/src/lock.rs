@@ -44,7 +44,8 @@ pub enum LockError {
 /// The lock on one board, released when dropped.
 #[derive(Debug)]
 pub struct HostLock {
-    file: File,
+    /// Open while the lock is held: closing it releases the flock.
+    _file: File,
     path: PathBuf,
 }
 
@@ -148,7 +149,7 @@ impl HostLock {
             .and_then(|()| file.rewind())
             .and_then(|()| writeln!(file, "{:>10}", std::process::id()));
         written.map_err(|source| io_error(&path, source))?;
-        Ok(Some(HostLock { file, path }))
+        Ok(Some(HostLock { _file: file, path }))
     }
 
     /// The lock file.

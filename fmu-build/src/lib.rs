@@ -1,6 +1,7 @@
 //! Packaging of the softfinger units: one `.fmu` per unit (modelDescription.xml, the shared
-//! library as `binaries/linux64/<Id>.so`, documentation/index.html) and the SSP 1.0 package
-//! `SoftFingerSystem.ssp` that couples planner, controller and hand as in Fig. 2.
+//! library as `binaries/linux64/<Id>.so`, documentation/index.html) and the SSP 1.0 packages
+//! `SoftFingerSystem.ssp` (planner, controller and hand coupled as in Fig. 2) and
+//! `SoftFingerSystemHIL.ssp` (the same with the real hand through its board).
 
 use std::fmt;
 use std::fs::File;
@@ -321,12 +322,47 @@ pub fn write_fmu(
     Ok(path)
 }
 
-/// The SSP's components: (element name, model identifier).
-pub const SYSTEM_COMPONENTS: [(&str, &str); 3] = [
-    ("trajectory", "TrapezoidalTrajectory"),
-    ("controller", "SoftFingerController"),
-    ("hand", "SoftFingerHand"),
-];
+/// An SSP system of Fig. 2: planner, controller and a hand.
+#[derive(Clone, Copy, Debug)]
+pub struct System {
+    /// The system's name and the file's stem.
+    pub name: &'static str,
+    pub description: &'static str,
+    /// (element name, model identifier).
+    pub components: [(&'static str, &'static str); 3],
+    /// Parameters bound to other values than their units' defaults: (element, name, value).
+    pub overrides: &'static [(&'static str, &'static str, &'static str)],
+}
+
+/// The simulated system, case A.
+pub const SYSTEM: System = System {
+    name: "SoftFingerSystem",
+    description: "Fig. 2 of Kim, Motion Analysis of Soft-Fingertip Manipulation Tasks: task \
+                  planner, dynamic manipulation controller and hand, case A",
+    components: [
+        ("trajectory", "TrapezoidalTrajectory"),
+        ("controller", "SoftFingerController"),
+        ("hand", "SoftFingerHand"),
+    ],
+    overrides: &[],
+};
+
+/// The same system with the real hand through its board (SoftFingerHandHIL, `device` and the
+/// other String parameters bound to their defaults). Its fixed step is the board period, and at
+/// h = T_c a Jacobi master's one-step delay makes the `model` compensation unstable (README),
+/// so the controller runs without gamma compensation (case B's controller on case A's hand).
+pub const HIL_SYSTEM: System = System {
+    name: "SoftFingerSystemHIL",
+    description: "Fig. 2 of Kim with the real hand through its I/O board (SoftFingerHandHIL, \
+                  Sec. 4.2): task planner, dynamic manipulation controller without gamma \
+                  compensation, hand; communication step = T_c",
+    components: [
+        ("trajectory", "TrapezoidalTrajectory"),
+        ("controller", "SoftFingerController"),
+        ("hand", "SoftFingerHandHIL"),
+    ],
+    overrides: &[("controller", "gamma_mode", "0")],
+};
 
 /// The connections of Fig. 2: (start element, start connector, end element, end connector).
 pub fn system_connections() -> Vec<(&'static str, String, &'static str, String)> {
@@ -357,12 +393,12 @@ fn typed(namespace: &str, kind: Kind) -> String {
     format!("{namespace}:{}", kind.name())
 }
 
-/// SystemStructure.ssd: the three units, their inputs and outputs, case A parameters bound
-/// inline, and the connections of Fig. 2.
-pub fn system_structure() -> Result<String, BuildError> {
+/// SystemStructure.ssd of `system`: the three units, their inputs and outputs, their parameters
+/// bound inline (defaults: case A, and the system's overrides), and the connections of Fig. 2.
+pub fn system_structure(system: &System) -> Result<String, BuildError> {
     let mut writer = Writer::new_with_indent(Vec::new(), b' ', 2);
     let mut components = Vec::new();
-    for (element, identifier) in SYSTEM_COMPONENTS {
+    for (element, identifier) in system.components {
         let unit = unit_by_identifier(identifier).ok_or(BuildError::UnitMissing(identifier))?;
         components.push((element, unit.declaration()));
     }
@@ -388,23 +424,15 @@ pub fn system_structure() -> Result<String, BuildError> {
                 "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
             ),
             ("version", "1.0"),
-            ("name", "SoftFingerSystem"),
+            ("name", system.name),
         ])
         .write_inner_content(|w| {
             w.create_element("ssd:System")
-                .with_attributes([
-                    ("name", "SoftFingerSystem"),
-                    (
-                        "description",
-                        "Fig. 2 of Kim, Motion Analysis of Soft-Fingertip Manipulation Tasks: task \
-                         planner, dynamic manipulation controller and hand, case A",
-                    ),
-                ])
+                .with_attributes([("name", system.name), ("description", system.description)])
                 .write_inner_content(|w| {
                     w.create_element("ssd:Elements").write_inner_content(|w| {
                         for (element, declaration) in &components {
-                            let source =
-                                format!("resources/{}.fmu", declaration.model_identifier);
+                            let source = format!("resources/{}.fmu", declaration.model_identifier);
                             w.create_element("ssd:Component")
                                 .with_attributes([
                                     ("name", *element),
@@ -412,24 +440,25 @@ pub fn system_structure() -> Result<String, BuildError> {
                                     ("source", source.as_str()),
                                 ])
                                 .write_inner_content(|w| {
-                                    write_component(w, element, declaration, &connections)
+                                    write_component(w, element, declaration, &connections, system)
                                 })?;
                         }
                         Ok(())
                     })?;
-                    w.create_element("ssd:Connections").write_inner_content(|w| {
-                        for (start, start_connector, end, end_connector) in &connections {
-                            w.create_element("ssd:Connection")
-                                .with_attributes([
-                                    ("startElement", *start),
-                                    ("startConnector", start_connector.as_str()),
-                                    ("endElement", *end),
-                                    ("endConnector", end_connector.as_str()),
-                                ])
-                                .write_empty()?;
-                        }
-                        Ok(())
-                    })?;
+                    w.create_element("ssd:Connections")
+                        .write_inner_content(|w| {
+                            for (start, start_connector, end, end_connector) in &connections {
+                                w.create_element("ssd:Connection")
+                                    .with_attributes([
+                                        ("startElement", *start),
+                                        ("startConnector", start_connector.as_str()),
+                                        ("endElement", *end),
+                                        ("endConnector", end_connector.as_str()),
+                                    ])
+                                    .write_empty()?;
+                            }
+                            Ok(())
+                        })?;
                     Ok(())
                 })?;
             let (start, stop, _) = softfinger_fmu::model_description::DEFAULT_EXPERIMENT;
@@ -447,12 +476,13 @@ pub fn system_structure() -> Result<String, BuildError> {
     Ok(text)
 }
 
-/// The connectors (the connected inputs and outputs) and the case A parameters of one element.
+/// The connectors (the connected inputs and outputs) and the parameters of one element.
 fn write_component(
     w: &mut Writer<Vec<u8>>,
     element: &str,
     declaration: &Declaration,
     connections: &[(&'static str, String, &'static str, String)],
+    system: &System,
 ) -> std::io::Result<()> {
     use softfinger_fmu::declaration::Causality;
     let connected = |name: &str| {
@@ -497,8 +527,15 @@ fn write_component(
                                                 if variable.causality != Causality::Parameter {
                                                     continue;
                                                 }
-                                                let text =
-                                                    variable.start_text().unwrap_or_default();
+                                                let text = system
+                                                    .overrides
+                                                    .iter()
+                                                    .find(|(on, name, _)| {
+                                                        *on == element && *name == variable.name
+                                                    })
+                                                    .map(|(_, _, value)| (*value).to_owned())
+                                                    .or_else(|| variable.start_text())
+                                                    .unwrap_or_default();
                                                 w.create_element("ssv:Parameter")
                                                     .with_attribute((
                                                         "name",
@@ -528,10 +565,10 @@ fn write_component(
     Ok(())
 }
 
-/// Writes `<output>/SoftFingerSystem.ssp` from the unit FMUs already in `output`.
-pub fn write_ssp(output: &Path) -> Result<PathBuf, BuildError> {
-    let path = output.join("SoftFingerSystem.ssp");
-    let structure = system_structure()?;
+/// Writes `<output>/<system>.ssp` from the unit FMUs already in `output`.
+pub fn write_ssp(output: &Path, system: &System) -> Result<PathBuf, BuildError> {
+    let path = output.join(format!("{}.ssp", system.name));
+    let structure = system_structure(system)?;
     let mut archive = create(&path)?;
     add(
         &mut archive,
@@ -539,7 +576,7 @@ pub fn write_ssp(output: &Path) -> Result<PathBuf, BuildError> {
         "SystemStructure.ssd",
         structure.as_bytes(),
     )?;
-    for (_, identifier) in SYSTEM_COMPONENTS {
+    for (_, identifier) in system.components {
         let fmu = output.join(format!("{identifier}.fmu"));
         let contents = std::fs::read(&fmu).map_err(|error| BuildError::Io(fmu.clone(), error))?;
         add(
@@ -565,7 +602,9 @@ pub fn build_all() -> Result<Vec<PathBuf>, BuildError> {
     for unit in units() {
         written.push(write_fmu(unit.declaration(), &library, &output)?);
     }
-    written.push(write_ssp(&output)?);
+    for system in [SYSTEM, HIL_SYSTEM] {
+        written.push(write_ssp(&output, &system)?);
+    }
     written.extend(cross_check::write_cross_check(
         &output,
         &cross_check::cross_check_directory(),
@@ -622,7 +661,7 @@ mod tests {
     fn a_missing_fmu_is_a_clear_error() {
         let directory = std::env::temp_dir().join(format!("fmu-build-test-{}", std::process::id()));
         std::fs::create_dir_all(&directory).expect("temporary directory");
-        let error = write_ssp(&directory).unwrap_err();
+        let error = write_ssp(&directory, &SYSTEM).unwrap_err();
         let _ = std::fs::remove_dir_all(&directory);
         assert!(
             error.to_string().contains("TrapezoidalTrajectory.fmu"),

@@ -28,7 +28,7 @@ fn docs_carry_the_current_variable_tables() {
 
 #[test]
 fn system_structure_connects_fig_2() {
-    let structure = fmu_build::system_structure().expect("SSD");
+    let structure = fmu_build::system_structure(&fmu_build::SYSTEM).expect("SSD");
     for (start, start_connector, end, end_connector) in fmu_build::system_connections() {
         let connection = format!(
             "<ssd:Connection startElement=\"{start}\" startConnector=\"{start_connector}\" endElement=\"{end}\" endConnector=\"{end_connector}\"/>"

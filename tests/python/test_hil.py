@@ -2,7 +2,8 @@
 validator finds no problem, simulate_fmu runs it, the closed loop of Fig. 2 with the HIL hand
 tracks case E (the experiment's hand, which the emulator emulates) like the pure simulation in
 lockstep, and with every parameter at its default but `device` a real-time run against the
-real-time emulator completes the move and tracks within twice the lockstep run's error."""
+real-time emulator completes the move and tracks within twice the lockstep run's error; one host
+per board across copies of the FMU; SoftFingerSystemHIL.ssp in OSP libcosim and ecos."""
 
 import shutil
 import subprocess
@@ -269,3 +270,101 @@ def test_one_host_per_board_across_copies_of_the_fmu_and_a_new_session_after_the
     third.doStep(currentCommunicationPoint=0.0, communicationStepSize=PERIOD)
     third.terminate()
     third.freeInstance()
+
+
+@pytest.fixture
+def case_a_emulator(emulator_binary):
+    """A lockstep emulator of case A's hand (the systems' hand) on a free UDP port."""
+    process = subprocess.Popen([str(emulator_binary), "--udp", "127.0.0.1:0", "--mode", "lockstep", "--scenario", str(SCENARIOS / "case-a.toml"), "--run-for", "120"], stdout=subprocess.PIPE, text=True)
+    try:
+        kind, address = process.stdout.readline().split()
+        assert kind == "udp"
+        yield f"udp:{address}"
+    finally:
+        process.kill()
+        process.wait()
+
+
+def hil_system_for(fmu_directory, tmp_path, device):
+    """SoftFingerSystemHIL.ssp with its `device` String parameter bound to `device` (a copy: the
+    shipped one names udp:127.0.0.1:7000)."""
+    import zipfile
+
+    shipped = fmu_directory / "SoftFingerSystemHIL.ssp"
+    copy = tmp_path / "SoftFingerSystemHIL.ssp"
+    with zipfile.ZipFile(shipped) as source, zipfile.ZipFile(copy, "w") as target:
+        for item in source.infolist():
+            data = source.read(item.filename)
+            if item.filename == "SystemStructure.ssd":
+                text = data.decode()
+                assert text.count('value="udp:127.0.0.1:7000"') == 1
+                data = text.replace('value="udp:127.0.0.1:7000"', f'value="{device}"').encode()
+            target.writestr(item, data)
+    return copy
+
+
+def test_the_hil_system_is_valid_and_has_the_hil_hand(fmu_directory):
+    from fmpy.ssp.ssd import read_ssd
+
+    description = read_ssd(str(fmu_directory / "SoftFingerSystemHIL.ssp"), validate=True)
+    sources = {element.name: element.source for element in description.system.elements}
+    assert sources == {"trajectory": "resources/TrapezoidalTrajectory.fmu", "controller": "resources/SoftFingerController.fmu", "hand": "resources/SoftFingerHandHIL.fmu"}
+
+
+def compare_with_the_simulated_system(master, hil, desired, simulated):
+    """The HIL system against the simulated one in the same master at h = T_c, gamma none."""
+    count = min(len(hil), len(simulated))
+    assert count == round(STOP / PERIOD)
+    difference = float(np.max(np.abs(np.array(hil[:count]) - np.array(simulated[:count]))))
+    tracking = float(np.max(np.abs(np.array(desired[:count]) - np.array(simulated[:count]))))
+    print(f"{master}: SoftFingerSystemHIL vs SoftFingerSystem at h = T_c: max |x_o difference| = {difference:.3e} m, simulated tracking error {tracking:.3e} m")
+    assert difference < 0.5 * tracking
+
+
+def test_the_hil_system_in_osp_libcosim_against_the_emulator(fmu_directory, case_a_emulator, tmp_path):
+    from test_system import osp_positions
+
+    cosim = pytest.importorskip("libcosimpy.CosimExecution", reason="libcosimpy (OSP) did not install")
+    from libcosimpy.CosimObserver import CosimObserver
+
+    execution = cosim.CosimExecution.from_ssp_file(str(hil_system_for(fmu_directory, tmp_path, case_a_emulator)), step_size=round(PERIOD * 1e9))
+    hand = execution.slave_index_from_instance_name("hand")
+    trajectory = execution.slave_index_from_instance_name("trajectory")
+    references = {v.name.decode(): v.reference for v in execution.slave_variables(hand)}
+    desired_reference = next(v.reference for v in execution.slave_variables(trajectory) if v.name.decode() == "x_d")
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer)
+    positions, desired, faults = [], [], []
+    for _ in range(round(STOP / PERIOD)):
+        assert execution.step(1)
+        positions.append(observer.last_real_values(hand, [references["x_o"]])[0])
+        desired.append(observer.last_real_values(trajectory, [desired_reference])[0])
+        faults.append(observer.last_integer_values(hand, [references["hil_fault"]])[0])
+    assert max(faults) == 0
+    compare_with_the_simulated_system("OSP libcosim", positions, desired, osp_positions(fmu_directory, 0, PERIOD))
+
+
+def test_the_hil_system_in_ecos_against_the_emulator(fmu_directory, case_a_emulator, tmp_path):
+    from test_system import osp_positions
+
+    try:
+        from ecospy.EcosSimulation import EcosSimulation
+    except (ImportError, OSError) as error:
+        pytest.skip(f"ecospy is not usable here: {error}")
+    positions, desired, faults = [], [], []
+    with EcosSimulation(ssp_path=str(hil_system_for(fmu_directory, tmp_path, case_a_emulator)), step_size=PERIOD) as simulation:
+        # ecos does not apply the SSD's inline parameter bindings (it starts every unit at its
+        # modelDescription defaults): set the two that differ from them.
+        simulation.set_string("hand::device", case_a_emulator)
+        simulation.set_integer("controller::gamma_mode", 0)
+        simulation.init()
+        assert simulation.get_string("hand::device") == case_a_emulator
+        for _ in range(round(STOP / PERIOD)):
+            simulation.step()
+            positions.append(simulation.get_real("hand::x_o"))
+            desired.append(simulation.get_real("trajectory::x_d"))
+            faults.append(simulation.get_integer("hand::hil_fault"))
+        simulation.terminate()
+    assert max(faults) == 0
+    # OSP's run of the simulated system at the same step is the reference (both are Jacobi).
+    compare_with_the_simulated_system("ecos", positions, desired, osp_positions(fmu_directory, 0, PERIOD))

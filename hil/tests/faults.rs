@@ -234,17 +234,22 @@ fn the_watchdog_sends_the_safe_stop_when_no_step_comes() {
     );
 }
 
-#[test]
-fn the_fail_safe_hand_sends_the_safe_stop_when_dropped() {
-    let emulator = RunningEmulator::start(lockstep_config(), LinkKind::Udp);
+/// A fail-safe hand on the lockstep emulator over UDP, after one step.
+fn hand_after_one_step(emulator: &RunningEmulator) -> FailSafeHand<BoardDriver> {
     let mut hand = FailSafeHand::new(
-        connect(&emulator, test_driver_config()),
+        connect(emulator, test_driver_config()),
         POLICY,
         common::PERIOD,
     )
     .unwrap();
     hand.step(&grasp_torques()).unwrap().unwrap();
-    drop(hand);
+    hand
+}
+
+#[test]
+fn the_fail_safe_hand_sends_the_safe_stop_when_dropped() {
+    let emulator = RunningEmulator::start(lockstep_config(), LinkKind::Udp);
+    drop(hand_after_one_step(&emulator));
     emulator.wait_for(|event| {
         *event
             == EmulatorEvent::SafeStopReceived {
@@ -257,13 +262,7 @@ fn the_fail_safe_hand_sends_the_safe_stop_when_dropped() {
 #[test]
 fn a_session_sends_one_safe_stop_however_many_ways_it_ends() {
     let emulator = RunningEmulator::start(lockstep_config(), LinkKind::Udp);
-    let mut hand = FailSafeHand::new(
-        connect(&emulator, test_driver_config()),
-        POLICY,
-        common::PERIOD,
-    )
-    .unwrap();
-    hand.step(&grasp_torques()).unwrap().unwrap();
+    let mut hand = hand_after_one_step(&emulator);
     hand.fail(FaultCause::DeadlineOverrun, "step 1 ended 3 ms late".into());
     assert_eq!(
         hand.latched().unwrap().to_string(),

@@ -46,6 +46,18 @@ impl RawHost {
     }
 }
 
+/// The error of a driver's connection to `emulator` that must fail.
+fn refused_connection(emulator: &RunningEmulator) -> DriverError {
+    BoardDriver::connect(
+        &emulator.device,
+        Calibration::shipped().unwrap(),
+        test_driver_config(),
+        None,
+    )
+    .err()
+    .expect("the connection is refused")
+}
+
 #[test]
 fn a_second_session_opens_after_the_first_ended() {
     let emulator = RunningEmulator::start(lockstep_config(), LinkKind::Udp);
@@ -111,14 +123,7 @@ fn the_driver_names_a_refused_session() {
         other.hello(0x0bad_f00d, 5_000_000),
         Message::BoardInfo(_)
     ));
-    let error = BoardDriver::connect(
-        &emulator.device,
-        Calibration::shipped().unwrap(),
-        test_driver_config(),
-        None,
-    )
-    .err()
-    .expect("refused");
+    let error = refused_connection(&emulator);
     assert!(
         matches!(
             &error,
@@ -161,14 +166,7 @@ fn commands_from_a_host_outside_the_session_are_ignored() {
 fn a_second_instance_on_this_machine_is_refused_by_the_host_lock() {
     let emulator = RunningEmulator::start(lockstep_config(), LinkKind::Udp);
     let first = connect(&emulator, test_driver_config());
-    let error = BoardDriver::connect(
-        &emulator.device,
-        Calibration::shipped().unwrap(),
-        test_driver_config(),
-        None,
-    )
-    .err()
-    .expect("the lock is held");
+    let error = refused_connection(&emulator);
     assert_eq!(FaultCause::of(&error), FaultCause::BoardLocked);
     let message = error.to_string();
     let pid = std::process::id().to_string();

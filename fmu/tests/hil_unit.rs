@@ -217,9 +217,16 @@ fn every_injected_fault_ends_in_a_safe_stop_within_two_periods() {
             error(8.0, "DeadlineOverrun"),
         ),
     ];
+    let directory = std::env::temp_dir().join(format!("softfinger-faults-{}", std::process::id()));
+    std::fs::create_dir_all(&directory).unwrap();
     for (name, arguments, expected) in cases {
         let mut emulator = udp_lockstep(arguments);
         let mut unit = hil_unit(name, &emulator.device);
+        let telemetry = directory.join(format!("{}.csv", name.replace(' ', "-")));
+        assert_eq!(
+            unit.set_text("telemetry_file", telemetry.to_str().unwrap()),
+            FMI2_OK
+        );
         // A reply timeout of 0.1 s, and one invalid frame is a fault.
         assert_eq!(unit.set("watchdog_periods", 51.0), FMI2_OK);
         assert_eq!(unit.set("invalid_frame_limit", 0.0), FMI2_OK);
@@ -237,7 +244,18 @@ fn every_injected_fault_ends_in_a_safe_stop_within_two_periods() {
         }
         println!("{name}: safe stop {periods} period(s) after the first faulty answer");
         unit.free();
+        // The file alone says how the run ended: the fault's row with its reason, and the safe
+        // stop's command row with its own.
+        let rows = std::fs::read_to_string(&telemetry).unwrap();
+        let wanted = format!("hil fault {} ({})", expected.code, expected.cause);
+        assert!(
+            rows.lines()
+                .any(|row| row.contains(",host,fault,") && row.contains(&wanted)),
+            "{name}: {rows}"
+        );
+        assert!(rows.contains(",safe_stop:fault\n"), "{name}: {rows}");
     }
+    std::fs::remove_dir_all(&directory).unwrap();
 }
 
 #[test]
@@ -245,6 +263,12 @@ fn a_closed_link_is_a_fault_and_the_stop_is_reported_unsendable() {
     let _turn = exclusive();
     let emulator = Emulator::start(&["--pty", "--mode", "lockstep", "--close-at", "0.04"]);
     let mut unit = hil_unit("closed", &emulator.device);
+    let telemetry =
+        std::env::temp_dir().join(format!("softfinger-closed-{}.csv", std::process::id()));
+    assert_eq!(
+        unit.set_text("telemetry_file", telemetry.to_str().unwrap()),
+        FMI2_OK
+    );
     assert_eq!(unit.initialize(), FMI2_OK, "{:?}", unit.log());
     let status = run_until_fault(&mut unit, 200);
     assert_eq!(status, FMI2_ERROR);
@@ -258,6 +282,16 @@ fn a_closed_link_is_a_fault_and_the_stop_is_reported_unsendable() {
                 && line.contains("safe stop could not be sent")),
         "{log:?}"
     );
+    // The telemetry says why the run stopped: the link loss, and the safe stop that failed.
+    let rows = std::fs::read_to_string(&telemetry).unwrap();
+    assert!(
+        rows.lines()
+            .any(|row| row.contains(",host,fault,") && row.contains("hil fault 2 (LinkClosed)"))
+            && rows.contains(",host,safe_stop_failed,"),
+        "{rows}"
+    );
+    unit.free();
+    std::fs::remove_file(&telemetry).unwrap();
 }
 
 #[test]
@@ -334,47 +368,57 @@ fn only_one_instance_per_process() {
         .free();
 }
 
-/// A fake board on UDP that answers the first datagram with `answer` (a whole frame).
-fn fake_board(answer: Vec<u8>) -> String {
+/// A fake board on UDP that answers the first datagram, a Hello, with the frame `answer`
+/// makes for the Hello's session.
+fn fake_board(answer: impl FnOnce(u32) -> Vec<u8> + Send + 'static) -> String {
     let socket = UdpSocket::bind("127.0.0.1:0").unwrap();
     let address = socket.local_addr().unwrap();
     std::thread::spawn(move || {
         let mut buffer = [0u8; 256];
-        if let Ok((_, host)) = socket.recv_from(&mut buffer) {
-            let _ = socket.send_to(&answer, host);
+        if let Ok((length, host)) = socket.recv_from(&mut buffer) {
+            if let Ok(Message::Hello(hello)) = Message::decode_frame(&buffer[..length - 1]) {
+                let _ = socket.send_to(&answer(hello.session_id), host);
+            }
         }
     });
     format!("udp:{address}")
 }
 
-fn board_info_frame(change: impl FnOnce(&mut BoardInfo)) -> Vec<u8> {
-    let mut info = EmulatorConfig::experiment(Mode::Lockstep)
-        .and_then(|config| config.board_info())
-        .expect("the emulator's board info");
-    change(&mut info);
-    let mut frame = [0u8; MAX_FRAME_LENGTH];
-    let length = Message::BoardInfo(info).encode_frame(&mut frame);
-    frame[..length].to_vec()
+/// The emulator's board info for `session`, changed by `change`, as a frame.
+fn board_info_frame(
+    change: impl FnOnce(&mut BoardInfo) + Send + 'static,
+) -> impl FnOnce(u32) -> Vec<u8> + Send + 'static {
+    move |session| {
+        let mut info = EmulatorConfig::experiment(Mode::Lockstep)
+            .and_then(|config| config.board_info())
+            .expect("the emulator's board info");
+        info.session_id = session;
+        change(&mut info);
+        let mut frame = [0u8; MAX_FRAME_LENGTH];
+        let length = Message::BoardInfo(info).encode_frame(&mut frame);
+        frame[..length].to_vec()
+    }
 }
 
 #[test]
 fn bad_boards_fail_at_initialisation_with_clear_errors() {
     let _turn = exclusive();
-    let cases = [
+    type Answer = Box<dyn FnOnce(u32) -> Vec<u8> + Send>;
+    let cases: [(Answer, &str); 4] = [
         (
-            board_info_frame(|info| info.protocol_version = 2),
-            "the board speaks protocol version 2, this host speaks version 1",
+            Box::new(board_info_frame(|info| info.protocol_version = 1)),
+            "the board speaks protocol version 1, this host speaks version 2",
         ),
         (
-            board_info_frame(|info| info.finger_count = 3),
+            Box::new(board_info_frame(|info| info.finger_count = 3)),
             "the board has 3 fingers, the calibration 2",
         ),
         (
-            vec![0x05, 0x81, 0x01, 0x02, 0x03, 0x00],
+            Box::new(|_| vec![0x05, 0x81, 0x01, 0x02, 0x03, 0x00]),
             "malformed frame from the board",
         ),
         (
-            board_info_frame(|info| info.period_us = 1000),
+            Box::new(board_info_frame(|info| info.period_us = 1000)),
             "the board reports period = 1000 us, the host expects 2000 us",
         ),
     ];
@@ -477,4 +521,139 @@ fn in_real_time_the_watchdog_thread_runs_above_the_stepping_thread() {
     // The session's end puts the stepping thread back; the watchdog thread has ended.
     assert_eq!(scheduling(0).0, libc::SCHED_OTHER);
     assert!(threads_named("hil-watchdog").is_empty());
+}
+
+/// The documented bound on a failing step (docs/hil-protocol.md, "Bounds on blocking"):
+/// watchdog_periods x T_c + one period, at the default watchdog_periods = 10.
+const FAILING_STEP_BOUND: Duration = Duration::from_millis(10 * 2 + 2);
+
+#[test]
+fn after_a_stall_the_failing_step_ends_within_the_bound_with_one_safe_stop() {
+    let _turn = exclusive();
+    for link in ["--udp", "--pty"] {
+        let mut durations = Vec::new();
+        for repetition in 0..20 {
+            let mut arguments = vec![link];
+            if link == "--udp" {
+                arguments.push("127.0.0.1:0");
+            }
+            arguments.extend([
+                "--mode",
+                "lockstep",
+                "--stall-after",
+                "0.02",
+                "--priority",
+                "20",
+            ]);
+            let mut emulator = Emulator::start(&arguments);
+            let name = format!("stall {link} {repetition}");
+            let mut unit = Unit::instantiate("SoftFingerHandHIL", &name).expect("instantiates");
+            assert_eq!(unit.set_text("device", &emulator.device), FMI2_OK);
+            set_case_e(&mut unit);
+            // Real time and watchdog_periods = 10 as by default; the steps before the stall
+            // may be answered late on a loaded machine (a pseudo terminal's data goes through
+            // a kernel worker), which this test is not about.
+            assert_eq!(unit.set("late_tolerance", 1.0), FMI2_OK);
+            assert_eq!(unit.initialize(), FMI2_OK, "{:?}", unit.log());
+            let mut step = 0;
+            let failing = loop {
+                let start = Instant::now();
+                let status = unit.step(step as f64 * PERIOD, PERIOD);
+                if status != FMI2_OK {
+                    assert_eq!(status, FMI2_ERROR);
+                    break start.elapsed();
+                }
+                step += 1;
+                assert!(step < 100, "{name}: no fault: {:?}", unit.log());
+            };
+            // A reply timeout, not the watchdog: the wait stayed within its bound.
+            assert_eq!(unit.get("hil_fault"), 3.0, "{name}: {:?}", unit.log());
+            assert!(
+                !unit.log().iter().any(|line| line.contains("watchdog")),
+                "{name}: {:?}",
+                unit.log()
+            );
+            unit.free();
+            let stops = emulator.lines_within(Duration::from_millis(200), "event safe_stop");
+            assert_eq!(stops.len(), 1, "{name}: {stops:?}");
+            durations.push(failing);
+        }
+        durations.sort();
+        let worst = durations[durations.len() - 1];
+        println!(
+            "{link}: failing step after a stall over 20 runs: median {:.3} ms, worst {:.3} ms \
+             (bound {:.0} ms)",
+            durations[10].as_secs_f64() * 1e3,
+            worst.as_secs_f64() * 1e3,
+            FAILING_STEP_BOUND.as_secs_f64() * 1e3
+        );
+        assert!(worst <= FAILING_STEP_BOUND, "{link}: {durations:?}");
+    }
+}
+
+/// Set in the child process of the test below, which runs without privileges.
+const UNPRIVILEGED_CHILD: &str = "SOFTFINGER_HIL_UNPRIVILEGED_CHILD";
+
+#[test]
+fn without_the_privileges_real_time_warns_and_the_unit_still_runs() {
+    let name = "without_the_privileges_real_time_warns_and_the_unit_still_runs";
+    if std::env::var_os(UNPRIVILEGED_CHILD).is_none() {
+        // This test again, in a child with every capability dropped (no CAP_IPC_LOCK, no
+        // CAP_SYS_NICE) and RLIMIT_MEMLOCK = 64 KiB, RLIMIT_RTPRIO = 0: an unprivileged user.
+        let output = std::process::Command::new("prlimit")
+            .args(["--memlock=65536", "--rtprio=0", "--", "setpriv"])
+            .args(["--bounding-set=-all", "--inh-caps=-all", "--"])
+            .arg(std::env::current_exe().expect("the test binary"))
+            .args(["--exact", name, "--nocapture"])
+            .env(UNPRIVILEGED_CHILD, "1")
+            .output()
+            .expect("prlimit and setpriv (util-linux) run");
+        let stdout = String::from_utf8_lossy(&output.stdout);
+        assert!(
+            output.status.success() && stdout.contains("1 passed"),
+            "{stdout}{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        println!(
+            "{}",
+            stdout
+                .lines()
+                .find(|l| l.starts_with("unprivileged"))
+                .unwrap_or("")
+        );
+        return;
+    }
+    let _turn = exclusive();
+    let emulator = udp_lockstep(&[]);
+    let mut unit = hil_unit("unprivileged", &emulator.device);
+    assert_eq!(unit.set("realtime", 1.0), FMI2_OK);
+    // A loaded test machine must not turn this into a deadline overrun.
+    assert_eq!(unit.set("late_tolerance", 1.0), FMI2_OK);
+    assert_eq!(unit.initialize(), FMI2_OK, "{:?}", unit.log());
+    let log = unit.log();
+    for warning in [
+        "real time: mlockall not permitted",
+        "real time: SCHED_FIFO priority 10 for the stepping thread",
+        "real time: SCHED_FIFO priority 11 for the watchdog thread",
+    ] {
+        assert!(
+            log.iter().any(|line| line.contains(warning)),
+            "{warning}: {log:?}"
+        );
+    }
+    assert_eq!(scheduling(0).0, libc::SCHED_OTHER);
+    for step in 0..50 {
+        assert_eq!(
+            unit.step(step as f64 * PERIOD, PERIOD),
+            FMI2_OK,
+            "{:?}",
+            unit.log()
+        );
+    }
+    assert_eq!(unit.get("hil_fault"), 0.0);
+    println!(
+        "unprivileged: 50 paced steps under SCHED_OTHER without mlockall, {} late",
+        unit.get("hil_late_steps")
+    );
+    unit.free();
 }

@@ -12,11 +12,13 @@ use std::time::Instant;
 
 use crate::protocol::{FrameError, Message};
 
-/// Whether a row is a frame the host sent or received.
+/// Whether a row is a frame the host sent or received, or something that happened on the
+/// host (a fault, with its reason).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Direction {
     Sent,
     Received,
+    Host,
 }
 
 impl Direction {
@@ -24,6 +26,7 @@ impl Direction {
         match self {
             Direction::Sent => "sent",
             Direction::Received => "received",
+            Direction::Host => "host",
         }
     }
 }
@@ -110,8 +113,8 @@ impl Telemetry {
                 self.empty_columns(5 + 5 * fingers);
                 write!(
                     self.line,
-                    ",version={} watchdog_us={}",
-                    hello.protocol_version, hello.watchdog_timeout_us
+                    ",version={} watchdog_us={} session={:08x}",
+                    hello.protocol_version, hello.watchdog_timeout_us, hello.session_id
                 )?;
             }
             Message::BoardInfo(info) => {
@@ -119,7 +122,7 @@ impl Telemetry {
                 write!(
                     self.line,
                     ",version={} fingers={} counts_per_revolution={} force_scale={} \
-                     centroid_scale={} current_limit={} period_us={} board_id={}",
+                     centroid_scale={} current_limit={} period_us={} board_id={} session={:08x}",
                     info.protocol_version,
                     info.finger_count,
                     info.counts_per_revolution,
@@ -127,7 +130,16 @@ impl Telemetry {
                     info.tactile_centroid_scale,
                     info.current_limit,
                     info.period_us,
-                    info.board_id
+                    info.board_id,
+                    info.session_id
+                )?;
+            }
+            Message::SessionRefused(refused) => {
+                self.empty_columns(5 + 5 * fingers);
+                write!(
+                    self.line,
+                    ",session={:08x} active_session={:08x} idle_us={}",
+                    refused.session_id, refused.active_session_id, refused.idle_us
                 )?;
             }
             Message::Command(command) => {
@@ -167,6 +179,21 @@ impl Telemetry {
                 write!(self.line, ",{note}")?;
             }
         }
+        self.line.push(b'\n');
+        self.flush_line()
+    }
+
+    /// Records a host event (`message`: `fault`, `safe_stop_failed`) with its reason as the
+    /// note; commas and line breaks in `reason` become ';' and ' ' so the row stays one CSV row.
+    pub fn record_event(&mut self, at: Instant, message: &str, reason: &str) -> io::Result<()> {
+        self.start_row(at, Direction::Host, message)?;
+        self.empty_columns(5 + 5 * self.finger_count);
+        self.line.push(b',');
+        self.line.extend(reason.bytes().map(|byte| match byte {
+            b',' => b';',
+            b'\n' | b'\r' => b' ',
+            other => other,
+        }));
         self.line.push(b'\n');
         self.flush_line()
     }

@@ -15,6 +15,7 @@ use softfinger_hil::emulator::{EmulatorEvent, FaultInjection};
 use softfinger_hil::protocol::FaultFlags;
 use softfinger_hil::{
     BoardDriver, Calibration, FailSafeHand, FailSafePolicy, Fault, FaultCause, HandDriver,
+    SafeStopReason,
 };
 
 /// Upper bound on the steps before an injected fault must have been seen.
@@ -233,22 +234,22 @@ fn the_watchdog_sends_the_safe_stop_when_no_step_comes() {
     );
 }
 
-#[test]
-fn the_fail_safe_hand_sends_the_safe_stop_when_dropped() {
-    let emulator = RunningEmulator::start(lockstep_config(), LinkKind::Udp);
+/// A fail-safe hand on the lockstep emulator over UDP, after one step.
+fn hand_after_one_step(emulator: &RunningEmulator) -> FailSafeHand<BoardDriver> {
     let mut hand = FailSafeHand::new(
-        connect(&emulator, test_driver_config()),
+        connect(emulator, test_driver_config()),
         POLICY,
         common::PERIOD,
     )
     .unwrap();
     hand.step(&grasp_torques()).unwrap().unwrap();
-    hand.fail(FaultCause::DeadlineOverrun, "step 1 ended 3 ms late".into());
-    assert_eq!(
-        hand.latched().unwrap().to_string(),
-        "hil fault 8 (DeadlineOverrun): step 1 ended 3 ms late; safe stop sent"
-    );
-    drop(hand);
+    hand
+}
+
+#[test]
+fn the_fail_safe_hand_sends_the_safe_stop_when_dropped() {
+    let emulator = RunningEmulator::start(lockstep_config(), LinkKind::Udp);
+    drop(hand_after_one_step(&emulator));
     emulator.wait_for(|event| {
         *event
             == EmulatorEvent::SafeStopReceived {
@@ -256,7 +257,36 @@ fn the_fail_safe_hand_sends_the_safe_stop_when_dropped() {
                 board_time_us: 2000,
             }
     });
-    emulator.wait_for(|event| matches!(event, EmulatorEvent::SafeStopReceived { sequence: 3, .. }));
+}
+
+#[test]
+fn a_session_sends_one_safe_stop_however_many_ways_it_ends() {
+    let emulator = RunningEmulator::start(lockstep_config(), LinkKind::Udp);
+    let mut hand = hand_after_one_step(&emulator);
+    hand.fail(FaultCause::DeadlineOverrun, "step 1 ended 3 ms late".into());
+    assert_eq!(
+        hand.latched().unwrap().to_string(),
+        "hil fault 8 (DeadlineOverrun): step 1 ended 3 ms late; safe stop sent"
+    );
+    // The board latched the first stop until the next Hello: the later requests send nothing.
+    hand.safe_stop().unwrap();
+    drop(hand);
+    emulator.wait_for(|event| matches!(event, EmulatorEvent::SafeStopReceived { .. }));
+    // Anything more the host sent would arrive within this on loopback.
+    std::thread::sleep(std::time::Duration::from_millis(200));
+    let report = emulator.finish();
+    let stops: Vec<&EmulatorEvent> = report
+        .events
+        .iter()
+        .filter(|event| matches!(event, EmulatorEvent::SafeStopReceived { .. }))
+        .collect();
+    assert_eq!(
+        stops,
+        [&EmulatorEvent::SafeStopReceived {
+            sequence: 2,
+            board_time_us: 2000,
+        }]
+    );
 }
 
 #[test]
@@ -288,12 +318,14 @@ fn the_built_emulator_binary_injects_a_fault_flag() {
         "the board reports encoder-error at command 3"
     );
     let (before, safe_stop) = emulator.lines_until("event safe_stop_received", 10);
+    assert_eq!(before.len(), 2, "{before:?}");
+    assert!(
+        before[0].starts_with("event handshake host_version=2 session="),
+        "{before:?}"
+    );
     assert_eq!(
-        before,
-        [
-            "event handshake host_version=1",
-            "event fault_injected fault=fault-flag sequence=3 board_time_us=6000",
-        ]
+        before[1],
+        "event fault_injected fault=fault-flag sequence=3 board_time_us=6000"
     );
     assert_eq!(
         safe_stop,
@@ -306,7 +338,7 @@ fn a_safe_stop_sender_works_from_another_thread() {
     let emulator = RunningEmulator::start(lockstep_config(), LinkKind::PseudoTerminal);
     let driver = connect(&emulator, test_driver_config());
     let sender = driver.safe_stop_sender();
-    std::thread::spawn(move || sender.send().unwrap())
+    std::thread::spawn(move || sender.send(SafeStopReason::SessionEnd).unwrap())
         .join()
         .unwrap();
     emulator.wait_for(|event| matches!(event, EmulatorEvent::SafeStopReceived { sequence: 1, .. }));

@@ -352,7 +352,9 @@ fn hand_runs_a_hand_file_and_shows_what_gamma_compensation_buys() {
         let (header, rows) = read_hand_csv(&csv);
         // The task's 1.2 s at T_c = 2 ms, the first sample at t = 0 included.
         assert_eq!(rows.len(), 601);
-        let expected_columns = 1 + 3 * 3 + 3 * 3 + 6;
+        // time; x, y, rz (desired, actual, error); per tip f_n, margin, slip; 6 torques; then
+        // the state: 6 joint positions, position 3, quaternion 4, per tip 4 + 4 + contact.
+        let expected_columns = 1 + 3 * 3 + 3 * 3 + 6 + 6 + 3 + 4 + 3 * 9;
         assert_eq!(header.len(), expected_columns, "{header:?}");
         assert!(rows.iter().all(|row| row.len() == expected_columns));
         for column in [
@@ -362,6 +364,11 @@ fn hand_runs_a_hand_file_and_shows_what_gamma_compensation_buys() {
             "f_n[3]",
             "friction_margin[1]",
             "tau[3.2]",
+            "finger[3].joint[2].phi",
+            "object.orientation[4]",
+            "finger[2].deformation[1]",
+            "finger[1].contact_force[2]",
+            "finger[3].contact",
         ] {
             assert!(header.iter().any(|name| name == column), "{column}");
         }
@@ -436,4 +443,65 @@ fn hand_names_a_bad_key_a_bad_mode_and_a_missing_file() {
     ]);
     assert_eq!(output.status.code(), Some(2));
     assert!(text(&output.stderr).contains("`max` is not a gamma mode"));
+}
+
+#[test]
+fn view_writes_a_page_and_a_gif_of_two_runs() {
+    let directory = scratch_directory("view");
+    let gif = directory.join("case-c.gif");
+    let case_c = scenario("case-c");
+    let output = softfinger(&[
+        "view",
+        case_c.to_str().unwrap(),
+        "--gamma",
+        "none",
+        "--gamma",
+        "model",
+        "--t-stop",
+        "0.4",
+        "--out",
+        directory.to_str().unwrap(),
+        "--gif",
+        gif.to_str().unwrap(),
+    ]);
+    assert_success(&output);
+    let stdout = text(&output.stdout);
+    assert!(
+        stdout.contains("view.html") && stdout.contains("(11 frames)"),
+        "{stdout}"
+    );
+    let page = std::fs::read_to_string(directory.join("view.html")).expect("view.html");
+    assert!(page.contains("case-c (gamma none)") && page.contains("case-c (gamma model)"));
+    let bytes = std::fs::read(&gif).expect("the GIF");
+    assert_eq!(&bytes[..6], b"GIF89a");
+    // Two panels of 480 x 420 pixels side by side (logical screen size, little-endian).
+    assert_eq!(u16::from_le_bytes([bytes[6], bytes[7]]), 960);
+    assert_eq!(u16::from_le_bytes([bytes[8], bytes[9]]), 420);
+}
+
+#[test]
+fn view_names_what_is_missing() {
+    assert_user_error(
+        &softfinger(&["view", scenario("case-a").to_str().unwrap()]),
+        &["--out DIR", "--gif FILE"],
+    );
+    let directory = scratch_directory("view-errors");
+    let output = softfinger(&[
+        "view",
+        "missing.csv",
+        "--scenario",
+        scenario("case-a").to_str().unwrap(),
+        "--out",
+        directory.to_str().unwrap(),
+    ]);
+    assert_user_error(&output, &["cannot read missing.csv"]);
+    let output = softfinger(&[
+        "view",
+        scenario("case-a").to_str().unwrap(),
+        "--gamma",
+        "sometimes",
+        "--out",
+        directory.to_str().unwrap(),
+    ]);
+    assert_user_error(&output, &["`sometimes` is not a gamma mode"]);
 }

@@ -1,7 +1,7 @@
 //! `softfinger`: the command-line program of the soft-fingertip manipulation core. It runs a
 //! scenario file through the closed loop of Fig. 2 (CSV, plot, metrics), reproduces the paper's
 //! figures and summary for every case, prints the linear analysis of a scenario, runs parameter
-//! studies, and runs any hand file through the general n_f-finger model.
+//! studies, runs any hand file through the general n_f-finger model, and animates runs in 3D.
 #![forbid(unsafe_code)]
 
 // The crate root is src/bin/softfinger.rs (Cargo.toml), so its modules live in
@@ -25,6 +25,8 @@ mod run;
 mod sweep;
 #[path = "softfinger/table.rs"]
 mod table;
+#[path = "softfinger/view.rs"]
+mod view;
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -112,6 +114,53 @@ enum Command {
         forces)."
     )]
     Hand(HandArguments),
+    /// Animate one or two runs in 3D: a self-contained HTML page and/or a GIF
+    #[command(
+        long_about = "Animate one run, or two side by side on a shared clock, in 3D: finger \
+        links and joints, the hemispherical fingertips drawn with their deformation times a \
+        factor (set on the page, shown on screen), the object, the contact forces as arrows \
+        (scale in N on screen), the contact state, the desired object pose as a dashed ghost, \
+        and the tracking error as a live plot. A RUN is a scenario or hand file (TOML, run \
+        now, as `softfinger run` or `softfinger hand` would) or a recorded run (CSV of \
+        `softfinger run --csv`, of `softfinger hand`, or fmpy's result of \
+        SoftFingerManipulation or of a <Hand>Hand unit, with the project's variable names) \
+        with the geometry it ran on (--scenario or --hand). --out DIR writes DIR/view.html, \
+        which needs no network (its renderer is inlined); --gif FILE renders the same scene \
+        off-screen into an animated GIF (25 frames per simulated second, played in real \
+        time). Examples: `softfinger view examples/scenarios/case-c.toml --gamma none --gamma \
+        model --out target/view`; `softfinger view run.csv --scenario case-b.toml --gif b.gif`."
+    )]
+    View(ViewArguments),
+}
+
+#[derive(Debug, Args)]
+struct ViewArguments {
+    /// One or two runs: scenario or hand files (TOML), or recorded runs (CSV)
+    #[arg(required = true, num_args = 1..=2, value_name = "RUN")]
+    runs: Vec<PathBuf>,
+    /// Directory for view.html (created if missing)
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Render the animation into this GIF file
+    #[arg(long, value_name = "FILE")]
+    gif: Option<PathBuf>,
+    /// The scenario file a recorded planar run (CSV) ran on
+    #[arg(long, value_name = "FILE", conflicts_with = "hand")]
+    scenario: Option<PathBuf>,
+    /// The hand file a recorded run (CSV) ran on
+    #[arg(long, value_name = "FILE")]
+    hand: Option<PathBuf>,
+    /// Gamma mode to run the TOML files in (none, model, planned, delayed); given twice with
+    /// one RUN, that run in both modes side by side
+    #[arg(long, value_name = "MODE", value_parser = gamma_mode)]
+    gamma: Vec<softfinger::GammaMode>,
+    /// End of the runs made now (s) instead of their own
+    #[arg(long, value_name = "SECONDS", value_parser = positive_seconds)]
+    t_stop: Option<f64>,
+    /// Factor the fingertip deformations are drawn with at the start (the page's slider
+    /// changes it; limited so that no tip is drawn flatter than a tenth of its radius)
+    #[arg(long, value_name = "FACTOR", default_value_t = 3.0)]
+    exaggeration: f64,
 }
 
 #[derive(Debug, Args)]
@@ -224,6 +273,19 @@ fn execute(command: Command) -> CliResult<()> {
             arguments.gamma,
             arguments.t_stop,
         )?),
+        Command::View(arguments) => print(&view::command(&view::Request {
+            runs: arguments.runs,
+            geometry: match (arguments.scenario, arguments.hand) {
+                (Some(file), _) => Some(view::Geometry::Scenario(file)),
+                (None, Some(file)) => Some(view::Geometry::Hand(file)),
+                (None, None) => None,
+            },
+            gamma: arguments.gamma,
+            t_stop: arguments.t_stop,
+            exaggeration: arguments.exaggeration,
+            out: arguments.out,
+            gif: arguments.gif,
+        })?),
     }
 }
 

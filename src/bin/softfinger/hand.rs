@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use plotters::style::RGBColor;
 use softfinger::general::{
     GeneralClosedLoop, GeneralError, Hand, HandDescription, JointInfo, JointKind,
-    ObjectDegreeOfFreedom,
+    ObjectDegreeOfFreedom, ObjectPose,
 };
 use softfinger::GammaMode;
 
@@ -38,6 +38,16 @@ struct Row {
     slip_risk: Vec<bool>,
     /// Joint generalised forces held from this sample (N m or N).
     torques: Vec<f64>,
+    /// Joint positions phi (rad or m).
+    joint_positions: Vec<f64>,
+    /// Object pose: centre of mass (m) and orientation quaternion [w, x, y, z].
+    object_pose: ObjectPose,
+    /// Per fingertip, the deformation in its contact frame (m, m, m, rad), eq. (3).
+    deformation: Vec<[f64; 4]>,
+    /// Per fingertip, the contact force on the object in its contact frame (N, N, N, N m).
+    contact_force: Vec<[f64; 4]>,
+    /// Per fingertip, whether it touches the object.
+    contact: Vec<bool>,
 }
 
 /// A hand file and the closed-loop run it produced.
@@ -100,8 +110,12 @@ impl HandRun {
     }
 
     /// The CSV header: `time`, per active DOF `<dof>_d`, `<dof>`, `e_<dof>`, per fingertip
-    /// `f_n[i]`, `friction_margin[i]`, `slip_risk[i]`, per joint `tau[finger.joint]`.
-    fn column_names(&self) -> Vec<String> {
+    /// `f_n[i]`, `friction_margin[i]`, `slip_risk[i]`, per joint `tau[finger.joint]`; then the
+    /// plant's state under the names of the hand's FMU variables (what `softfinger view`
+    /// draws): per joint `finger[i].joint[j].phi`, `object.position[1..3]`,
+    /// `object.orientation[1..4]`, per fingertip `finger[i].deformation[1..4]`,
+    /// `finger[i].contact_force[1..4]` and `finger[i].contact`.
+    pub fn column_names(&self) -> Vec<String> {
         let mut names = vec!["time".to_string()];
         for dof in &self.degrees_of_freedom {
             let name = dof.name();
@@ -115,12 +129,34 @@ impl HandRun {
             ]);
         }
         names.extend(self.joints.iter().map(torque_label));
+        names.extend(
+            self.joints
+                .iter()
+                .map(|joint| format!("finger[{}].joint[{}].phi", joint.finger, joint.index)),
+        );
+        names.extend((1..=3).map(|k| format!("object.position[{k}]")));
+        names.extend((1..=4).map(|k| format!("object.orientation[{k}]")));
+        for i in 1..=self.finger_count() {
+            names.extend((1..=4).map(|k| format!("finger[{i}].deformation[{k}]")));
+            names.extend((1..=4).map(|k| format!("finger[{i}].contact_force[{k}]")));
+            names.push(format!("finger[{i}].contact"));
+        }
         names
     }
 
-    /// Writes one row per sample in the shortest form that reads back to the same f64.
-    pub fn write_csv(&self, path: &Path) -> CliResult<()> {
-        let rows = self.rows.iter().map(|row| {
+    /// The hand file the run came from, with the gamma mode it ran in.
+    pub fn description(&self) -> &HandDescription {
+        &self.description
+    }
+
+    /// When the integration diverged (s), if it did.
+    pub fn diverged_at(&self) -> Option<f64> {
+        self.diverged_at
+    }
+
+    /// One row of values per sample, in the order of [`HandRun::column_names`].
+    pub fn values(&self) -> impl Iterator<Item = Vec<f64>> + '_ {
+        self.rows.iter().map(|row| {
             let mut values = vec![row.time];
             for (desired, actual) in row.desired.iter().zip(&row.actual) {
                 values.extend([*desired, *actual, desired - actual]);
@@ -133,9 +169,21 @@ impl HandRun {
                 ]);
             }
             values.extend(&row.torques);
+            values.extend(&row.joint_positions);
+            values.extend(row.object_pose.position);
+            values.extend(row.object_pose.orientation);
+            for i in 0..self.finger_count() {
+                values.extend(row.deformation[i]);
+                values.extend(row.contact_force[i]);
+                values.push(f64::from(u8::from(row.contact[i])));
+            }
             values
-        });
-        write_values_csv(path, self.column_names(), rows)
+        })
+    }
+
+    /// Writes one row per sample in the shortest form that reads back to the same f64.
+    pub fn write_csv(&self, path: &Path) -> CliResult<()> {
+        write_values_csv(path, self.column_names(), self.values())
     }
 
     /// The active DOFs that are rotations (`true`) or translations (`false`), with their
@@ -364,6 +412,17 @@ fn row(closed_loop: &GeneralClosedLoop) -> Row {
         friction_margin: closed_loop.friction_margins().to_vec(),
         slip_risk: closed_loop.slip_risk().to_vec(),
         torques: closed_loop.torques().to_vec(),
+        joint_positions: plant.joint_positions().to_vec(),
+        object_pose: plant.object_pose(),
+        deformation: (1..=hand.finger_count())
+            .map(|finger| plant.deformation(finger))
+            .collect(),
+        contact_force: (1..=hand.finger_count())
+            .map(|finger| plant.contact_forces(finger))
+            .collect(),
+        contact: (1..=hand.finger_count())
+            .map(|finger| plant.in_contact(finger))
+            .collect(),
     }
 }
 

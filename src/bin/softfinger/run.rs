@@ -55,7 +55,12 @@ pub struct CaseRun {
 impl CaseRun {
     /// Loads the scenario at `path` and runs it to `t_stop` (s), or to its own `t_stop`.
     pub fn load(path: &Path, t_stop: Option<f64>) -> CliResult<CaseRun> {
-        let scenario = Scenario::load(path)?;
+        CaseRun::simulate(Scenario::load(path)?, path, t_stop)
+    }
+
+    /// Runs `scenario` (read from `path`, which error messages name) to `t_stop` (s), or to
+    /// its own `t_stop`.
+    pub fn simulate(scenario: Scenario, path: &Path, t_stop: Option<f64>) -> CliResult<CaseRun> {
         let t_stop = t_stop.unwrap_or(scenario.t_stop);
         let parameters = &scenario.parameters;
         check_sample_count(path, t_stop, parameters.controller.period)?;

@@ -166,6 +166,21 @@ impl Metrics {
         accumulator.finish()
     }
 
+    /// The metrics written by [`Metrics::values`] (`contact_lost` follows from
+    /// `contact_lost_at`); None for a missing value other than `contact_lost_at`.
+    pub fn from_values(values: &[Option<f64>; 9]) -> Option<Metrics> {
+        Some(Metrics {
+            max_tracking_error: values[0]?,
+            rms_tracking_error: values[1]?,
+            swing_first: values[2]?,
+            swing_last: values[3]?,
+            growth_ratio: values[4]?,
+            contact_lost_at: values[6],
+            peak_torque: values[7]?,
+            peak_gamma: values[8]?,
+        })
+    }
+
     /// The values in the order of [`METRIC_COLUMNS`]; `contact_lost_at` is None when contact
     /// was never lost.
     pub fn values(&self) -> [Option<f64>; 9] {

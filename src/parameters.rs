@@ -400,20 +400,7 @@ impl Parameters {
                 None => 0..self.fingers.len(),
             };
             for i in fingers {
-                let (finger, tip, contact) = (
-                    &mut self.fingers[i],
-                    &mut self.fingertips[i],
-                    &mut self.object.contacts[i],
-                );
-                match base {
-                    "K" => tip.stiffness[(0, 0)] = value,
-                    "B" => tip.damping[(0, 0)] = value,
-                    "d0" => tip.initial_deformation[0] = value,
-                    "m_f" => finger.mass = value,
-                    "I_m" => finger.motor_inertia = value,
-                    "D" => finger.transmission = value,
-                    _ => contact.half_width = value,
-                }
+                *self.per_finger_slot(base, i) = value;
             }
             return Ok(());
         }
@@ -421,27 +408,74 @@ impl Parameters {
             return Err(unknown());
         }
         match base {
-            "m_o" => self.object.mass = value,
             "r_tip" => self
                 .fingertips
                 .iter_mut()
                 .for_each(|tip| tip.radius = value),
-            "Kp" => self.controller.position_gain = value,
-            "Kv" => self.controller.velocity_gain = value,
-            "T_c" => self.controller.period = value,
             "gamma_mode" => {
                 if value.fract() != 0.0 {
                     return Err(GammaMode::from_code(-1).unwrap_err());
                 }
                 self.controller.gamma_mode = GammaMode::from_code(value as i32)?;
             }
-            "x_travel" => self.trajectory.x_travel = value,
-            "t_move" => self.trajectory.t_move = value,
-            "accel_fraction" => self.trajectory.accel_fraction = value,
-            "t_start" => self.trajectory.t_start = value,
-            _ => return Err(unknown()),
+            _ => *self.scalar_slot(base).ok_or_else(unknown)? = value,
         }
         Ok(())
+    }
+
+    /// The per-finger parameter `base` (one of [`PER_FINGER_NAMES`]) of finger `i` (0-based).
+    fn per_finger_slot(&mut self, base: &str, i: usize) -> &mut f64 {
+        match base {
+            "K" => &mut self.fingertips[i].stiffness[(0, 0)],
+            "B" => &mut self.fingertips[i].damping[(0, 0)],
+            "d0" => &mut self.fingertips[i].initial_deformation[0],
+            "m_f" => &mut self.fingers[i].mass,
+            "I_m" => &mut self.fingers[i].motor_inertia,
+            "D" => &mut self.fingers[i].transmission,
+            _ => &mut self.object.contacts[i].half_width,
+        }
+    }
+
+    /// The scalar parameter `base` held as one number (all of [`SCALAR_NAMES`] but `r_tip`,
+    /// which every fingertip holds, and `gamma_mode`); None for any other name.
+    fn scalar_slot(&mut self, base: &str) -> Option<&mut f64> {
+        Some(match base {
+            "m_o" => &mut self.object.mass,
+            "Kp" => &mut self.controller.position_gain,
+            "Kv" => &mut self.controller.velocity_gain,
+            "T_c" => &mut self.controller.period,
+            "x_travel" => &mut self.trajectory.x_travel,
+            "t_move" => &mut self.trajectory.t_move,
+            "accel_fraction" => &mut self.trajectory.accel_fraction,
+            "t_start" => &mut self.trajectory.t_start,
+            _ => return None,
+        })
+    }
+
+    /// Every parameter [`Parameters::set_by_name`] sets, by name and in SI units: the
+    /// per-finger ones with their 1-based index (`K[1]`, ...), `gamma_mode` as its Integer
+    /// code, then `x_start`, the desired position before the move (m). These are the
+    /// parameters of the closed-loop FMU.
+    pub fn named_values(&self) -> Vec<(String, f64)> {
+        let mut copy = self.clone();
+        let mut values = Vec::new();
+        for base in PER_FINGER_NAMES {
+            for i in 0..self.fingers.len() {
+                values.push((format!("{base}[{}]", i + 1), *copy.per_finger_slot(base, i)));
+            }
+        }
+        for base in SCALAR_NAMES {
+            let value = match base {
+                "r_tip" => self.fingertips[0].radius,
+                "gamma_mode" => f64::from(self.controller.gamma_mode.code()),
+                _ => *copy
+                    .scalar_slot(base)
+                    .expect("every other scalar name has a slot"),
+            };
+            values.push((base.to_string(), value));
+        }
+        values.push(("x_start".to_string(), self.trajectory.x_start));
+        values
     }
 
     /// The paper's simulation hand (Sec. 4.1, 4.2) for case A: K = 500 N/m, B = 0, model gamma.

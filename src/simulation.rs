@@ -48,6 +48,21 @@ pub struct Sample {
     pub tau_gamma: Vec<f64>,
 }
 
+/// More samples than this would not fit in memory comfortably: longer runs are refused.
+pub const MAX_SAMPLES: f64 = 1e7;
+
+/// Checks that a run of `t_stop` (s) sampled every `period` (s) holds at most [`MAX_SAMPLES`]
+/// samples; the error says how many it would hold.
+pub fn check_sample_count(t_stop: f64, period: f64) -> Result<(), String> {
+    let sample_count = t_stop / period;
+    if sample_count > MAX_SAMPLES {
+        return Err(format!(
+            "t_stop = {t_stop} s at T_c = {period} s gives {sample_count:.0} samples; at most {MAX_SAMPLES:.0}"
+        ));
+    }
+    Ok(())
+}
+
 /// Scalar columns first, then one column per finger for each per-finger variable.
 const SCALAR_COLUMNS: [&str; 8] = ["time", "x_o", "v_o", "a_o", "x_d", "v_d", "a_d", "e_o"];
 const FINGER_COLUMNS: [&str; 9] = [

@@ -10,7 +10,7 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use serde::Deserialize;
 
-use crate::metrics::{Metrics, MetricsAccumulator};
+use crate::metrics::{Metrics, MetricsAccumulator, METRIC_COLUMNS};
 use crate::parameters::{GammaMode, ParameterError, Parameters};
 use crate::plant::ContactLaw;
 use crate::scenario::{parse_toml, read_file, Scenario, ScenarioError, TomlFileError};
@@ -106,6 +106,8 @@ pub struct Sweep {
     pub path: PathBuf,
     /// The base scenario.
     pub base: Scenario,
+    /// Where the base scenario was read from.
+    pub base_path: PathBuf,
     /// End of every run (s).
     pub t_stop: f64,
     /// Names of the swept parameters, in column order.
@@ -203,7 +205,13 @@ impl Sweep {
     /// Reads a sweep file and expands it into runs; each run's parameters are checked.
     pub fn load(path: &Path) -> Result<Sweep, SweepError> {
         let text = read_file("sweep", path)?;
-        let file: SweepFile = parse_toml(&text, path)?;
+        Sweep::parse(&text, path)
+    }
+
+    /// Parses sweep text read from `path` (used in the messages; the base scenario is relative
+    /// to its directory) and expands it into runs; each run's parameters are checked.
+    pub fn parse(text: &str, path: &Path) -> Result<Sweep, SweepError> {
+        let file: SweepFile = parse_toml(text, path)?;
         let invalid = |what: String| SweepError::Invalid {
             path: path.to_owned(),
             what,
@@ -268,6 +276,7 @@ impl Sweep {
         let sweep = Sweep {
             path: path.to_owned(),
             base,
+            base_path,
             t_stop,
             axes,
             runs,
@@ -276,6 +285,48 @@ impl Sweep {
             sweep.parameters(run)?;
         }
         Ok(sweep)
+    }
+
+    /// The columns of `runs.csv`: `run`, the axes, then the metrics ([`METRIC_COLUMNS`]) when
+    /// `with_metrics`.
+    pub fn column_names(&self, with_metrics: bool) -> Vec<String> {
+        let metric_count = if with_metrics {
+            METRIC_COLUMNS.len()
+        } else {
+            0
+        };
+        std::iter::once("run".to_string())
+            .chain(self.axes.iter().cloned())
+            .chain(
+                METRIC_COLUMNS
+                    .iter()
+                    .take(metric_count)
+                    .map(|(name, _)| name.to_string()),
+            )
+            .collect()
+    }
+
+    /// `runs.csv`: the run index and the axis values of every run, then its metrics when
+    /// `results` (in run order) are given; an empty cell for a contact never lost. Numbers are
+    /// written so that they read back exactly.
+    pub fn runs_csv(&self, results: Option<&[RunResult]>) -> Result<Vec<u8>, csv::Error> {
+        let mut writer = csv::Writer::from_writer(Vec::new());
+        writer.write_record(self.column_names(results.is_some()))?;
+        for (run, values) in self.runs.iter().enumerate() {
+            let metrics = results.map(|results| results[run].metrics.values());
+            let row = std::iter::once(run.to_string())
+                .chain(values.iter().map(|value| format!("{value:?}")))
+                .chain(
+                    metrics
+                        .iter()
+                        .flatten()
+                        .map(|value| value.map_or(String::new(), |v| format!("{v:?}"))),
+                );
+            writer.write_record(row)?;
+        }
+        writer
+            .into_inner()
+            .map_err(|error| csv::Error::from(error.into_error()))
     }
 
     /// "K = 500, gamma_mode = 1" for a run.

@@ -1,4 +1,3 @@
-"""Python tools around the softfinger FMUs: scenario files as FMU start values, the paper's
-cases through the closed-loop FMU (``python -m softfinger_fmi.paper``), and the same parameter
-sweeps as ``softfinger sweep`` run through the FMU on a Dask cluster
-(``python -m softfinger_fmi.dask_sweep``)."""
+"""The paper's cases through the closed-loop FMU in fmpy, compared with the physics core
+(``python -m softfinger_fmi.paper``). Sweeps, on this machine or a Dask cluster, are in the
+``softfinger`` package (``python -m softfinger sweep``), which also has the FMU engine."""

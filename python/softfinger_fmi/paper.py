@@ -15,9 +15,9 @@ import pathlib
 import sys
 
 import fmpy
-
-from softfinger_fmi import scenario as scenarios
 import matplotlib
+
+import softfinger
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
@@ -50,11 +50,11 @@ def main():
         for path in (scenario_path, reference_path):
             if not path.is_file():
                 sys.exit(f"error: {path} is missing")
-        scenario = scenarios.load(scenario_path)
-        period = scenario["controller"]["T_c"]
+        scenario = softfinger.scenario(scenario_path)
+        period = scenario["parameters"]["T_c"]
         result = fmpy.simulate_fmu(
             str(arguments.fmu),
-            start_values=scenarios.start_values(scenario),
+            start_values=scenario["parameters"],
             stop_time=scenario["t_stop"],
             step_size=period,
             output_interval=period,
@@ -64,7 +64,7 @@ def main():
         count = min(len(result), len(reference["time"]))
         difference = max(abs(result["x_o"][k] - reference["x_o"][k]) for k in range(count))
         max_error = max(abs(value) for value in result["e_o"])
-        rows.append((case, scenario["controller"]["gamma_mode"], max_error, difference))
+        rows.append((case, scenario["gamma_mode"], max_error, difference))
 
         figure, (trajectory_axes, deformation_axes) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
         trajectory_axes.plot(result["time"], result["x_d"], "k--", label="desired x_d (FMU)")

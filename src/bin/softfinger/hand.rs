@@ -6,136 +6,39 @@
 use std::path::{Path, PathBuf};
 
 use plotters::style::RGBColor;
-use softfinger::general::{
-    GeneralClosedLoop, GeneralError, Hand, HandDescription, JointInfo, JointKind,
-    ObjectDegreeOfFreedom,
-};
+use softfinger::general::{JointKind, ObjectDegreeOfFreedom};
+use softfinger::hand_run::{torque_label, HandRow, HandRun};
 use softfinger::GammaMode;
 
 use crate::error::{CliError, CliResult};
 use crate::plots::{self, Figure, Panel, Quantity, Series, Stroke, TIME};
-use crate::run::{check_sample_count, write_values_csv};
+use crate::run::write_values_csv;
 use crate::table::Table;
 
 /// One colour per object DOF in the order x, y, z (and rx, ry, rz).
 const AXIS_COLORS: [RGBColor; 3] = [plots::BLUE_LINE, plots::RED_LINE, plots::GREEN_LINE];
 
-/// The loop's outputs at one sample instant.
-struct Row {
-    /// Sample time (s).
-    time: f64,
-    /// Desired coordinates of the active DOFs (m or rad).
-    desired: Vec<f64>,
-    /// Actual coordinates of the active DOFs (m or rad; rotations as the rotation vector
-    /// relative to the initial orientation).
-    actual: Vec<f64>,
-    /// Normal contact force per fingertip on the object (N).
-    normal_force: Vec<f64>,
-    /// Friction margin per fingertip (1): 1 - the larger of the tangential and torsional
-    /// friction ratios.
-    friction_margin: Vec<f64>,
-    /// Whether the margin is below the hand's slip threshold.
-    slip_risk: Vec<bool>,
-    /// Joint generalised forces held from this sample (N m or N).
-    torques: Vec<f64>,
+/// Drawing and summarising a [`HandRun`].
+trait HandRunReport {
+    fn write_csv(&self, path: &Path) -> CliResult<()>;
+    fn degrees_of_freedom_where(&self, rotation: bool) -> Vec<(usize, ObjectDegreeOfFreedom)>;
+    fn series(
+        &self,
+        label: String,
+        color: RGBColor,
+        stroke: Stroke,
+        value: impl Fn(&HandRow) -> f64,
+    ) -> Series;
+    fn motion_panels(&self) -> Vec<Panel>;
+    fn per_finger(&self, symbol: &str, value: fn(&HandRow, usize) -> f64) -> Vec<Series>;
+    fn figure(&self) -> Figure;
+    fn summary(&self) -> String;
 }
 
-/// A hand file and the closed-loop run it produced.
-pub struct HandRun {
-    description: HandDescription,
-    degrees_of_freedom: Vec<ObjectDegreeOfFreedom>,
-    joints: Vec<JointInfo>,
-    rows: Vec<Row>,
-    /// When the integration diverged (s), if it did; the rows stop there.
-    diverged_at: Option<f64>,
-}
-
-impl HandRun {
-    /// Loads the hand file at `path`, overrides its gamma mode if asked, and runs its closed
-    /// loop to `t_stop` (s), or over its task's duration.
-    pub fn load(path: &Path, gamma: Option<GammaMode>, t_stop: Option<f64>) -> CliResult<HandRun> {
-        let mut description =
-            HandDescription::load(path).map_err(|error| CliError::new(error.to_string()))?;
-        if let Some(mode) = gamma {
-            description.controller.gamma_mode = mode;
-        }
-        let hand = Hand::new(&description).map_err(|error| CliError::new(error.to_string()))?;
-        let t_stop = t_stop.unwrap_or(hand.task_duration());
-        check_sample_count(path, t_stop, hand.control_period())?;
-        let periods = (t_stop / hand.control_period()).round();
-        let failure = |error: GeneralError| CliError::new(format!("{}: {error}", path.display()));
-        let mut closed_loop = GeneralClosedLoop::new(&hand).map_err(failure)?;
-        let mut rows = vec![row(&closed_loop)];
-        let mut diverged_at = None;
-        for _ in 0..periods as u64 {
-            match closed_loop.step() {
-                Ok(()) => rows.push(row(&closed_loop)),
-                Err(GeneralError::Diverged { time }) => {
-                    diverged_at = Some(time);
-                    break;
-                }
-                Err(error) => return Err(failure(error)),
-            }
-        }
-        Ok(HandRun {
-            degrees_of_freedom: hand.object_degrees_of_freedom().to_vec(),
-            joints: hand.joints().to_vec(),
-            description,
-            rows,
-            diverged_at,
-        })
-    }
-
-    fn finger_count(&self) -> usize {
-        self.description.fingers.len()
-    }
-
-    /// The file name stem of the outputs: the hand's name and the gamma mode.
-    pub fn stem(&self) -> String {
-        format!(
-            "{}-{}",
-            self.description.name,
-            self.description.controller.gamma_mode.name()
-        )
-    }
-
-    /// The CSV header: `time`, per active DOF `<dof>_d`, `<dof>`, `e_<dof>`, per fingertip
-    /// `f_n[i]`, `friction_margin[i]`, `slip_risk[i]`, per joint `tau[finger.joint]`.
-    fn column_names(&self) -> Vec<String> {
-        let mut names = vec!["time".to_string()];
-        for dof in &self.degrees_of_freedom {
-            let name = dof.name();
-            names.extend([format!("{name}_d"), name.to_string(), format!("e_{name}")]);
-        }
-        for i in 1..=self.finger_count() {
-            names.extend([
-                format!("f_n[{i}]"),
-                format!("friction_margin[{i}]"),
-                format!("slip_risk[{i}]"),
-            ]);
-        }
-        names.extend(self.joints.iter().map(torque_label));
-        names
-    }
-
+impl HandRunReport for HandRun {
     /// Writes one row per sample in the shortest form that reads back to the same f64.
-    pub fn write_csv(&self, path: &Path) -> CliResult<()> {
-        let rows = self.rows.iter().map(|row| {
-            let mut values = vec![row.time];
-            for (desired, actual) in row.desired.iter().zip(&row.actual) {
-                values.extend([*desired, *actual, desired - actual]);
-            }
-            for i in 0..self.finger_count() {
-                values.extend([
-                    row.normal_force[i],
-                    row.friction_margin[i],
-                    f64::from(u8::from(row.slip_risk[i])),
-                ]);
-            }
-            values.extend(&row.torques);
-            values
-        });
-        write_values_csv(path, self.column_names(), rows)
+    fn write_csv(&self, path: &Path) -> CliResult<()> {
+        write_values_csv(path, self.column_names(), self.row_values())
     }
 
     /// The active DOFs that are rotations (`true`) or translations (`false`), with their
@@ -154,7 +57,7 @@ impl HandRun {
         label: String,
         color: RGBColor,
         stroke: Stroke,
-        value: impl Fn(&Row) -> f64,
+        value: impl Fn(&HandRow) -> f64,
     ) -> Series {
         Series::line(
             label,
@@ -207,7 +110,7 @@ impl HandRun {
     }
 
     /// One series per fingertip, labelled `symbol[i]`, in the finger colours.
-    fn per_finger(&self, symbol: &str, value: fn(&Row, usize) -> f64) -> Vec<Series> {
+    fn per_finger(&self, symbol: &str, value: fn(&HandRow, usize) -> f64) -> Vec<Series> {
         (0..self.finger_count())
             .map(|i| {
                 let color = plots::FINGER_COLORS[i % plots::FINGER_COLORS.len()];
@@ -222,7 +125,7 @@ impl HandRun {
     }
 
     /// Every output of the run.
-    pub fn figure(&self) -> Figure {
+    fn figure(&self) -> Figure {
         let mut panels = self.motion_panels();
         panels.push(Panel {
             caption: "Normal contact force on the object".into(),
@@ -289,10 +192,10 @@ impl HandRun {
 
     /// The summary: the largest tracking error per DOF, and per fingertip the smallest
     /// normal force and friction margin and the samples at slip risk.
-    pub fn summary(&self) -> String {
+    fn summary(&self) -> String {
         let mut errors = Table::new(["object DOF", "max |e|", "final |e|"]);
         for (index, dof) in self.degrees_of_freedom.iter().enumerate() {
-            let error = |row: &Row| (row.desired[index] - row.actual[index]).abs();
+            let error = |row: &HandRow| (row.desired[index] - row.actual[index]).abs();
             let largest = self.rows.iter().map(error).fold(0.0, f64::max);
             let last = self.rows.last().map_or(0.0, error);
             let unit = dof.unit();
@@ -309,7 +212,7 @@ impl HandRun {
             "samples at slip risk",
         ]);
         for i in 0..self.finger_count() {
-            let smallest = |value: fn(&Row, usize) -> f64| {
+            let smallest = |value: fn(&HandRow, usize) -> f64| {
                 self.rows
                     .iter()
                     .map(|row| value(row, i))
@@ -345,28 +248,6 @@ impl HandRun {
     }
 }
 
-/// `tau[finger.joint]`, both 1-based.
-fn torque_label(joint: &JointInfo) -> String {
-    format!("tau[{}.{}]", joint.finger, joint.index)
-}
-
-/// The loop's outputs at its latest sample.
-fn row(closed_loop: &GeneralClosedLoop) -> Row {
-    let hand = closed_loop.hand();
-    let plant = closed_loop.plant();
-    Row {
-        time: closed_loop.time(),
-        desired: closed_loop.desired().to_vec(),
-        actual: plant.object_coordinates(hand).collect(),
-        normal_force: (1..=hand.finger_count())
-            .map(|finger| plant.contact_forces(finger)[0])
-            .collect(),
-        friction_margin: closed_loop.friction_margins().to_vec(),
-        slip_risk: closed_loop.slip_risk().to_vec(),
-        torques: closed_loop.torques().to_vec(),
-    }
-}
-
 /// The `hand` command: runs the file, writes `<name>-<gamma>.csv` and `.png` into `out`, and
 /// returns the summary and the paths written.
 pub fn command(
@@ -375,7 +256,8 @@ pub fn command(
     gamma: Option<GammaMode>,
     t_stop: Option<f64>,
 ) -> CliResult<String> {
-    let run = HandRun::load(hand_file, gamma, t_stop)?;
+    let run = HandRun::load(hand_file, gamma, t_stop)
+        .map_err(|error| CliError::new(error.to_string()))?;
     std::fs::create_dir_all(out).map_err(|cause| CliError::file("create", out, cause))?;
     let path = |extension: &str| -> PathBuf { out.join(format!("{}.{extension}", run.stem())) };
     let (csv, png) = (path("csv"), path("png"));

@@ -3,26 +3,18 @@
 use std::path::Path;
 
 use softfinger::metrics::Metrics;
+use softfinger::simulation;
 use softfinger::{ClosedLoop, ContactLaw, Sample, Scenario};
 
 use crate::error::{CliError, CliResult};
 use crate::plots::{self, Figure, Panel, Quantity, Series, Stroke, TIME};
 use crate::table::{significant, Table};
 
-/// More samples than this would not fit in memory comfortably; `t_stop` is rejected instead.
-const MAX_SAMPLES: f64 = 1e7;
-
 /// The error for a run of `t_stop` (s) at `period` (s) that would hold more than
-/// [`MAX_SAMPLES`] samples.
+/// [`softfinger::simulation::MAX_SAMPLES`] samples.
 pub fn check_sample_count(path: &Path, t_stop: f64, period: f64) -> CliResult<()> {
-    let sample_count = t_stop / period;
-    if sample_count > MAX_SAMPLES {
-        return Err(CliError::new(format!(
-            "{}: t_stop = {t_stop} s at T_c = {period} s gives {sample_count:.0} samples; at most {MAX_SAMPLES:.0}",
-            path.display(),
-        )));
-    }
-    Ok(())
+    simulation::check_sample_count(t_stop, period)
+        .map_err(|what| CliError::new(format!("{}: {what}", path.display())))
 }
 
 /// Writes a CSV of numbers: the header, then one row per item, every value in the shortest

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use softfinger::metrics::{Metrics, METRIC_COLUMNS};
+use softfinger::metrics::Metrics;
 use softfinger::sweep::{RunResult, Sweep};
 use softfinger::GammaMode;
 
@@ -32,34 +32,10 @@ fn axis_value_text(axis: &str, value: f64, digits: usize) -> String {
     }
 }
 
-/// A CSV with the run index and the axis values of every run, then the metric columns when
-/// results are given. Numbers are written so that they read back exactly.
+/// `runs.csv` of the sweep (see [`Sweep::runs_csv`]).
 fn runs_csv(sweep: &Sweep, results: Option<&[RunResult]>) -> CliResult<Vec<u8>> {
-    let mut writer = csv::Writer::from_writer(Vec::new());
-    let metric_names = METRIC_COLUMNS.iter().map(|(name, _)| name.to_string());
-    let header = std::iter::once("run".to_string())
-        .chain(sweep.axes.iter().cloned())
-        .chain(metric_names.take(if results.is_some() {
-            METRIC_COLUMNS.len()
-        } else {
-            0
-        }));
-    let failure = |cause: csv::Error| CliError::new(format!("cannot format the CSV: {cause}"));
-    writer.write_record(header).map_err(failure)?;
-    for (run, values) in sweep.runs.iter().enumerate() {
-        let metrics = results.map(|results| results[run].metrics.values());
-        let row = std::iter::once(run.to_string())
-            .chain(values.iter().map(|value| format!("{value:?}")))
-            .chain(
-                metrics
-                    .iter()
-                    .flatten()
-                    .map(|value| value.map_or(String::new(), |v| format!("{v:?}"))),
-            );
-        writer.write_record(row).map_err(failure)?;
-    }
-    writer
-        .into_inner()
+    sweep
+        .runs_csv(results)
         .map_err(|cause| CliError::new(format!("cannot format the CSV: {cause}")))
 }
 

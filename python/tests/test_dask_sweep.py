@@ -1,65 +1,132 @@
-"""The Dask engine against the local Rust engine, run by run, and a worker killed mid-sweep.
+"""The Dask engine against the local Rust engine: the native engine's runs.csv is byte-identical
+to `softfinger sweep`'s on a LocalCluster and on a real cluster (the `dask scheduler` and
+`dask worker` programs on loopback), also when a worker is killed mid-sweep; the FMU engine's
+rows equal the core's run by run to round-off (the FMU checked against the core)."""
 
-Needs the built FMU (target/fmu) and CLI (target/release/softfinger): scripts/test builds both.
-"""
-
-import csv
 import os
-import pathlib
+import re
 import signal
 import subprocess
+import sys
 
+import numpy
 import pytest
-from dask.distributed import Client, LocalCluster
+from dask.distributed import Client
 
-from softfinger_fmi import dask_sweep
+import softfinger
+from conftest import FMU, ROOT, cli_sweep, read_csv, write_sweep
+from softfinger import dask_engine
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-TARGET = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
-FMU = TARGET / "fmu" / "SoftFingerManipulation.fmu"
-SOFTFINGER = TARGET / "release" / "softfinger"
+GRID = ('base = "BASE"\n[grid]\nK = [250.0, 425.0, 500.0, 2500.0]\nB = [0.0, 10.0]\n'
+        'gamma_mode = ["none", "model"]\n')
+RANDOM = ('base = "BASE"\n[random]\nsamples = 6\nseed = 11\n[random.axes]\n'
+          '"K[1]" = { uniform = [400.0, 900.0] }\nKv = { log_uniform = [0.01, 1.0] }\n')
+#: 2,000 runs in chunks of 25: long enough to kill a worker while most chunks are still to run.
+LONG = ('base = "BASE"\n[grid]\nK = { from = 300.0, to = 2500.0, count = 500 }\nB = [0.0, 10.0]\n'
+        'gamma_mode = ["none", "model"]\n')
 
-pytestmark = pytest.mark.skipif(
-    not (FMU.is_file() and SOFTFINGER.is_file()),
-    reason=f"build {FMU} (cargo run --release -p fmu-build) and {SOFTFINGER} first",
-)
-
-
-def write_sweep(directory, text):
-    path = directory / "sweep.toml"
-    path.write_text(text.replace("BASE", str(ROOT / "examples" / "scenarios" / "case-b.toml")))
-    return path
+needs_fmu = pytest.mark.skipif(not FMU.is_file(),
+                               reason=f"build {FMU} first (cargo run --release -p fmu-build)")
 
 
-def local_rows(sweep, out):
-    subprocess.run([str(SOFTFINGER), "sweep", str(sweep), "--out", str(out)], check=True,
-                   capture_output=True)
-    with open(out / "runs.csv", newline="") as handle:
-        return list(csv.DictReader(handle))
+def engine_csv(client, sweep, **options):
+    plan = softfinger.plan(sweep)
+    return plan.csv(dask_engine.run_sweep(client, plan, **options))
 
 
-def written_rows(directory, axes, rows):
-    """The Dask engine's rows as its result file holds them."""
-    path = directory / "dask" / "runs.csv"
-    dask_sweep.write_rows(path, axes, rows)
-    with open(path, newline="") as handle:
-        return list(csv.DictReader(handle))
+def command(sweep, out, *options):
+    """`python -m softfinger sweep` as a user runs it: (runs.csv bytes, its last line)."""
+    completed = subprocess.run([sys.executable, "-m", "softfinger", "sweep", str(sweep), "--out",
+                                str(out), "--no-progress", *options], check=True,
+                               capture_output=True, text=True, cwd=ROOT)
+    return (out / "runs.csv").read_bytes(), completed.stdout.strip().splitlines()[-1]
 
 
-def dask_rows(client, sweep, directory):
-    axes, rows = dask_sweep.run_sweep(client, FMU, sweep, SOFTFINGER, directory / "dask")
-    return written_rows(directory, axes, rows)
+def test_native_rows_on_a_local_cluster_equal_the_local_engine(local_cluster_client,
+                                                               softfinger_cli, tmp_path):
+    for text in (GRID, RANDOM):
+        sweep = write_sweep(tmp_path, text)
+        expected = cli_sweep(softfinger_cli, sweep, tmp_path / "cli")
+        assert engine_csv(local_cluster_client, sweep) == expected
+        assert engine_csv(local_cluster_client, sweep, chunk_size=5) == expected
 
 
-@pytest.fixture(scope="module")
-def client():
+def test_the_command_on_a_local_cluster_and_in_process(softfinger_cli, tmp_path):
+    sweep = write_sweep(tmp_path, GRID)
+    expected = cli_sweep(softfinger_cli, sweep, tmp_path / "cli")
+    for engine, options in (("local", ()), ("dask", ("--workers", "2"))):
+        rows, last = command(sweep, tmp_path / engine, "--engine", engine, *options)
+        assert rows == expected, engine
+        assert re.fullmatch(r"16 runs in \d+\.\d\d s \(\d+ runs/s\)", last), last
+
+
+def test_the_command_on_a_real_cluster_equals_the_local_engine(real_cluster, softfinger_cli,
+                                                               tmp_path):
+    sweep = write_sweep(tmp_path, LONG)
+    expected = cli_sweep(softfinger_cli, sweep, tmp_path / "cli")
+    rows, last = command(sweep, tmp_path / "dask", "--scheduler", real_cluster.address)
+    assert rows == expected
+    assert last.startswith("2000 runs in "), last
+
+
+def test_a_worker_killed_mid_sweep_loses_no_run(real_cluster, softfinger_cli, tmp_path):
+    sweep = write_sweep(tmp_path, LONG)
+    expected = cli_sweep(softfinger_cli, sweep, tmp_path / "cli")
+    plan = softfinger.plan(sweep)
+    with Client(real_cluster.address) as client:
+        client.wait_for_workers(2, timeout=60)
+        victim = sorted(client.run(os.getpid).values())[0]
+        done = []
+
+        def kill_once(runs):
+            done.append(runs)
+            if len(done) == 2:
+                os.kill(victim, signal.SIGKILL)
+
+        metrics = dask_engine.run_sweep(client, plan, kill_once, chunk_size=25)
+        assert len(done) == 80, "every chunk reports exactly once"
+        assert victim not in client.run(os.getpid).values(), "the victim was killed"
+    assert plan.csv(metrics) == expected
+
+
+@needs_fmu
+def test_fmu_rows_equal_the_core_run_by_run(local_cluster_client, softfinger_cli, tmp_path):
+    for text in (GRID, RANDOM):
+        sweep = write_sweep(tmp_path, text)
+        cli_sweep(softfinger_cli, sweep, tmp_path / "cli")
+        local = read_csv(tmp_path / "cli" / "runs.csv")
+        plan = softfinger.plan(sweep)
+        metrics = dask_engine.run_sweep(local_cluster_client, plan, fmu_contents=FMU.read_bytes())
+        softfinger.SweepResult(plan, metrics).write_csv(tmp_path / "fmu.csv")
+        assert_same_rows(local, read_csv(tmp_path / "fmu.csv"))
+
+
+@needs_fmu
+def test_the_fmu_engine_loses_no_run_when_a_worker_is_killed(softfinger_cli, tmp_path):
+    from dask.distributed import LocalCluster
+
+    sweep = write_sweep(tmp_path, 'base = "BASE"\n[grid]\nK = { from = 300.0, to = 2500.0, '
+                                  'count = 30 }\ngamma_mode = ["none", "model"]\n')
+    cli_sweep(softfinger_cli, sweep, tmp_path / "cli")
+    plan = softfinger.plan(sweep)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                      dashboard_address=None) as cluster:
-        with Client(cluster) as client:
-            yield client
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        victim = sorted(client.run(os.getpid).values())[0]
+        done = []
+
+        def kill_once(runs):
+            done.append(runs)
+            if len(done) == 3:
+                os.kill(victim, signal.SIGKILL)
+
+        metrics = dask_engine.run_sweep(client, plan, kill_once, FMU.read_bytes(), chunk_size=2)
+        assert sum(done) == 60 and len(done) == 30
+    softfinger.SweepResult(plan, metrics).write_csv(tmp_path / "fmu.csv")
+    assert_same_rows(read_csv(tmp_path / "cli" / "runs.csv"), read_csv(tmp_path / "fmu.csv"))
 
 
 def assert_same_rows(local, remote):
+    """Equal to 1e-12 (relative for large values): the FMU's outputs pass through fmpy."""
     assert len(local) == len(remote)
     for ours, theirs in zip(local, remote):
         assert ours.keys() == theirs.keys()
@@ -67,52 +134,21 @@ def assert_same_rows(local, remote):
             if value == "":
                 assert theirs[column] == "", column
             else:
-                # Lengths in m, torques in N m: equal to 1e-12 (relative for large values).
                 expected = float(value)
                 assert abs(float(theirs[column]) - expected) <= 1e-12 * max(1.0, abs(expected)), (
                     ours["run"], column, value, theirs[column])
 
 
-def test_dask_rows_equal_the_local_engine_run_by_run(client, tmp_path):
-    sweep = write_sweep(
-        tmp_path,
-        'base = "BASE"\n[grid]\nK = [250.0, 425.0, 500.0, 2500.0]\nB = [0.0, 10.0]\n'
-        'gamma_mode = ["none", "model"]\n',
-    )
-    assert_same_rows(local_rows(sweep, tmp_path / "local"), dask_rows(client, sweep, tmp_path))
-
-
-def test_random_sweeps_use_the_local_engines_samples(client, tmp_path):
-    sweep = write_sweep(
-        tmp_path,
-        'base = "BASE"\n[random]\nsamples = 6\nseed = 11\n[random.axes]\n'
-        '"K[1]" = { uniform = [400.0, 900.0] }\nKv = { log_uniform = [0.01, 1.0] }\n',
-    )
-    assert_same_rows(local_rows(sweep, tmp_path / "local"), dask_rows(client, sweep, tmp_path))
-
-
-def test_a_worker_killed_mid_sweep_loses_no_run(tmp_path):
-    sweep = write_sweep(
-        tmp_path,
-        'base = "BASE"\n[grid]\nK = { from = 300.0, to = 2500.0, count = 30 }\n'
-        'gamma_mode = ["none", "model"]\n',
-    )
-    local = local_rows(sweep, tmp_path / "local")
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                      dashboard_address=None) as cluster:
-        with Client(cluster) as client:
-            pids = client.run(os.getpid)
-            victim = sorted(pids.values())[0]
-            killed = []
-
-            def kill_once(done, total):
-                if done == 10 and not killed:
-                    os.kill(victim, signal.SIGKILL)
-                    killed.append(victim)
-
-            axes, rows = dask_sweep.run_sweep(client, FMU, sweep, SOFTFINGER, tmp_path / "dask",
-                                              kill_once)
-            assert killed, "the sweep finished before a worker could be killed"
-    remote = written_rows(tmp_path, axes, rows)
-    assert [row["run"] for row in remote] == [str(run) for run in range(60)]
-    assert_same_rows(local, remote)
+def test_chunks_adapt_to_the_sweep_and_the_cluster():
+    plan = softfinger.plan({"base": str(ROOT / "examples" / "scenarios" / "case-b.toml"),
+                            "grid": {"K": {"from": 300.0, "to": 2500.0, "count": 20000}}})
+    assert plan.periods_per_run == 800
+    assert softfinger.chunk_size(plan, 2) == 1250  # 8 chunks per worker, 1e6 periods at most
+    assert softfinger.chunk_size(plan, 64) == 40  # many workers: smaller chunks
+    assert softfinger.chunk_size(plan.chunk(0, 5), 2) == 1
+    longer = softfinger.plan({"base": str(ROOT / "examples" / "scenarios" / "case-b.toml"),
+                              "t_stop": 16.0, "grid": {"K": {"from": 300.0, "to": 2500.0,
+                                                            "count": 20000}}})
+    assert softfinger.chunk_size(longer, 2) == 125  # ten times longer runs, ten times fewer
+    assert numpy.array_equal(numpy.concatenate([c.runs for c in softfinger.chunks(plan, 1250)]),
+                             plan.runs)

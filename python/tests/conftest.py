@@ -82,8 +82,19 @@ class RealCluster:
                 stdout=log, stderr=log))
 
     def close(self):
+        """Shuts the cluster down through its scheduler, then ends what is left of it."""
+        from dask.distributed import Client
+
+        try:
+            with Client(self.address, timeout=10) as client:
+                client.shutdown()
+        except OSError:
+            pass  # the scheduler is gone already; the processes are ended below
         for process in reversed(self.processes):
-            process.terminate()
+            try:
+                process.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                process.terminate()
         for process in reversed(self.processes):
             try:
                 process.wait(timeout=30)

@@ -42,6 +42,20 @@ def command(sweep, out, *options):
     return (out / "runs.csv").read_bytes(), completed.stdout.strip().splitlines()[-1]
 
 
+def killer(client, after_chunks):
+    """(pid of one of the cluster's worker processes, the runs of every finished chunk, a
+    progress callback that SIGKILLs that worker when `after_chunks` chunks have finished)."""
+    victim = sorted(client.run(os.getpid).values())[0]
+    done = []
+
+    def kill_once(runs):
+        done.append(runs)
+        if len(done) == after_chunks:
+            os.kill(victim, signal.SIGKILL)
+
+    return victim, done, kill_once
+
+
 def test_native_rows_on_a_local_cluster_equal_the_local_engine(local_cluster_client,
                                                                softfinger_cli, tmp_path):
     for text in (GRID, RANDOM):
@@ -75,14 +89,7 @@ def test_a_worker_killed_mid_sweep_loses_no_run(real_cluster, softfinger_cli, tm
     plan = softfinger.plan(sweep)
     with Client(real_cluster.address) as client:
         client.wait_for_workers(2, timeout=60)
-        victim = sorted(client.run(os.getpid).values())[0]
-        done = []
-
-        def kill_once(runs):
-            done.append(runs)
-            if len(done) == 2:
-                os.kill(victim, signal.SIGKILL)
-
+        victim, done, kill_once = killer(client, after_chunks=2)
         metrics = dask_engine.run_sweep(client, plan, kill_once, chunk_size=25)
         assert len(done) == 80, "every chunk reports exactly once"
         assert victim not in client.run(os.getpid).values(), "the victim was killed"
@@ -111,14 +118,7 @@ def test_the_fmu_engine_loses_no_run_when_a_worker_is_killed(softfinger_cli, tmp
     plan = softfinger.plan(sweep)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                       dashboard_address=None) as cluster, Client(cluster) as client:
-        victim = sorted(client.run(os.getpid).values())[0]
-        done = []
-
-        def kill_once(runs):
-            done.append(runs)
-            if len(done) == 3:
-                os.kill(victim, signal.SIGKILL)
-
+        _, done, kill_once = killer(client, after_chunks=3)
         metrics = dask_engine.run_sweep(client, plan, kill_once, FMU.read_bytes(), chunk_size=2)
         assert sum(done) == 60 and len(done) == 30
     softfinger.SweepResult(plan, metrics).write_csv(tmp_path / "fmu.csv")

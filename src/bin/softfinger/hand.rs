@@ -18,24 +18,18 @@ use crate::table::Table;
 /// One colour per object DOF in the order x, y, z (and rx, ry, rz).
 const AXIS_COLORS: [RGBColor; 3] = [plots::BLUE_LINE, plots::RED_LINE, plots::GREEN_LINE];
 
-/// Drawing and summarising a [`HandRun`].
-trait HandRunReport {
-    fn write_csv(&self, path: &Path) -> CliResult<()>;
-    fn degrees_of_freedom_where(&self, rotation: bool) -> Vec<(usize, ObjectDegreeOfFreedom)>;
-    fn series(
-        &self,
-        label: String,
-        color: RGBColor,
-        stroke: Stroke,
-        value: impl Fn(&HandRow) -> f64,
-    ) -> Series;
-    fn motion_panels(&self) -> Vec<Panel>;
-    fn per_finger(&self, symbol: &str, value: fn(&HandRow, usize) -> f64) -> Vec<Series>;
-    fn figure(&self) -> Figure;
-    fn summary(&self) -> String;
+/// Drawing and summarising a [`HandRun`] (which it dereferences to).
+struct HandReport<'a>(&'a HandRun);
+
+impl std::ops::Deref for HandReport<'_> {
+    type Target = HandRun;
+
+    fn deref(&self) -> &HandRun {
+        self.0
+    }
 }
 
-impl HandRunReport for HandRun {
+impl HandReport<'_> {
     /// Writes one row per sample in the shortest form that reads back to the same f64.
     fn write_csv(&self, path: &Path) -> CliResult<()> {
         write_values_csv(path, self.column_names(), self.row_values())
@@ -258,6 +252,7 @@ pub fn command(
 ) -> CliResult<String> {
     let run = HandRun::load(hand_file, gamma, t_stop)
         .map_err(|error| CliError::new(error.to_string()))?;
+    let run = HandReport(&run);
     std::fs::create_dir_all(out).map_err(|cause| CliError::file("create", out, cause))?;
     let path = |extension: &str| -> PathBuf { out.join(format!("{}.{extension}", run.stem())) };
     let (csv, png) = (path("csv"), path("png"));

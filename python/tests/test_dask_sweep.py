@@ -14,7 +14,8 @@ import pytest
 from dask.distributed import Client
 
 import softfinger
-from conftest import FMU, ROOT, cli_sweep, read_csv, write_sweep
+from support import FMU, ROOT, cli_sweep, read_csv, write_sweep
+from support import local_cluster_client, real_cluster, softfinger_cli  # noqa: F401 (fixtures)
 from softfinger import dask_engine
 
 GRID = ('base = "BASE"\n[grid]\nK = [250.0, 425.0, 500.0, 2500.0]\nB = [0.0, 10.0]\n'

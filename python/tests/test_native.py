@@ -13,7 +13,8 @@ import numpy
 import pytest
 
 import softfinger
-from conftest import ROOT, SCENARIOS, cli_sweep, read_csv, write_sweep
+from support import ROOT, SCENARIOS, cli_sweep, read_csv, write_sweep
+from support import softfinger_cli  # noqa: F401 (a fixture)
 
 CASE_C = SCENARIOS / "case-c.toml"
 

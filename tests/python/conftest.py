@@ -1,19 +1,20 @@
-"""Shared set-up of the FMU tests: where the built FMUs are, the core's reference runs, and the
-mapping from a scenario file to the closed-loop FMU's start values (one vocabulary)."""
+"""Shared set-up of the FMU tests: where the built FMUs are, the core's reference runs, and a
+scenario file's parameters (read by the core, through the `softfinger` package) as the
+closed-loop FMU's start values (one vocabulary)."""
 
 import csv
 import os
 import subprocess
-import tomllib
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+import softfinger
+
 REPOSITORY = Path(__file__).resolve().parents[2]
 SCENARIOS = REPOSITORY / "examples" / "scenarios"
 UNITS = ["SoftFingerManipulation", "SoftFingerHand", "SoftFingerController", "TrapezoidalTrajectory"]
-GAMMA_MODES = {"none": 0, "model": 1, "planned": 2, "delayed": 3}
 
 
 def target_directory() -> Path:
@@ -68,36 +69,15 @@ def softfinger_binary() -> Path:
 
 
 def load_scenario(path: Path) -> dict:
-    with open(path, "rb") as file:
-        return tomllib.load(file)
+    """The scenario as the core reads it (name, t_stop, parameters by vocabulary name, ...)."""
+    return softfinger.scenario(path)
 
 
 def start_values(scenario: dict) -> dict:
-    """The SoftFingerManipulation start values for a scenario (the names are the vocabulary)."""
-    values = {}
-    for key in ("m_f", "I_m", "D"):
-        for index, value in enumerate(scenario["hand"][key], start=1):
-            values[f"{key}[{index}]"] = value
-    tips = scenario["fingertips"]
-    values["r_tip"] = tips["r_tip"]
-    deformations = tips.get("d0") or [force / stiffness for force, stiffness in zip(tips["grasp_force"], tips["K"])]
-    for index, (stiffness, damping, deformation) in enumerate(zip(tips["K"], tips["B"], deformations), start=1):
-        values[f"K[{index}]"] = stiffness
-        values[f"B[{index}]"] = damping
-        values[f"d0[{index}]"] = deformation
-    hand_object = scenario["object"]
-    assert hand_object.get("x_o", 0.0) == 0.0 and hand_object["side"] == ["left", "right"], "the FMU starts at x_o = 0, finger 1 left"
-    values["m_o"] = hand_object["m_o"]
-    for index, half_width in enumerate(hand_object["l"], start=1):
-        values[f"l[{index}]"] = half_width
-    controller = scenario["controller"]
-    values.update(Kp=controller["Kp"], Kv=controller["Kv"], T_c=controller["T_c"])
-    values["gamma_mode"] = GAMMA_MODES[controller["gamma_mode"]]
-    trajectory = scenario["trajectory"]
-    for key in ("x_travel", "t_move", "accel_fraction", "t_start", "x_start"):
-        if key in trajectory:
-            values[key] = trajectory[key]
-    return values
+    """The SoftFingerManipulation start values for a scenario: the core's parameters, whose names
+    are the FMU's (gamma_mode as the Integer the FMU declares)."""
+    assert scenario["parameters"]["x_start"] == 0.0, "the FMU starts at x_o = 0"
+    return {**scenario["parameters"], "gamma_mode": int(scenario["parameters"]["gamma_mode"])}
 
 
 def core_run(binary: Path, scenario: Path, directory: Path) -> dict:

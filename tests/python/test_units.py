@@ -34,7 +34,7 @@ def test_committed_model_description_passes_the_official_schema(unit):
 def test_closed_loop_fmu_reproduces_the_core(fmu_directory, softfinger_binary, tmp_path, scenario):
     reference = core_run(softfinger_binary, scenario, tmp_path)
     settings = load_scenario(scenario)
-    period = settings["controller"]["T_c"]
+    period = settings["parameters"]["T_c"]
     names = [name for name in reference if name != "time"]
     result = fmpy.simulate_fmu(
         str(fmu_directory / "SoftFingerManipulation.fmu"),

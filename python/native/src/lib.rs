@@ -534,10 +534,16 @@ impl Plan {
     /// The runs `start..stop` of this plan as a plan of their own.
     fn chunk(&self, start: usize, stop: usize) -> PyResult<Plan> {
         self.check_range(start, stop)?;
-        let mut sweep = self.sweep.clone();
-        sweep.runs = self.sweep.runs[start..stop].to_vec();
+        let sweep = &self.sweep;
         Ok(Plan {
-            sweep,
+            sweep: Sweep {
+                path: sweep.path.clone(),
+                base: sweep.base.clone(),
+                base_path: sweep.base_path.clone(),
+                t_stop: sweep.t_stop,
+                axes: sweep.axes.clone(),
+                runs: sweep.runs[start..stop].to_vec(),
+            },
             base_text: self.base_text.clone(),
             first_run: self.first_run + start,
         })

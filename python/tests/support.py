@@ -1,4 +1,5 @@
-"""Shared set-up of the `softfinger` package's tests: the core's CLI (built when missing) as the
+"""Shared set-up of the `softfinger` package's tests (a module of its own, not a conftest.py:
+tests/python's conftest is imported by name, and a second conftest module would shadow it): the core's CLI (built when missing) as the
 reference, sweep files over the shipped scenarios, and the Dask clusters the engine runs on: a
 LocalCluster, and the real `dask scheduler` and `dask worker` programs on loopback."""
 

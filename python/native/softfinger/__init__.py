@@ -57,9 +57,10 @@ __all__ = [
     "sweep",
 ]
 
-#: A chunk of a sweep holds about this many control periods of simulation (~0.15 s of one core
-#: at ~150 ns per period plus each run's model build): long enough that a Dask task's own cost
-#: (about a millisecond) stays below 1 %, short enough that a lost worker costs little.
+#: A chunk of a sweep holds at most this many control periods of simulation (about 0.3 s of one
+#: core for the 1.6 s case: 154 ns per period plus 138 us per run's model build): long enough
+#: that a Dask task's own cost (about a millisecond) stays below 1 %, short enough that a lost
+#: worker costs little.
 PERIODS_PER_CHUNK = 1_000_000
 
 #: Chunks per worker (or core): the others pick up the share of a slow or lost one.

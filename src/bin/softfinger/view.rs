@@ -17,10 +17,10 @@ use softfinger::general::{Hand, HandDescription};
 use softfinger::{GammaMode, Sample, Scenario};
 
 use crate::error::{CliError, CliResult};
-use crate::hand::HandRun;
 use crate::run::CaseRun;
 use recording::{Columns, Recording};
 use scene::{Scene, SceneRun};
+use softfinger::hand_run::HandRun;
 
 /// The page: markup, with the scene data and the renderer put in place of the markers.
 const PAGE: &str = include_str!("view/page.html");
@@ -112,15 +112,16 @@ fn hand_recording(
     gamma: Option<GammaMode>,
     t_stop: Option<f64>,
 ) -> CliResult<Recording> {
-    let run = HandRun::load(path, gamma, t_stop)?;
-    let description = run.description();
+    let run =
+        HandRun::load(path, gamma, t_stop).map_err(|error| CliError::new(error.to_string()))?;
+    let description = &run.description;
     let columns = Columns::new(
         path.display().to_string(),
         run.column_names(),
-        run.values().collect(),
+        run.row_values().collect(),
     );
     let ending = run
-        .diverged_at()
+        .diverged_at
         .map_or(String::new(), |time| format!(", diverged at {time:.3} s"));
     let label = format!(
         "{} (gamma {}{ending}): {}",

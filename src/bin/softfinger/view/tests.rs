@@ -6,8 +6,8 @@ use nalgebra::Vector3;
 
 use super::scene::{DrawnTip, Scene};
 use super::{page, scene, Geometry, Request};
-use crate::hand::HandRun;
 use crate::run::CaseRun;
+use softfinger::hand_run::HandRun;
 
 fn example(folder: &str, name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -106,7 +106,7 @@ fn a_hand_run_is_drawn_from_its_recorded_state() {
     let hand = example("hands", "planar-three-finger.toml");
     let run = HandRun::load(&hand, None, Some(0.2)).unwrap();
     let csv = scratch("hand").join("planar-three-finger.csv");
-    run.write_csv(&csv).unwrap();
+    crate::run::write_values_csv(&csv, run.column_names(), run.row_values()).unwrap();
     let (header, rows) = read_csv(&csv);
     let scene = scene(&request(vec![csv], Some(Geometry::Hand(hand)))).unwrap();
     let drawn = &scene.runs[0];

@@ -11,6 +11,7 @@
 pub mod analysis;
 pub mod controller;
 pub mod general;
+pub mod hand_sweep;
 pub mod metrics;
 pub mod parameters;
 pub mod plant;

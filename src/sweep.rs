@@ -131,7 +131,7 @@ pub const MAX_RUNS: usize = 10_000_000;
 fn numeric(axis: &str, value: &AxisValue) -> Result<f64, String> {
     match value {
         AxisValue::Number(number) => Ok(*number),
-        AxisValue::Name(name) if axis == "gamma_mode" => GammaMode::ALL
+        AxisValue::Name(name) if is_gamma_mode_axis(axis) => GammaMode::ALL
             .into_iter()
             .find(|mode| mode.name() == name)
             .map(|mode| mode.code() as f64)
@@ -199,23 +199,42 @@ fn sample(axis: &str, distribution: &Distribution, random: &mut ChaCha8Rng) -> R
     }
 }
 
-impl Sweep {
-    /// Reads a sweep file and expands it into runs; each run's parameters are checked.
-    pub fn load(path: &Path) -> Result<Sweep, SweepError> {
+/// Whether a sweep axis names a gamma mode (its values may be written by name): `gamma_mode`
+/// in scenario sweeps, `controller.gamma_mode` in hand-file sweeps.
+pub fn is_gamma_mode_axis(axis: &str) -> bool {
+    axis == "gamma_mode" || axis == "controller.gamma_mode"
+}
+
+/// What a sweep file says before its base is read: the base's path, the t_stop override and
+/// every run's axis values. The scenario sweeps ([`Sweep`]) and the hand-file sweeps
+/// (`crate::hand_sweep`) share it.
+#[derive(Clone, Debug)]
+pub struct SweepPlan {
+    /// Where the sweep was read from (for messages).
+    pub path: PathBuf,
+    /// The base file (a scenario or a hand file), resolved against the sweep file's directory.
+    pub base: PathBuf,
+    /// The sweep's `t_stop` (s), when it overrides the base's, checked finite and > 0.
+    pub t_stop: Option<f64>,
+    /// Names of the swept parameters, in column order.
+    pub axes: Vec<String>,
+    /// For each run, one value per axis (gamma modes as their Integer codes).
+    pub runs: Vec<Vec<f64>>,
+}
+
+impl SweepPlan {
+    /// Reads a sweep file and expands its grid or random samples into runs.
+    pub fn load(path: &Path) -> Result<SweepPlan, SweepError> {
         let text = read_file("sweep", path)?;
         let file: SweepFile = parse_toml(&text, path)?;
         let invalid = |what: String| SweepError::Invalid {
             path: path.to_owned(),
             what,
         };
-        let base_path = path.parent().unwrap_or(Path::new(".")).join(&file.base);
-        let base = Scenario::load(&base_path).map_err(|source| SweepError::Base {
-            path: path.to_owned(),
-            source: Box::new(source),
-        })?;
-        let t_stop = file.t_stop.unwrap_or(base.t_stop);
-        if !(t_stop.is_finite() && t_stop > 0.0) {
-            return Err(invalid(format!("t_stop = {t_stop}: must be > 0 s")));
+        if let Some(t_stop) = file.t_stop {
+            if !(t_stop.is_finite() && t_stop > 0.0) {
+                return Err(invalid(format!("t_stop = {t_stop}: must be > 0 s")));
+            }
         }
         let (axes, runs) = match (&file.grid, &file.random) {
             (Some(grid), None) => {
@@ -265,12 +284,30 @@ impl Sweep {
         if axes.is_empty() {
             return Err(invalid("the sweep has no axes".into()));
         }
-        let sweep = Sweep {
+        Ok(SweepPlan {
             path: path.to_owned(),
-            base,
-            t_stop,
+            base: path.parent().unwrap_or(Path::new(".")).join(&file.base),
+            t_stop: file.t_stop,
             axes,
             runs,
+        })
+    }
+}
+
+impl Sweep {
+    /// Reads a sweep file and expands it into runs; each run's parameters are checked.
+    pub fn load(path: &Path) -> Result<Sweep, SweepError> {
+        let plan = SweepPlan::load(path)?;
+        let base = Scenario::load(&plan.base).map_err(|source| SweepError::Base {
+            path: path.to_owned(),
+            source: Box::new(source),
+        })?;
+        let sweep = Sweep {
+            path: plan.path,
+            t_stop: plan.t_stop.unwrap_or(base.t_stop),
+            base,
+            axes: plan.axes,
+            runs: plan.runs,
         };
         for run in 0..sweep.runs.len() {
             sweep.parameters(run)?;
@@ -334,13 +371,27 @@ impl Sweep {
     /// Simulates every run on all cores (rayon); `progress` is called once per finished run.
     /// The results come back in run order.
     pub fn simulate_all(&self, progress: impl Fn() + Sync) -> Result<Vec<RunResult>, SweepError> {
-        (0..self.runs.len())
-            .into_par_iter()
-            .map(|run| {
-                let result = self.simulate(run);
-                progress();
-                result
-            })
-            .collect()
+        in_parallel(self.runs.len(), |run| self.simulate(run), progress)
     }
+}
+
+/// `simulate(run)` for every run on all cores (rayon), `progress` called once per finished run;
+/// the results in run order, or the first error.
+pub fn in_parallel<Outcome, Error>(
+    runs: usize,
+    simulate: impl Fn(usize) -> Result<Outcome, Error> + Sync,
+    progress: impl Fn() + Sync,
+) -> Result<Vec<Outcome>, Error>
+where
+    Outcome: Send,
+    Error: Send,
+{
+    (0..runs)
+        .into_par_iter()
+        .map(|run| {
+            let result = simulate(run);
+            progress();
+            result
+        })
+        .collect()
 }

@@ -297,7 +297,8 @@ fn hand_file(name: &str) -> PathBuf {
         .join(format!("{name}.toml"))
 }
 
-/// The rows of a CSV written by `softfinger hand`: header and values.
+/// The rows of a CSV written by `softfinger hand` or a hand sweep: header and values (an
+/// empty cell, a hand sweep's `diverged_at` of a run that did not diverge, reads as NaN).
 fn read_hand_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let mut reader = csv::Reader::from_path(path).expect("the CSV opens");
     let header = reader
@@ -312,7 +313,10 @@ fn read_hand_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
             record
                 .expect("a record")
                 .iter()
-                .map(|cell| cell.parse::<f64>().expect("a number"))
+                .map(|cell| match cell {
+                    "" => f64::NAN,
+                    number => number.parse::<f64>().expect("a number"),
+                })
                 .collect()
         })
         .collect();
@@ -436,4 +440,108 @@ fn hand_names_a_bad_key_a_bad_mode_and_a_missing_file() {
     ]);
     assert_eq!(output.status.code(), Some(2));
     assert!(text(&output.stderr).contains("`max` is not a gamma mode"));
+}
+
+/// Runs `softfinger sweep` on a sweep file with `grid` over the spatial hand, into `out`.
+fn hand_sweep(directory: &Path, name: &str, grid: &str, out: &Path) -> Output {
+    let sweep = directory.join(format!("{name}.toml"));
+    std::fs::write(
+        &sweep,
+        format!(
+            "base = {:?}\nt_stop = 0.3\n[grid]\n{grid}\n",
+            hand_file("spatial-three-finger").to_str().unwrap()
+        ),
+    )
+    .unwrap();
+    softfinger(&[
+        "sweep",
+        sweep.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ])
+}
+
+#[test]
+fn hand_sweep_writes_one_row_per_run_the_robustness_maps_and_names_bad_keys() {
+    let directory = scratch_directory("hand-sweep");
+    let out = directory.join("out");
+    let output = hand_sweep(
+        &directory,
+        "friction",
+        "\"fingers[*].fingertip.friction\" = [0.2, 0.8]\n\
+         \"controller.gamma_mode\" = [\"model\", \"delayed\"]",
+        &out,
+    );
+    assert_success(&output);
+    let (header, rows) = read_hand_csv(&out.join("runs.csv"));
+    let column = |name: &str| header.iter().position(|h| h == name).unwrap();
+    assert_eq!(
+        header[..8],
+        [
+            "run",
+            "fingers[*].fingertip.friction",
+            "controller.gamma_mode",
+            "min_friction_margin",
+            "slip_risk_samples",
+            "min_normal_force",
+            "max_position_error",
+            "max_rotation_error"
+        ]
+    );
+    assert_eq!(rows.len(), 4);
+    let (margin, slip, diverged) = (
+        column("min_friction_margin"),
+        column("slip_risk_samples"),
+        column("diverged"),
+    );
+    for row in &rows {
+        let (mu, mode) = (row[1], row[2]);
+        if mode == 1.0 {
+            // Model gamma holds the grasp for the whole 0.3 s: 151 samples. The weight needs
+            // 0.654 N of friction per fingertip at 3 N: mu = 0.2 gives 0.6 N, too little.
+            assert_eq!(row[diverged], 0.0, "{row:?}");
+            assert_eq!(row[column("samples")], 151.0);
+            assert!(row[column("max_error_z")] < 1e-6, "{row:?}");
+            if mu == 0.2 {
+                assert!(row[margin] < 0.0 && row[slip] == 151.0, "{row:?}");
+            } else {
+                assert!(
+                    (row[margin] - 0.7275).abs() < 2e-3 && row[slip] == 0.0,
+                    "{row:?}"
+                );
+            }
+        } else {
+            // The delayed mode's sampled loop is unstable (docs/model.md): a result, not an
+            // error of the sweep.
+            assert_eq!(row[diverged], 1.0, "{row:?}");
+            assert!(row[column("diverged_at")] < 0.3, "{row:?}");
+        }
+    }
+    for file in ["grasp-map-1.png", "tracking-map-1.png", "summary.md"] {
+        assert!(out.join(file).is_file(), "{file}");
+    }
+    assert!(std::fs::read_to_string(out.join("summary.md"))
+        .unwrap()
+        .contains("4 runs of 0.3 s"));
+
+    for (grid, expected) in [
+        (
+            "\"fingers[*].fingertip.frction\" = [0.5]",
+            "unknown hand-sweep axis `fingers[*].fingertip.frction`",
+        ),
+        (
+            "\"fingers[4].fingertip.friction\" = [0.5]",
+            "`fingers[4].fingertip.friction`: the index must be * or 1 to 3",
+        ),
+        (
+            "\"object.mass\" = [-1.0]",
+            "`object.mass`: -1: must be > 0 kg",
+        ),
+        ("K = [500.0]", "unknown hand-sweep axis `K`"),
+    ] {
+        let failed = directory.join("failed");
+        let output = hand_sweep(&directory, "bad", grid, &failed);
+        assert_user_error(&output, &["bad.toml", expected]);
+        assert!(!failed.join("runs.csv").exists());
+    }
 }

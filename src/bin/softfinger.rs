@@ -13,6 +13,8 @@ mod analyse;
 mod error;
 #[path = "softfinger/hand.rs"]
 mod hand;
+#[path = "softfinger/hand_sweep.rs"]
+mod hand_sweep;
 #[path = "softfinger/heat_map.rs"]
 mod heat_map;
 #[path = "softfinger/paper.rs"]
@@ -94,7 +96,21 @@ enum Command {
         sweep.png (the metrics against the first axis, one line per combination of the other \
         axes), summary.md and, for grids of two or more axes, stability-map-N.png (the growth \
         ratio over the first two axes, one map per combination of the others). Files are written to a temporary name and renamed, so a failed \
-        run leaves nothing half-written. See examples/sweeps/softness.toml."
+        run leaves nothing half-written. See examples/sweeps/softness.toml.\n\n\
+        When the base is a hand file (examples/hands/), the axes are its key paths \
+        (fingers[*].fingertip.friction or fingers[i]... for one finger, \
+        fingers[*].fingertip.torsional_friction, fingers[*].fingertip.stiffness_scale, \
+        fingers[*].fingertip.damping_scale, object.mass, controller.internal_force, \
+        controller.grasp_bandwidth, controller.position_gain and controller.velocity_gain \
+        (or [k] for one active DOF), controller.gamma_mode, controller.slip_threshold), t_stop \
+        overrides the task's duration, and every run is the hand's task through the general \
+        closed loop. Writes runs.csv (run, axis values, min_friction_margin (1), \
+        slip_risk_samples (samples with a fingertip at slip risk), min_normal_force (N), \
+        max_position_error (m), max_rotation_error (rad), max_error_<dof> (m or rad) per active \
+        DOF, samples, diverged (0 or 1), diverged_at (s, empty if not)), summary.md and, for \
+        grids of two or more axes, grasp-map-N.png (the smallest friction margin over the \
+        first two axes, slip-risk and diverged runs marked) and tracking-map-N.png. See \
+        examples/sweeps/spatial-grasp.toml."
     )]
     Sweep(SweepArguments),
     /// Run a hand file (any number of fingers) through the general closed loop

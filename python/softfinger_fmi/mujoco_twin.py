@@ -1,0 +1,370 @@
+"""A MuJoCo twin of a spatial hand file (examples/hands/spatial-three-finger.toml): the same
+fingers, links, motors and object as an MJCF model, soft frictional contacts between the
+fingertip spheres and the object, and a grasp controller inside MuJoCo, so that the general
+model's cost per control period can be set against what a MuJoCo user would run instead
+(benches/mujoco_twin.py, docs/performance.md).
+
+What is the same as the hand file: the chain of every finger (base pose, joint offsets and
+axes, link masses, centres of mass and inertias), the motors' rotor inertia reflected through
+the transmissions (armature = I_m / D^2), the fingertip radii, the object's mass, inertia and
+size, gravity, the friction coefficients (Coulomb and torsional, condim 4) and the task (the
+trapezoidal moves of [task]).
+
+What MuJoCo cannot represent, and what the twin does instead:
+- The fingertip's stiffness: a MuJoCo contact is a soft constraint whose force per penetration
+  depends on the effective mass at the contact. The twin gives the normal direction the
+  file's normal stiffness K[1][1] at the grasp's operating point: `solref` in MuJoCo's direct
+  (negative: stiffness, damping) form, calibrated by a static hold so that the normal force
+  over the penetration is K[1][1] (`calibrate_stiffness`), critically damped, `solimp` with a
+  constant impedance. The tangential and torsional stiffness have no counterpart: MuJoCo's
+  friction is a velocity-level constraint; `noslip_iterations` removes its creep.
+- Where the friction acts: in the hand file the tangential spring acts at the fingertip
+  sphere's centre, so the sphere may turn under the object; in MuJoCo the rigid sphere is
+  part of the last link and a sticking contact carries the object with the sphere's surface.
+  Over the 5 mm lift the last links turn, and the object rises 0.46 mm more than the
+  fingertip centres (r_tip times the turn).
+- The controller: eq. (33) with the gamma compensation is the hand file's own; the twin holds
+  and lifts the object with what a MuJoCo user writes: per joint a PD position actuator
+  towards the inverse-kinematics pose along the task, a motor whose feed-forward torque
+  G^T f_grasp presses with the grasp forces of the generalised eq. (34) (the internal force
+  along every normal plus an equal share of the weight), and gravity compensation of the links
+  (`gravcomp`). The actuator commands of every control period are computed before the run,
+  so a period is: write the commands, `mj_step` over the period.
+
+Needs the `mujoco` package (optional in scripts/python-env).
+"""
+
+import math
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+# Impedance of the soft contacts: constant (dmin = dmax), so that the force per penetration
+# does not depend on the penetration.
+IMPEDANCE = 0.95
+# Bandwidth (rad/s) and damping ratio of the joint PD actuators, against the joint's
+# reflected inertia (armature plus links).
+PD_BANDWIDTH = 40.0
+PD_DAMPING_RATIO = 0.7
+
+
+def load_hand(path):
+    """The hand file as a dict (the TOML of examples/hands/)."""
+    with open(path, "rb") as handle:
+        return tomllib.load(handle)
+
+
+def rotation_matrix(rotation_vector):
+    """The rotation matrix of a rotation vector (axis times angle, rad), Rodrigues."""
+    vector = np.asarray(rotation_vector, dtype=float)
+    angle = np.linalg.norm(vector)
+    if angle < 1e-15:
+        return np.eye(3)
+    k = vector / angle
+    cross = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    return np.eye(3) + math.sin(angle) * cross + (1.0 - math.cos(angle)) * cross @ cross
+
+
+def quaternion(rotation_vector):
+    """The unit quaternion [w, x, y, z] of a rotation vector."""
+    vector = np.asarray(rotation_vector, dtype=float)
+    angle = np.linalg.norm(vector)
+    if angle < 1e-15:
+        return np.array([1.0, 0.0, 0.0, 0.0])
+    axis = vector / angle
+    return np.concatenate([[math.cos(angle / 2)], math.sin(angle / 2) * axis])
+
+
+def numbers(values):
+    return " ".join(repr(float(v)) for v in np.ravel(values))
+
+
+def full_inertia(matrix):
+    """MJCF fullinertia: Ixx Iyy Izz Ixy Ixz Iyz."""
+    m = np.asarray(matrix, dtype=float)
+    return numbers([m[0, 0], m[1, 1], m[2, 2], m[0, 1], m[0, 2], m[1, 2]])
+
+
+def mjcf(hand, timestep, noslip_iterations, stiffness, gains=None):
+    """The MJCF text of the hand's twin. `timestep` (s) is MuJoCo's step; `stiffness` the
+    direct-form solref stiffness of the contacts (MuJoCo's reference acceleration per metre of
+    penetration, 1/s^2); `gains` the (kp, kv) of every joint's PD actuator, joint by joint
+    (N m/rad, N m s/rad; default 0)."""
+    object_ = hand["object"]
+    joint_count = sum(len(finger["joints"]) for finger in hand["fingers"])
+    gains = iter([(0.0, 0.0)] * joint_count if gains is None else gains)
+    radius = float(np.linalg.norm(hand["fingers"][0]["contact"]["point"]))
+    damping = 2.0 * math.sqrt(stiffness)  # critical, per unit of effective mass
+    gravity = hand.get("gravity_acceleration", [0.0, 0.0, -9.81]) if hand.get("gravity") else [0.0, 0.0, 0.0]
+    lines = [
+        f'<mujoco model="{hand["name"]}_twin">',
+        '  <compiler angle="radian" inertiafromgeom="false"/>',
+        f'  <option timestep="{timestep!r}" integrator="implicitfast" cone="elliptic" '
+        f'noslip_iterations="{noslip_iterations}" gravity="{numbers(gravity)}"/>',
+        '  <default><geom contype="0" conaffinity="0"/></default>',
+        "  <worldbody>",
+    ]
+    actuators, pairs = [], []
+    for f, finger in enumerate(hand["fingers"], start=1):
+        lines.append(
+            f'    <body name="finger{f}" pos="{numbers(finger["base_position"])}" '
+            f'quat="{numbers(quaternion(finger.get("base_orientation", [0, 0, 0])))}">'
+        )
+        depth = 0
+        for j, joint in enumerate(finger["joints"], start=1):
+            if joint["kind"] != "revolute":
+                raise ValueError(f"fingers[{f}].joints[{j}]: the twin models revolute joints only")
+            armature = joint.get("motor_inertia", 0.0) / joint["transmission"] ** 2
+            indent = "      " + "  " * depth
+            lines += [
+                f'{indent}<body name="finger{f}_link{j}" pos="{numbers(joint.get("offset", [0, 0, 0]))}" gravcomp="1">',
+                f'{indent}  <joint name="finger{f}_joint{j}" type="hinge" axis="{numbers(joint["axis"])}" '
+                f'armature="{armature!r}"/>',
+                f'{indent}  <inertial pos="{numbers(joint.get("link_center_of_mass", [0, 0, 0]))}" '
+                f'mass="{float(joint["link_mass"])!r}" fullinertia="{full_inertia(joint["link_inertia"])}"/>',
+            ]
+            kp, kv = next(gains)
+            actuators += [
+                f'    <position name="finger{f}_hold{j}" joint="finger{f}_joint{j}" kp="{float(kp)!r}" kv="{float(kv)!r}"/>',
+                f'    <motor name="finger{f}_press{j}" joint="finger{f}_joint{j}"/>',
+            ]
+            depth += 1
+        tip = finger["fingertip"]
+        indent = "      " + "  " * depth
+        lines.append(
+            f'{indent}<geom name="fingertip{f}" type="sphere" size="{float(tip["radius"])!r}" '
+            f'pos="{numbers(tip.get("offset", [0, 0, 0]))}"/>'
+        )
+        lines.append(f'{indent}<site name="fingertip{f}" pos="{numbers(tip.get("offset", [0, 0, 0]))}"/>')
+        # Close the links, innermost first, then the base.
+        lines += ["    " + "  " * level + "</body>" for level in reversed(range(depth + 1))]
+        friction = f'{float(tip["friction"])!r} {float(tip["friction"])!r} {float(tip["torsional_friction"])!r} 0.0001 0.0001'
+        pairs.append(
+            f'    <pair geom1="fingertip{f}" geom2="object" condim="4" friction="{friction}" '
+            f'solref="{-float(stiffness)!r} {-float(damping)!r}" solimp="{IMPEDANCE} {IMPEDANCE} 0.001 0.5 2"/>'
+        )
+    lines += [
+        f'    <body name="object" pos="{numbers(object_["position"])}" '
+        f'quat="{numbers(quaternion(object_.get("orientation", [0, 0, 0])))}">',
+        "      <freejoint/>",
+        f'      <inertial pos="0 0 0" mass="{float(object_["mass"])!r}" fullinertia="{full_inertia(object_["inertia"])}"/>',
+        f'      <geom name="object" type="sphere" size="{radius!r}"/>',
+        "    </body>",
+        "  </worldbody>",
+        "  <contact>",
+        *pairs,
+        "  </contact>",
+        "  <actuator>",
+        *actuators,
+        "  </actuator>",
+        "</mujoco>",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def trapezoid(travel, t_move, accel_fraction, t_start, time):
+    """Position of the planar planner's trapezoidal move at `time` (from 0 to travel)."""
+    t = min(max(time - t_start, 0.0), t_move)
+    t_a = accel_fraction * t_move
+    peak = travel / (t_move - t_a)
+    if t < t_a:
+        return 0.5 * peak / t_a * t * t
+    if t <= t_move - t_a:
+        return 0.5 * peak * t_a + peak * (t - t_a)
+    remaining = t_move - t
+    return travel - 0.5 * peak / t_a * remaining * remaining
+
+
+def desired_object_position(hand, time):
+    """The task's desired object position (m) at `time`; the twin's task moves translations."""
+    position = np.array(hand["object"]["position"], dtype=float)
+    for move in hand["task"].get("moves", []):
+        axis = "xyz".find(move["degree_of_freedom"])
+        if axis < 0 or len(move["degree_of_freedom"]) != 1:
+            raise ValueError("the twin follows translation moves only")
+        position[axis] += trapezoid(
+            move["travel"], move["t_move"], move.get("accel_fraction", 0.25), move.get("t_start", 0.0), time
+        )
+    return position
+
+
+@dataclass
+class Twin:
+    """A built twin: the model, its data at the initial grasp, and the actuator commands of
+    every control period of the task."""
+
+    hand: dict
+    model: object
+    data: object
+    period: float
+    steps_per_period: int
+    commands: np.ndarray  # (periods + 1, actuators)
+    stiffness: float  # solref stiffness used (1/s^2)
+
+    def reset(self):
+        """Back to the initial grasp at t = 0."""
+        import mujoco
+
+        mujoco.mj_resetData(self.model, self.data)
+        self.data.qpos[:] = self.initial_qpos
+        mujoco.mj_forward(self.model, self.data)
+
+    def run_period(self, k):
+        """Control period k: the commands of sample k held over one period."""
+        import mujoco
+
+        self.data.ctrl[:] = self.commands[k]
+        mujoco.mj_step(self.model, self.data, nstep=self.steps_per_period)
+
+    def object_position(self):
+        return self.data.qpos[self.object_address : self.object_address + 3].copy()
+
+    def normal_forces(self):
+        """Normal force of every active fingertip contact (N)."""
+        import mujoco
+
+        forces = np.zeros(6)
+        result = []
+        for i in range(self.data.ncon):
+            mujoco.mj_contactForce(self.model, self.data, i, forces)
+            result.append(forces[0])
+        return result
+
+    def penetrations(self):
+        return [-self.data.contact[i].dist for i in range(self.data.ncon)]
+
+
+def _place(model, data):
+    """Frames and the joint axes' motion (cdof) for the current qpos: what mj_jacSite needs."""
+    import mujoco
+
+    mujoco.mj_kinematics(model, data)
+    mujoco.mj_comPos(model, data)
+
+
+def _inverse_kinematics(model, data, site_ids, dof_ranges, targets, iterations=50):
+    """Joint positions that put every fingertip centre at its target (damped Gauss-Newton,
+    one 3x3 block per finger)."""
+    import mujoco
+
+    jacobian = np.zeros((3, model.nv))
+    for _ in range(iterations):
+        _place(model, data)
+        worst = 0.0
+        for site, dofs, target in zip(site_ids, dof_ranges, targets):
+            error = target - data.site_xpos[site]
+            worst = max(worst, np.linalg.norm(error))
+            mujoco.mj_jacSite(model, data, jacobian, None, site)
+            block = jacobian[:, dofs]
+            step = np.linalg.solve(block.T @ block + 1e-12 * np.eye(len(dofs)), block.T @ error)
+            data.qpos[dofs] += step  # hinge joints: qpos and dof addresses coincide
+        if worst < 1e-13:
+            return
+    raise RuntimeError(f"the twin's inverse kinematics did not converge (residual {worst:.2e} m)")
+
+
+def _grasp_poses(hand, model, data, penetration):
+    """Per sample of the task: the fingertip targets along the desired object motion, their
+    joint positions and the feed-forward joint torques G^T f_grasp."""
+    import mujoco
+
+    period = hand["control_period"]
+    periods = round(hand["task"]["duration"] / period)
+    fingers = hand["fingers"]
+    site_ids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"fingertip{f}") for f in range(1, len(fingers) + 1)]
+    dof_ranges, start = [], 0
+    for finger in fingers:
+        dof_ranges.append(list(range(start, start + len(finger["joints"]))))
+        start += len(finger["joints"])
+    mass = hand["object"]["mass"]
+    gravity = np.array(hand.get("gravity_acceleration", [0, 0, -9.81])) if hand.get("gravity") else np.zeros(3)
+    internal = hand["controller"].get("internal_force", 0.0)
+    jacobian = np.zeros((3, model.nv))
+    data.qpos[: start] = np.concatenate([f["initial_joint_positions"] for f in fingers])
+    poses, torques = [], []
+    for k in range(periods + 1):
+        centre = desired_object_position(hand, k * period)
+        targets, forces = [], []
+        for finger in fingers:
+            outward = np.asarray(finger["contact"]["normal"], float)
+            outward /= np.linalg.norm(outward)
+            point = np.asarray(finger["contact"]["point"], float)
+            radius = finger["fingertip"]["radius"]
+            targets.append(centre + point + outward * (radius - penetration))
+            # Force of the finger on the object: press along the inward normal, carry an
+            # equal share of the weight.
+            forces.append(-internal * outward - mass * gravity / len(fingers))
+        _inverse_kinematics(model, data, site_ids, dof_ranges, targets)
+        _place(model, data)
+        torque = np.zeros(start)
+        for site, dofs, force, target, finger in zip(site_ids, dof_ranges, forces, targets, fingers):
+            # The force acts where the spheres touch: the fingertip's radius less half the
+            # penetration from its centre, towards the object.
+            outward = np.asarray(finger["contact"]["normal"], float) / np.linalg.norm(finger["contact"]["normal"])
+            touch = target - outward * (finger["fingertip"]["radius"] - penetration / 2)
+            mujoco.mj_jac(model, data, jacobian, None, touch, model.site_bodyid[site])
+            torque[dofs] = jacobian[:, dofs].T @ force
+        poses.append(data.qpos[:start].copy())
+        torques.append(torque)
+    return np.array(poses), np.array(torques)
+
+
+def build(hand_path, timestep=None, noslip_iterations=10, stiffness=None):
+    """The twin of the hand file at `hand_path`, MuJoCo step `timestep` (s; by default the
+    hand's control period), contacts of solref stiffness `stiffness` (default: calibrated)."""
+    import mujoco
+
+    hand = load_hand(hand_path)
+    period = hand["control_period"]
+    timestep = period if timestep is None else timestep
+    steps = round(period / timestep)
+    if abs(steps * timestep - period) > 1e-12 * period:
+        raise ValueError(f"timestep {timestep} s does not divide the control period {period} s")
+    if stiffness is None:
+        stiffness = calibrate_stiffness(hand_path, timestep, noslip_iterations)
+    model = mujoco.MjModel.from_xml_string(mjcf(hand, timestep, noslip_iterations, stiffness))
+    data = mujoco.MjData(model)
+    normal = hand["fingers"][0]["fingertip"]["stiffness"][0][0]
+    penetration = hand["controller"].get("internal_force", 0.0) / normal
+    poses, feed_forward = _grasp_poses(hand, model, data, penetration)
+    # PD gains per joint against the joint's inertia at the initial pose (diagonal of M).
+    data.qpos[: poses.shape[1]] = poses[0]
+    mujoco.mj_forward(model, data)
+    inertia = np.zeros((model.nv, model.nv))
+    mujoco.mj_fullM(model, data, inertia)
+    joints = poses.shape[1]
+    gains = [(inertia[i, i] * PD_BANDWIDTH**2, 2 * PD_DAMPING_RATIO * inertia[i, i] * PD_BANDWIDTH) for i in range(joints)]
+    text = mjcf(hand, timestep, noslip_iterations, stiffness, gains)
+    model = mujoco.MjModel.from_xml_string(text)
+    data = mujoco.MjData(model)
+    commands = np.empty((len(poses), model.nu))
+    commands[:, 0::2] = poses  # position actuators: the pose
+    commands[:, 1::2] = feed_forward  # motors: the grasp forces
+    twin = Twin(hand, model, data, period, steps, commands, stiffness)
+    twin.mjcf = text
+    twin.object_address = model.jnt_qposadr[model.body("object").jntadr[0]]
+    twin.initial_qpos = np.array(model.qpos0)
+    twin.initial_qpos[: poses.shape[1]] = poses[0]
+    twin.reset()
+    return twin
+
+
+def calibrate_stiffness(hand_path, timestep, noslip_iterations, holds=3, hold_time=0.3):
+    """The solref stiffness for which the twin's static grasp has the hand file's normal
+    stiffness: hold the initial grasp for `hold_time`, measure the normal force over the
+    penetration, rescale, `holds` times."""
+    hand = load_hand(hand_path)
+    target = hand["fingers"][0]["fingertip"]["stiffness"][0][0]
+    stiffness = target / hand["object"]["mass"]
+    for _ in range(holds):
+        twin = build(hand_path, timestep, noslip_iterations, stiffness)
+        for _ in range(round(hold_time / twin.period)):
+            twin.run_period(0)
+        forces, depths = twin.normal_forces(), twin.penetrations()
+        if len(forces) != len(hand["fingers"]) or min(depths) <= 0.0:
+            raise RuntimeError("the twin lost a contact while calibrating its stiffness")
+        achieved = np.mean(forces) / np.mean(depths)
+        stiffness *= target / achieved
+    return stiffness

@@ -150,40 +150,33 @@ pub fn set_by_key(description: &mut HandDescription, axis: &str, value: f64) -> 
         return Ok(());
     }
     let controller = &mut description.controller;
-    let dof_count = controller.position_gain.len();
-    let (name, dof) = indexed(axis, axis, dof_count)?;
-    let gains = match name {
-        "controller.position_gain" => &mut controller.position_gain,
-        "controller.velocity_gain" => &mut controller.velocity_gain,
-        _ if dof.is_some() || axis.contains('[') => return Err(unknown_axis(axis)),
-        "object.mass" => {
-            description.object.mass = value;
-            return Ok(());
+    let key = axis.split('[').next().unwrap_or(axis);
+    let gains = match key {
+        "controller.position_gain" => Some(&mut controller.position_gain),
+        "controller.velocity_gain" => Some(&mut controller.velocity_gain),
+        _ => None,
+    };
+    if let Some(gains) = gains {
+        let (_, dof) = indexed(axis, axis, gains.len())?;
+        for index in selection(dof, gains.len()) {
+            gains[index] = value;
         }
-        "controller.internal_force" => {
-            controller.internal_force = value;
-            return Ok(());
-        }
-        "controller.grasp_bandwidth" => {
-            controller.grasp_bandwidth = value;
-            return Ok(());
-        }
-        "controller.slip_threshold" => {
-            controller.slip_threshold = value;
-            return Ok(());
+        return Ok(());
+    }
+    match axis {
+        "object.mass" => description.object.mass = value,
+        "controller.internal_force" => controller.internal_force = value,
+        "controller.grasp_bandwidth" => controller.grasp_bandwidth = value,
+        "controller.slip_threshold" => controller.slip_threshold = value,
+        "controller.gamma_mode" if value.fract() != 0.0 => {
+            return Err(format!("`{axis}` = {value}: not a gamma mode code"));
         }
         "controller.gamma_mode" => {
-            if value.fract() != 0.0 {
-                return Err(format!("`{axis}` = {value}: not a gamma mode code"));
-            }
             controller.gamma_mode =
                 GammaMode::from_code(value as i32).map_err(|error| format!("`{axis}`: {error}"))?;
-            return Ok(());
         }
+        // Anything else, an index on any of these included.
         _ => return Err(unknown_axis(axis)),
-    };
-    for index in selection(dof, dof_count) {
-        gains[index] = value;
     }
     Ok(())
 }

@@ -56,17 +56,6 @@ def load_hand(path):
         return tomllib.load(handle)
 
 
-def rotation_matrix(rotation_vector):
-    """The rotation matrix of a rotation vector (axis times angle, rad), Rodrigues."""
-    vector = np.asarray(rotation_vector, dtype=float)
-    angle = np.linalg.norm(vector)
-    if angle < 1e-15:
-        return np.eye(3)
-    k = vector / angle
-    cross = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-    return np.eye(3) + math.sin(angle) * cross + (1.0 - math.cos(angle)) * cross @ cross
-
-
 def quaternion(rotation_vector):
     """The unit quaternion [w, x, y, z] of a rotation vector."""
     vector = np.asarray(rotation_vector, dtype=float)
@@ -95,7 +84,11 @@ def mjcf(hand, timestep, noslip_iterations, stiffness, gains=None):
     object_ = hand["object"]
     joint_count = sum(len(finger["joints"]) for finger in hand["fingers"])
     gains = iter([(0.0, 0.0)] * joint_count if gains is None else gains)
-    radius = float(np.linalg.norm(hand["fingers"][0]["contact"]["point"]))
+    radii = [float(np.linalg.norm(finger["contact"]["point"])) for finger in hand["fingers"]]
+    radius = float(np.mean(radii))
+    # The shipped file rounds its contact points to 0.1 mm.
+    if max(radii) - min(radii) > 0.01 * radius:
+        raise ValueError("the twin models a sphere: every contact point must lie within 1 % of one distance from the object's origin")
     damping = 2.0 * math.sqrt(stiffness)  # critical, per unit of effective mass
     gravity = hand.get("gravity_acceleration", [0.0, 0.0, -9.81]) if hand.get("gravity") else [0.0, 0.0, 0.0]
     lines = [
@@ -164,6 +157,15 @@ def mjcf(hand, timestep, noslip_iterations, stiffness, gains=None):
     return "\n".join(lines) + "\n"
 
 
+def normal_stiffness(hand):
+    """The fingertips' normal stiffness K[1][1] (N/m), one for all (the twin's contacts share
+    one calibration)."""
+    values = {finger["fingertip"]["stiffness"][0][0] for finger in hand["fingers"]}
+    if len(values) != 1:
+        raise ValueError(f"the twin needs one normal stiffness for every fingertip, the file has {sorted(values)}")
+    return values.pop()
+
+
 def trapezoid(travel, t_move, accel_fraction, t_start, time):
     """Position of the planar planner's trapezoidal move at `time` (from 0 to travel)."""
     t = min(max(time - t_start, 0.0), t_move)
@@ -200,8 +202,11 @@ class Twin:
     data: object
     period: float
     steps_per_period: int
-    commands: np.ndarray  # (periods + 1, actuators)
+    commands: np.ndarray  # (periods + 1, actuators): per sample the poses and the torques
     stiffness: float  # solref stiffness used (1/s^2)
+    mjcf: str  # the model's MJCF text
+    initial_qpos: np.ndarray  # the initial grasp
+    object_address: int  # where the sphere's position starts in qpos
 
     def reset(self):
         """Back to the initial grasp at t = 0."""
@@ -326,7 +331,7 @@ def build(hand_path, timestep=None, noslip_iterations=10, stiffness=None):
         stiffness = calibrate_stiffness(hand_path, timestep, noslip_iterations)
     model = mujoco.MjModel.from_xml_string(mjcf(hand, timestep, noslip_iterations, stiffness))
     data = mujoco.MjData(model)
-    normal = hand["fingers"][0]["fingertip"]["stiffness"][0][0]
+    normal = normal_stiffness(hand)
     penetration = hand["controller"].get("internal_force", 0.0) / normal
     poses, feed_forward = _grasp_poses(hand, model, data, penetration)
     # PD gains per joint against the joint's inertia at the initial pose (diagonal of M).
@@ -342,11 +347,10 @@ def build(hand_path, timestep=None, noslip_iterations=10, stiffness=None):
     commands = np.empty((len(poses), model.nu))
     commands[:, 0::2] = poses  # position actuators: the pose
     commands[:, 1::2] = feed_forward  # motors: the grasp forces
-    twin = Twin(hand, model, data, period, steps, commands, stiffness)
-    twin.mjcf = text
-    twin.object_address = model.jnt_qposadr[model.body("object").jntadr[0]]
-    twin.initial_qpos = np.array(model.qpos0)
-    twin.initial_qpos[: poses.shape[1]] = poses[0]
+    initial_qpos = np.array(model.qpos0)
+    initial_qpos[:joints] = poses[0]
+    object_address = int(model.jnt_qposadr[model.body("object").jntadr[0]])
+    twin = Twin(hand, model, data, period, steps, commands, stiffness, text, initial_qpos, object_address)
     twin.reset()
     return twin
 
@@ -356,7 +360,7 @@ def calibrate_stiffness(hand_path, timestep, noslip_iterations, holds=3, hold_ti
     stiffness: hold the initial grasp for `hold_time`, measure the normal force over the
     penetration, rescale, `holds` times."""
     hand = load_hand(hand_path)
-    target = hand["fingers"][0]["fingertip"]["stiffness"][0][0]
+    target = normal_stiffness(hand)
     stiffness = target / hand["object"]["mass"]
     for _ in range(holds):
         twin = build(hand_path, timestep, noslip_iterations, stiffness)

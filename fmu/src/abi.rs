@@ -11,9 +11,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::declaration::Kind;
 use crate::ffi::*;
-use crate::instance::{
-    functions, CallResult, Failure, Function, Instance, InstantiateArguments, SavedState,
-};
+use crate::instance::{functions, CallResult, Failure, Function, Instance, InstantiateArguments};
 
 fn panic_text(payload: &(dyn Any + Send)) -> String {
     if let Some(text) = payload.downcast_ref::<&str>() {
@@ -332,11 +330,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
             return Err("FMUstate is NULL".into());
         }
         let saved = instance.get_state()?;
-        if (*state).is_null() {
-            *state = Box::into_raw(Box::new(saved)).cast();
-        } else {
-            *(*state).cast::<SavedState>() = saved;
-        }
+        *state = instance.keep_state((*state).cast(), saved)?.cast();
         Ok(())
     })
 }
@@ -350,7 +344,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(
         if state.is_null() {
             return Err("FMUstate is NULL".into());
         }
-        instance.set_state(&*state.cast::<SavedState>())
+        instance.set_state(state.cast())
     })
 }
 
@@ -359,12 +353,12 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     component: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(component, functions::FREE_FMU_STATE, |_| {
+    with_instance(component, functions::FREE_FMU_STATE, |instance| {
         if state.is_null() {
             return Err("FMUstate is NULL".into());
         }
         if !(*state).is_null() {
-            drop(Box::from_raw((*state).cast::<SavedState>()));
+            instance.free_state((*state).cast())?;
             *state = std::ptr::null_mut();
         }
         Ok(())
@@ -377,13 +371,17 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    with_instance(component, functions::SERIALIZED_FMU_STATE_SIZE, |_| {
-        if state.is_null() || size.is_null() {
-            return Err("FMUstate or size is NULL".into());
-        }
-        *size = (*state.cast::<SavedState>()).0.len();
-        Ok(())
-    })
+    with_instance(
+        component,
+        functions::SERIALIZED_FMU_STATE_SIZE,
+        |instance| {
+            if state.is_null() || size.is_null() {
+                return Err("FMUstate or size is NULL".into());
+            }
+            *size = instance.owned_state(state.cast())?.0.len();
+            Ok(())
+        },
+    )
 }
 
 #[no_mangle]
@@ -393,11 +391,11 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    with_instance(component, functions::SERIALIZE_FMU_STATE, |_| {
+    with_instance(component, functions::SERIALIZE_FMU_STATE, |instance| {
         if state.is_null() {
             return Err("FMUstate is NULL".into());
         }
-        let saved = &(*state.cast::<SavedState>()).0;
+        let saved = &instance.owned_state(state.cast())?.0;
         if size < saved.len() {
             return Err(
                 format!("size {size} is less than the {} bytes needed", saved.len()).into(),
@@ -425,11 +423,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             size,
             "serializedState",
         )?)?;
-        if (*state).is_null() {
-            *state = Box::into_raw(Box::new(saved)).cast();
-        } else {
-            *(*state).cast::<SavedState>() = saved;
-        }
+        *state = instance.keep_state((*state).cast(), saved)?.cast();
         Ok(())
     })
 }

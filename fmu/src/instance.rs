@@ -28,8 +28,13 @@ use crate::ffi::{
     fmi2CallbackFunctions, fmi2Status, fmi2Type, FMI2_CO_SIMULATION, FMI2_DISCARD, FMI2_ERROR,
     FMI2_FATAL, FMI2_OK, FMI2_WARNING,
 };
+use crate::lifetime::{self, Alive};
 use crate::registry::{find_unit, RegisteredUnit, UnitState};
-use crate::unit::{Environment, SafeStateReason, StepOutcome};
+use crate::snapshot;
+use crate::unit::{
+    Environment, SafeStateReason, StepLimits, StepOutcome, CONTINUITY_TOLERANCE,
+    LATEST_TIME_IN_PERIODS, SHORTEST_STEP,
+};
 
 /// Where an instance is in the FMI 2.0 Co-Simulation state machine.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -224,31 +229,33 @@ impl Logger {
     }
 }
 
-/// The warning and note loggers a unit gets in its [`Environment`].
-fn unit_log<'a>(
-    logger: &'a Logger,
-    name: &'a CString,
+/// Runs `body` with the [`Environment`] a unit builds its model in: the resources, and
+/// warnings and notes (with `log_calls`) through the master's logger.
+fn with_environment<T>(
+    logger: &Logger,
+    name: &CString,
     log_calls: bool,
-) -> (impl Fn(&str) + 'a, impl Fn(&str) + 'a) {
-    let warn = move |text: &str| logger.log(name, FMI2_WARNING, CATEGORY_WARNING, text);
-    let note = move |text: &str| {
+    resource_directory: Option<&std::path::Path>,
+    body: impl FnOnce(&Environment) -> T,
+) -> T {
+    let warn = |text: &str| logger.log(name, FMI2_WARNING, CATEGORY_WARNING, text);
+    let note = |text: &str| {
         if log_calls {
             logger.log(name, FMI2_OK, CATEGORY_CALLS, text);
         }
     };
-    (warn, note)
+    body(&Environment {
+        resource_directory,
+        warn: &warn,
+        note: &note,
+    })
 }
 
 /// The serialized FMU state (one snapshot); see [`Instance::get_state`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct SavedState(pub Vec<u8>);
 
-/// Snapshot magic, format version, then GUID and payload with their lengths.
-const SNAPSHOT_MAGIC: &[u8; 8] = b"SFFMUST\0";
-/// 2: the controller memory holds the commanded velocity of the `model` gamma mode.
-/// 3: String values.
-const SNAPSHOT_VERSION: u32 = 3;
-
+/// What a serialized state holds (the payload of [`crate::snapshot`]'s framing).
 #[derive(Serialize, Deserialize)]
 struct Snapshot {
     lifecycle: Lifecycle,
@@ -258,6 +265,12 @@ struct Snapshot {
     values: Vec<f64>,
     texts: Vec<String>,
     unit_state: Option<Vec<u8>>,
+}
+
+/// The distance from `time` to the next larger floating-point number (s).
+fn unit_in_last_place(time: f64) -> f64 {
+    let magnitude = time.abs();
+    f64::from_bits(magnitude.to_bits() + 1) - magnitude
 }
 
 /// One instance of one unit.
@@ -287,6 +300,13 @@ pub struct Instance {
     /// Whether the outputs in `values` belong to the current state and inputs.
     outputs_current: bool,
     state: Box<dyn UnitState>,
+    /// The FMU states this instance handed out (fmi2GetFMUstate, fmi2DeSerializeFMUstate),
+    /// freed by fmi2FreeFMUstate or with the instance. Boxed, so that each keeps its address
+    /// (the master holds it) when the list grows.
+    #[allow(clippy::vec_box)]
+    saved_states: Vec<Box<SavedState>>,
+    /// Keeps what the library holds for its units while the instance lives.
+    _alive: Alive,
 }
 
 /// Arguments of fmi2Instantiate, already converted from C.
@@ -357,10 +377,12 @@ pub fn resource_directory(uri: &str) -> Result<PathBuf, String> {
 static SINGLE_INSTANCES: Mutex<Vec<&'static str>> = Mutex::new(Vec::new());
 
 fn single_instances() -> std::sync::MutexGuard<'static, Vec<&'static str>> {
-    // The list stays consistent even if a holder panicked: keep using it.
-    SINGLE_INSTANCES
-        .lock()
-        .unwrap_or_else(|poisoned| poisoned.into_inner())
+    lifetime::lock(&SINGLE_INSTANCES)
+}
+
+/// Frees the list's storage when the library is unloaded.
+pub(crate) fn release_single_instances() {
+    drop(std::mem::take(&mut *single_instances()));
 }
 
 impl Instance {
@@ -444,6 +466,8 @@ impl Instance {
             terminated: false,
             outputs_current: false,
             state: unit.new_state(),
+            saved_states: Vec::new(),
+            _alive: Alive::new(),
         });
         instance.texts_changed();
         instance.trace(&format!(
@@ -592,15 +616,17 @@ impl Instance {
     /// Builds the model from the parameters unless it is current (the core's validation error
     /// or the unit's own on failure).
     fn prepare(&mut self) -> CallResult {
-        let (warn, note) = unit_log(&self.logger, &self.name, self.log_calls);
-        let environment = Environment {
-            resource_directory: self.resource_directory.as_deref(),
-            warn: &warn,
-            note: &note,
-        };
-        self.state
-            .prepare(&mut self.values, &self.texts, &environment)
-            .map_err(|error| Failure(error.to_string()))
+        with_environment(
+            &self.logger,
+            &self.name,
+            self.log_calls,
+            self.resource_directory.as_deref(),
+            |environment| {
+                self.state
+                    .prepare(&mut self.values, &self.texts, environment)
+            },
+        )
+        .map_err(|error| Failure(error.to_string()))
     }
 
     /// fmi2ExitInitializationMode: builds the model from the parameters.
@@ -781,25 +807,67 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2DoStep: the step must continue the last one (relative tolerance 1e-9), be positive
-    /// and not pass the stop time.
+    /// fmi2DoStep: the step must continue the last one, be positive, lie within the unit's
+    /// step limits and not pass the stop time (docs/fmi.md, "Steps").
     pub fn do_step(&mut self, current_communication_point: f64, step: f64) -> CallResult {
         if !(step.is_finite() && step > 0.0) {
-            return Err(format!("communicationStepSize {step} must be > 0").into());
+            return Err(format!("communicationStepSize {step} must be finite and > 0").into());
         }
-        let tolerance = 1e-9 * self.time.abs().max(step);
+        let limits = self.state.step_limits();
+        // A unit without limits takes one period per step: the step is its scale.
+        let scale = limits.map_or(step, |limits| limits.period);
+        let tolerance = CONTINUITY_TOLERANCE * scale + 2.0 * unit_in_last_place(self.time);
         let gap = (current_communication_point - self.time).abs();
         if gap.is_nan() || gap > tolerance {
             return Err(format!(
                 "currentCommunicationPoint {current_communication_point} does not continue the \
-                 last step, which ended at {}",
+                 last step, which ended at {} (tolerance {tolerance:e} s)",
                 self.time
             )
             .into());
         }
+        if let Some(StepLimits {
+            period,
+            max_periods,
+        }) = limits
+        {
+            let shortest = SHORTEST_STEP * period;
+            if step < shortest {
+                return Err(format!(
+                    "communicationStepSize {step} s is below the shortest step, {SHORTEST_STEP:e} \
+                     control periods ({shortest:e} s)"
+                )
+                .into());
+            }
+            let since_start = current_communication_point + step - self.start_time;
+            if since_start > LATEST_TIME_IN_PERIODS * period {
+                return Err(format!(
+                    "the step ends {since_start:e} s after the start time, beyond 2^52 control \
+                     periods of {period} s"
+                )
+                .into());
+            }
+            if let Some(max_periods) = max_periods {
+                let longest = max_periods as f64 * period;
+                if step > longest + CONTINUITY_TOLERANCE * period {
+                    return Err(format!(
+                        "communicationStepSize {step} s exceeds the longest step, {max_periods} \
+                         control periods of {period} s ({longest} s); split it into several steps"
+                    )
+                    .into());
+                }
+            }
+        }
         let end = current_communication_point + step;
+        if end == current_communication_point {
+            return Err(format!(
+                "communicationStepSize {step} s does not advance the time {end} s (below its \
+                 resolution)"
+            )
+            .into());
+        }
         if let Some(stop) = self.stop_time {
-            if end > stop + 1e-9 * stop.abs().max(step) {
+            if end > stop + tolerance {
                 return Err(format!("the step to {end} passes the stop time {stop}").into());
             }
         }
@@ -854,106 +922,182 @@ impl Instance {
         };
         let payload =
             postcard::to_stdvec(&snapshot).map_err(|e| format!("cannot encode the state: {e}"))?;
-        let guid = self.declaration().guid.as_bytes();
-        let mut bytes = Vec::with_capacity(8 + 4 + 4 + guid.len() + 8 + payload.len());
-        bytes.extend_from_slice(SNAPSHOT_MAGIC);
-        bytes.extend_from_slice(&SNAPSHOT_VERSION.to_le_bytes());
-        bytes.extend_from_slice(&(guid.len() as u32).to_le_bytes());
-        bytes.extend_from_slice(guid);
-        bytes.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-        bytes.extend_from_slice(&payload);
-        Ok(SavedState(bytes))
+        Ok(SavedState(snapshot::seal(
+            &self.declaration().guid,
+            &payload,
+        )))
     }
 
-    /// Checks a serialized state (magic, version, GUID, lengths) and decodes its snapshot.
+    /// Keeps `saved` as one of the instance's FMU states: in `target` when it is one of them
+    /// (FMI 2.0: a non-NULL FMUstate is reused), in a new one when `target` is NULL. Returns
+    /// where it is.
+    pub fn keep_state(
+        &mut self,
+        target: *const SavedState,
+        saved: SavedState,
+    ) -> CallResult<*mut SavedState> {
+        if target.is_null() {
+            self.saved_states.push(Box::new(saved));
+            let kept = self.saved_states.last_mut().expect("just pushed");
+            return Ok(&mut **kept);
+        }
+        let kept = self.owned_state_mut(target)?;
+        *kept = saved;
+        Ok(kept)
+    }
+
+    fn owned_state_mut(&mut self, state: *const SavedState) -> CallResult<&mut SavedState> {
+        self.saved_states
+            .iter_mut()
+            .map(|kept| &mut **kept)
+            .find(|kept| std::ptr::eq(*kept, state))
+            .ok_or_else(|| "the FMUstate is not one of this instance's (or was freed)".into())
+    }
+
+    /// One of the instance's FMU states, found by its address.
+    pub fn owned_state(&self, state: *const SavedState) -> CallResult<&SavedState> {
+        self.saved_states
+            .iter()
+            .map(|kept| &**kept)
+            .find(|kept| std::ptr::eq(*kept, state))
+            .ok_or_else(|| "the FMUstate is not one of this instance's (or was freed)".into())
+    }
+
+    /// fmi2FreeFMUstate: frees one of the instance's FMU states.
+    pub fn free_state(&mut self, state: *const SavedState) -> CallResult {
+        let index = self
+            .saved_states
+            .iter()
+            .position(|kept| std::ptr::eq(&**kept, state))
+            .ok_or("the FMUstate is not one of this instance's (or was freed)")?;
+        self.saved_states.swap_remove(index);
+        Ok(())
+    }
+
+    /// Checks a serialized state's framing (magic, format, CRC-32, GUID, lengths), decodes
+    /// its snapshot and checks every field the instance keeps: lengths, finite and ordered
+    /// times, legal parameter and input values, a unit state wherever the lifecycle state
+    /// needs one.
     fn decode(&self, bytes: &[u8]) -> CallResult<Snapshot> {
         self.check_fmu_state_capability()?;
-        fn take<'a>(bytes: &mut &'a [u8], count: usize, what: &str) -> CallResult<&'a [u8]> {
-            if bytes.len() < count {
-                return Err(format!("the serialized state is truncated in its {what}").into());
-            }
-            let (head, tail) = bytes.split_at(count);
-            *bytes = tail;
-            Ok(head)
-        }
-        let mut rest = bytes;
-        if take(&mut rest, SNAPSHOT_MAGIC.len(), "header")? != SNAPSHOT_MAGIC {
-            return Err("the data is not a serialized softfinger FMU state".into());
-        }
-        let version = u32::from_le_bytes(
-            take(&mut rest, 4, "version")?
-                .try_into()
-                .unwrap_or_default(),
-        );
-        if version != SNAPSHOT_VERSION {
-            return Err(format!(
-                "serialized state format {version} is not the supported {SNAPSHOT_VERSION}"
-            )
-            .into());
-        }
-        let guid_length = u32::from_le_bytes(
-            take(&mut rest, 4, "GUID length")?
-                .try_into()
-                .unwrap_or_default(),
-        );
-        let guid = take(&mut rest, guid_length as usize, "GUID")?;
-        let own = self.declaration().guid.as_bytes();
-        if guid != own {
-            return Err(format!(
-                "the serialized state belongs to GUID {}, not to this unit's {}",
-                String::from_utf8_lossy(guid),
-                self.declaration().guid
-            )
-            .into());
-        }
-        let payload_length = u64::from_le_bytes(
-            take(&mut rest, 8, "payload length")?
-                .try_into()
-                .unwrap_or_default(),
-        );
-        let payload = take(&mut rest, payload_length as usize, "payload")?;
-        if !rest.is_empty() {
-            return Err(format!("the serialized state has {} trailing bytes", rest.len()).into());
-        }
+        let payload = snapshot::open(bytes, &self.declaration().guid)?;
         let snapshot: Snapshot =
             postcard::from_bytes(payload).map_err(|e| format!("corrupt serialized state: {e}"))?;
-        if snapshot.values.len() != self.values.len() || snapshot.texts.len() != self.texts.len() {
-            return Err(format!(
-                "the serialized state has {} values, the unit {}",
-                snapshot.values.len(),
-                self.values.len()
-            )
-            .into());
-        }
+        self.check_snapshot(&snapshot)
+            .map_err(|problem| format!("the serialized state does not fit the unit: {problem}"))?;
         Ok(snapshot)
     }
 
-    /// fmi2DeSerializeFMUstate: accepts only a complete state of this unit.
+    fn check_snapshot(&self, snapshot: &Snapshot) -> Result<(), String> {
+        let declaration = self.declaration();
+        if snapshot.values.len() != self.values.len() || snapshot.texts.len() != self.texts.len() {
+            return Err(format!(
+                "it has {} values and {} texts, the unit {} of each",
+                snapshot.values.len(),
+                snapshot.texts.len(),
+                self.values.len()
+            ));
+        }
+        let (start, time) = (snapshot.start_time, snapshot.time);
+        if !(start.is_finite() && time.is_finite() && time >= start) {
+            return Err(format!(
+                "start time {start} and time {time} must be finite, time >= start time"
+            ));
+        }
+        if let Some(stop) = snapshot.stop_time {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(format!(
+                    "stop time {stop} must be finite and >= the start time {start}"
+                ));
+            }
+        }
+        match snapshot.lifecycle {
+            Lifecycle::Fatal => return Err("it was taken in state Fatal".into()),
+            Lifecycle::StepComplete | Lifecycle::Terminated | Lifecycle::StepFailed
+                if snapshot.unit_state.is_none() =>
+            {
+                return Err(format!(
+                    "state {} needs the unit's state, which it lacks",
+                    snapshot.lifecycle.name()
+                ));
+            }
+            _ => {}
+        }
+        for (variable, (&value, text)) in declaration
+            .variables
+            .iter()
+            .zip(snapshot.values.iter().zip(&snapshot.texts))
+        {
+            if variable.kind != Kind::String && !text.is_empty() {
+                return Err(format!("{} carries a text", variable.name));
+            }
+            // Outputs are computed again before they are read; the rest is what the setters
+            // accept.
+            let legal = match (variable.causality, variable.kind) {
+                (Causality::Output, _) | (_, Kind::String) => true,
+                (_, Kind::Real) => value.is_finite(),
+                (_, Kind::Integer) => {
+                    value.fract() == 0.0
+                        && (f64::from(i32::MIN)..=f64::from(i32::MAX)).contains(&value)
+                }
+                (_, Kind::Boolean) => value == 0.0 || value == 1.0,
+            };
+            if !legal {
+                return Err(format!(
+                    "{} = {value} is not a legal {}",
+                    variable.name,
+                    variable.kind.name()
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi2DeSerializeFMUstate: accepts only a complete state of this unit whose every field
+    /// fits it (the unit's state checked against a model built for the state's parameters).
     pub fn check_serialized_state(&self, bytes: &[u8]) -> CallResult<SavedState> {
-        self.decode(bytes)?;
+        let snapshot = self.decode(bytes)?;
+        if let Some(unit_state) = &snapshot.unit_state {
+            let mut values = snapshot.values.clone();
+            with_environment(
+                &self.logger,
+                &self.name,
+                self.log_calls,
+                self.resource_directory.as_deref(),
+                |environment| {
+                    self.state.check(
+                        &mut values,
+                        &snapshot.texts,
+                        environment,
+                        unit_state,
+                        snapshot.time - snapshot.start_time,
+                    )
+                },
+            )?;
+        }
         Ok(SavedState(bytes.to_vec()))
     }
 
     /// fmi2SetFMUstate: restores values, unit state, times and the lifecycle state.
-    pub fn set_state(&mut self, saved: &SavedState) -> CallResult {
-        let snapshot = self.decode(&saved.0)?;
+    pub fn set_state(&mut self, saved: *const SavedState) -> CallResult {
+        let snapshot = self.decode(&self.owned_state(saved)?.0)?;
         let mut values = snapshot.values;
-        {
-            let (warn, note) = unit_log(&self.logger, &self.name, self.log_calls);
-            let environment = Environment {
-                resource_directory: self.resource_directory.as_deref(),
-                warn: &warn,
-                note: &note,
-            };
-            self.state
-                .restore(
+        with_environment(
+            &self.logger,
+            &self.name,
+            self.log_calls,
+            self.resource_directory.as_deref(),
+            |environment| {
+                self.state.restore(
                     &mut values,
                     &snapshot.texts,
-                    &environment,
+                    environment,
                     snapshot.unit_state.as_deref(),
+                    snapshot.time - snapshot.start_time,
                 )
-                .map_err(Failure)?;
-        }
+            },
+        )
+        .map_err(Failure)?;
         self.values = values;
         self.texts = snapshot.texts;
         self.texts_changed();

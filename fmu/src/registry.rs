@@ -1,14 +1,18 @@
 //! Every unit in the shared library, found by model identifier or GUID, and the type-erased
 //! per-instance model state that the generic layer drives.
 //!
-//! The registry is built once on first use and never changes: it is the only process-wide
-//! value, and it is immutable.
+//! The registry is built once on first use and never changes; it is kept while the library is
+//! loaded and freed when it is unloaded ([`crate::lifetime`]).
 
 use std::path::Path;
 use std::sync::OnceLock;
 
 use crate::declaration::{Declaration, Values};
-use crate::unit::{BuildError, Environment, SafeStateReason, StepOutcome, Unit};
+use crate::lifetime::keep;
+use crate::snapshot::conform;
+use crate::unit::{
+    BuildError, Environment, SafeStateReason, StepLimits, StepOutcome, Unit, LATEST_TIME_IN_PERIODS,
+};
 use crate::units::controller::SoftFingerController;
 use crate::units::general::{hand_units, HAND_FILE};
 use crate::units::hand::SoftFingerHand;
@@ -46,19 +50,34 @@ pub trait UnitState: Send {
         time: f64,
         step: f64,
     ) -> Result<StepOutcome, String>;
+    /// The time scale of the step rules, when there is a model and the unit has one.
+    fn step_limits(&self) -> Option<StepLimits>;
     /// Runs the unit's safe-state hook when there is a model.
     fn safe_state(&self, reason: SafeStateReason);
     /// Drops model and state.
     fn clear(&mut self);
     /// The state in the snapshot encoding, when there is one.
     fn save(&self) -> Result<Option<Vec<u8>>, String>;
-    /// Restores a state written by [`UnitState::save`] for the parameters in `values`.
+    /// Checks a state written by [`UnitState::save`] against the model for the parameters in
+    /// `values` (built for the check when it is not the current one) at `time` (s since the
+    /// start time), without restoring it.
+    fn check(
+        &self,
+        values: &mut [f64],
+        texts: &[String],
+        environment: &Environment,
+        state: &[u8],
+        time: f64,
+    ) -> Result<(), String>;
+    /// Restores a state written by [`UnitState::save`] for the parameters in `values`, after
+    /// the checks of [`UnitState::check`].
     fn restore(
         &mut self,
         values: &mut [f64],
         texts: &[String],
         environment: &Environment,
         state: Option<&[u8]>,
+        time: f64,
     ) -> Result<(), String>;
 }
 
@@ -117,6 +136,23 @@ impl<U: Unit> State<U> {
             environment,
         )
     }
+}
+
+/// Decodes a unit state and checks it against `model` at `time` (s since the start time).
+fn decode_checked<U: Unit>(model: &U::Model, bytes: &[u8], time: f64) -> Result<U::Data, String> {
+    if let Some(limits) = U::step_limits(model) {
+        if time > LATEST_TIME_IN_PERIODS * limits.period {
+            return Err(format!(
+                "its time {time:e} s since the start is beyond 2^52 control periods"
+            ));
+        }
+    }
+    let data: U::Data =
+        postcard::from_bytes(bytes).map_err(|e| format!("corrupt unit state: {e}"))?;
+    conform(&U::reference_data(model), &data, U::COUNTERS)
+        .and_then(|()| U::check_data(model, &data, time))
+        .map_err(|problem| format!("the unit state does not fit the unit: {problem}"))?;
+    Ok(data)
 }
 
 impl<U: Unit> UnitState for State<U> {
@@ -183,6 +219,12 @@ impl<U: Unit> UnitState for State<U> {
         )
     }
 
+    fn step_limits(&self) -> Option<StepLimits> {
+        self.prepared
+            .as_ref()
+            .and_then(|prepared| U::step_limits(&prepared.model))
+    }
+
     fn safe_state(&self, reason: SafeStateReason) {
         if let Some(prepared) = &self.prepared {
             U::safe_state(&prepared.model, reason);
@@ -200,27 +242,51 @@ impl<U: Unit> UnitState for State<U> {
             .transpose()
     }
 
+    fn check(
+        &self,
+        values: &mut [f64],
+        texts: &[String],
+        environment: &Environment,
+        state: &[u8],
+        time: f64,
+    ) -> Result<(), String> {
+        let parameters = self.unit.parameter_values(values, texts);
+        match &self.prepared {
+            Some(prepared) if prepared.parameters == parameters => {
+                decode_checked::<U>(&prepared.model, state, time).map(drop)
+            }
+            _ => {
+                let model = self
+                    .build(values, texts, environment)
+                    .map_err(|e| e.to_string())?;
+                decode_checked::<U>(&model, state, time).map(drop)
+            }
+        }
+    }
+
     fn restore(
         &mut self,
         values: &mut [f64],
         texts: &[String],
         environment: &Environment,
         state: Option<&[u8]>,
+        time: f64,
     ) -> Result<(), String> {
         let Some(bytes) = state else {
             self.prepared = None;
             return Ok(());
         };
-        let data: U::Data =
-            postcard::from_bytes(bytes).map_err(|e| format!("corrupt unit state: {e}"))?;
         let parameters = self.unit.parameter_values(values, texts);
         match &mut self.prepared {
-            Some(prepared) if prepared.parameters == parameters => prepared.data = data,
+            Some(prepared) if prepared.parameters == parameters => {
+                prepared.data = decode_checked::<U>(&prepared.model, bytes, time)?;
+            }
             _ => {
                 self.prepared = None;
                 let model = self
                     .build(values, texts, environment)
                     .map_err(|e| e.to_string())?;
+                let data = decode_checked::<U>(&model, bytes, time)?;
                 self.prepared = Some(Prepared {
                     model,
                     data,
@@ -241,17 +307,18 @@ pub(crate) fn register<U: Unit>(configuration: &U::Configuration) -> Box<dyn Reg
     })
 }
 
-/// Every unit in the library, in a fixed order.
+/// Every unit in the library, in a fixed order (declared on first use and kept while the
+/// library is loaded).
 pub fn units() -> &'static [Box<dyn RegisteredUnit>] {
-    static UNITS: OnceLock<Vec<Box<dyn RegisteredUnit>>> = OnceLock::new();
+    static UNITS: OnceLock<&'static [Box<dyn RegisteredUnit>]> = OnceLock::new();
     UNITS.get_or_init(|| {
-        vec![
+        keep(vec![
             register::<SoftFingerManipulation>(&()),
             register::<SoftFingerHand>(&()),
             register::<SoftFingerController>(&()),
             register::<TrapezoidalTrajectory>(&()),
             register::<SoftFingerHandHIL>(&()),
-        ]
+        ])
     })
 }
 

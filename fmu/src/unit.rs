@@ -60,6 +60,28 @@ pub enum SafeStateReason {
     Free,
 }
 
+/// The time scale of a unit's step rules (see docs/fmi.md, "Steps").
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepLimits {
+    /// The control period (s): the continuity tolerance and the shortest step are fractions of
+    /// it ([`CONTINUITY_TOLERANCE`], [`SHORTEST_STEP`]).
+    pub period: f64,
+    /// The most control periods one fmi2DoStep may span, when the work of a step grows with
+    /// its length; none for units whose step costs the same whatever its length.
+    pub max_periods: Option<u64>,
+}
+
+/// A communication point within this share of the control period (plus two units in the last
+/// place of the time) of the end of the last step continues it.
+pub const CONTINUITY_TOLERANCE: f64 = 1e-9;
+/// Steps shorter than this share of the control period are refused: they cannot be told
+/// apart from the instant they start at.
+pub const SHORTEST_STEP: f64 = 1e-6;
+
+/// The latest time since the start time, in control periods: beyond 2^52 periods the sample
+/// instants are no longer apart in floating point (2^52 T_c is 285,000 years at 2 ms).
+pub const LATEST_TIME_IN_PERIODS: f64 = (1u64 << 52) as f64;
+
 /// What the instance offers a unit while it builds its model.
 pub struct Environment<'a> {
     /// The FMU's resources/ directory, when fmuResourceLocation named a local one.
@@ -115,6 +137,30 @@ pub trait Unit: 'static {
         time: f64,
         step: f64,
     ) -> Result<StepOutcome, String>;
+
+    /// The time scale of the step rules for this model; none for a unit that checks every
+    /// step itself (SoftFingerHandHIL takes exactly one board period), whose continuity
+    /// tolerance is then a share of the step.
+    fn step_limits(_model: &Self::Model) -> Option<StepLimits> {
+        None
+    }
+
+    /// Integer fields of the state that change as it runs, by field name, with the exclusive
+    /// bound of their value. Every other integer of a restored state (dimensions, layouts)
+    /// must equal the one in [`Unit::reference_data`].
+    const COUNTERS: &'static [(&'static str, u64)] = &[];
+
+    /// A state of the model with every optional part present, against which a restored state
+    /// is checked field by field (see `crate::snapshot`).
+    fn reference_data(model: &Self::Model) -> Self::Data {
+        Self::initial_data(model)
+    }
+
+    /// Checks a restored state against the model beyond its fields' shape: that its clocks
+    /// and counters agree with `time` (s since the start time, the instance's clock).
+    fn check_data(_model: &Self::Model, _data: &Self::Data, _time: f64) -> Result<(), String> {
+        Ok(())
+    }
 
     /// Puts whatever the unit drives outside the process into a safe state. Called first on
     /// every path that ends or suspends stepping (see [`SafeStateReason`]); must not block for

@@ -13,8 +13,8 @@ use softfinger::trajectory::Reference;
 use softfinger::Parameters;
 
 use crate::declaration::{Boolean, Builder, Declaration, PerFinger, Real, Values, FINGERS};
-use crate::unit::{BuildError, Environment, StepOutcome, Unit};
-use crate::units::{ContactParameters, ControlParameters, FingerParameters};
+use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit, SHORTEST_STEP};
+use crate::units::{ContactParameters, ControlParameters, FingerParameters, MAX_PERIODS_PER_STEP};
 
 /// A time counts as sample instant k when it is within this share of T_c of k T_c.
 const INSTANT_TOLERANCE: f64 = 1e-9;
@@ -149,6 +149,8 @@ impl Unit for SoftFingerController {
     type Model = ControllerUnitModel;
     type Data = ControllerData;
 
+    const COUNTERS: &'static [(&'static str, u64)] = &[("committed_sample", u64::MAX)];
+
     fn declare(_: &()) -> (Declaration, ControllerVariables) {
         let defaults = Parameters::paper_case_a();
         let mut builder = Builder::default();
@@ -253,6 +255,36 @@ impl Unit for SoftFingerController {
             memory: model.controller.initial_state(),
             committed_sample: None,
             held: HeldOutputs::default(),
+        }
+    }
+
+    fn step_limits(model: &ControllerUnitModel) -> Option<StepLimits> {
+        Some(StepLimits {
+            period: model.controller.period(),
+            max_periods: Some(MAX_PERIODS_PER_STEP),
+        })
+    }
+
+    /// With a committed sample, so that a restored one is checked.
+    fn reference_data(model: &ControllerUnitModel) -> ControllerData {
+        ControllerData {
+            committed_sample: Some(0),
+            ..Self::initial_data(model)
+        }
+    }
+
+    /// The committed sample is not after `time`.
+    fn check_data(
+        model: &ControllerUnitModel,
+        data: &ControllerData,
+        time: f64,
+    ) -> Result<(), String> {
+        let period = model.controller.period();
+        match data.committed_sample {
+            Some(index) if index as f64 * period > time + SHORTEST_STEP * period => Err(format!(
+                "its committed sample {index} lies after the time {time} s"
+            )),
+            _ => Ok(()),
         }
     }
 

@@ -6,8 +6,10 @@ use softfinger::plant::{PlantModel, PlantState};
 use softfinger::{ContactLaw, Parameters};
 
 use crate::declaration::{Boolean, Builder, Declaration, PerFinger, Real, Values};
-use crate::unit::{BuildError, Environment, StepOutcome, Unit};
-use crate::units::{ContactParameters, FingerParameters, GeometryParameters};
+use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit};
+use crate::units::{
+    ContactParameters, FingerParameters, GeometryParameters, MAX_PERIODS_PER_STEP, PLANT_COUNTERS,
+};
 
 /// Durations are resolved exactly to this period / 2^40 (s): the paper's control period.
 pub const BASE_PERIOD: f64 = 0.002;
@@ -143,6 +145,8 @@ impl Unit for SoftFingerHand {
     type Model = HandModel;
     type Data = PlantState;
 
+    const COUNTERS: &'static [(&'static str, u64)] = &PLANT_COUNTERS;
+
     fn declare(_: &()) -> (Declaration, HandVariables) {
         let defaults = Parameters::paper_case_a();
         let mut builder = Builder::default();
@@ -185,6 +189,14 @@ impl Unit for SoftFingerHand {
 
     fn initial_data(model: &HandModel) -> PlantState {
         model.plant.initial_state(&model.parameters)
+    }
+
+    /// The plant advances in pieces of at most the base period: its work grows with the step.
+    fn step_limits(_model: &HandModel) -> Option<StepLimits> {
+        Some(StepLimits {
+            period: BASE_PERIOD,
+            max_periods: Some(MAX_PERIODS_PER_STEP),
+        })
     }
 
     fn evaluate(

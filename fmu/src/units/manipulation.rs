@@ -10,12 +10,12 @@ use serde::{Deserialize, Serialize};
 use softfinger::{ClosedLoop, ClosedLoopData, ContactLaw, Parameters, Sample};
 
 use crate::declaration::{Builder, Declaration, PerFinger, Real, Values, FINGERS};
-use crate::unit::{BuildError, Environment, StepOutcome, Unit};
+use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit, SHORTEST_STEP};
 use crate::units::hand::HandOutputs;
 use crate::units::trajectory::TrajectoryOutputs;
 use crate::units::{
     ContactParameters, ControlParameters, FingerParameters, GeometryParameters,
-    TrajectoryParameters,
+    TrajectoryParameters, MAX_PERIODS_PER_STEP, PLANT_COUNTERS,
 };
 
 /// A communication point within this share of T_c of a sample instant is that instant (the
@@ -61,6 +61,12 @@ impl Unit for SoftFingerManipulation {
     type Variables = ManipulationVariables;
     type Model = ClosedLoop;
     type Data = ManipulationData;
+
+    const COUNTERS: &'static [(&'static str, u64)] = &[
+        PLANT_COUNTERS[0],
+        PLANT_COUNTERS[1],
+        ("sample_index", u64::MAX),
+    ];
 
     fn declare(_: &()) -> (Declaration, ManipulationVariables) {
         let defaults = Parameters::paper_case_a();
@@ -130,6 +136,55 @@ impl Unit for SoftFingerManipulation {
             at_sample: model.initial_data(),
             between_samples: None,
         }
+    }
+
+    fn step_limits(model: &ClosedLoop) -> Option<StepLimits> {
+        Some(StepLimits {
+            period: model.period(),
+            max_periods: Some(MAX_PERIODS_PER_STEP),
+        })
+    }
+
+    /// The loop between two samples as well, so that a restored one is checked.
+    fn reference_data(model: &ClosedLoop) -> ManipulationData {
+        let at_sample = model.initial_data();
+        ManipulationData {
+            between_samples: Some(at_sample.clone()),
+            at_sample,
+        }
+    }
+
+    /// The latest sample lies at most one period before `time` and not after it (within the
+    /// shortest step), with the plant exactly at its instant; the loop between samples lies
+    /// inside that period.
+    fn check_data(model: &ClosedLoop, data: &ManipulationData, time: f64) -> Result<(), String> {
+        let period = model.period();
+        let tolerance = SHORTEST_STEP * period;
+        let at_sample = &data.at_sample;
+        let sample_time = at_sample.sample_index as f64 * period;
+        if !(sample_time <= time + tolerance && time < sample_time + period + tolerance) {
+            return Err(format!(
+                "its latest sample at {sample_time} s is not the one before the time {time} s"
+            ));
+        }
+        if at_sample.plant.time != sample_time {
+            return Err(format!(
+                "its plant is at {} s, its latest sample at {sample_time} s",
+                at_sample.plant.time
+            ));
+        }
+        if let Some(between) = &data.between_samples {
+            let inside = sample_time < between.plant.time
+                && between.plant.time < sample_time + period
+                && between.sample_index == at_sample.sample_index;
+            if !inside {
+                return Err(format!(
+                    "its loop between samples is at {} s, outside the period after {sample_time} s",
+                    between.plant.time
+                ));
+            }
+        }
+        Ok(())
     }
 
     fn evaluate(

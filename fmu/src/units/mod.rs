@@ -4,7 +4,7 @@
 
 use softfinger::{GammaMode, ParameterError, Parameters};
 
-use crate::declaration::{Builder, Integer, PerFinger, Real, Values};
+use crate::declaration::{Builder, Integer, PerFinger, Real, Values, FINGERS};
 
 pub mod controller;
 pub mod general;
@@ -12,6 +12,15 @@ pub mod hand;
 pub mod hand_hil;
 pub mod manipulation;
 pub mod trajectory;
+
+/// The most control periods one fmi2DoStep of a planar unit may span: 2,000 s at the paper's
+/// T_c = 2 ms, about 0.2 s of work for the closed loop (about 200 ns a period).
+pub const MAX_PERIODS_PER_STEP: u64 = 1_000_000;
+
+/// The integer fields of the planar plant's state that change as it runs: the contact set (a
+/// bit per finger) and the count of contact events.
+pub const PLANT_COUNTERS: [(&str, u64); 2] =
+    [("contact_set", 1 << FINGERS), ("contact_events", u64::MAX)];
 
 /// Fingertip stiffness and damping and the object mass: what the plant and the controller's
 /// model of it share.

@@ -5,7 +5,8 @@ use softfinger::trajectory::{Reference, TrapezoidalTrajectory as Planner};
 use softfinger::Parameters;
 
 use crate::declaration::{Builder, Declaration, Real, Values};
-use crate::unit::{BuildError, Environment, StepOutcome, Unit};
+use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit};
+use crate::units::hand::BASE_PERIOD;
 use crate::units::TrajectoryParameters;
 
 /// The desired motion x_d, v_d, a_d, shared with the closed loop's declaration.
@@ -87,6 +88,15 @@ impl Unit for TrapezoidalTrajectory {
     }
 
     fn initial_data(_model: &Planner) {}
+
+    /// A pure function of time: a step costs the same whatever its length. The step rules use
+    /// the paper's control period, the period of the system it drives.
+    fn step_limits(_model: &Planner) -> Option<StepLimits> {
+        Some(StepLimits {
+            period: BASE_PERIOD,
+            max_periods: None,
+        })
+    }
 
     fn evaluate(
         variables: &TrajectoryVariables,

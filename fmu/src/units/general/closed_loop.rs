@@ -4,12 +4,12 @@
 use softfinger::general::{GeneralClosedLoop, Hand};
 
 use crate::declaration::{Builder, Declaration, Real, Values};
-use crate::unit::{BuildError, Environment, StepOutcome, Unit};
+use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit, SHORTEST_STEP};
 
 use super::task::coordinate_list;
 use super::{
-    coordinate_outputs, torque_signals, Direction, FrictionOutputs, HandConfiguration,
-    HandParameters,
+    coordinate_outputs, integrating_step_limits, torque_signals, Direction, FrictionOutputs,
+    HandConfiguration, HandParameters,
 };
 
 /// How close a communication step must be to a whole number of control periods (relative).
@@ -46,6 +46,9 @@ impl Unit for GeneralManipulationUnit {
     type Variables = ManipulationVariables;
     type Model = ManipulationModel;
     type Data = GeneralClosedLoop;
+
+    const COUNTERS: &'static [(&'static str, u64)] =
+        &[("contact_events", u64::MAX), ("sample_index", u64::MAX)];
 
     fn declare(configuration: &&'static HandConfiguration) -> (Declaration, ManipulationVariables) {
         let configuration = *configuration;
@@ -105,6 +108,31 @@ impl Unit for GeneralManipulationUnit {
 
     fn initial_data(model: &ManipulationModel) -> GeneralClosedLoop {
         model.initial.clone()
+    }
+
+    fn step_limits(model: &ManipulationModel) -> Option<StepLimits> {
+        Some(integrating_step_limits(model.initial.hand()))
+    }
+
+    /// The loop carries its hand, which must be the model's to the bit, and its latest sample
+    /// is at `time` (steps are whole periods), within the shortest step.
+    fn check_data(
+        model: &ManipulationModel,
+        closed_loop: &GeneralClosedLoop,
+        time: f64,
+    ) -> Result<(), String> {
+        let encode = |hand: &Hand| postcard::to_stdvec(hand).map_err(|error| error.to_string());
+        if encode(closed_loop.hand())? != encode(model.initial.hand())? {
+            return Err("its hand is not the unit's".into());
+        }
+        let period = closed_loop.hand().control_period();
+        if (closed_loop.time() - time).abs() > SHORTEST_STEP * period {
+            return Err(format!(
+                "its latest sample at {} s is not at the time {time} s",
+                closed_loop.time()
+            ));
+        }
+        Ok(())
     }
 
     fn evaluate(

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use softfinger::general::{GeneralController, GeneralMeasurement, GeneralReference, Hand};
 
 use crate::declaration::{Builder, Capabilities, Declaration, Real, Values};
-use crate::unit::{BuildError, Environment, StepOutcome, Unit};
+use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit};
 
 use super::{
     joint_name, torque_signals, Direction, FrictionOutputs, HandConfiguration, HandParameters,
@@ -217,6 +217,14 @@ impl Unit for GeneralControllerUnit {
             desired_velocity: vec![0.0; coordinates],
             desired_acceleration: vec![0.0; coordinates],
         }
+    }
+
+    /// One sample per step, and every step one period.
+    fn step_limits(hand: &Hand) -> Option<StepLimits> {
+        Some(StepLimits {
+            period: hand.control_period(),
+            max_periods: Some(1),
+        })
     }
 
     fn evaluate(

@@ -9,12 +9,13 @@
 //! the hand before it reads the resources) and are kept for the life of the process, like the
 //! paper's units: one set per distinct hand file.
 
-use std::sync::{Mutex, PoisonError};
+use std::sync::Mutex;
 
 use softfinger::general::{Hand, HandDescription, ObjectDegreeOfFreedom};
 use softfinger::GammaMode;
 
 use crate::declaration::{Boolean, Builder, Declaration, Integer, Real, Values};
+use crate::lifetime::{keep, lock};
 use crate::registry::{register, RegisteredUnit};
 use crate::unit::BuildError;
 
@@ -22,6 +23,19 @@ mod closed_loop;
 mod controller;
 mod plant;
 mod task;
+
+/// The most RK4 substeps one fmi2DoStep of a generated unit may take: a step spans at most
+/// this many over the hand's `integrator_substeps` control periods (8,192 periods, 16 s, for
+/// the shipped three-finger hands), about a second of work.
+const MAX_SUBSTEPS_PER_STEP: u64 = 1 << 18;
+
+/// The step limits of a generated unit whose work grows with the step.
+fn integrating_step_limits(hand: &Hand) -> crate::unit::StepLimits {
+    crate::unit::StepLimits {
+        period: hand.control_period(),
+        max_periods: Some((MAX_SUBSTEPS_PER_STEP / hand.integrator_substeps() as u64).max(1)),
+    }
+}
 
 /// The name of the hand file in the resources of a generated FMU.
 pub const HAND_FILE: &str = "hand.toml";
@@ -42,15 +56,15 @@ impl HandConfiguration {
         self.hand.description()
     }
 
-    /// `<prefix><kind>`, kept for the life of the process like the unit it names.
+    /// `<prefix><kind>`, kept while the library is loaded, like the unit it names.
     fn model_identifier(&self, kind: &str) -> &'static str {
-        Box::leak(format!("{}{kind}", self.prefix).into_boxed_str())
+        keep(format!("{}{kind}", self.prefix))
     }
 
     /// Finishes a generated unit's declaration: GUID over the variables and the hand file,
     /// the hand file in the resources.
     fn finish(&self, builder: Builder, kind: &str, description: String) -> Declaration {
-        let description: &'static str = Box::leak(description.into_boxed_str());
+        let description: &'static str = keep(description);
         builder
             .finish_with_content(
                 self.model_identifier(kind),
@@ -87,10 +101,10 @@ pub fn declare_hand_units(
     let configuration = HandConfiguration {
         prefix: camel_case(hand.name()),
         hand,
-        text: Box::leak(text.to_owned().into_boxed_str()),
+        text: keep(text.to_owned()),
     };
-    // The units' variables keep the configuration for the life of the process.
-    let configuration: &'static HandConfiguration = Box::leak(Box::new(configuration));
+    // The units' variables borrow the configuration while the library is loaded.
+    let configuration: &'static HandConfiguration = keep(configuration);
     Ok(vec![
         register::<plant::GeneralHandUnit>(&configuration),
         register::<controller::GeneralControllerUnit>(&configuration),
@@ -99,19 +113,26 @@ pub fn declare_hand_units(
     ])
 }
 
+/// The hand files declared so far and their units.
+type Declared = Vec<(&'static str, &'static [Box<dyn RegisteredUnit>])>;
+static DECLARED: Mutex<Declared> = Mutex::new(Vec::new());
+
 /// The units of the hand file `text`, declared on first use and then reused (one set per
-/// distinct file for the life of the process).
+/// distinct file while the library is loaded).
 pub fn hand_units(text: &str, origin: &str) -> Result<&'static [Box<dyn RegisteredUnit>], String> {
-    type Declared = Vec<(String, &'static [Box<dyn RegisteredUnit>])>;
-    static DECLARED: Mutex<Declared> = Mutex::new(Vec::new());
-    let mut declared = DECLARED.lock().unwrap_or_else(PoisonError::into_inner);
-    if let Some((_, units)) = declared.iter().find(|(known, _)| known == text) {
+    let mut declared = lock(&DECLARED);
+    if let Some((_, units)) = declared.iter().find(|(known, _)| *known == text) {
         return Ok(units);
     }
-    let units: &'static [Box<dyn RegisteredUnit>] =
-        Box::leak(declare_hand_units(text, origin)?.into_boxed_slice());
-    declared.push((text.to_owned(), units));
+    let units: &'static [Box<dyn RegisteredUnit>] = keep(declare_hand_units(text, origin)?);
+    declared.push((keep(text.to_owned()), units));
     Ok(units)
+}
+
+/// Frees the list of declared hand files when the library is unloaded (their units are
+/// freed with everything else kept).
+pub(crate) fn release_hand_units() {
+    drop(std::mem::take(&mut *lock(&DECLARED)));
 }
 
 /// `finger[i].joint[j]`, the structured name of a joint.

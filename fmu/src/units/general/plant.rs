@@ -5,11 +5,11 @@ use serde::{Deserialize, Serialize};
 use softfinger::general::{GeneralPlant, Hand};
 
 use crate::declaration::{Boolean, Builder, Declaration, Real, Values};
-use crate::unit::{BuildError, Environment, StepOutcome, Unit};
+use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit};
 
 use super::{
-    coordinate_outputs, torque_signals, Direction, HandConfiguration, HandParameters, JointSignals,
-    ObjectSignals,
+    coordinate_outputs, integrating_step_limits, torque_signals, Direction, HandConfiguration,
+    HandParameters, JointSignals, ObjectSignals,
 };
 
 /// The plant's variables.
@@ -59,6 +59,8 @@ impl Unit for GeneralHandUnit {
     type Variables = PlantVariables;
     type Model = PlantModel;
     type Data = PlantData;
+
+    const COUNTERS: &'static [(&'static str, u64)] = &[("contact_events", u64::MAX)];
 
     fn declare(configuration: &&'static HandConfiguration) -> (Declaration, PlantVariables) {
         let configuration = *configuration;
@@ -145,6 +147,10 @@ impl Unit for GeneralHandUnit {
             plant: model.initial.clone(),
             torques: vec![0.0; model.hand.joint_count()],
         }
+    }
+
+    fn step_limits(model: &PlantModel) -> Option<StepLimits> {
+        Some(integrating_step_limits(&model.hand))
     }
 
     fn evaluate(

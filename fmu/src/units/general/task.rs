@@ -4,7 +4,7 @@
 use softfinger::general::Hand;
 
 use crate::declaration::{Builder, Declaration, Values};
-use crate::unit::{BuildError, Environment, StepOutcome, Unit};
+use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit};
 
 use super::{Direction, HandConfiguration, ReferenceSignals};
 
@@ -57,6 +57,14 @@ impl Unit for GeneralTaskUnit {
     }
 
     fn initial_data(_model: &&'static Hand) {}
+
+    /// A pure function of time: a step costs the same whatever its length.
+    fn step_limits(hand: &&'static Hand) -> Option<StepLimits> {
+        Some(StepLimits {
+            period: hand.control_period(),
+            max_periods: None,
+        })
+    }
 
     fn evaluate(
         variables: &TaskVariables,

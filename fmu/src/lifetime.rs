@@ -1,0 +1,83 @@
+//! What the library keeps for as long as it is loaded, and frees when it is unloaded.
+//!
+//! The unit declarations live for the life of the load: the paper's units are declared on
+//! first use, those of a hand file when an FMU of it is first instantiated, and instances
+//! borrow them. Masters such as fmpy unload the library after every simulation (dlclose in
+//! `freeInstance`), so whatever the library allocated for that life must be freed then, or
+//! every load leaks it. Everything kept lives in [`keep`]'s list, which a destructor in
+//! `.fini_array` drops when the dynamic loader unloads the library (dlclose of its last
+//! handle) or the process exits.
+
+use std::any::Any;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Mutex, MutexGuard, PoisonError};
+
+/// Everything kept for the life of the load.
+static KEPT: Mutex<Vec<Box<dyn Any + Send + Sync>>> = Mutex::new(Vec::new());
+/// Instances not yet freed.
+static LIVE_INSTANCES: AtomicUsize = AtomicUsize::new(0);
+
+/// Locks a list kept for the life of the load.
+pub(crate) fn lock<T>(list: &Mutex<Vec<T>>) -> MutexGuard<'_, Vec<T>> {
+    // A list stays consistent even if a holder panicked: keep using it.
+    list.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+/// Keeps `value` until the library is unloaded and lends it for that long.
+pub fn keep<T: Send + Sync + 'static>(value: T) -> &'static T {
+    let boxed = Box::new(value);
+    let pointer: *const T = &*boxed;
+    lock(&KEPT).push(boxed);
+    // SAFETY: the box does not move when its owner moves, and it is dropped only by
+    // `release_at_unload`, when the library is unloaded or the process exits with no instance
+    // alive: then no code of the library runs any more, so no borrower is left.
+    unsafe { &*pointer }
+}
+
+/// Counts an instance as alive for as long as this token lives.
+#[derive(Debug)]
+pub struct Alive(());
+
+impl Alive {
+    pub fn new() -> Alive {
+        LIVE_INSTANCES.fetch_add(1, Ordering::SeqCst);
+        Alive(())
+    }
+}
+
+impl Default for Alive {
+    fn default() -> Self {
+        Alive::new()
+    }
+}
+
+impl Drop for Alive {
+    fn drop(&mut self) {
+        LIVE_INSTANCES.fetch_sub(1, Ordering::SeqCst);
+    }
+}
+
+/// Free the storage of the other lists kept for the life of the load.
+const RELEASE_LISTS: [fn(); 2] = [
+    crate::instance::release_single_instances,
+    crate::units::general::release_hand_units,
+];
+
+/// Frees everything kept. Skipped while an instance is alive (a master that unloads the
+/// library or exits without freeing its instances): its memory is still in use then.
+extern "C" fn release_at_unload() {
+    if LIVE_INSTANCES.load(Ordering::SeqCst) != 0 {
+        return;
+    }
+    for release in RELEASE_LISTS {
+        release();
+    }
+    let kept = std::mem::take(&mut *lock(&KEPT));
+    drop(kept);
+}
+
+// The dynamic loader calls the functions of `.fini_array` when it unloads the library, and at
+// process exit: the standard ELF destructor list.
+#[used]
+#[link_section = ".fini_array"]
+static RELEASE_AT_UNLOAD: extern "C" fn() = release_at_unload;

@@ -839,14 +839,6 @@ impl Instance {
                 )
                 .into());
             }
-            let since_start = current_communication_point + step - self.start_time;
-            if since_start > LATEST_TIME_IN_PERIODS * period {
-                return Err(format!(
-                    "the step ends {since_start:e} s after the start time, beyond 2^52 control \
-                     periods of {period} s"
-                )
-                .into());
-            }
             if let Some(max_periods) = max_periods {
                 let longest = max_periods as f64 * period;
                 if step > longest + CONTINUITY_TOLERANCE * period {
@@ -856,6 +848,14 @@ impl Instance {
                     )
                     .into());
                 }
+            }
+            let since_start = current_communication_point + step - self.start_time;
+            if since_start > LATEST_TIME_IN_PERIODS * period {
+                return Err(format!(
+                    "the step ends {since_start:e} s after the start time, beyond 2^52 control \
+                     periods of {period} s"
+                )
+                .into());
             }
         }
         let end = current_communication_point + step;
@@ -1189,6 +1189,33 @@ mod tests {
         assert_eq!(instance.fatal(functions::DO_STEP, "boom"), FMI2_FATAL);
         assert_eq!(instance.call(functions::RESET, Instance::reset), FMI2_ERROR);
         assert_eq!(instance.lifecycle(), Lifecycle::Fatal);
+    }
+
+    #[test]
+    fn refused_steps_name_their_bound() {
+        let guid = units()[0].declaration().guid.clone();
+        let mut instance = instantiate(&guid, None).unwrap();
+        instance.setup_experiment(0.0, None).unwrap();
+        instance.enter_initialization_mode().unwrap();
+        instance.exit_initialization_mode().unwrap();
+        let refusal = |instance: &mut Instance, point: f64, step: f64| {
+            instance.do_step(point, step).unwrap_err().0
+        };
+        for step in [1e9, 1e300] {
+            let message = refusal(&mut instance, 0.0, step);
+            assert!(
+                message.contains("exceeds the longest step, 100000 control periods of 0.002 s"),
+                "{message}"
+            );
+        }
+        let message = refusal(&mut instance, 0.0, 1e-300);
+        assert!(message.contains("below the shortest step"), "{message}");
+        let message = refusal(&mut instance, 1e-9, 0.002);
+        assert!(
+            message.contains("does not continue the last step"),
+            "{message}"
+        );
+        assert_eq!(instance.do_step(0.0, 0.002), Ok(()));
     }
 
     #[test]

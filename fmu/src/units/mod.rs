@@ -13,9 +13,10 @@ pub mod hand_hil;
 pub mod manipulation;
 pub mod trajectory;
 
-/// The most control periods one fmi2DoStep of a planar unit may span: 2,000 s at the paper's
-/// T_c = 2 ms, about 0.2 s of work for the closed loop (about 200 ns a period).
-pub const MAX_PERIODS_PER_STEP: u64 = 1_000_000;
+/// The most control periods one fmi2DoStep of a planar unit may span: 200 s at the paper's
+/// T_c = 2 ms, at most about 0.1 s of work (a million periods took 0.9 s for the closed loop,
+/// 0.4 s for the hand on a loaded machine).
+pub const MAX_PERIODS_PER_STEP: u64 = 100_000;
 
 /// The integer fields of the planar plant's state that change as it runs: the contact set (a
 /// bit per finger) and the count of contact events.

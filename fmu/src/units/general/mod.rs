@@ -25,9 +25,11 @@ mod plant;
 mod task;
 
 /// The most RK4 substeps one fmi2DoStep of a generated unit may take: a step spans at most
-/// this many over the hand's `integrator_substeps` control periods (8,192 periods, 16 s, for
-/// the shipped three-finger hands), about a second of work.
-const MAX_SUBSTEPS_PER_STEP: u64 = 1 << 18;
+/// this many over the hand's `integrator_substeps` control periods (512 periods, 1.02 s, for
+/// the shipped three-finger hands, 256 for the paper's hand). A substep costs 10-30 us, and up
+/// to about 1.3 ms when contacts open and close in it (bisection), so the longest step takes
+/// 0.2-0.5 s, and up to about 20 s in that worst case (measured on a loaded machine).
+const MAX_SUBSTEPS_PER_STEP: u64 = 1 << 14;
 
 /// The step limits of a generated unit whose work grows with the step.
 fn integrating_step_limits(hand: &Hand) -> crate::unit::StepLimits {

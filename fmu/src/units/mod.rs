@@ -14,8 +14,8 @@ pub mod manipulation;
 pub mod trajectory;
 
 /// The most control periods one fmi2DoStep of a planar unit may span: 200 s at the paper's
-/// T_c = 2 ms, at most about 0.1 s of work (a million periods took 0.9 s for the closed loop,
-/// 0.4 s for the hand on a loaded machine).
+/// T_c = 2 ms: 22 ms of work for the closed loop, 7 ms for the hand on a quiet machine (a
+/// million periods took 0.9 s and 0.4 s on a loaded one).
 pub const MAX_PERIODS_PER_STEP: u64 = 100_000;
 
 /// The integer fields of the planar plant's state that change as it runs: the contact set (a

@@ -26,9 +26,10 @@ mod task;
 
 /// The most RK4 substeps one fmi2DoStep of a generated unit may take: a step spans at most
 /// this many over the hand's `integrator_substeps` control periods (512 periods, 1.02 s, for
-/// the shipped three-finger hands, 256 for the paper's hand). A substep costs 10-30 us, and up
-/// to about 1.3 ms when contacts open and close in it (bisection), so the longest step takes
-/// 0.2-0.5 s, and up to about 20 s in that worst case (measured on a loaded machine).
+/// the shipped three-finger hands, 256 for the paper's hand). Measured on a quiet machine, the
+/// longest step from the start takes 0.03-0.2 s (2-12 us a substep); contacts that open and close
+/// in every substep (bisection) cost more: 2^18 substeps of the spatial hand falling under zero
+/// torque took 336 s on a loaded machine, so the bound's worst case is about 20 s.
 const MAX_SUBSTEPS_PER_STEP: u64 = 1 << 14;
 
 /// The step limits of a generated unit whose work grows with the step.

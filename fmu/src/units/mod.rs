@@ -4,7 +4,7 @@
 
 use softfinger::{GammaMode, ParameterError, Parameters};
 
-use crate::declaration::{Builder, Integer, PerFinger, Real, Values};
+use crate::declaration::{Builder, Integer, PerFinger, Real, Values, FINGERS};
 
 pub mod controller;
 pub mod general;
@@ -12,6 +12,16 @@ pub mod hand;
 pub mod hand_hil;
 pub mod manipulation;
 pub mod trajectory;
+
+/// The most control periods one fmi2DoStep of a planar unit may span: 200 s at the paper's
+/// T_c = 2 ms: 22 ms of work for the closed loop, 7 ms for the hand on a quiet machine (a
+/// million periods took 0.9 s and 0.4 s on a loaded one).
+pub const MAX_PERIODS_PER_STEP: u64 = 100_000;
+
+/// The integer fields of the planar plant's state that change as it runs: the contact set (a
+/// bit per finger) and the count of contact events.
+pub const PLANT_COUNTERS: [(&str, u64); 2] =
+    [("contact_set", 1 << FINGERS), ("contact_events", u64::MAX)];
 
 /// Fingertip stiffness and damping and the object mass: what the plant and the controller's
 /// model of it share.

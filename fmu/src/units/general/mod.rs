@@ -9,12 +9,13 @@
 //! the hand before it reads the resources) and are kept for the life of the process, like the
 //! paper's units: one set per distinct hand file.
 
-use std::sync::{Mutex, PoisonError};
+use std::sync::Mutex;
 
-use softfinger::general::{Hand, HandDescription, ObjectDegreeOfFreedom};
+use softfinger::general::{Hand, HandDescription, Integrator, ObjectDegreeOfFreedom};
 use softfinger::GammaMode;
 
 use crate::declaration::{Boolean, Builder, Declaration, Integer, Real, Values};
+use crate::lifetime::{keep, lock};
 use crate::registry::{register, RegisteredUnit};
 use crate::unit::BuildError;
 
@@ -22,6 +23,30 @@ mod closed_loop;
 mod controller;
 mod plant;
 mod task;
+
+/// The most control periods one fmi2DoStep of a generated unit may span with the adaptive
+/// integrator (1.02 s at 2 ms): usually one integrator step each (about 15 us on the spatial
+/// hand), at most 4096 when the solution needs more (the plant's own bound), so the longest
+/// step takes about 8 ms and its worst case, contacts that change in every step, seconds.
+const MAX_ADAPTIVE_PERIODS_PER_STEP: u64 = 512;
+
+/// With fixed RK4 substeps (`integrator_substeps`): the most substeps one fmi2DoStep may take
+/// (512 periods at 32 substeps). 2-12 us a substep; contacts that open and close in every
+/// substep (bisection) cost more: 2^18 substeps of the spatial hand falling under zero torque
+/// took 336 s on a loaded machine, so this bound's worst case is about 20 s.
+const MAX_SUBSTEPS_PER_STEP: u64 = 1 << 14;
+
+/// The step limits of a generated unit whose work grows with the step.
+fn integrating_step_limits(hand: &Hand) -> crate::unit::StepLimits {
+    let max_periods = match hand.integrator() {
+        Integrator::Adaptive { .. } => MAX_ADAPTIVE_PERIODS_PER_STEP,
+        Integrator::FixedSteps { substeps } => (MAX_SUBSTEPS_PER_STEP / substeps as u64).max(1),
+    };
+    crate::unit::StepLimits {
+        period: hand.control_period(),
+        max_periods: Some(max_periods),
+    }
+}
 
 /// The name of the hand file in the resources of a generated FMU.
 pub const HAND_FILE: &str = "hand.toml";
@@ -42,15 +67,15 @@ impl HandConfiguration {
         self.hand.description()
     }
 
-    /// `<prefix><kind>`, kept for the life of the process like the unit it names.
+    /// `<prefix><kind>`, kept while the library is loaded, like the unit it names.
     fn model_identifier(&self, kind: &str) -> &'static str {
-        Box::leak(format!("{}{kind}", self.prefix).into_boxed_str())
+        keep(format!("{}{kind}", self.prefix))
     }
 
     /// Finishes a generated unit's declaration: GUID over the variables and the hand file,
     /// the hand file in the resources.
     fn finish(&self, builder: Builder, kind: &str, description: String) -> Declaration {
-        let description: &'static str = Box::leak(description.into_boxed_str());
+        let description: &'static str = keep(description);
         builder
             .finish_with_content(
                 self.model_identifier(kind),
@@ -87,10 +112,10 @@ pub fn declare_hand_units(
     let configuration = HandConfiguration {
         prefix: camel_case(hand.name()),
         hand,
-        text: Box::leak(text.to_owned().into_boxed_str()),
+        text: keep(text.to_owned()),
     };
-    // The units' variables keep the configuration for the life of the process.
-    let configuration: &'static HandConfiguration = Box::leak(Box::new(configuration));
+    // The units' variables borrow the configuration while the library is loaded.
+    let configuration: &'static HandConfiguration = keep(configuration);
     Ok(vec![
         register::<plant::GeneralHandUnit>(&configuration),
         register::<controller::GeneralControllerUnit>(&configuration),
@@ -99,19 +124,26 @@ pub fn declare_hand_units(
     ])
 }
 
+/// The hand files declared so far and their units.
+type Declared = Vec<(&'static str, &'static [Box<dyn RegisteredUnit>])>;
+static DECLARED: Mutex<Declared> = Mutex::new(Vec::new());
+
 /// The units of the hand file `text`, declared on first use and then reused (one set per
-/// distinct file for the life of the process).
+/// distinct file while the library is loaded).
 pub fn hand_units(text: &str, origin: &str) -> Result<&'static [Box<dyn RegisteredUnit>], String> {
-    type Declared = Vec<(String, &'static [Box<dyn RegisteredUnit>])>;
-    static DECLARED: Mutex<Declared> = Mutex::new(Vec::new());
-    let mut declared = DECLARED.lock().unwrap_or_else(PoisonError::into_inner);
-    if let Some((_, units)) = declared.iter().find(|(known, _)| known == text) {
+    let mut declared = lock(&DECLARED);
+    if let Some((_, units)) = declared.iter().find(|(known, _)| *known == text) {
         return Ok(units);
     }
-    let units: &'static [Box<dyn RegisteredUnit>] =
-        Box::leak(declare_hand_units(text, origin)?.into_boxed_slice());
-    declared.push((text.to_owned(), units));
+    let units: &'static [Box<dyn RegisteredUnit>] = keep(declare_hand_units(text, origin)?);
+    declared.push((keep(text.to_owned()), units));
     Ok(units)
+}
+
+/// Frees the list of declared hand files when the library is unloaded (their units are
+/// freed with everything else kept).
+pub(crate) fn release_hand_units() {
+    drop(std::mem::take(&mut *lock(&DECLARED)));
 }
 
 /// `finger[i].joint[j]`, the structured name of a joint.

@@ -915,15 +915,14 @@ impl Hand {
         self.fingers[finger].contact_frame(&rotation)
     }
 
-    /// Kinematics and dynamics of finger `finger` (0-based) at its joint positions and
-    /// velocities, with the active directions of the contact frame at `object_pose`.
-    pub fn finger_kinematics(
+    /// A workspace of finger `finger` (0-based) configured at its joint positions, with the
+    /// active directions of the contact frame at `object_pose` (allocates).
+    fn configured_finger(
         &self,
         finger: usize,
         joint_positions: &[f64],
-        joint_velocities: &[f64],
         object_pose: &ObjectPose,
-    ) -> FingerKinematics {
+    ) -> FingerWork {
         let model = &self.fingers[finger];
         let mut work = FingerWork::new(model);
         let frame = self.contact_frame(finger, object_pose);
@@ -934,6 +933,20 @@ impl Hand {
             &frame,
             Inverse::Needed,
         );
+        work
+    }
+
+    /// Kinematics and dynamics of finger `finger` (0-based) at its joint positions and
+    /// velocities, with the active directions of the contact frame at `object_pose`.
+    pub fn finger_kinematics(
+        &self,
+        finger: usize,
+        joint_positions: &[f64],
+        joint_velocities: &[f64],
+        object_pose: &ObjectPose,
+    ) -> FingerKinematics {
+        let model = &self.fingers[finger];
+        let work = self.configured_finger(finger, joint_positions, object_pose);
         let mut coriolis = vec![0.0; model.joint_count()];
         let terms = work.velocity_pass(model, joint_velocities, &mut coriolis);
         FingerKinematics {
@@ -958,17 +971,8 @@ impl Hand {
         object_pose: &ObjectPose,
         x: &Vector4<f64>,
     ) -> DVector<f64> {
-        let model = &self.fingers[finger];
-        let mut work = FingerWork::new(model);
-        let frame = self.contact_frame(finger, object_pose);
-        work.configure(
-            model,
-            joint_positions,
-            &self.gravity,
-            &frame,
-            Inverse::Needed,
-        );
-        let mut out = vec![0.0; model.joint_count()];
+        let work = self.configured_finger(finger, joint_positions, object_pose);
+        let mut out = vec![0.0; self.fingers[finger].joint_count()];
         work.pseudo_inverse(x, &mut out);
         DVector::from_vec(out)
     }

@@ -3,7 +3,7 @@
 //! generalised to the active object DOFs), the optional regulation of the internal grasp
 //! forces of the generalised eq. (34), and the friction margin of every soft-finger contact.
 
-use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, UnitQuaternion, Vector3, Vector4};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, SMatrix, UnitQuaternion, Vector3, Vector4};
 
 use super::dense::{cholesky_solve, lu_solve_in_place, multiply, Exponential};
 use super::hand::{Hand, Inverse};
@@ -109,26 +109,35 @@ impl ConstraintWork {
         }
     }
 
-    /// Kc, Bc from the contacts (all, or the closed ones).
+    /// Kc, Bc from the contacts (all, or the closed ones): the sums of C^T K C and C^T B C
+    /// with C = T^T A S, the active object motions seen in each contact frame.
     fn set_contacts(&mut self, hand: &Hand, work: &HandWork, closed_only: bool) {
         self.stiffness.fill(0.0);
         self.damping.fill(0.0);
+        let m = self.m;
         for (i, finger) in hand.fingers.iter().enumerate() {
             let contact = &work.contacts[i];
             if closed_only && !contact.closed {
                 continue;
             }
+            let mut seen = SMatrix::<f64, 4, 6>::zeros();
             for (column, &b) in work.active.iter().enumerate() {
-                let x = contact.map.column(b).into_owned();
-                let local = to_contact(&contact.frame, &x);
-                for (matrix, target) in [
-                    (&finger.stiffness, &mut self.stiffness),
-                    (&finger.damping, &mut self.damping),
-                ] {
-                    let world = to_world(&contact.frame, &(matrix * local));
-                    let wrench = contact.map.transpose() * world;
-                    for (row, &a) in work.active.iter().enumerate() {
-                        target[(row, column)] += wrench[a];
+                seen.set_column(
+                    column,
+                    &to_contact(&contact.frame, &contact.map.column(b).into_owned()),
+                );
+            }
+            for (matrix, target) in [
+                (&finger.stiffness, &mut self.stiffness),
+                (&finger.damping, &mut self.damping),
+            ] {
+                if matrix.iter().all(|&value| value == 0.0) {
+                    continue;
+                }
+                let pushed = matrix * seen;
+                for row in 0..m {
+                    for column in 0..m {
+                        target[(row, column)] += seen.column(row).dot(&pushed.column(column));
                     }
                 }
             }
@@ -766,68 +775,47 @@ impl GeneralController {
             let rigid_quadratic = &mut self.rigid_quadratic[..k];
             let torque = &mut self.torques[start..start + k];
             let gamma = &mut self.gamma_torques[start..start + k];
-            gamma.fill(0.0);
-            // alpha (a + delta)
-            inertia_inverse(fw, &(contact.map * target), scratch, torque);
-            // beta
             let rigid_rate = contact.map * twist;
             let (rigid, deformation) = map_rate_parts(fw, contact, object_position, twist);
-            inertia_inverse(fw, &rigid, scratch, part);
-            for j in 0..k {
-                torque[j] += part[j] - fw.gravity_torque[j];
-            }
-            quadratic(finger, fw, &rigid_rate, velocity, coriolis, rigid_quadratic);
-            for j in 0..k {
-                torque[j] += rigid_quadratic[j];
-            }
-            // tau_phic
-            fw.jacobian_transpose_times(&contact.force_world, part);
-            for j in 0..k {
-                torque[j] += part[j];
-            }
-            // The delta part of alpha (a + delta) is the compensation of gamma1.
-            inertia_inverse(fw, &(contact.map * delta_only), scratch, part);
-            for j in 0..k {
-                gamma[j] += part[j];
-            }
-            match self.mode {
-                GammaMode::Model => {
-                    // gamma2 + gamma3 from the measured deformation rate: Q(A nu + d_dot) -
-                    // Q(A nu) + I* G^+ [omega x d_dot; 0].
-                    quadratic(
-                        finger,
-                        fw,
-                        &(rigid_rate + contact.rate_world),
-                        velocity,
-                        coriolis,
-                        part,
-                    );
-                    for j in 0..k {
-                        gamma[j] += part[j] - rigid_quadratic[j];
-                        torque[j] += part[j] - rigid_quadratic[j];
-                    }
-                    inertia_inverse(fw, &deformation, scratch, part);
-                    for j in 0..k {
-                        gamma[j] += part[j];
-                        torque[j] += part[j];
-                    }
-                }
+            // Every term of the form I* G^+ x is linear in x: the fingertip accelerations are
+            // summed first, the torque's (alpha (a + delta), beta's rigid part, the mode's
+            // part, the grasp regulation) and gamma's (delta, the mode's part).
+            let mode_acceleration = match self.mode {
+                // gamma3: I* G^+ [omega x d_dot; 0].
+                GammaMode::Model => deformation,
                 GammaMode::Delayed => {
                     let acceleration = (contact.rate_world - self.previous_rate[i]) / self.period;
                     self.previous_rate[i] = contact.rate_world;
-                    inertia_inverse(fw, &acceleration, scratch, part);
-                    for j in 0..k {
-                        gamma[j] += part[j];
-                        torque[j] += part[j];
-                    }
+                    acceleration
                 }
-                GammaMode::None | GammaMode::Planned => {}
-            }
+                GammaMode::None | GammaMode::Planned => Vector4::zeros(),
+            };
+            let gamma_acceleration = contact.map * delta_only + mode_acceleration;
+            let mut acceleration = contact.map * target + rigid + mode_acceleration;
             if regulate {
-                let command = to_world(&contact.frame, &self.force_error[i]);
-                inertia_inverse(fw, &command, scratch, part);
+                acceleration += to_world(&contact.frame, &self.force_error[i]);
+            }
+            inertia_inverse(fw, &acceleration, scratch, torque);
+            inertia_inverse(fw, &gamma_acceleration, scratch, gamma);
+            // beta's velocity products Q(A nu), and tau_phic.
+            quadratic(finger, fw, &rigid_rate, velocity, coriolis, rigid_quadratic);
+            fw.jacobian_transpose_times(&contact.force_world, part);
+            for j in 0..k {
+                torque[j] += rigid_quadratic[j] + part[j] - fw.gravity_torque[j];
+            }
+            if self.mode == GammaMode::Model {
+                // gamma2 from the measured deformation rate: Q(A nu + d_dot) - Q(A nu).
+                quadratic(
+                    finger,
+                    fw,
+                    &(rigid_rate + contact.rate_world),
+                    velocity,
+                    coriolis,
+                    part,
+                );
                 for j in 0..k {
-                    torque[j] += part[j];
+                    gamma[j] += part[j] - rigid_quadratic[j];
+                    torque[j] += part[j] - rigid_quadratic[j];
                 }
             }
         }

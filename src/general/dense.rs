@@ -86,7 +86,10 @@ pub(crate) fn lu_solve_in_place(a: &mut DMatrix<f64>, b: &mut DMatrix<f64>) -> b
 }
 
 /// Cholesky factorisation in place (lower triangle holds L); false if not positive definite.
-pub(crate) fn cholesky_in_place(a: &mut DMatrix<f64>) -> bool {
+/// Works on any square matrix or view (the per-finger blocks are views of 4 x 4 matrices).
+pub(crate) fn cholesky_in_place<R: Dim, C: Dim, S: RawStorageMut<f64, R, C>>(
+    a: &mut Matrix<f64, R, C, S>,
+) -> bool {
     let n = a.nrows();
     for j in 0..n {
         let mut diagonal = a[(j, j)];
@@ -109,9 +112,13 @@ pub(crate) fn cholesky_in_place(a: &mut DMatrix<f64>) -> bool {
     true
 }
 
-/// Solves L L^T x = b in place with the factor of [`cholesky_in_place`].
-pub(crate) fn cholesky_solve(factor: &DMatrix<f64>, b: &mut [f64]) {
-    let n = factor.nrows();
+/// Solves L L^T x = b in place with the factor of [`cholesky_in_place`] in the leading
+/// b.len() x b.len() block of `factor`.
+pub(crate) fn cholesky_solve<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
+    factor: &Matrix<f64, R, C, S>,
+    b: &mut [f64],
+) {
+    let n = b.len();
     for i in 0..n {
         let mut value = b[i];
         for k in 0..i {

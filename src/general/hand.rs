@@ -145,36 +145,45 @@ pub struct FingerKinematics {
     pub tip_velocity: Vector4<f64>,
 }
 
-/// The per-finger workspace: everything at one configuration and velocity.
+/// Most joints a finger has (the hand file's limit): the per-finger workspace is sized for
+/// it, so its matrices live inline and their loops run to the finger's own count.
+pub(crate) const MAX_FINGER_JOINTS: usize = 4;
+
+/// One vector per joint of a finger.
+type JointVectors = [Vector3<f64>; MAX_FINGER_JOINTS];
+
+/// The per-finger workspace: everything at one configuration and velocity. The matrices are
+/// 4 x 4 with the finger's n joints in their leading rows or columns.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub(crate) struct FingerWork {
     n: usize,
-    origin: Vec<Vector3<f64>>,
-    axis: Vec<Vector3<f64>>,
-    position: Vec<Vector3<f64>>,
-    com: Vec<Vector3<f64>>,
-    inertia_world: Vec<Matrix3<f64>>,
-    /// Link COM Jacobian columns, linear and angular: index link * n + column.
-    jv: Vec<Vector3<f64>>,
-    jw: Vec<Vector3<f64>>,
+    origin: JointVectors,
+    axis: JointVectors,
+    position: JointVectors,
+    com: JointVectors,
+    inertia_world: [Matrix3<f64>; MAX_FINGER_JOINTS],
+    /// Link COM Jacobian columns, linear and angular: [link][column], zero for column > link.
+    jv: [JointVectors; MAX_FINGER_JOINTS],
+    jw: [JointVectors; MAX_FINGER_JOINTS],
     pub tip_position: Vector3<f64>,
     pub tip_rotation: Matrix3<f64>,
     pub tip_axis: Vector3<f64>,
     /// G, 4 x n.
-    pub jacobian: DMatrix<f64>,
+    pub jacobian: Matrix4<f64>,
     /// I*, n x n.
-    pub mass: DMatrix<f64>,
+    pub mass: Matrix4<f64>,
     /// Cholesky factor of I*.
-    pub mass_factor: DMatrix<f64>,
+    pub mass_factor: Matrix4<f64>,
     pub mass_ok: bool,
     /// Cholesky factor of G^T W G (W: the active contact directions).
-    gram_factor: DMatrix<f64>,
+    gram_factor: Matrix4<f64>,
     pub gram_ok: bool,
     /// Whether the Gram factor belongs to the current configuration.
     inverse_ready: bool,
     /// Weight on the world fingertip components: the active contact directions.
     weight: Matrix4<f64>,
-    pub gravity_torque: DVector<f64>,
+    /// Generalised gravity forces, n.
+    pub gravity_torque: Vector4<f64>,
 }
 
 /// Whether a configuration also factors the weighted Gram matrix behind G^+ (the controller
@@ -201,41 +210,31 @@ fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
 impl FingerWork {
     pub fn new(finger: &Finger) -> FingerWork {
         let n = finger.joint_count();
+        assert!(
+            n <= MAX_FINGER_JOINTS,
+            "the hand file validation admits at most {MAX_FINGER_JOINTS} joints per finger"
+        );
         FingerWork {
             n,
-            origin: vec![Vector3::zeros(); n],
-            axis: vec![Vector3::zeros(); n],
-            position: vec![Vector3::zeros(); n],
-            com: vec![Vector3::zeros(); n],
-            inertia_world: vec![Matrix3::zeros(); n],
-            jv: vec![Vector3::zeros(); n * n],
-            jw: vec![Vector3::zeros(); n * n],
+            origin: [Vector3::zeros(); MAX_FINGER_JOINTS],
+            axis: [Vector3::zeros(); MAX_FINGER_JOINTS],
+            position: [Vector3::zeros(); MAX_FINGER_JOINTS],
+            com: [Vector3::zeros(); MAX_FINGER_JOINTS],
+            inertia_world: [Matrix3::zeros(); MAX_FINGER_JOINTS],
+            jv: [[Vector3::zeros(); MAX_FINGER_JOINTS]; MAX_FINGER_JOINTS],
+            jw: [[Vector3::zeros(); MAX_FINGER_JOINTS]; MAX_FINGER_JOINTS],
             tip_position: Vector3::zeros(),
             tip_rotation: Matrix3::identity(),
             tip_axis: Vector3::zeros(),
-            jacobian: DMatrix::zeros(4, n),
-            mass: DMatrix::zeros(n, n),
-            mass_factor: DMatrix::zeros(n, n),
+            jacobian: Matrix4::zeros(),
+            mass: Matrix4::zeros(),
+            mass_factor: Matrix4::zeros(),
             mass_ok: false,
-            gram_factor: DMatrix::zeros(n, n),
+            gram_factor: Matrix4::zeros(),
             gram_ok: false,
             inverse_ready: false,
             weight: Matrix4::identity(),
-            gravity_torque: DVector::zeros(n),
-        }
-    }
-
-    fn linear_column(&self, finger: &Finger, k: usize, point: &Vector3<f64>) -> Vector3<f64> {
-        match finger.joints[k].kind {
-            JointKind::Revolute => self.axis[k].cross(&(point - self.origin[k])),
-            JointKind::Prismatic => self.axis[k],
-        }
-    }
-
-    fn angular_column(&self, finger: &Finger, k: usize) -> Vector3<f64> {
-        match finger.joints[k].kind {
-            JointKind::Revolute => self.axis[k],
-            JointKind::Prismatic => Vector3::zeros(),
+            gravity_torque: Vector4::zeros(),
         }
     }
 
@@ -276,41 +275,44 @@ impl FingerWork {
         self.tip_position = position + rotation * finger.tip_offset;
         self.tip_rotation = rotation;
         self.tip_axis = rotation * finger.tip_axis;
-        for j in 0..n {
-            for k in 0..n {
-                let (linear, angular) = if k <= j {
-                    (
-                        self.linear_column(finger, k, &self.com[j]),
-                        self.angular_column(finger, k),
-                    )
-                } else {
-                    (Vector3::zeros(), Vector3::zeros())
-                };
-                self.jv[j * n + k] = linear;
-                self.jw[j * n + k] = angular;
-            }
-        }
-        for k in 0..n {
-            let linear = self.linear_column(finger, k, &self.tip_position);
-            let angular = self.angular_column(finger, k);
-            for row in 0..3 {
-                self.jacobian[(row, k)] = linear[row];
-            }
+        for (k, joint) in finger.joints.iter().enumerate() {
+            let (linear, angular) = match joint.kind {
+                JointKind::Revolute => (
+                    self.axis[k].cross(&(self.tip_position - self.origin[k])),
+                    self.axis[k],
+                ),
+                JointKind::Prismatic => (self.axis[k], Vector3::zeros()),
+            };
+            self.jacobian
+                .fixed_view_mut::<3, 1>(0, k)
+                .copy_from(&linear);
             self.jacobian[(3, k)] = self.tip_axis.dot(&angular);
+            for j in k..n {
+                let (linear, angular) = match joint.kind {
+                    JointKind::Revolute => (
+                        self.axis[k].cross(&(self.com[j] - self.origin[k])),
+                        self.axis[k],
+                    ),
+                    JointKind::Prismatic => (self.axis[k], Vector3::zeros()),
+                };
+                self.jv[j][k] = linear;
+                self.jw[j][k] = angular;
+            }
         }
-        self.mass.fill(0.0);
-        self.gravity_torque.fill(0.0);
+        self.mass = Matrix4::zeros();
+        self.gravity_torque = Vector4::zeros();
         for (j, joint) in finger.joints.iter().enumerate() {
             self.mass[(j, j)] += joint.reflected_inertia;
-            let mut inertia_columns = [Vector3::zeros(); 4];
+            let (linear, angular) = (&self.jv[j], &self.jw[j]);
+            let mut inertia_columns = [Vector3::zeros(); MAX_FINGER_JOINTS];
             for l in 0..=j {
-                inertia_columns[l] = self.inertia_world[j] * self.jw[j * n + l];
+                inertia_columns[l] = self.inertia_world[j] * angular[l];
             }
             for k in 0..=j {
-                self.gravity_torque[k] += joint.mass * self.jv[j * n + k].dot(gravity);
+                self.gravity_torque[k] += joint.mass * linear[k].dot(gravity);
                 for l in 0..=k {
-                    self.mass[(k, l)] += joint.mass * self.jv[j * n + k].dot(&self.jv[j * n + l])
-                        + self.jw[j * n + k].dot(&inertia_columns[l]);
+                    self.mass[(k, l)] += joint.mass * linear[k].dot(&linear[l])
+                        + angular[k].dot(&inertia_columns[l]);
                 }
             }
         }
@@ -319,8 +321,8 @@ impl FingerWork {
                 self.mass[(k, l)] = self.mass[(l, k)];
             }
         }
-        self.mass_factor.copy_from(&self.mass);
-        self.mass_ok = cholesky_in_place(&mut self.mass_factor);
+        self.mass_factor = self.mass;
+        self.mass_ok = cholesky_in_place(&mut self.mass_factor.view_mut((0, 0), (n, n)));
         // W = T E T^T: the active contact directions, expressed in world components.
         let mut weight = Matrix4::zeros();
         for (direction, &active) in finger.active.iter().enumerate().take(3) {
@@ -338,21 +340,10 @@ impl FingerWork {
             return;
         }
         let scale = self.jacobian.amax().max(1e-300);
-        // G^T (W G).
-        let mut weighted = [[0.0; 4]; 4];
-        for (a, row) in weighted.iter_mut().enumerate() {
-            for (l, value) in row.iter_mut().enumerate().take(n) {
-                *value = (0..4).map(|b| weight[(a, b)] * self.jacobian[(b, l)]).sum();
-            }
-        }
-        for k in 0..n {
-            for l in 0..n {
-                self.gram_factor[(k, l)] =
-                    (0..4).map(|a| self.jacobian[(a, k)] * weighted[a][l]).sum();
-            }
-        }
+        // G^T (W G); the columns beyond n are zero.
+        self.gram_factor = self.jacobian.transpose() * (weight * self.jacobian);
         let largest = (0..n).map(|k| self.gram_factor[(k, k)]).fold(0.0, f64::max);
-        self.gram_ok = cholesky_in_place(&mut self.gram_factor)
+        self.gram_ok = cholesky_in_place(&mut self.gram_factor.view_mut((0, 0), (n, n)))
             && (0..n).all(|k| {
                 self.gram_factor[(k, k)].powi(2) > 1e-12 * largest.max(scale * scale * 1e-30)
             });
@@ -365,10 +356,8 @@ impl FingerWork {
             self.inverse_ready,
             "configured without the generalised inverse"
         );
-        let weighted = self.weight * x;
-        for k in 0..self.n {
-            out[k] = (0..4).map(|a| self.jacobian[(a, k)] * weighted[a]).sum();
-        }
+        let weighted = self.jacobian.tr_mul(&(self.weight * x));
+        out[..self.n].copy_from_slice(&weighted.as_slice()[..self.n]);
         cholesky_solve(&self.gram_factor, &mut out[..self.n]);
     }
 
@@ -381,9 +370,7 @@ impl FingerWork {
 
     /// out = G^T f.
     pub fn jacobian_transpose_times(&self, f: &Vector4<f64>, out: &mut [f64]) {
-        for k in 0..self.n {
-            out[k] = (0..4).map(|a| self.jacobian[(a, k)] * f[a]).sum();
-        }
+        out[..self.n].copy_from_slice(&self.jacobian.tr_mul(f).as_slice()[..self.n]);
     }
 
     /// One forward pass at joint velocities `qd` (with zero joint acceleration): fills
@@ -428,8 +415,8 @@ impl FingerWork {
             let inertia = &self.inertia_world[j];
             let moment = inertia * alpha + omega.cross(&(inertia * omega));
             for k in 0..=j {
-                coriolis[k] += joint.mass * self.jv[j * n + k].dot(&com_acceleration)
-                    + self.jw[j * n + k].dot(&moment);
+                coriolis[k] +=
+                    joint.mass * self.jv[j][k].dot(&com_acceleration) + self.jw[j][k].dot(&moment);
             }
         }
         let arm = self.tip_position - previous;
@@ -947,16 +934,17 @@ impl Hand {
     ) -> FingerKinematics {
         let model = &self.fingers[finger];
         let work = self.configured_finger(finger, joint_positions, object_pose);
-        let mut coriolis = vec![0.0; model.joint_count()];
+        let n = model.joint_count();
+        let mut coriolis = vec![0.0; n];
         let terms = work.velocity_pass(model, joint_velocities, &mut coriolis);
         FingerKinematics {
             tip_position: work.tip_position,
             tip_rotation: work.tip_rotation,
             tip_axis: work.tip_axis,
-            jacobian: work.jacobian.clone(),
-            mass_matrix: work.mass.clone(),
+            jacobian: DMatrix::from_fn(4, n, |r, c| work.jacobian[(r, c)]),
+            mass_matrix: DMatrix::from_fn(n, n, |r, c| work.mass[(r, c)]),
             coriolis: DVector::from_vec(coriolis),
-            gravity_torque: work.gravity_torque.clone(),
+            gravity_torque: DVector::from_fn(n, |r, _| work.gravity_torque[r]),
             tip_bias_acceleration: terms.tip_bias,
             tip_velocity: terms.tip_velocity,
         }

@@ -141,16 +141,16 @@ impl ModalConstraint {
             }
         }
         self.orthonormalise_basis();
-        // Warm start: Sigma in the previous eigenbasis, U^T Sigma U, symmetrised.
+        // Warm start: Sigma in the previous eigenbasis, U^T (Sigma U), symmetrised.
+        let mut rotated = [[0.0; DOFS]; DOFS];
+        for r in 0..m {
+            for q in 0..m {
+                rotated[r][q] = (0..m).map(|s| sigma[r][s] * self.basis[s][q]).sum();
+            }
+        }
         for p in 0..m {
             for q in 0..m {
-                let mut sum = 0.0;
-                for r in 0..m {
-                    for s in 0..m {
-                        sum += self.basis[r][p] * sigma[r][s] * self.basis[s][q];
-                    }
-                }
-                self.sigma[p][q] = sum;
+                self.sigma[p][q] = (0..m).map(|r| self.basis[r][p] * rotated[r][q]).sum();
             }
         }
         for p in 0..m {

@@ -427,8 +427,8 @@ pub(crate) struct GraspSolver {
     map: DMatrix<f64>,
     gram_factor: DMatrix<f64>,
     pub gram_ok: bool,
-    buffer: Vec<f64>,
-    small: Vec<f64>,
+    buffer: DVector<f64>,
+    small: DVector<f64>,
     forces: Vec<Vector4<f64>>,
 }
 
@@ -447,8 +447,8 @@ impl GraspSolver {
             map: DMatrix::zeros(n_o, m),
             gram_factor: DMatrix::zeros(n_o, n_o),
             gram_ok: false,
-            buffer: vec![0.0; m],
-            small: vec![0.0; n_o],
+            buffer: DVector::zeros(m),
+            small: DVector::zeros(n_o),
             forces: vec![Vector4::zeros(); hand.fingers.len()],
         }
     }
@@ -461,27 +461,37 @@ impl GraspSolver {
         object_position: &Vector3<f64>,
         object_rotation: &Matrix3<f64>,
     ) {
+        // One contact map per finger; a column is the wrench of a unit force along one active
+        // direction of its contact frame.
+        let mut finger_map = None;
         for (column, &(i, d)) in self.columns.iter().enumerate() {
-            let finger = &hand.fingers[i];
-            let frame = finger.contact_frame(object_rotation);
-            let map = contact_map(&centres[i], object_position, &frame.column(0).into_owned());
+            let (map, frame) = match finger_map {
+                Some((finger, map, frame)) if finger == i => (map, frame),
+                _ => {
+                    let frame = hand.fingers[i].contact_frame(object_rotation);
+                    let map =
+                        contact_map(&centres[i], object_position, &frame.column(0).into_owned());
+                    finger_map = Some((i, map, frame));
+                    (map, frame)
+                }
+            };
             let mut direction = Vector4::zeros();
             if d < 3 {
                 direction.fixed_rows_mut::<3>(0).copy_from(&frame.column(d));
             } else {
                 direction[3] = 1.0;
             }
-            let wrench = map.transpose() * direction;
+            let wrench = map.tr_mul(&direction);
             for (r, dof) in hand.object_degrees_of_freedom().iter().enumerate() {
                 self.map[(r, column)] = wrench[dof.twist_index()];
             }
         }
         let n_o = self.map.nrows();
         for r in 0..n_o {
-            for c in 0..n_o {
-                self.gram_factor[(r, c)] = (0..self.map.ncols())
-                    .map(|k| self.map[(r, k)] * self.map[(c, k)])
-                    .sum();
+            for c in 0..=r {
+                let value = self.map.row(r).dot(&self.map.row(c));
+                self.gram_factor[(r, c)] = value;
+                self.gram_factor[(c, r)] = value;
             }
         }
         let largest = (0..n_o)
@@ -493,27 +503,15 @@ impl GraspSolver {
 
     /// buffer <- G_o^T (G_o G_o^T)^-1 small
     fn least_norm(&mut self) {
-        cholesky_solve(&self.gram_factor, &mut self.small);
-        for k in 0..self.map.ncols() {
-            self.buffer[k] = (0..self.map.nrows())
-                .map(|r| self.map[(r, k)] * self.small[r])
-                .sum();
-        }
+        cholesky_solve(&self.gram_factor, self.small.as_mut_slice());
+        self.buffer.gemv_tr(1.0, &self.map, &self.small, 0.0);
     }
 
     /// Removes the grasp map's range from a force vector in `buffer`: buffer <- N buffer.
     fn project_null(&mut self) {
-        for r in 0..self.map.nrows() {
-            self.small[r] = (0..self.map.ncols())
-                .map(|k| self.map[(r, k)] * self.buffer[k])
-                .sum();
-        }
-        cholesky_solve(&self.gram_factor, &mut self.small);
-        for k in 0..self.map.ncols() {
-            self.buffer[k] -= (0..self.map.nrows())
-                .map(|r| self.map[(r, k)] * self.small[r])
-                .sum::<f64>();
-        }
+        self.small.gemv(1.0, &self.map, &self.buffer, 0.0);
+        cholesky_solve(&self.gram_factor, self.small.as_mut_slice());
+        self.buffer.gemv_tr(-1.0, &self.map, &self.small, 1.0);
     }
 
     /// The internal force direction: squeezing along every normal, projected onto the null

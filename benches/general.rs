@@ -1,5 +1,6 @@
-//! Cost of one 2 ms control period of the general closed loop (controller with model gamma
-//! and the plant's 32 RK4 substeps) for generated hands of n_f = 2, 3, 4, 8, 16 three-joint
+//! Cost of one 2 ms control period of the general closed loop (controller with model gamma,
+//! the plant's adaptive Dormand-Prince steps at the default tolerance, the task) for the shipped
+//! spatial three-finger hand and for generated hands of n_f = 2, 3, 4, 8, 16 three-joint
 //! fingers around a sphere; and one sample of the general controller on the paper's hand
 //! against a whole period of the planar core's closed loop in the same process. Run with
 //! `cargo bench --bench general`.
@@ -18,12 +19,25 @@ const PERIODS: u64 = 50;
 fn control_period(criterion: &mut Criterion) {
     let mut group = criterion.benchmark_group("general_control_period");
     group.throughput(Throughput::Elements(PERIODS));
-    for fingers in [2, 3, 4, 8, 16] {
-        let hand = Hand::new(&HandDescription::fingers_around_sphere(fingers)).unwrap();
+    let spatial = HandDescription::load(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("examples/hands/spatial-three-finger.toml"),
+    )
+    .unwrap();
+    let hands = std::iter::once(("spatial_three_finger".to_string(), spatial)).chain(
+        [2, 3, 4, 8, 16].map(|fingers| {
+            (
+                format!("fingers_{fingers}"),
+                HandDescription::fingers_around_sphere(fingers),
+            )
+        }),
+    );
+    for (name, description) in hands {
+        let hand = Hand::new(&description).unwrap();
         let initial = GeneralClosedLoop::new(&hand).unwrap();
         // PERIODS periods per iteration from a fresh copy, so the state stays the task's; the
         // time per element is the time of one period.
-        group.bench_function(format!("fingers_{fingers}"), |bencher| {
+        group.bench_function(name, |bencher| {
             bencher.iter_batched_ref(
                 || initial.clone(),
                 |closed_loop| {

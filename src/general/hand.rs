@@ -323,6 +323,10 @@ impl FingerWork {
         }
         self.mass_factor = self.mass;
         self.mass_ok = cholesky_in_place(&mut self.mass_factor.view_mut((0, 0), (n, n)));
+        self.inverse_ready = inverse == Inverse::Needed;
+        if !self.inverse_ready {
+            return;
+        }
         // W = T E T^T: the active contact directions, expressed in world components.
         let mut weight = Matrix4::zeros();
         for (direction, &active) in finger.active.iter().enumerate().take(3) {
@@ -335,10 +339,6 @@ impl FingerWork {
         }
         weight[(3, 3)] = if finger.active[3] { 1.0 } else { 0.0 };
         self.weight = weight;
-        self.inverse_ready = inverse == Inverse::Needed;
-        if !self.inverse_ready {
-            return;
-        }
         let scale = self.jacobian.amax().max(1e-300);
         // G^T (W G); the columns beyond n are zero.
         self.gram_factor = self.jacobian.transpose() * (weight * self.jacobian);

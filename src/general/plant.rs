@@ -138,8 +138,9 @@ pub struct GeneralPlant {
     /// so a period starts from the previous period's last evaluation).
     work_at_state: bool,
     work: HandWork,
-    start: DVector<f64>,
     stage: DVector<f64>,
+    /// The embedded pair's error estimate, sum e_r k_r (state units per second).
+    estimate: DVector<f64>,
     k: [DVector<f64>; 7],
     accelerations: Vec<f64>,
     object_acceleration: Vec<f64>,
@@ -172,8 +173,8 @@ impl GeneralPlant {
         let dimension = layout.dimension();
         let mut plant = GeneralPlant {
             layout,
-            start: state.clone(),
             stage: state.clone(),
+            estimate: DVector::zeros(dimension),
             state,
             torques: vec![0.0; layout.joints],
             closed: vec![false; layout.fingers],
@@ -334,15 +335,22 @@ impl GeneralPlant {
         let error = match (tolerance, tableau.error) {
             (Some(tolerance), Some((weights, last))) => {
                 let stages = tableau.weights.len();
-                let mut sum = 0.0;
-                for j in 0..self.layout.dimension() {
-                    let mut estimate = last * self.k[stages][j];
-                    for (r, &weight) in weights.iter().enumerate() {
-                        estimate += weight * self.k[r][j];
+                self.estimate.copy_from(&self.k[stages]);
+                self.estimate.scale_mut(last);
+                for (r, &weight) in weights.iter().enumerate() {
+                    if weight != 0.0 {
+                        self.estimate.axpy(weight, &self.k[r], 1.0);
                     }
-                    let scale = tolerance * (1.0 + self.state[j].abs().max(self.stage[j].abs()));
-                    sum += (h * estimate / scale).powi(2);
                 }
+                let sum: f64 = self
+                    .estimate
+                    .iter()
+                    .zip(self.state.iter().zip(self.stage.iter()))
+                    .map(|(estimate, (old, new))| {
+                        let scale = tolerance * (1.0 + old.abs().max(new.abs()));
+                        (h * estimate / scale).powi(2)
+                    })
+                    .sum();
                 (sum / self.layout.dimension() as f64).sqrt()
             }
             _ => 0.0,
@@ -383,7 +391,6 @@ impl GeneralPlant {
     /// The stages of `tableau` over h from the state (k_0 set): the new state in `stage`, and
     /// f of it, with the frozen set, in k[stages] (its kinematics stay in `work`).
     fn stages(&mut self, hand: &Hand, h: f64, tableau: &Tableau) {
-        let dimension = self.layout.dimension();
         let count = tableau.weights.len();
         for stage in 1..=count {
             let coefficients = if stage < count {
@@ -391,12 +398,11 @@ impl GeneralPlant {
             } else {
                 tableau.weights
             };
-            for j in 0..dimension {
-                let mut increment = 0.0;
-                for (r, &coefficient) in coefficients.iter().enumerate() {
-                    increment += coefficient * self.k[r][j];
+            self.stage.copy_from(&self.state);
+            for (r, &coefficient) in coefficients.iter().enumerate() {
+                if coefficient != 0.0 {
+                    self.stage.axpy(h * coefficient, &self.k[r], 1.0);
                 }
-                self.stage[j] = self.state[j] + h * increment;
             }
             normalise(&mut self.stage, self.layout);
             let mut derivative = std::mem::replace(&mut self.k[stage], DVector::zeros(0));

@@ -68,8 +68,15 @@ impl GeneralClosedLoop {
             velocity: &self.desired_velocity,
             acceleration: &self.desired_acceleration,
         };
-        self.controller
-            .compute(&self.hand, &measurement, &reference)
+        match self.plant.work_at_state() {
+            Some(work) => {
+                self.controller
+                    .compute_at_plant_state(&self.hand, &measurement, &reference, work)
+            }
+            None => self
+                .controller
+                .compute(&self.hand, &measurement, &reference),
+        }
     }
 
     /// Time of the latest sample, k T_c (s).

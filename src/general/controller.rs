@@ -523,6 +523,29 @@ impl GeneralController {
         measurement: &GeneralMeasurement,
         reference: &GeneralReference,
     ) -> Result<(), GeneralError> {
+        self.compute_from(hand, measurement, reference, None)
+    }
+
+    /// Eq. (33) at a sample of a plant's own state, taking over the kinematics the plant
+    /// computed at that state (`plant_work`) instead of configuring them again: the closed
+    /// loop's path. The measurement must be that state's.
+    pub(crate) fn compute_at_plant_state(
+        &mut self,
+        hand: &Hand,
+        measurement: &GeneralMeasurement,
+        reference: &GeneralReference,
+        plant_work: &HandWork,
+    ) -> Result<(), GeneralError> {
+        self.compute_from(hand, measurement, reference, Some(plant_work))
+    }
+
+    fn compute_from(
+        &mut self,
+        hand: &Hand,
+        measurement: &GeneralMeasurement,
+        reference: &GeneralReference,
+        plant_work: Option<&HandWork>,
+    ) -> Result<(), GeneralError> {
         let n = hand.joint_count();
         let m = hand.object_degrees_of_freedom().len();
         ensure_length("joint positions", measurement.joint_positions, n)?;
@@ -544,16 +567,27 @@ impl GeneralController {
         let rotation_matrix = rotation.to_rotation_matrix().into_inner();
         let position = Vector3::from(measurement.object_pose.position);
         let twist = Twist::from_column_slice(&measurement.object_twist);
-        self.work.configure(
-            hand,
-            measurement.joint_positions,
-            measurement.joint_velocities,
-            &position,
-            &rotation_matrix,
-            &twist,
-            &self.torsion,
-            Inverse::Needed,
-        );
+        match plant_work {
+            Some(work) => {
+                self.work.copy_from(work);
+                for (i, finger) in hand.fingers.iter().enumerate() {
+                    let frame = self.work.contacts[i].frame;
+                    self.work.fingers[i].factor_inverse(finger, &frame);
+                    // The controller's own torsion estimate, as its configuration has it.
+                    self.work.contacts[i].deformation[3] = self.torsion[i];
+                }
+            }
+            None => self.work.configure(
+                hand,
+                measurement.joint_positions,
+                measurement.joint_velocities,
+                &position,
+                &rotation_matrix,
+                &twist,
+                &self.torsion,
+                Inverse::Needed,
+            ),
+        }
         match measurement.contact_forces {
             Some(forces) => {
                 for i in 0..hand.finger_count() {

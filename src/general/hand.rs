@@ -323,10 +323,16 @@ impl FingerWork {
         }
         self.mass_factor = self.mass;
         self.mass_ok = cholesky_in_place(&mut self.mass_factor.view_mut((0, 0), (n, n)));
-        self.inverse_ready = inverse == Inverse::Needed;
-        if !self.inverse_ready {
-            return;
+        self.inverse_ready = false;
+        if inverse == Inverse::Needed {
+            self.factor_inverse(finger, contact_frame);
         }
+    }
+
+    /// The factor of the weighted Gram matrix behind G^+ at the configured joint positions,
+    /// for a workspace configured without it.
+    pub fn factor_inverse(&mut self, finger: &Finger, contact_frame: &Matrix3<f64>) {
+        let n = self.n;
         // W = T E T^T: the active contact directions, expressed in world components.
         let mut weight = Matrix4::zeros();
         for (direction, &active) in finger.active.iter().enumerate().take(3) {
@@ -339,6 +345,7 @@ impl FingerWork {
         }
         weight[(3, 3)] = if finger.active[3] { 1.0 } else { 0.0 };
         self.weight = weight;
+        self.inverse_ready = true;
         let scale = self.jacobian.amax().max(1e-300);
         // G^T (W G); the columns beyond n are zero.
         self.gram_factor = self.jacobian.transpose() * (weight * self.jacobian);

@@ -509,6 +509,13 @@ impl GeneralPlant {
         Ok(())
     }
 
+    /// The kinematics, dynamics and contact forces at the current state, when the last step
+    /// left them at hand (after [`GeneralPlant::step`] it always does); without the
+    /// generalised inverse.
+    pub(crate) fn work_at_state(&self) -> Option<&HandWork> {
+        self.work_at_state.then_some(&self.work)
+    }
+
     /// Work, joint accelerations and active object accelerations at the current state with
     /// the held torques and the current contact set (allocates; for [`super::model_terms`]).
     pub(crate) fn evaluate(&self, hand: &Hand) -> (HandWork, Vec<f64>, Vec<f64>) {

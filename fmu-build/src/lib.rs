@@ -1,5 +1,6 @@
 //! Packaging of the softfinger units: one `.fmu` per unit (modelDescription.xml, the shared
-//! library as `binaries/linux64/<Id>.so`, documentation/index.html) and the SSP 1.0 packages
+//! library as `binaries/linux64/<Id>.so`, documentation/index.html; FMI 3.0 units in [`fmi3`])
+//! and the SSP 1.0 packages
 //! `SoftFingerSystem.ssp` (planner, controller and hand coupled as in Fig. 2) and
 //! `SoftFingerSystemHIL.ssp` (the same with the real hand through its board).
 
@@ -20,6 +21,7 @@ use zip::write::SimpleFileOptions;
 use zip::ZipWriter;
 
 pub mod cross_check;
+pub mod fmi3;
 
 /// Why packaging failed.
 #[derive(Debug)]
@@ -291,24 +293,33 @@ pub fn write_fmu(
 ) -> Result<PathBuf, BuildError> {
     let identifier = declaration.model_identifier;
     let path = output.join(format!("{identifier}.fmu"));
+    let binary = format!("binaries/linux64/{identifier}.so");
+    let pages = [generate(declaration), documentation(declaration)];
+    write_archive(declaration, &pages, &binary, library, path)
+}
+
+/// Writes the FMU at `path`: its modelDescription.xml and documentation page (`pages`), the
+/// library at `binary` and the unit's resources.
+pub(crate) fn write_archive(
+    declaration: &Declaration,
+    [model_description, documentation]: &[String; 2],
+    binary: &str,
+    library: &[u8],
+    path: PathBuf,
+) -> Result<PathBuf, BuildError> {
     let mut archive = create(&path)?;
     add(
         &mut archive,
         &path,
         "modelDescription.xml",
-        generate(declaration).as_bytes(),
+        model_description.as_bytes(),
     )?;
-    add(
-        &mut archive,
-        &path,
-        &format!("binaries/linux64/{identifier}.so"),
-        library,
-    )?;
+    add(&mut archive, &path, binary, library)?;
     add(
         &mut archive,
         &path,
         "documentation/index.html",
-        documentation(declaration).as_bytes(),
+        documentation.as_bytes(),
     )?;
     for (name, contents) in &declaration.resources {
         add(
@@ -601,6 +612,7 @@ pub fn build_all() -> Result<Vec<PathBuf>, BuildError> {
     let mut written = Vec::new();
     for unit in units() {
         written.push(write_fmu(unit.declaration(), &library, &output)?);
+        written.push(fmi3::write_fmu(unit.declaration(), &library, &output)?);
     }
     for system in [SYSTEM, HIL_SYSTEM] {
         written.push(write_ssp(&output, &system)?);
@@ -640,7 +652,9 @@ pub fn build_hands(hand_files: &[PathBuf]) -> Result<Vec<PathBuf>, BuildError> {
     declarations
         .iter()
         .flatten()
-        .map(|declaration| write_fmu(declaration, &library, &output))
+        .flat_map(|declaration| {
+            [write_fmu, fmi3::write_fmu].map(|write| write(declaration, &library, &output))
+        })
         .collect()
 }
 

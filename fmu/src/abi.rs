@@ -5,78 +5,12 @@
 // pointers it got from this library or arrays of the stated lengths.
 #![allow(clippy::missing_safety_doc)]
 
-use std::any::Any;
-use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
+use crate::abi_common::*;
 use crate::declaration::Kind;
 use crate::ffi::*;
-use crate::instance::{functions, CallResult, Failure, Function, Instance, InstantiateArguments};
-
-fn panic_text(payload: &(dyn Any + Send)) -> String {
-    if let Some(text) = payload.downcast_ref::<&str>() {
-        (*text).to_owned()
-    } else if let Some(text) = payload.downcast_ref::<String>() {
-        text.clone()
-    } else {
-        "panic without a message".to_owned()
-    }
-}
-
-/// Runs `body` on the instance behind `component` under the state table of `function`.
-unsafe fn with_instance(
-    component: fmi2Component,
-    function: Function,
-    body: impl FnOnce(&mut Instance) -> CallResult,
-) -> fmi2Status {
-    if component.is_null() {
-        return FMI2_ERROR;
-    }
-    let instance = component.cast::<Instance>();
-    match catch_unwind(AssertUnwindSafe(|| (*instance).call(function, body))) {
-        Ok(status) => status,
-        Err(payload) => (*instance).fatal(function, &panic_text(payload.as_ref())),
-    }
-}
-
-/// An input array of `count` elements; NULL is accepted only when empty.
-unsafe fn input_slice<'a, T>(pointer: *const T, count: usize, what: &str) -> CallResult<&'a [T]> {
-    if count == 0 {
-        Ok(&[])
-    } else if pointer.is_null() {
-        Err(Failure(format!("{what} is NULL")))
-    } else {
-        Ok(std::slice::from_raw_parts(pointer, count))
-    }
-}
-
-/// An output array of `count` elements; NULL is accepted only when empty.
-unsafe fn output_slice<'a, T>(
-    pointer: *mut T,
-    count: usize,
-    what: &str,
-) -> CallResult<&'a mut [T]> {
-    if count == 0 {
-        Ok(&mut [])
-    } else if pointer.is_null() {
-        Err(Failure(format!("{what} is NULL")))
-    } else {
-        Ok(std::slice::from_raw_parts_mut(pointer, count))
-    }
-}
-
-/// A C string argument, none when NULL.
-unsafe fn text<'a>(pointer: *const c_char) -> Option<&'a str> {
-    if pointer.is_null() {
-        None
-    } else {
-        CStr::from_ptr(pointer).to_str().ok()
-    }
-}
-
-fn not_supported(what: &str) -> CallResult {
-    Err(Failure(format!("not supported: {what}")))
-}
+use crate::instance::{functions, resource_directory, Instance, InstantiateArguments, Logger};
 
 #[no_mangle]
 pub extern "C" fn fmi2GetTypesPlatform() -> fmi2String {
@@ -96,12 +30,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const fmi2String,
 ) -> fmi2Status {
     with_instance(component, functions::SET_DEBUG_LOGGING, |instance| {
-        let pointers = input_slice(categories, category_count, "categories")?;
-        let mut names = Vec::with_capacity(pointers.len());
-        for &pointer in pointers {
-            names.push(text(pointer).ok_or("a category is NULL or not UTF-8")?);
-        }
-        instance.set_debug_logging(logging_on != 0, &names)
+        set_debug_logging(instance, logging_on != 0, categories, category_count)
     })
 }
 
@@ -121,10 +50,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
     let instantiated = catch_unwind(AssertUnwindSafe(|| {
         Instance::instantiate(InstantiateArguments {
             instance_name: text(instance_name),
-            fmu_type,
+            fmu_type: Some(fmu_type),
             guid: text(guid),
-            resource_location: text(resource_location),
-            callbacks: *callbacks,
+            resource_directory: text(resource_location).map(resource_directory),
+            logger: Logger::Fmi2(*callbacks),
             logging_on: logging_on != 0,
         })
     }));
@@ -136,14 +65,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(component: fmi2Component) {
-    if component.is_null() {
-        return;
-    }
-    let instance = component.cast::<Instance>();
-    if functions::FREE_INSTANCE.allowed_in((*instance).lifecycle()) {
-        // Dropping owned memory cannot fail; a panic here could only come from a bug.
-        let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(instance))));
-    }
+    free_instance(component, functions::FREE_INSTANCE)
 }
 
 #[no_mangle]
@@ -240,13 +162,11 @@ pub unsafe extern "C" fn fmi2GetString(
     values: *mut fmi2String,
 ) -> fmi2Status {
     with_instance(component, functions::GET_STRING, |instance| {
-        let references = input_slice(value_references, count, "vr")?;
-        let values = output_slice(values, count, "value")?;
-        instance.get_texts(references, |index, text| {
-            // The instance keeps NUL-terminated copies of its texts, valid until they change
-            // (FMI 2.0 requires them until the next call on the instance).
-            values[index] = text.as_ptr()
-        })
+        get_strings(
+            instance,
+            input_slice(value_references, count, "vr")?,
+            values,
+        )
     })
 }
 
@@ -306,17 +226,11 @@ pub unsafe extern "C" fn fmi2SetString(
     values: *const fmi2String,
 ) -> fmi2Status {
     with_instance(component, functions::SET_STRING, |instance| {
-        let references = input_slice(value_references, count, "vr")?;
-        let pointers = input_slice(values, count, "value")?;
-        let mut texts = Vec::with_capacity(pointers.len());
-        for (&reference, &pointer) in references.iter().zip(pointers) {
-            texts.push(text(pointer).ok_or_else(|| {
-                Failure(format!(
-                    "the value for value reference {reference} is NULL or not UTF-8"
-                ))
-            })?);
-        }
-        instance.set_texts(references, &texts)
+        set_strings(
+            instance,
+            input_slice(value_references, count, "vr")?,
+            values,
+        )
     })
 }
 
@@ -326,12 +240,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     with_instance(component, functions::GET_FMU_STATE, |instance| {
-        if state.is_null() {
-            return Err("FMUstate is NULL".into());
-        }
-        let saved = instance.get_state()?;
-        *state = instance.keep_state((*state).cast(), saved)?.cast();
-        Ok(())
+        get_fmu_state(instance, state)
     })
 }
 
@@ -341,10 +250,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(
     state: fmi2FMUstate,
 ) -> fmi2Status {
     with_instance(component, functions::SET_FMU_STATE, |instance| {
-        if state.is_null() {
-            return Err("FMUstate is NULL".into());
-        }
-        instance.set_state(state.cast())
+        set_fmu_state(instance, state)
     })
 }
 
@@ -354,14 +260,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     with_instance(component, functions::FREE_FMU_STATE, |instance| {
-        if state.is_null() {
-            return Err("FMUstate is NULL".into());
-        }
-        if !(*state).is_null() {
-            instance.free_state((*state).cast())?;
-            *state = std::ptr::null_mut();
-        }
-        Ok(())
+        free_fmu_state(instance, state)
     })
 }
 
@@ -374,13 +273,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     with_instance(
         component,
         functions::SERIALIZED_FMU_STATE_SIZE,
-        |instance| {
-            if state.is_null() || size.is_null() {
-                return Err("FMUstate or size is NULL".into());
-            }
-            *size = instance.owned_state(state.cast())?.0.len();
-            Ok(())
-        },
+        |instance| serialized_size(instance, state, size),
     )
 }
 
@@ -392,18 +285,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> fmi2Status {
     with_instance(component, functions::SERIALIZE_FMU_STATE, |instance| {
-        if state.is_null() {
-            return Err("FMUstate is NULL".into());
-        }
-        let saved = &instance.owned_state(state.cast())?.0;
-        if size < saved.len() {
-            return Err(
-                format!("size {size} is less than the {} bytes needed", saved.len()).into(),
-            );
-        }
-        let target = output_slice(bytes.cast::<u8>(), saved.len(), "serializedState")?;
-        target.copy_from_slice(saved);
-        Ok(())
+        serialize(instance, state, bytes.cast(), size)
     })
 }
 
@@ -415,16 +297,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     with_instance(component, functions::DESERIALIZE_FMU_STATE, |instance| {
-        if state.is_null() {
-            return Err("FMUstate is NULL".into());
-        }
-        let saved = instance.check_serialized_state(input_slice(
-            bytes.cast::<u8>(),
-            size,
-            "serializedState",
-        )?)?;
-        *state = instance.keep_state((*state).cast(), saved)?.cast();
-        Ok(())
+        deserialize(instance, bytes.cast(), size, state)
     })
 }
 

@@ -25,10 +25,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::declaration::{Causality, Declaration, Kind, Variable};
 use crate::ffi::{
-    fmi2CallbackFunctions, fmi2Status, fmi2Type, FMI2_CO_SIMULATION, FMI2_DISCARD, FMI2_ERROR,
-    FMI2_FATAL, FMI2_OK, FMI2_WARNING,
+    fmi2Status, fmi2Type, FMI2_CO_SIMULATION, FMI2_DISCARD, FMI2_ERROR, FMI2_FATAL, FMI2_OK,
+    FMI2_WARNING,
 };
 use crate::lifetime::{self, Alive};
+pub use crate::logger::{Logger, Standard};
 use crate::registry::{find_unit, RegisteredUnit, UnitState};
 use crate::snapshot;
 use crate::unit::{
@@ -68,7 +69,7 @@ impl Lifecycle {
         }
     }
 
-    /// The state's name in log lines.
+    /// The state's name in FMI 2.0 log lines (see [`Standard::state_name`]).
     pub fn name(self) -> &'static str {
         match self {
             Lifecycle::Instantiated => "Instantiated",
@@ -82,19 +83,20 @@ impl Lifecycle {
     }
 }
 
-const INSTANTIATED: u8 = Lifecycle::Instantiated.bit();
-const INITIALIZATION: u8 = Lifecycle::InitializationMode.bit();
-const STEP_COMPLETE: u8 = Lifecycle::StepComplete.bit();
-const TERMINATED: u8 = Lifecycle::Terminated.bit();
-const ERROR: u8 = Lifecycle::Error.bit();
-const FATAL: u8 = Lifecycle::Fatal.bit();
-const STEP_FAILED: u8 = Lifecycle::StepFailed.bit();
+pub(crate) const INSTANTIATED: u8 = Lifecycle::Instantiated.bit();
+pub(crate) const INITIALIZATION: u8 = Lifecycle::InitializationMode.bit();
+pub(crate) const STEP_COMPLETE: u8 = Lifecycle::StepComplete.bit();
+pub(crate) const TERMINATED: u8 = Lifecycle::Terminated.bit();
+pub(crate) const ERROR: u8 = Lifecycle::Error.bit();
+pub(crate) const FATAL: u8 = Lifecycle::Fatal.bit();
+pub(crate) const STEP_FAILED: u8 = Lifecycle::StepFailed.bit();
 /// Every state but Fatal.
-const ALIVE: u8 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE | TERMINATED | ERROR | STEP_FAILED;
-const READABLE: u8 = INITIALIZATION | STEP_COMPLETE | TERMINATED | ERROR | STEP_FAILED;
+pub(crate) const ALIVE: u8 =
+    INSTANTIATED | INITIALIZATION | STEP_COMPLETE | TERMINATED | ERROR | STEP_FAILED;
+pub(crate) const READABLE: u8 = INITIALIZATION | STEP_COMPLETE | TERMINATED | ERROR | STEP_FAILED;
 /// Where the status getters may be called (FMI 2.0 §4.2.4: also after a discarded step).
-const STATUS: u8 = STEP_COMPLETE | TERMINATED | STEP_FAILED;
-const WRITABLE: u8 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE;
+pub(crate) const STATUS: u8 = STEP_COMPLETE | TERMINATED | STEP_FAILED;
+pub(crate) const WRITABLE: u8 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE;
 
 /// An FMI function and the states it may be called in (FMI 2.0 §4.2.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -105,7 +107,7 @@ pub struct Function {
 }
 
 impl Function {
-    const fn new(name: &'static str, allowed: u8) -> Self {
+    pub(crate) const fn new(name: &'static str, allowed: u8) -> Self {
         Function { name, allowed }
     }
 
@@ -198,37 +200,6 @@ impl<T: Into<String>> From<T> for Failure {
 /// Result of a checked call.
 pub type CallResult<T = ()> = Result<T, Failure>;
 
-/// The logger and environment of the master.
-#[derive(Clone, Copy, Debug)]
-struct Logger {
-    callbacks: fmi2CallbackFunctions,
-}
-
-// The environment pointer is only handed back to the master's logger, never dereferenced.
-unsafe impl Send for Logger {}
-
-impl Logger {
-    fn log(&self, instance_name: &CString, status: fmi2Status, category: &str, text: &str) {
-        let Some(logger) = self.callbacks.logger else {
-            return;
-        };
-        let text = CString::new(text.replace('\0', " ")).unwrap_or_default();
-        let category = CString::new(category).unwrap_or_default();
-        // SAFETY: the master gave this logger for this instance; the format "%s" consumes
-        // exactly the one string argument, and every pointer is a valid C string.
-        unsafe {
-            logger(
-                self.callbacks.component_environment,
-                instance_name.as_ptr(),
-                status,
-                category.as_ptr(),
-                c"%s".as_ptr(),
-                text.as_ptr(),
-            );
-        }
-    }
-}
-
 /// Runs `body` with the [`Environment`] a unit builds its model in: the resources, and
 /// warnings and notes (with `log_calls`) through the master's logger.
 fn with_environment<T>(
@@ -313,14 +284,16 @@ pub struct Instance {
 pub struct InstantiateArguments<'a> {
     /// instanceName.
     pub instance_name: Option<&'a str>,
-    /// fmuType (1 is Co-Simulation).
-    pub fmu_type: fmi2Type,
-    /// fmuGUID.
+    /// fmuType of fmi2Instantiate (1 is Co-Simulation); none for FMI 3.0, whose
+    /// instantiation function names the interface.
+    pub fmu_type: Option<fmi2Type>,
+    /// fmuGUID (FMI 3.0: instantiationToken).
     pub guid: Option<&'a str>,
-    /// fmuResourceLocation (a URI), may be absent.
-    pub resource_location: Option<&'a str>,
-    /// The master's callbacks.
-    pub callbacks: fmi2CallbackFunctions,
+    /// The local directory named by fmuResourceLocation (FMI 3.0: resourcePath), or why the
+    /// location names none; absent when the master gave none.
+    pub resource_directory: Option<Result<PathBuf, String>>,
+    /// The master's logger, which also tells the standard.
+    pub logger: Logger,
     /// loggingOn.
     pub logging_on: bool,
 }
@@ -389,26 +362,25 @@ impl Instance {
     /// fmi2Instantiate: checks the fmuType and the GUID (logging why and returning none on a
     /// mismatch) and copies the name and resource location.
     pub fn instantiate(arguments: InstantiateArguments) -> Option<Box<Instance>> {
-        let logger = Logger {
-            callbacks: arguments.callbacks,
-        };
+        let logger = arguments.logger;
+        let standard = logger.standard();
         let name = CString::new(arguments.instance_name.unwrap_or("")).unwrap_or_default();
         let refuse = |text: String| {
             logger.log(
                 &name,
                 FMI2_ERROR,
                 CATEGORY_ERROR,
-                &format!("fmi2Instantiate: {text}"),
+                &format!("{}: {text}", standard.instantiate_name()),
             );
             None
         };
         if arguments.instance_name.is_none_or(str::is_empty) {
             return refuse("instanceName must be a non-empty string".into());
         }
-        if arguments.fmu_type != FMI2_CO_SIMULATION {
+        if let Some(fmu_type) = arguments.fmu_type.filter(|&t| t != FMI2_CO_SIMULATION) {
             return refuse(format!(
-                "fmuType {} is not supported: this library implements Co-Simulation (1) only",
-                arguments.fmu_type
+                "fmuType {fmu_type} is not supported: this library implements Co-Simulation (1) \
+                 only"
             ));
         }
         let Some(guid) = arguments.guid else {
@@ -416,7 +388,7 @@ impl Instance {
         };
         // Only a unit that reads resources fails without them, naming them; here a location
         // that is not a local directory is only noted.
-        let resource_directory = match arguments.resource_location.map(resource_directory) {
+        let resource_directory = match arguments.resource_directory {
             Some(Ok(directory)) => Some(directory),
             Some(Err(problem)) => {
                 logger.log(
@@ -424,8 +396,8 @@ impl Instance {
                     FMI2_WARNING,
                     CATEGORY_WARNING,
                     &format!(
-                        "fmi2Instantiate: {problem}; a unit that reads its resources will not \
-                         find them"
+                        "{}: {problem}; a unit that reads its resources will not find them",
+                        standard.instantiate_name()
                     ),
                 );
                 None
@@ -471,8 +443,11 @@ impl Instance {
         });
         instance.texts_changed();
         instance.trace(&format!(
-            "fmi2Instantiate: {} ({}), resources at {:?}",
-            declaration.model_identifier, declaration.guid, instance.resource_directory
+            "{}: {} ({}), resources at {:?}",
+            standard.instantiate_name(),
+            declaration.model_identifier,
+            declaration.guid,
+            instance.resource_directory
         ));
         Some(instance)
     }
@@ -480,6 +455,11 @@ impl Instance {
     /// The unit's declaration.
     pub fn declaration(&self) -> &'static Declaration {
         self.unit.declaration()
+    }
+
+    /// The standard the instance was created through.
+    pub fn standard(&self) -> Standard {
+        self.logger.standard()
     }
 
     /// The state the instance is in.
@@ -548,7 +528,8 @@ impl Instance {
         call: impl FnOnce(&mut Instance) -> CallResult,
     ) -> fmi2Status {
         if !function.allowed_in(self.lifecycle) {
-            let failure = Failure(format!("illegal call in state {}", self.lifecycle.name()));
+            let state = self.standard().state_name(self.lifecycle);
+            let failure = Failure(format!("illegal call in state {state}"));
             return self.fail(function, &failure);
         }
         self.trace(function.name);
@@ -562,9 +543,9 @@ impl Instance {
                         FMI2_DISCARD,
                         CATEGORY_WARNING,
                         &format!(
-                            "{}: {reason}; the unit asks to end the simulation (fmi2Discard, \
-                             fmi2Terminated)",
-                            function.name
+                            "{}: {reason}; the unit asks to end the simulation ({})",
+                            function.name,
+                            self.standard().termination_text()
                         ),
                     );
                     self.lifecycle = Lifecycle::StepFailed;
@@ -673,11 +654,12 @@ impl Instance {
             .variable(value_reference)
             .ok_or_else(|| format!("unknown value reference {value_reference}"))?;
         if variable.kind != kind {
+            let type_name = |kind| self.standard().kind_name(kind);
             return Err(format!(
                 "value reference {value_reference} ({}) is {}, not {}",
                 variable.name,
-                variable.kind.name(),
-                kind.name()
+                type_name(variable.kind),
+                type_name(kind)
             )
             .into());
         }
@@ -741,7 +723,7 @@ impl Instance {
                 Err(format!(
                     "{} is a fixed parameter and cannot be set in state {}",
                     variable.name,
-                    self.lifecycle.name()
+                    self.standard().state_name(self.lifecycle)
                 )
                 .into())
             }
@@ -1018,7 +1000,7 @@ impl Instance {
             {
                 return Err(format!(
                     "state {} needs the unit's state, which it lacks",
-                    snapshot.lifecycle.name()
+                    self.standard().state_name(snapshot.lifecycle)
                 ));
             }
             _ => {}
@@ -1144,16 +1126,16 @@ mod tests {
     fn instantiate(guid: &str, resource_location: Option<&str>) -> Option<Box<Instance>> {
         Instance::instantiate(InstantiateArguments {
             instance_name: Some("test"),
-            fmu_type: FMI2_CO_SIMULATION,
+            fmu_type: Some(FMI2_CO_SIMULATION),
             guid: Some(guid),
-            resource_location,
-            callbacks: fmi2CallbackFunctions {
+            resource_directory: resource_location.map(resource_directory),
+            logger: Logger::Fmi2(crate::ffi::fmi2CallbackFunctions {
                 logger: None,
                 allocate_memory: None,
                 free_memory: None,
                 step_finished: None,
                 component_environment: std::ptr::null_mut(),
-            },
+            }),
             logging_on: false,
         })
     }

@@ -1,21 +1,28 @@
-//! FMI 2.0 Co-Simulation export of the soft-fingertip manipulation system (B.-H. Kim, "Motion
-//! Analysis of Soft-Fingertip Manipulation Tasks").
+//! FMI 2.0 and FMI 3.0 Co-Simulation export of the soft-fingertip manipulation system (B.-H.
+//! Kim, "Motion Analysis of Soft-Fingertip Manipulation Tasks").
 //!
-//! One shared library contains every unit; `fmi2Instantiate` picks the unit by its GUID, and
-//! `fmu-build` packs the same library into each unit's FMU. The layers:
+//! One shared library contains every unit in both standards; `fmi2Instantiate` picks the unit
+//! by its GUID and `fmi3InstantiateCoSimulation` by its instantiationToken (the same GUID), and
+//! `fmu-build` packs the same library into each unit's FMUs. The layers:
 //! - [`abi`]: every exported `fmi2*` function, each only converting and delegating;
-//! - [`instance`]: the generic instance (state machine, checks, logging, FMU states);
+//! - [`fmi3`]: every exported `fmi3*` function and the FMI 3.0 modelDescription.xml;
+//! - [`abi_common`]: what the two standards' functions share;
+//! - [`instance`]: the generic instance (state machine, checks, logging, FMU states), for both
+//!   standards; [`logger`]: the master's logger and names of each standard;
 //! - [`lifetime`]: what the library keeps while it is loaded, freed when it is unloaded;
 //! - [`declaration`] and [`unit`]: how a unit declares its variables once and its hooks;
 //! - [`units`]: the four units; [`registry`]: the immutable list of them;
-//! - [`model_description`]: modelDescription.xml generated from the declarations;
+//! - [`model_description`]: the FMI 2.0 modelDescription.xml generated from the declarations;
 //! - [`snapshot`]: the serialized FMU state's framing and the checks of a decoded one.
 
 pub mod abi;
+pub mod abi_common;
 pub mod declaration;
 pub mod ffi;
+pub mod fmi3;
 pub mod instance;
 pub mod lifetime;
+pub mod logger;
 pub mod model_description;
 pub mod registry;
 pub mod snapshot;

@@ -76,7 +76,7 @@ pub fn used_units(declaration: &Declaration) -> Vec<UnitDefinition> {
         .collect()
 }
 
-fn number(value: f64) -> String {
+pub(crate) fn number(value: f64) -> String {
     format!("{value}")
 }
 
@@ -92,9 +92,75 @@ fn indices(value_references: &[u32]) -> String {
         .join(" ")
 }
 
+/// `<UnitDefinitions>` with `definitions` (the same element in FMI 2.0 and FMI 3.0).
+pub(crate) fn write_unit_definitions(
+    w: &mut Writer<Vec<u8>>,
+    definitions: &[UnitDefinition],
+) -> std::io::Result<()> {
+    w.create_element("UnitDefinitions")
+        .write_inner_content(|w| {
+            for definition in definitions {
+                let element = w
+                    .create_element("Unit")
+                    .with_attribute(("name", definition.name));
+                let exponents = [
+                    ("kg", definition.kilogram),
+                    ("m", definition.metre),
+                    ("s", definition.second),
+                    ("rad", definition.radian),
+                ];
+                let used: Vec<(&str, String)> = exponents
+                    .iter()
+                    .filter(|(_, exponent)| *exponent != 0)
+                    .map(|(name, exponent)| (*name, exponent.to_string()))
+                    .collect();
+                if used.is_empty() {
+                    element.write_empty()?;
+                } else {
+                    element.write_inner_content(|w| {
+                        w.create_element("BaseUnit")
+                            .with_attributes(
+                                used.iter().map(|(name, value)| (*name, value.as_str())),
+                            )
+                            .write_empty()?;
+                        Ok(())
+                    })?;
+                }
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// `<LogCategories>` and `<DefaultExperiment>`, the same in FMI 2.0 and FMI 3.0 but for the
+/// status names in the descriptions (`prefix`: `fmi2` or `fmi3`).
+pub(crate) fn write_log_categories_and_experiment(
+    w: &mut Writer<Vec<u8>>,
+    declaration: &Declaration,
+    prefix: &str,
+) -> std::io::Result<()> {
+    w.create_element("LogCategories").write_inner_content(|w| {
+        for (name, description) in LOG_CATEGORIES {
+            let description = description.replace("fmi2", prefix);
+            w.create_element("Category")
+                .with_attributes([("name", name), ("description", description.as_str())])
+                .write_empty()?;
+        }
+        Ok(())
+    })?;
+    let (start, stop, step) = declaration.default_experiment;
+    w.create_element("DefaultExperiment")
+        .with_attributes([
+            ("startTime", number(start).as_str()),
+            ("stopTime", number(stop).as_str()),
+            ("stepSize", number(step).as_str()),
+        ])
+        .write_empty()?;
+    Ok(())
+}
+
 fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Result<()> {
     writer.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let (start, stop, step) = declaration.default_experiment;
     let identifier = declaration.model_identifier;
     let generator = concat!("softfinger-fmu ", env!("CARGO_PKG_VERSION"));
     let capabilities = declaration.capabilities;
@@ -133,53 +199,8 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
                     ("providesDirectionalDerivative", "false"),
                 ])
                 .write_empty()?;
-            w.create_element("UnitDefinitions")
-                .write_inner_content(|w| {
-                    for definition in used_units(declaration) {
-                        let element = w
-                            .create_element("Unit")
-                            .with_attribute(("name", definition.name));
-                        let exponents = [
-                            ("kg", definition.kilogram),
-                            ("m", definition.metre),
-                            ("s", definition.second),
-                            ("rad", definition.radian),
-                        ];
-                        let used: Vec<(&str, String)> = exponents
-                            .iter()
-                            .filter(|(_, exponent)| *exponent != 0)
-                            .map(|(name, exponent)| (*name, exponent.to_string()))
-                            .collect();
-                        if used.is_empty() {
-                            element.write_empty()?;
-                        } else {
-                            element.write_inner_content(|w| {
-                                w.create_element("BaseUnit")
-                                    .with_attributes(
-                                        used.iter().map(|(name, value)| (*name, value.as_str())),
-                                    )
-                                    .write_empty()?;
-                                Ok(())
-                            })?;
-                        }
-                    }
-                    Ok(())
-                })?;
-            w.create_element("LogCategories").write_inner_content(|w| {
-                for (name, description) in LOG_CATEGORIES {
-                    w.create_element("Category")
-                        .with_attributes([("name", name), ("description", description)])
-                        .write_empty()?;
-                }
-                Ok(())
-            })?;
-            w.create_element("DefaultExperiment")
-                .with_attributes([
-                    ("startTime", number(start).as_str()),
-                    ("stopTime", number(stop).as_str()),
-                    ("stepSize", number(step).as_str()),
-                ])
-                .write_empty()?;
+            write_unit_definitions(w, &used_units(declaration))?;
+            write_log_categories_and_experiment(w, declaration, "fmi2")?;
             w.create_element("ModelVariables")
                 .write_inner_content(|w| {
                     for (index, variable) in declaration.variables.iter().enumerate() {
@@ -271,6 +292,14 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
 
 /// The modelDescription.xml of a unit.
 pub fn generate(declaration: &Declaration) -> String {
+    render(declaration, write)
+}
+
+/// The document `write` makes of `declaration`, indented by two spaces, with a final newline.
+pub(crate) fn render(
+    declaration: &Declaration,
+    write: fn(&Declaration, &mut Writer<Vec<u8>>) -> std::io::Result<()>,
+) -> String {
     let mut writer = Writer::new_with_indent(Vec::new(), b' ', 2);
     // Writing into a Vec cannot fail.
     write(declaration, &mut writer).expect("writing XML into memory");

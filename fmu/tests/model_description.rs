@@ -1,10 +1,11 @@
-//! The generated modelDescription.xml copies in `modelDescription/` must match the
-//! declarations. Regenerate them with `SOFTFINGER_BLESS=1 cargo test -p softfinger-fmu --test
+//! The generated modelDescription.xml copies in `modelDescription/` (FMI 2.0) and
+//! `modelDescription/fmi3/` (FMI 3.0) must match the declarations. Regenerate them with `SOFTFINGER_BLESS=1 cargo test -p softfinger-fmu --test
 //! model_description`.
 
 use std::path::PathBuf;
 
 use softfinger_fmu::declaration::{Causality, Declaration};
+use softfinger_fmu::fmi3::model_description as fmi3;
 use softfinger_fmu::model_description::generate;
 use softfinger_fmu::registry::{unit_by_identifier, units};
 use softfinger_fmu::units::general::hand_units;
@@ -47,12 +48,30 @@ fn declarations_and_copies() -> Vec<(&'static Declaration, PathBuf)> {
     pairs
 }
 
+/// The FMI 3.0 copy of the FMI 2.0 copy at `path`: `modelDescription/fmi3/` in place of
+/// `modelDescription/` (`hands/` kept).
+fn fmi3_copy(path: &std::path::Path) -> PathBuf {
+    let directory = repository().join("modelDescription");
+    let relative = path
+        .strip_prefix(&directory)
+        .expect("under modelDescription/");
+    directory.join("fmi3").join(relative)
+}
+
 #[test]
 fn committed_model_descriptions_are_current() {
     let bless = std::env::var_os("SOFTFINGER_BLESS").is_some();
     let mut stale = Vec::new();
-    for (declaration, path) in declarations_and_copies() {
-        let generated = generate(declaration);
+    let both_standards = declarations_and_copies()
+        .into_iter()
+        .flat_map(|(declaration, path)| {
+            let fmi3_path = fmi3_copy(&path);
+            [
+                (generate(declaration), path),
+                (fmi3::generate(declaration), fmi3_path),
+            ]
+        });
+    for (generated, path) in both_standards {
         if bless {
             std::fs::create_dir_all(path.parent().expect("a directory"))
                 .expect("modelDescription/");

@@ -1,0 +1,68 @@
+//! FMI 3.0 packaging: `<output>/fmi3/<Id>.fmu` for a unit, with the FMI 3.0
+//! modelDescription.xml, the same shared library as `binaries/x86_64-linux/<Id>.so` (the FMI 3
+//! platform tuple), the documentation and the resources. The FMI 2.0 FMUs are unchanged.
+
+use std::path::{Path, PathBuf};
+
+use softfinger_fmu::declaration::Declaration;
+use softfinger_fmu::fmi3::model_description::generate;
+
+use crate::{documentation, write_archive, BuildError};
+
+/// The directory of the FMI 3.0 FMUs under the FMI 2.0 ones' `output`.
+pub fn directory(output: &Path) -> PathBuf {
+    output.join("fmi3")
+}
+
+/// Writes `<output>/fmi3/<Id>.fmu` for one unit and returns its path.
+pub fn write_fmu(
+    declaration: &Declaration,
+    library: &[u8],
+    output: &Path,
+) -> Result<PathBuf, BuildError> {
+    let directory = directory(output);
+    std::fs::create_dir_all(&directory)
+        .map_err(|error| BuildError::Io(directory.clone(), error))?;
+    let identifier = declaration.model_identifier;
+    let binary = format!("binaries/x86_64-linux/{identifier}.so");
+    let path = directory.join(format!("{identifier}.fmu"));
+    // The same page as the FMI 2.0 FMU's, which names its standard.
+    let page = documentation(declaration).replace("FMI 2.0 Co-Simulation", "FMI 3.0 Co-Simulation");
+    let pages = [generate(declaration), page];
+    write_archive(declaration, &pages, &binary, library, path)
+}
+
+#[cfg(test)]
+mod tests {
+    use std::io::Read;
+
+    use super::*;
+
+    #[test]
+    fn the_archive_holds_the_fmi3_description_and_the_library_under_the_platform_tuple() {
+        let declaration = softfinger_fmu::registry::unit_by_identifier("SoftFingerHand")
+            .expect("registered")
+            .declaration();
+        let output = std::env::temp_dir().join(format!("softfinger-fmi3-{}", std::process::id()));
+        let path = write_fmu(declaration, b"the library", &output).expect("written");
+        assert_eq!(path, output.join("fmi3").join("SoftFingerHand.fmu"));
+        let file = std::fs::File::open(&path).expect("the archive");
+        let mut archive = zip::ZipArchive::new(file).expect("a zip archive");
+        let mut read = |name: &str| {
+            let mut text = String::new();
+            archive
+                .by_name(name)
+                .expect(name)
+                .read_to_string(&mut text)
+                .expect("UTF-8");
+            text
+        };
+        assert_eq!(
+            read("binaries/x86_64-linux/SoftFingerHand.so"),
+            "the library"
+        );
+        assert!(read("modelDescription.xml").contains("fmiVersion=\"3.0\""));
+        assert!(read("documentation/index.html").contains("FMI 3.0 Co-Simulation FMU"));
+        std::fs::remove_dir_all(&output).expect("removed");
+    }
+}

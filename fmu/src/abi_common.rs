@@ -1,0 +1,218 @@
+//! What the exported FMI 2.0 and FMI 3.0 functions share: running a call on an instance with
+//! panics caught, converting C arrays and strings, and the bodies of the functions whose
+//! arguments are the same in both standards (FMU states, String values).
+// The safety contract of every function here is the FMI standards': the master passes
+// pointers it got from this library or arrays of the stated lengths.
+#![allow(clippy::missing_safety_doc)]
+
+use std::any::Any;
+use std::ffi::{c_char, c_void, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use crate::ffi::fmi2Status;
+use crate::instance::{CallResult, Failure, Function, Instance};
+
+fn panic_text(payload: &(dyn Any + Send)) -> String {
+    if let Some(text) = payload.downcast_ref::<&str>() {
+        (*text).to_owned()
+    } else if let Some(text) = payload.downcast_ref::<String>() {
+        text.clone()
+    } else {
+        "panic without a message".to_owned()
+    }
+}
+
+/// Runs `body` on the instance behind `component` under the state table of `function`; NULL
+/// answers Error (3 in both standards).
+pub unsafe fn with_instance(
+    component: *mut c_void,
+    function: Function,
+    body: impl FnOnce(&mut Instance) -> CallResult,
+) -> fmi2Status {
+    if component.is_null() {
+        return crate::ffi::FMI2_ERROR;
+    }
+    let instance = component.cast::<Instance>();
+    match catch_unwind(AssertUnwindSafe(|| (*instance).call(function, body))) {
+        Ok(status) => status,
+        Err(payload) => (*instance).fatal(function, &panic_text(payload.as_ref())),
+    }
+}
+
+/// Frees the instance behind `component` when `function` (the standard's FreeInstance) is
+/// allowed in its state.
+pub unsafe fn free_instance(component: *mut c_void, function: Function) {
+    if component.is_null() {
+        return;
+    }
+    let instance = component.cast::<Instance>();
+    if function.allowed_in((*instance).lifecycle()) {
+        // Dropping owned memory cannot fail; a panic here could only come from a bug.
+        let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(instance))));
+    }
+}
+
+/// An input array of `count` elements; NULL is accepted only when empty.
+pub unsafe fn input_slice<'a, T>(
+    pointer: *const T,
+    count: usize,
+    what: &str,
+) -> CallResult<&'a [T]> {
+    if count == 0 {
+        Ok(&[])
+    } else if pointer.is_null() {
+        Err(Failure(format!("{what} is NULL")))
+    } else {
+        Ok(std::slice::from_raw_parts(pointer, count))
+    }
+}
+
+/// An output array of `count` elements; NULL is accepted only when empty.
+pub unsafe fn output_slice<'a, T>(
+    pointer: *mut T,
+    count: usize,
+    what: &str,
+) -> CallResult<&'a mut [T]> {
+    if count == 0 {
+        Ok(&mut [])
+    } else if pointer.is_null() {
+        Err(Failure(format!("{what} is NULL")))
+    } else {
+        Ok(std::slice::from_raw_parts_mut(pointer, count))
+    }
+}
+
+/// A C string argument, none when NULL.
+pub unsafe fn text<'a>(pointer: *const c_char) -> Option<&'a str> {
+    if pointer.is_null() {
+        None
+    } else {
+        CStr::from_ptr(pointer).to_str().ok()
+    }
+}
+
+/// The failure of a function the units do not provide.
+pub fn not_supported(what: &str) -> CallResult {
+    Err(Failure(format!("not supported: {what}")))
+}
+
+/// SetDebugLogging: the category names, then the instance.
+pub unsafe fn set_debug_logging(
+    instance: &mut Instance,
+    logging_on: bool,
+    categories: *const *const c_char,
+    category_count: usize,
+) -> CallResult {
+    let pointers = input_slice(categories, category_count, "categories")?;
+    let mut names = Vec::with_capacity(pointers.len());
+    for &pointer in pointers {
+        names.push(text(pointer).ok_or("a category is NULL or not UTF-8")?);
+    }
+    instance.set_debug_logging(logging_on, &names)
+}
+
+/// GetString: pointers to the instance's NUL-terminated texts, valid until they change
+/// (both standards require them until the next call on the instance).
+pub unsafe fn get_strings(
+    instance: &mut Instance,
+    references: &[u32],
+    values: *mut *const c_char,
+) -> CallResult {
+    let values = output_slice(values, references.len(), "value")?;
+    instance.get_texts(references, |index, text| values[index] = text.as_ptr())
+}
+
+/// SetString: every text must be a UTF-8 C string.
+pub unsafe fn set_strings(
+    instance: &mut Instance,
+    references: &[u32],
+    values: *const *const c_char,
+) -> CallResult {
+    let pointers = input_slice(values, references.len(), "value")?;
+    let mut texts = Vec::with_capacity(pointers.len());
+    for (&reference, &pointer) in references.iter().zip(pointers) {
+        texts.push(text(pointer).ok_or_else(|| {
+            Failure(format!(
+                "the value for value reference {reference} is NULL or not UTF-8"
+            ))
+        })?);
+    }
+    instance.set_texts(references, &texts)
+}
+
+/// GetFMUstate: a new state, or the one `*state` names when it is not NULL.
+pub unsafe fn get_fmu_state(instance: &mut Instance, state: *mut *mut c_void) -> CallResult {
+    if state.is_null() {
+        return Err("FMUstate is NULL".into());
+    }
+    let saved = instance.get_state()?;
+    *state = instance.keep_state((*state).cast(), saved)?.cast();
+    Ok(())
+}
+
+/// SetFMUstate.
+pub unsafe fn set_fmu_state(instance: &mut Instance, state: *mut c_void) -> CallResult {
+    if state.is_null() {
+        return Err("FMUstate is NULL".into());
+    }
+    instance.set_state(state.cast())
+}
+
+/// FreeFMUstate: frees `*state` (NULL is nothing to free) and sets it to NULL.
+pub unsafe fn free_fmu_state(instance: &mut Instance, state: *mut *mut c_void) -> CallResult {
+    if state.is_null() {
+        return Err("FMUstate is NULL".into());
+    }
+    if !(*state).is_null() {
+        instance.free_state((*state).cast())?;
+        *state = std::ptr::null_mut();
+    }
+    Ok(())
+}
+
+/// SerializedFMUstateSize.
+pub unsafe fn serialized_size(
+    instance: &mut Instance,
+    state: *mut c_void,
+    size: *mut usize,
+) -> CallResult {
+    if state.is_null() || size.is_null() {
+        return Err("FMUstate or size is NULL".into());
+    }
+    *size = instance.owned_state(state.cast())?.0.len();
+    Ok(())
+}
+
+/// SerializeFMUstate into `size` bytes at `bytes`.
+pub unsafe fn serialize(
+    instance: &mut Instance,
+    state: *mut c_void,
+    bytes: *mut u8,
+    size: usize,
+) -> CallResult {
+    if state.is_null() {
+        return Err("FMUstate is NULL".into());
+    }
+    let saved = &instance.owned_state(state.cast())?.0;
+    if size < saved.len() {
+        return Err(format!("size {size} is less than the {} bytes needed", saved.len()).into());
+    }
+    let target = output_slice(bytes, saved.len(), "serializedState")?;
+    target.copy_from_slice(saved);
+    Ok(())
+}
+
+/// DeSerializeFMUstate: only a complete, checked state of this unit is kept.
+pub unsafe fn deserialize(
+    instance: &mut Instance,
+    bytes: *const u8,
+    size: usize,
+    state: *mut *mut c_void,
+) -> CallResult {
+    if state.is_null() {
+        return Err("FMUstate is NULL".into());
+    }
+    let saved = instance.check_serialized_state(input_slice(bytes, size, "serializedState")?)?;
+    *state = instance.keep_state((*state).cast(), saved)?.cast();
+    Ok(())
+}

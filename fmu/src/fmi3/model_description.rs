@@ -1,0 +1,203 @@
+//! The FMI 3.0 modelDescription.xml of a unit, from the same declaration as the FMI 2.0 one
+//! (checked against the FMI 3.0 XSD in the tests). The differences from FMI 2.0: the
+//! instantiationToken is the unit's GUID, variables are typed elements (`<Float64>`, `<Int32>`,
+//! `<Boolean>`, `<String>` with a `<Start>` child), the independent variable `time` is declared
+//! (value reference [`time_reference`]), and ModelStructure names value references. Per-finger
+//! quantities stay scalars named `K[1]`, `K[2]` as in FMI 2.0, so that the two standards share
+//! names and value references.
+
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+
+use super::time_reference;
+use crate::declaration::{Causality, Declaration, Kind, Variable};
+use crate::model_description::{
+    number, render, write_log_categories_and_experiment, write_unit_definitions, UNIT_DEFINITIONS,
+};
+
+/// Value references, ascending, separated by spaces.
+fn references(value_references: &[u32]) -> String {
+    let mut sorted = value_references.to_vec();
+    sorted.sort_unstable();
+    sorted.dedup();
+    sorted
+        .iter()
+        .map(u32::to_string)
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The element name of a variable's type.
+fn element_name(kind: Kind) -> &'static str {
+    match kind {
+        Kind::Real => "Float64",
+        Kind::Integer => "Int32",
+        Kind::Boolean => "Boolean",
+        Kind::String => "String",
+    }
+}
+
+fn write_variable(
+    w: &mut Writer<Vec<u8>>,
+    value_reference: usize,
+    variable: &Variable,
+) -> std::io::Result<()> {
+    let mut attributes = vec![
+        ("name", variable.name.clone()),
+        ("valueReference", value_reference.to_string()),
+        ("description", variable.description.clone()),
+        ("causality", variable.causality.name().to_owned()),
+        ("variability", variable.variability().to_owned()),
+    ];
+    if let Some(initial) = variable.initial() {
+        attributes.push(("initial", initial.to_owned()));
+    }
+    if let Some(unit) = variable.unit {
+        attributes.push(("unit", unit.to_owned()));
+    }
+    if let Some(min) = variable.min {
+        attributes.push(("min", number(min)));
+    }
+    if let Some(max) = variable.max {
+        attributes.push(("max", number(max)));
+    }
+    let start = variable.start_text();
+    // A String's start value is a child element; the others' an attribute.
+    if variable.kind != Kind::String {
+        if let Some(start) = &start {
+            attributes.push(("start", start.clone()));
+        }
+    }
+    let element = w
+        .create_element(element_name(variable.kind))
+        .with_attributes(attributes.iter().map(|(k, v)| (*k, v.as_str())));
+    match (variable.kind, start) {
+        (Kind::String, Some(start)) => {
+            element.write_inner_content(|w| {
+                w.create_element("Start")
+                    .with_attribute(("value", start.as_str()))
+                    .write_empty()?;
+                Ok(())
+            })?;
+        }
+        _ => {
+            element.write_empty()?;
+        }
+    }
+    Ok(())
+}
+
+fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Result<()> {
+    writer.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let identifier = declaration.model_identifier;
+    let generator = concat!("softfinger-fmu ", env!("CARGO_PKG_VERSION"));
+    let capabilities = declaration.capabilities;
+    let flag = |value: bool| if value { "true" } else { "false" };
+    let time = time_reference(declaration).to_string();
+    // The units the variables use, and s for time.
+    let units: Vec<_> = UNIT_DEFINITIONS
+        .iter()
+        .filter(|definition| {
+            definition.name == "s"
+                || declaration
+                    .variables
+                    .iter()
+                    .any(|v| v.unit == Some(definition.name))
+        })
+        .copied()
+        .collect();
+    writer
+        .create_element("fmiModelDescription")
+        .with_attributes([
+            ("fmiVersion", "3.0"),
+            ("modelName", identifier),
+            ("instantiationToken", declaration.guid.as_str()),
+            ("description", declaration.description),
+            ("version", env!("CARGO_PKG_VERSION")),
+            ("generationTool", generator),
+            ("variableNamingConvention", "structured"),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("CoSimulation")
+                .with_attributes([
+                    ("modelIdentifier", identifier),
+                    ("needsExecutionTool", "false"),
+                    (
+                        "canBeInstantiatedOnlyOncePerProcess",
+                        flag(capabilities.once_per_process),
+                    ),
+                    ("canGetAndSetFMUState", flag(capabilities.fmu_state)),
+                    ("canSerializeFMUState", flag(capabilities.fmu_state)),
+                    ("providesDirectionalDerivatives", "false"),
+                    ("providesAdjointDerivatives", "false"),
+                    ("providesPerElementDependencies", "false"),
+                    (
+                        "canHandleVariableCommunicationStepSize",
+                        flag(capabilities.variable_step_size),
+                    ),
+                    ("maxOutputDerivativeOrder", "0"),
+                    ("providesIntermediateUpdate", "false"),
+                    ("mightReturnEarlyFromDoStep", "false"),
+                    ("canReturnEarlyAfterIntermediateUpdate", "false"),
+                    ("hasEventMode", "false"),
+                    ("providesEvaluateDiscreteStates", "false"),
+                ])
+                .write_empty()?;
+            write_unit_definitions(w, &units)?;
+            write_log_categories_and_experiment(w, declaration, "fmi3")?;
+            w.create_element("ModelVariables")
+                .write_inner_content(|w| {
+                    w.create_element("Float64")
+                        .with_attributes([
+                            ("name", "time"),
+                            ("valueReference", time.as_str()),
+                            ("description", "Simulation time"),
+                            ("causality", "independent"),
+                            ("variability", "continuous"),
+                            ("unit", "s"),
+                        ])
+                        .write_empty()?;
+                    for (value_reference, variable) in declaration.variables.iter().enumerate() {
+                        write_variable(w, value_reference, variable)?;
+                    }
+                    Ok(())
+                })?;
+            w.create_element("ModelStructure")
+                .write_inner_content(|w| {
+                    let outputs: Vec<(usize, &Variable)> = declaration
+                        .variables
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, v)| v.causality == Causality::Output)
+                        .collect();
+                    for &(value_reference, variable) in &outputs {
+                        w.create_element("Output")
+                            .with_attributes([
+                                ("valueReference", value_reference.to_string().as_str()),
+                                ("dependencies", references(&variable.depends_on).as_str()),
+                            ])
+                            .write_empty()?;
+                    }
+                    let parameters: Vec<u32> =
+                        declaration.parameters().map(|index| index as u32).collect();
+                    for &(value_reference, variable) in &outputs {
+                        let mut knowns = parameters.clone();
+                        knowns.extend_from_slice(&variable.depends_on);
+                        w.create_element("InitialUnknown")
+                            .with_attributes([
+                                ("valueReference", value_reference.to_string().as_str()),
+                                ("dependencies", references(&knowns).as_str()),
+                            ])
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// The FMI 3.0 modelDescription.xml of a unit.
+pub fn generate(declaration: &Declaration) -> String {
+    render(declaration, write)
+}

@@ -1,0 +1,295 @@
+//! The FMI 3.0 functions for what the units do not have: variables of the other types (Float32,
+//! the other integers, Binary, Clock), Model Exchange and Scheduled Execution, Event and
+//! Configuration Mode, clocks, derivatives and dependencies. Importers such as fmpy load every
+//! function of the standard, so each exists; each logs why it is refused and answers fmi3Error
+//! (an empty list of value references is accepted by the getters and setters, as there is
+//! nothing to refuse). The instantiation functions of the other interfaces answer NULL.
+// The safety contract of every function here is the FMI 3.0 standard's.
+#![allow(clippy::missing_safety_doc)]
+
+use std::ffi::{c_char, c_void, CString};
+
+use super::{fmi3Boolean, fmi3Instance, fmi3Status, status, time_reference};
+use crate::abi_common::{input_slice, not_supported, text, with_instance};
+use crate::ffi::FMI2_ERROR;
+use crate::instance::{
+    CallResult, Function, Instance, Logger, ALIVE, LOG_CATEGORIES, READABLE, WRITABLE,
+};
+use crate::logger::{Fmi3LogMessage, Standard};
+
+/// Refuses value references given to the getter or setter of `type_name`, a type no variable
+/// has, naming the type the first one is.
+fn refuse_type(instance: &Instance, references: &[u32], type_name: &str) -> CallResult {
+    let Some(&reference) = references.first() else {
+        return Ok(());
+    };
+    let declaration = instance.declaration();
+    let found = if reference == time_reference(declaration) {
+        format!("value reference {reference} (time) is Float64")
+    } else if let Some(variable) = declaration.variable(reference) {
+        format!(
+            "value reference {reference} ({}) is {}",
+            variable.name,
+            Standard::Fmi3.kind_name(variable.kind)
+        )
+    } else {
+        format!("value reference {reference} is unknown")
+    };
+    Err(format!("{found}; no variable of the unit is {type_name}").into())
+}
+
+/// The getter and setter of a type no variable has; `$extra` are the arguments after the
+/// value references.
+macro_rules! no_variables_of {
+    ($type_name:literal, $get:ident, $set:ident, ($($extra:ident: $extra_type:ty),*)) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $get(
+            instance: fmi3Instance,
+            value_references: *const u32,
+            reference_count: usize,
+            $($extra: $extra_type),*
+        ) -> fmi3Status {
+            const FUNCTION: Function = Function::new(stringify!($get), READABLE);
+            status(with_instance(instance, FUNCTION, |instance| {
+                let references = input_slice(value_references, reference_count, "valueReferences")?;
+                refuse_type(instance, references, $type_name)
+            }))
+        }
+
+        #[no_mangle]
+        pub unsafe extern "C" fn $set(
+            instance: fmi3Instance,
+            value_references: *const u32,
+            reference_count: usize,
+            $($extra: $extra_type),*
+        ) -> fmi3Status {
+            const FUNCTION: Function = Function::new(stringify!($set), WRITABLE);
+            status(with_instance(instance, FUNCTION, |instance| {
+                let references = input_slice(value_references, reference_count, "valueReferences")?;
+                refuse_type(instance, references, $type_name)
+            }))
+        }
+    };
+}
+
+no_variables_of!("Float32", fmi3GetFloat32, fmi3SetFloat32, (_values: *mut c_void, _count: usize));
+no_variables_of!("Int8", fmi3GetInt8, fmi3SetInt8, (_values: *mut c_void, _count: usize));
+no_variables_of!("UInt8", fmi3GetUInt8, fmi3SetUInt8, (_values: *mut c_void, _count: usize));
+no_variables_of!("Int16", fmi3GetInt16, fmi3SetInt16, (_values: *mut c_void, _count: usize));
+no_variables_of!("UInt16", fmi3GetUInt16, fmi3SetUInt16, (_values: *mut c_void, _count: usize));
+no_variables_of!("UInt32", fmi3GetUInt32, fmi3SetUInt32, (_values: *mut c_void, _count: usize));
+no_variables_of!("Int64", fmi3GetInt64, fmi3SetInt64, (_values: *mut c_void, _count: usize));
+no_variables_of!("UInt64", fmi3GetUInt64, fmi3SetUInt64, (_values: *mut c_void, _count: usize));
+no_variables_of!(
+    "Binary",
+    fmi3GetBinary,
+    fmi3SetBinary,
+    (_sizes: *mut usize, _values: *mut c_void, _count: usize)
+);
+no_variables_of!("Clock", fmi3GetClock, fmi3SetClock, (_values: *mut fmi3Boolean));
+
+/// Functions refused in every state but Fatal with the reason; the arguments after the
+/// instance are never read.
+macro_rules! not_provided {
+    ($($name:ident($($argument:ident: $argument_type:ty),*) => $reason:literal;)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $name(
+                instance: fmi3Instance,
+                $($argument: $argument_type),*
+            ) -> fmi3Status {
+                const FUNCTION: Function = Function::new(stringify!($name), ALIVE);
+                status(with_instance(instance, FUNCTION, |_| not_supported($reason)))
+            }
+        )*
+    };
+}
+
+not_provided! {
+    fmi3GetNumberOfVariableDependencies(_reference: u32, _count: *mut usize)
+        => "the dependencies are in modelDescription.xml";
+    fmi3GetVariableDependencies(
+        _dependent: u32,
+        _element_indices_of_dependent: *mut usize,
+        _independents: *mut u32,
+        _element_indices_of_independents: *mut usize,
+        _kinds: *mut c_void,
+        _count: usize
+    ) => "the dependencies are in modelDescription.xml";
+    fmi3GetDirectionalDerivative(
+        _unknowns: *const u32,
+        _unknown_count: usize,
+        _knowns: *const u32,
+        _known_count: usize,
+        _seed: *const f64,
+        _seed_count: usize,
+        _sensitivity: *mut f64,
+        _sensitivity_count: usize
+    ) => "providesDirectionalDerivatives is false";
+    fmi3GetAdjointDerivative(
+        _unknowns: *const u32,
+        _unknown_count: usize,
+        _knowns: *const u32,
+        _known_count: usize,
+        _seed: *const f64,
+        _seed_count: usize,
+        _sensitivity: *mut f64,
+        _sensitivity_count: usize
+    ) => "providesAdjointDerivatives is false";
+    fmi3EnterConfigurationMode() => "the units have no structural parameters";
+    fmi3ExitConfigurationMode() => "the units have no structural parameters";
+    fmi3GetIntervalDecimal(
+        _references: *const u32,
+        _count: usize,
+        _intervals: *mut f64,
+        _qualifiers: *mut c_void
+    ) => "the units have no clocks";
+    fmi3GetIntervalFraction(
+        _references: *const u32,
+        _count: usize,
+        _counters: *mut u64,
+        _resolutions: *mut u64,
+        _qualifiers: *mut c_void
+    ) => "the units have no clocks";
+    fmi3GetShiftDecimal(_references: *const u32, _count: usize, _shifts: *mut f64)
+        => "the units have no clocks";
+    fmi3GetShiftFraction(
+        _references: *const u32,
+        _count: usize,
+        _counters: *mut u64,
+        _resolutions: *mut u64
+    ) => "the units have no clocks";
+    fmi3SetIntervalDecimal(_references: *const u32, _count: usize, _intervals: *const f64)
+        => "the units have no clocks";
+    fmi3SetIntervalFraction(
+        _references: *const u32,
+        _count: usize,
+        _counters: *const u64,
+        _resolutions: *const u64
+    ) => "the units have no clocks";
+    fmi3SetShiftDecimal(_references: *const u32, _count: usize, _shifts: *const f64)
+        => "the units have no clocks";
+    fmi3SetShiftFraction(
+        _references: *const u32,
+        _count: usize,
+        _counters: *const u64,
+        _resolutions: *const u64
+    ) => "the units have no clocks";
+    fmi3EvaluateDiscreteStates() => "providesEvaluateDiscreteStates is false";
+    fmi3UpdateDiscreteStates(
+        _discrete_states_need_update: *mut fmi3Boolean,
+        _terminate_simulation: *mut fmi3Boolean,
+        _nominals_changed: *mut fmi3Boolean,
+        _values_changed: *mut fmi3Boolean,
+        _next_event_time_defined: *mut fmi3Boolean,
+        _next_event_time: *mut f64
+    ) => "the units have no Event Mode (hasEventMode is false)";
+    fmi3EnterContinuousTimeMode() => "Model Exchange is not provided";
+    fmi3CompletedIntegratorStep(
+        _no_set_fmu_state_prior: fmi3Boolean,
+        _enter_event_mode: *mut fmi3Boolean,
+        _terminate_simulation: *mut fmi3Boolean
+    ) => "Model Exchange is not provided";
+    fmi3SetTime(_time: f64) => "Model Exchange is not provided";
+    fmi3SetContinuousStates(_states: *const f64, _count: usize)
+        => "Model Exchange is not provided";
+    fmi3GetContinuousStateDerivatives(_derivatives: *mut f64, _count: usize)
+        => "Model Exchange is not provided";
+    fmi3GetEventIndicators(_indicators: *mut f64, _count: usize)
+        => "Model Exchange is not provided";
+    fmi3GetContinuousStates(_states: *mut f64, _count: usize)
+        => "Model Exchange is not provided";
+    fmi3GetNominalsOfContinuousStates(_nominals: *mut f64, _count: usize)
+        => "Model Exchange is not provided";
+    fmi3GetNumberOfEventIndicators(_count: *mut usize) => "Model Exchange is not provided";
+    fmi3GetNumberOfContinuousStates(_count: *mut usize) => "Model Exchange is not provided";
+    fmi3GetOutputDerivatives(
+        _references: *const u32,
+        _count: usize,
+        _orders: *const i32,
+        _values: *mut f64,
+        _value_count: usize
+    ) => "maxOutputDerivativeOrder is 0";
+    fmi3ActivateModelPartition(_clock: u32, _activation_time: f64)
+        => "Scheduled Execution is not provided";
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
+    status(with_instance(
+        instance,
+        super::functions::ENTER_EVENT_MODE,
+        |_| not_supported("hasEventMode is false"),
+    ))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
+    status(with_instance(
+        instance,
+        super::functions::ENTER_STEP_MODE,
+        |_| not_supported("the units enter Step Mode at fmi3ExitInitializationMode"),
+    ))
+}
+
+/// Logs through the importer's callback why an interface the units lack cannot be
+/// instantiated.
+unsafe fn refuse_interface(
+    function: &str,
+    instance_name: *const c_char,
+    environment: *mut c_void,
+    log_message: Fmi3LogMessage,
+    interface: &str,
+) -> fmi3Instance {
+    let logger = Logger::Fmi3 {
+        environment,
+        log_message,
+    };
+    let name = CString::new(text(instance_name).unwrap_or("")).unwrap_or_default();
+    let message = format!("{function}: {interface} is not provided; the units are Co-Simulation");
+    logger.log(&name, FMI2_ERROR, LOG_CATEGORIES[1].0, &message);
+    std::ptr::null_mut()
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+    instance_name: *const c_char,
+    _instantiation_token: *const c_char,
+    _resource_path: *const c_char,
+    _visible: fmi3Boolean,
+    _logging_on: fmi3Boolean,
+    environment: *mut c_void,
+    log_message: Fmi3LogMessage,
+) -> fmi3Instance {
+    refuse_interface(
+        "fmi3InstantiateModelExchange",
+        instance_name,
+        environment,
+        log_message,
+        "Model Exchange",
+    )
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
+    instance_name: *const c_char,
+    _instantiation_token: *const c_char,
+    _resource_path: *const c_char,
+    _visible: fmi3Boolean,
+    _logging_on: fmi3Boolean,
+    environment: *mut c_void,
+    log_message: Fmi3LogMessage,
+    _clock_update: *const c_void,
+    _lock_preemption: *const c_void,
+    _unlock_preemption: *const c_void,
+) -> fmi3Instance {
+    refuse_interface(
+        "fmi3InstantiateScheduledExecution",
+        instance_name,
+        environment,
+        log_message,
+        "Scheduled Execution",
+    )
+}

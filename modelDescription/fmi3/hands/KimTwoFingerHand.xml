@@ -1,0 +1,164 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="KimTwoFingerHand" instantiationToken="{7b0471cb-1c4d-569c-95ce-bc135fdd708b}" description="Plant of hand kim_two_finger: 2 fingers with motors, 4-DOF soft fingertips (unilateral spring-damper contact) and a rigid object" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="KimTwoFingerHand" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="1"/>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Problems that do not stop the unit, e.g. an unusable resource location (always logged)"/>
+    <Category name="logStatusError" description="Calls that return fmi3Error (always logged)"/>
+    <Category name="logStatusFatal" description="Calls that return fmi3Fatal, with the panic text (always logged)"/>
+    <Category name="logCalls" description="Every FMI call and its arguments (with debug logging on)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1.6" stepSize="0.002"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="43" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="object.mass" valueReference="0" description="Mass of the grasped object" causality="parameter" variability="fixed" initial="exact" unit="kg" start="2.2"/>
+    <Float64 name="finger[1].stiffness_normal" valueReference="1" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="500"/>
+    <Float64 name="finger[2].stiffness_normal" valueReference="2" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="500"/>
+    <Float64 name="finger[1].damping_normal" valueReference="3" description="Normal damping B_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
+    <Float64 name="finger[2].damping_normal" valueReference="4" description="Normal damping B_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
+    <Float64 name="finger[1].joint[1].tau" valueReference="5" description="Generalised force of finger[1].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N" start="0"/>
+    <Float64 name="finger[2].joint[1].tau" valueReference="6" description="Generalised force of finger[2].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N" start="0"/>
+    <Float64 name="finger[1].joint[1].phi" valueReference="7" description="Position of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[2].joint[1].phi" valueReference="8" description="Position of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[1].joint[1].phi_dot" valueReference="9" description="Velocity of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="finger[2].joint[1].phi_dot" valueReference="10" description="Velocity of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="object.position[1]" valueReference="11" description="Object centre of mass, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="object.position[2]" valueReference="12" description="Object centre of mass, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="object.position[3]" valueReference="13" description="Object centre of mass, world z" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="object.orientation[1]" valueReference="14" description="Object orientation quaternion (object to world), component w" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="object.orientation[2]" valueReference="15" description="Object orientation quaternion (object to world), component x" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="object.orientation[3]" valueReference="16" description="Object orientation quaternion (object to world), component y" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="object.orientation[4]" valueReference="17" description="Object orientation quaternion (object to world), component z" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="object.velocity[1]" valueReference="18" description="Object linear velocity, world x" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="object.velocity[2]" valueReference="19" description="Object linear velocity, world y" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="object.velocity[3]" valueReference="20" description="Object linear velocity, world z" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="object.angular_velocity[1]" valueReference="21" description="Object angular velocity about world x" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="object.angular_velocity[2]" valueReference="22" description="Object angular velocity about world y" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="object.angular_velocity[3]" valueReference="23" description="Object angular velocity about world z" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="object.x" valueReference="24" description="Object coordinate x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[1].contact_force[1]" valueReference="25" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, normal" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="finger[1].contact_force[2]" valueReference="26" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, tangent 1" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="finger[1].contact_force[3]" valueReference="27" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, tangent 2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="finger[1].contact_force[4]" valueReference="28" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, about the normal" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="finger[2].contact_force[1]" valueReference="29" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, normal" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="finger[2].contact_force[2]" valueReference="30" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, tangent 1" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="finger[2].contact_force[3]" valueReference="31" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, tangent 2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="finger[2].contact_force[4]" valueReference="32" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, about the normal" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="finger[1].deformation[1]" valueReference="33" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, normal" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[1].deformation[2]" valueReference="34" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, tangent 1" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[1].deformation[3]" valueReference="35" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, tangent 2" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[1].deformation[4]" valueReference="36" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, about the normal" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="finger[2].deformation[1]" valueReference="37" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, normal" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[2].deformation[2]" valueReference="38" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, tangent 1" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[2].deformation[3]" valueReference="39" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, tangent 2" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[2].deformation[4]" valueReference="40" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, about the normal" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Boolean name="finger[1].contact" valueReference="41" description="Whether fingertip 1 touches the object (unilateral contact)" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="finger[2].contact" valueReference="42" description="Whether fingertip 2 touches the object (unilateral contact)" causality="output" variability="discrete" initial="calculated"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="7" dependencies=""/>
+    <Output valueReference="8" dependencies=""/>
+    <Output valueReference="9" dependencies=""/>
+    <Output valueReference="10" dependencies=""/>
+    <Output valueReference="11" dependencies=""/>
+    <Output valueReference="12" dependencies=""/>
+    <Output valueReference="13" dependencies=""/>
+    <Output valueReference="14" dependencies=""/>
+    <Output valueReference="15" dependencies=""/>
+    <Output valueReference="16" dependencies=""/>
+    <Output valueReference="17" dependencies=""/>
+    <Output valueReference="18" dependencies=""/>
+    <Output valueReference="19" dependencies=""/>
+    <Output valueReference="20" dependencies=""/>
+    <Output valueReference="21" dependencies=""/>
+    <Output valueReference="22" dependencies=""/>
+    <Output valueReference="23" dependencies=""/>
+    <Output valueReference="24" dependencies=""/>
+    <Output valueReference="25" dependencies=""/>
+    <Output valueReference="26" dependencies=""/>
+    <Output valueReference="27" dependencies=""/>
+    <Output valueReference="28" dependencies=""/>
+    <Output valueReference="29" dependencies=""/>
+    <Output valueReference="30" dependencies=""/>
+    <Output valueReference="31" dependencies=""/>
+    <Output valueReference="32" dependencies=""/>
+    <Output valueReference="33" dependencies=""/>
+    <Output valueReference="34" dependencies=""/>
+    <Output valueReference="35" dependencies=""/>
+    <Output valueReference="36" dependencies=""/>
+    <Output valueReference="37" dependencies=""/>
+    <Output valueReference="38" dependencies=""/>
+    <Output valueReference="39" dependencies=""/>
+    <Output valueReference="40" dependencies=""/>
+    <Output valueReference="41" dependencies=""/>
+    <Output valueReference="42" dependencies=""/>
+    <InitialUnknown valueReference="7" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="8" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="9" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="10" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="11" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="12" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="13" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="14" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="15" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="16" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="17" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="18" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="19" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="20" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="21" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="22" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="23" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="24" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="25" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="26" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="27" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="28" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="29" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="30" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="31" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="32" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="33" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="34" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="35" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="36" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="37" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="38" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="39" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="40" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="41" dependencies="0 1 2 3 4"/>
+    <InitialUnknown valueReference="42" dependencies="0 1 2 3 4"/>
+  </ModelStructure>
+</fmiModelDescription>

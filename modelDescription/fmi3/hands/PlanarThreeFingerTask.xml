@@ -1,0 +1,66 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="PlanarThreeFingerTask" instantiationToken="{6eadea14-baf8-58cc-8fab-033910331f80}" description="Task planner of hand planar_three_finger: the desired motion of the object coordinates x, y, rz" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="PlanarThreeFingerTask" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Problems that do not stop the unit, e.g. an unusable resource location (always logged)"/>
+    <Category name="logStatusError" description="Calls that return fmi3Error (always logged)"/>
+    <Category name="logStatusFatal" description="Calls that return fmi3Fatal, with the panic text (always logged)"/>
+    <Category name="logCalls" description="Every FMI call and its arguments (with debug logging on)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1.2" stepSize="0.002"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="9" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="desired.x" valueReference="0" description="Desired value u_o^d of object coordinate x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="desired.y" valueReference="1" description="Desired value u_o^d of object coordinate y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="desired.rz" valueReference="2" description="Desired value u_o^d of object coordinate rz" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="desired_velocity.x" valueReference="3" description="Desired rate of object coordinate x" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="desired_velocity.y" valueReference="4" description="Desired rate of object coordinate y" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="desired_velocity.rz" valueReference="5" description="Desired rate of object coordinate rz" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="desired_acceleration.x" valueReference="6" description="Desired acceleration of object coordinate x" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="desired_acceleration.y" valueReference="7" description="Desired acceleration of object coordinate y" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="desired_acceleration.rz" valueReference="8" description="Desired acceleration of object coordinate rz" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="0" dependencies=""/>
+    <Output valueReference="1" dependencies=""/>
+    <Output valueReference="2" dependencies=""/>
+    <Output valueReference="3" dependencies=""/>
+    <Output valueReference="4" dependencies=""/>
+    <Output valueReference="5" dependencies=""/>
+    <Output valueReference="6" dependencies=""/>
+    <Output valueReference="7" dependencies=""/>
+    <Output valueReference="8" dependencies=""/>
+    <InitialUnknown valueReference="0" dependencies=""/>
+    <InitialUnknown valueReference="1" dependencies=""/>
+    <InitialUnknown valueReference="2" dependencies=""/>
+    <InitialUnknown valueReference="3" dependencies=""/>
+    <InitialUnknown valueReference="4" dependencies=""/>
+    <InitialUnknown valueReference="5" dependencies=""/>
+    <InitialUnknown valueReference="6" dependencies=""/>
+    <InitialUnknown valueReference="7" dependencies=""/>
+    <InitialUnknown valueReference="8" dependencies=""/>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,257 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="SpatialThreeFingerHand" instantiationToken="{f60b519e-108a-5e82-8a6f-cebe6f55e64f}" description="Plant of hand spatial_three_finger: 3 fingers with motors, 4-DOF soft fingertips (unilateral spring-damper contact) and a rigid object" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="SpatialThreeFingerHand" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="1"/>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Problems that do not stop the unit, e.g. an unusable resource location (always logged)"/>
+    <Category name="logStatusError" description="Calls that return fmi3Error (always logged)"/>
+    <Category name="logStatusFatal" description="Calls that return fmi3Fatal, with the panic text (always logged)"/>
+    <Category name="logCalls" description="Every FMI call and its arguments (with debug logging on)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1.5" stepSize="0.002"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="80" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="object.mass" valueReference="0" description="Mass of the grasped object" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0.2"/>
+    <Float64 name="finger[1].stiffness_normal" valueReference="1" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1000"/>
+    <Float64 name="finger[2].stiffness_normal" valueReference="2" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1000"/>
+    <Float64 name="finger[3].stiffness_normal" valueReference="3" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1000"/>
+    <Float64 name="finger[1].damping_normal" valueReference="4" description="Normal damping B_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
+    <Float64 name="finger[2].damping_normal" valueReference="5" description="Normal damping B_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
+    <Float64 name="finger[3].damping_normal" valueReference="6" description="Normal damping B_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
+    <Float64 name="finger[1].joint[1].tau" valueReference="7" description="Generalised force of finger[1].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="finger[1].joint[2].tau" valueReference="8" description="Generalised force of finger[1].joint[2] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="finger[1].joint[3].tau" valueReference="9" description="Generalised force of finger[1].joint[3] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="finger[2].joint[1].tau" valueReference="10" description="Generalised force of finger[2].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="finger[2].joint[2].tau" valueReference="11" description="Generalised force of finger[2].joint[2] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="finger[2].joint[3].tau" valueReference="12" description="Generalised force of finger[2].joint[3] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="finger[3].joint[1].tau" valueReference="13" description="Generalised force of finger[3].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="finger[3].joint[2].tau" valueReference="14" description="Generalised force of finger[3].joint[2] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="finger[3].joint[3].tau" valueReference="15" description="Generalised force of finger[3].joint[3] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="finger[1].joint[1].phi" valueReference="16" description="Position of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="finger[1].joint[2].phi" valueReference="17" description="Position of finger[1].joint[2]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="finger[1].joint[3].phi" valueReference="18" description="Position of finger[1].joint[3]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="finger[2].joint[1].phi" valueReference="19" description="Position of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="finger[2].joint[2].phi" valueReference="20" description="Position of finger[2].joint[2]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="finger[2].joint[3].phi" valueReference="21" description="Position of finger[2].joint[3]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="finger[3].joint[1].phi" valueReference="22" description="Position of finger[3].joint[1]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="finger[3].joint[2].phi" valueReference="23" description="Position of finger[3].joint[2]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="finger[3].joint[3].phi" valueReference="24" description="Position of finger[3].joint[3]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="finger[1].joint[1].phi_dot" valueReference="25" description="Velocity of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="finger[1].joint[2].phi_dot" valueReference="26" description="Velocity of finger[1].joint[2]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="finger[1].joint[3].phi_dot" valueReference="27" description="Velocity of finger[1].joint[3]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="finger[2].joint[1].phi_dot" valueReference="28" description="Velocity of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="finger[2].joint[2].phi_dot" valueReference="29" description="Velocity of finger[2].joint[2]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="finger[2].joint[3].phi_dot" valueReference="30" description="Velocity of finger[2].joint[3]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="finger[3].joint[1].phi_dot" valueReference="31" description="Velocity of finger[3].joint[1]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="finger[3].joint[2].phi_dot" valueReference="32" description="Velocity of finger[3].joint[2]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="finger[3].joint[3].phi_dot" valueReference="33" description="Velocity of finger[3].joint[3]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="object.position[1]" valueReference="34" description="Object centre of mass, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="object.position[2]" valueReference="35" description="Object centre of mass, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="object.position[3]" valueReference="36" description="Object centre of mass, world z" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="object.orientation[1]" valueReference="37" description="Object orientation quaternion (object to world), component w" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="object.orientation[2]" valueReference="38" description="Object orientation quaternion (object to world), component x" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="object.orientation[3]" valueReference="39" description="Object orientation quaternion (object to world), component y" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="object.orientation[4]" valueReference="40" description="Object orientation quaternion (object to world), component z" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="object.velocity[1]" valueReference="41" description="Object linear velocity, world x" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="object.velocity[2]" valueReference="42" description="Object linear velocity, world y" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="object.velocity[3]" valueReference="43" description="Object linear velocity, world z" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="object.angular_velocity[1]" valueReference="44" description="Object angular velocity about world x" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="object.angular_velocity[2]" valueReference="45" description="Object angular velocity about world y" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="object.angular_velocity[3]" valueReference="46" description="Object angular velocity about world z" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="object.x" valueReference="47" description="Object coordinate x" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="object.y" valueReference="48" description="Object coordinate y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="object.z" valueReference="49" description="Object coordinate z" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="object.rx" valueReference="50" description="Object coordinate rx" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="object.ry" valueReference="51" description="Object coordinate ry" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="object.rz" valueReference="52" description="Object coordinate rz" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="finger[1].contact_force[1]" valueReference="53" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, normal" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="finger[1].contact_force[2]" valueReference="54" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, tangent 1" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="finger[1].contact_force[3]" valueReference="55" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, tangent 2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="finger[1].contact_force[4]" valueReference="56" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, about the normal" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="finger[2].contact_force[1]" valueReference="57" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, normal" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="finger[2].contact_force[2]" valueReference="58" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, tangent 1" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="finger[2].contact_force[3]" valueReference="59" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, tangent 2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="finger[2].contact_force[4]" valueReference="60" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, about the normal" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="finger[3].contact_force[1]" valueReference="61" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, normal" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="finger[3].contact_force[2]" valueReference="62" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, tangent 1" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="finger[3].contact_force[3]" valueReference="63" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, tangent 2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="finger[3].contact_force[4]" valueReference="64" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, about the normal" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="finger[1].deformation[1]" valueReference="65" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, normal" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[1].deformation[2]" valueReference="66" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, tangent 1" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[1].deformation[3]" valueReference="67" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, tangent 2" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[1].deformation[4]" valueReference="68" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, about the normal" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="finger[2].deformation[1]" valueReference="69" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, normal" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[2].deformation[2]" valueReference="70" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, tangent 1" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[2].deformation[3]" valueReference="71" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, tangent 2" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[2].deformation[4]" valueReference="72" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, about the normal" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="finger[3].deformation[1]" valueReference="73" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, normal" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[3].deformation[2]" valueReference="74" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, tangent 1" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[3].deformation[3]" valueReference="75" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, tangent 2" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="finger[3].deformation[4]" valueReference="76" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, about the normal" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Boolean name="finger[1].contact" valueReference="77" description="Whether fingertip 1 touches the object (unilateral contact)" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="finger[2].contact" valueReference="78" description="Whether fingertip 2 touches the object (unilateral contact)" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="finger[3].contact" valueReference="79" description="Whether fingertip 3 touches the object (unilateral contact)" causality="output" variability="discrete" initial="calculated"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="16" dependencies=""/>
+    <Output valueReference="17" dependencies=""/>
+    <Output valueReference="18" dependencies=""/>
+    <Output valueReference="19" dependencies=""/>
+    <Output valueReference="20" dependencies=""/>
+    <Output valueReference="21" dependencies=""/>
+    <Output valueReference="22" dependencies=""/>
+    <Output valueReference="23" dependencies=""/>
+    <Output valueReference="24" dependencies=""/>
+    <Output valueReference="25" dependencies=""/>
+    <Output valueReference="26" dependencies=""/>
+    <Output valueReference="27" dependencies=""/>
+    <Output valueReference="28" dependencies=""/>
+    <Output valueReference="29" dependencies=""/>
+    <Output valueReference="30" dependencies=""/>
+    <Output valueReference="31" dependencies=""/>
+    <Output valueReference="32" dependencies=""/>
+    <Output valueReference="33" dependencies=""/>
+    <Output valueReference="34" dependencies=""/>
+    <Output valueReference="35" dependencies=""/>
+    <Output valueReference="36" dependencies=""/>
+    <Output valueReference="37" dependencies=""/>
+    <Output valueReference="38" dependencies=""/>
+    <Output valueReference="39" dependencies=""/>
+    <Output valueReference="40" dependencies=""/>
+    <Output valueReference="41" dependencies=""/>
+    <Output valueReference="42" dependencies=""/>
+    <Output valueReference="43" dependencies=""/>
+    <Output valueReference="44" dependencies=""/>
+    <Output valueReference="45" dependencies=""/>
+    <Output valueReference="46" dependencies=""/>
+    <Output valueReference="47" dependencies=""/>
+    <Output valueReference="48" dependencies=""/>
+    <Output valueReference="49" dependencies=""/>
+    <Output valueReference="50" dependencies=""/>
+    <Output valueReference="51" dependencies=""/>
+    <Output valueReference="52" dependencies=""/>
+    <Output valueReference="53" dependencies=""/>
+    <Output valueReference="54" dependencies=""/>
+    <Output valueReference="55" dependencies=""/>
+    <Output valueReference="56" dependencies=""/>
+    <Output valueReference="57" dependencies=""/>
+    <Output valueReference="58" dependencies=""/>
+    <Output valueReference="59" dependencies=""/>
+    <Output valueReference="60" dependencies=""/>
+    <Output valueReference="61" dependencies=""/>
+    <Output valueReference="62" dependencies=""/>
+    <Output valueReference="63" dependencies=""/>
+    <Output valueReference="64" dependencies=""/>
+    <Output valueReference="65" dependencies=""/>
+    <Output valueReference="66" dependencies=""/>
+    <Output valueReference="67" dependencies=""/>
+    <Output valueReference="68" dependencies=""/>
+    <Output valueReference="69" dependencies=""/>
+    <Output valueReference="70" dependencies=""/>
+    <Output valueReference="71" dependencies=""/>
+    <Output valueReference="72" dependencies=""/>
+    <Output valueReference="73" dependencies=""/>
+    <Output valueReference="74" dependencies=""/>
+    <Output valueReference="75" dependencies=""/>
+    <Output valueReference="76" dependencies=""/>
+    <Output valueReference="77" dependencies=""/>
+    <Output valueReference="78" dependencies=""/>
+    <Output valueReference="79" dependencies=""/>
+    <InitialUnknown valueReference="16" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="17" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="18" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="19" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="20" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="21" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="22" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="23" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="24" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="25" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="26" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="27" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="28" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="29" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="30" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="31" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="32" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="33" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="34" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="35" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="36" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="37" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="38" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="39" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="40" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="41" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="42" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="43" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="44" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="45" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="46" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="47" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="48" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="49" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="50" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="51" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="52" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="53" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="54" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="55" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="56" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="57" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="58" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="59" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="60" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="61" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="62" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="63" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="64" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="65" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="66" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="67" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="68" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="69" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="70" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="71" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="72" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="73" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="74" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="75" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="76" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="77" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="78" dependencies="0 1 2 3 4 5 6"/>
+    <InitialUnknown valueReference="79" dependencies="0 1 2 3 4 5 6"/>
+  </ModelStructure>
+</fmiModelDescription>

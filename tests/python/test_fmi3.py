@@ -1,6 +1,6 @@
 """The FMI 3.0 Co-Simulation units (target/fmu/fmi3/): fmpy's validator finds no problem in any
 of them, their committed modelDescription.xml passes the official FMI 3.0 XSD, simulate_fmu
-runs each simulation unit, and the FMI 3 units equal their FMI 2 twins bit for bit: the
+runs each unit (SoftFingerHandHIL against the hand emulator), and the FMI 3 units equal their FMI 2 twins bit for bit: the
 closed-loop unit over cases A-E, the generated closed loops, and the three units of Fig. 2 in
 Gauss-Seidel order at h = T_c."""
 
@@ -16,6 +16,7 @@ from fmpy.fmi3 import FMU3Slave
 from fmpy.validation import validate_fmu
 
 from conftest import HAND_UNIT_KINDS, REPOSITORY, SCENARIOS, SHIPPED_HANDS, UNITS, load_scenario, start_values
+from test_hil import emulator, emulator_binary, hil_start_values  # noqa: F401 (fixtures)
 from test_system import CONNECTIONS, PERIOD, STOP, gauss_seidel_over_fmpy
 
 SCHEMA = Path(fmpy.__file__).parent / "schema" / "fmi3" / "fmi3ModelDescription.xsd"
@@ -102,6 +103,22 @@ def test_generated_units_run_as_their_fmi2_twins(hand_fmu_directory, prefix):
         names = outputs_of(path)
         run = lambda fmu: simulate_fmu(fmu, stop_time=50 * float(step), output_interval=float(step), output=names)
         assert_bit_identical(run(path), run(str(hand_fmu_directory / f"{unit}.fmu")), names)
+
+
+def test_simulate_fmu_runs_the_hil_unit_against_the_emulator(fmu_directory, emulator):
+    """The checks of test_hil's FMI 2 run: no fault, no late step, the pad's grasp force."""
+    result = simulate_fmu(
+        fmi3(fmu_directory, "SoftFingerHandHIL"),
+        start_values=hil_start_values(emulator),
+        stop_time=0.2,
+        output_interval=PERIOD,
+        output=["x_o", "f_c[1]", "hil_fault", "hil_late_steps", "hil_round_trip"],
+    )
+    assert len(result) == 101
+    assert np.all(result["hil_fault"] == 0) and np.all(result["hil_late_steps"] == 0)
+    assert np.all(np.isfinite(result["x_o"]))
+    assert abs(result["f_c[1]"][0] - 4.0) < 1e-3
+    assert np.all(result["hil_round_trip"][1:] > 0)
 
 
 def load_fmi3_unit(fmu_directory, identifier, instance_name):

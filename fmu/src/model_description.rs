@@ -10,6 +10,18 @@ use crate::instance::LOG_CATEGORIES;
 /// Start, stop and step of the DefaultExperiment (s): the paper's 1.6 s move at T_c.
 pub const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 1.6, 0.002);
 
+/// The generationTool attribute.
+pub(crate) const GENERATOR: &str = concat!("softfinger-fmu ", env!("CARGO_PKG_VERSION"));
+
+/// A capability flag as written in modelDescription.xml.
+pub(crate) fn flag(value: bool) -> &'static str {
+    if value {
+        "true"
+    } else {
+        "false"
+    }
+}
+
 /// An SI unit and its exponents of the base units (kg, m, s, rad).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct UnitDefinition {
@@ -80,16 +92,48 @@ pub(crate) fn number(value: f64) -> String {
     format!("{value}")
 }
 
-/// 1-based ModelVariables positions of `value_references`, ascending.
-fn indices(value_references: &[u32]) -> String {
+/// `value_references` plus `offset`, ascending, without repeats, separated by spaces: FMI 2.0
+/// lists 1-based ModelVariables positions (offset 1), FMI 3.0 value references (offset 0).
+pub(crate) fn listed(value_references: &[u32], offset: u32) -> String {
     let mut sorted = value_references.to_vec();
     sorted.sort_unstable();
     sorted.dedup();
     sorted
         .iter()
-        .map(|vr| (vr + 1).to_string())
+        .map(|vr| (vr + offset).to_string())
         .collect::<Vec<_>>()
         .join(" ")
+}
+
+/// 1-based ModelVariables positions of `value_references`, ascending.
+fn indices(value_references: &[u32]) -> String {
+    listed(value_references, 1)
+}
+
+/// An output and what it depends on, for ModelStructure.
+pub(crate) struct OutputDependencies {
+    /// The output's value reference.
+    pub value_reference: u32,
+    /// The inputs it depends on directly at a communication point.
+    pub feedthrough: Vec<u32>,
+    /// What its initial value depends on: the parameters and the direct feedthrough.
+    pub initial: Vec<u32>,
+}
+
+/// Every output of `declaration` in declaration order with its dependencies.
+pub(crate) fn output_dependencies(declaration: &Declaration) -> Vec<OutputDependencies> {
+    let parameters: Vec<u32> = declaration.parameters().map(|index| index as u32).collect();
+    declaration
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(index, variable)| OutputDependencies {
+            value_reference: index as u32,
+            feedthrough: variable.depends_on.clone(),
+            initial: [parameters.as_slice(), &variable.depends_on].concat(),
+        })
+        .collect()
 }
 
 /// `<UnitDefinitions>` with `definitions` (the same element in FMI 2.0 and FMI 3.0).
@@ -159,12 +203,25 @@ pub(crate) fn write_log_categories_and_experiment(
     Ok(())
 }
 
+/// An FMI 2.0 `<Unknown>` of the output `value_reference` with its `dependencies`.
+fn write_unknown(
+    w: &mut Writer<Vec<u8>>,
+    value_reference: u32,
+    dependencies: &[u32],
+) -> std::io::Result<()> {
+    let index = (value_reference + 1).to_string();
+    w.create_element("Unknown")
+        .with_attributes([
+            ("index", index.as_str()),
+            ("dependencies", indices(dependencies).as_str()),
+        ])
+        .write_empty()?;
+    Ok(())
+}
+
 fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Result<()> {
-    writer.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let identifier = declaration.model_identifier;
-    let generator = concat!("softfinger-fmu ", env!("CARGO_PKG_VERSION"));
     let capabilities = declaration.capabilities;
-    let flag = |value: bool| if value { "true" } else { "false" };
     writer
         .create_element("fmiModelDescription")
         .with_attributes([
@@ -173,7 +230,7 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
             ("guid", declaration.guid.as_str()),
             ("description", declaration.description),
             ("version", env!("CARGO_PKG_VERSION")),
-            ("generationTool", generator),
+            ("generationTool", GENERATOR),
             ("variableNamingConvention", "structured"),
             ("numberOfEventIndicators", "0"),
         ])
@@ -246,40 +303,17 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
                 })?;
             w.create_element("ModelStructure")
                 .write_inner_content(|w| {
-                    let outputs: Vec<usize> = declaration
-                        .variables
-                        .iter()
-                        .enumerate()
-                        .filter(|(_, v)| v.causality == Causality::Output)
-                        .map(|(index, _)| index)
-                        .collect();
-                    let parameters: Vec<u32> =
-                        declaration.parameters().map(|index| index as u32).collect();
+                    let outputs = output_dependencies(declaration);
                     w.create_element("Outputs").write_inner_content(|w| {
-                        for &index in &outputs {
-                            let dependencies = indices(&declaration.variables[index].depends_on);
-                            w.create_element("Unknown")
-                                .with_attributes([
-                                    ("index", (index + 1).to_string().as_str()),
-                                    ("dependencies", dependencies.as_str()),
-                                ])
-                                .write_empty()?;
+                        for output in &outputs {
+                            write_unknown(w, output.value_reference, &output.feedthrough)?;
                         }
                         Ok(())
                     })?;
                     w.create_element("InitialUnknowns")
                         .write_inner_content(|w| {
-                            for &index in &outputs {
-                                let mut knowns = parameters.clone();
-                                knowns.extend_from_slice(&declaration.variables[index].depends_on);
-                                knowns.sort_unstable();
-                                let dependencies = indices(&knowns);
-                                w.create_element("Unknown")
-                                    .with_attributes([
-                                        ("index", (index + 1).to_string().as_str()),
-                                        ("dependencies", dependencies.as_str()),
-                                    ])
-                                    .write_empty()?;
+                            for output in &outputs {
+                                write_unknown(w, output.value_reference, &output.initial)?;
                             }
                             Ok(())
                         })?;
@@ -302,7 +336,10 @@ pub(crate) fn render(
 ) -> String {
     let mut writer = Writer::new_with_indent(Vec::new(), b' ', 2);
     // Writing into a Vec cannot fail.
-    write(declaration, &mut writer).expect("writing XML into memory");
+    writer
+        .write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
+        .and_then(|()| write(declaration, &mut writer))
+        .expect("writing XML into memory");
     let mut text = String::from_utf8(writer.into_inner()).expect("quick-xml writes UTF-8");
     text.push('\n');
     text

@@ -11,12 +11,12 @@ from pathlib import Path
 import fmpy
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description, simulate_fmu
-from fmpy.fmi3 import FMU3Slave
+from fmpy import extract, instantiate_fmu, read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
 from conftest import HAND_UNIT_KINDS, REPOSITORY, SCENARIOS, SHIPPED_HANDS, UNITS, load_scenario, start_values
-from test_hil import emulator, emulator_binary, hil_start_values  # noqa: F401 (fixtures)
+import test_hil
+from test_hil import emulator, emulator_binary  # noqa: F401 (fixtures)
 from test_system import CONNECTIONS, PERIOD, STOP, gauss_seidel_over_fmpy
 
 SCHEMA = Path(fmpy.__file__).parent / "schema" / "fmi3" / "fmi3ModelDescription.xsd"
@@ -106,30 +106,16 @@ def test_generated_units_run_as_their_fmi2_twins(hand_fmu_directory, prefix):
 
 
 def test_simulate_fmu_runs_the_hil_unit_against_the_emulator(fmu_directory, emulator):
-    """The checks of test_hil's FMI 2 run: no fault, no late step, the pad's grasp force."""
-    result = simulate_fmu(
-        fmi3(fmu_directory, "SoftFingerHandHIL"),
-        start_values=hil_start_values(emulator),
-        stop_time=0.2,
-        output_interval=PERIOD,
-        output=["x_o", "f_c[1]", "hil_fault", "hil_late_steps", "hil_round_trip"],
-    )
-    assert len(result) == 101
-    assert np.all(result["hil_fault"] == 0) and np.all(result["hil_late_steps"] == 0)
-    assert np.all(np.isfinite(result["x_o"]))
-    assert abs(result["f_c[1]"][0] - 4.0) < 1e-3
-    assert np.all(result["hil_round_trip"][1:] > 0)
+    """test_hil's checks of its FMI 2 run (no fault, no late step, the pad's grasp force), on the
+    FMI 3 unit in fmi3/."""
+    test_hil.test_simulate_fmu_runs_the_unit_against_the_emulator(fmu_directory / "fmi3", emulator)
 
 
-def load_fmi3_unit(fmu_directory, identifier, instance_name):
+def load_fmi3_unit(fmu_directory, identifier):
+    """An instantiated FMI 3 unit and its variables by name: (value reference, type)."""
     path = fmi3(fmu_directory, identifier)
     description = read_model_description(path)
-    unit = FMU3Slave(
-        guid=description.guid,
-        unzipDirectory=extract(path),
-        modelIdentifier=identifier,
-        instanceName=instance_name,
-    )
+    unit = instantiate_fmu(extract(path), description, fmi_type="CoSimulation")
     variables = {v.name: (v.valueReference, v.type) for v in description.modelVariables}
     return unit, variables
 
@@ -138,12 +124,11 @@ def gauss_seidel_over_fmi3(fmu_directory, mode, step):
     """The Gauss-Seidel master of test_system over the FMI 3 units: the planner's and the hand's
     outputs go to the controller first, then the controller's torque to the hand, then all step."""
     units = {
-        "trajectory": load_fmi3_unit(fmu_directory, "TrapezoidalTrajectory", "trajectory"),
-        "controller": load_fmi3_unit(fmu_directory, "SoftFingerController", "controller"),
-        "hand": load_fmi3_unit(fmu_directory, "SoftFingerHand", "hand"),
+        "trajectory": load_fmi3_unit(fmu_directory, "TrapezoidalTrajectory"),
+        "controller": load_fmi3_unit(fmu_directory, "SoftFingerController"),
+        "hand": load_fmi3_unit(fmu_directory, "SoftFingerHand"),
     }
     for name, (unit, variables) in units.items():
-        unit.instantiate()
         if name == "controller":
             unit.setInt32([variables["gamma_mode"][0]], [mode])
         unit.enterInitializationMode(startTime=0.0)

@@ -6,26 +6,14 @@
 //! quantities stay scalars named `K[1]`, `K[2]` as in FMI 2.0, so that the two standards share
 //! names and value references.
 
-use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
 use super::time_reference;
-use crate::declaration::{Causality, Declaration, Kind, Variable};
+use crate::declaration::{Declaration, Kind, Variable};
 use crate::model_description::{
-    number, render, write_log_categories_and_experiment, write_unit_definitions, UNIT_DEFINITIONS,
+    flag, listed, number, output_dependencies, render, write_log_categories_and_experiment,
+    write_unit_definitions, GENERATOR, UNIT_DEFINITIONS,
 };
-
-/// Value references, ascending, separated by spaces.
-fn references(value_references: &[u32]) -> String {
-    let mut sorted = value_references.to_vec();
-    sorted.sort_unstable();
-    sorted.dedup();
-    sorted
-        .iter()
-        .map(u32::to_string)
-        .collect::<Vec<_>>()
-        .join(" ")
-}
 
 /// The element name of a variable's type.
 fn element_name(kind: Kind) -> &'static str {
@@ -87,12 +75,26 @@ fn write_variable(
     Ok(())
 }
 
+/// A ModelStructure element `name` of the output `value_reference` with its `dependencies`
+/// (value references).
+fn write_unknown(
+    w: &mut Writer<Vec<u8>>,
+    name: &str,
+    value_reference: u32,
+    dependencies: &[u32],
+) -> std::io::Result<()> {
+    w.create_element(name)
+        .with_attributes([
+            ("valueReference", value_reference.to_string().as_str()),
+            ("dependencies", listed(dependencies, 0).as_str()),
+        ])
+        .write_empty()?;
+    Ok(())
+}
+
 fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Result<()> {
-    writer.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let identifier = declaration.model_identifier;
-    let generator = concat!("softfinger-fmu ", env!("CARGO_PKG_VERSION"));
     let capabilities = declaration.capabilities;
-    let flag = |value: bool| if value { "true" } else { "false" };
     let time = time_reference(declaration).to_string();
     // The units the variables use, and s for time.
     let units: Vec<_> = UNIT_DEFINITIONS
@@ -114,7 +116,7 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
             ("instantiationToken", declaration.guid.as_str()),
             ("description", declaration.description),
             ("version", env!("CARGO_PKG_VERSION")),
-            ("generationTool", generator),
+            ("generationTool", GENERATOR),
             ("variableNamingConvention", "structured"),
         ])
         .write_inner_content(|w| {
@@ -164,31 +166,17 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
                 })?;
             w.create_element("ModelStructure")
                 .write_inner_content(|w| {
-                    let outputs: Vec<(usize, &Variable)> = declaration
-                        .variables
-                        .iter()
-                        .enumerate()
-                        .filter(|(_, v)| v.causality == Causality::Output)
-                        .collect();
-                    for &(value_reference, variable) in &outputs {
-                        w.create_element("Output")
-                            .with_attributes([
-                                ("valueReference", value_reference.to_string().as_str()),
-                                ("dependencies", references(&variable.depends_on).as_str()),
-                            ])
-                            .write_empty()?;
+                    let outputs = output_dependencies(declaration);
+                    for output in &outputs {
+                        write_unknown(w, "Output", output.value_reference, &output.feedthrough)?;
                     }
-                    let parameters: Vec<u32> =
-                        declaration.parameters().map(|index| index as u32).collect();
-                    for &(value_reference, variable) in &outputs {
-                        let mut knowns = parameters.clone();
-                        knowns.extend_from_slice(&variable.depends_on);
-                        w.create_element("InitialUnknown")
-                            .with_attributes([
-                                ("valueReference", value_reference.to_string().as_str()),
-                                ("dependencies", references(&knowns).as_str()),
-                            ])
-                            .write_empty()?;
+                    for output in &outputs {
+                        write_unknown(
+                            w,
+                            "InitialUnknown",
+                            output.value_reference,
+                            &output.initial,
+                        )?;
                     }
                     Ok(())
                 })?;

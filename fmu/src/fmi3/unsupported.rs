@@ -38,37 +38,31 @@ fn refuse_type(instance: &Instance, references: &[u32], type_name: &str) -> Call
     Err(format!("{found}; no variable of the unit is {type_name}").into())
 }
 
-/// The getter and setter of a type no variable has; `$extra` are the arguments after the
-/// value references.
-macro_rules! no_variables_of {
-    ($type_name:literal, $get:ident, $set:ident, ($($extra:ident: $extra_type:ty),*)) => {
+/// One function, allowed in `$allowed`, refusing the value references it is given as not of
+/// `$type_name`; `$extra` are its arguments after the value references.
+macro_rules! refuse_values_of {
+    ($type_name:literal, $name:ident, $allowed:expr, ($($extra:ident: $extra_type:ty),*)) => {
         #[no_mangle]
-        pub unsafe extern "C" fn $get(
+        pub unsafe extern "C" fn $name(
             instance: fmi3Instance,
             value_references: *const u32,
             reference_count: usize,
             $($extra: $extra_type),*
         ) -> fmi3Status {
-            const FUNCTION: Function = Function::new(stringify!($get), READABLE);
+            const FUNCTION: Function = Function::new(stringify!($name), $allowed);
             status(with_instance(instance, FUNCTION, |instance| {
                 let references = input_slice(value_references, reference_count, "valueReferences")?;
                 refuse_type(instance, references, $type_name)
             }))
         }
+    };
+}
 
-        #[no_mangle]
-        pub unsafe extern "C" fn $set(
-            instance: fmi3Instance,
-            value_references: *const u32,
-            reference_count: usize,
-            $($extra: $extra_type),*
-        ) -> fmi3Status {
-            const FUNCTION: Function = Function::new(stringify!($set), WRITABLE);
-            status(with_instance(instance, FUNCTION, |instance| {
-                let references = input_slice(value_references, reference_count, "valueReferences")?;
-                refuse_type(instance, references, $type_name)
-            }))
-        }
+/// The getter and setter of a type no variable has.
+macro_rules! no_variables_of {
+    ($type_name:literal, $get:ident, $set:ident, $extra:tt) => {
+        refuse_values_of!($type_name, $get, READABLE, $extra);
+        refuse_values_of!($type_name, $set, WRITABLE, $extra);
     };
 }
 

@@ -1,7 +1,8 @@
 //! The FMI 3.0 modelDescription.xml of a unit, from the same declaration as the FMI 2.0 one
 //! (checked against the FMI 3.0 XSD in the tests). The differences from FMI 2.0: the
 //! instantiationToken is the unit's GUID, variables are typed elements (`<Float64>`, `<Int32>`,
-//! `<Boolean>`, `<String>` with a `<Start>` child), the independent variable `time` is declared
+//! `<Boolean>`, `<String>` with a `<Start>` child; a Float64's unit is that of its declared
+//! type, one `<Float64Type>` per unit), the independent variable `time` is declared
 //! (value reference [`time_reference`]), and ModelStructure names value references. Per-finger
 //! quantities stay scalars named `K[1]`, `K[2]` as in FMI 2.0, so that the two standards share
 //! names and value references.
@@ -41,7 +42,7 @@ fn write_variable(
         attributes.push(("initial", initial.to_owned()));
     }
     if let Some(unit) = variable.unit {
-        attributes.push(("unit", unit.to_owned()));
+        attributes.push(("declaredType", unit.to_owned()));
     }
     if let Some(min) = variable.min {
         attributes.push(("min", number(min)));
@@ -146,6 +147,17 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
                 ])
                 .write_empty()?;
             write_unit_definitions(w, &units)?;
+            // One Float64 type per unit, named after it: importers such as the fmi crate read
+            // a Float64's unit from its declared type only.
+            w.create_element("TypeDefinitions")
+                .write_inner_content(|w| {
+                    for definition in &units {
+                        w.create_element("Float64Type")
+                            .with_attributes([("name", definition.name), ("unit", definition.name)])
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
             write_log_categories_and_experiment(w, declaration, "fmi3")?;
             w.create_element("ModelVariables")
                 .write_inner_content(|w| {
@@ -156,7 +168,7 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
                             ("description", "Simulation time"),
                             ("causality", "independent"),
                             ("variability", "continuous"),
-                            ("unit", "s"),
+                            ("declaredType", "s"),
                         ])
                         .write_empty()?;
                     for (value_reference, variable) in declaration.variables.iter().enumerate() {

@@ -34,6 +34,19 @@
       <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="1" unit="1"/>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="m/s" unit="m/s"/>
+    <Float64Type name="rad" unit="rad"/>
+    <Float64Type name="rad/s" unit="rad/s"/>
+    <Float64Type name="N" unit="N"/>
+    <Float64Type name="N/m" unit="N/m"/>
+    <Float64Type name="N.s/m" unit="N.s/m"/>
+    <Float64Type name="N.m" unit="N.m"/>
+    <Float64Type name="kg" unit="kg"/>
+    <Float64Type name="s" unit="s"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Problems that do not stop the unit, e.g. an unusable resource location (always logged)"/>
     <Category name="logStatusError" description="Calls that return fmi3Error (always logged)"/>
@@ -42,48 +55,48 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1.6" stepSize="0.002"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="43" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="object.mass" valueReference="0" description="Mass of the grasped object" causality="parameter" variability="fixed" initial="exact" unit="kg" start="2.2"/>
-    <Float64 name="finger[1].stiffness_normal" valueReference="1" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="500"/>
-    <Float64 name="finger[2].stiffness_normal" valueReference="2" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="500"/>
-    <Float64 name="finger[1].damping_normal" valueReference="3" description="Normal damping B_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="finger[2].damping_normal" valueReference="4" description="Normal damping B_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="finger[1].joint[1].tau" valueReference="5" description="Generalised force of finger[1].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="finger[2].joint[1].tau" valueReference="6" description="Generalised force of finger[2].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="finger[1].joint[1].phi" valueReference="7" description="Position of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[2].joint[1].phi" valueReference="8" description="Position of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[1].joint[1].phi_dot" valueReference="9" description="Velocity of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="finger[2].joint[1].phi_dot" valueReference="10" description="Velocity of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="object.position[1]" valueReference="11" description="Object centre of mass, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="object.position[2]" valueReference="12" description="Object centre of mass, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="object.position[3]" valueReference="13" description="Object centre of mass, world z" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="object.orientation[1]" valueReference="14" description="Object orientation quaternion (object to world), component w" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="object.orientation[2]" valueReference="15" description="Object orientation quaternion (object to world), component x" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="object.orientation[3]" valueReference="16" description="Object orientation quaternion (object to world), component y" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="object.orientation[4]" valueReference="17" description="Object orientation quaternion (object to world), component z" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="object.velocity[1]" valueReference="18" description="Object linear velocity, world x" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="object.velocity[2]" valueReference="19" description="Object linear velocity, world y" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="object.velocity[3]" valueReference="20" description="Object linear velocity, world z" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="object.angular_velocity[1]" valueReference="21" description="Object angular velocity about world x" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="object.angular_velocity[2]" valueReference="22" description="Object angular velocity about world y" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="object.angular_velocity[3]" valueReference="23" description="Object angular velocity about world z" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="object.x" valueReference="24" description="Object coordinate x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[1].contact_force[1]" valueReference="25" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, normal" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[1].contact_force[2]" valueReference="26" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, tangent 1" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[1].contact_force[3]" valueReference="27" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, tangent 2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[1].contact_force[4]" valueReference="28" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, about the normal" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[2].contact_force[1]" valueReference="29" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, normal" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[2].contact_force[2]" valueReference="30" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, tangent 1" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[2].contact_force[3]" valueReference="31" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, tangent 2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[2].contact_force[4]" valueReference="32" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, about the normal" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[1].deformation[1]" valueReference="33" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, normal" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[1].deformation[2]" valueReference="34" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, tangent 1" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[1].deformation[3]" valueReference="35" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, tangent 2" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[1].deformation[4]" valueReference="36" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, about the normal" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="finger[2].deformation[1]" valueReference="37" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, normal" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[2].deformation[2]" valueReference="38" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, tangent 1" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[2].deformation[3]" valueReference="39" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, tangent 2" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[2].deformation[4]" valueReference="40" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, about the normal" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="time" valueReference="43" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="object.mass" valueReference="0" description="Mass of the grasped object" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="2.2"/>
+    <Float64 name="finger[1].stiffness_normal" valueReference="1" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="500"/>
+    <Float64 name="finger[2].stiffness_normal" valueReference="2" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="500"/>
+    <Float64 name="finger[1].damping_normal" valueReference="3" description="Normal damping B_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="0"/>
+    <Float64 name="finger[2].damping_normal" valueReference="4" description="Normal damping B_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="0"/>
+    <Float64 name="finger[1].joint[1].tau" valueReference="5" description="Generalised force of finger[1].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="finger[2].joint[1].tau" valueReference="6" description="Generalised force of finger[2].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="finger[1].joint[1].phi" valueReference="7" description="Position of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[2].joint[1].phi" valueReference="8" description="Position of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[1].joint[1].phi_dot" valueReference="9" description="Velocity of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="finger[2].joint[1].phi_dot" valueReference="10" description="Velocity of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="object.position[1]" valueReference="11" description="Object centre of mass, world x" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="object.position[2]" valueReference="12" description="Object centre of mass, world y" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="object.position[3]" valueReference="13" description="Object centre of mass, world z" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="object.orientation[1]" valueReference="14" description="Object orientation quaternion (object to world), component w" causality="output" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="object.orientation[2]" valueReference="15" description="Object orientation quaternion (object to world), component x" causality="output" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="object.orientation[3]" valueReference="16" description="Object orientation quaternion (object to world), component y" causality="output" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="object.orientation[4]" valueReference="17" description="Object orientation quaternion (object to world), component z" causality="output" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="object.velocity[1]" valueReference="18" description="Object linear velocity, world x" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="object.velocity[2]" valueReference="19" description="Object linear velocity, world y" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="object.velocity[3]" valueReference="20" description="Object linear velocity, world z" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="object.angular_velocity[1]" valueReference="21" description="Object angular velocity about world x" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="object.angular_velocity[2]" valueReference="22" description="Object angular velocity about world y" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="object.angular_velocity[3]" valueReference="23" description="Object angular velocity about world z" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="object.x" valueReference="24" description="Object coordinate x" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[1].contact_force[1]" valueReference="25" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, normal" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[1].contact_force[2]" valueReference="26" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, tangent 1" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[1].contact_force[3]" valueReference="27" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, tangent 2" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[1].contact_force[4]" valueReference="28" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, about the normal" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[2].contact_force[1]" valueReference="29" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, normal" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[2].contact_force[2]" valueReference="30" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, tangent 1" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[2].contact_force[3]" valueReference="31" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, tangent 2" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[2].contact_force[4]" valueReference="32" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, about the normal" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[1].deformation[1]" valueReference="33" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, normal" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[1].deformation[2]" valueReference="34" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, tangent 1" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[1].deformation[3]" valueReference="35" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, tangent 2" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[1].deformation[4]" valueReference="36" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, about the normal" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="finger[2].deformation[1]" valueReference="37" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, normal" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[2].deformation[2]" valueReference="38" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, tangent 1" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[2].deformation[3]" valueReference="39" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, tangent 2" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[2].deformation[4]" valueReference="40" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, about the normal" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
     <Boolean name="finger[1].contact" valueReference="41" description="Whether fingertip 1 touches the object (unilateral contact)" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="finger[2].contact" valueReference="42" description="Whether fingertip 2 touches the object (unilateral contact)" causality="output" variability="discrete" initial="calculated"/>
   </ModelVariables>

@@ -46,6 +46,23 @@
       <BaseUnit s="-2"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="1" unit="1"/>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="m/s" unit="m/s"/>
+    <Float64Type name="m/s2" unit="m/s2"/>
+    <Float64Type name="rad" unit="rad"/>
+    <Float64Type name="rad/s" unit="rad/s"/>
+    <Float64Type name="rad/s2" unit="rad/s2"/>
+    <Float64Type name="N" unit="N"/>
+    <Float64Type name="N/m" unit="N/m"/>
+    <Float64Type name="N.s/m" unit="N.s/m"/>
+    <Float64Type name="N.m" unit="N.m"/>
+    <Float64Type name="kg" unit="kg"/>
+    <Float64Type name="s" unit="s"/>
+    <Float64Type name="1/s" unit="1/s"/>
+    <Float64Type name="1/s2" unit="1/s2"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Problems that do not stop the unit, e.g. an unusable resource location (always logged)"/>
     <Category name="logStatusError" description="Calls that return fmi3Error (always logged)"/>
@@ -54,118 +71,118 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1.5" stepSize="0.002"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="114" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="object.mass" valueReference="0" description="Mass of the grasped object" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0.2"/>
-    <Float64 name="finger[1].stiffness_normal" valueReference="1" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1000"/>
-    <Float64 name="finger[2].stiffness_normal" valueReference="2" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1000"/>
-    <Float64 name="finger[3].stiffness_normal" valueReference="3" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1000"/>
-    <Float64 name="finger[1].damping_normal" valueReference="4" description="Normal damping B_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="finger[2].damping_normal" valueReference="5" description="Normal damping B_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="finger[3].damping_normal" valueReference="6" description="Normal damping B_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="Kp.x" valueReference="7" description="Kp of object coordinate x, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="100"/>
-    <Float64 name="Kp.y" valueReference="8" description="Kp of object coordinate y, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="100"/>
-    <Float64 name="Kp.z" valueReference="9" description="Kp of object coordinate z, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="100"/>
-    <Float64 name="Kp.rx" valueReference="10" description="Kp of object coordinate rx, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="100"/>
-    <Float64 name="Kp.ry" valueReference="11" description="Kp of object coordinate ry, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="100"/>
-    <Float64 name="Kp.rz" valueReference="12" description="Kp of object coordinate rz, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="100"/>
-    <Float64 name="Kv.x" valueReference="13" description="Kv of object coordinate x, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="20"/>
-    <Float64 name="Kv.y" valueReference="14" description="Kv of object coordinate y, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="20"/>
-    <Float64 name="Kv.z" valueReference="15" description="Kv of object coordinate z, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="20"/>
-    <Float64 name="Kv.rx" valueReference="16" description="Kv of object coordinate rx, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="20"/>
-    <Float64 name="Kv.ry" valueReference="17" description="Kv of object coordinate ry, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="20"/>
-    <Float64 name="Kv.rz" valueReference="18" description="Kv of object coordinate rz, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="20"/>
+    <Float64 name="time" valueReference="114" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="object.mass" valueReference="0" description="Mass of the grasped object" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="0.2"/>
+    <Float64 name="finger[1].stiffness_normal" valueReference="1" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="1000"/>
+    <Float64 name="finger[2].stiffness_normal" valueReference="2" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="1000"/>
+    <Float64 name="finger[3].stiffness_normal" valueReference="3" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="1000"/>
+    <Float64 name="finger[1].damping_normal" valueReference="4" description="Normal damping B_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="0"/>
+    <Float64 name="finger[2].damping_normal" valueReference="5" description="Normal damping B_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="0"/>
+    <Float64 name="finger[3].damping_normal" valueReference="6" description="Normal damping B_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="0"/>
+    <Float64 name="Kp.x" valueReference="7" description="Kp of object coordinate x, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s2" start="100"/>
+    <Float64 name="Kp.y" valueReference="8" description="Kp of object coordinate y, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s2" start="100"/>
+    <Float64 name="Kp.z" valueReference="9" description="Kp of object coordinate z, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s2" start="100"/>
+    <Float64 name="Kp.rx" valueReference="10" description="Kp of object coordinate rx, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s2" start="100"/>
+    <Float64 name="Kp.ry" valueReference="11" description="Kp of object coordinate ry, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s2" start="100"/>
+    <Float64 name="Kp.rz" valueReference="12" description="Kp of object coordinate rz, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s2" start="100"/>
+    <Float64 name="Kv.x" valueReference="13" description="Kv of object coordinate x, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="20"/>
+    <Float64 name="Kv.y" valueReference="14" description="Kv of object coordinate y, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="20"/>
+    <Float64 name="Kv.z" valueReference="15" description="Kv of object coordinate z, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="20"/>
+    <Float64 name="Kv.rx" valueReference="16" description="Kv of object coordinate rx, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="20"/>
+    <Float64 name="Kv.ry" valueReference="17" description="Kv of object coordinate ry, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="20"/>
+    <Float64 name="Kv.rz" valueReference="18" description="Kv of object coordinate rz, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="20"/>
     <Int32 name="gamma_mode" valueReference="19" description="Treatment of the deformation effect gamma: 0 none, 1 model, 2 planned, 3 delayed" causality="parameter" variability="fixed" initial="exact" min="0" max="3" start="1"/>
-    <Float64 name="finger[1].friction" valueReference="20" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 1" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.8"/>
-    <Float64 name="finger[2].friction" valueReference="21" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 2" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.8"/>
-    <Float64 name="finger[3].friction" valueReference="22" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 3" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.8"/>
-    <Float64 name="finger[1].joint[1].phi" valueReference="23" description="Position of finger[1].joint[1]" causality="input" variability="continuous" unit="rad" start="-0.000007346410206709668"/>
-    <Float64 name="finger[1].joint[2].phi" valueReference="24" description="Position of finger[1].joint[2]" causality="input" variability="continuous" unit="rad" start="0.5083487570195011"/>
-    <Float64 name="finger[1].joint[3].phi" valueReference="25" description="Position of finger[1].joint[3]" causality="input" variability="continuous" unit="rad" start="-1.0469031503755086"/>
-    <Float64 name="finger[2].joint[1].phi" valueReference="26" description="Position of finger[2].joint[1]" causality="input" variability="continuous" unit="rad" start="-0.00024469285979778177"/>
-    <Float64 name="finger[2].joint[2].phi" valueReference="27" description="Position of finger[2].joint[2]" causality="input" variability="continuous" unit="rad" start="0.5076617555212826"/>
-    <Float64 name="finger[2].joint[3].phi" valueReference="28" description="Position of finger[2].joint[3]" causality="input" variability="continuous" unit="rad" start="-1.045516942587108"/>
-    <Float64 name="finger[3].joint[1].phi" valueReference="29" description="Position of finger[3].joint[1]" causality="input" variability="continuous" unit="rad" start="0.00021530721897069287"/>
-    <Float64 name="finger[3].joint[2].phi" valueReference="30" description="Position of finger[3].joint[2]" causality="input" variability="continuous" unit="rad" start="0.5076617555212827"/>
-    <Float64 name="finger[3].joint[3].phi" valueReference="31" description="Position of finger[3].joint[3]" causality="input" variability="continuous" unit="rad" start="-1.0455169425871083"/>
-    <Float64 name="finger[1].joint[1].phi_dot" valueReference="32" description="Velocity of finger[1].joint[1]" causality="input" variability="continuous" unit="rad/s" start="0"/>
-    <Float64 name="finger[1].joint[2].phi_dot" valueReference="33" description="Velocity of finger[1].joint[2]" causality="input" variability="continuous" unit="rad/s" start="0"/>
-    <Float64 name="finger[1].joint[3].phi_dot" valueReference="34" description="Velocity of finger[1].joint[3]" causality="input" variability="continuous" unit="rad/s" start="0"/>
-    <Float64 name="finger[2].joint[1].phi_dot" valueReference="35" description="Velocity of finger[2].joint[1]" causality="input" variability="continuous" unit="rad/s" start="0"/>
-    <Float64 name="finger[2].joint[2].phi_dot" valueReference="36" description="Velocity of finger[2].joint[2]" causality="input" variability="continuous" unit="rad/s" start="0"/>
-    <Float64 name="finger[2].joint[3].phi_dot" valueReference="37" description="Velocity of finger[2].joint[3]" causality="input" variability="continuous" unit="rad/s" start="0"/>
-    <Float64 name="finger[3].joint[1].phi_dot" valueReference="38" description="Velocity of finger[3].joint[1]" causality="input" variability="continuous" unit="rad/s" start="0"/>
-    <Float64 name="finger[3].joint[2].phi_dot" valueReference="39" description="Velocity of finger[3].joint[2]" causality="input" variability="continuous" unit="rad/s" start="0"/>
-    <Float64 name="finger[3].joint[3].phi_dot" valueReference="40" description="Velocity of finger[3].joint[3]" causality="input" variability="continuous" unit="rad/s" start="0"/>
-    <Float64 name="object.position[1]" valueReference="41" description="Object centre of mass, world x" causality="input" variability="continuous" unit="m" start="0"/>
-    <Float64 name="object.position[2]" valueReference="42" description="Object centre of mass, world y" causality="input" variability="continuous" unit="m" start="0"/>
-    <Float64 name="object.position[3]" valueReference="43" description="Object centre of mass, world z" causality="input" variability="continuous" unit="m" start="0"/>
-    <Float64 name="object.orientation[1]" valueReference="44" description="Object orientation quaternion (object to world), component w" causality="input" variability="continuous" unit="1" start="1"/>
-    <Float64 name="object.orientation[2]" valueReference="45" description="Object orientation quaternion (object to world), component x" causality="input" variability="continuous" unit="1" start="0"/>
-    <Float64 name="object.orientation[3]" valueReference="46" description="Object orientation quaternion (object to world), component y" causality="input" variability="continuous" unit="1" start="0"/>
-    <Float64 name="object.orientation[4]" valueReference="47" description="Object orientation quaternion (object to world), component z" causality="input" variability="continuous" unit="1" start="0"/>
-    <Float64 name="object.velocity[1]" valueReference="48" description="Object linear velocity, world x" causality="input" variability="continuous" unit="m/s" start="0"/>
-    <Float64 name="object.velocity[2]" valueReference="49" description="Object linear velocity, world y" causality="input" variability="continuous" unit="m/s" start="0"/>
-    <Float64 name="object.velocity[3]" valueReference="50" description="Object linear velocity, world z" causality="input" variability="continuous" unit="m/s" start="0"/>
-    <Float64 name="object.angular_velocity[1]" valueReference="51" description="Object angular velocity about world x" causality="input" variability="continuous" unit="rad/s" start="0"/>
-    <Float64 name="object.angular_velocity[2]" valueReference="52" description="Object angular velocity about world y" causality="input" variability="continuous" unit="rad/s" start="0"/>
-    <Float64 name="object.angular_velocity[3]" valueReference="53" description="Object angular velocity about world z" causality="input" variability="continuous" unit="rad/s" start="0"/>
-    <Float64 name="finger[1].contact_force[1]" valueReference="54" description="Measured contact force on the object of fingertip 1, normal" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="finger[1].contact_force[2]" valueReference="55" description="Measured contact force on the object of fingertip 1, tangent 1" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="finger[1].contact_force[3]" valueReference="56" description="Measured contact force on the object of fingertip 1, tangent 2" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="finger[1].contact_force[4]" valueReference="57" description="Measured contact force on the object of fingertip 1, about the normal" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="finger[2].contact_force[1]" valueReference="58" description="Measured contact force on the object of fingertip 2, normal" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="finger[2].contact_force[2]" valueReference="59" description="Measured contact force on the object of fingertip 2, tangent 1" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="finger[2].contact_force[3]" valueReference="60" description="Measured contact force on the object of fingertip 2, tangent 2" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="finger[2].contact_force[4]" valueReference="61" description="Measured contact force on the object of fingertip 2, about the normal" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="finger[3].contact_force[1]" valueReference="62" description="Measured contact force on the object of fingertip 3, normal" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="finger[3].contact_force[2]" valueReference="63" description="Measured contact force on the object of fingertip 3, tangent 1" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="finger[3].contact_force[3]" valueReference="64" description="Measured contact force on the object of fingertip 3, tangent 2" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="finger[3].contact_force[4]" valueReference="65" description="Measured contact force on the object of fingertip 3, about the normal" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="desired.x" valueReference="66" description="Desired value u_o^d of object coordinate x" causality="input" variability="continuous" unit="m" start="0"/>
-    <Float64 name="desired.y" valueReference="67" description="Desired value u_o^d of object coordinate y" causality="input" variability="continuous" unit="m" start="0"/>
-    <Float64 name="desired.z" valueReference="68" description="Desired value u_o^d of object coordinate z" causality="input" variability="continuous" unit="m" start="0"/>
-    <Float64 name="desired.rx" valueReference="69" description="Desired value u_o^d of object coordinate rx" causality="input" variability="continuous" unit="rad" start="0"/>
-    <Float64 name="desired.ry" valueReference="70" description="Desired value u_o^d of object coordinate ry" causality="input" variability="continuous" unit="rad" start="0"/>
-    <Float64 name="desired.rz" valueReference="71" description="Desired value u_o^d of object coordinate rz" causality="input" variability="continuous" unit="rad" start="0"/>
-    <Float64 name="desired_velocity.x" valueReference="72" description="Desired rate of object coordinate x" causality="input" variability="continuous" unit="m/s" start="0"/>
-    <Float64 name="desired_velocity.y" valueReference="73" description="Desired rate of object coordinate y" causality="input" variability="continuous" unit="m/s" start="0"/>
-    <Float64 name="desired_velocity.z" valueReference="74" description="Desired rate of object coordinate z" causality="input" variability="continuous" unit="m/s" start="0"/>
-    <Float64 name="desired_velocity.rx" valueReference="75" description="Desired rate of object coordinate rx" causality="input" variability="continuous" unit="rad/s" start="0"/>
-    <Float64 name="desired_velocity.ry" valueReference="76" description="Desired rate of object coordinate ry" causality="input" variability="continuous" unit="rad/s" start="0"/>
-    <Float64 name="desired_velocity.rz" valueReference="77" description="Desired rate of object coordinate rz" causality="input" variability="continuous" unit="rad/s" start="0"/>
-    <Float64 name="desired_acceleration.x" valueReference="78" description="Desired acceleration of object coordinate x" causality="input" variability="continuous" unit="m/s2" start="0"/>
-    <Float64 name="desired_acceleration.y" valueReference="79" description="Desired acceleration of object coordinate y" causality="input" variability="continuous" unit="m/s2" start="0"/>
-    <Float64 name="desired_acceleration.z" valueReference="80" description="Desired acceleration of object coordinate z" causality="input" variability="continuous" unit="m/s2" start="0.02666666666666667"/>
-    <Float64 name="desired_acceleration.rx" valueReference="81" description="Desired acceleration of object coordinate rx" causality="input" variability="continuous" unit="rad/s2" start="0"/>
-    <Float64 name="desired_acceleration.ry" valueReference="82" description="Desired acceleration of object coordinate ry" causality="input" variability="continuous" unit="rad/s2" start="0"/>
-    <Float64 name="desired_acceleration.rz" valueReference="83" description="Desired acceleration of object coordinate rz" causality="input" variability="continuous" unit="rad/s2" start="0"/>
-    <Float64 name="finger[1].joint[1].tau" valueReference="84" description="Generalised force of finger[1].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[1].joint[2].tau" valueReference="85" description="Generalised force of finger[1].joint[2] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[1].joint[3].tau" valueReference="86" description="Generalised force of finger[1].joint[3] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[2].joint[1].tau" valueReference="87" description="Generalised force of finger[2].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[2].joint[2].tau" valueReference="88" description="Generalised force of finger[2].joint[2] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[2].joint[3].tau" valueReference="89" description="Generalised force of finger[2].joint[3] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[3].joint[1].tau" valueReference="90" description="Generalised force of finger[3].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[3].joint[2].tau" valueReference="91" description="Generalised force of finger[3].joint[2] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[3].joint[3].tau" valueReference="92" description="Generalised force of finger[3].joint[3] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[1].joint[1].tau_gamma" valueReference="93" description="Gamma compensation in the force of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[1].joint[2].tau_gamma" valueReference="94" description="Gamma compensation in the force of finger[1].joint[2]" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[1].joint[3].tau_gamma" valueReference="95" description="Gamma compensation in the force of finger[1].joint[3]" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[2].joint[1].tau_gamma" valueReference="96" description="Gamma compensation in the force of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[2].joint[2].tau_gamma" valueReference="97" description="Gamma compensation in the force of finger[2].joint[2]" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[2].joint[3].tau_gamma" valueReference="98" description="Gamma compensation in the force of finger[2].joint[3]" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[3].joint[1].tau_gamma" valueReference="99" description="Gamma compensation in the force of finger[3].joint[1]" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[3].joint[2].tau_gamma" valueReference="100" description="Gamma compensation in the force of finger[3].joint[2]" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[3].joint[3].tau_gamma" valueReference="101" description="Gamma compensation in the force of finger[3].joint[3]" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="tracking_error.x" valueReference="102" description="e_o = u_o^d - u_o of object coordinate x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tracking_error.y" valueReference="103" description="e_o = u_o^d - u_o of object coordinate y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tracking_error.z" valueReference="104" description="e_o = u_o^d - u_o of object coordinate z" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tracking_error.rx" valueReference="105" description="e_o = u_o^d - u_o of object coordinate rx" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="tracking_error.ry" valueReference="106" description="e_o = u_o^d - u_o of object coordinate ry" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="tracking_error.rz" valueReference="107" description="e_o = u_o^d - u_o of object coordinate rz" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="finger[1].friction_margin" valueReference="108" description="Friction margin of fingertip 1: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="finger[2].friction_margin" valueReference="109" description="Friction margin of fingertip 2: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="finger[3].friction_margin" valueReference="110" description="Friction margin of fingertip 3: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="finger[1].friction" valueReference="20" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 1" causality="parameter" variability="fixed" initial="exact" declaredType="1" start="0.8"/>
+    <Float64 name="finger[2].friction" valueReference="21" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 2" causality="parameter" variability="fixed" initial="exact" declaredType="1" start="0.8"/>
+    <Float64 name="finger[3].friction" valueReference="22" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 3" causality="parameter" variability="fixed" initial="exact" declaredType="1" start="0.8"/>
+    <Float64 name="finger[1].joint[1].phi" valueReference="23" description="Position of finger[1].joint[1]" causality="input" variability="continuous" declaredType="rad" start="-0.000007346410206709668"/>
+    <Float64 name="finger[1].joint[2].phi" valueReference="24" description="Position of finger[1].joint[2]" causality="input" variability="continuous" declaredType="rad" start="0.5083487570195011"/>
+    <Float64 name="finger[1].joint[3].phi" valueReference="25" description="Position of finger[1].joint[3]" causality="input" variability="continuous" declaredType="rad" start="-1.0469031503755086"/>
+    <Float64 name="finger[2].joint[1].phi" valueReference="26" description="Position of finger[2].joint[1]" causality="input" variability="continuous" declaredType="rad" start="-0.00024469285979778177"/>
+    <Float64 name="finger[2].joint[2].phi" valueReference="27" description="Position of finger[2].joint[2]" causality="input" variability="continuous" declaredType="rad" start="0.5076617555212826"/>
+    <Float64 name="finger[2].joint[3].phi" valueReference="28" description="Position of finger[2].joint[3]" causality="input" variability="continuous" declaredType="rad" start="-1.045516942587108"/>
+    <Float64 name="finger[3].joint[1].phi" valueReference="29" description="Position of finger[3].joint[1]" causality="input" variability="continuous" declaredType="rad" start="0.00021530721897069287"/>
+    <Float64 name="finger[3].joint[2].phi" valueReference="30" description="Position of finger[3].joint[2]" causality="input" variability="continuous" declaredType="rad" start="0.5076617555212827"/>
+    <Float64 name="finger[3].joint[3].phi" valueReference="31" description="Position of finger[3].joint[3]" causality="input" variability="continuous" declaredType="rad" start="-1.0455169425871083"/>
+    <Float64 name="finger[1].joint[1].phi_dot" valueReference="32" description="Velocity of finger[1].joint[1]" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
+    <Float64 name="finger[1].joint[2].phi_dot" valueReference="33" description="Velocity of finger[1].joint[2]" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
+    <Float64 name="finger[1].joint[3].phi_dot" valueReference="34" description="Velocity of finger[1].joint[3]" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
+    <Float64 name="finger[2].joint[1].phi_dot" valueReference="35" description="Velocity of finger[2].joint[1]" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
+    <Float64 name="finger[2].joint[2].phi_dot" valueReference="36" description="Velocity of finger[2].joint[2]" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
+    <Float64 name="finger[2].joint[3].phi_dot" valueReference="37" description="Velocity of finger[2].joint[3]" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
+    <Float64 name="finger[3].joint[1].phi_dot" valueReference="38" description="Velocity of finger[3].joint[1]" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
+    <Float64 name="finger[3].joint[2].phi_dot" valueReference="39" description="Velocity of finger[3].joint[2]" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
+    <Float64 name="finger[3].joint[3].phi_dot" valueReference="40" description="Velocity of finger[3].joint[3]" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
+    <Float64 name="object.position[1]" valueReference="41" description="Object centre of mass, world x" causality="input" variability="continuous" declaredType="m" start="0"/>
+    <Float64 name="object.position[2]" valueReference="42" description="Object centre of mass, world y" causality="input" variability="continuous" declaredType="m" start="0"/>
+    <Float64 name="object.position[3]" valueReference="43" description="Object centre of mass, world z" causality="input" variability="continuous" declaredType="m" start="0"/>
+    <Float64 name="object.orientation[1]" valueReference="44" description="Object orientation quaternion (object to world), component w" causality="input" variability="continuous" declaredType="1" start="1"/>
+    <Float64 name="object.orientation[2]" valueReference="45" description="Object orientation quaternion (object to world), component x" causality="input" variability="continuous" declaredType="1" start="0"/>
+    <Float64 name="object.orientation[3]" valueReference="46" description="Object orientation quaternion (object to world), component y" causality="input" variability="continuous" declaredType="1" start="0"/>
+    <Float64 name="object.orientation[4]" valueReference="47" description="Object orientation quaternion (object to world), component z" causality="input" variability="continuous" declaredType="1" start="0"/>
+    <Float64 name="object.velocity[1]" valueReference="48" description="Object linear velocity, world x" causality="input" variability="continuous" declaredType="m/s" start="0"/>
+    <Float64 name="object.velocity[2]" valueReference="49" description="Object linear velocity, world y" causality="input" variability="continuous" declaredType="m/s" start="0"/>
+    <Float64 name="object.velocity[3]" valueReference="50" description="Object linear velocity, world z" causality="input" variability="continuous" declaredType="m/s" start="0"/>
+    <Float64 name="object.angular_velocity[1]" valueReference="51" description="Object angular velocity about world x" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
+    <Float64 name="object.angular_velocity[2]" valueReference="52" description="Object angular velocity about world y" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
+    <Float64 name="object.angular_velocity[3]" valueReference="53" description="Object angular velocity about world z" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
+    <Float64 name="finger[1].contact_force[1]" valueReference="54" description="Measured contact force on the object of fingertip 1, normal" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="finger[1].contact_force[2]" valueReference="55" description="Measured contact force on the object of fingertip 1, tangent 1" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="finger[1].contact_force[3]" valueReference="56" description="Measured contact force on the object of fingertip 1, tangent 2" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="finger[1].contact_force[4]" valueReference="57" description="Measured contact force on the object of fingertip 1, about the normal" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="finger[2].contact_force[1]" valueReference="58" description="Measured contact force on the object of fingertip 2, normal" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="finger[2].contact_force[2]" valueReference="59" description="Measured contact force on the object of fingertip 2, tangent 1" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="finger[2].contact_force[3]" valueReference="60" description="Measured contact force on the object of fingertip 2, tangent 2" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="finger[2].contact_force[4]" valueReference="61" description="Measured contact force on the object of fingertip 2, about the normal" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="finger[3].contact_force[1]" valueReference="62" description="Measured contact force on the object of fingertip 3, normal" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="finger[3].contact_force[2]" valueReference="63" description="Measured contact force on the object of fingertip 3, tangent 1" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="finger[3].contact_force[3]" valueReference="64" description="Measured contact force on the object of fingertip 3, tangent 2" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="finger[3].contact_force[4]" valueReference="65" description="Measured contact force on the object of fingertip 3, about the normal" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="desired.x" valueReference="66" description="Desired value u_o^d of object coordinate x" causality="input" variability="continuous" declaredType="m" start="0"/>
+    <Float64 name="desired.y" valueReference="67" description="Desired value u_o^d of object coordinate y" causality="input" variability="continuous" declaredType="m" start="0"/>
+    <Float64 name="desired.z" valueReference="68" description="Desired value u_o^d of object coordinate z" causality="input" variability="continuous" declaredType="m" start="0"/>
+    <Float64 name="desired.rx" valueReference="69" description="Desired value u_o^d of object coordinate rx" causality="input" variability="continuous" declaredType="rad" start="0"/>
+    <Float64 name="desired.ry" valueReference="70" description="Desired value u_o^d of object coordinate ry" causality="input" variability="continuous" declaredType="rad" start="0"/>
+    <Float64 name="desired.rz" valueReference="71" description="Desired value u_o^d of object coordinate rz" causality="input" variability="continuous" declaredType="rad" start="0"/>
+    <Float64 name="desired_velocity.x" valueReference="72" description="Desired rate of object coordinate x" causality="input" variability="continuous" declaredType="m/s" start="0"/>
+    <Float64 name="desired_velocity.y" valueReference="73" description="Desired rate of object coordinate y" causality="input" variability="continuous" declaredType="m/s" start="0"/>
+    <Float64 name="desired_velocity.z" valueReference="74" description="Desired rate of object coordinate z" causality="input" variability="continuous" declaredType="m/s" start="0"/>
+    <Float64 name="desired_velocity.rx" valueReference="75" description="Desired rate of object coordinate rx" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
+    <Float64 name="desired_velocity.ry" valueReference="76" description="Desired rate of object coordinate ry" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
+    <Float64 name="desired_velocity.rz" valueReference="77" description="Desired rate of object coordinate rz" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
+    <Float64 name="desired_acceleration.x" valueReference="78" description="Desired acceleration of object coordinate x" causality="input" variability="continuous" declaredType="m/s2" start="0"/>
+    <Float64 name="desired_acceleration.y" valueReference="79" description="Desired acceleration of object coordinate y" causality="input" variability="continuous" declaredType="m/s2" start="0"/>
+    <Float64 name="desired_acceleration.z" valueReference="80" description="Desired acceleration of object coordinate z" causality="input" variability="continuous" declaredType="m/s2" start="0.02666666666666667"/>
+    <Float64 name="desired_acceleration.rx" valueReference="81" description="Desired acceleration of object coordinate rx" causality="input" variability="continuous" declaredType="rad/s2" start="0"/>
+    <Float64 name="desired_acceleration.ry" valueReference="82" description="Desired acceleration of object coordinate ry" causality="input" variability="continuous" declaredType="rad/s2" start="0"/>
+    <Float64 name="desired_acceleration.rz" valueReference="83" description="Desired acceleration of object coordinate rz" causality="input" variability="continuous" declaredType="rad/s2" start="0"/>
+    <Float64 name="finger[1].joint[1].tau" valueReference="84" description="Generalised force of finger[1].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[1].joint[2].tau" valueReference="85" description="Generalised force of finger[1].joint[2] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[1].joint[3].tau" valueReference="86" description="Generalised force of finger[1].joint[3] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[2].joint[1].tau" valueReference="87" description="Generalised force of finger[2].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[2].joint[2].tau" valueReference="88" description="Generalised force of finger[2].joint[2] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[2].joint[3].tau" valueReference="89" description="Generalised force of finger[2].joint[3] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[3].joint[1].tau" valueReference="90" description="Generalised force of finger[3].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[3].joint[2].tau" valueReference="91" description="Generalised force of finger[3].joint[2] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[3].joint[3].tau" valueReference="92" description="Generalised force of finger[3].joint[3] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[1].joint[1].tau_gamma" valueReference="93" description="Gamma compensation in the force of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[1].joint[2].tau_gamma" valueReference="94" description="Gamma compensation in the force of finger[1].joint[2]" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[1].joint[3].tau_gamma" valueReference="95" description="Gamma compensation in the force of finger[1].joint[3]" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[2].joint[1].tau_gamma" valueReference="96" description="Gamma compensation in the force of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[2].joint[2].tau_gamma" valueReference="97" description="Gamma compensation in the force of finger[2].joint[2]" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[2].joint[3].tau_gamma" valueReference="98" description="Gamma compensation in the force of finger[2].joint[3]" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[3].joint[1].tau_gamma" valueReference="99" description="Gamma compensation in the force of finger[3].joint[1]" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[3].joint[2].tau_gamma" valueReference="100" description="Gamma compensation in the force of finger[3].joint[2]" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[3].joint[3].tau_gamma" valueReference="101" description="Gamma compensation in the force of finger[3].joint[3]" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="tracking_error.x" valueReference="102" description="e_o = u_o^d - u_o of object coordinate x" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="tracking_error.y" valueReference="103" description="e_o = u_o^d - u_o of object coordinate y" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="tracking_error.z" valueReference="104" description="e_o = u_o^d - u_o of object coordinate z" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="tracking_error.rx" valueReference="105" description="e_o = u_o^d - u_o of object coordinate rx" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="tracking_error.ry" valueReference="106" description="e_o = u_o^d - u_o of object coordinate ry" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="tracking_error.rz" valueReference="107" description="e_o = u_o^d - u_o of object coordinate rz" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="finger[1].friction_margin" valueReference="108" description="Friction margin of fingertip 1: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="finger[2].friction_margin" valueReference="109" description="Friction margin of fingertip 2: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="finger[3].friction_margin" valueReference="110" description="Friction margin of fingertip 3: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated" declaredType="1"/>
     <Boolean name="finger[1].slip_risk" valueReference="111" description="Whether fingertip 1&apos;s friction margin is below the slip threshold" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="finger[2].slip_risk" valueReference="112" description="Whether fingertip 2&apos;s friction margin is below the slip threshold" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="finger[3].slip_risk" valueReference="113" description="Whether fingertip 3&apos;s friction margin is below the slip threshold" causality="output" variability="discrete" initial="calculated"/>

@@ -34,6 +34,19 @@
       <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="1" unit="1"/>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="m/s" unit="m/s"/>
+    <Float64Type name="rad" unit="rad"/>
+    <Float64Type name="rad/s" unit="rad/s"/>
+    <Float64Type name="N" unit="N"/>
+    <Float64Type name="N/m" unit="N/m"/>
+    <Float64Type name="N.s/m" unit="N.s/m"/>
+    <Float64Type name="N.m" unit="N.m"/>
+    <Float64Type name="kg" unit="kg"/>
+    <Float64Type name="s" unit="s"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Problems that do not stop the unit, e.g. an unusable resource location (always logged)"/>
     <Category name="logStatusError" description="Calls that return fmi3Error (always logged)"/>
@@ -42,84 +55,84 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1.5" stepSize="0.002"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="80" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="object.mass" valueReference="0" description="Mass of the grasped object" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0.2"/>
-    <Float64 name="finger[1].stiffness_normal" valueReference="1" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1000"/>
-    <Float64 name="finger[2].stiffness_normal" valueReference="2" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1000"/>
-    <Float64 name="finger[3].stiffness_normal" valueReference="3" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1000"/>
-    <Float64 name="finger[1].damping_normal" valueReference="4" description="Normal damping B_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="finger[2].damping_normal" valueReference="5" description="Normal damping B_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="finger[3].damping_normal" valueReference="6" description="Normal damping B_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="finger[1].joint[1].tau" valueReference="7" description="Generalised force of finger[1].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="finger[1].joint[2].tau" valueReference="8" description="Generalised force of finger[1].joint[2] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="finger[1].joint[3].tau" valueReference="9" description="Generalised force of finger[1].joint[3] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="finger[2].joint[1].tau" valueReference="10" description="Generalised force of finger[2].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="finger[2].joint[2].tau" valueReference="11" description="Generalised force of finger[2].joint[2] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="finger[2].joint[3].tau" valueReference="12" description="Generalised force of finger[2].joint[3] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="finger[3].joint[1].tau" valueReference="13" description="Generalised force of finger[3].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="finger[3].joint[2].tau" valueReference="14" description="Generalised force of finger[3].joint[2] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="finger[3].joint[3].tau" valueReference="15" description="Generalised force of finger[3].joint[3] (motor torque / D), held over each step" causality="input" variability="continuous" unit="N.m" start="0"/>
-    <Float64 name="finger[1].joint[1].phi" valueReference="16" description="Position of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="finger[1].joint[2].phi" valueReference="17" description="Position of finger[1].joint[2]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="finger[1].joint[3].phi" valueReference="18" description="Position of finger[1].joint[3]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="finger[2].joint[1].phi" valueReference="19" description="Position of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="finger[2].joint[2].phi" valueReference="20" description="Position of finger[2].joint[2]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="finger[2].joint[3].phi" valueReference="21" description="Position of finger[2].joint[3]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="finger[3].joint[1].phi" valueReference="22" description="Position of finger[3].joint[1]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="finger[3].joint[2].phi" valueReference="23" description="Position of finger[3].joint[2]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="finger[3].joint[3].phi" valueReference="24" description="Position of finger[3].joint[3]" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="finger[1].joint[1].phi_dot" valueReference="25" description="Velocity of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="finger[1].joint[2].phi_dot" valueReference="26" description="Velocity of finger[1].joint[2]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="finger[1].joint[3].phi_dot" valueReference="27" description="Velocity of finger[1].joint[3]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="finger[2].joint[1].phi_dot" valueReference="28" description="Velocity of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="finger[2].joint[2].phi_dot" valueReference="29" description="Velocity of finger[2].joint[2]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="finger[2].joint[3].phi_dot" valueReference="30" description="Velocity of finger[2].joint[3]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="finger[3].joint[1].phi_dot" valueReference="31" description="Velocity of finger[3].joint[1]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="finger[3].joint[2].phi_dot" valueReference="32" description="Velocity of finger[3].joint[2]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="finger[3].joint[3].phi_dot" valueReference="33" description="Velocity of finger[3].joint[3]" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="object.position[1]" valueReference="34" description="Object centre of mass, world x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="object.position[2]" valueReference="35" description="Object centre of mass, world y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="object.position[3]" valueReference="36" description="Object centre of mass, world z" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="object.orientation[1]" valueReference="37" description="Object orientation quaternion (object to world), component w" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="object.orientation[2]" valueReference="38" description="Object orientation quaternion (object to world), component x" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="object.orientation[3]" valueReference="39" description="Object orientation quaternion (object to world), component y" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="object.orientation[4]" valueReference="40" description="Object orientation quaternion (object to world), component z" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="object.velocity[1]" valueReference="41" description="Object linear velocity, world x" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="object.velocity[2]" valueReference="42" description="Object linear velocity, world y" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="object.velocity[3]" valueReference="43" description="Object linear velocity, world z" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="object.angular_velocity[1]" valueReference="44" description="Object angular velocity about world x" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="object.angular_velocity[2]" valueReference="45" description="Object angular velocity about world y" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="object.angular_velocity[3]" valueReference="46" description="Object angular velocity about world z" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="object.x" valueReference="47" description="Object coordinate x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="object.y" valueReference="48" description="Object coordinate y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="object.z" valueReference="49" description="Object coordinate z" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="object.rx" valueReference="50" description="Object coordinate rx" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="object.ry" valueReference="51" description="Object coordinate ry" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="object.rz" valueReference="52" description="Object coordinate rz" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="finger[1].contact_force[1]" valueReference="53" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, normal" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[1].contact_force[2]" valueReference="54" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, tangent 1" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[1].contact_force[3]" valueReference="55" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, tangent 2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[1].contact_force[4]" valueReference="56" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, about the normal" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[2].contact_force[1]" valueReference="57" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, normal" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[2].contact_force[2]" valueReference="58" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, tangent 1" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[2].contact_force[3]" valueReference="59" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, tangent 2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[2].contact_force[4]" valueReference="60" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, about the normal" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[3].contact_force[1]" valueReference="61" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, normal" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[3].contact_force[2]" valueReference="62" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, tangent 1" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[3].contact_force[3]" valueReference="63" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, tangent 2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[3].contact_force[4]" valueReference="64" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, about the normal" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[1].deformation[1]" valueReference="65" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, normal" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[1].deformation[2]" valueReference="66" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, tangent 1" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[1].deformation[3]" valueReference="67" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, tangent 2" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[1].deformation[4]" valueReference="68" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, about the normal" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="finger[2].deformation[1]" valueReference="69" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, normal" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[2].deformation[2]" valueReference="70" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, tangent 1" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[2].deformation[3]" valueReference="71" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, tangent 2" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[2].deformation[4]" valueReference="72" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, about the normal" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="finger[3].deformation[1]" valueReference="73" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, normal" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[3].deformation[2]" valueReference="74" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, tangent 1" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[3].deformation[3]" valueReference="75" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, tangent 2" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="finger[3].deformation[4]" valueReference="76" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, about the normal" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="time" valueReference="80" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="object.mass" valueReference="0" description="Mass of the grasped object" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="0.2"/>
+    <Float64 name="finger[1].stiffness_normal" valueReference="1" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="1000"/>
+    <Float64 name="finger[2].stiffness_normal" valueReference="2" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="1000"/>
+    <Float64 name="finger[3].stiffness_normal" valueReference="3" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="1000"/>
+    <Float64 name="finger[1].damping_normal" valueReference="4" description="Normal damping B_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="0"/>
+    <Float64 name="finger[2].damping_normal" valueReference="5" description="Normal damping B_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="0"/>
+    <Float64 name="finger[3].damping_normal" valueReference="6" description="Normal damping B_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="0"/>
+    <Float64 name="finger[1].joint[1].tau" valueReference="7" description="Generalised force of finger[1].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="finger[1].joint[2].tau" valueReference="8" description="Generalised force of finger[1].joint[2] (motor torque / D), held over each step" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="finger[1].joint[3].tau" valueReference="9" description="Generalised force of finger[1].joint[3] (motor torque / D), held over each step" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="finger[2].joint[1].tau" valueReference="10" description="Generalised force of finger[2].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="finger[2].joint[2].tau" valueReference="11" description="Generalised force of finger[2].joint[2] (motor torque / D), held over each step" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="finger[2].joint[3].tau" valueReference="12" description="Generalised force of finger[2].joint[3] (motor torque / D), held over each step" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="finger[3].joint[1].tau" valueReference="13" description="Generalised force of finger[3].joint[1] (motor torque / D), held over each step" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="finger[3].joint[2].tau" valueReference="14" description="Generalised force of finger[3].joint[2] (motor torque / D), held over each step" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="finger[3].joint[3].tau" valueReference="15" description="Generalised force of finger[3].joint[3] (motor torque / D), held over each step" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="finger[1].joint[1].phi" valueReference="16" description="Position of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="finger[1].joint[2].phi" valueReference="17" description="Position of finger[1].joint[2]" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="finger[1].joint[3].phi" valueReference="18" description="Position of finger[1].joint[3]" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="finger[2].joint[1].phi" valueReference="19" description="Position of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="finger[2].joint[2].phi" valueReference="20" description="Position of finger[2].joint[2]" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="finger[2].joint[3].phi" valueReference="21" description="Position of finger[2].joint[3]" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="finger[3].joint[1].phi" valueReference="22" description="Position of finger[3].joint[1]" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="finger[3].joint[2].phi" valueReference="23" description="Position of finger[3].joint[2]" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="finger[3].joint[3].phi" valueReference="24" description="Position of finger[3].joint[3]" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="finger[1].joint[1].phi_dot" valueReference="25" description="Velocity of finger[1].joint[1]" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="finger[1].joint[2].phi_dot" valueReference="26" description="Velocity of finger[1].joint[2]" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="finger[1].joint[3].phi_dot" valueReference="27" description="Velocity of finger[1].joint[3]" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="finger[2].joint[1].phi_dot" valueReference="28" description="Velocity of finger[2].joint[1]" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="finger[2].joint[2].phi_dot" valueReference="29" description="Velocity of finger[2].joint[2]" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="finger[2].joint[3].phi_dot" valueReference="30" description="Velocity of finger[2].joint[3]" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="finger[3].joint[1].phi_dot" valueReference="31" description="Velocity of finger[3].joint[1]" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="finger[3].joint[2].phi_dot" valueReference="32" description="Velocity of finger[3].joint[2]" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="finger[3].joint[3].phi_dot" valueReference="33" description="Velocity of finger[3].joint[3]" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="object.position[1]" valueReference="34" description="Object centre of mass, world x" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="object.position[2]" valueReference="35" description="Object centre of mass, world y" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="object.position[3]" valueReference="36" description="Object centre of mass, world z" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="object.orientation[1]" valueReference="37" description="Object orientation quaternion (object to world), component w" causality="output" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="object.orientation[2]" valueReference="38" description="Object orientation quaternion (object to world), component x" causality="output" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="object.orientation[3]" valueReference="39" description="Object orientation quaternion (object to world), component y" causality="output" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="object.orientation[4]" valueReference="40" description="Object orientation quaternion (object to world), component z" causality="output" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="object.velocity[1]" valueReference="41" description="Object linear velocity, world x" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="object.velocity[2]" valueReference="42" description="Object linear velocity, world y" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="object.velocity[3]" valueReference="43" description="Object linear velocity, world z" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="object.angular_velocity[1]" valueReference="44" description="Object angular velocity about world x" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="object.angular_velocity[2]" valueReference="45" description="Object angular velocity about world y" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="object.angular_velocity[3]" valueReference="46" description="Object angular velocity about world z" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="object.x" valueReference="47" description="Object coordinate x" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="object.y" valueReference="48" description="Object coordinate y" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="object.z" valueReference="49" description="Object coordinate z" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="object.rx" valueReference="50" description="Object coordinate rx" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="object.ry" valueReference="51" description="Object coordinate ry" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="object.rz" valueReference="52" description="Object coordinate rz" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="finger[1].contact_force[1]" valueReference="53" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, normal" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[1].contact_force[2]" valueReference="54" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, tangent 1" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[1].contact_force[3]" valueReference="55" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, tangent 2" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[1].contact_force[4]" valueReference="56" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 1, about the normal" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[2].contact_force[1]" valueReference="57" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, normal" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[2].contact_force[2]" valueReference="58" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, tangent 1" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[2].contact_force[3]" valueReference="59" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, tangent 2" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[2].contact_force[4]" valueReference="60" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 2, about the normal" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[3].contact_force[1]" valueReference="61" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, normal" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[3].contact_force[2]" valueReference="62" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, tangent 1" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[3].contact_force[3]" valueReference="63" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, tangent 2" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[3].contact_force[4]" valueReference="64" description="Contact force on the object (contact frame, eq. 2; 0 when open) of fingertip 3, about the normal" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[1].deformation[1]" valueReference="65" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, normal" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[1].deformation[2]" valueReference="66" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, tangent 1" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[1].deformation[3]" valueReference="67" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, tangent 2" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[1].deformation[4]" valueReference="68" description="Deformation d_f (contact frame, eq. 3) of fingertip 1, about the normal" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="finger[2].deformation[1]" valueReference="69" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, normal" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[2].deformation[2]" valueReference="70" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, tangent 1" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[2].deformation[3]" valueReference="71" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, tangent 2" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[2].deformation[4]" valueReference="72" description="Deformation d_f (contact frame, eq. 3) of fingertip 2, about the normal" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="finger[3].deformation[1]" valueReference="73" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, normal" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[3].deformation[2]" valueReference="74" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, tangent 1" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[3].deformation[3]" valueReference="75" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, tangent 2" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="finger[3].deformation[4]" valueReference="76" description="Deformation d_f (contact frame, eq. 3) of fingertip 3, about the normal" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
     <Boolean name="finger[1].contact" valueReference="77" description="Whether fingertip 1 touches the object (unilateral contact)" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="finger[2].contact" valueReference="78" description="Whether fingertip 2 touches the object (unilateral contact)" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="finger[3].contact" valueReference="79" description="Whether fingertip 3 touches the object (unilateral contact)" causality="output" variability="discrete" initial="calculated"/>

@@ -34,6 +34,19 @@
       <BaseUnit s="-2"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="1" unit="1"/>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="rad" unit="rad"/>
+    <Float64Type name="N" unit="N"/>
+    <Float64Type name="N/m" unit="N/m"/>
+    <Float64Type name="N.s/m" unit="N.s/m"/>
+    <Float64Type name="N.m" unit="N.m"/>
+    <Float64Type name="kg" unit="kg"/>
+    <Float64Type name="s" unit="s"/>
+    <Float64Type name="1/s" unit="1/s"/>
+    <Float64Type name="1/s2" unit="1/s2"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Problems that do not stop the unit, e.g. an unusable resource location (always logged)"/>
     <Category name="logStatusError" description="Calls that return fmi3Error (always logged)"/>
@@ -42,57 +55,57 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1.5" stepSize="0.002"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="53" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="object.mass" valueReference="0" description="Mass of the grasped object" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0.2"/>
-    <Float64 name="finger[1].stiffness_normal" valueReference="1" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1000"/>
-    <Float64 name="finger[2].stiffness_normal" valueReference="2" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1000"/>
-    <Float64 name="finger[3].stiffness_normal" valueReference="3" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1000"/>
-    <Float64 name="finger[1].damping_normal" valueReference="4" description="Normal damping B_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="finger[2].damping_normal" valueReference="5" description="Normal damping B_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="finger[3].damping_normal" valueReference="6" description="Normal damping B_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="Kp.x" valueReference="7" description="Kp of object coordinate x, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="100"/>
-    <Float64 name="Kp.y" valueReference="8" description="Kp of object coordinate y, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="100"/>
-    <Float64 name="Kp.z" valueReference="9" description="Kp of object coordinate z, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="100"/>
-    <Float64 name="Kp.rx" valueReference="10" description="Kp of object coordinate rx, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="100"/>
-    <Float64 name="Kp.ry" valueReference="11" description="Kp of object coordinate ry, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="100"/>
-    <Float64 name="Kp.rz" valueReference="12" description="Kp of object coordinate rz, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="100"/>
-    <Float64 name="Kv.x" valueReference="13" description="Kv of object coordinate x, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="20"/>
-    <Float64 name="Kv.y" valueReference="14" description="Kv of object coordinate y, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="20"/>
-    <Float64 name="Kv.z" valueReference="15" description="Kv of object coordinate z, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="20"/>
-    <Float64 name="Kv.rx" valueReference="16" description="Kv of object coordinate rx, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="20"/>
-    <Float64 name="Kv.ry" valueReference="17" description="Kv of object coordinate ry, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="20"/>
-    <Float64 name="Kv.rz" valueReference="18" description="Kv of object coordinate rz, eq. (33)" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="20"/>
+    <Float64 name="time" valueReference="53" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="object.mass" valueReference="0" description="Mass of the grasped object" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="0.2"/>
+    <Float64 name="finger[1].stiffness_normal" valueReference="1" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="1000"/>
+    <Float64 name="finger[2].stiffness_normal" valueReference="2" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="1000"/>
+    <Float64 name="finger[3].stiffness_normal" valueReference="3" description="Normal stiffness K_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="1000"/>
+    <Float64 name="finger[1].damping_normal" valueReference="4" description="Normal damping B_f[1,1], eq. (2), of fingertip 1" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="0"/>
+    <Float64 name="finger[2].damping_normal" valueReference="5" description="Normal damping B_f[1,1], eq. (2), of fingertip 2" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="0"/>
+    <Float64 name="finger[3].damping_normal" valueReference="6" description="Normal damping B_f[1,1], eq. (2), of fingertip 3" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="0"/>
+    <Float64 name="Kp.x" valueReference="7" description="Kp of object coordinate x, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s2" start="100"/>
+    <Float64 name="Kp.y" valueReference="8" description="Kp of object coordinate y, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s2" start="100"/>
+    <Float64 name="Kp.z" valueReference="9" description="Kp of object coordinate z, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s2" start="100"/>
+    <Float64 name="Kp.rx" valueReference="10" description="Kp of object coordinate rx, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s2" start="100"/>
+    <Float64 name="Kp.ry" valueReference="11" description="Kp of object coordinate ry, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s2" start="100"/>
+    <Float64 name="Kp.rz" valueReference="12" description="Kp of object coordinate rz, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s2" start="100"/>
+    <Float64 name="Kv.x" valueReference="13" description="Kv of object coordinate x, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="20"/>
+    <Float64 name="Kv.y" valueReference="14" description="Kv of object coordinate y, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="20"/>
+    <Float64 name="Kv.z" valueReference="15" description="Kv of object coordinate z, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="20"/>
+    <Float64 name="Kv.rx" valueReference="16" description="Kv of object coordinate rx, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="20"/>
+    <Float64 name="Kv.ry" valueReference="17" description="Kv of object coordinate ry, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="20"/>
+    <Float64 name="Kv.rz" valueReference="18" description="Kv of object coordinate rz, eq. (33)" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="20"/>
     <Int32 name="gamma_mode" valueReference="19" description="Treatment of the deformation effect gamma: 0 none, 1 model, 2 planned, 3 delayed" causality="parameter" variability="fixed" initial="exact" min="0" max="3" start="1"/>
-    <Float64 name="finger[1].friction" valueReference="20" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 1" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.8"/>
-    <Float64 name="finger[2].friction" valueReference="21" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 2" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.8"/>
-    <Float64 name="finger[3].friction" valueReference="22" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 3" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.8"/>
-    <Float64 name="object.x" valueReference="23" description="Object coordinate x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="object.y" valueReference="24" description="Object coordinate y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="object.z" valueReference="25" description="Object coordinate z" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="object.rx" valueReference="26" description="Object coordinate rx" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="object.ry" valueReference="27" description="Object coordinate ry" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="object.rz" valueReference="28" description="Object coordinate rz" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="desired.x" valueReference="29" description="Desired object coordinate x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="desired.y" valueReference="30" description="Desired object coordinate y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="desired.z" valueReference="31" description="Desired object coordinate z" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="desired.rx" valueReference="32" description="Desired object coordinate rx" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="desired.ry" valueReference="33" description="Desired object coordinate ry" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="desired.rz" valueReference="34" description="Desired object coordinate rz" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="finger[1].joint[1].tau" valueReference="35" description="Generalised force of finger[1].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[1].joint[2].tau" valueReference="36" description="Generalised force of finger[1].joint[2] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[1].joint[3].tau" valueReference="37" description="Generalised force of finger[1].joint[3] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[2].joint[1].tau" valueReference="38" description="Generalised force of finger[2].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[2].joint[2].tau" valueReference="39" description="Generalised force of finger[2].joint[2] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[2].joint[3].tau" valueReference="40" description="Generalised force of finger[2].joint[3] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[3].joint[1].tau" valueReference="41" description="Generalised force of finger[3].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[3].joint[2].tau" valueReference="42" description="Generalised force of finger[3].joint[2] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[3].joint[3].tau" valueReference="43" description="Generalised force of finger[3].joint[3] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="finger[1].normal_force" valueReference="44" description="Normal contact force of fingertip 1 on the object; 0 when open" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[2].normal_force" valueReference="45" description="Normal contact force of fingertip 2 on the object; 0 when open" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[3].normal_force" valueReference="46" description="Normal contact force of fingertip 3 on the object; 0 when open" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="finger[1].friction_margin" valueReference="47" description="Friction margin of fingertip 1: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="finger[2].friction_margin" valueReference="48" description="Friction margin of fingertip 2: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="finger[3].friction_margin" valueReference="49" description="Friction margin of fingertip 3: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="finger[1].friction" valueReference="20" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 1" causality="parameter" variability="fixed" initial="exact" declaredType="1" start="0.8"/>
+    <Float64 name="finger[2].friction" valueReference="21" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 2" causality="parameter" variability="fixed" initial="exact" declaredType="1" start="0.8"/>
+    <Float64 name="finger[3].friction" valueReference="22" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 3" causality="parameter" variability="fixed" initial="exact" declaredType="1" start="0.8"/>
+    <Float64 name="object.x" valueReference="23" description="Object coordinate x" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="object.y" valueReference="24" description="Object coordinate y" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="object.z" valueReference="25" description="Object coordinate z" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="object.rx" valueReference="26" description="Object coordinate rx" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="object.ry" valueReference="27" description="Object coordinate ry" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="object.rz" valueReference="28" description="Object coordinate rz" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="desired.x" valueReference="29" description="Desired object coordinate x" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="desired.y" valueReference="30" description="Desired object coordinate y" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="desired.z" valueReference="31" description="Desired object coordinate z" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="desired.rx" valueReference="32" description="Desired object coordinate rx" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="desired.ry" valueReference="33" description="Desired object coordinate ry" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="desired.rz" valueReference="34" description="Desired object coordinate rz" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="finger[1].joint[1].tau" valueReference="35" description="Generalised force of finger[1].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[1].joint[2].tau" valueReference="36" description="Generalised force of finger[1].joint[2] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[1].joint[3].tau" valueReference="37" description="Generalised force of finger[1].joint[3] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[2].joint[1].tau" valueReference="38" description="Generalised force of finger[2].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[2].joint[2].tau" valueReference="39" description="Generalised force of finger[2].joint[2] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[2].joint[3].tau" valueReference="40" description="Generalised force of finger[2].joint[3] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[3].joint[1].tau" valueReference="41" description="Generalised force of finger[3].joint[1] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[3].joint[2].tau" valueReference="42" description="Generalised force of finger[3].joint[2] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[3].joint[3].tau" valueReference="43" description="Generalised force of finger[3].joint[3] (motor torque / D), held over each step" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="finger[1].normal_force" valueReference="44" description="Normal contact force of fingertip 1 on the object; 0 when open" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[2].normal_force" valueReference="45" description="Normal contact force of fingertip 2 on the object; 0 when open" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[3].normal_force" valueReference="46" description="Normal contact force of fingertip 3 on the object; 0 when open" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="finger[1].friction_margin" valueReference="47" description="Friction margin of fingertip 1: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="finger[2].friction_margin" valueReference="48" description="Friction margin of fingertip 2: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="finger[3].friction_margin" valueReference="49" description="Friction margin of fingertip 3: 1 - (used / available) of the tangential force and torsional moment limits; &lt; 0 means slipping" causality="output" variability="continuous" initial="calculated" declaredType="1"/>
     <Boolean name="finger[1].slip_risk" valueReference="50" description="Whether fingertip 1&apos;s friction margin is below the slip threshold" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="finger[2].slip_risk" valueReference="51" description="Whether fingertip 2&apos;s friction margin is below the slip threshold" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="finger[3].slip_risk" valueReference="52" description="Whether fingertip 3&apos;s friction margin is below the slip threshold" causality="output" variability="discrete" initial="calculated"/>

@@ -24,6 +24,15 @@
       <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="m/s" unit="m/s"/>
+    <Float64Type name="m/s2" unit="m/s2"/>
+    <Float64Type name="rad" unit="rad"/>
+    <Float64Type name="rad/s" unit="rad/s"/>
+    <Float64Type name="rad/s2" unit="rad/s2"/>
+    <Float64Type name="s" unit="s"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Problems that do not stop the unit, e.g. an unusable resource location (always logged)"/>
     <Category name="logStatusError" description="Calls that return fmi3Error (always logged)"/>
@@ -32,25 +41,25 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1.5" stepSize="0.002"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="18" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="desired.x" valueReference="0" description="Desired value u_o^d of object coordinate x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="desired.y" valueReference="1" description="Desired value u_o^d of object coordinate y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="desired.z" valueReference="2" description="Desired value u_o^d of object coordinate z" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="desired.rx" valueReference="3" description="Desired value u_o^d of object coordinate rx" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="desired.ry" valueReference="4" description="Desired value u_o^d of object coordinate ry" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="desired.rz" valueReference="5" description="Desired value u_o^d of object coordinate rz" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="desired_velocity.x" valueReference="6" description="Desired rate of object coordinate x" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="desired_velocity.y" valueReference="7" description="Desired rate of object coordinate y" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="desired_velocity.z" valueReference="8" description="Desired rate of object coordinate z" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="desired_velocity.rx" valueReference="9" description="Desired rate of object coordinate rx" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="desired_velocity.ry" valueReference="10" description="Desired rate of object coordinate ry" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="desired_velocity.rz" valueReference="11" description="Desired rate of object coordinate rz" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="desired_acceleration.x" valueReference="12" description="Desired acceleration of object coordinate x" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="desired_acceleration.y" valueReference="13" description="Desired acceleration of object coordinate y" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="desired_acceleration.z" valueReference="14" description="Desired acceleration of object coordinate z" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="desired_acceleration.rx" valueReference="15" description="Desired acceleration of object coordinate rx" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="desired_acceleration.ry" valueReference="16" description="Desired acceleration of object coordinate ry" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="desired_acceleration.rz" valueReference="17" description="Desired acceleration of object coordinate rz" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="time" valueReference="18" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="desired.x" valueReference="0" description="Desired value u_o^d of object coordinate x" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="desired.y" valueReference="1" description="Desired value u_o^d of object coordinate y" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="desired.z" valueReference="2" description="Desired value u_o^d of object coordinate z" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="desired.rx" valueReference="3" description="Desired value u_o^d of object coordinate rx" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="desired.ry" valueReference="4" description="Desired value u_o^d of object coordinate ry" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="desired.rz" valueReference="5" description="Desired value u_o^d of object coordinate rz" causality="output" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="desired_velocity.x" valueReference="6" description="Desired rate of object coordinate x" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="desired_velocity.y" valueReference="7" description="Desired rate of object coordinate y" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="desired_velocity.z" valueReference="8" description="Desired rate of object coordinate z" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="desired_velocity.rx" valueReference="9" description="Desired rate of object coordinate rx" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="desired_velocity.ry" valueReference="10" description="Desired rate of object coordinate ry" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="desired_velocity.rz" valueReference="11" description="Desired rate of object coordinate rz" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="desired_acceleration.x" valueReference="12" description="Desired acceleration of object coordinate x" causality="output" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="desired_acceleration.y" valueReference="13" description="Desired acceleration of object coordinate y" causality="output" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="desired_acceleration.z" valueReference="14" description="Desired acceleration of object coordinate z" causality="output" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="desired_acceleration.rx" valueReference="15" description="Desired acceleration of object coordinate rx" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2"/>
+    <Float64 name="desired_acceleration.ry" valueReference="16" description="Desired acceleration of object coordinate ry" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2"/>
+    <Float64 name="desired_acceleration.rz" valueReference="17" description="Desired acceleration of object coordinate rz" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="0" dependencies=""/>

@@ -370,7 +370,11 @@ impl Instance {
                 &name,
                 FMI2_ERROR,
                 CATEGORY_ERROR,
-                &format!("{}: {text}", standard.instantiate_name()),
+                &format!(
+                    "{}: {}",
+                    standard.instantiate_name(),
+                    text.replace("fmuGUID", standard.guid_name())
+                ),
             );
             None
         };

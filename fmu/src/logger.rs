@@ -26,6 +26,14 @@ impl Standard {
         }
     }
 
+    /// The name of the argument that identifies the unit.
+    pub fn guid_name(self) -> &'static str {
+        match self {
+            Standard::Fmi2 => "fmuGUID",
+            Standard::Fmi3 => "instantiationToken",
+        }
+    }
+
     /// The standard's name of a state: FMI 3.0 calls StepComplete "StepMode".
     pub fn state_name(self, state: Lifecycle) -> &'static str {
         match (self, state) {

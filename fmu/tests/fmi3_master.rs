@@ -356,7 +356,31 @@ fn event_mode_and_the_other_interfaces_are_refused_with_a_reason() {
         );
         assert!(model_exchange.is_null());
     }
+    // SAFETY: as above.
+    let unknown = unsafe {
+        fmi3InstantiateCoSimulation(
+            c"unknown".as_ptr(),
+            c"{not-a-unit}".as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+            0,
+            0,
+            std::ptr::null(),
+            0,
+            environment,
+            Some(collect),
+            std::ptr::null(),
+        )
+    };
+    assert!(unknown.is_null());
     let lines = log.lock().unwrap();
+    assert!(
+        lines[2].contains(
+            "fmi3InstantiateCoSimulation: instantiationToken {not-a-unit} matches no unit"
+        ),
+        "{lines:?}"
+    );
     assert!(lines[0].contains("eventModeUsed is true"), "{lines:?}");
     assert!(
         lines[1].contains("Model Exchange is not provided"),

@@ -99,6 +99,8 @@ pub struct PlantModel {
     base_period: f64,
     /// propagators[set * LEVELS + j] = exp(M_set * 2^(j - FRACTION_BITS) T).
     propagators: Vec<DMatrix<f64>>,
+    /// generators[set] = M_set, the right-hand side z' = M_set z (for integrators outside).
+    generators: Vec<DMatrix<f64>>,
 }
 
 /// The mutable plant state and its scratch space.
@@ -170,6 +172,7 @@ impl PlantModel {
             contact_law,
             base_period,
             propagators: Vec::new(),
+            generators: Vec::new(),
         };
         let sets: Vec<u32> = match contact_law {
             ContactLaw::Unilateral => (0..1u32 << n).collect(),
@@ -188,6 +191,7 @@ impl PlantModel {
             model
                 .propagators
                 .extend(propagator_levels(&generator, base_period));
+            model.generators.push(generator);
         }
         Ok(model)
     }
@@ -448,6 +452,31 @@ impl PlantModel {
         *contact_set = self.contact_set_of(z);
     }
 
+    /// The rate of [`PlantState::values`] in the state's contact set, for an integrator outside
+    /// the plant: [x_f', v_f', x_o', v_o', u'] (m/s, m/s^2, N/s; u' = 0, the torques are held).
+    /// Exact: the propagators are the exponentials of the same generator.
+    pub fn state_rate(&self, state: &PlantState) -> Vec<f64> {
+        let rate = &self.generators[self.table_index(state.contact_set)] * &state.z;
+        rate.as_slice()[..rate.len() - 1].to_vec()
+    }
+
+    /// Where the contact set changes, two functions of the state per fingertip: the
+    /// compression side_i d_i (m) and the compressive force side_i (K_i d_i + B_i d_i') (N).
+    /// Fingertip i touches while the first is positive and the second not negative, so the
+    /// contact set changes only where one of them changes sign. Empty for the bilateral law.
+    pub fn contact_indicators(&self, state: &PlantState) -> Vec<f64> {
+        if self.contact_law == ContactLaw::Bilateral {
+            return Vec::new();
+        }
+        (0..self.layout.fingers)
+            .flat_map(|i| {
+                let (d, rate) = self.deformation(&state.z, i);
+                let force = self.stiffness[i] * d + self.damping[i] * rate;
+                [self.side[i] * d, self.side[i] * force]
+            })
+            .collect()
+    }
+
     /// Contact force f_i of fingertip i on the object, along +x (N), eq. (2); zero when open.
     pub fn contact_force(&self, state: &PlantState, i: usize) -> f64 {
         if state.contact_set & (1 << i) == 0 {
@@ -647,6 +676,68 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn the_state_rate_integrated_is_the_propagated_plant() {
+        let parameters = Parameters::paper_case_a();
+        let model = PlantModel::new(&parameters, ContactLaw::Unilateral, 0.002).unwrap();
+        let mut propagated = model.initial_state(&parameters);
+        for i in 0..2 {
+            model.set_torque(&mut propagated, i, 0.01 * (i as f64 + 1.0));
+        }
+        let mut integrated = propagated.clone();
+        // Both contacts stay closed over the period (the initial grasp): classic RK4 with 400
+        // substeps of the rate, against the exact propagation.
+        assert_eq!(integrated.contact_set, 0b11);
+        let substeps = 400;
+        let h = 0.002 / substeps as f64;
+        let rate_at = |state: &PlantState, values: &[f64]| {
+            let mut probe = state.clone();
+            probe.set_values(&model, values);
+            model.state_rate(&probe)
+        };
+        let mut y = integrated.values().to_vec();
+        for _ in 0..substeps {
+            let at = |k: &[f64], scale: f64| -> Vec<f64> {
+                y.iter().zip(k).map(|(y, k)| y + scale * h * k).collect()
+            };
+            let k1 = rate_at(&integrated, &y);
+            let k2 = rate_at(&integrated, &at(&k1, 0.5));
+            let k3 = rate_at(&integrated, &at(&k2, 0.5));
+            let k4 = rate_at(&integrated, &at(&k3, 1.0));
+            for j in 0..y.len() {
+                y[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+            }
+        }
+        integrated.set_values(&model, &y);
+        model.advance(&mut propagated, 0.002).unwrap();
+        assert_eq!(propagated.contact_set, 0b11);
+        for (a, b) in integrated.values().iter().zip(propagated.values()) {
+            assert!((a - b).abs() <= 1e-11 * (1.0 + b.abs()), "{a} against {b}");
+        }
+        assert_eq!(model.state_rate(&propagated)[model.layout.input(0)], 0.0);
+    }
+
+    #[test]
+    fn contact_indicators_change_sign_where_the_contact_set_does() {
+        let parameters = Parameters::paper_case_a();
+        let model = PlantModel::new(&parameters, ContactLaw::Unilateral, 0.002).unwrap();
+        let mut state = model.initial_state(&parameters);
+        let indicators = model.contact_indicators(&state);
+        assert_eq!(indicators.len(), 4);
+        assert!(indicators.iter().all(|&g| g > 0.0), "{indicators:?}");
+        // Finger 1 (left) moved away from the object: no compression, no contact.
+        let mut values = state.values().to_vec();
+        values[model.layout.finger_position(0)] -= 0.01;
+        state.set_values(&model, &values);
+        let indicators = model.contact_indicators(&state);
+        assert!(indicators[0] < 0.0 && indicators[1] < 0.0 && indicators[2] > 0.0);
+        assert_eq!(state.contact_set, 0b10);
+        let bilateral = PlantModel::new(&parameters, ContactLaw::Bilateral, 0.002).unwrap();
+        assert!(bilateral
+            .contact_indicators(&bilateral.initial_state(&parameters))
+            .is_empty());
     }
 
     #[test]

@@ -1,6 +1,7 @@
-//! The generic FMI 2.0 Co-Simulation instance: state machine, argument and value checks,
-//! logging, time keeping and FMU state snapshots, for any unit. The exported C functions in
-//! `abi` only convert pointers and delegate here.
+//! The generic Co-Simulation instance: state machine, argument and value checks, logging, time
+//! keeping and FMU state snapshots, for any unit and both standards. The exported C functions
+//! in `abi` (FMI 2.0) and `fmi3` (FMI 3.0) only convert pointers and delegate here; the log
+//! lines use the names of the standard the instance was created through ([`Standard`]).
 //!
 //! Every call is checked against the states it is allowed in (FMI 2.0 §4.2.4). Whenever a call
 //! fails with fmi2Error the instance enters the error state, where only what FMI 2.0 §2.1.3

@@ -1,7 +1,7 @@
 //! The built FMUs loaded through an independent importer, the `fmi` crate (FMI 2.0 import,
-//! bindings generated from the official headers). The first test to need them builds the FMUs
-//! as `cargo run --release -p fmu-build` does (an up-to-date build takes a second), into
-//! `<target>/fmu`.
+//! and FMI 3.0 import of the FMI 3.0 units, bindings generated from the official headers). The
+//! first test to need them builds the FMUs as `cargo run --release -p fmu-build` does (an
+//! up-to-date build takes a second), into `<target>/fmu`.
 
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -10,6 +10,8 @@ use std::sync::{Mutex, OnceLock};
 use fmi::fmi2::binding;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi3::import::Fmi3Import;
+use fmi::fmi3::{CoSimulation as _, Common as Fmi3Common, Fmi3Model as _, GetSet as _};
 use fmi::traits::{FmiImport, FmiStatus};
 
 /// Log lines of every instance: (instance name, message), captured through the `log` crate,
@@ -503,4 +505,65 @@ fn controller_follows_inputs_at_a_sample_and_holds_between() {
     let mut next = [0.0; 2];
     instance.get_real(&torque, &mut next).expect("tau");
     assert_ne!(bits(&next), bits(&held));
+}
+
+/// Steps the FMI 3.0 twin of `identifier` in the fmi crate's FMI 3.0 import `count` times by
+/// `step` and returns its Real outputs after each step, as [`run`] does for FMI 2.0.
+fn run_fmi3(identifier: &str, outputs: &[u32], step: f64, count: usize) -> Vec<f64> {
+    let path = fmu_build::fmi3::directory(&fmu_directory()).join(format!("{identifier}.fmu"));
+    let import: Fmi3Import = fmi::import::from_path(&path).expect("the fmi crate imports it");
+    assert_eq!(import.model_description().fmi_version, "3.0");
+    let mut instance = import
+        .instantiate_cs(
+            &format!("{identifier}-fmi3"),
+            false,
+            false,
+            false,
+            false,
+            &[],
+        )
+        .expect("instantiate");
+    assert_eq!(Fmi3Common::get_version(&instance), "3.0");
+    instance
+        .enter_initialization_mode(None, 0.0, None)
+        .expect("enter initialization");
+    Fmi3Common::exit_initialization_mode(&mut instance).expect("exit initialization");
+    let mut values = vec![0.0; outputs.len()];
+    let mut trace = Vec::with_capacity(count * outputs.len());
+    for k in 0..count {
+        let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
+        let point = k as f64 * step;
+        instance
+            .do_step(
+                point,
+                step,
+                true,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last,
+            )
+            .expect("do step");
+        assert!(!(event || terminate || early), "{identifier}");
+        assert_eq!(last, point + step, "{identifier}");
+        instance
+            .get_float64(outputs, &mut values)
+            .expect("get outputs");
+        trace.extend_from_slice(&values);
+    }
+    Fmi3Common::terminate(&mut instance).expect("terminate");
+    trace
+}
+
+#[test]
+fn every_fmi3_unit_runs_in_the_fmi_crate_as_its_fmi2_twin() {
+    for identifier in UNITS {
+        let import = import(identifier);
+        let outputs = real_outputs(&import);
+        let mut instance = initialized(&import, &format!("{identifier}-twin"));
+        let fmi2 = run(&mut instance, &outputs, 0.0, 0.002, 50);
+        // The same value references in both standards.
+        let fmi3 = run_fmi3(identifier, &outputs, 0.002, 50);
+        assert_eq!(bits(&fmi3), bits(&fmi2), "{identifier}");
+    }
 }

@@ -3,9 +3,9 @@
 //! control period.
 
 use super::controller::{GeneralController, GeneralMeasurement, GeneralReference};
+use super::error::GeneralError;
 use super::hand::Hand;
 use super::plant::GeneralPlant;
-use super::GeneralError;
 
 /// Plant, controller and desired trajectory of one hand, with their buffers.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]

@@ -6,11 +6,14 @@
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, SMatrix, UnitQuaternion, Vector3, Vector4};
 
 use super::dense::{cholesky_solve, lu_solve_in_place, multiply, Exponential};
-use super::hand::{Hand, Inverse};
+use super::error::{ensure_length, GeneralError};
+use super::grasp::GraspSolver;
+use super::hand::Hand;
+use super::kinematics::Inverse;
 use super::modal::ModalConstraint;
+use super::object::ObjectPose;
 use super::plant::object_coordinates_full;
-use super::terms::{inertia_inverse, map_rate_parts, quadratic, GraspSolver, HandWork, Twist};
-use super::{ensure_length, GeneralError, ObjectPose};
+use super::work::{inertia_inverse, map_rate_parts, quadratic, HandWork, Twist};
 use crate::parameters::GammaMode;
 
 /// What the controller measures at a sample.

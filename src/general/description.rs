@@ -7,7 +7,9 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use super::{HandFileError, JointKind, ObjectDegreeOfFreedom};
+use super::error::{invalid, HandFileError};
+use super::joint::JointKind;
+use super::object::ObjectDegreeOfFreedom;
 use crate::parameters::{GammaMode, Parameters};
 
 /// A 3-vector in a TOML file.
@@ -226,18 +228,6 @@ pub struct MoveDescription {
     /// Start of the move (s).
     #[serde(default)]
     pub t_start: f64,
-}
-
-pub(crate) fn invalid(
-    origin: &str,
-    key: impl Into<String>,
-    message: impl Into<String>,
-) -> HandFileError {
-    HandFileError::Invalid {
-        origin: origin.to_owned(),
-        key: key.into(),
-        message: message.into(),
-    }
 }
 
 fn check_finite(origin: &str, key: &str, values: &[f64]) -> Result<(), HandFileError> {

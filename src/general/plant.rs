@@ -9,9 +9,14 @@
 
 use nalgebra::{DVector, Matrix3, Quaternion, UnitQuaternion, Vector3, Vector4};
 
-use super::hand::{Hand, Inverse};
-use super::terms::{HandWork, Twist};
-use super::{ensure_length, GeneralError, Integrator, ObjectPose};
+use super::dense::cholesky_solve;
+use super::error::{ensure_length, GeneralError};
+use super::hand::Hand;
+use super::integrator::Integrator;
+use super::joint::JointKind;
+use super::kinematics::Inverse;
+use super::object::ObjectPose;
+use super::work::{HandWork, Twist};
 
 /// Bisection steps that locate a contact change inside a step (2^-20 of it).
 const BISECTIONS: usize = 20;
@@ -643,7 +648,7 @@ impl GeneralPlant {
         let mut momentum = Vector3::new(twist[0], twist[1], twist[2]) * hand.object.mass;
         let qd = self.joint_velocities();
         for finger in &hand.fingers {
-            if finger.joint_count() == 1 && finger.joints[0].kind == super::JointKind::Prismatic {
+            if finger.joint_count() == 1 && finger.joints[0].kind == JointKind::Prismatic {
                 let joint = &finger.joints[0];
                 let axis = finger.base_rotation * joint.axis;
                 let mass = joint.mass + joint.reflected_inertia;
@@ -690,7 +695,7 @@ fn finger_potential(hand: &Hand, plant: &GeneralPlant) -> f64 {
             let q = plant.joint_positions()[range.start + j];
             let origin = position + rotation * joint.offset;
             match joint.kind {
-                super::JointKind::Revolute => {
+                JointKind::Revolute => {
                     rotation *= nalgebra::Rotation3::from_axis_angle(
                         &nalgebra::Unit::new_unchecked(joint.axis),
                         q,
@@ -698,7 +703,7 @@ fn finger_potential(hand: &Hand, plant: &GeneralPlant) -> f64 {
                     .matrix();
                     position = origin;
                 }
-                super::JointKind::Prismatic => position = origin + rotation * joint.axis * q,
+                JointKind::Prismatic => position = origin + rotation * joint.axis * q,
             }
             potential += joint.mass
                 * hand
@@ -778,7 +783,7 @@ fn dynamics(
         for k in 0..n {
             out[k] = torques[start + k] + fw.gravity_torque[k] - work.coriolis[start + k] - out[k];
         }
-        super::dense::cholesky_solve(&fw.mass_factor, out);
+        cholesky_solve(&fw.mass_factor, out);
     }
     work.object_acceleration(object);
 }

@@ -1,0 +1,344 @@
+//! The compiler from a hand description to the [`Hand`] model: the chains and contacts in SI
+//! units, the object DOFs in twist order, the task's trajectories, the initial deformations
+//! and the finger placement that reaches them.
+
+use nalgebra::{DMatrix, Matrix3, Matrix4, UnitQuaternion, Vector3, Vector4};
+
+use super::dense::lu_solve_in_place;
+use super::description::HandDescription;
+use super::error::{invalid, HandFileError};
+use super::grasp::GraspSolver;
+use super::hand::{ControllerSettings, Finger, Hand, InitialState, Joint, ObjectModel};
+use super::joint::JointInfo;
+use super::kinematics::{FingerWork, Inverse};
+use super::object::ObjectDegreeOfFreedom;
+use super::work::gravity_wrench;
+use crate::trajectory::TrapezoidalTrajectory;
+
+fn rotation_from_vector(v: &[f64; 3]) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_scaled_axis(Vector3::from(*v))
+}
+
+fn orthonormal_frame(normal_outward: &Vector3<f64>, tangent: Option<&[f64; 3]>) -> Matrix3<f64> {
+    let x = -normal_outward.normalize();
+    let y = match tangent {
+        Some(t) => Vector3::from(*t).normalize(),
+        None => {
+            // The world axis least aligned with the normal, made perpendicular.
+            let mut axis = Vector3::zeros();
+            let index = x.iamin();
+            axis[index] = 1.0;
+            (axis - x * x.dot(&axis)).normalize()
+        }
+    };
+    let y = (y - x * x.dot(&y)).normalize();
+    let z = x.cross(&y);
+    Matrix3::from_columns(&[x, y, z])
+}
+
+impl Hand {
+    /// Builds and validates the model: every value, the joint-space inertia, the rank of each
+    /// finger's Jacobian in its active contact directions, and that each fingertip reaches
+    /// its initial deformation.
+    pub fn new(description: &HandDescription) -> Result<Hand, HandFileError> {
+        let origin = format!("hand `{}`", description.name);
+        let origin = origin.as_str();
+        description.validate(origin)?;
+        let mut joints = Vec::new();
+        let mut fingers = Vec::new();
+        for (index, finger) in description.fingers.iter().enumerate() {
+            let first_joint = joints.len();
+            let chain: Vec<Joint> = finger
+                .joints
+                .iter()
+                .enumerate()
+                .map(|(j, joint)| {
+                    joints.push(JointInfo {
+                        finger: index + 1,
+                        index: j + 1,
+                        kind: joint.kind,
+                        transmission: joint.transmission,
+                    });
+                    Joint {
+                        kind: joint.kind,
+                        axis: Vector3::from(joint.axis).normalize(),
+                        offset: Vector3::from(joint.offset),
+                        mass: joint.link_mass,
+                        center_of_mass: Vector3::from(joint.link_center_of_mass),
+                        inertia: Matrix3::from_fn(|r, c| joint.link_inertia[r][c]),
+                        reflected_inertia: joint.motor_inertia
+                            / (joint.transmission * joint.transmission),
+                    }
+                })
+                .collect();
+            let tip = &finger.fingertip;
+            let stiffness = Matrix4::from_fn(|r, c| tip.stiffness[r][c]);
+            let damping = Matrix4::from_fn(|r, c| tip.damping[r][c]);
+            let active = std::array::from_fn(|d| {
+                (0..4).any(|k| {
+                    stiffness[(d, k)] != 0.0
+                        || stiffness[(k, d)] != 0.0
+                        || damping[(d, k)] != 0.0
+                        || damping[(k, d)] != 0.0
+                })
+            });
+            let contact_rotation = orthonormal_frame(
+                &Vector3::from(finger.contact.normal),
+                finger.contact.tangent.as_ref(),
+            );
+            let inward = contact_rotation.column(0).into_owned();
+            fingers.push(Finger {
+                base_position: Vector3::from(finger.base_position),
+                base_rotation: rotation_from_vector(&finger.base_orientation)
+                    .to_rotation_matrix()
+                    .into_inner(),
+                joints: chain,
+                first_joint,
+                tip_offset: Vector3::from(tip.offset),
+                tip_axis: Vector3::from(tip.axis).normalize(),
+                stiffness,
+                damping,
+                active,
+                friction: tip.friction,
+                torsional_friction: tip.torsional_friction,
+                contact_rotation,
+                undeformed_center: Vector3::from(finger.contact.point) - inward * tip.radius,
+            });
+        }
+        let object = &description.object;
+        let mut active = [false; 6];
+        for dof in &object.degrees_of_freedom {
+            active[dof.twist_index()] = true;
+        }
+        // The DOFs in twist order, whatever order the file lists them in.
+        let dofs: Vec<ObjectDegreeOfFreedom> = ObjectDegreeOfFreedom::ALL
+            .into_iter()
+            .filter(|dof| active[dof.twist_index()])
+            .collect();
+        let permutation: Vec<usize> = dofs
+            .iter()
+            .map(|dof| {
+                object
+                    .degrees_of_freedom
+                    .iter()
+                    .position(|d| d == dof)
+                    .unwrap()
+            })
+            .collect();
+        let settings = &description.controller;
+        let settings = ControllerSettings {
+            position_gain: permutation
+                .iter()
+                .map(|&i| settings.position_gain[i])
+                .collect(),
+            velocity_gain: permutation
+                .iter()
+                .map(|&i| settings.velocity_gain[i])
+                .collect(),
+            gamma_mode: settings.gamma_mode,
+            internal_force: settings.internal_force,
+            grasp_bandwidth: settings.grasp_bandwidth,
+            slip_threshold: settings.slip_threshold,
+        };
+        let object_rotation = rotation_from_vector(&object.orientation);
+        let object_position = Vector3::from(object.position);
+        let trajectories = dofs
+            .iter()
+            .map(|dof| {
+                let start = if dof.is_rotation() {
+                    0.0
+                } else {
+                    object_position[dof.twist_index()]
+                };
+                description
+                    .task
+                    .moves
+                    .iter()
+                    .find(|m| m.degree_of_freedom == *dof)
+                    .map_or(
+                        TrapezoidalTrajectory {
+                            x_start: start,
+                            x_travel: 0.0,
+                            t_move: 1.0,
+                            accel_fraction: 0.25,
+                            t_start: 0.0,
+                        },
+                        |m| TrapezoidalTrajectory {
+                            x_start: start,
+                            x_travel: m.travel,
+                            t_move: m.t_move,
+                            accel_fraction: m.accel_fraction,
+                            t_start: m.t_start,
+                        },
+                    )
+            })
+            .collect();
+        let gravity = if description.gravity {
+            Vector3::from(description.gravity_acceleration)
+        } else {
+            Vector3::zeros()
+        };
+        let mut hand = Hand {
+            description: description.clone(),
+            joints,
+            dofs,
+            fingers,
+            object: ObjectModel {
+                mass: object.mass,
+                inertia: Matrix3::from_fn(|r, c| object.inertia[r][c]),
+            },
+            gravity,
+            settings,
+            trajectories,
+            initial: InitialState {
+                joint_positions: description
+                    .fingers
+                    .iter()
+                    .flat_map(|f| f.initial_joint_positions.iter().copied())
+                    .collect(),
+                torsion: vec![0.0; description.fingers.len()],
+                object_position,
+                object_rotation,
+            },
+        };
+        let deformations = hand.initial_deformations(origin)?;
+        hand.place_fingers(origin, &deformations)?;
+        Ok(hand)
+    }
+
+    /// Initial deformations: the file's, or the generalised eq. (34) grasp forces (object
+    /// weight and internal forces) divided by the stiffness.
+    fn initial_deformations(&self, origin: &str) -> Result<Vec<Vector4<f64>>, HandFileError> {
+        let rotation = self
+            .initial
+            .object_rotation
+            .to_rotation_matrix()
+            .into_inner();
+        let mut grasp = GraspSolver::new(self);
+        let centres: Vec<Vector3<f64>> = self
+            .fingers
+            .iter()
+            .map(|f| self.initial.object_position + rotation * f.undeformed_center)
+            .collect();
+        grasp.set_geometry(self, &centres, &self.initial.object_position, &rotation);
+        let weight = gravity_wrench(self, &rotation, &Vector3::zeros());
+        let required = -weight;
+        let forces = grasp.desired_forces(self, &required);
+        let mut result = Vec::with_capacity(self.fingers.len());
+        for (i, (finger, description)) in self
+            .fingers
+            .iter()
+            .zip(&self.description.fingers)
+            .enumerate()
+        {
+            if let Some(d) = description.fingertip.initial_deformation {
+                result.push(Vector4::from(d));
+                continue;
+            }
+            let key = format!("fingers[{}].fingertip.initial_deformation", i + 1);
+            let active: Vec<usize> = (0..4).filter(|&d| finger.active[d]).collect();
+            let m = active.len();
+            let mut stiffness =
+                DMatrix::from_fn(m, m, |r, c| finger.stiffness[(active[r], active[c])]);
+            let mut force = DMatrix::from_fn(m, 1, |r, _| forces[i][active[r]]);
+            if !lu_solve_in_place(&mut stiffness, &mut force) {
+                return Err(invalid(
+                    origin,
+                    key,
+                    "not given, and the grasp forces cannot set it: the stiffness in the active contact directions is singular",
+                ));
+            }
+            let mut deformation = Vector4::zeros();
+            for (r, &d) in active.iter().enumerate() {
+                deformation[d] = force[(r, 0)];
+            }
+            result.push(deformation);
+        }
+        Ok(result)
+    }
+
+    /// Solves each finger's joint positions so that its fingertip has the initial deformation
+    /// in the active translational directions (damped Gauss-Newton from the file's guess),
+    /// and checks the joint-space inertia and the rank of G in the active directions.
+    fn place_fingers(
+        &mut self,
+        origin: &str,
+        deformations: &[Vector4<f64>],
+    ) -> Result<(), HandFileError> {
+        let rotation = self
+            .initial
+            .object_rotation
+            .to_rotation_matrix()
+            .into_inner();
+        let object_position = self.initial.object_position;
+        for (i, finger) in self.fingers.iter().enumerate() {
+            let key = format!("fingers[{}]", i + 1);
+            let n = finger.joint_count();
+            let range = finger.first_joint..finger.first_joint + n;
+            let mut q: Vec<f64> = self.initial.joint_positions[range.clone()].to_vec();
+            let mut work = FingerWork::new(finger);
+            let frame = finger.contact_frame(&rotation);
+            let target = deformations[i];
+            let rows: Vec<usize> = (0..3).filter(|&d| finger.active[d]).collect();
+            let mut residual = f64::INFINITY;
+            for _ in 0..100 {
+                work.configure(finger, &q, &self.gravity, &frame, Inverse::Needed);
+                let deformation =
+                    finger.deformation_position(&work.tip_position, &object_position, &rotation);
+                let error: Vec<f64> = rows.iter().map(|&d| target[d] - deformation[d]).collect();
+                residual = error.iter().map(|e| e.abs()).fold(0.0, f64::max);
+                if residual < 1e-14 {
+                    break;
+                }
+                // Jacobian of the active deformation components: (C^T G_pos) rows.
+                let jacobian = DMatrix::from_fn(rows.len(), n, |r, k| {
+                    (0..3)
+                        .map(|a| frame[(a, rows[r])] * work.jacobian[(a, k)])
+                        .sum::<f64>()
+                });
+                let mut normal = jacobian.transpose() * &jacobian;
+                let damping = 1e-12 * normal.diagonal().amax().max(1e-300);
+                for k in 0..n {
+                    normal[(k, k)] += damping;
+                }
+                let mut step =
+                    jacobian.transpose() * DMatrix::from_column_slice(rows.len(), 1, &error);
+                if !lu_solve_in_place(&mut normal, &mut step) {
+                    break;
+                }
+                for k in 0..n {
+                    q[k] += step[(k, 0)];
+                }
+            }
+            if residual.is_nan() || residual >= 1e-10 {
+                return Err(invalid(
+                    origin,
+                    format!("{key}.initial_joint_positions"),
+                    format!(
+                        "from this starting guess the fingertip does not reach its initial deformation (residual {residual:.3e} m)"
+                    ),
+                ));
+            }
+            work.configure(finger, &q, &self.gravity, &frame, Inverse::Needed);
+            if !work.mass_ok {
+                return Err(invalid(
+                    origin,
+                    format!("{key}.joints"),
+                    "the joint-space inertia is singular: some joint moves no mass and has no motor inertia",
+                ));
+            }
+            if !work.gram_ok {
+                return Err(invalid(
+                    origin,
+                    format!("{key}.fingertip.stiffness"),
+                    format!(
+                        "the active contact directions do not determine the finger's {n} joint motions (G restricted to them is rank deficient)"
+                    ),
+                ));
+            }
+            self.initial.joint_positions[range].copy_from_slice(&q);
+            self.initial.torsion[i] = target[3];
+        }
+        Ok(())
+    }
+}

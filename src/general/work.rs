@@ -1,0 +1,277 @@
+//! The hand-wide workspace shared by the plant and the controller: every finger's and
+//! contact's quantities at one state (kinematics, contact maps, deformations and their rates,
+//! contact forces, the object's inertia and bias wrench), and the eq. (20) building blocks
+//! both evaluate from it (Q(x), I* G^+ x, the split of A_dot nu, the weight wrench).
+
+use nalgebra::{DMatrix, Matrix3, SMatrix, Vector3, Vector4};
+
+use super::dense::{cholesky_in_place, cholesky_solve};
+use super::hand::{Finger, Hand};
+use super::kinematics::{contact_map, FingerWork, Inverse, VelocityTerms};
+
+pub(crate) type Twist = SMatrix<f64, 6, 1>;
+pub(crate) type ContactMap = SMatrix<f64, 4, 6>;
+
+/// Per-contact quantities at one state.
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
+pub(crate) struct ContactWork {
+    /// Contact frame in the world (columns inward normal, tangent 1, tangent 2).
+    pub frame: Matrix3<f64>,
+    /// A = W R block (4 x 6, world components).
+    pub map: ContactMap,
+    /// G phi_dot and G_dot phi_dot.
+    pub velocity: VelocityTerms,
+    /// Deformation rate d_dot = G phi_dot - A nu (world components, torsion last).
+    pub rate_world: Vector4<f64>,
+    /// Deformation in the contact frame (m, m, m, rad).
+    pub deformation: Vector4<f64>,
+    /// Its time derivative in the contact frame.
+    pub rate: Vector4<f64>,
+    /// Contact force ON the object, contact frame (N, N, N, N m); zero when open.
+    pub force: Vector4<f64>,
+    /// The same in world components (moment about the normal last).
+    pub force_world: Vector4<f64>,
+    pub closed: bool,
+}
+
+/// Everything the plant and the controller evaluate at one state, preallocated.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+pub(crate) struct HandWork {
+    pub fingers: Vec<FingerWork>,
+    pub contacts: Vec<ContactWork>,
+    /// phi_dot^T P* phi_dot per joint.
+    pub coriolis: Vec<f64>,
+    pub object_position: Vector3<f64>,
+    pub object_rotation: Matrix3<f64>,
+    pub twist: Twist,
+    /// S^T M_o S and its Cholesky factor.
+    pub object_mass: DMatrix<f64>,
+    pub object_mass_factor: DMatrix<f64>,
+    /// Gravity and gyroscopic wrench on the object (world) [m g; -omega x I omega].
+    pub bias_wrench: Twist,
+    /// Active twist indices.
+    pub active: Vec<usize>,
+}
+
+/// [m g; -omega x I_w omega]: the object's weight and gyroscopic moment (world).
+pub(crate) fn gravity_wrench(hand: &Hand, rotation: &Matrix3<f64>, omega: &Vector3<f64>) -> Twist {
+    let inertia = rotation * hand.object.inertia * rotation.transpose();
+    let force = hand.gravity * hand.object.mass;
+    let moment = -omega.cross(&(inertia * omega));
+    Twist::new(force.x, force.y, force.z, moment.x, moment.y, moment.z)
+}
+
+impl HandWork {
+    pub fn new(hand: &Hand) -> HandWork {
+        let n_o = hand.object_degrees_of_freedom().len();
+        HandWork {
+            fingers: hand.fingers.iter().map(FingerWork::new).collect(),
+            contacts: vec![ContactWork::default(); hand.fingers.len()],
+            coriolis: vec![0.0; hand.joint_count()],
+            object_position: Vector3::zeros(),
+            object_rotation: Matrix3::identity(),
+            twist: Twist::zeros(),
+            object_mass: DMatrix::zeros(n_o, n_o),
+            object_mass_factor: DMatrix::zeros(n_o, n_o),
+            bias_wrench: Twist::zeros(),
+            active: hand
+                .object_degrees_of_freedom()
+                .iter()
+                .map(|d| d.twist_index())
+                .collect(),
+        }
+    }
+
+    /// Kinematics, inertias, A, deformations and their rates at a state. `torsion` is the
+    /// torsional deformation per fingertip (rad), a plant state.
+    #[allow(clippy::too_many_arguments)]
+    pub fn configure(
+        &mut self,
+        hand: &Hand,
+        q: &[f64],
+        qd: &[f64],
+        object_position: &Vector3<f64>,
+        object_rotation: &Matrix3<f64>,
+        twist: &Twist,
+        torsion: &[f64],
+        inverse: Inverse,
+    ) {
+        self.object_position = *object_position;
+        self.object_rotation = *object_rotation;
+        self.twist = *twist;
+        for (i, finger) in hand.fingers.iter().enumerate() {
+            let range = finger.first_joint..finger.first_joint + finger.joint_count();
+            let work = &mut self.fingers[i];
+            let contact = &mut self.contacts[i];
+            contact.frame = finger.contact_frame(object_rotation);
+            work.configure(
+                finger,
+                &q[range.clone()],
+                &hand.gravity,
+                &contact.frame,
+                inverse,
+            );
+            contact.velocity =
+                work.velocity_pass(finger, &qd[range.clone()], &mut self.coriolis[range]);
+            let normal = contact.frame.column(0).into_owned();
+            contact.map = contact_map(&work.tip_position, object_position, &normal);
+            contact.rate_world = contact.velocity.tip_velocity - contact.map * twist;
+            let position =
+                finger.deformation_position(&work.tip_position, object_position, object_rotation);
+            contact.deformation = Vector4::new(position.x, position.y, position.z, torsion[i]);
+            let rate = contact.frame.transpose() * contact.rate_world.fixed_rows::<3>(0);
+            contact.rate = Vector4::new(rate.x, rate.y, rate.z, contact.rate_world[3]);
+        }
+        let rotational = object_rotation * hand.object.inertia * object_rotation.transpose();
+        for (r, &a) in self.active.iter().enumerate() {
+            for (c, &b) in self.active.iter().enumerate() {
+                self.object_mass[(r, c)] = if a < 3 || b < 3 {
+                    if a == b {
+                        hand.object.mass
+                    } else {
+                        0.0
+                    }
+                } else {
+                    rotational[(a - 3, b - 3)]
+                };
+            }
+        }
+        self.object_mass_factor.copy_from(&self.object_mass);
+        let positive = cholesky_in_place(&mut self.object_mass_factor);
+        debug_assert!(
+            positive,
+            "the object inertia is validated positive definite"
+        );
+        let omega = Vector3::new(twist[3], twist[4], twist[5]);
+        self.bias_wrench = gravity_wrench(hand, object_rotation, &omega);
+    }
+
+    /// Takes over another workspace of the same hand, without allocating.
+    pub fn copy_from(&mut self, other: &HandWork) {
+        self.fingers.clone_from_slice(&other.fingers);
+        self.contacts.clone_from_slice(&other.contacts);
+        self.coriolis.copy_from_slice(&other.coriolis);
+        self.object_position = other.object_position;
+        self.object_rotation = other.object_rotation;
+        self.twist = other.twist;
+        self.object_mass.copy_from(&other.object_mass);
+        self.object_mass_factor.copy_from(&other.object_mass_factor);
+        self.bias_wrench = other.bias_wrench;
+    }
+
+    /// Contact forces from the deformations, with the contact set given (`closed`) or, when
+    /// None, implied by the state: closed while the normal deformation is compressive and the
+    /// normal spring-damper force pushes.
+    pub fn set_forces(&mut self, hand: &Hand, closed: Option<&[bool]>) {
+        for (i, finger) in hand.fingers.iter().enumerate() {
+            let closed = match closed {
+                Some(set) => set[i],
+                None => self.implied_closed(hand, i),
+            };
+            let contact = &mut self.contacts[i];
+            contact.closed = closed;
+            let force = finger.stiffness * contact.deformation + finger.damping * contact.rate;
+            contact.force = if contact.closed {
+                force
+            } else {
+                Vector4::zeros()
+            };
+            self.update_world_force(i);
+        }
+    }
+
+    /// Whether contact i's deformation implies a closed contact: compressive along the normal,
+    /// and the normal spring-damper force pushes (no adhesion).
+    pub fn implied_closed(&self, hand: &Hand, i: usize) -> bool {
+        let (finger, contact) = (&hand.fingers[i], &self.contacts[i]);
+        let normal_force = finger
+            .stiffness
+            .row(0)
+            .dot(&contact.deformation.transpose())
+            + finger.damping.row(0).dot(&contact.rate.transpose());
+        contact.deformation[0] > 0.0 && normal_force >= 0.0
+    }
+
+    /// force_world from force.
+    pub fn update_world_force(&mut self, i: usize) {
+        let contact = &mut self.contacts[i];
+        let linear = contact.frame * contact.force.fixed_rows::<3>(0);
+        contact.force_world = Vector4::new(linear.x, linear.y, linear.z, contact.force[3]);
+    }
+
+    /// Sum of A_i^T f_i: the contact wrench on the object (world, about its centre of mass).
+    pub fn contact_wrench(&self) -> Twist {
+        self.contacts.iter().fold(Twist::zeros(), |sum, c| {
+            sum + c.map.transpose() * c.force_world
+        })
+    }
+
+    /// Active object acceleration M_a^-1 S^T (contact + gravity + gyroscopic wrench).
+    pub fn object_acceleration(&self, out: &mut [f64]) {
+        let wrench = self.contact_wrench() + self.bias_wrench;
+        for (r, &a) in self.active.iter().enumerate() {
+            out[r] = wrench[a];
+        }
+        cholesky_solve(&self.object_mass_factor, out);
+    }
+
+    /// The full twist from active components.
+    pub fn expand(&self, active: &[f64]) -> Twist {
+        let mut twist = Twist::zeros();
+        for (r, &a) in self.active.iter().enumerate() {
+            twist[a] = active[r];
+        }
+        twist
+    }
+}
+
+/// Q_i(x) = x^T P*_phifff x (eq. 19) for finger i: I* H(x, x) + C(G^+ x), with
+/// H(x, x) = -G^+ G_dot(G^+ x) G^+ x, the Hessian term of eq. (14). Writes n_i values.
+pub(crate) fn quadratic(
+    finger: &Finger,
+    work: &FingerWork,
+    x: &Vector4<f64>,
+    velocity: &mut [f64],
+    coriolis: &mut [f64],
+    out: &mut [f64],
+) {
+    let n = finger.joint_count();
+    work.pseudo_inverse(x, velocity);
+    let terms = work.velocity_pass(finger, &velocity[..n], coriolis);
+    // out = c - I* G^+ bias
+    work.pseudo_inverse(&terms.tip_bias, velocity);
+    work.mass_times(&velocity[..n], out);
+    for k in 0..n {
+        out[k] = coriolis[k] - out[k];
+    }
+}
+
+/// out = I* G^+ x for finger i.
+pub(crate) fn inertia_inverse(
+    work: &FingerWork,
+    x: &Vector4<f64>,
+    scratch: &mut [f64],
+    out: &mut [f64],
+) {
+    work.pseudo_inverse(x, scratch);
+    work.mass_times(scratch, out);
+}
+
+/// The velocity-product acceleration of the object's point at the fingertip, split into the
+/// part of the rigid motion (beta) and the part of the deformation rate (gamma3):
+/// A_dot nu = [omega x (omega x r); 0] + [omega x d_dot; 0].
+pub(crate) fn map_rate_parts(
+    work: &FingerWork,
+    contact: &ContactWork,
+    object_position: &Vector3<f64>,
+    twist: &Twist,
+) -> (Vector4<f64>, Vector4<f64>) {
+    let omega = Vector3::new(twist[3], twist[4], twist[5]);
+    let arm = work.tip_position - object_position;
+    let rigid = omega.cross(&omega.cross(&arm));
+    let deformation = omega.cross(&contact.rate_world.fixed_rows::<3>(0).into_owned());
+    (
+        Vector4::new(rigid.x, rigid.y, rigid.z, 0.0),
+        Vector4::new(deformation.x, deformation.y, deformation.z, 0.0),
+    )
+}

@@ -12,14 +12,17 @@
 // chains over four slices would hide that.
 #![allow(clippy::needless_range_loop)]
 
+mod builders;
 mod closed_loop;
 mod compile;
+mod constraint;
 mod controller;
 mod dense;
 mod description;
 mod error;
 mod grasp;
 mod hand;
+mod hand_file;
 mod integrator;
 mod joint;
 mod kinematics;

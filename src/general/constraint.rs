@@ -22,7 +22,7 @@ pub(super) struct ConstraintWork {
     scaled_stiffness: DMatrix<f64>,
     augmented: DMatrix<f64>,
     exponential: DMatrix<f64>,
-    expm: Exponential,
+    matrix_exponential: Exponential,
     transition: DMatrix<f64>,
     input: DMatrix<f64>,
     controllability: DMatrix<f64>,
@@ -56,7 +56,7 @@ impl ConstraintWork {
             scaled_stiffness: DMatrix::zeros(m, m),
             augmented: DMatrix::zeros(n + m, n + m),
             exponential: DMatrix::zeros(n + m, n + m),
-            expm: Exponential::new(n + m),
+            matrix_exponential: Exponential::new(n + m),
             transition: DMatrix::zeros(n, n),
             input: DMatrix::zeros(n, m),
             controllability: DMatrix::zeros(n, n),
@@ -188,7 +188,8 @@ impl ConstraintWork {
             }
         }
         *a *= period;
-        self.expm.compute(&self.augmented, &mut self.exponential);
+        self.matrix_exponential
+            .compute(&self.augmented, &mut self.exponential);
         let n = 3 * m;
         self.transition
             .copy_from(&self.exponential.view((0, 0), (n, n)));

@@ -471,7 +471,7 @@ impl GeneralController {
         for (i, finger) in hand.fingers.iter().enumerate() {
             let k = finger.joint_count();
             let start = finger.first_joint;
-            let fw = &self.work.fingers[i];
+            let finger_work = &self.work.fingers[i];
             let contact = &self.work.contacts[i];
             let (scratch, velocity, coriolis, part) = (
                 &mut self.scratch[..k],
@@ -484,7 +484,7 @@ impl GeneralController {
             let torque = &mut self.torques[start..start + k];
             let gamma = &mut self.gamma_torques[start..start + k];
             let rigid_rate = contact.map * twist;
-            let (rigid, deformation) = map_rate_parts(fw, contact, object_position, twist);
+            let (rigid, deformation) = map_rate_parts(finger_work, contact, object_position, twist);
             // Every term of the form I* G^+ x is linear in x: the fingertip accelerations are
             // summed first, the torque's (alpha (a + delta), beta's rigid part, the mode's
             // part, the grasp regulation) and gamma's (delta, the mode's part).
@@ -503,19 +503,26 @@ impl GeneralController {
             if regulate {
                 acceleration += to_world(&contact.frame, &self.force_error[i]);
             }
-            inertia_inverse(fw, &acceleration, scratch, torque);
-            inertia_inverse(fw, &gamma_acceleration, scratch, gamma);
+            inertia_inverse(finger_work, &acceleration, scratch, torque);
+            inertia_inverse(finger_work, &gamma_acceleration, scratch, gamma);
             // beta's velocity products Q(A nu), and tau_phic.
-            quadratic(finger, fw, &rigid_rate, velocity, coriolis, rigid_quadratic);
-            fw.jacobian_transpose_times(&contact.force_world, part);
+            quadratic(
+                finger,
+                finger_work,
+                &rigid_rate,
+                velocity,
+                coriolis,
+                rigid_quadratic,
+            );
+            finger_work.jacobian_transpose_times(&contact.force_world, part);
             for j in 0..k {
-                torque[j] += rigid_quadratic[j] + part[j] - fw.gravity_torque[j];
+                torque[j] += rigid_quadratic[j] + part[j] - finger_work.gravity_torque[j];
             }
             if self.mode == GammaMode::Model {
                 // gamma2 from the measured deformation rate: Q(A nu + d_dot) - Q(A nu).
                 quadratic(
                     finger,
-                    fw,
+                    finger_work,
                     &(rigid_rate + contact.rate_world),
                     velocity,
                     coriolis,
@@ -534,8 +541,8 @@ impl GeneralController {
     /// the force rate drive a deformation acceleration K^-1 (w^2 e - 2 w f_dot) in the null
     /// space of the grasp map. Leaves the command (contact frame) in `force_error`.
     fn regulate_grasp(&mut self, hand: &Hand, object_position: &Vector3<f64>) {
-        for (i, fw) in self.work.fingers.iter().enumerate() {
-            self.centres[i] = fw.tip_position;
+        for (i, finger_work) in self.work.fingers.iter().enumerate() {
+            self.centres[i] = finger_work.tip_position;
         }
         let rotation = self.work.object_rotation;
         self.grasp

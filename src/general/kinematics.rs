@@ -44,15 +44,16 @@ type JointVectors = [Vector3<f64>; MAX_FINGER_JOINTS];
 /// 4 x 4 with the finger's n joints in their leading rows or columns.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub(crate) struct FingerWork {
-    n: usize,
+    joint_count: usize,
     origin: JointVectors,
     axis: JointVectors,
     position: JointVectors,
-    com: JointVectors,
+    center_of_mass: JointVectors,
     inertia_world: [Matrix3<f64>; MAX_FINGER_JOINTS],
-    /// Link COM Jacobian columns, linear and angular: [link][column], zero for column > link.
-    jv: [JointVectors; MAX_FINGER_JOINTS],
-    jw: [JointVectors; MAX_FINGER_JOINTS],
+    /// Link centre-of-mass Jacobian columns, linear and angular: [link][column], zero for
+    /// column > link.
+    linear_jacobian: [JointVectors; MAX_FINGER_JOINTS],
+    angular_jacobian: [JointVectors; MAX_FINGER_JOINTS],
     pub tip_position: Vector3<f64>,
     pub tip_rotation: Matrix3<f64>,
     pub tip_axis: Vector3<f64>,
@@ -103,14 +104,14 @@ impl FingerWork {
             "the hand file validation admits at most {MAX_FINGER_JOINTS} joints per finger"
         );
         FingerWork {
-            n,
+            joint_count: n,
             origin: [Vector3::zeros(); MAX_FINGER_JOINTS],
             axis: [Vector3::zeros(); MAX_FINGER_JOINTS],
             position: [Vector3::zeros(); MAX_FINGER_JOINTS],
-            com: [Vector3::zeros(); MAX_FINGER_JOINTS],
+            center_of_mass: [Vector3::zeros(); MAX_FINGER_JOINTS],
             inertia_world: [Matrix3::zeros(); MAX_FINGER_JOINTS],
-            jv: [[Vector3::zeros(); MAX_FINGER_JOINTS]; MAX_FINGER_JOINTS],
-            jw: [[Vector3::zeros(); MAX_FINGER_JOINTS]; MAX_FINGER_JOINTS],
+            linear_jacobian: [[Vector3::zeros(); MAX_FINGER_JOINTS]; MAX_FINGER_JOINTS],
+            angular_jacobian: [[Vector3::zeros(); MAX_FINGER_JOINTS]; MAX_FINGER_JOINTS],
             tip_position: Vector3::zeros(),
             tip_rotation: Matrix3::identity(),
             tip_axis: Vector3::zeros(),
@@ -137,7 +138,7 @@ impl FingerWork {
         contact_frame: &Matrix3<f64>,
         inverse: Inverse,
     ) {
-        let n = self.n;
+        let n = self.joint_count;
         let mut rotation = finger.base_rotation;
         let mut position = finger.base_position;
         for (j, joint) in finger.joints.iter().enumerate() {
@@ -157,7 +158,7 @@ impl FingerWork {
             self.origin[j] = origin;
             self.axis[j] = axis;
             self.position[j] = position;
-            self.com[j] = position + rotation * joint.center_of_mass;
+            self.center_of_mass[j] = position + rotation * joint.center_of_mass;
             self.inertia_world[j] = rotation * joint.inertia * rotation.transpose();
         }
         self.tip_position = position + rotation * finger.tip_offset;
@@ -178,20 +179,20 @@ impl FingerWork {
             for j in k..n {
                 let (linear, angular) = match joint.kind {
                     JointKind::Revolute => (
-                        self.axis[k].cross(&(self.com[j] - self.origin[k])),
+                        self.axis[k].cross(&(self.center_of_mass[j] - self.origin[k])),
                         self.axis[k],
                     ),
                     JointKind::Prismatic => (self.axis[k], Vector3::zeros()),
                 };
-                self.jv[j][k] = linear;
-                self.jw[j][k] = angular;
+                self.linear_jacobian[j][k] = linear;
+                self.angular_jacobian[j][k] = angular;
             }
         }
         self.mass = Matrix4::zeros();
         self.gravity_torque = Vector4::zeros();
         for (j, joint) in finger.joints.iter().enumerate() {
             self.mass[(j, j)] += joint.reflected_inertia;
-            let (linear, angular) = (&self.jv[j], &self.jw[j]);
+            let (linear, angular) = (&self.linear_jacobian[j], &self.angular_jacobian[j]);
             let mut inertia_columns = [Vector3::zeros(); MAX_FINGER_JOINTS];
             for l in 0..=j {
                 inertia_columns[l] = self.inertia_world[j] * angular[l];
@@ -220,7 +221,7 @@ impl FingerWork {
     /// The factor of the weighted Gram matrix behind G^+ at the configured joint positions,
     /// for a workspace configured without it.
     pub fn factor_inverse(&mut self, finger: &Finger, contact_frame: &Matrix3<f64>) {
-        let n = self.n;
+        let n = self.joint_count;
         // W = T E T^T: the active contact directions, expressed in world components.
         let mut weight = Matrix4::zeros();
         for (direction, &active) in finger.active.iter().enumerate().take(3) {
@@ -252,20 +253,23 @@ impl FingerWork {
             "configured without the generalised inverse"
         );
         let weighted = self.jacobian.tr_mul(&(self.weight * x));
-        out[..self.n].copy_from_slice(&weighted.as_slice()[..self.n]);
-        cholesky_solve(&self.gram_factor, &mut out[..self.n]);
+        out[..self.joint_count].copy_from_slice(&weighted.as_slice()[..self.joint_count]);
+        cholesky_solve(&self.gram_factor, &mut out[..self.joint_count]);
     }
 
     /// out = I* v.
     pub fn mass_times(&self, v: &[f64], out: &mut [f64]) {
-        for k in 0..self.n {
-            out[k] = (0..self.n).map(|l| self.mass[(k, l)] * v[l]).sum();
+        for k in 0..self.joint_count {
+            out[k] = (0..self.joint_count)
+                .map(|l| self.mass[(k, l)] * v[l])
+                .sum();
         }
     }
 
     /// out = G^T f.
     pub fn jacobian_transpose_times(&self, f: &Vector4<f64>, out: &mut [f64]) {
-        out[..self.n].copy_from_slice(&self.jacobian.tr_mul(f).as_slice()[..self.n]);
+        out[..self.joint_count]
+            .copy_from_slice(&self.jacobian.tr_mul(f).as_slice()[..self.joint_count]);
     }
 
     /// One forward pass at joint velocities `qd` (with zero joint acceleration): fills
@@ -276,7 +280,7 @@ impl FingerWork {
         qd: &[f64],
         coriolis: &mut [f64],
     ) -> VelocityTerms {
-        let n = self.n;
+        let n = self.joint_count;
         let (mut omega, mut alpha) = (Vector3::zeros(), Vector3::zeros());
         let (mut velocity, mut acceleration) = (Vector3::zeros(), Vector3::zeros());
         let mut previous = finger.base_position;
@@ -304,14 +308,14 @@ impl FingerWork {
                 }
             }
             previous = self.position[j];
-            let arm = self.com[j] - self.position[j];
+            let arm = self.center_of_mass[j] - self.position[j];
             let com_acceleration =
                 acceleration + alpha.cross(&arm) + omega.cross(&omega.cross(&arm));
             let inertia = &self.inertia_world[j];
             let moment = inertia * alpha + omega.cross(&(inertia * omega));
             for k in 0..=j {
-                coriolis[k] +=
-                    joint.mass * self.jv[j][k].dot(&com_acceleration) + self.jw[j][k].dot(&moment);
+                coriolis[k] += joint.mass * self.linear_jacobian[j][k].dot(&com_acceleration)
+                    + self.angular_jacobian[j][k].dot(&moment);
             }
         }
         let arm = self.tip_position - previous;

@@ -89,7 +89,7 @@ pub fn model_terms(hand: &Hand, plant: &GeneralPlant) -> ModelTerms {
     for (i, finger) in hand.fingers.iter().enumerate() {
         let n = finger.joint_count();
         let range = finger.first_joint..finger.first_joint + n;
-        let fw = &work.fingers[i];
+        let finger_work = &work.fingers[i];
         let contact = &work.contacts[i];
         let (mut v, mut c, mut out) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
@@ -98,7 +98,7 @@ pub fn model_terms(hand: &Hand, plant: &GeneralPlant) -> ModelTerms {
         for k in 0..n {
             for row in 0..4 {
                 tip_acceleration[row] +=
-                    fw.jacobian[(row, k)] * joint_accelerations[range.start + k];
+                    finger_work.jacobian[(row, k)] * joint_accelerations[range.start + k];
             }
         }
         let rate_map = contact_map_rate(
@@ -120,39 +120,47 @@ pub fn model_terms(hand: &Hand, plant: &GeneralPlant) -> ModelTerms {
             .deformation_acceleration
             .fixed_rows_mut::<4>(4 * i)
             .copy_from(&deformation_acceleration);
-        inertia_inverse(fw, &deformation_acceleration, &mut v, &mut out);
+        inertia_inverse(finger_work, &deformation_acceleration, &mut v, &mut out);
         terms.gamma1.rows_mut(range.start, n).copy_from_slice(&out);
         // alpha columns.
         for (column, &index) in work.active.iter().enumerate() {
             let x = contact.map.column(index).into_owned();
-            inertia_inverse(fw, &x, &mut v, &mut out);
+            inertia_inverse(finger_work, &x, &mut v, &mut out);
             for k in 0..n {
                 terms.alpha[(range.start + k, column)] = out[k];
             }
         }
         let rigid_rate = contact.map * twist;
-        let (rigid, deformation) = map_rate_parts(fw, contact, &work.object_position, &twist);
-        quadratic(finger, fw, &rigid_rate, &mut v, &mut c, &mut a);
-        inertia_inverse(fw, &rigid, &mut v, &mut out);
+        let (rigid, deformation) =
+            map_rate_parts(finger_work, contact, &work.object_position, &twist);
+        quadratic(finger, finger_work, &rigid_rate, &mut v, &mut c, &mut a);
+        inertia_inverse(finger_work, &rigid, &mut v, &mut out);
         for k in 0..n {
-            terms.beta[range.start + k] = out[k] + a[k] - fw.gravity_torque[k];
+            terms.beta[range.start + k] = out[k] + a[k] - finger_work.gravity_torque[k];
         }
-        quadratic(finger, fw, &contact.rate_world, &mut v, &mut c, &mut b);
+        quadratic(
+            finger,
+            finger_work,
+            &contact.rate_world,
+            &mut v,
+            &mut c,
+            &mut b,
+        );
         terms.gamma2.rows_mut(range.start, n).copy_from_slice(&b);
         quadratic(
             finger,
-            fw,
+            finger_work,
             &(rigid_rate + contact.rate_world),
             &mut v,
             &mut c,
             &mut out,
         );
         let mut correction = vec![0.0; n];
-        inertia_inverse(fw, &deformation, &mut v, &mut correction);
+        inertia_inverse(finger_work, &deformation, &mut v, &mut correction);
         for k in 0..n {
             terms.gamma3[range.start + k] = out[k] - a[k] - b[k] + correction[k];
         }
-        fw.jacobian_transpose_times(&contact.force_world, &mut out);
+        finger_work.jacobian_transpose_times(&contact.force_world, &mut out);
         terms
             .tau_contact
             .rows_mut(range.start, n)

@@ -334,10 +334,10 @@ impl GeneralPlant {
         for (i, finger) in hand.fingers.iter().enumerate() {
             let range = finger.first_joint..finger.first_joint + finger.joint_count();
             let v = &qd[range.clone()];
-            let fw = &work.fingers[i];
+            let finger_work = &work.fingers[i];
             for k in 0..v.len() {
                 for l in 0..v.len() {
-                    energy += 0.5 * v[k] * fw.mass[(k, l)] * v[l];
+                    energy += 0.5 * v[k] * finger_work.mass[(k, l)] * v[l];
                 }
             }
             let contact = &work.contacts[i];
@@ -495,14 +495,16 @@ fn dynamics(
     for (i, finger) in hand.fingers.iter().enumerate() {
         let n = finger.joint_count();
         let start = finger.first_joint;
-        let fw = &work.fingers[i];
+        let finger_work = &work.fingers[i];
         let contact = &work.contacts[i];
         let out = &mut accelerations[start..start + n];
-        fw.jacobian_transpose_times(&contact.force_world, out);
+        finger_work.jacobian_transpose_times(&contact.force_world, out);
         for k in 0..n {
-            out[k] = torques[start + k] + fw.gravity_torque[k] - work.coriolis[start + k] - out[k];
+            out[k] = torques[start + k] + finger_work.gravity_torque[k]
+                - work.coriolis[start + k]
+                - out[k];
         }
-        cholesky_solve(&fw.mass_factor, out);
+        cholesky_solve(&finger_work.mass_factor, out);
     }
     work.object_acceleration(object);
 }

@@ -20,6 +20,7 @@ pub mod scenario;
 pub mod simulation;
 pub mod sweep;
 pub mod trajectory;
+pub mod validation;
 
 pub use parameters::{GammaMode, ParameterError, Parameters};
 pub use plant::ContactLaw;

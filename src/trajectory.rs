@@ -1,7 +1,7 @@
 //! The task planner of Fig. 2: a trapezoidal velocity profile for the desired object motion
 //! (Sec. 4.1).
 
-use crate::parameters::{ensure_finite, ensure_positive, ParameterError};
+use crate::validation::{ensure_finite, ensure_positive, ParameterError};
 
 /// Desired object motion at one instant: position x_d (m), velocity v_d (m/s) and
 /// acceleration a_d (m/s^2).

@@ -25,6 +25,8 @@ mod plots;
 mod run;
 #[path = "softfinger/sweep.rs"]
 mod sweep;
+#[path = "softfinger/sweep_output.rs"]
+mod sweep_output;
 #[path = "softfinger/table.rs"]
 mod table;
 #[path = "softfinger/view.rs"]

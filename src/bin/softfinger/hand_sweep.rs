@@ -10,7 +10,7 @@ use softfinger::sweep::SweepPlan;
 
 use crate::error::{CliError, CliResult};
 use crate::heat_map::{self, HeatMap, Scale};
-use crate::sweep::{
+use crate::sweep_output::{
     axis_value_text, grid_groups, simulate_with_progress, write_atomically, CellMarks,
 };
 use crate::table::{significant, Table};

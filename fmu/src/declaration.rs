@@ -11,6 +11,9 @@ use uuid::Uuid;
 /// Number of fingers of the planar hand the units are declared for (finger 1 left, 2 right).
 pub const FINGERS: usize = 2;
 
+/// Start, stop and step of the DefaultExperiment (s): the paper's 1.6 s move at T_c.
+pub const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 1.6, 0.002);
+
 /// FMI 2.0 base type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
@@ -411,7 +414,7 @@ impl Builder {
             guid,
             capabilities: Capabilities::SIMULATION,
             resources: Vec::new(),
-            default_experiment: crate::model_description::DEFAULT_EXPERIMENT,
+            default_experiment: DEFAULT_EXPERIMENT,
         }
     }
 }

@@ -29,6 +29,7 @@ use crate::ffi::{
     FMI2_FATAL, FMI2_OK, FMI2_WARNING,
 };
 use crate::lifetime::{self, Alive};
+use crate::log_categories::LOG_CATEGORIES;
 use crate::registry::{find_unit, RegisteredUnit, UnitState};
 use crate::snapshot;
 use crate::unit::{
@@ -161,25 +162,6 @@ pub mod functions {
     pub const GET_STRING_STATUS: Function = Function::new("fmi2GetStringStatus", STATUS);
 }
 
-/// Log categories declared in modelDescription.xml: (name, description).
-pub const LOG_CATEGORIES: [(&str, &str); 4] = [
-    (
-        "logStatusWarning",
-        "Problems that do not stop the unit, e.g. an unusable resource location (always logged)",
-    ),
-    (
-        "logStatusError",
-        "Calls that return fmi2Error (always logged)",
-    ),
-    (
-        "logStatusFatal",
-        "Calls that return fmi2Fatal, with the panic text (always logged)",
-    ),
-    (
-        "logCalls",
-        "Every FMI call and its arguments (with debug logging on)",
-    ),
-];
 const CATEGORY_WARNING: &str = LOG_CATEGORIES[0].0;
 const CATEGORY_ERROR: &str = LOG_CATEGORIES[1].0;
 const CATEGORY_FATAL: &str = LOG_CATEGORIES[2].0;

@@ -16,6 +16,7 @@ pub mod declaration;
 pub mod ffi;
 pub mod instance;
 pub mod lifetime;
+pub mod log_categories;
 pub mod model_description;
 pub mod registry;
 pub mod snapshot;

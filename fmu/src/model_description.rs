@@ -4,11 +4,9 @@
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
+pub use crate::declaration::DEFAULT_EXPERIMENT;
 use crate::declaration::{Causality, Declaration};
-use crate::instance::LOG_CATEGORIES;
-
-/// Start, stop and step of the DefaultExperiment (s): the paper's 1.6 s move at T_c.
-pub const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 1.6, 0.002);
+use crate::log_categories::LOG_CATEGORIES;
 
 /// An SI unit and its exponents of the base units (kg, m, s, rad).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

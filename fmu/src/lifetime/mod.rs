@@ -4,9 +4,11 @@
 //! first use, those of a hand file when an FMU of it is first instantiated, and instances
 //! borrow them. Masters such as fmpy unload the library after every simulation (dlclose in
 //! `freeInstance`), so whatever the library allocated for that life must be freed then, or
-//! every load leaks it. Everything kept lives in [`keep`]'s list, which a destructor in
-//! `.fini_array` drops when the dynamic loader unloads the library (dlclose of its last
-//! handle) or the process exits.
+//! every load leaks it. Everything kept lives in [`keep`]'s list, which the destructor in
+//! [`unload`] drops when the dynamic loader unloads the library (dlclose of its last handle) or
+//! the process exits.
+
+mod unload;
 
 use std::any::Any;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -57,27 +59,13 @@ impl Drop for Alive {
     }
 }
 
-/// Free the storage of the other lists kept for the life of the load.
-const RELEASE_LISTS: [fn(); 2] = [
-    crate::instance::release_single_instances,
-    crate::units::general::release_hand_units,
-];
+/// Whether an instance is alive (not yet freed).
+fn instances_alive() -> bool {
+    LIVE_INSTANCES.load(Ordering::SeqCst) != 0
+}
 
-/// Frees everything kept. Skipped while an instance is alive (a master that unloads the
-/// library or exits without freeing its instances): its memory is still in use then.
-extern "C" fn release_at_unload() {
-    if LIVE_INSTANCES.load(Ordering::SeqCst) != 0 {
-        return;
-    }
-    for release in RELEASE_LISTS {
-        release();
-    }
+/// Drops everything [`keep`] kept.
+fn release_kept() {
     let kept = std::mem::take(&mut *lock(&KEPT));
     drop(kept);
 }
-
-// The dynamic loader calls the functions of `.fini_array` when it unloads the library, and at
-// process exit: the standard ELF destructor list.
-#[used]
-#[link_section = ".fini_array"]
-static RELEASE_AT_UNLOAD: extern "C" fn() = release_at_unload;

@@ -7,6 +7,7 @@ use softfinger::{GammaMode, ParameterError, Parameters};
 use crate::declaration::{Builder, Integer, PerFinger, Real, Values, FINGERS};
 
 pub mod controller;
+pub mod erased;
 pub mod general;
 pub mod hand;
 pub mod hand_hil;

@@ -7,7 +7,7 @@ use crate::declaration::{Builder, Declaration, Real, Values};
 use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit, SHORTEST_STEP};
 
 use super::task::coordinate_list;
-use super::{
+use super::variables::{
     coordinate_outputs, integrating_step_limits, torque_signals, Direction, FrictionOutputs,
     HandConfiguration, HandParameters,
 };

@@ -8,7 +8,7 @@ use softfinger::general::{GeneralController, GeneralMeasurement, GeneralReferenc
 use crate::declaration::{Builder, Capabilities, Declaration, Real, Values};
 use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit};
 
-use super::{
+use super::variables::{
     joint_name, torque_signals, Direction, FrictionOutputs, HandConfiguration, HandParameters,
     JointSignals, ObjectSignals, ReferenceSignals,
 };

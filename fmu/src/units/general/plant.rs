@@ -7,7 +7,7 @@ use softfinger::general::{GeneralPlant, Hand};
 use crate::declaration::{Boolean, Builder, Declaration, Real, Values};
 use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit};
 
-use super::{
+use super::variables::{
     coordinate_outputs, integrating_step_limits, torque_signals, Direction, HandConfiguration,
     HandParameters, JointSignals, ObjectSignals,
 };

@@ -6,7 +6,7 @@ use softfinger::general::Hand;
 use crate::declaration::{Builder, Declaration, Values};
 use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit};
 
-use super::{Direction, HandConfiguration, ReferenceSignals};
+use super::variables::{Direction, HandConfiguration, ReferenceSignals};
 
 /// The task's variables.
 #[derive(Debug)]

@@ -1,0 +1,297 @@
+//! A unit behind a type-erased interface: its declaration and variable handles
+//! ([`RegisteredUnit`]) and the per-instance model state that the generic layer drives
+//! ([`UnitState`]). A leaf below `units/`: the registry and the hand-file units both register
+//! through it.
+
+use crate::declaration::{Declaration, Values};
+use crate::snapshot::conform;
+use crate::unit::{
+    BuildError, Environment, SafeStateReason, StepLimits, StepOutcome, Unit, LATEST_TIME_IN_PERIODS,
+};
+
+/// A unit's declaration and variable handles, behind a type-erased interface.
+pub trait RegisteredUnit: Send + Sync {
+    /// The unit's declaration.
+    fn declaration(&self) -> &Declaration;
+    /// A fresh model state for a new instance.
+    fn new_state(&'static self) -> Box<dyn UnitState>;
+}
+
+/// The part of an instance that depends on the unit: model, state and the hooks on them.
+pub trait UnitState: Send {
+    /// Builds the model when there is none or the parameters in `values` and `texts` changed
+    /// since, and then starts a fresh state; keeps both otherwise.
+    fn prepare(
+        &mut self,
+        values: &mut [f64],
+        texts: &[String],
+        environment: &Environment,
+    ) -> Result<(), BuildError>;
+    /// Whether a state exists (after a successful [`UnitState::prepare`]).
+    fn is_prepared(&self) -> bool;
+    /// Writes the outputs for `time` (s since the start time). Requires a state.
+    fn evaluate(&mut self, values: &mut [f64], texts: &[String], time: f64);
+    /// Advances from `time` by `step` (s). Requires a state.
+    fn step(
+        &mut self,
+        values: &mut [f64],
+        texts: &[String],
+        time: f64,
+        step: f64,
+    ) -> Result<StepOutcome, String>;
+    /// The time scale of the step rules, when there is a model and the unit has one.
+    fn step_limits(&self) -> Option<StepLimits>;
+    /// Runs the unit's safe-state hook when there is a model.
+    fn safe_state(&self, reason: SafeStateReason);
+    /// Drops model and state.
+    fn clear(&mut self);
+    /// The state in the snapshot encoding, when there is one.
+    fn save(&self) -> Result<Option<Vec<u8>>, String>;
+    /// Checks a state written by [`UnitState::save`] against the model for the parameters in
+    /// `values` (built for the check when it is not the current one) at `time` (s since the
+    /// start time), without restoring it.
+    fn check(
+        &self,
+        values: &mut [f64],
+        texts: &[String],
+        environment: &Environment,
+        state: &[u8],
+        time: f64,
+    ) -> Result<(), String>;
+    /// Restores a state written by [`UnitState::save`] for the parameters in `values`, after
+    /// the checks of [`UnitState::check`].
+    fn restore(
+        &mut self,
+        values: &mut [f64],
+        texts: &[String],
+        environment: &Environment,
+        state: Option<&[u8]>,
+        time: f64,
+    ) -> Result<(), String>;
+}
+
+struct Registered<U: Unit> {
+    declaration: Declaration,
+    variables: U::Variables,
+}
+
+struct Prepared<U: Unit> {
+    model: U::Model,
+    data: U::Data,
+    /// Parameter values the model was built from (compared bit for bit, texts as they are).
+    parameters: ParameterValues,
+}
+
+/// The parameter values of an instance: numbers as bits, and texts.
+type ParameterValues = (Vec<u64>, Vec<String>);
+
+struct State<U: Unit> {
+    unit: &'static Registered<U>,
+    prepared: Option<Prepared<U>>,
+}
+
+impl<U: Unit> Registered<U> {
+    fn parameter_values(&self, values: &[f64], texts: &[String]) -> ParameterValues {
+        self.declaration
+            .parameters()
+            .map(|index| (values[index].to_bits(), texts[index].clone()))
+            .unzip()
+    }
+}
+
+impl<U: Unit> RegisteredUnit for Registered<U> {
+    fn declaration(&self) -> &Declaration {
+        &self.declaration
+    }
+
+    fn new_state(&'static self) -> Box<dyn UnitState> {
+        Box::new(State::<U> {
+            unit: self,
+            prepared: None,
+        })
+    }
+}
+
+impl<U: Unit> State<U> {
+    fn build(
+        &self,
+        values: &mut [f64],
+        texts: &[String],
+        environment: &Environment,
+    ) -> Result<U::Model, BuildError> {
+        U::build(
+            &self.unit.variables,
+            &Values::new(values, texts),
+            environment,
+        )
+    }
+}
+
+/// Decodes a unit state and checks it against `model` at `time` (s since the start time).
+fn decode_checked<U: Unit>(model: &U::Model, bytes: &[u8], time: f64) -> Result<U::Data, String> {
+    if let Some(limits) = U::step_limits(model) {
+        if time > LATEST_TIME_IN_PERIODS * limits.period {
+            return Err(format!(
+                "its time {time:e} s since the start is beyond 2^52 control periods"
+            ));
+        }
+    }
+    let data: U::Data =
+        postcard::from_bytes(bytes).map_err(|e| format!("corrupt unit state: {e}"))?;
+    conform(&U::reference_data(model), &data, U::COUNTERS)
+        .and_then(|()| U::check_data(model, &data, time))
+        .map_err(|problem| format!("the unit state does not fit the unit: {problem}"))?;
+    Ok(data)
+}
+
+impl<U: Unit> UnitState for State<U> {
+    fn prepare(
+        &mut self,
+        values: &mut [f64],
+        texts: &[String],
+        environment: &Environment,
+    ) -> Result<(), BuildError> {
+        let parameters = self.unit.parameter_values(values, texts);
+        if self
+            .prepared
+            .as_ref()
+            .is_some_and(|prepared| prepared.parameters == parameters)
+        {
+            return Ok(());
+        }
+        // The old model goes first: it may hold a device the new one opens again.
+        self.prepared = None;
+        let model = self.build(values, texts, environment)?;
+        let data = U::initial_data(&model);
+        self.prepared = Some(Prepared {
+            model,
+            data,
+            parameters,
+        });
+        Ok(())
+    }
+
+    fn is_prepared(&self) -> bool {
+        self.prepared.is_some()
+    }
+
+    fn evaluate(&mut self, values: &mut [f64], texts: &[String], time: f64) {
+        if let Some(prepared) = &mut self.prepared {
+            U::evaluate(
+                &self.unit.variables,
+                &prepared.model,
+                &mut prepared.data,
+                &mut Values::new(values, texts),
+                time,
+            );
+        }
+    }
+
+    fn step(
+        &mut self,
+        values: &mut [f64],
+        texts: &[String],
+        time: f64,
+        step: f64,
+    ) -> Result<StepOutcome, String> {
+        let prepared = self
+            .prepared
+            .as_mut()
+            .ok_or("the model is not initialized")?;
+        U::step(
+            &self.unit.variables,
+            &prepared.model,
+            &mut prepared.data,
+            &Values::new(values, texts),
+            time,
+            step,
+        )
+    }
+
+    fn step_limits(&self) -> Option<StepLimits> {
+        self.prepared
+            .as_ref()
+            .and_then(|prepared| U::step_limits(&prepared.model))
+    }
+
+    fn safe_state(&self, reason: SafeStateReason) {
+        if let Some(prepared) = &self.prepared {
+            U::safe_state(&prepared.model, reason);
+        }
+    }
+
+    fn clear(&mut self) {
+        self.prepared = None;
+    }
+
+    fn save(&self) -> Result<Option<Vec<u8>>, String> {
+        self.prepared
+            .as_ref()
+            .map(|prepared| postcard::to_stdvec(&prepared.data).map_err(|e| e.to_string()))
+            .transpose()
+    }
+
+    fn check(
+        &self,
+        values: &mut [f64],
+        texts: &[String],
+        environment: &Environment,
+        state: &[u8],
+        time: f64,
+    ) -> Result<(), String> {
+        let parameters = self.unit.parameter_values(values, texts);
+        match &self.prepared {
+            Some(prepared) if prepared.parameters == parameters => {
+                decode_checked::<U>(&prepared.model, state, time).map(drop)
+            }
+            _ => {
+                let model = self
+                    .build(values, texts, environment)
+                    .map_err(|e| e.to_string())?;
+                decode_checked::<U>(&model, state, time).map(drop)
+            }
+        }
+    }
+
+    fn restore(
+        &mut self,
+        values: &mut [f64],
+        texts: &[String],
+        environment: &Environment,
+        state: Option<&[u8]>,
+        time: f64,
+    ) -> Result<(), String> {
+        let Some(bytes) = state else {
+            self.prepared = None;
+            return Ok(());
+        };
+        let parameters = self.unit.parameter_values(values, texts);
+        match &mut self.prepared {
+            Some(prepared) if prepared.parameters == parameters => {
+                prepared.data = decode_checked::<U>(&prepared.model, bytes, time)?;
+            }
+            _ => {
+                self.prepared = None;
+                let model = self
+                    .build(values, texts, environment)
+                    .map_err(|e| e.to_string())?;
+                let data = decode_checked::<U>(&model, bytes, time)?;
+                self.prepared = Some(Prepared {
+                    model,
+                    data,
+                    parameters,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Declares unit `U` for `configuration`.
+pub(crate) fn register<U: Unit>(configuration: &U::Configuration) -> Box<dyn RegisteredUnit> {
+    let (declaration, variables) = U::declare(configuration);
+    Box::new(Registered::<U> {
+        declaration,
+        variables,
+    })
+}

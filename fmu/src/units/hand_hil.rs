@@ -24,31 +24,28 @@
 //!   other fmi2Error, and the process's exit (an atexit handler over every live instance) send
 //!   the safe stop too; on SIGKILL nothing runs on the host, and the board's own watchdog (set in
 //!   the Hello to `watchdog_periods + 1` periods) stops the drivers.
-//! - **The object's motion** is not measured by the board. It is estimated from each finger
-//!   that touches (its pad reads a force): the deformation `d_i = f_i / K_i` (eq. 2 with
-//!   B_i = 0; with damping the estimate lags by the damping force) and eq. (3) give
-//!   `x_o,i = x_i - Delta_i - d_i`, `Delta_1 = -(l_1 + r_tip)`, `Delta_2 = l_2 + r_tip`; `x_o` is
-//!   their mean (held while no finger touches), `v_o` and the finger velocities are backward
-//!   differences over the board's own clock between two readings, and `a_o = (f_1 + f_2) / m_o`
-//!   (eq. 35). The parameters `B[i]`, `m_f[i]`, `I_m[i]` and `d0[i]` are accepted for the
-//!   drop-in and not used: the real hand has its own.
+//! - **The object's motion** is not measured by the board: it is estimated from the fingers that
+//!   touch ([`softfinger_hil::estimate`], eqs. 2, 3 and 35). The parameters `B[i]`, `m_f[i]`,
+//!   `I_m[i]` and `d0[i]` are accepted for the drop-in and not used: the real hand has its own.
+//!
+//! This file is the unit's declaration and the mapping between its variables and the session;
+//! the session (the fail-safe hand, the pacing, the process-exit stop) and the estimate are the
+//! `softfinger_hil` crate's ([`softfinger_hil::session`], [`softfinger_hil::pacing`]).
 
-use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::{Mutex, MutexGuard, Once};
+use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
 use softfinger::Parameters;
 use softfinger_hil::calibration::SHIPPED_CALIBRATION;
-use softfinger_hil::driver::{SafeStopReason, SafeStopSender};
-use softfinger_hil::realtime::{
-    current_thread, lock_memory, monotonic_nanoseconds, prefault_stack, set_scheduling,
-    sleep_until, unlock_memory,
-};
+use softfinger_hil::estimate::{Estimate, Estimator};
+use softfinger_hil::pacing::Pacing;
+use softfinger_hil::session::Session;
+use softfinger_hil::sync::lock;
 use softfinger_hil::telemetry::Telemetry;
 use softfinger_hil::{
     BoardDriver, Calibration, Device, DriverConfig, FailSafeHand, FailSafePolicy, FaultCause,
-    HandDriver, HandReading,
+    HandDriver,
 };
 
 use crate::declaration::{
@@ -58,10 +55,11 @@ use crate::unit::{BuildError, Environment, SafeStateReason, StepOutcome, Unit};
 use crate::units::hand::HandOutputs;
 use crate::units::{ContactParameters, FingerParameters, GeometryParameters};
 
+// The estimate is of the hand this unit declares.
+const _: () = assert!(softfinger_hil::estimate::FINGERS == FINGERS);
+
 /// The calibration file in the FMU's resources/ directory.
 pub const CALIBRATION_RESOURCE: &str = "softfinger-hand.toml";
-/// Side of each finger along x: finger 1 presses from the left, finger 2 from the right.
-const SIDE: [f64; FINGERS] = [-1.0, 1.0];
 
 /// The HIL unit's variables.
 #[derive(Debug)]
@@ -96,136 +94,12 @@ pub struct HilVariables {
 /// unit has no FMU states, its state is the hand's).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct HilData {
-    /// Fingertip positions x_i (m).
-    finger_position: [f64; FINGERS],
-    /// Fingertip velocities (m/s), backward differences.
-    finger_velocity: [f64; FINGERS],
-    /// Pad forces on the object along +x (N).
-    contact_force: [f64; FINGERS],
-    contact: [bool; FINGERS],
-    /// Estimated object position (m) and velocity (m/s).
-    object_position: f64,
-    object_velocity: f64,
-    /// Board clock of the latest reading (s).
-    board_time: f64,
-    /// Round trip of the latest exchange (s).
-    round_trip: f64,
+    /// The fingers as measured and the object as estimated.
+    estimate: Estimate,
     /// How late the latest step woke after its deadline (s).
     wake_up: f64,
     late_steps: i32,
     fault: i32,
-}
-
-/// The hand's geometry and stiffness the estimate uses.
-#[derive(Clone, Copy, Debug)]
-struct Estimator {
-    /// K_i (N/m).
-    stiffness: [f64; FINGERS],
-    /// Delta_i, the undeformed contact offsets of eq. (3) (m).
-    offset: [f64; FINGERS],
-    /// D_i (m/rad).
-    transmission: [f64; FINGERS],
-    /// m_o (kg).
-    object_mass: f64,
-}
-
-impl Estimator {
-    /// Updates `data` from a reading: positions and forces as measured, the object's motion
-    /// estimated (see the module documentation).
-    fn update(&self, data: &mut HilData, reading: &HandReading) {
-        let elapsed = reading.board_time - data.board_time;
-        let mut sum = 0.0;
-        let mut touching = 0;
-        for (i, finger) in reading.fingers().iter().enumerate().take(FINGERS) {
-            if elapsed > 0.0 {
-                data.finger_velocity[i] = (finger.position - data.finger_position[i]) / elapsed;
-            }
-            data.finger_position[i] = finger.position;
-            data.contact_force[i] = finger.tactile_force;
-            data.contact[i] = finger.in_contact;
-            if finger.in_contact {
-                sum += finger.position - self.offset[i] - finger.tactile_force / self.stiffness[i];
-                touching += 1;
-            }
-        }
-        if touching > 0 {
-            let position = sum / f64::from(touching);
-            if elapsed > 0.0 {
-                data.object_velocity = (position - data.object_position) / elapsed;
-            }
-            data.object_position = position;
-        }
-        if elapsed > 0.0 {
-            data.board_time = reading.board_time;
-        }
-        data.round_trip = reading.round_trip.as_secs_f64();
-    }
-}
-
-/// What real-time mode changed in the process, undone when the session ends.
-#[derive(Debug)]
-struct RealTime {
-    /// The threads put under SCHED_FIFO (the stepping thread, the watchdog), as permitted.
-    fifo_threads: Vec<libc::pid_t>,
-    memory_locked: bool,
-    /// Absolute deadline of the next step's start (ns on CLOCK_MONOTONIC); none before the
-    /// first step.
-    next_deadline: Option<i128>,
-}
-
-impl Drop for RealTime {
-    fn drop(&mut self) {
-        for &thread in &self.fifo_threads {
-            // Lowering the policy needs no privilege; a thread that ended has nothing to undo.
-            let _ = set_scheduling(thread, 0);
-        }
-        if self.memory_locked {
-            unlock_memory();
-        }
-    }
-}
-
-/// The connection to the hand.
-struct Session {
-    /// Key in [`LIVE_SESSIONS`].
-    id: u64,
-    hand: FailSafeHand<BoardDriver>,
-    realtime: Option<RealTime>,
-}
-
-impl Drop for Session {
-    fn drop(&mut self) {
-        live_sessions().retain(|(id, _)| *id != self.id);
-        // `hand` drops next and sends the safe stop once more.
-    }
-}
-
-/// Every live session's safe-stop sender, for the process-exit handler.
-static LIVE_SESSIONS: Mutex<Vec<(u64, SafeStopSender)>> = Mutex::new(Vec::new());
-static NEXT_SESSION: AtomicU64 = AtomicU64::new(1);
-static EXIT_HANDLER: Once = Once::new();
-
-fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
-    // What a panicking holder left is still usable: senders and plain numbers.
-    mutex
-        .lock()
-        .unwrap_or_else(|poisoned| poisoned.into_inner())
-}
-
-fn live_sessions() -> MutexGuard<'static, Vec<(u64, SafeStopSender)>> {
-    lock(&LIVE_SESSIONS)
-}
-
-/// Runs at exit(3) (and when the library is unloaded): the safe stop for every live session.
-extern "C" fn safe_stop_every_session() {
-    let senders: Vec<SafeStopSender> = live_sessions()
-        .iter()
-        .map(|(_, sender)| sender.clone())
-        .collect();
-    for sender in senders {
-        // Nobody is left to report a failure to; the board's watchdog is the fallback.
-        let _ = sender.send(SafeStopReason::ProcessExit);
-    }
 }
 
 /// The HIL unit's model: the session behind a mutex (a step needs it mutable; FMI calls on one
@@ -326,84 +200,6 @@ impl HilVariables {
         }
         apply_overrides(&mut calibration, values.text(self.calibration_overrides))?;
         Ok(calibration)
-    }
-}
-
-/// Stack the stepping thread touches before the link opens (bytes): what a step, its logging
-/// and the master's own frames use, so that no stack page fault lands on the real-time path.
-const PREFAULTED_STACK: usize = 256 * 1024;
-
-impl RealTime {
-    /// Sets up the stepping (calling) thread before the link is opened, so that none of it
-    /// (mlockall takes 17-32 ms in a Python process) runs while the hand is driven: mlockall,
-    /// the stack pre-faulted, and SCHED_FIFO at `priority` (none at 0). Warns about what is not
-    /// permitted; the unit then runs without it.
-    fn enter(environment: &Environment, priority: i32) -> RealTime {
-        let memory_locked = match lock_memory() {
-            Ok(()) => true,
-            Err(error) => {
-                (environment.warn)(&format!(
-                    "real time: mlockall not permitted ({error}; raise RLIMIT_MEMLOCK, e.g. \
-                     ulimit -l unlimited): page faults may delay steps"
-                ));
-                false
-            }
-        };
-        prefault_stack::<PREFAULTED_STACK>();
-        let mut realtime = RealTime {
-            fifo_threads: Vec::new(),
-            memory_locked,
-            next_deadline: None,
-        };
-        if priority > 0 {
-            realtime.schedule(
-                environment,
-                current_thread(),
-                "the stepping thread",
-                priority,
-            );
-        }
-        realtime
-    }
-
-    /// SCHED_FIFO at `priority` for `thread`, or a warning naming `role` when not permitted.
-    fn schedule(
-        &mut self,
-        environment: &Environment,
-        thread: libc::pid_t,
-        role: &str,
-        priority: i32,
-    ) {
-        match set_scheduling(thread, priority) {
-            Ok(()) => self.fifo_threads.push(thread),
-            Err(error) => (environment.warn)(&format!(
-                "real time: SCHED_FIFO priority {priority} for {role} ({thread}) not permitted \
-                 ({error}; needs CAP_SYS_NICE or RLIMIT_RTPRIO >= {priority}): it runs under \
-                 SCHED_OTHER, and its timing follows the machine's load"
-            )),
-        }
-    }
-
-    /// SCHED_FIFO one level above the stepping thread for the watchdog thread, so that a
-    /// stepping thread that never yields cannot starve the safe stop; then notes the outcome.
-    fn add_watchdog(
-        &mut self,
-        environment: &Environment,
-        priority: i32,
-        watchdog_thread: Option<libc::pid_t>,
-    ) {
-        if let Some(thread) = watchdog_thread.filter(|_| priority > 0) {
-            let level = (priority + 1).min(99);
-            self.schedule(environment, thread, "the watchdog thread", level);
-        }
-        let stepping = current_thread();
-        (environment.note)(&format!(
-            "real time: memory locked {}, SCHED_FIFO {} for thread {stepping} (the thread that \
-             initialised the unit; step on the same thread), SCHED_FIFO {} for the watchdog",
-            self.memory_locked,
-            self.fifo_threads.contains(&stepping),
-            watchdog_thread.is_some_and(|id| self.fifo_threads.contains(&id)),
-        ));
     }
 }
 
@@ -600,9 +396,9 @@ impl Unit for SoftFingerHandHIL {
         };
         let priority = values.integer(variables.realtime_priority);
         // Before the link opens: nothing of the set-up may run while the hand is driven.
-        let mut realtime = values
+        let mut pacing = values
             .boolean(variables.realtime)
-            .then(|| RealTime::enter(environment, priority));
+            .then(|| Pacing::enter(period, priority, environment.warn));
         let telemetry_path = values.text(variables.telemetry_file);
         let telemetry = if telemetry_path.is_empty() {
             None
@@ -630,65 +426,34 @@ impl Unit for SoftFingerHandHIL {
                     cause.code()
                 ))
             })?;
-        let sender = driver.safe_stop_sender();
         let policy = FailSafePolicy {
             invalid_frame_limit: values.integer(variables.invalid_frame_limit).max(0) as u32,
             watchdog_periods,
         };
-        let mut hand = FailSafeHand::new(driver, policy, period)
+        let hand = FailSafeHand::new(driver, policy, period)
             .map_err(|error| unit_error(format!("cannot start the watchdog thread: {error}")))?;
-        if let Some(realtime) = &mut realtime {
+        if let Some(pacing) = &mut pacing {
             let watchdog = hand.watchdog().map(|watchdog| watchdog.thread_id());
-            realtime.add_watchdog(environment, priority, watchdog);
+            pacing.add_watchdog(priority, watchdog, environment.warn, environment.note);
         }
-        let id = NEXT_SESSION.fetch_add(1, Ordering::Relaxed);
-        EXIT_HANDLER.call_once(|| {
-            // SAFETY: registers a function without arguments that never unwinds (its body
-            // only sends frames and ignores failures).
-            if unsafe { libc::atexit(safe_stop_every_session) } != 0 {
-                (environment.warn)(
-                    "cannot register the process-exit safe stop (atexit failed): only \
-                     fmi2Terminate, fmi2FreeInstance and the board's watchdog stop the hand",
-                );
-            }
-        });
-        live_sessions().push((id, sender));
-        let estimator = Estimator {
-            stiffness: std::array::from_fn(|i| parameters.fingertips[i].normal_stiffness()),
-            offset: std::array::from_fn(|i| {
-                SIDE[i]
-                    * (parameters.object.contacts[i].half_width + parameters.fingertips[i].radius)
-            }),
-            transmission: std::array::from_fn(|i| parameters.fingers[i].transmission),
-            object_mass: parameters.object.mass,
+        let mut session = Session::open(hand, pacing, environment.warn);
+        let estimator = Estimator::new(&parameters);
+        // On an error the session goes with it: the safe stop was sent, and dropping sends it
+        // again before anything else.
+        let (reading, invalid) = session
+            .read_initial()
+            .map_err(|fault| unit_error(format!("reading the initial state: {fault}")))?;
+        let initial = HilData {
+            estimate: estimator.first(&reading),
+            late_steps: invalid as i32,
+            ..HilData::default()
         };
-        // The initial outputs: one period with the drivers off (retried over invalid answers
-        // within the limit, which the fail-safe hand counts). The hand stays off, and the
-        // watchdogs unarmed, until the first fmi2DoStep drives it.
-        let mut initial = HilData::default();
-        let reading = loop {
-            match hand.read_disabled() {
-                Ok(Some(reading)) => break reading,
-                Ok(None) => initial.late_steps += 1,
-                Err(fault) => {
-                    // `hand` and the session entry go with this error: the safe stop was
-                    // sent, and dropping sends it again.
-                    live_sessions().retain(|(live, _)| *live != id);
-                    return Err(unit_error(format!("reading the initial state: {fault}")));
-                }
-            }
-        };
-        initial.board_time = reading.board_time;
-        estimator.update(&mut initial, &reading);
-        // Before the first step nothing has moved as far as the unit knows.
-        initial.finger_velocity = [0.0; FINGERS];
-        initial.object_velocity = 0.0;
         (environment.note)(&format!(
             "connected to {device_text}: board {:?}, watchdog {watchdog:?}",
-            hand.driver().board()
+            session.hand().driver().board()
         ));
         Ok(HilModel {
-            session: Mutex::new(Session { id, hand, realtime }),
+            session: Mutex::new(session),
             initial,
             estimator,
             period: period_seconds,
@@ -709,28 +474,25 @@ impl Unit for SoftFingerHandHIL {
     ) {
         let outputs = &variables.outputs;
         let estimator = &model.estimator;
-        values.set_real(outputs.object_position, data.object_position);
-        values.set_real(outputs.object_velocity, data.object_velocity);
+        let estimate = &data.estimate;
+        values.set_real(outputs.object_position, estimate.object_position);
+        values.set_real(outputs.object_velocity, estimate.object_velocity);
         values.set_real(
             outputs.object_acceleration,
-            data.contact_force.iter().sum::<f64>() / estimator.object_mass,
+            estimator.object_acceleration(estimate),
         );
         for i in 0..FINGERS {
-            let transmission = estimator.transmission[i];
-            values.set_real(outputs.finger_position[i], data.finger_position[i]);
-            values.set_real(outputs.angle[i], data.finger_position[i] / transmission);
+            values.set_real(outputs.finger_position[i], estimate.finger_position[i]);
+            values.set_real(outputs.angle[i], estimator.joint_angle(estimate, i));
             values.set_real(
                 outputs.angular_velocity[i],
-                data.finger_velocity[i] / transmission,
+                estimator.joint_velocity(estimate, i),
             );
-            values.set_real(
-                outputs.deformation[i],
-                data.contact_force[i] / estimator.stiffness[i],
-            );
-            values.set_real(outputs.contact_force[i], data.contact_force[i]);
-            values.set_boolean(outputs.contact[i], data.contact[i]);
+            values.set_real(outputs.deformation[i], estimator.deformation(estimate, i));
+            values.set_real(outputs.contact_force[i], estimate.contact_force[i]);
+            values.set_boolean(outputs.contact[i], estimate.contact[i]);
         }
-        values.set_real(variables.round_trip, data.round_trip);
+        values.set_real(variables.round_trip, estimate.round_trip);
         values.set_real(variables.wake_up, data.wake_up);
         values.set_integer(variables.late_steps, data.late_steps);
         values.set_integer(variables.fault, data.fault);
@@ -752,25 +514,19 @@ impl Unit for SoftFingerHandHIL {
                  (canHandleVariableCommunicationStepSize=\"false\")",
                 model.period
             );
-            let fault = session.hand.fail(FaultCause::InvalidInput, message);
+            let fault = session.fail(FaultCause::InvalidInput, message);
             data.fault = fault.cause.code();
             return Err(fault.to_string());
         }
         let torques: [f64; FINGERS] = std::array::from_fn(|i| values.real(variables.torque[i]));
-        let period = (model.period * 1e9).round() as i128;
-        let deadline = session.realtime.as_mut().map(|realtime| {
-            let deadline = realtime.next_deadline.unwrap_or_else(monotonic_nanoseconds);
-            sleep_until(deadline);
-            realtime.next_deadline = Some(deadline + period);
-            data.wake_up = (monotonic_nanoseconds() - deadline) as f64 * 1e-9;
-            deadline
-        });
-        let outcome = session.hand.step(&torques);
-        let lateness = deadline.map(|deadline| monotonic_nanoseconds() - (deadline + period));
-        match outcome {
+        let paced = session.step(&torques);
+        if let Some(wake_up) = paced.wake_up {
+            data.wake_up = wake_up;
+        }
+        match paced.outcome {
             Ok(Some(reading)) => {
-                model.estimator.update(data, &reading);
-                if lateness.is_some_and(|late| late > 0) {
+                model.estimator.update(&mut data.estimate, &reading);
+                if paced.lateness.is_some_and(|late| late > 0) {
                     data.late_steps += 1;
                 }
             }
@@ -784,8 +540,8 @@ impl Unit for SoftFingerHandHIL {
                 };
             }
         }
-        if let Some(late) = lateness.filter(|&late| late > model.late_tolerance) {
-            let fault = session.hand.fail(
+        if let Some(late) = paced.lateness.filter(|&late| late > model.late_tolerance) {
+            let fault = session.fail(
                 FaultCause::DeadlineOverrun,
                 format!(
                     "the state frame came {:.3} ms after the period ended, more than \
@@ -803,6 +559,6 @@ impl Unit for SoftFingerHandHIL {
     fn safe_state(model: &HilModel, _reason: SafeStateReason) {
         // Best effort: a failure to send is what the board's own watchdog is for, and the
         // fault that caused an error is already in the log.
-        let _ = lock(&model.session).hand.safe_stop();
+        let _ = lock(&model.session).safe_stop();
     }
 }

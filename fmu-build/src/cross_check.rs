@@ -22,7 +22,8 @@ use softfinger::{ClosedLoop, ContactLaw, Parameters, Sample};
 use softfinger_fmu::declaration::{Causality, Declaration};
 use softfinger_fmu::registry::unit_by_identifier;
 
-use crate::{target_directory, BuildError};
+use crate::cargo::target_directory;
+use crate::error::PackageError;
 
 /// The exporting tool's name in the layout.
 pub const TOOL: &str = "softfinger";
@@ -64,11 +65,11 @@ type Row = Vec<(String, f64)>;
 
 /// The value of the variable `name` in `row`; none is an error that names the model and the
 /// variable.
-fn value(model: &'static str, row: &Row, name: &str) -> Result<f64, BuildError> {
+fn value(model: &'static str, row: &Row, name: &str) -> Result<f64, PackageError> {
     row.iter()
         .find(|(column, _)| column == name)
         .map(|(_, value)| *value)
-        .ok_or_else(|| BuildError::MissingReference(model, name.to_owned()))
+        .ok_or_else(|| PackageError::MissingReference(model, name.to_owned()))
 }
 
 /// A CSV table: the header (time first) and the rows.
@@ -80,7 +81,7 @@ struct Table {
 impl Table {
     /// The columns `time` and `names` of `rows`; a name without a value is an error that names
     /// the model and the variable.
-    fn select(model: &'static str, names: &[String], rows: &[Row]) -> Result<Table, BuildError> {
+    fn select(model: &'static str, names: &[String], rows: &[Row]) -> Result<Table, PackageError> {
         let mut header = vec!["time".to_owned()];
         header.extend(names.iter().cloned());
         let rows = rows
@@ -89,9 +90,9 @@ impl Table {
                 header
                     .iter()
                     .map(|name| value(model, row, name))
-                    .collect::<Result<Vec<f64>, BuildError>>()
+                    .collect::<Result<Vec<f64>, PackageError>>()
             })
-            .collect::<Result<Vec<Vec<f64>>, BuildError>>()?;
+            .collect::<Result<Vec<Vec<f64>>, PackageError>>()?;
         Ok(Table { header, rows })
     }
 
@@ -165,13 +166,13 @@ fn plant_row(plant: &PlantModel, state: &PlantState, time: f64) -> Row {
 
 /// The plant driven by the torques of `samples`: tau_k set at t_k and held over one control
 /// period, as the hand FMU holds its inputs over a communication step of T_c.
-fn hand_rows(parameters: &Parameters, samples: &[Sample]) -> Result<Vec<Row>, BuildError> {
+fn hand_rows(parameters: &Parameters, samples: &[Sample]) -> Result<Vec<Row>, PackageError> {
     let plant = PlantModel::new(
         parameters,
         ContactLaw::Unilateral,
         parameters.controller.period,
     )
-    .map_err(|error| BuildError::InvalidCase(error.to_string()))?;
+    .map_err(|error| PackageError::InvalidCase(error.to_string()))?;
     let mut state = plant.initial_state(parameters);
     let mut rows = Vec::with_capacity(samples.len());
     for sample in samples {
@@ -181,7 +182,7 @@ fn hand_rows(parameters: &Parameters, samples: &[Sample]) -> Result<Vec<Row>, Bu
         }
         plant
             .advance(&mut state, parameters.controller.period)
-            .map_err(|error| BuildError::InvalidCase(error.to_string()))?;
+            .map_err(|error| PackageError::InvalidCase(error.to_string()))?;
     }
     Ok(rows)
 }
@@ -190,12 +191,12 @@ fn hand_rows(parameters: &Parameters, samples: &[Sample]) -> Result<Vec<Row>, Bu
 /// row k, from the memory the rows before left (what the FMU shows at t_k once the inputs of
 /// t_k are set; the step from t_k commits that sample). The fingertip velocity is D phi_dot,
 /// as the FMU turns its input phi_dot into it.
-fn controller_rows(parameters: &Parameters, inputs: &[Row]) -> Result<Vec<Row>, BuildError> {
+fn controller_rows(parameters: &Parameters, inputs: &[Row]) -> Result<Vec<Row>, PackageError> {
     const MODEL: &str = "SoftFingerController";
     let controller = ControllerModel::new(parameters);
     let mut memory = controller.initial_state();
     let fingers = parameters.finger_count();
-    let per_finger = |input: &Row, name: &str| -> Result<Vec<f64>, BuildError> {
+    let per_finger = |input: &Row, name: &str| -> Result<Vec<f64>, PackageError> {
         (1..=fingers)
             .map(|finger| value(MODEL, input, &format!("{name}[{finger}]")))
             .collect()
@@ -272,16 +273,16 @@ struct ModelReference {
 }
 
 /// The references of every model in [`MODELS`] for case A.
-fn references() -> Result<Vec<ModelReference>, BuildError> {
+fn references() -> Result<Vec<ModelReference>, PackageError> {
     let parameters = Parameters::paper_case_a();
     let closed_loop = ClosedLoop::new(&parameters, ContactLaw::Unilateral)
-        .map_err(|error| BuildError::InvalidCase(error.to_string()))?;
+        .map_err(|error| PackageError::InvalidCase(error.to_string()))?;
     let samples = closed_loop.run(STOP_TIME - START_TIME);
     let sample_rows: Vec<Row> = samples.iter().map(sample_row).collect();
     let mut references = Vec::new();
     for model in MODELS {
         let declaration = unit_by_identifier(model)
-            .ok_or(BuildError::UnitMissing(model))?
+            .ok_or(PackageError::UnitMissing(model))?
             .declaration();
         let input_names = names(declaration, Causality::Input);
         let output_names = names(declaration, Causality::Output);
@@ -314,7 +315,7 @@ fn references() -> Result<Vec<ModelReference>, BuildError> {
                 "the task planner of the physics core (`TrapezoidalTrajectory::evaluate`) at \
                  each sample instant",
             ),
-            other => return Err(BuildError::UnitMissing(other)),
+            other => return Err(PackageError::UnitMissing(other)),
         };
         let inputs = if input_names.is_empty() {
             None
@@ -375,7 +376,7 @@ fn read_me(reference: &ModelReference, declaration: &Declaration, step_size: f64
 }
 
 /// Writes `contents` to `path` through a per-process temporary file and a rename.
-fn write_file(path: &Path, contents: &[u8]) -> Result<(), BuildError> {
+fn write_file(path: &Path, contents: &[u8]) -> Result<(), PackageError> {
     let temporary = path.with_extension(format!(
         "{}.{}.partial",
         path.extension()
@@ -384,25 +385,25 @@ fn write_file(path: &Path, contents: &[u8]) -> Result<(), BuildError> {
         std::process::id()
     ));
     std::fs::write(&temporary, contents)
-        .map_err(|error| BuildError::Io(temporary.clone(), error))?;
-    std::fs::rename(&temporary, path).map_err(|error| BuildError::Io(path.to_path_buf(), error))
+        .map_err(|error| PackageError::Io(temporary.clone(), error))?;
+    std::fs::rename(&temporary, path).map_err(|error| PackageError::Io(path.to_path_buf(), error))
 }
 
 /// Writes the cross-check tree of every model into `root`, copying the FMUs from
 /// `fmu_directory`, and returns the model directories.
-pub fn write_cross_check(fmu_directory: &Path, root: &Path) -> Result<Vec<PathBuf>, BuildError> {
+pub fn write_cross_check(fmu_directory: &Path, root: &Path) -> Result<Vec<PathBuf>, PackageError> {
     let step_size = Parameters::paper_case_a().controller.period;
     let mut written = Vec::new();
     for reference in references()? {
         let model = reference.model;
         let declaration = unit_by_identifier(model)
-            .ok_or(BuildError::UnitMissing(model))?
+            .ok_or(PackageError::UnitMissing(model))?
             .declaration();
         let directory = model_directory(root, model);
         std::fs::create_dir_all(&directory)
-            .map_err(|error| BuildError::Io(directory.clone(), error))?;
+            .map_err(|error| PackageError::Io(directory.clone(), error))?;
         let fmu = fmu_directory.join(format!("{model}.fmu"));
-        let contents = std::fs::read(&fmu).map_err(|error| BuildError::Io(fmu.clone(), error))?;
+        let contents = std::fs::read(&fmu).map_err(|error| PackageError::Io(fmu.clone(), error))?;
         write_file(&directory.join(format!("{model}.fmu")), &contents)?;
         write_file(
             &directory.join(format!("{model}_ref.csv")),
@@ -417,7 +418,7 @@ pub fn write_cross_check(fmu_directory: &Path, root: &Path) -> Result<Vec<PathBu
             Some(table) => write_file(&inputs, table.to_csv().as_bytes())?,
             None => match std::fs::remove_file(&inputs) {
                 Err(error) if error.kind() != std::io::ErrorKind::NotFound => {
-                    return Err(BuildError::Io(inputs, error))
+                    return Err(PackageError::Io(inputs, error))
                 }
                 _ => {}
             },

@@ -1,0 +1,92 @@
+//! Zip archives written atomically (a temporary file renamed into place), and the `.fmu` of a
+//! unit: modelDescription.xml, the shared library, the documentation and the resources.
+
+use std::fs::File;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use softfinger_fmu::declaration::Declaration;
+use softfinger_fmu::model_description::generate;
+use zip::write::SimpleFileOptions;
+use zip::ZipWriter;
+
+use crate::documentation::documentation;
+use crate::error::PackageError;
+
+/// Where an archive is written before it is renamed to `path`: unique per process, so that
+/// builds running at the same time (parallel test processes) never expose a half-written file.
+fn temporary(path: &Path) -> PathBuf {
+    path.with_extension(format!("{}.partial", std::process::id()))
+}
+
+/// Starts the archive `path` (written to its temporary file until [`finish`]).
+pub(crate) fn create(path: &Path) -> Result<ZipWriter<File>, PackageError> {
+    let temporary = temporary(path);
+    let file = File::create(&temporary).map_err(|error| PackageError::Io(temporary, error))?;
+    Ok(ZipWriter::new(file))
+}
+
+/// Adds the entry `name` (deflated) to the archive that becomes `archive_path`.
+pub(crate) fn add(
+    archive: &mut ZipWriter<File>,
+    archive_path: &Path,
+    name: &str,
+    contents: &[u8],
+) -> Result<(), PackageError> {
+    let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    archive
+        .start_file(name, options)
+        .map_err(|error| PackageError::Archive(archive_path.to_path_buf(), error))?;
+    archive
+        .write_all(contents)
+        .map_err(|error| PackageError::Io(archive_path.to_path_buf(), error))
+}
+
+/// Completes the archive and renames it to `archive_path`.
+pub(crate) fn finish(archive: ZipWriter<File>, archive_path: &Path) -> Result<(), PackageError> {
+    archive
+        .finish()
+        .map(drop)
+        .map_err(|error| PackageError::Archive(archive_path.to_path_buf(), error))?;
+    std::fs::rename(temporary(archive_path), archive_path)
+        .map_err(|error| PackageError::Io(archive_path.to_path_buf(), error))
+}
+
+/// Writes `<output>/<Id>.fmu` for one unit and returns its path.
+pub fn write_fmu(
+    declaration: &Declaration,
+    library: &[u8],
+    output: &Path,
+) -> Result<PathBuf, PackageError> {
+    let identifier = declaration.model_identifier;
+    let path = output.join(format!("{identifier}.fmu"));
+    let mut archive = create(&path)?;
+    add(
+        &mut archive,
+        &path,
+        "modelDescription.xml",
+        generate(declaration).as_bytes(),
+    )?;
+    add(
+        &mut archive,
+        &path,
+        &format!("binaries/linux64/{identifier}.so"),
+        library,
+    )?;
+    add(
+        &mut archive,
+        &path,
+        "documentation/index.html",
+        documentation(declaration).as_bytes(),
+    )?;
+    for (name, contents) in &declaration.resources {
+        add(
+            &mut archive,
+            &path,
+            &format!("resources/{name}"),
+            contents.as_bytes(),
+        )?;
+    }
+    finish(archive, &path)?;
+    Ok(path)
+}

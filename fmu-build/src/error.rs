@@ -1,0 +1,35 @@
+//! Why packaging failed: the one error type of `fmu-build`.
+
+use std::path::PathBuf;
+
+/// Why packaging failed.
+#[derive(Debug, thiserror::Error)]
+pub enum PackageError {
+    /// cargo could not be started.
+    #[error("cannot run {0:?} ({1}); is cargo installed and on PATH?")]
+    CargoNotFound(String, std::io::Error),
+    /// cargo ran and failed.
+    #[error("cargo build --release -p softfinger-fmu failed ({0})")]
+    CargoFailed(std::process::ExitStatus),
+    /// The shared library is not where cargo puts it.
+    #[error("the shared library {path} is missing after the build", path = .0.display())]
+    LibraryMissing(PathBuf),
+    /// Reading or writing a file failed.
+    #[error("{path}: {error}", path = .0.display(), error = .1)]
+    Io(PathBuf, std::io::Error),
+    /// Writing an archive entry failed.
+    #[error("{path}: {error}", path = .0.display(), error = .1)]
+    Archive(PathBuf, zip::result::ZipError),
+    /// A unit the SSP needs is not registered.
+    #[error("unit {0} is not in the library")]
+    UnitMissing(&'static str),
+    /// A cross-check reference has no value for a declared variable: (model, variable).
+    #[error("the cross-check reference of {0} has no value for its variable {1}")]
+    MissingReference(&'static str, String),
+    /// The case the cross-check references simulate is rejected by the physics core.
+    #[error("the cross-check case cannot be simulated: {0}")]
+    InvalidCase(String),
+    /// A hand file cannot be made into units (the message names the file and the key).
+    #[error("{0}")]
+    Hand(String),
+}

@@ -5,7 +5,7 @@
 //! [`Calibration`].
 
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
-use std::sync::{Arc, Mutex, MutexGuard};
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use crate::calibration::Calibration;
@@ -14,6 +14,7 @@ use crate::protocol::{
     BoardInfo, BoardStatus, Command, CommandFlags, FaultFlags, FrameError, Hello, Message, State,
     MAX_FINGERS, MAX_FRAME_LENGTH, PROTOCOL_VERSION,
 };
+use crate::sync::lock;
 use crate::telemetry::{Direction, Telemetry};
 use crate::transport::{Device, FrameReceiver, LinkWriter, TransportError};
 
@@ -191,13 +192,6 @@ pub trait HandDriver: Send {
 
     /// A handle that sends the safe-stop command from another thread (the watchdog's).
     fn safe_stop_sender(&self) -> SafeStopSender;
-}
-
-fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
-    // A panic while holding the lock leaves plain data behind: keep using it.
-    mutex
-        .lock()
-        .unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
 /// Why a safe stop is sent; its word is the note of the command's telemetry row.

@@ -11,6 +11,7 @@ use crate::driver::{
     DriverError, HandDriver, HandReading, HandshakeError, HostEvent, SafeStopReason, SafeStopSender,
 };
 use crate::protocol::FaultFlags;
+use crate::sync::lock;
 use crate::transport::TransportError;
 
 /// Why the hand was stopped; [`FaultCause::code`] is the unit's `hil_fault` value.
@@ -217,12 +218,6 @@ impl Watchdog {
     pub fn safe_stop_error(&self) -> Option<String> {
         lock(&self.shared.safe_stop_error).clone()
     }
-}
-
-fn lock<T>(mutex: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
-    mutex
-        .lock()
-        .unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
 fn watch(shared: &WatchdogShared, sender: &SafeStopSender, timeout: Duration) {

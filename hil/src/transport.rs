@@ -10,6 +10,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use crate::protocol::{Deframer, FrameError, Message, MAX_FRAME_LENGTH};
+use crate::sync::lock;
 
 /// A link failure.
 #[derive(Debug, thiserror::Error)]
@@ -65,17 +66,11 @@ pub struct LatestSender(Arc<Mutex<Option<SocketAddr>>>);
 impl LatestSender {
     /// The sender of the latest datagram, if any came.
     pub fn get(&self) -> Option<SocketAddr> {
-        *self
-            .0
-            .lock()
-            .unwrap_or_else(|poisoned| poisoned.into_inner())
+        *lock(&self.0)
     }
 
     fn set(&self, address: SocketAddr) {
-        *self
-            .0
-            .lock()
-            .unwrap_or_else(|poisoned| poisoned.into_inner()) = Some(address);
+        *lock(&self.0) = Some(address);
     }
 }
 

@@ -12,18 +12,16 @@ mod unload;
 
 use std::any::Any;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::{Mutex, MutexGuard, PoisonError};
+use std::sync::Mutex;
 
 /// Everything kept for the life of the load.
 static KEPT: Mutex<Vec<Box<dyn Any + Send + Sync>>> = Mutex::new(Vec::new());
 /// Instances not yet freed.
 static LIVE_INSTANCES: AtomicUsize = AtomicUsize::new(0);
 
-/// Locks a list kept for the life of the load.
-pub(crate) fn lock<T>(list: &Mutex<Vec<T>>) -> MutexGuard<'_, Vec<T>> {
-    // A list stays consistent even if a holder panicked: keep using it.
-    list.lock().unwrap_or_else(PoisonError::into_inner)
-}
+/// Locks a list kept for the life of the load (a list stays consistent even if a holder
+/// panicked: keep using it).
+pub(crate) use softfinger_hil::sync::lock;
 
 /// Keeps `value` until the library is unloaded and lends it for that long.
 pub fn keep<T: Send + Sync + 'static>(value: T) -> &'static T {

@@ -70,6 +70,9 @@ def test_a_circle_through_super_and_use_groups_names_three_files(tmp_path):
     assert "main.rs: import circle of 3 files:" in result.stdout
     for line in ["a.rs -> b.rs", "b.rs -> c.rs (`super::c::sea`)", "c.rs -> a.rs (`super::a::Ay`)"]:
         assert line in result.stdout
+    # The crate root named as a file checks that root alone, with the same result.
+    by_root = run(crate / "main.rs")
+    assert by_root.returncode == 1 and by_root.stdout == result.stdout
 
 
 def test_a_missing_module_file_and_a_missing_directory_are_errors(tmp_path):

@@ -31,8 +31,8 @@ def test_committed_model_description_passes_the_official_schema(unit):
 
 
 @pytest.mark.parametrize("scenario", sorted(SCENARIOS.glob("case-*.toml")), ids=lambda path: path.stem)
-def test_closed_loop_fmu_reproduces_the_core(fmu_directory, softfinger_binary, tmp_path, scenario):
-    reference = core_run(softfinger_binary, scenario, tmp_path)
+def test_closed_loop_fmu_reproduces_the_core(fmu_directory, softfinger_cli, tmp_path, scenario):
+    reference = core_run(softfinger_cli, scenario, tmp_path)
     settings = load_scenario(scenario)
     period = settings["parameters"]["T_c"]
     names = [name for name in reference if name != "time"]

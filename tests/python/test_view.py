@@ -169,8 +169,8 @@ def move_slider(browser: Browser, seconds: float):
 
 
 @pytest.mark.parametrize("name", PAGES)
-def test_page_animates_in_chromium(browser, softfinger_binary, name):
-    page = write_page(softfinger_binary, name, PAGES[name])
+def test_page_animates_in_chromium(browser, softfinger_cli, name):
+    page = write_page(softfinger_cli, name, PAGES[name])
     assert b"<script src" not in page.read_bytes(), "the page must not load scripts from elsewhere"
     browser.open(page.resolve().as_uri())
     assert browser.evaluate("window.softfingerViewer !== undefined"), "the viewer did not start"
@@ -191,14 +191,14 @@ def test_page_animates_in_chromium(browser, softfinger_binary, name):
     assert browser.evaluate("softfingerViewer.time()") == pytest.approx(0.6 * duration, abs=1e-3)
 
 
-def test_drawn_deformation_is_the_recorded_one_times_the_factor(browser, softfinger_binary, tmp_path):
+def test_drawn_deformation_is_the_recorded_one_times_the_factor(browser, softfinger_cli, tmp_path):
     """End to end from a CSV: the page's drawing rule puts fingertip i's hemisphere base at its
     undeformed place plus factor * d[i] along x, and flattens it by factor * |d[i]|."""
     recorded = tmp_path / "case-b.csv"
-    subprocess.run([str(softfinger_binary), "run", str(SCENARIOS / "case-b.toml"), "--csv", str(recorded)], check=True, capture_output=True)
+    subprocess.run([str(softfinger_cli), "run", str(SCENARIOS / "case-b.toml"), "--csv", str(recorded)], check=True, capture_output=True)
     with open(recorded, newline="") as file:
         rows = list(csv.DictReader(file))
-    page = write_page(softfinger_binary, "case-b-from-csv", [recorded], "--scenario", str(SCENARIOS / "case-b.toml"))
+    page = write_page(softfinger_cli, "case-b-from-csv", [recorded], "--scenario", str(SCENARIOS / "case-b.toml"))
     browser.open(page.resolve().as_uri())
     browser.evaluate("softfingerViewer.pause()")
     factor = 2.5
@@ -219,7 +219,7 @@ def test_drawn_deformation_is_the_recorded_one_times_the_factor(browser, softfin
     assert browser.console_errors() == []
 
 
-def test_fmpy_result_of_a_hand_unit(hand_fmu_directory, softfinger_binary, tmp_path):
+def test_fmpy_result_of_a_hand_unit(hand_fmu_directory, softfinger_cli, tmp_path):
     """fmpy's CSV of a <Hand>Hand unit (quoted header, Booleans as True/False) is read by its
     variable names through the Python front end."""
     fmpy = pytest.importorskip("fmpy")

@@ -14,8 +14,7 @@ import pytest
 from dask.distributed import Client
 
 import softfinger
-from support import FMU, ROOT, cli_sweep, read_csv, write_sweep
-from support import local_cluster_client, real_cluster, softfinger_cli  # noqa: F401 (fixtures)
+from conftest import FMU, REPOSITORY, cli_sweep, read_csv, write_sweep
 from softfinger import dask_engine
 
 GRID = ('base = "BASE"\n[grid]\nK = [250.0, 425.0, 500.0, 2500.0]\nB = [0.0, 10.0]\n'
@@ -39,7 +38,7 @@ def command(sweep, out, *options):
     """`python -m softfinger sweep` as a user runs it: (runs.csv bytes, its last line)."""
     completed = subprocess.run([sys.executable, "-m", "softfinger", "sweep", str(sweep), "--out",
                                 str(out), "--no-progress", *options], check=True,
-                               capture_output=True, text=True, cwd=ROOT)
+                               capture_output=True, text=True, cwd=REPOSITORY)
     return (out / "runs.csv").read_bytes(), completed.stdout.strip().splitlines()[-1]
 
 
@@ -141,13 +140,13 @@ def assert_same_rows(local, remote):
 
 
 def test_chunks_adapt_to_the_sweep_and_the_cluster():
-    plan = softfinger.plan({"base": str(ROOT / "examples" / "scenarios" / "case-b.toml"),
+    plan = softfinger.plan({"base": str(REPOSITORY / "examples" / "scenarios" / "case-b.toml"),
                             "grid": {"K": {"from": 300.0, "to": 2500.0, "count": 20000}}})
     assert plan.periods_per_run == 800
     assert softfinger.chunk_size(plan, 2) == 1250  # 8 chunks per worker, 1e6 periods at most
     assert softfinger.chunk_size(plan, 64) == 40  # many workers: smaller chunks
     assert softfinger.chunk_size(plan.chunk(0, 5), 2) == 1
-    longer = softfinger.plan({"base": str(ROOT / "examples" / "scenarios" / "case-b.toml"),
+    longer = softfinger.plan({"base": str(REPOSITORY / "examples" / "scenarios" / "case-b.toml"),
                               "t_stop": 16.0, "grid": {"K": {"from": 300.0, "to": 2500.0,
                                                             "count": 20000}}})
     assert softfinger.chunk_size(longer, 2) == 125  # ten times longer runs, ten times fewer

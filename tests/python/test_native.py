@@ -13,8 +13,7 @@ import numpy
 import pytest
 
 import softfinger
-from support import ROOT, SCENARIOS, cli_sweep, read_csv, write_sweep
-from support import softfinger_cli  # noqa: F401 (a fixture)
+from conftest import REPOSITORY, SCENARIOS, cli_sweep, read_csv, write_sweep
 
 CASE_C = SCENARIOS / "case-c.toml"
 
@@ -95,7 +94,7 @@ def test_a_bad_value_in_a_dict_names_the_key():
 
 
 def test_hand_equals_the_cli_csv_bit_for_bit(softfinger_cli, tmp_path):
-    hand_file = ROOT / "examples" / "hands" / "planar-three-finger.toml"
+    hand_file = REPOSITORY / "examples" / "hands" / "planar-three-finger.toml"
     subprocess.run([str(softfinger_cli), "hand", str(hand_file), "--out", str(tmp_path),
                     "--gamma", "none", "--t-stop", "0.3"], check=True, capture_output=True)
     header, values = read_numeric_csv(tmp_path / "planar_three_finger-none.csv")

@@ -12,6 +12,18 @@ use crate::parameters::{
 };
 use crate::trajectory::TrapezoidalTrajectory;
 
+/// The paper's simulation cases and its experiment, as the file stems of their scenarios in
+/// `examples/scenarios/` (the one list: the CLI's `paper` command, the Python extension's
+/// `softfinger.PAPER_CASES` and the FMU comparison of `scripts/paper` read it).
+pub const PAPER_CASES: [&str; 6] = [
+    "case-a",
+    "case-b",
+    "case-c",
+    "case-c-gamma",
+    "case-d",
+    "case-e",
+];
+
 /// A TOML file (scenario, sweep) that cannot be read or does not have the expected keys and
 /// types; the parse error names the key and the line.
 #[derive(Debug, thiserror::Error)]

@@ -118,3 +118,24 @@ fn unreadable_file_names_the_path() {
         "{error}"
     );
 }
+
+#[test]
+fn the_paper_cases_are_exactly_the_shipped_scenarios() {
+    let directory = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenarios");
+    let mut stems: Vec<String> = std::fs::read_dir(&directory)
+        .unwrap()
+        .map(|entry| entry.unwrap().path())
+        .filter(|path| {
+            path.extension()
+                .is_some_and(|extension| extension == "toml")
+        })
+        .map(|path| path.file_stem().unwrap().to_string_lossy().into_owned())
+        .collect();
+    stems.sort();
+    let mut cases = softfinger::scenario::PAPER_CASES.map(String::from).to_vec();
+    cases.sort();
+    assert_eq!(cases, stems);
+    for name in softfinger::scenario::PAPER_CASES {
+        shipped(name);
+    }
+}

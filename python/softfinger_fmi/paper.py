@@ -22,7 +22,8 @@ import softfinger
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
 
-CASES = ["case-a", "case-b", "case-c", "case-c-gamma", "case-d", "case-e"]
+#: The paper's cases, as the core lists them (scenario file stems).
+CASES = softfinger.PAPER_CASES
 
 
 def read_reference(path):

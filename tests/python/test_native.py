@@ -173,3 +173,9 @@ def test_the_gil_is_free_while_the_core_runs():
         time.sleep(0.001)
     worker.join()
     assert steps_while_running >= 10
+
+
+def test_the_paper_cases_are_the_cores_list_of_shipped_scenarios():
+    assert softfinger.PAPER_CASES == ["case-a", "case-b", "case-c", "case-c-gamma", "case-d", "case-e"]
+    for name in softfinger.PAPER_CASES:
+        assert softfinger.scenario(SCENARIOS / f"{name}.toml")["name"]

@@ -29,6 +29,7 @@ from softfinger import _native
 from softfinger._native import (
     METRIC_COLUMNS,
     METRIC_UNITS,
+    PAPER_CASES,
     HandError,
     Plan,
     ScenarioError,
@@ -39,6 +40,7 @@ from softfinger._native import (
 __all__ = [
     "METRIC_COLUMNS",
     "METRIC_UNITS",
+    "PAPER_CASES",
     "HandError",
     "HandResult",
     "Plan",

@@ -722,5 +722,6 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
             .map(|(_, unit)| *unit)
             .collect::<Vec<_>>(),
     )?;
+    module.add("PAPER_CASES", softfinger::scenario::PAPER_CASES.to_vec())?;
     Ok(())
 }

@@ -7,21 +7,12 @@ use std::time::{Duration, Instant};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use plotters::style::RGBColor;
 use softfinger::analysis::{self, SampledAnalysis};
+use softfinger::scenario::PAPER_CASES;
 
 use crate::error::{CliError, CliResult};
 use crate::plots::{self, Figure, Panel, Quantity, Series, Stroke, TIME};
 use crate::run::{metric_cells, CaseRun, METRIC_HEADERS};
 use crate::table::{significant, Table};
-
-/// The scenarios, by file stem in the scenario directory.
-const CASES: [&str; 6] = [
-    "case-a",
-    "case-b",
-    "case-c",
-    "case-c-gamma",
-    "case-d",
-    "case-e",
-];
 
 /// The progress bar appears once the batch has taken this long (and stderr is a terminal).
 const PROGRESS_DELAY: Duration = Duration::from_secs(1);
@@ -129,7 +120,7 @@ const RUN_COLORS: [RGBColor; 2] = [plots::BLUE_LINE, plots::RED_LINE];
 
 /// A case's run and the sampled-data analysis of its own gamma mode.
 struct Case {
-    /// The entry of [`CASES`] it was loaded from.
+    /// The entry of [`PAPER_CASES`] it was loaded from.
     file_stem: &'static str,
     run: CaseRun,
     sampled: SampledAnalysis,
@@ -138,13 +129,13 @@ struct Case {
 struct Cases(Vec<Case>);
 
 impl Cases {
-    /// The run loaded from `file_stem`, one of [`CASES`].
+    /// The run loaded from `file_stem`, one of [`PAPER_CASES`].
     fn get(&self, file_stem: &str) -> &CaseRun {
         &self
             .0
             .iter()
             .find(|case| case.file_stem == file_stem)
-            .unwrap_or_else(|| panic!("{file_stem} is one of CASES"))
+            .unwrap_or_else(|| panic!("{file_stem} is one of PAPER_CASES"))
             .run
     }
 }
@@ -156,14 +147,14 @@ pub fn command(
     print: &dyn Fn(&str) -> CliResult<()>,
 ) -> CliResult<()> {
     std::fs::create_dir_all(out).map_err(|cause| CliError::file("create", out, cause))?;
-    let progress = Progress::new((CASES.len() + FIGURES.len() + 1) as u64);
+    let progress = Progress::new((PAPER_CASES.len() + FIGURES.len() + 1) as u64);
     let report = |path: &Path| {
         progress
             .bar
             .suspend(|| print(&format!("{}\n", path.display())))
     };
-    let mut cases = Vec::with_capacity(CASES.len());
-    for name in CASES {
+    let mut cases = Vec::with_capacity(PAPER_CASES.len());
+    for name in PAPER_CASES {
         progress.start(name);
         let path = scenarios.join(format!("{name}.toml"));
         let run = CaseRun::load(&path, None)?;

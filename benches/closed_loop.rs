@@ -1,5 +1,7 @@
 //! Cost of the closed loop: one 2 ms control period, the whole 1.6 s case from a built model,
 //! and the model build itself (propagator tables). Run with `cargo bench --bench closed_loop`.
+// criterion_group! defines an undocumented public function.
+#![allow(missing_docs)]
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
 use std::hint::black_box;

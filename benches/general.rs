@@ -3,6 +3,8 @@
 //! fingers around a sphere; and one sample of the general controller on the paper's hand
 //! against a whole period of the planar core's closed loop in the same process. Run with
 //! `cargo bench --bench general`.
+// criterion_group! defines an undocumented public function.
+#![allow(missing_docs)]
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
 use std::hint::black_box;

@@ -13,10 +13,17 @@ use crate::GammaMode;
 /// A hand file that cannot be run.
 #[derive(Debug, thiserror::Error)]
 pub enum HandRunError {
+    /// The file cannot be read or parsed, or describes no valid hand.
     #[error(transparent)]
     File(#[from] HandFileError),
+    /// The hand cannot be run as asked.
     #[error("{origin}: {what}")]
-    Invalid { origin: String, what: String },
+    Invalid {
+        /// The file (or text) the hand came from.
+        origin: String,
+        /// What is wrong.
+        what: String,
+    },
 }
 
 /// The loop's outputs at one sample instant.

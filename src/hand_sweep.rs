@@ -6,6 +6,9 @@
 //! smallest friction margin, the samples at slip risk, the largest tracking error per object
 //! DOF, and whether (and when) the integration diverged. See
 //! `examples/sweeps/spatial-grasp.toml`.
+// Public items of this file still without a doc comment (issue 13): the lint is off here
+// until they have one.
+#![allow(missing_docs)]
 
 use std::path::{Path, PathBuf};
 

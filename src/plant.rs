@@ -52,21 +52,27 @@ pub struct Layout {
 }
 
 impl Layout {
+    /// Index of x_f of finger `i` (0-based).
     pub fn finger_position(self, i: usize) -> usize {
         i
     }
+    /// Index of v_f of finger `i` (0-based).
     pub fn finger_velocity(self, i: usize) -> usize {
         self.fingers + i
     }
+    /// Index of x_o.
     pub fn object_position(self) -> usize {
         2 * self.fingers
     }
+    /// Index of v_o.
     pub fn object_velocity(self) -> usize {
         2 * self.fingers + 1
     }
+    /// Index of the held input u of finger `i` (0-based).
     pub fn input(self, i: usize) -> usize {
         2 * self.fingers + 2 + i
     }
+    /// Index of the constant 1.
     pub fn constant(self) -> usize {
         3 * self.fingers + 2
     }
@@ -119,6 +125,7 @@ pub struct PlantState {
 /// An advance that cannot be made.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AdvanceError {
+    /// The step size (s) is negative or not finite.
     #[error("step size {0} s must be finite and >= 0")]
     InvalidDuration(f64),
 }

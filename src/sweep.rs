@@ -1,6 +1,9 @@
 //! Parameter studies: a base scenario plus axes of parameters (by their vocabulary names), as a
 //! full grid or as seeded random samples; each run is simulated by the core and reduced to its
 //! [`Metrics`]. See `examples/sweeps/softness.toml`.
+// Public items of this file still without a doc comment (issue 13): the lint is off here
+// until they have one.
+#![allow(missing_docs)]
 
 use std::path::{Path, PathBuf};
 

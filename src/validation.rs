@@ -6,17 +6,28 @@
 pub enum ParameterError {
     /// A value is NaN or infinite.
     #[error("{name} is {value}: it must be a finite number")]
-    NotFinite { name: String, value: f64 },
+    NotFinite {
+        /// The parameter's name in the project vocabulary.
+        name: String,
+        /// Its value.
+        value: f64,
+    },
     /// A value lies outside its physical range.
     #[error("{name} = {value}: {bound}")]
     OutOfRange {
+        /// The parameter's name in the project vocabulary.
         name: String,
+        /// Its value.
         value: f64,
+        /// The range it must lie in, in words with the unit.
         bound: String,
     },
     /// Collections that must have one entry per finger do not.
     #[error("{what}")]
-    Inconsistent { what: String },
+    Inconsistent {
+        /// What does not fit.
+        what: String,
+    },
 }
 
 pub(crate) fn ensure_finite(name: &str, value: f64) -> Result<(), ParameterError> {

@@ -17,6 +17,7 @@ use crate::error::PackageError;
 pub struct System {
     /// The system's name and the file's stem.
     pub name: &'static str,
+    /// What the system is, for the SSD's `description`.
     pub description: &'static str,
     /// (element name, model identifier).
     pub components: [(&'static str, &'static str); 3],

@@ -1,5 +1,7 @@
 //! The exported functions have exactly the types of the official FMI 2.0 headers, as the
 //! `fmi` crate's bindgen bindings state them (a mismatch does not compile).
+// Unsafe code allowed: compares the exported functions with the fmi crate's bindings.
+#![allow(unsafe_code)]
 
 use fmi::fmi2::binding;
 use softfinger_fmu::abi;

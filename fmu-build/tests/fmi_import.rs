@@ -2,6 +2,8 @@
 //! bindings generated from the official headers). The first test to need them builds the FMUs
 //! as `cargo run --release -p fmu-build` does (an up-to-date build takes a second), into
 //! `<target>/fmu`.
+// Unsafe code allowed: calls through the fmi crate's raw bindings.
+#![allow(unsafe_code)]
 
 use std::collections::HashMap;
 use std::path::PathBuf;

@@ -9,6 +9,8 @@
 //! Batches of the measurements are interleaved and the fastest batch of each counts, which
 //! filters out the other work on a shared machine. Run `cargo run --release -p fmu-build`
 //! first, then `cargo bench -p softfinger-fmu --bench do_step`.
+// Unsafe code allowed: the library's C functions, linked and through dlopen.
+#![allow(unsafe_code)]
 
 use std::ffi::c_void;
 use std::hint::black_box;
@@ -57,20 +59,24 @@ unsafe fn closed_loop_instance(
     guid: &std::ffi::CStr,
     callbacks: &fmi2CallbackFunctions,
 ) -> fmi2Component {
-    let component = instantiate(
-        c"bench".as_ptr(),
-        FMI2_CO_SIMULATION,
-        guid.as_ptr(),
-        std::ptr::null(),
-        callbacks,
-        0,
-        0,
-    );
-    assert!(!component.is_null());
-    assert_eq!(setup(component, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);
-    assert_eq!(enter(component), FMI2_OK);
-    assert_eq!(exit(component), FMI2_OK);
-    component
+    // SAFETY: the library's own functions, called as FMI 2.0 prescribes, with C strings and
+    // callbacks that outlive the instance.
+    unsafe {
+        let component = instantiate(
+            c"bench".as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            callbacks,
+            0,
+            0,
+        );
+        assert!(!component.is_null());
+        assert_eq!(setup(component, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);
+        assert_eq!(enter(component), FMI2_OK);
+        assert_eq!(exit(component), FMI2_OK);
+        component
+    }
 }
 
 /// A batch of `STEPS` communication steps of `h = T_c`, optionally reading the outputs.

@@ -1,6 +1,15 @@
 //! Every exported FMI 2.0 function (common and Co-Simulation), and nothing else. Each one
 //! answers NULL pointers, converts its arguments, catches panics (turning them into fmi2Fatal
 //! with the panic text logged) and delegates to [`Instance`].
+// Public items of this file still without a doc comment (issue 13): the lint is off here
+// until they have one.
+#![allow(missing_docs)]
+// Unsafe code allowed: the exported `extern "C"` functions (`#[no_mangle]`) take the
+// master's raw pointers.
+#![allow(unsafe_code)]
+// The bodies of the `unsafe extern "C"` functions are not yet split into `unsafe` blocks with
+// their own SAFETY comments: left to the FMI 3.0 work, which rewrites this file.
+#![allow(unsafe_op_in_unsafe_fn)]
 // The safety contract of every function here is the FMI 2.0 standard's: the master passes
 // pointers it got from this library or arrays of the stated lengths.
 #![allow(clippy::missing_safety_doc)]
@@ -590,6 +599,7 @@ mod tests {
 
     #[test]
     fn a_panic_becomes_fmi2_fatal_and_only_free_remains() {
+        // SAFETY: an instance of this library, freed once at the end.
         unsafe {
             let component = instantiate("TrapezoidalTrajectory");
             let status = with_instance(component, functions::RESET, |_| {
@@ -604,6 +614,7 @@ mod tests {
 
     #[test]
     fn null_arrays_and_states_are_answered() {
+        // SAFETY: an instance of this library; the NULL arrays are what the test passes.
         unsafe {
             let component = instantiate("SoftFingerHand");
             assert_eq!(fmi2SetupExperiment(component, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);

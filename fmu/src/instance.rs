@@ -15,6 +15,9 @@
 //! unit that drives hardware is safe even under masters that call nothing after an error.
 //!
 //! [`Unit::safe_state`]: crate::unit::Unit::safe_state
+// Public items of this file still without a doc comment (issue 13): the lint is off here
+// until they have one.
+#![allow(missing_docs)]
 
 use std::ffi::CString;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -186,10 +189,12 @@ struct Logger {
     callbacks: fmi2CallbackFunctions,
 }
 
-// The environment pointer is only handed back to the master's logger, never dereferenced.
+#[allow(unsafe_code)] // Calls the master's C logger.
+                      // SAFETY: the environment pointer is only handed back to the master's logger, never dereferenced.
 unsafe impl Send for Logger {}
 
 impl Logger {
+    #[allow(unsafe_code)] // Calls the master's C logger.
     fn log(&self, instance_name: &CString, status: fmi2Status, category: &str, text: &str) {
         let Some(logger) = self.callbacks.logger else {
             return;

@@ -3,6 +3,8 @@
 //! paced in real time, get every output) against the emulator binary in lockstep over UDP. The
 //! emulator runs in its own process, and this file holds a single test, so nothing else
 //! allocates while it counts.
+// Unsafe code allowed: a counting global allocator and the library's C functions.
+#![allow(unsafe_code)]
 
 #[path = "../../tests/support/counting_allocator.rs"]
 mod counting_allocator;

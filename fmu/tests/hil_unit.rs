@@ -4,6 +4,8 @@
 //! periods, seen by the emulator and in the unit's status, `hil_fault` and log; bad boards fail
 //! at initialisation with clear errors; terminate, reset and free stop the hand; the watchdog
 //! stops it when the master goes quiet; real-time pacing keeps the wall clock.
+// Unsafe code allowed: the library's C functions.
+#![allow(unsafe_code)]
 
 #[path = "support/hil.rs"]
 mod support;
@@ -484,9 +486,11 @@ fn threads_named(name: &str) -> Vec<libc::pid_t> {
 /// (policy, priority) of a thread (0: the calling one).
 fn scheduling(thread: libc::pid_t) -> (i32, i32) {
     let mut parameter = libc::sched_param { sched_priority: 0 };
-    // SAFETY: a valid out-pointer for a thread id.
+    // SAFETY: a thread id only.
     let policy = unsafe { libc::sched_getscheduler(thread) };
-    assert_eq!(unsafe { libc::sched_getparam(thread, &mut parameter) }, 0);
+    // SAFETY: a valid out-pointer for a thread id.
+    let read = unsafe { libc::sched_getparam(thread, &mut parameter) };
+    assert_eq!(read, 0);
     (policy, parameter.sched_priority)
 }
 

@@ -2,6 +2,8 @@
 //! for every simulation: nothing it allocated stays behind (issue 15). Each cycle dlopens
 //! `libsoftfinger_fmu.so`, runs a paper unit and a unit of a hand file (instantiate,
 //! initialize, steps, an FMU state kept over fmi2FreeInstance), and dlcloses it.
+// Unsafe code allowed: dlopen of the built library and calls through its C symbols.
+#![allow(unsafe_code)]
 
 use std::ffi::{c_char, CString};
 use std::path::PathBuf;

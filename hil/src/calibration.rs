@@ -1,6 +1,9 @@
 //! Hand calibration: encoder resolution, motor torque constants, transmissions, current limits,
 //! tactile scales and axis signs, read from TOML (`calibration/softfinger-hand.toml`), every value
 //! overridable by name, and the conversions between SI quantities and board units.
+// Public items of this file still without a doc comment (issue 13): the lint is off here
+// until they have one.
+#![allow(missing_docs)]
 
 use std::f64::consts::TAU;
 use std::path::Path;

@@ -10,6 +10,9 @@
 //! Fault injection acts on the state frames the board sends: drop every n-th, delay each by a
 //! fixed time, corrupt the CRC of every n-th, stall (stop answering, still listening) after a
 //! board time, raise fault flags from a board time, close the link at a board time.
+// Public items of this file still without a doc comment (issue 13): the lint is off here
+// until they have one.
+#![allow(missing_docs)]
 
 use std::collections::VecDeque;
 use std::net::SocketAddr;

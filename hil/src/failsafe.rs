@@ -100,6 +100,7 @@ impl FaultCause {
 /// A latched fault.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Fault {
+    /// What kind of fault (its code is the HIL unit's `hil_fault`).
     pub cause: FaultCause,
     /// What happened, for the log.
     pub message: String,

@@ -11,6 +11,11 @@
 //! `/dev/pts/7` -> `LCK..pts_7`, symbolic links resolved), on top of the terminal's exclusive
 //! mode (TIOCEXCL); UDP boards `softfinger-hil-udp-<address>.lock`, keyed by the resolved
 //! address (`udp:localhost:7000` and `udp:127.0.0.1:7000` are the same board).
+// Public items of this file still without a doc comment (issue 13): the lint is off here
+// until they have one.
+#![allow(missing_docs)]
+// Unsafe code allowed: flock(2) through `libc` on the lock file's descriptor.
+#![allow(unsafe_code)]
 
 use std::fs::{File, OpenOptions};
 use std::io::{self, Read, Seek, Write};

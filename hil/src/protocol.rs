@@ -3,6 +3,9 @@
 //!
 //! Every decode returns a [`FrameError`] naming what is wrong; nothing here panics on bytes from
 //! the wire and nothing allocates: messages and frames live in fixed-size arrays.
+// Public items of this file still without a doc comment (issue 13): the lint is off here
+// until they have one.
+#![allow(missing_docs)]
 
 use crc::{Crc, CRC_32_ISO_HDLC};
 

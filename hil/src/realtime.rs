@@ -1,7 +1,10 @@
 //! Real-time primitives for the host's control loop, through `libc`: the monotonic clock in
 //! nanoseconds, sleeping until an absolute deadline (clock_nanosleep with TIMER_ABSTIME, so the
-//! period does not drift with the time spent in each step), SCHED_FIFO for a thread and
-//! mlockall. None of them allocates.
+//! period does not drift with the time spent in each step), SCHED_FIFO for a thread,
+//! mlockall, and a handler at exit(3). None of them allocates.
+// Unsafe code allowed: clock_nanosleep, sched_setscheduler, mlockall and atexit through
+// `libc`.
+#![allow(unsafe_code)]
 
 use std::io;
 
@@ -88,6 +91,13 @@ pub fn prefault_stack<const BYTES: usize>() {
         unsafe { std::ptr::write_volatile(pages.as_mut_ptr().add(offset), 1) };
     }
     std::hint::black_box(&pages);
+}
+
+/// Registers `handler` to run at exit(3) (atexit); false when it could not be registered.
+pub fn run_at_exit(handler: extern "C" fn()) -> bool {
+    // SAFETY: registers a function without arguments; the caller's handler must not unwind,
+    // which an `extern "C" fn` cannot (a panic in it aborts).
+    unsafe { libc::atexit(handler) == 0 }
 }
 
 #[cfg(test)]

@@ -13,6 +13,7 @@ use crate::driver::{
 };
 use crate::failsafe::{FailSafeHand, Fault, FaultCause};
 use crate::pacing::Pacing;
+use crate::realtime::run_at_exit;
 use crate::sync::lock;
 
 /// Every live session's safe-stop sender, for the process-exit handler.
@@ -68,9 +69,8 @@ impl Session {
     ) -> Session {
         let id = NEXT_SESSION.fetch_add(1, Ordering::Relaxed);
         EXIT_HANDLER.call_once(|| {
-            // SAFETY: registers a function without arguments that never unwinds (its body
-            // only sends frames and ignores failures).
-            if unsafe { libc::atexit(safe_stop_every_session) } != 0 {
+            // The handler only sends frames and ignores failures.
+            if !run_at_exit(safe_stop_every_session) {
                 warn(
                     "cannot register the process-exit safe stop (atexit failed): only \
                      fmi2Terminate, fmi2FreeInstance and the board's watchdog stop the hand",

@@ -16,8 +16,11 @@ use crate::protocol::{FrameError, Message};
 /// host (a fault, with its reason).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Direction {
+    /// A frame the host sent.
     Sent,
+    /// A frame the host received.
     Received,
+    /// Something that happened on the host.
     Host,
 }
 

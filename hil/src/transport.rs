@@ -2,6 +2,11 @@
 //! exclusive open) or UDP, and for the emulator the board side of both (a pseudo terminal or a
 //! bound UDP socket). A link is split into a reader and a writer so that the watchdog thread can
 //! send a safe stop while the control thread waits for a reply.
+// Public items of this file still without a doc comment (issue 13): the lint is off here
+// until they have one.
+#![allow(missing_docs)]
+// Unsafe code allowed: termios, openpty and ppoll through `libc` on file descriptors.
+#![allow(unsafe_code)]
 
 use std::io;
 use std::net::{IpAddr, Ipv4Addr, Ipv6Addr, SocketAddr, ToSocketAddrs, UdpSocket};

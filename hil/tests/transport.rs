@@ -1,5 +1,7 @@
 //! Links and device strings: a serial device opens raw and exclusive at the given baud, bad
 //! device strings are named, a board that went away on UDP is a closed link.
+// Unsafe code allowed: raw descriptors and termios through libc.
+#![allow(unsafe_code)]
 
 use std::net::UdpSocket;
 use std::os::fd::AsRawFd;

@@ -35,8 +35,11 @@ pub struct GeneralMeasurement<'a> {
 /// [`super::GeneralPlant::object_coordinates`]; rates are twist components).
 #[derive(Clone, Copy, Debug)]
 pub struct GeneralReference<'a> {
+    /// Desired coordinates of the active DOFs (m or rad).
     pub position: &'a [f64],
+    /// Desired rates (m/s or rad/s).
     pub velocity: &'a [f64],
+    /// Desired accelerations (m/s^2 or rad/s^2).
     pub acceleration: &'a [f64],
 }
 

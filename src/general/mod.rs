@@ -7,7 +7,9 @@
 //! [`HandDescription`] (a TOML hand file), mutable [`GeneralPlant`] and [`GeneralController`]
 //! data that every call takes the hand with, preallocated workspaces so that nothing allocates
 //! inside a step. `docs/general-model.md` states the formulation and the interpretation choices.
-
+// Public items of this file still without a doc comment (issue 13): the lint is off here
+// until they have one.
+#![allow(missing_docs)]
 // Index loops run over several same-sized small blocks at once (G, I*, forces); iterator
 // chains over four slices would hide that.
 #![allow(clippy::needless_range_loop)]

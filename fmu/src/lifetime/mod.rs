@@ -7,6 +7,9 @@
 //! every load leaks it. Everything kept lives in [`keep`]'s list, which the destructor in
 //! [`unload`] drops when the dynamic loader unloads the library (dlclose of its last handle) or
 //! the process exits.
+// Unsafe code allowed: the kept values are lent as `'static` references, and the unload
+// destructor is placed in `.fini_array` (`#[link_section]`, in `unload`).
+#![allow(unsafe_code)]
 
 mod unload;
 
@@ -39,6 +42,7 @@ pub fn keep<T: Send + Sync + 'static>(value: T) -> &'static T {
 pub struct Alive(());
 
 impl Alive {
+    /// Counts one more instance alive until the token is dropped.
     pub fn new() -> Alive {
         LIVE_INSTANCES.fetch_add(1, Ordering::SeqCst);
         Alive(())

@@ -1,7 +1,8 @@
 //! Shared by the SoftFingerHandHIL tests: the `softfinger-hand-emulator` binary as a child
 //! process (built into this profile's target directory when missing), and units driven through
 //! the library's own C ABI, with their log lines captured.
-
+// Unsafe code allowed: drives the HIL unit through the library's exported C functions.
+#![allow(unsafe_code)]
 #![allow(dead_code)] // Each test file uses its own part of this module.
 
 use std::ffi::{c_char, c_void, CStr, CString};
@@ -169,8 +170,12 @@ unsafe extern "C" fn record_log(
     _format: fmi2String,
     text: *const c_char,
 ) {
-    let name = CStr::from_ptr(instance).to_string_lossy().into_owned();
-    let text = CStr::from_ptr(text).to_string_lossy().into_owned();
+    // SAFETY: the library passes its instance name and the message as C strings.
+    let (name, text) = unsafe { (CStr::from_ptr(instance), CStr::from_ptr(text)) };
+    let (name, text) = (
+        name.to_string_lossy().into_owned(),
+        text.to_string_lossy().into_owned(),
+    );
     LOG.lock()
         .unwrap_or_else(|p| p.into_inner())
         .push((name, status, text));

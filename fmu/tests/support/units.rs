@@ -1,6 +1,8 @@
 //! Every unit that keeps FMU states, the paper's and those of the shipped hand files, as
 //! initialized instances driven through the exported C functions, for the tests of masters that
 //! misuse them.
+// Unsafe code allowed: drives the units through the library's exported C functions.
+#![allow(unsafe_code)]
 #![allow(dead_code)]
 
 use std::ffi::CString;

@@ -6,9 +6,6 @@
 //! smallest friction margin, the samples at slip risk, the largest tracking error per object
 //! DOF, and whether (and when) the integration diverged. See
 //! `examples/sweeps/spatial-grasp.toml`.
-// Public items of this file still without a doc comment (issue 13): the lint is off here
-// until they have one.
-#![allow(missing_docs)]
 
 use std::path::{Path, PathBuf};
 
@@ -20,18 +17,27 @@ use crate::sweep::{in_parallel, SweepError, SweepPlan};
 /// the run and the key.
 #[derive(Debug, thiserror::Error)]
 pub enum HandSweepError {
+    /// The sweep file cannot be used.
     #[error(transparent)]
     Plan(#[from] SweepError),
+    /// Its base hand file cannot be used.
     #[error("{path}: base hand file: {source}")]
     Base {
+        /// The file.
         path: PathBuf,
+        /// The underlying error.
         source: Box<crate::general::HandFileError>,
     },
+    /// A run cannot be made from the hand file.
     #[error("{path}: run {run} ({assignment}): {what}")]
     Run {
+        /// The file.
         path: PathBuf,
+        /// The run's index (0-based).
         run: usize,
+        /// The run's axis values, "axis = value, ...".
         assignment: String,
+        /// What is wrong.
         what: String,
     },
 }

@@ -1,8 +1,5 @@
 //! Scenario files: TOML with the project vocabulary as keys (see `examples/scenarios/`).
 //! Unknown keys, wrong types and missing fields are errors that name the key and the line.
-// Public items of this file still without a doc comment (issue 13): the lint is off here
-// until they have one.
-#![allow(missing_docs)]
 
 use std::path::{Path, PathBuf};
 
@@ -31,15 +28,22 @@ pub const PAPER_CASES: [&str; 6] = [
 /// types; the parse error names the key and the line.
 #[derive(Debug, thiserror::Error)]
 pub enum TomlFileError {
+    /// The file cannot be read.
     #[error("cannot read {kind} {path}: {source}")]
     Read {
+        /// What kind of file ("scenario", "sweep").
         kind: &'static str,
+        /// The file.
         path: PathBuf,
+        /// The underlying error.
         source: std::io::Error,
     },
+    /// The file is not TOML of the expected keys and types.
     #[error("{path}: {source}")]
     Syntax {
+        /// The file.
         path: PathBuf,
+        /// The underlying error.
         source: Box<toml::de::Error>,
     },
 }
@@ -67,13 +71,23 @@ pub(crate) fn parse_toml<T: serde::de::DeserializeOwned>(
 /// A scenario that cannot be used.
 #[derive(Debug, thiserror::Error)]
 pub enum ScenarioError {
+    /// The file cannot be read or parsed.
     #[error(transparent)]
     File(#[from] TomlFileError),
+    /// The scenario is not valid as a whole.
     #[error("{path}: {what}")]
-    Invalid { path: PathBuf, what: String },
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        what: String,
+    },
+    /// A parameter is not physical.
     #[error("{path}: {source}")]
     Parameter {
+        /// The file.
         path: PathBuf,
+        /// The underlying error.
         source: ParameterError,
     },
 }

@@ -1,9 +1,6 @@
 //! Parameter studies: a base scenario plus axes of parameters (by their vocabulary names), as a
 //! full grid or as seeded random samples; each run is simulated by the core and reduced to its
 //! [`Metrics`]. See `examples/sweeps/softness.toml`.
-// Public items of this file still without a doc comment (issue 13): the lint is off here
-// until they have one.
-#![allow(missing_docs)]
 
 use std::path::{Path, PathBuf};
 
@@ -22,20 +19,35 @@ use crate::simulation::ClosedLoop;
 /// A sweep file or run that cannot be used.
 #[derive(Debug, thiserror::Error)]
 pub enum SweepError {
+    /// The file cannot be read or parsed.
     #[error(transparent)]
     File(#[from] TomlFileError),
+    /// The sweep is not valid as a whole.
     #[error("{path}: {what}")]
-    Invalid { path: PathBuf, what: String },
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        what: String,
+    },
+    /// Its base scenario cannot be used.
     #[error("{path}: base scenario: {source}")]
     Base {
+        /// The file.
         path: PathBuf,
+        /// The underlying error.
         source: Box<ScenarioError>,
     },
+    /// A run's parameters are not physical.
     #[error("{path}: run {run} ({assignment}): {source}")]
     Run {
+        /// The file.
         path: PathBuf,
+        /// The run's index (0-based).
         run: usize,
+        /// The run's axis values, "axis = value, ...".
         assignment: String,
+        /// The underlying error.
         source: ParameterError,
     },
 }

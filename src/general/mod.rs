@@ -7,9 +7,6 @@
 //! [`HandDescription`] (a TOML hand file), mutable [`GeneralPlant`] and [`GeneralController`]
 //! data that every call takes the hand with, preallocated workspaces so that nothing allocates
 //! inside a step. `docs/general-model.md` states the formulation and the interpretation choices.
-// Public items of this file still without a doc comment (issue 13): the lint is off here
-// until they have one.
-#![allow(missing_docs)]
 // Index loops run over several same-sized small blocks at once (G, I*, forces); iterator
 // chains over four slices would hide that.
 #![allow(clippy::needless_range_loop)]
@@ -100,11 +97,17 @@ impl JointInfo {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ObjectDegreeOfFreedom {
+    /// Translation along the world x axis (m).
     X,
+    /// Translation along the world y axis (m).
     Y,
+    /// Translation along the world z axis (m).
     Z,
+    /// Rotation about the world x axis (rad).
     Rx,
+    /// Rotation about the world y axis (rad).
     Ry,
+    /// Rotation about the world z axis (rad).
     Rz,
 }
 
@@ -189,20 +192,30 @@ impl ObjectPose {
 /// type errors, which the TOML parser locates).
 #[derive(Debug, thiserror::Error)]
 pub enum HandFileError {
+    /// The file cannot be read.
     #[error("cannot read hand file {path}: {source}")]
     Read {
+        /// The file.
         path: std::path::PathBuf,
+        /// The underlying error.
         source: std::io::Error,
     },
+    /// The file is not TOML of the expected keys and types.
     #[error("{origin}: {source}")]
     Syntax {
+        /// The file (or text) the hand came from.
         origin: String,
+        /// The underlying error.
         source: Box<toml::de::Error>,
     },
+    /// A value is not valid for a hand.
     #[error("{origin}: `{key}`: {message}")]
     Invalid {
+        /// The file (or text) the hand came from.
         origin: String,
+        /// The key, as written in the file.
         key: String,
+        /// What is wrong with it.
         message: String,
     },
 }
@@ -211,18 +224,33 @@ pub enum HandFileError {
 /// NaN silently: a non-finite input or state is this error.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum GeneralError {
+    /// The step duration (s) is negative or not finite.
     #[error("step duration {0} s must be finite and >= 0")]
     InvalidDuration(f64),
+    /// An input slice has the wrong length for the hand.
     #[error("{what} has {got} values, the hand needs {expected}")]
     WrongLength {
+        /// Which input.
         what: &'static str,
+        /// How many values the hand needs.
         expected: usize,
+        /// How many were given.
         got: usize,
     },
+    /// An input or state is NaN or infinite.
     #[error("{what} is not finite ({value})")]
-    NotFinite { what: String, value: f64 },
+    NotFinite {
+        /// Which input or state value.
+        what: String,
+        /// The value.
+        value: f64,
+    },
+    /// The plant state diverged.
     #[error("the plant state diverged at t = {time} s (an unstable closed loop leaving the grasp, or a hand stiffer than the integrator resolves within its step limits)")]
-    Diverged { time: f64 },
+    Diverged {
+        /// When the state stopped being finite (s).
+        time: f64,
+    },
 }
 
 pub(crate) fn ensure_length(

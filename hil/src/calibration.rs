@@ -1,9 +1,6 @@
 //! Hand calibration: encoder resolution, motor torque constants, transmissions, current limits,
 //! tactile scales and axis signs, read from TOML (`calibration/softfinger-hand.toml`), every value
 //! overridable by name, and the conversions between SI quantities and board units.
-// Public items of this file still without a doc comment (issue 13): the lint is off here
-// until they have one.
-#![allow(missing_docs)]
 
 use std::f64::consts::TAU;
 use std::path::Path;
@@ -18,18 +15,26 @@ pub const SHIPPED_CALIBRATION: &str = include_str!("../calibration/softfinger-ha
 /// A calibration that cannot be read or used.
 #[derive(Debug, thiserror::Error)]
 pub enum CalibrationError {
+    /// The file cannot be read.
     #[error("cannot read calibration {path}: {source}")]
     Read {
+        /// The calibration file.
         path: String,
+        /// The underlying error.
         source: std::io::Error,
     },
+    /// The file is not TOML of the calibration's keys and types.
     #[error("calibration {path}: {source}")]
     Syntax {
+        /// The calibration file.
         path: String,
+        /// The underlying error.
         source: Box<toml::de::Error>,
     },
+    /// A value is not usable (the message names it).
     #[error("calibration: {0}")]
     Invalid(String),
+    /// An override names a key the calibration does not have.
     #[error("calibration has no key {0:?}")]
     UnknownKey(String),
 }

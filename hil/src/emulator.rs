@@ -10,9 +10,6 @@
 //! Fault injection acts on the state frames the board sends: drop every n-th, delay each by a
 //! fixed time, corrupt the CRC of every n-th, stall (stop answering, still listening) after a
 //! board time, raise fault flags from a board time, close the link at a board time.
-// Public items of this file still without a doc comment (issue 13): the lint is off here
-// until they have one.
-#![allow(missing_docs)]
 
 use std::collections::VecDeque;
 use std::net::SocketAddr;
@@ -72,28 +69,41 @@ pub struct FaultInjection {
 pub struct EmulatorConfig {
     /// The hand behind the board.
     pub parameters: Parameters,
+    /// The calibration the board converts with (the host's, as shipped).
     pub calibration: Calibration,
     /// The board's control period.
     pub period: Duration,
+    /// Lockstep (one period per command) or real time.
     pub mode: Mode,
     /// Largest motor current the emulated drivers deliver (A).
     pub current_limit: f64,
     /// Serial number reported at handshake.
     pub board_id: u32,
+    /// The faults to inject.
     pub faults: FaultInjection,
 }
 
 /// A configuration that cannot run.
 #[derive(Debug, thiserror::Error)]
 pub enum EmulatorError {
+    /// The hand's scenario cannot be used.
     #[error("scenario: {0}")]
     Scenario(#[from] softfinger::ScenarioError),
+    /// The hand's parameters are not physical.
     #[error("plant: {0}")]
     Plant(#[from] softfinger::ParameterError),
+    /// The calibration and the hand have different numbers of fingers.
     #[error("the calibration has {calibration} fingers, the hand {hand}")]
-    FingerCount { calibration: usize, hand: usize },
+    FingerCount {
+        /// The calibration's finger count.
+        calibration: usize,
+        /// The hand's finger count.
+        hand: usize,
+    },
+    /// A setting is not usable (the message names it).
     #[error("{0}")]
     Invalid(String),
+    /// The link failed.
     #[error("link: {0}")]
     Transport(#[from] TransportError),
 }
@@ -137,23 +147,50 @@ impl EmulatorConfig {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum EmulatorEvent {
     /// A Hello arrived and opened session `session` (stop latch cleared).
-    Handshake { host_version: u16, session: u32 },
+    Handshake {
+        /// The protocol version the host speaks.
+        host_version: u16,
+        /// The session id of the Hello.
+        session: u32,
+    },
     /// A Hello for `session` was refused: session `active` of another host is live.
-    SessionRefused { session: u32, active: u32 },
+    SessionRefused {
+        /// The session id of the Hello.
+        session: u32,
+        /// The live session's id.
+        active: u32,
+    },
     /// A command came from a host that is not the session's (UDP) and was ignored.
-    ForeignCommand { sequence: u32 },
+    ForeignCommand {
+        /// The command's sequence number.
+        sequence: u32,
+    },
     /// A fault was injected on the answer to command `sequence`.
     FaultInjected {
+        /// The injected fault's name.
         fault: &'static str,
+        /// The command's sequence number.
         sequence: u32,
+        /// The board clock (us).
         board_time_us: u64,
     },
     /// A safe-stop command arrived.
-    SafeStopReceived { sequence: u32, board_time_us: u64 },
+    SafeStopReceived {
+        /// The command's sequence number.
+        sequence: u32,
+        /// The board clock (us).
+        board_time_us: u64,
+    },
     /// The board's own watchdog tripped (real-time mode).
-    BoardWatchdogTripped { board_time_us: u64 },
+    BoardWatchdogTripped {
+        /// The board clock (us).
+        board_time_us: u64,
+    },
     /// The emulator closed the link (fault injection).
-    LinkClosed { board_time_us: u64 },
+    LinkClosed {
+        /// The board clock (us).
+        board_time_us: u64,
+    },
 }
 
 impl std::fmt::Display for EmulatorEvent {

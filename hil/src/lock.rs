@@ -11,9 +11,6 @@
 //! `/dev/pts/7` -> `LCK..pts_7`, symbolic links resolved), on top of the terminal's exclusive
 //! mode (TIOCEXCL); UDP boards `softfinger-hil-udp-<address>.lock`, keyed by the resolved
 //! address (`udp:localhost:7000` and `udp:127.0.0.1:7000` are the same board).
-// Public items of this file still without a doc comment (issue 13): the lint is off here
-// until they have one.
-#![allow(missing_docs)]
 // Unsafe code allowed: flock(2) through `libc` on the lock file's descriptor.
 #![allow(unsafe_code)]
 
@@ -33,15 +30,23 @@ pub enum LockError {
         "{device} is in use by process {holder} on this machine (lock {path}): one host per \
          board; end that session first"
     )]
+    /// Another process holds the lock.
     Held {
+        /// The board's device string.
         device: String,
+        /// The holding process's id, as the lock file states it.
         holder: String,
+        /// The lock file.
         path: PathBuf,
     },
+    /// The lock file cannot be opened, locked or written.
     #[error("{device}: cannot take the lock {path}: {source}")]
     Io {
+        /// The board's device string.
         device: String,
+        /// The lock file.
         path: PathBuf,
+        /// The underlying error.
         source: io::Error,
     },
 }

@@ -3,9 +3,6 @@
 //!
 //! Every decode returns a [`FrameError`] naming what is wrong; nothing here panics on bytes from
 //! the wire and nothing allocates: messages and frames live in fixed-size arrays.
-// Public items of this file still without a doc comment (issue 13): the lint is off here
-// until they have one.
-#![allow(missing_docs)]
 
 use crc::{Crc, CRC_32_ISO_HDLC};
 
@@ -53,26 +50,55 @@ pub const FRAME_CRC: Crc<u32> = Crc::<u32>::new(&CRC_32_ISO_HDLC);
 /// What is wrong with a received frame.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum FrameError {
+    /// The frame is longer than the longest message.
     #[error("frame longer than the longest message ({MAX_FRAME_LENGTH} bytes with delimiter)")]
     TooLong,
+    /// The frame's COBS encoding is invalid.
     #[error("invalid COBS encoding")]
     Cobs,
+    /// The frame is too short for a type byte and a CRC.
     #[error("frame of {length} bytes is shorter than a message type byte and its CRC")]
-    TooShort { length: usize },
+    TooShort {
+        /// The frame's length (bytes).
+        length: usize,
+    },
+    /// The frame's CRC does not match its payload.
     #[error("CRC mismatch: frame carries 0x{received:08x}, payload gives 0x{computed:08x}")]
-    Crc { received: u32, computed: u32 },
+    Crc {
+        /// The CRC the frame carries.
+        received: u32,
+        /// The CRC of its payload.
+        computed: u32,
+    },
+    /// The message type byte is unknown.
     #[error("unknown message type 0x{0:02x}")]
     UnknownType(u8),
+    /// The payload's length does not fit its message type.
     #[error("{message} payload of {length} bytes: expected {expected}")]
     Length {
+        /// The message type.
         message: &'static str,
+        /// The payload's length (bytes).
         length: usize,
+        /// The lengths it may have.
         expected: &'static str,
     },
+    /// The message carries no fingers or more than the protocol allows.
     #[error("{message} carries {count} fingers: the protocol allows 1 to {MAX_FINGERS}")]
-    FingerCount { message: &'static str, count: usize },
+    FingerCount {
+        /// The message type.
+        message: &'static str,
+        /// The finger count it carries.
+        count: usize,
+    },
+    /// A field has reserved bits set.
     #[error("{field} has reserved bits set: 0x{value:02x}")]
-    ReservedBits { field: &'static str, value: u8 },
+    ReservedBits {
+        /// The field.
+        field: &'static str,
+        /// Its value.
+        value: u8,
+    },
 }
 
 impl FrameError {
@@ -232,6 +258,7 @@ pub struct BoardInfo {
 pub struct Command {
     /// Incremented by one per command frame (wrapping); echoed by the [`State`].
     pub sequence: u32,
+    /// ENABLE, STOP and the other command flags.
     pub flags: CommandFlags,
     /// Number of valid entries in `currents`, 1 to [`MAX_FINGERS`].
     finger_count: usize,
@@ -288,10 +315,13 @@ pub struct State {
     pub sequence: u32,
     /// Board clock when the readings were sampled (µs).
     pub board_time_us: u64,
+    /// The board's fault flags.
     pub fault_flags: FaultFlags,
+    /// The board's status.
     pub status: BoardStatus,
     /// Number of valid entries in `readings`, 1 to [`MAX_FINGERS`].
     finger_count: usize,
+    /// One reading per finger; the first `finger_count` are valid.
     pub readings: [FingerReading; MAX_FINGERS],
 }
 
@@ -331,10 +361,15 @@ impl State {
 /// Any message of the protocol.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Message {
+    /// Host to board: opens a session.
     Hello(Hello),
+    /// Board to host: the answer to a Hello.
     BoardInfo(BoardInfo),
+    /// Host to board: one period's motor currents.
     Command(Command),
+    /// Board to host: the answer to a command.
     State(State),
+    /// Board to host: a Hello refused while another host's session is live.
     SessionRefused(SessionRefused),
 }
 

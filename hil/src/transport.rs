@@ -2,9 +2,6 @@
 //! exclusive open) or UDP, and for the emulator the board side of both (a pseudo terminal or a
 //! bound UDP socket). A link is split into a reader and a writer so that the watchdog thread can
 //! send a safe stop while the control thread waits for a reply.
-// Public items of this file still without a doc comment (issue 13): the lint is off here
-// until they have one.
-#![allow(missing_docs)]
 // Unsafe code allowed: termios, openpty and ppoll through `libc` on file descriptors.
 #![allow(unsafe_code)]
 
@@ -20,13 +17,18 @@ use crate::sync::lock;
 /// A link failure.
 #[derive(Debug, thiserror::Error)]
 pub enum TransportError {
+    /// The other side closed the link.
     #[error("the link was closed by the other side ({0})")]
     Closed(&'static str),
+    /// A system call on the link failed.
     #[error("{operation} failed: {source}")]
     Io {
+        /// Which operation.
         operation: &'static str,
+        /// The underlying error.
         source: io::Error,
     },
+    /// Writing a frame did not complete within the write timeout.
     #[error("writing a frame did not complete within {0:?}")]
     WriteTimeout(Duration),
 }
@@ -54,7 +56,9 @@ pub trait LinkWriter: Send {
 
 /// An open link, split.
 pub struct Link {
+    /// The receiving half.
     pub reader: Box<dyn LinkReader>,
+    /// The sending half.
     pub writer: Box<dyn LinkWriter>,
     /// Where the link goes, for messages.
     pub description: String,
@@ -82,8 +86,18 @@ impl LatestSender {
 /// Where the board is: `serial:/dev/ttyACM0?baud=1000000` or `udp:127.0.0.1:7000`.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Device {
-    Serial { path: String, baud: u32 },
-    Udp { address: String },
+    /// A serial line.
+    Serial {
+        /// The device file, e.g. /dev/ttyACM0.
+        path: String,
+        /// The baud rate.
+        baud: u32,
+    },
+    /// A board on UDP.
+    Udp {
+        /// The board's HOST:PORT.
+        address: String,
+    },
 }
 
 /// Baud rate of a serial device given without `?baud=`.
@@ -93,7 +107,9 @@ pub const DEFAULT_BAUD: u32 = 1_000_000;
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("device {device:?}: {problem} (expected serial:PATH[?baud=N] or udp:HOST:PORT)")]
 pub struct DeviceError {
+    /// The device string as given.
     pub device: String,
+    /// What is wrong with it.
     pub problem: String,
 }
 
@@ -566,6 +582,7 @@ pub struct FrameReceiver {
 }
 
 impl FrameReceiver {
+    /// Receives the frames that arrive on `reader`.
     pub fn new(reader: Box<dyn LinkReader>) -> FrameReceiver {
         FrameReceiver {
             reader,

@@ -1,9 +1,6 @@
 //! Every exported FMI 2.0 function (common and Co-Simulation), and nothing else. Each one
 //! answers NULL pointers, converts its arguments, catches panics (turning them into fmi2Fatal
 //! with the panic text logged) and delegates to [`Instance`].
-// Public items of this file still without a doc comment (issue 13): the lint is off here
-// until they have one.
-#![allow(missing_docs)]
 // Unsafe code allowed: the exported `extern "C"` functions (`#[no_mangle]`) take the
 // master's raw pointers.
 #![allow(unsafe_code)]
@@ -87,16 +84,19 @@ fn not_supported(what: &str) -> CallResult {
     Err(Failure(format!("not supported: {what}")))
 }
 
+/// `fmi2GetTypesPlatform`: the types platform of the headers, "default".
 #[no_mangle]
 pub extern "C" fn fmi2GetTypesPlatform() -> fmi2String {
     c"default".as_ptr()
 }
 
+/// `fmi2GetVersion`: the FMI version, "2.0".
 #[no_mangle]
 pub extern "C" fn fmi2GetVersion() -> fmi2String {
     c"2.0".as_ptr()
 }
 
+/// `fmi2SetDebugLogging`: turns debug logging on or off for the given log categories.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetDebugLogging(
     component: fmi2Component,
@@ -114,6 +114,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     })
 }
 
+/// `fmi2Instantiate`: a new instance of the unit with the given GUID (NULL, with the reason logged, when it cannot be made).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Instantiate(
     instance_name: fmi2String,
@@ -143,6 +144,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     }
 }
 
+/// `fmi2FreeInstance`: sends the unit to its safe state and frees the instance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(component: fmi2Component) {
     if component.is_null() {
@@ -155,6 +157,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(component: fmi2Component) {
     }
 }
 
+/// `fmi2SetupExperiment`: the start time, the stop time and the tolerance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetupExperiment(
     component: fmi2Component,
@@ -169,6 +172,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     })
 }
 
+/// `fmi2EnterInitializationMode`: enters initialization mode.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(component: fmi2Component) -> fmi2Status {
     with_instance(
@@ -178,6 +182,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(component: fmi2Component) -
     )
 }
 
+/// `fmi2ExitInitializationMode`: builds the model from the parameters and leaves initialization mode.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(component: fmi2Component) -> fmi2Status {
     with_instance(component, functions::EXIT_INITIALIZATION_MODE, |instance| {
@@ -185,16 +190,19 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(component: fmi2Component) ->
     })
 }
 
+/// `fmi2Terminate`: ends the simulation (the unit's safe state first).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(component: fmi2Component) -> fmi2Status {
     with_instance(component, functions::TERMINATE, Instance::terminate)
 }
 
+/// `fmi2Reset`: back to the instantiated state with the start values (the unit's safe state first).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(component: fmi2Component) -> fmi2Status {
     with_instance(component, functions::RESET, Instance::reset)
 }
 
+/// `fmi2GetReal`: Real values by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetReal(
     component: fmi2Component,
@@ -209,6 +217,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     })
 }
 
+/// `fmi2GetInteger`: Integer values by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetInteger(
     component: fmi2Component,
@@ -225,6 +234,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     })
 }
 
+/// `fmi2GetBoolean`: Boolean values by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBoolean(
     component: fmi2Component,
@@ -241,6 +251,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     })
 }
 
+/// `fmi2GetString`: String values by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetString(
     component: fmi2Component,
@@ -259,6 +270,7 @@ pub unsafe extern "C" fn fmi2GetString(
     })
 }
 
+/// `fmi2SetReal`: sets Real values by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetReal(
     component: fmi2Component,
@@ -273,6 +285,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     })
 }
 
+/// `fmi2SetInteger`: sets Integer values by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetInteger(
     component: fmi2Component,
@@ -290,6 +303,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     })
 }
 
+/// `fmi2SetBoolean`: sets Boolean values by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetBoolean(
     component: fmi2Component,
@@ -307,6 +321,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     })
 }
 
+/// `fmi2SetString`: sets String parameters by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetString(
     component: fmi2Component,
@@ -329,6 +344,7 @@ pub unsafe extern "C" fn fmi2SetString(
     })
 }
 
+/// `fmi2GetFMUstate`: saves the instance's state into a new or the given FMU state.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(
     component: fmi2Component,
@@ -344,6 +360,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     })
 }
 
+/// `fmi2SetFMUstate`: restores a saved FMU state.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(
     component: fmi2Component,
@@ -357,6 +374,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(
     })
 }
 
+/// `fmi2FreeFMUstate`: frees an FMU state.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(
     component: fmi2Component,
@@ -374,6 +392,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     })
 }
 
+/// `fmi2SerializedFMUstateSize`: the size (bytes) of an FMU state serialized.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     component: fmi2Component,
@@ -393,6 +412,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     )
 }
 
+/// `fmi2SerializeFMUstate`: writes an FMU state into the master's buffer.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     component: fmi2Component,
@@ -416,6 +436,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     })
 }
 
+/// `fmi2DeSerializeFMUstate`: reads an FMU state from bytes, checked before it is accepted.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     component: fmi2Component,
@@ -437,6 +458,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     })
 }
 
+/// `fmi2GetDirectionalDerivative`: not supported (fmi2Error).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     component: fmi2Component,
@@ -452,6 +474,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     })
 }
 
+/// `fmi2SetRealInputDerivatives`: not supported (fmi2Error).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     component: fmi2Component,
@@ -465,6 +488,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     })
 }
 
+/// `fmi2GetRealOutputDerivatives`: not supported (fmi2Error).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     component: fmi2Component,
@@ -478,6 +502,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     })
 }
 
+/// `fmi2DoStep`: advances the unit from the current communication point by the step size.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DoStep(
     component: fmi2Component,
@@ -490,6 +515,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     })
 }
 
+/// `fmi2CancelStep`: not supported: steps are synchronous.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(component: fmi2Component) -> fmi2Status {
     with_instance(component, functions::CANCEL_STEP, |_| {
@@ -497,6 +523,7 @@ pub unsafe extern "C" fn fmi2CancelStep(component: fmi2Component) -> fmi2Status 
     })
 }
 
+/// `fmi2GetStatus`: not supported (fmi2Error): steps are synchronous, no status is pending.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStatus(
     component: fmi2Component,
@@ -508,6 +535,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
     })
 }
 
+/// `fmi2GetRealStatus`: fmi2LastSuccessfulTime: the end of the last step (s).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealStatus(
     component: fmi2Component,
@@ -526,6 +554,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     })
 }
 
+/// `fmi2GetIntegerStatus`: not supported (fmi2Error): there is no Integer status.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(
     component: fmi2Component,
@@ -537,6 +566,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     })
 }
 
+/// `fmi2GetBooleanStatus`: fmi2Terminated: whether the unit asked to end the simulation.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBooleanStatus(
     component: fmi2Component,
@@ -555,6 +585,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     })
 }
 
+/// `fmi2GetStringStatus`: not supported (fmi2Error): steps are synchronous, no status is pending.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStringStatus(
     component: fmi2Component,

@@ -15,9 +15,6 @@
 //! unit that drives hardware is safe even under masters that call nothing after an error.
 //!
 //! [`Unit::safe_state`]: crate::unit::Unit::safe_state
-// Public items of this file still without a doc comment (issue 13): the lint is off here
-// until they have one.
-#![allow(missing_docs)]
 
 use std::ffi::CString;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -123,45 +120,75 @@ impl Function {
 pub mod functions {
     use super::*;
 
+    /// `fmi2SetDebugLogging` and the states it is allowed in.
     pub const SET_DEBUG_LOGGING: Function = Function::new("fmi2SetDebugLogging", ALIVE);
+    /// `fmi2FreeInstance` and the states it is allowed in.
     pub const FREE_INSTANCE: Function = Function::new("fmi2FreeInstance", ALIVE | FATAL);
+    /// `fmi2SetupExperiment` and the states it is allowed in.
     pub const SETUP_EXPERIMENT: Function = Function::new("fmi2SetupExperiment", INSTANTIATED);
+    /// `fmi2EnterInitializationMode` and the states it is allowed in.
     pub const ENTER_INITIALIZATION_MODE: Function =
         Function::new("fmi2EnterInitializationMode", INSTANTIATED);
+    /// `fmi2ExitInitializationMode` and the states it is allowed in.
     pub const EXIT_INITIALIZATION_MODE: Function =
         Function::new("fmi2ExitInitializationMode", INITIALIZATION);
+    /// `fmi2Terminate` and the states it is allowed in.
     pub const TERMINATE: Function = Function::new("fmi2Terminate", STEP_COMPLETE | STEP_FAILED);
+    /// `fmi2Reset` and the states it is allowed in.
     pub const RESET: Function = Function::new("fmi2Reset", ALIVE);
+    /// `fmi2GetReal` and the states it is allowed in.
     pub const GET_REAL: Function = Function::new("fmi2GetReal", READABLE);
+    /// `fmi2GetInteger` and the states it is allowed in.
     pub const GET_INTEGER: Function = Function::new("fmi2GetInteger", READABLE);
+    /// `fmi2GetBoolean` and the states it is allowed in.
     pub const GET_BOOLEAN: Function = Function::new("fmi2GetBoolean", READABLE);
+    /// `fmi2GetString` and the states it is allowed in.
     pub const GET_STRING: Function = Function::new("fmi2GetString", READABLE);
+    /// `fmi2SetReal` and the states it is allowed in.
     pub const SET_REAL: Function = Function::new("fmi2SetReal", WRITABLE);
+    /// `fmi2SetInteger` and the states it is allowed in.
     pub const SET_INTEGER: Function = Function::new("fmi2SetInteger", WRITABLE);
+    /// `fmi2SetBoolean` and the states it is allowed in.
     pub const SET_BOOLEAN: Function = Function::new("fmi2SetBoolean", WRITABLE);
+    /// `fmi2SetString` and the states it is allowed in.
     pub const SET_STRING: Function = Function::new("fmi2SetString", WRITABLE);
+    /// `fmi2GetFMUstate` and the states it is allowed in.
     pub const GET_FMU_STATE: Function = Function::new("fmi2GetFMUstate", ALIVE);
+    /// `fmi2SetFMUstate` and the states it is allowed in.
     pub const SET_FMU_STATE: Function = Function::new("fmi2SetFMUstate", ALIVE);
+    /// `fmi2FreeFMUstate` and the states it is allowed in.
     pub const FREE_FMU_STATE: Function = Function::new("fmi2FreeFMUstate", ALIVE);
+    /// `fmi2SerializedFMUstateSize` and the states it is allowed in.
     pub const SERIALIZED_FMU_STATE_SIZE: Function =
         Function::new("fmi2SerializedFMUstateSize", ALIVE);
+    /// `fmi2SerializeFMUstate` and the states it is allowed in.
     pub const SERIALIZE_FMU_STATE: Function = Function::new("fmi2SerializeFMUstate", ALIVE);
+    /// `fmi2DeSerializeFMUstate` and the states it is allowed in.
     pub const DESERIALIZE_FMU_STATE: Function = Function::new("fmi2DeSerializeFMUstate", ALIVE);
+    /// `fmi2GetDirectionalDerivative` and the states it is allowed in.
     pub const GET_DIRECTIONAL_DERIVATIVE: Function =
         Function::new("fmi2GetDirectionalDerivative", READABLE);
+    /// `fmi2SetRealInputDerivatives` and the states it is allowed in.
     pub const SET_REAL_INPUT_DERIVATIVES: Function =
         Function::new("fmi2SetRealInputDerivatives", WRITABLE);
+    /// `fmi2GetRealOutputDerivatives` and the states it is allowed in.
     pub const GET_REAL_OUTPUT_DERIVATIVES: Function = Function::new(
         "fmi2GetRealOutputDerivatives",
         STEP_COMPLETE | TERMINATED | ERROR,
     );
+    /// `fmi2DoStep` and the states it is allowed in.
     pub const DO_STEP: Function = Function::new("fmi2DoStep", STEP_COMPLETE);
     /// Only allowed in StepInProgress, which is never entered.
     pub const CANCEL_STEP: Function = Function::new("fmi2CancelStep", 0);
+    /// `fmi2GetStatus` and the states it is allowed in.
     pub const GET_STATUS: Function = Function::new("fmi2GetStatus", STATUS);
+    /// `fmi2GetRealStatus` and the states it is allowed in.
     pub const GET_REAL_STATUS: Function = Function::new("fmi2GetRealStatus", STATUS);
+    /// `fmi2GetIntegerStatus` and the states it is allowed in.
     pub const GET_INTEGER_STATUS: Function = Function::new("fmi2GetIntegerStatus", STATUS);
+    /// `fmi2GetBooleanStatus` and the states it is allowed in.
     pub const GET_BOOLEAN_STATUS: Function = Function::new("fmi2GetBooleanStatus", STATUS);
+    /// `fmi2GetStringStatus` and the states it is allowed in.
     pub const GET_STRING_STATUS: Function = Function::new("fmi2GetStringStatus", STATUS);
 }
 

@@ -201,3 +201,37 @@ impl Metrics {
         ]
     }
 }
+
+/// How far a fingertip's deformation overshoots the change the first corner of the
+/// trapezoid asks for (issue 10, item 5): at t_start the desired acceleration jumps, and the
+/// deformation must move from its value before the corner to the one that carries the new
+/// contact force. The needed change is the mean deformation over the second half of the first
+/// acceleration phase minus the value before the corner; the overshoot is the largest excursion
+/// beyond it within the first half, as a share of the needed change (0: none; 0.5: 50 % past
+/// it). Per fingertip, in the order of `Sample::d`.
+pub fn corner_overshoot(samples: &[Sample], trajectory: &TrapezoidalTrajectory) -> Vec<f64> {
+    let corner = trajectory.t_start;
+    let half = 0.5 * trajectory.accel_fraction * trajectory.t_move;
+    let fingers = samples.first().map_or(0, |s| s.d.len());
+    (0..fingers)
+        .map(|i| {
+            let before = samples
+                .iter()
+                .take_while(|s| s.time <= corner)
+                .last()
+                .map_or(f64::NAN, |s| s.d[i]);
+            let settled: Vec<f64> = samples
+                .iter()
+                .filter(|s| s.time > corner + half && s.time <= corner + 2.0 * half)
+                .map(|s| s.d[i])
+                .collect();
+            let needed = settled.iter().sum::<f64>() / settled.len() as f64 - before;
+            let furthest = samples
+                .iter()
+                .filter(|s| s.time > corner && s.time <= corner + half)
+                .map(|s| (s.d[i] - before) / needed)
+                .fold(f64::NEG_INFINITY, f64::max);
+            (furthest - 1.0).max(0.0)
+        })
+        .collect()
+}

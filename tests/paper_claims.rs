@@ -85,3 +85,50 @@ fn the_delayed_reading_diverges() {
     assert!(delayed.max_tracking_error > 1e3 * b.max_tracking_error);
     assert!(delayed.contact_lost_at.is_some());
 }
+
+/// Issue 10, item 5: the `model` mode restores the contact constraint's momentum dead-beat in
+/// three periods, so at a corner of the trapezoid the deformation briefly overshoots the
+/// change the new acceleration needs (the fingertip must give back the momentum lost while the
+/// force lagged). The overshoot is bounded, and the tracking stays ten times better than
+/// without gamma; `planned` reaches the change without the momentum term's overshoot.
+#[test]
+fn the_model_modes_corner_overshoot_is_bounded() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenarios/case-c.toml");
+    let scenario = Scenario::load(&path).unwrap();
+    let run = |mode| {
+        let mut parameters = scenario.parameters.clone();
+        parameters.controller.gamma_mode = mode;
+        let closed_loop = ClosedLoop::new(&parameters, ContactLaw::Unilateral).unwrap();
+        let samples = closed_loop.run(scenario.t_stop);
+        let overshoot = softfinger::metrics::corner_overshoot(&samples, &parameters.trajectory);
+        let metrics = Metrics::of(&samples, &parameters.trajectory);
+        println!(
+            "{mode:?}: max |e_o| {:.3e} m, corner overshoot {:?}, peak torque {:.3} N m",
+            metrics.max_tracking_error, overshoot, metrics.peak_torque
+        );
+        (overshoot, metrics)
+    };
+    let (model, model_metrics) = run(GammaMode::Model);
+    let (planned, _) = run(GammaMode::Planned);
+    let (_, none_metrics) = run(GammaMode::None);
+    assert!(
+        model_metrics.max_tracking_error * 10.0 <= none_metrics.max_tracking_error,
+        "model {} m vs none {} m",
+        model_metrics.max_tracking_error,
+        none_metrics.max_tracking_error
+    );
+    for (finger, value) in model.iter().enumerate() {
+        assert!(
+            *value > 0.2 && *value < 0.6,
+            "model, finger {}: overshoot {value}",
+            finger + 1
+        );
+    }
+    for (finger, value) in planned.iter().enumerate() {
+        assert!(
+            *value < 0.05,
+            "planned, finger {}: overshoot {value}",
+            finger + 1
+        );
+    }
+}

@@ -60,24 +60,33 @@ pub fn write_fmu(
 ) -> Result<PathBuf, PackageError> {
     let identifier = declaration.model_identifier;
     let path = output.join(format!("{identifier}.fmu"));
+    let binary = format!("binaries/linux64/{identifier}.so");
+    let pages = [generate(declaration), documentation(declaration)];
+    write_archive(declaration, &pages, &binary, library, path)
+}
+
+/// Writes the FMU at `path`: its modelDescription.xml and documentation page (`pages`), the
+/// library at `binary` and the unit's resources.
+pub(crate) fn write_archive(
+    declaration: &Declaration,
+    [model_description, documentation]: &[String; 2],
+    binary: &str,
+    library: &[u8],
+    path: PathBuf,
+) -> Result<PathBuf, PackageError> {
     let mut archive = create(&path)?;
     add(
         &mut archive,
         &path,
         "modelDescription.xml",
-        generate(declaration).as_bytes(),
+        model_description.as_bytes(),
     )?;
-    add(
-        &mut archive,
-        &path,
-        &format!("binaries/linux64/{identifier}.so"),
-        library,
-    )?;
+    add(&mut archive, &path, binary, library)?;
     add(
         &mut archive,
         &path,
         "documentation/index.html",
-        documentation(declaration).as_bytes(),
+        documentation.as_bytes(),
     )?;
     for (name, contents) in &declaration.resources {
         add(

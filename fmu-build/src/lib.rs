@@ -1,5 +1,6 @@
 //! Packaging of the softfinger units: one `.fmu` per unit (modelDescription.xml, the shared
-//! library as `binaries/linux64/<Id>.so`, documentation/index.html) and the SSP 1.0 packages
+//! library as `binaries/linux64/<Id>.so`, documentation/index.html; FMI 3.0 units in [`fmi3`])
+//! and the SSP 1.0 packages
 //! `SoftFingerSystem.ssp` (planner, controller and hand coupled as in Fig. 2) and
 //! `SoftFingerSystemHIL.ssp` (the same with the real hand through its board). One module per
 //! job: [`cargo`] builds the library, [`documentation`] writes the pages, [`archive`] the zip
@@ -16,6 +17,7 @@ mod cargo;
 pub mod cross_check;
 mod documentation;
 mod error;
+pub mod fmi3;
 mod ssp;
 
 pub use archive::write_fmu;
@@ -37,6 +39,7 @@ pub fn build_all() -> Result<Vec<PathBuf>, PackageError> {
     let mut written = Vec::new();
     for unit in units() {
         written.push(write_fmu(unit.declaration(), &library, &output)?);
+        written.push(fmi3::write_fmu(unit.declaration(), &library, &output)?);
     }
     for system in [SYSTEM, HIL_SYSTEM] {
         written.push(write_ssp(&output, &system)?);
@@ -77,7 +80,9 @@ pub fn build_hands(hand_files: &[PathBuf]) -> Result<Vec<PathBuf>, PackageError>
     declarations
         .iter()
         .flatten()
-        .map(|declaration| write_fmu(declaration, &library, &output))
+        .flat_map(|declaration| {
+            [write_fmu, fmi3::write_fmu].map(|write| write(declaration, &library, &output))
+        })
         .collect()
 }
 

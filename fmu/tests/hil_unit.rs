@@ -255,7 +255,14 @@ fn every_injected_fault_ends_in_a_safe_stop_within_two_periods() {
                 .any(|row| row.contains(",host,fault,") && row.contains(&wanted)),
             "{name}: {rows}"
         );
-        assert!(rows.contains(",safe_stop:fault\n"), "{name}: {rows}");
+        // A reply that never comes trips the 102 ms watchdog and the 100 ms reply timeout at
+        // nearly the same time: on a loaded machine the watchdog's safe stop can be the first.
+        let watchdog_may_win = expected.cause == "ReplyTimeout";
+        assert!(
+            rows.contains(",safe_stop:fault\n")
+                || (watchdog_may_win && rows.contains(",safe_stop:watchdog\n")),
+            "{name}: {rows}"
+        );
     }
     std::fs::remove_dir_all(&directory).unwrap();
 }

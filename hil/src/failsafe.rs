@@ -189,15 +189,20 @@ impl Watchdog {
     }
 
     /// Arms the watchdog (first kick) or re-arms it for another `timeout`; allocation-free.
-    pub fn kick(&self) {
-        let first = lock(&self.shared.state)
-            .last_kick
-            .replace(Instant::now())
-            .is_none();
+    /// Returns false, without re-arming, when it has tripped: the check and the kick are one
+    /// step under the lock the watchdog trips under.
+    pub fn kick(&self) -> bool {
+        let mut state = lock(&self.shared.state);
+        if self.shared.tripped.load(Ordering::Acquire) {
+            return false;
+        }
+        let first = state.last_kick.replace(Instant::now()).is_none();
+        drop(state);
         if first {
             // The thread waits without a timeout until armed.
             self.shared.wake.notify_all();
         }
+        true
     }
 
     /// Whether the watchdog has tripped (and sent the safe stop).
@@ -245,12 +250,12 @@ fn watch(shared: &WatchdogShared, sender: &SafeStopSender, timeout: Duration) {
                 .unwrap_or_else(|poisoned| poisoned.into_inner())
                 .0;
         } else {
-            drop(state);
+            // Sent and latched under the state lock: a step's kick waits for both, so no
+            // command can follow the safe stop before the step sees the trip.
             if let Err(error) = sender.send(SafeStopReason::Watchdog) {
                 *lock(&shared.safe_stop_error) = Some(error.to_string());
             }
             shared.tripped.store(true, Ordering::Release);
-            state = lock(&shared.state);
         }
     }
 }
@@ -343,7 +348,7 @@ impl<D: HandDriver> FailSafeHand<D> {
             return Err(fault.clone());
         }
         if let Some(watchdog) = &self.watchdog {
-            if watchdog.tripped() {
+            if !watchdog.kick() {
                 let message = match watchdog.safe_stop_error() {
                     None => format!(
                         "no exchange within {:?}: the watchdog sent the safe stop",
@@ -356,7 +361,6 @@ impl<D: HandDriver> FailSafeHand<D> {
                 };
                 return Err(self.fail(FaultCause::WatchdogTripped, message));
             }
-            watchdog.kick();
         }
         let outcome = self.driver.exchange(torques);
         self.check(outcome)

@@ -17,18 +17,27 @@ use crate::sweep::{in_parallel, SweepError, SweepPlan};
 /// the run and the key.
 #[derive(Debug, thiserror::Error)]
 pub enum HandSweepError {
+    /// The sweep file cannot be used.
     #[error(transparent)]
     Plan(#[from] SweepError),
+    /// Its base hand file cannot be used.
     #[error("{path}: base hand file: {source}")]
     Base {
+        /// The file.
         path: PathBuf,
+        /// The underlying error.
         source: Box<crate::general::HandFileError>,
     },
+    /// A run cannot be made from the hand file.
     #[error("{path}: run {run} ({assignment}): {what}")]
     Run {
+        /// The file.
         path: PathBuf,
+        /// The run's index (0-based).
         run: usize,
+        /// The run's axis values, "axis = value, ...".
         assignment: String,
+        /// What is wrong.
         what: String,
     },
 }

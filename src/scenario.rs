@@ -12,19 +12,38 @@ use crate::parameters::{
 };
 use crate::trajectory::TrapezoidalTrajectory;
 
+/// The paper's simulation cases and its experiment, as the file stems of their scenarios in
+/// `examples/scenarios/` (the one list: the CLI's `paper` command, the Python extension's
+/// `softfinger.PAPER_CASES` and the FMU comparison of `scripts/paper` read it).
+pub const PAPER_CASES: [&str; 6] = [
+    "case-a",
+    "case-b",
+    "case-c",
+    "case-c-gamma",
+    "case-d",
+    "case-e",
+];
+
 /// A TOML file (scenario, sweep) that cannot be read or does not have the expected keys and
 /// types; the parse error names the key and the line.
 #[derive(Debug, thiserror::Error)]
 pub enum TomlFileError {
+    /// The file cannot be read.
     #[error("cannot read {kind} {path}: {source}")]
     Read {
+        /// What kind of file ("scenario", "sweep").
         kind: &'static str,
+        /// The file.
         path: PathBuf,
+        /// The underlying error.
         source: std::io::Error,
     },
+    /// The file is not TOML of the expected keys and types.
     #[error("{path}: {source}")]
     Syntax {
+        /// The file.
         path: PathBuf,
+        /// The underlying error.
         source: Box<toml::de::Error>,
     },
 }
@@ -52,13 +71,23 @@ pub(crate) fn parse_toml<T: serde::de::DeserializeOwned>(
 /// A scenario that cannot be used.
 #[derive(Debug, thiserror::Error)]
 pub enum ScenarioError {
+    /// The file cannot be read or parsed.
     #[error(transparent)]
     File(#[from] TomlFileError),
+    /// The scenario is not valid as a whole.
     #[error("{path}: {what}")]
-    Invalid { path: PathBuf, what: String },
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        what: String,
+    },
+    /// A parameter is not physical.
     #[error("{path}: {source}")]
     Parameter {
+        /// The file.
         path: PathBuf,
+        /// The underlying error.
         source: ParameterError,
     },
 }

@@ -7,7 +7,9 @@ use std::path::{Path, PathBuf};
 use softfinger_fmu::declaration::Declaration;
 use softfinger_fmu::fmi3::model_description::generate;
 
-use crate::{documentation, write_archive, BuildError};
+use crate::archive::write_archive;
+use crate::documentation::documentation;
+use crate::error::PackageError;
 
 /// The directory of the FMI 3.0 FMUs under the FMI 2.0 ones' `output`.
 pub fn directory(output: &Path) -> PathBuf {
@@ -19,10 +21,10 @@ pub fn write_fmu(
     declaration: &Declaration,
     library: &[u8],
     output: &Path,
-) -> Result<PathBuf, BuildError> {
+) -> Result<PathBuf, PackageError> {
     let directory = directory(output);
     std::fs::create_dir_all(&directory)
-        .map_err(|error| BuildError::Io(directory.clone(), error))?;
+        .map_err(|error| PackageError::Io(directory.clone(), error))?;
     let identifier = declaration.model_identifier;
     let binary = format!("binaries/x86_64-linux/{identifier}.so");
     let path = directory.join(format!("{identifier}.fmu"));

@@ -1,6 +1,12 @@
 //! Every exported FMI 2.0 function (common and Co-Simulation), and nothing else. Each one
 //! answers NULL pointers, converts its arguments, catches panics (turning them into fmi2Fatal
 //! with the panic text logged) and delegates to [`Instance`].
+// Unsafe code allowed: the exported `extern "C"` functions (`#[no_mangle]`) take the
+// master's raw pointers.
+#![allow(unsafe_code)]
+// The bodies of the `unsafe extern "C"` functions are not yet split into `unsafe` blocks with
+// their own SAFETY comments: left to the FMI 3.0 work, which rewrites this file.
+#![allow(unsafe_op_in_unsafe_fn)]
 // The safety contract of every function here is the FMI 2.0 standard's: the master passes
 // pointers it got from this library or arrays of the stated lengths.
 #![allow(clippy::missing_safety_doc)]
@@ -12,16 +18,19 @@ use crate::declaration::Kind;
 use crate::ffi::*;
 use crate::instance::{functions, resource_directory, Instance, InstantiateArguments, Logger};
 
+/// `fmi2GetTypesPlatform`: the types platform of the headers, "default".
 #[no_mangle]
 pub extern "C" fn fmi2GetTypesPlatform() -> fmi2String {
     c"default".as_ptr()
 }
 
+/// `fmi2GetVersion`: the FMI version, "2.0".
 #[no_mangle]
 pub extern "C" fn fmi2GetVersion() -> fmi2String {
     c"2.0".as_ptr()
 }
 
+/// `fmi2SetDebugLogging`: turns debug logging on or off for the given log categories.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetDebugLogging(
     component: fmi2Component,
@@ -34,6 +43,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     })
 }
 
+/// `fmi2Instantiate`: a new instance of the unit with the given GUID (NULL, with the reason logged, when it cannot be made).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Instantiate(
     instance_name: fmi2String,
@@ -63,11 +73,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
     }
 }
 
+/// `fmi2FreeInstance`: sends the unit to its safe state and frees the instance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(component: fmi2Component) {
     free_instance(component, functions::FREE_INSTANCE)
 }
 
+/// `fmi2SetupExperiment`: the start time, the stop time and the tolerance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetupExperiment(
     component: fmi2Component,
@@ -82,6 +94,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     })
 }
 
+/// `fmi2EnterInitializationMode`: enters initialization mode.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(component: fmi2Component) -> fmi2Status {
     with_instance(
@@ -91,6 +104,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(component: fmi2Component) -
     )
 }
 
+/// `fmi2ExitInitializationMode`: builds the model from the parameters and leaves initialization mode.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(component: fmi2Component) -> fmi2Status {
     with_instance(component, functions::EXIT_INITIALIZATION_MODE, |instance| {
@@ -98,16 +112,19 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(component: fmi2Component) ->
     })
 }
 
+/// `fmi2Terminate`: ends the simulation (the unit's safe state first).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(component: fmi2Component) -> fmi2Status {
     with_instance(component, functions::TERMINATE, Instance::terminate)
 }
 
+/// `fmi2Reset`: back to the instantiated state with the start values (the unit's safe state first).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(component: fmi2Component) -> fmi2Status {
     with_instance(component, functions::RESET, Instance::reset)
 }
 
+/// `fmi2GetReal`: Real values by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetReal(
     component: fmi2Component,
@@ -122,6 +139,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     })
 }
 
+/// `fmi2GetInteger`: Integer values by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetInteger(
     component: fmi2Component,
@@ -138,6 +156,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     })
 }
 
+/// `fmi2GetBoolean`: Boolean values by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBoolean(
     component: fmi2Component,
@@ -154,6 +173,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     })
 }
 
+/// `fmi2GetString`: String values by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetString(
     component: fmi2Component,
@@ -170,6 +190,7 @@ pub unsafe extern "C" fn fmi2GetString(
     })
 }
 
+/// `fmi2SetReal`: sets Real values by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetReal(
     component: fmi2Component,
@@ -184,6 +205,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     })
 }
 
+/// `fmi2SetInteger`: sets Integer values by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetInteger(
     component: fmi2Component,
@@ -201,6 +223,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     })
 }
 
+/// `fmi2SetBoolean`: sets Boolean values by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetBoolean(
     component: fmi2Component,
@@ -218,6 +241,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     })
 }
 
+/// `fmi2SetString`: sets String parameters by value reference.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetString(
     component: fmi2Component,
@@ -234,6 +258,7 @@ pub unsafe extern "C" fn fmi2SetString(
     })
 }
 
+/// `fmi2GetFMUstate`: saves the instance's state into a new or the given FMU state.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(
     component: fmi2Component,
@@ -244,6 +269,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     })
 }
 
+/// `fmi2SetFMUstate`: restores a saved FMU state.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(
     component: fmi2Component,
@@ -254,6 +280,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(
     })
 }
 
+/// `fmi2FreeFMUstate`: frees an FMU state.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(
     component: fmi2Component,
@@ -264,6 +291,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     })
 }
 
+/// `fmi2SerializedFMUstateSize`: the size (bytes) of an FMU state serialized.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     component: fmi2Component,
@@ -277,6 +305,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     )
 }
 
+/// `fmi2SerializeFMUstate`: writes an FMU state into the master's buffer.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     component: fmi2Component,
@@ -289,6 +318,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     })
 }
 
+/// `fmi2DeSerializeFMUstate`: reads an FMU state from bytes, checked before it is accepted.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     component: fmi2Component,
@@ -301,6 +331,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     })
 }
 
+/// `fmi2GetDirectionalDerivative`: not supported (fmi2Error).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     component: fmi2Component,
@@ -316,6 +347,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     })
 }
 
+/// `fmi2SetRealInputDerivatives`: not supported (fmi2Error).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     component: fmi2Component,
@@ -329,6 +361,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     })
 }
 
+/// `fmi2GetRealOutputDerivatives`: not supported (fmi2Error).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     component: fmi2Component,
@@ -342,6 +375,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     })
 }
 
+/// `fmi2DoStep`: advances the unit from the current communication point by the step size.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DoStep(
     component: fmi2Component,
@@ -354,6 +388,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     })
 }
 
+/// `fmi2CancelStep`: not supported: steps are synchronous.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(component: fmi2Component) -> fmi2Status {
     with_instance(component, functions::CANCEL_STEP, |_| {
@@ -361,6 +396,7 @@ pub unsafe extern "C" fn fmi2CancelStep(component: fmi2Component) -> fmi2Status 
     })
 }
 
+/// `fmi2GetStatus`: not supported (fmi2Error): steps are synchronous, no status is pending.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStatus(
     component: fmi2Component,
@@ -372,6 +408,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
     })
 }
 
+/// `fmi2GetRealStatus`: fmi2LastSuccessfulTime: the end of the last step (s).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealStatus(
     component: fmi2Component,
@@ -390,6 +427,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     })
 }
 
+/// `fmi2GetIntegerStatus`: not supported (fmi2Error): there is no Integer status.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(
     component: fmi2Component,
@@ -401,6 +439,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     })
 }
 
+/// `fmi2GetBooleanStatus`: fmi2Terminated: whether the unit asked to end the simulation.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBooleanStatus(
     component: fmi2Component,
@@ -419,6 +458,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     })
 }
 
+/// `fmi2GetStringStatus`: not supported (fmi2Error): steps are synchronous, no status is pending.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStringStatus(
     component: fmi2Component,
@@ -463,6 +503,7 @@ mod tests {
 
     #[test]
     fn a_panic_becomes_fmi2_fatal_and_only_free_remains() {
+        // SAFETY: an instance of this library, freed once at the end.
         unsafe {
             let component = instantiate("TrapezoidalTrajectory");
             let status = with_instance(component, functions::RESET, |_| {
@@ -477,6 +518,7 @@ mod tests {
 
     #[test]
     fn null_arrays_and_states_are_answered() {
+        // SAFETY: an instance of this library; the NULL arrays are what the test passes.
         unsafe {
             let component = instantiate("SoftFingerHand");
             assert_eq!(fmi2SetupExperiment(component, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);

@@ -1,6 +1,15 @@
 //! What the exported FMI 2.0 and FMI 3.0 functions share: running a call on an instance with
 //! panics caught, converting C arrays and strings, and the bodies of the functions whose
 //! arguments are the same in both standards (FMU states, String values).
+// Unsafe code allowed: the exported FMI 3.0 `extern "C"` functions (`#[no_mangle]`) and what
+// they share with the FMI 2.0 ones take the master's raw pointers.
+#![allow(unsafe_code)]
+// The bodies of the `unsafe` functions are not yet split into `unsafe` blocks with their own
+// SAFETY comments (as in abi.rs).
+#![allow(unsafe_op_in_unsafe_fn)]
+// Public items of the FMI 3.0 files still without a doc comment (issue 13): the lint is off
+// here until they have one.
+#![allow(missing_docs)]
 // The safety contract of every function here is the FMI standards': the master passes
 // pointers it got from this library or arrays of the stated lengths.
 #![allow(clippy::missing_safety_doc)]

@@ -29,7 +29,9 @@ use crate::ffi::{
     fmi2Status, fmi2Type, FMI2_CO_SIMULATION, FMI2_DISCARD, FMI2_ERROR, FMI2_FATAL, FMI2_OK,
     FMI2_WARNING,
 };
+pub use crate::lifecycle::Lifecycle;
 use crate::lifetime::{self, Alive};
+pub use crate::log_categories::LOG_CATEGORIES;
 pub use crate::logger::{Logger, Standard};
 use crate::registry::{find_unit, RegisteredUnit, UnitState};
 use crate::snapshot;
@@ -37,52 +39,6 @@ use crate::unit::{
     Environment, SafeStateReason, StepLimits, StepOutcome, CONTINUITY_TOLERANCE,
     LATEST_TIME_IN_PERIODS, SHORTEST_STEP,
 };
-
-/// Where an instance is in the FMI 2.0 Co-Simulation state machine.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Lifecycle {
-    /// After fmi2Instantiate or fmi2Reset.
-    Instantiated,
-    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
-    InitializationMode,
-    /// Ready for fmi2DoStep.
-    StepComplete,
-    /// After fmi2Terminate.
-    Terminated,
-    /// After a call returned fmi2Error.
-    Error,
-    /// After a call returned fmi2Fatal.
-    Fatal,
-    /// After a step returned fmi2Discard because the unit asked to end the simulation.
-    StepFailed,
-}
-
-impl Lifecycle {
-    const fn bit(self) -> u8 {
-        match self {
-            Lifecycle::Instantiated => 1,
-            Lifecycle::InitializationMode => 2,
-            Lifecycle::StepComplete => 4,
-            Lifecycle::Terminated => 8,
-            Lifecycle::Error => 16,
-            Lifecycle::Fatal => 32,
-            Lifecycle::StepFailed => 64,
-        }
-    }
-
-    /// The state's name in FMI 2.0 log lines (see [`Standard::state_name`]).
-    pub fn name(self) -> &'static str {
-        match self {
-            Lifecycle::Instantiated => "Instantiated",
-            Lifecycle::InitializationMode => "InitializationMode",
-            Lifecycle::StepComplete => "StepComplete",
-            Lifecycle::Terminated => "Terminated",
-            Lifecycle::Error => "Error",
-            Lifecycle::Fatal => "Fatal",
-            Lifecycle::StepFailed => "StepFailed",
-        }
-    }
-}
 
 pub(crate) const INSTANTIATED: u8 = Lifecycle::Instantiated.bit();
 pub(crate) const INITIALIZATION: u8 = Lifecycle::InitializationMode.bit();
@@ -122,67 +78,78 @@ impl Function {
 pub mod functions {
     use super::*;
 
+    /// `fmi2SetDebugLogging` and the states it is allowed in.
     pub const SET_DEBUG_LOGGING: Function = Function::new("fmi2SetDebugLogging", ALIVE);
+    /// `fmi2FreeInstance` and the states it is allowed in.
     pub const FREE_INSTANCE: Function = Function::new("fmi2FreeInstance", ALIVE | FATAL);
+    /// `fmi2SetupExperiment` and the states it is allowed in.
     pub const SETUP_EXPERIMENT: Function = Function::new("fmi2SetupExperiment", INSTANTIATED);
+    /// `fmi2EnterInitializationMode` and the states it is allowed in.
     pub const ENTER_INITIALIZATION_MODE: Function =
         Function::new("fmi2EnterInitializationMode", INSTANTIATED);
+    /// `fmi2ExitInitializationMode` and the states it is allowed in.
     pub const EXIT_INITIALIZATION_MODE: Function =
         Function::new("fmi2ExitInitializationMode", INITIALIZATION);
+    /// `fmi2Terminate` and the states it is allowed in.
     pub const TERMINATE: Function = Function::new("fmi2Terminate", STEP_COMPLETE | STEP_FAILED);
+    /// `fmi2Reset` and the states it is allowed in.
     pub const RESET: Function = Function::new("fmi2Reset", ALIVE);
+    /// `fmi2GetReal` and the states it is allowed in.
     pub const GET_REAL: Function = Function::new("fmi2GetReal", READABLE);
+    /// `fmi2GetInteger` and the states it is allowed in.
     pub const GET_INTEGER: Function = Function::new("fmi2GetInteger", READABLE);
+    /// `fmi2GetBoolean` and the states it is allowed in.
     pub const GET_BOOLEAN: Function = Function::new("fmi2GetBoolean", READABLE);
+    /// `fmi2GetString` and the states it is allowed in.
     pub const GET_STRING: Function = Function::new("fmi2GetString", READABLE);
+    /// `fmi2SetReal` and the states it is allowed in.
     pub const SET_REAL: Function = Function::new("fmi2SetReal", WRITABLE);
+    /// `fmi2SetInteger` and the states it is allowed in.
     pub const SET_INTEGER: Function = Function::new("fmi2SetInteger", WRITABLE);
+    /// `fmi2SetBoolean` and the states it is allowed in.
     pub const SET_BOOLEAN: Function = Function::new("fmi2SetBoolean", WRITABLE);
+    /// `fmi2SetString` and the states it is allowed in.
     pub const SET_STRING: Function = Function::new("fmi2SetString", WRITABLE);
+    /// `fmi2GetFMUstate` and the states it is allowed in.
     pub const GET_FMU_STATE: Function = Function::new("fmi2GetFMUstate", ALIVE);
+    /// `fmi2SetFMUstate` and the states it is allowed in.
     pub const SET_FMU_STATE: Function = Function::new("fmi2SetFMUstate", ALIVE);
+    /// `fmi2FreeFMUstate` and the states it is allowed in.
     pub const FREE_FMU_STATE: Function = Function::new("fmi2FreeFMUstate", ALIVE);
+    /// `fmi2SerializedFMUstateSize` and the states it is allowed in.
     pub const SERIALIZED_FMU_STATE_SIZE: Function =
         Function::new("fmi2SerializedFMUstateSize", ALIVE);
+    /// `fmi2SerializeFMUstate` and the states it is allowed in.
     pub const SERIALIZE_FMU_STATE: Function = Function::new("fmi2SerializeFMUstate", ALIVE);
+    /// `fmi2DeSerializeFMUstate` and the states it is allowed in.
     pub const DESERIALIZE_FMU_STATE: Function = Function::new("fmi2DeSerializeFMUstate", ALIVE);
+    /// `fmi2GetDirectionalDerivative` and the states it is allowed in.
     pub const GET_DIRECTIONAL_DERIVATIVE: Function =
         Function::new("fmi2GetDirectionalDerivative", READABLE);
+    /// `fmi2SetRealInputDerivatives` and the states it is allowed in.
     pub const SET_REAL_INPUT_DERIVATIVES: Function =
         Function::new("fmi2SetRealInputDerivatives", WRITABLE);
+    /// `fmi2GetRealOutputDerivatives` and the states it is allowed in.
     pub const GET_REAL_OUTPUT_DERIVATIVES: Function = Function::new(
         "fmi2GetRealOutputDerivatives",
         STEP_COMPLETE | TERMINATED | ERROR,
     );
+    /// `fmi2DoStep` and the states it is allowed in.
     pub const DO_STEP: Function = Function::new("fmi2DoStep", STEP_COMPLETE);
     /// Only allowed in StepInProgress, which is never entered.
     pub const CANCEL_STEP: Function = Function::new("fmi2CancelStep", 0);
+    /// `fmi2GetStatus` and the states it is allowed in.
     pub const GET_STATUS: Function = Function::new("fmi2GetStatus", STATUS);
+    /// `fmi2GetRealStatus` and the states it is allowed in.
     pub const GET_REAL_STATUS: Function = Function::new("fmi2GetRealStatus", STATUS);
+    /// `fmi2GetIntegerStatus` and the states it is allowed in.
     pub const GET_INTEGER_STATUS: Function = Function::new("fmi2GetIntegerStatus", STATUS);
+    /// `fmi2GetBooleanStatus` and the states it is allowed in.
     pub const GET_BOOLEAN_STATUS: Function = Function::new("fmi2GetBooleanStatus", STATUS);
+    /// `fmi2GetStringStatus` and the states it is allowed in.
     pub const GET_STRING_STATUS: Function = Function::new("fmi2GetStringStatus", STATUS);
 }
 
-/// Log categories declared in modelDescription.xml: (name, description).
-pub const LOG_CATEGORIES: [(&str, &str); 4] = [
-    (
-        "logStatusWarning",
-        "Problems that do not stop the unit, e.g. an unusable resource location (always logged)",
-    ),
-    (
-        "logStatusError",
-        "Calls that return fmi2Error (always logged)",
-    ),
-    (
-        "logStatusFatal",
-        "Calls that return fmi2Fatal, with the panic text (always logged)",
-    ),
-    (
-        "logCalls",
-        "Every FMI call and its arguments (with debug logging on)",
-    ),
-];
 const CATEGORY_WARNING: &str = LOG_CATEGORIES[0].0;
 const CATEGORY_ERROR: &str = LOG_CATEGORIES[1].0;
 const CATEGORY_FATAL: &str = LOG_CATEGORIES[2].0;

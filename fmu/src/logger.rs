@@ -1,12 +1,17 @@
 //! What differs between the FMI 2.0 and FMI 3.0 faces of one instance: the master's logger
 //! (FMI 2's variadic callback with the instance name, FMI 3's four-argument one) and the names
 //! the log lines use for functions, states and types.
+// Unsafe code allowed: calls the master's C logger (FMI 2.0 and 3.0).
+#![allow(unsafe_code)]
+// Public items of the FMI 3.0 files still without a doc comment (issue 13): the lint is off
+// here until they have one.
+#![allow(missing_docs)]
 
 use std::ffi::{c_char, c_int, c_void, CString};
 
 use crate::declaration::Kind;
 use crate::ffi::{fmi2CallbackFunctions, fmi2Status};
-use crate::instance::Lifecycle;
+use crate::lifecycle::Lifecycle;
 
 /// The standard an instance was created through.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -78,7 +83,7 @@ pub enum Logger {
     },
 }
 
-// The environment pointer is only handed back to the master's logger, never dereferenced.
+// SAFETY: the environment pointer is only handed back to the master's logger, never dereferenced.
 unsafe impl Send for Logger {}
 
 impl Logger {

@@ -3,6 +3,8 @@
 //! serialized states round-trip bit for bit and a damaged one is refused, and fmi3DoStep's
 //! out-arguments say where the instance is. Every unit with FMU states is tried, the paper's
 //! and those of the shipped hand files.
+// Unsafe code allowed: drives the units through the library's exported FMI 3.0 functions.
+#![allow(unsafe_code)]
 
 #[path = "support/units.rs"]
 mod support;
@@ -30,9 +32,15 @@ unsafe extern "C" fn collect(
     category: *const c_char,
     message: *const c_char,
 ) {
-    let lines = &*environment.cast::<Mutex<Vec<String>>>();
-    let category = CStr::from_ptr(category).to_string_lossy();
-    let message = CStr::from_ptr(message).to_string_lossy();
+    // SAFETY: the environment is the test's Mutex, which outlives the instance; the library
+    // passes the category and the message as C strings.
+    let (lines, category, message) = unsafe {
+        (
+            &*environment.cast::<Mutex<Vec<String>>>(),
+            CStr::from_ptr(category).to_string_lossy(),
+            CStr::from_ptr(message).to_string_lossy(),
+        )
+    };
     lines
         .lock()
         .expect("not poisoned")

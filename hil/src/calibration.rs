@@ -15,18 +15,26 @@ pub const SHIPPED_CALIBRATION: &str = include_str!("../calibration/softfinger-ha
 /// A calibration that cannot be read or used.
 #[derive(Debug, thiserror::Error)]
 pub enum CalibrationError {
+    /// The file cannot be read.
     #[error("cannot read calibration {path}: {source}")]
     Read {
+        /// The calibration file.
         path: String,
+        /// The underlying error.
         source: std::io::Error,
     },
+    /// The file is not TOML of the calibration's keys and types.
     #[error("calibration {path}: {source}")]
     Syntax {
+        /// The calibration file.
         path: String,
+        /// The underlying error.
         source: Box<toml::de::Error>,
     },
+    /// A value is not usable (the message names it).
     #[error("calibration: {0}")]
     Invalid(String),
+    /// An override names a key the calibration does not have.
     #[error("calibration has no key {0:?}")]
     UnknownKey(String),
 }

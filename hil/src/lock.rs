@@ -11,6 +11,8 @@
 //! `/dev/pts/7` -> `LCK..pts_7`, symbolic links resolved), on top of the terminal's exclusive
 //! mode (TIOCEXCL); UDP boards `softfinger-hil-udp-<address>.lock`, keyed by the resolved
 //! address (`udp:localhost:7000` and `udp:127.0.0.1:7000` are the same board).
+// Unsafe code allowed: flock(2) through `libc` on the lock file's descriptor.
+#![allow(unsafe_code)]
 
 use std::fs::{File, OpenOptions};
 use std::io::{self, Read, Seek, Write};
@@ -28,15 +30,23 @@ pub enum LockError {
         "{device} is in use by process {holder} on this machine (lock {path}): one host per \
          board; end that session first"
     )]
+    /// Another process holds the lock.
     Held {
+        /// The board's device string.
         device: String,
+        /// The holding process's id, as the lock file states it.
         holder: String,
+        /// The lock file.
         path: PathBuf,
     },
+    /// The lock file cannot be opened, locked or written.
     #[error("{device}: cannot take the lock {path}: {source}")]
     Io {
+        /// The board's device string.
         device: String,
+        /// The lock file.
         path: PathBuf,
+        /// The underlying error.
         source: io::Error,
     },
 }

@@ -5,20 +5,30 @@
 /// type errors, which the TOML parser locates).
 #[derive(Debug, thiserror::Error)]
 pub enum HandFileError {
+    /// The file cannot be read.
     #[error("cannot read hand file {path}: {source}")]
     Read {
+        /// The file.
         path: std::path::PathBuf,
+        /// The underlying error.
         source: std::io::Error,
     },
+    /// The file is not TOML of the expected keys and types.
     #[error("{origin}: {source}")]
     Syntax {
+        /// The file (or text) the hand came from.
         origin: String,
+        /// The underlying error.
         source: Box<toml::de::Error>,
     },
+    /// A value is not valid for a hand.
     #[error("{origin}: `{key}`: {message}")]
     Invalid {
+        /// The file (or text) the hand came from.
         origin: String,
+        /// The key, as written in the file.
         key: String,
+        /// What is wrong with it.
         message: String,
     },
 }
@@ -27,18 +37,33 @@ pub enum HandFileError {
 /// NaN silently: a non-finite input or state is this error.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum GeneralError {
+    /// The step duration (s) is negative or not finite.
     #[error("step duration {0} s must be finite and >= 0")]
     InvalidDuration(f64),
+    /// An input slice has the wrong length for the hand.
     #[error("{what} has {got} values, the hand needs {expected}")]
     WrongLength {
+        /// Which input.
         what: &'static str,
+        /// How many values the hand needs.
         expected: usize,
+        /// How many were given.
         got: usize,
     },
+    /// An input or state is NaN or infinite.
     #[error("{what} is not finite ({value})")]
-    NotFinite { what: String, value: f64 },
+    NotFinite {
+        /// Which input or state value.
+        what: String,
+        /// The value.
+        value: f64,
+    },
+    /// The plant state diverged.
     #[error("the plant state diverged at t = {time} s (an unstable closed loop leaving the grasp, or a hand stiffer than the integrator resolves within its step limits)")]
-    Diverged { time: f64 },
+    Diverged {
+        /// When the state stopped being finite (s).
+        time: f64,
+    },
 }
 
 /// A hand-file error at `key`.

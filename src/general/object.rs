@@ -8,11 +8,17 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ObjectDegreeOfFreedom {
+    /// Translation along the world x axis (m).
     X,
+    /// Translation along the world y axis (m).
     Y,
+    /// Translation along the world z axis (m).
     Z,
+    /// Rotation about the world x axis (rad).
     Rx,
+    /// Rotation about the world y axis (rad).
     Ry,
+    /// Rotation about the world z axis (rad).
     Rz,
 }
 

@@ -1,6 +1,15 @@
 //! The exported FMI 3.0 Co-Simulation functions the units provide. Each converts its
 //! arguments and delegates to the same [`Instance`] as FMI 2.0, with the FMI 3 names in the
 //! log lines; panics are caught and answered with fmi3Fatal.
+// Unsafe code allowed: the exported FMI 3.0 `extern "C"` functions (`#[no_mangle]`) and what
+// they share with the FMI 2.0 ones take the master's raw pointers.
+#![allow(unsafe_code)]
+// The bodies of the `unsafe` functions are not yet split into `unsafe` blocks with their own
+// SAFETY comments (as in abi.rs).
+#![allow(unsafe_op_in_unsafe_fn)]
+// Public items of the FMI 3.0 files still without a doc comment (issue 13): the lint is off
+// here until they have one.
+#![allow(missing_docs)]
 // The safety contract of every function here is the FMI 3.0 standard's: the importer passes
 // pointers it got from this library or arrays of the stated lengths.
 #![allow(clippy::missing_safety_doc)]

@@ -9,7 +9,9 @@
 //!
 //! FMI 3.0 has no StepComplete: the instance's StepComplete is FMI 3's Step Mode, entered at
 //! fmi3ExitInitializationMode since the units have no Event Mode (`hasEventMode="false"`).
-
+// Public items of the FMI 3.0 files still without a doc comment (issue 13): the lint is off
+// here until they have one.
+#![allow(missing_docs)]
 // The C names of the FMI 3.0 headers.
 #![allow(non_camel_case_types)]
 

@@ -4,6 +4,15 @@
 //! function of the standard, so each exists; each logs why it is refused and answers fmi3Error
 //! (an empty list of value references is accepted by the getters and setters, as there is
 //! nothing to refuse). The instantiation functions of the other interfaces answer NULL.
+// Unsafe code allowed: the exported FMI 3.0 `extern "C"` functions (`#[no_mangle]`) and what
+// they share with the FMI 2.0 ones take the master's raw pointers.
+#![allow(unsafe_code)]
+// The bodies of the `unsafe` functions are not yet split into `unsafe` blocks with their own
+// SAFETY comments (as in abi.rs).
+#![allow(unsafe_op_in_unsafe_fn)]
+// Public items of the FMI 3.0 files still without a doc comment (issue 13): the lint is off
+// here until they have one.
+#![allow(missing_docs)]
 // The safety contract of every function here is the FMI 3.0 standard's.
 #![allow(clippy::missing_safety_doc)]
 

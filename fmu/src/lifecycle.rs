@@ -1,0 +1,50 @@
+//! The states of an instance (FMI 2.0 Co-Simulation state machine, named for FMI 3.0 by the
+//! logger): a leaf, so the logger and the instance do not import each other.
+
+use serde::{Deserialize, Serialize};
+
+/// Where an instance is in the FMI 2.0 Co-Simulation state machine.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Lifecycle {
+    /// After fmi2Instantiate or fmi2Reset.
+    Instantiated,
+    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
+    InitializationMode,
+    /// Ready for fmi2DoStep.
+    StepComplete,
+    /// After fmi2Terminate.
+    Terminated,
+    /// After a call returned fmi2Error.
+    Error,
+    /// After a call returned fmi2Fatal.
+    Fatal,
+    /// After a step returned fmi2Discard because the unit asked to end the simulation.
+    StepFailed,
+}
+
+impl Lifecycle {
+    pub(crate) const fn bit(self) -> u8 {
+        match self {
+            Lifecycle::Instantiated => 1,
+            Lifecycle::InitializationMode => 2,
+            Lifecycle::StepComplete => 4,
+            Lifecycle::Terminated => 8,
+            Lifecycle::Error => 16,
+            Lifecycle::Fatal => 32,
+            Lifecycle::StepFailed => 64,
+        }
+    }
+
+    /// The state's name in FMI 2.0 log lines (see [`Standard::state_name`]).
+    pub fn name(self) -> &'static str {
+        match self {
+            Lifecycle::Instantiated => "Instantiated",
+            Lifecycle::InitializationMode => "InitializationMode",
+            Lifecycle::StepComplete => "StepComplete",
+            Lifecycle::Terminated => "Terminated",
+            Lifecycle::Error => "Error",
+            Lifecycle::Fatal => "Fatal",
+            Lifecycle::StepFailed => "StepFailed",
+        }
+    }
+}

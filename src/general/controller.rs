@@ -8,7 +8,7 @@ use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, UnitQuaternion, Vector3, Vect
 use super::constraint::ConstraintWork;
 use super::dense::lu_solve_in_place;
 use super::error::{ensure_length, GeneralError};
-use super::grasp::GraspSolver;
+use super::grasp::{friction_margin, GraspSolver};
 use super::hand::Hand;
 use super::kinematics::Inverse;
 use super::object::ObjectPose;
@@ -579,19 +579,8 @@ impl GeneralController {
     /// Friction margins and slip flags from the contact forces.
     fn friction(&mut self, hand: &Hand) {
         for (i, finger) in hand.fingers.iter().enumerate() {
-            let force = self.work.contacts[i].force;
-            let normal = force[0];
-            self.margins[i] = if self.work.contacts[i].closed && normal > 0.0 {
-                let tangential = force[1].hypot(force[2]) / (finger.friction * normal);
-                let torsional = if force[3] == 0.0 {
-                    0.0
-                } else {
-                    force[3].abs() / (finger.torsional_friction * normal)
-                };
-                (1.0 - tangential.max(torsional)).max(-1e6)
-            } else {
-                0.0
-            };
+            let contact = &self.work.contacts[i];
+            self.margins[i] = friction_margin(finger, &contact.force, contact.closed);
             self.slip[i] = self.margins[i] < hand.settings.slip_threshold;
         }
     }

@@ -4,7 +4,7 @@
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3, Vector4};
 
 use super::dense::{cholesky_in_place, cholesky_solve};
-use super::hand::Hand;
+use super::hand::{Finger, Hand};
 use super::kinematics::contact_map;
 use super::work::Twist;
 
@@ -164,4 +164,21 @@ impl GraspSolver {
             forces[i][d] = self.buffer[k];
         }
     }
+}
+
+/// The friction margin of a soft-finger contact: 1 minus the larger of the tangential force's
+/// and the torsional moment's share of what friction can carry (mu f_n and mu_t f_n), at least
+/// -1e6; 0 for an open contact. `force` is the contact-frame force on the object (N, N, N, N m).
+pub(super) fn friction_margin(finger: &Finger, force: &Vector4<f64>, closed: bool) -> f64 {
+    let normal = force[0];
+    if !(closed && normal > 0.0) {
+        return 0.0;
+    }
+    let tangential = force[1].hypot(force[2]) / (finger.friction * normal);
+    let torsional = if force[3] == 0.0 {
+        0.0
+    } else {
+        force[3].abs() / (finger.torsional_friction * normal)
+    };
+    (1.0 - tangential.max(torsional)).max(-1e6)
 }

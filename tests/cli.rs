@@ -7,14 +7,7 @@ use std::process::{Command, Output};
 
 use softfinger::{Sample, Scenario};
 
-const CASES: [&str; 6] = [
-    "case-a",
-    "case-b",
-    "case-c",
-    "case-c-gamma",
-    "case-d",
-    "case-e",
-];
+const CASES: [&str; 6] = softfinger::scenario::PAPER_CASES;
 
 const FIGURES: [&str; 11] = [
     "fig04-trajectory-k500.png",

@@ -5,14 +5,7 @@
 use softfinger::general::{GeneralClosedLoop, GeneralPlant, Hand, HandDescription};
 use softfinger::{ClosedLoop, ContactLaw, GammaMode, Parameters, Scenario};
 
-const CASES: [&str; 6] = [
-    "case-a",
-    "case-b",
-    "case-c",
-    "case-c-gamma",
-    "case-d",
-    "case-e",
-];
+const CASES: [&str; 6] = softfinger::scenario::PAPER_CASES;
 
 fn case(name: &str) -> Scenario {
     let path = format!(

@@ -58,14 +58,7 @@ fn damping_moderates_the_oscillation() {
 
 #[test]
 fn no_contact_is_lost_in_the_simulated_cases() {
-    for case in [
-        "case-a",
-        "case-b",
-        "case-c",
-        "case-c-gamma",
-        "case-d",
-        "case-e",
-    ] {
+    for case in softfinger::scenario::PAPER_CASES {
         let metrics = metrics_of(case, None);
         assert_eq!(metrics.contact_lost_at, None, "{case}");
     }

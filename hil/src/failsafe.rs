@@ -205,11 +205,6 @@ impl Watchdog {
         true
     }
 
-    /// Whether the watchdog has tripped (and sent the safe stop).
-    pub fn tripped(&self) -> bool {
-        self.shared.tripped.load(Ordering::Acquire)
-    }
-
     /// The kernel's id of the watchdog thread (to raise its priority in real-time mode).
     pub fn thread_id(&self) -> libc::pid_t {
         lock(&self.shared.state).thread

@@ -3,7 +3,7 @@
 //! zero-order-hold discretisation, and the dead-beat gains of the `model` and `planned` gamma
 //! modes (the modal form without dampers, the block Ackermann formula with them).
 
-use nalgebra::{DMatrix, DVector, Matrix3, SMatrix, Vector4};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, SMatrix, Vector4};
 
 use super::dense::{cholesky_solve, lu_solve_in_place, multiply, Exponential};
 use super::hand::Hand;
@@ -17,6 +17,8 @@ pub(super) struct ConstraintWork {
     m: usize,
     pub(super) stiffness: DMatrix<f64>,
     damping: DMatrix<f64>,
+    /// Whether a damper acts in `damping` (some contact's B is not zero).
+    damped: bool,
     /// M^-1 Bc and M^-1 Kc.
     scaled_damping: DMatrix<f64>,
     scaled_stiffness: DMatrix<f64>,
@@ -52,6 +54,7 @@ impl ConstraintWork {
             m,
             stiffness: DMatrix::zeros(m, m),
             damping: DMatrix::zeros(m, m),
+            damped: false,
             scaled_damping: DMatrix::zeros(m, m),
             scaled_stiffness: DMatrix::zeros(m, m),
             augmented: DMatrix::zeros(n + m, n + m),
@@ -84,6 +87,7 @@ impl ConstraintWork {
     pub(super) fn set_contacts(&mut self, hand: &Hand, work: &HandWork, closed_only: bool) {
         self.stiffness.fill(0.0);
         self.damping.fill(0.0);
+        self.damped = false;
         let m = self.m;
         for (i, finger) in hand.fingers.iter().enumerate() {
             let contact = &work.contacts[i];
@@ -97,28 +101,18 @@ impl ConstraintWork {
                     &to_contact(&contact.frame, &contact.map.column(b).into_owned()),
                 );
             }
-            for (matrix, target) in [
-                (&finger.stiffness, &mut self.stiffness),
-                (&finger.damping, &mut self.damping),
-            ] {
-                if matrix.iter().all(|&value| value == 0.0) {
-                    continue;
-                }
-                let pushed = matrix * seen;
-                for row in 0..m {
-                    for column in 0..m {
-                        target[(row, column)] += seen.column(row).dot(&pushed.column(column));
-                    }
-                }
-            }
+            add_congruence(&mut self.stiffness, &finger.stiffness, &seen, m);
+            self.damped |= add_congruence(&mut self.damping, &finger.damping, &seen, m);
         }
+        // A damper may act only in directions the object cannot move in.
+        self.damped = self.damped && self.damping.amax() > 0.0;
     }
 
     /// Whether the modal form applies: no damper acts and K_c is symmetric (the hand file's
     /// stiffness matrices are), so every block of the model is a function of K_c M^-1.
     pub(super) fn undamped(&self) -> bool {
         let scale = self.stiffness.amax();
-        self.damping.amax() <= 0.0
+        !self.damped
             && (0..self.m).all(|r| {
                 (0..r).all(|c| {
                     (self.stiffness[(r, c)] - self.stiffness[(c, r)]).abs() <= 1e-12 * scale
@@ -202,7 +196,7 @@ impl ConstraintWork {
     /// rule.
     fn cancellable_zero(&mut self) -> Option<f64> {
         let m = self.m;
-        if self.damping.amax() <= 0.0 {
+        if !self.damped {
             return None;
         }
         // X = Gamma_y^-1 Phi_yS, then Z = Phi_SS - Gamma_S X.
@@ -333,6 +327,26 @@ impl ConstraintWork {
             self.gain.copy_from(&self.polynomial.rows(2 * m, m));
         }
     }
+}
+
+/// target += C^T K C over the m active columns of `seen` (C); false, adding nothing, when K is
+/// zero.
+fn add_congruence(
+    target: &mut DMatrix<f64>,
+    matrix: &Matrix4<f64>,
+    seen: &SMatrix<f64, 4, 6>,
+    m: usize,
+) -> bool {
+    if matrix.iter().all(|&value| value == 0.0) {
+        return false;
+    }
+    let pushed = matrix * seen;
+    for row in 0..m {
+        for column in 0..m {
+            target[(row, column)] += seen.column(row).dot(&pushed.column(column));
+        }
+    }
+    true
 }
 
 fn to_contact(frame: &Matrix3<f64>, world: &Vector4<f64>) -> Vector4<f64> {

@@ -13,7 +13,9 @@ use super::hand::Hand;
 use super::kinematics::Inverse;
 use super::object::ObjectPose;
 use super::plant::object_coordinates_full;
-use super::work::{inertia_inverse, map_rate_parts, quadratic, HandWork, Twist};
+use super::work::{
+    inertia_inverse, map_rate_parts, quadratic, quadratic_from_pass, HandWork, Twist,
+};
 use crate::parameters::GammaMode;
 
 /// What the controller measures at a sample.
@@ -522,13 +524,13 @@ impl GeneralController {
                 torque[j] += rigid_quadratic[j] + part[j] - finger_work.gravity_torque[j];
             }
             if self.mode == GammaMode::Model {
-                // gamma2 from the measured deformation rate: Q(A nu + d_dot) - Q(A nu).
-                quadratic(
-                    finger,
+                // gamma2 from the measured deformation rate: Q(A nu + d_dot) - Q(A nu), where
+                // A nu + d_dot = G phi_dot: the sampled state's own velocity pass.
+                quadratic_from_pass(
                     finger_work,
-                    &(rigid_rate + contact.rate_world),
-                    velocity,
-                    coriolis,
+                    &self.work.coriolis[start..start + k],
+                    &contact.velocity.tip_bias,
+                    scratch,
                     part,
                 );
                 for j in 0..k {

@@ -1,7 +1,7 @@
 //! The grasp solver of the generalised eq. (34): contact forces for a required object
 //! wrench through the grasp map, and internal forces in its null space.
 
-use nalgebra::{DMatrix, DVector, Matrix3, Vector3, Vector4};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector4};
 
 use super::dense::{cholesky_in_place, cholesky_solve};
 use super::hand::{Finger, Hand};
@@ -17,7 +17,9 @@ pub(crate) struct GraspSolver {
     columns: Vec<(usize, usize)>,
     /// Grasp map S^T A^T T restricted to the active directions (n_o x m_c).
     map: DMatrix<f64>,
-    gram_factor: DMatrix<f64>,
+    /// Cholesky factor of G_o G_o^T in the leading n_o x n_o block (an object has at most six
+    /// DOFs; fixed storage indexes faster than a dynamic matrix).
+    gram_factor: Matrix6<f64>,
     pub gram_ok: bool,
     buffer: DVector<f64>,
     small: DVector<f64>,
@@ -37,7 +39,7 @@ impl GraspSolver {
         GraspSolver {
             columns,
             map: DMatrix::zeros(n_o, m),
-            gram_factor: DMatrix::zeros(n_o, n_o),
+            gram_factor: Matrix6::zeros(),
             gram_ok: false,
             buffer: DVector::zeros(m),
             small: DVector::zeros(n_o),
@@ -78,18 +80,20 @@ impl GraspSolver {
                 self.map[(r, column)] = wrench[dof.twist_index()];
             }
         }
+        // G_o G_o^T as the sum of the columns' outer products (the lower triangle).
         let n_o = self.map.nrows();
-        for r in 0..n_o {
-            for c in 0..=r {
-                let value = self.map.row(r).dot(&self.map.row(c));
-                self.gram_factor[(r, c)] = value;
-                self.gram_factor[(c, r)] = value;
+        self.gram_factor.fill(0.0);
+        for column in self.map.column_iter() {
+            for r in 0..n_o {
+                for c in 0..=r {
+                    self.gram_factor[(r, c)] += column[r] * column[c];
+                }
             }
         }
         let largest = (0..n_o)
             .map(|k| self.gram_factor[(k, k)])
             .fold(0.0, f64::max);
-        self.gram_ok = cholesky_in_place(&mut self.gram_factor)
+        self.gram_ok = cholesky_in_place(&mut self.gram_factor.view_mut((0, 0), (n_o, n_o)))
             && (0..n_o).all(|k| self.gram_factor[(k, k)].powi(2) > 1e-12 * largest);
     }
 

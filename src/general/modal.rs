@@ -7,7 +7,7 @@
 //! from the previous sample's eigenvectors (K_c and M change slowly along a grasp), instead of
 //! the 4 n_o matrix exponential and the 3 n_o solve of the general (damped) path.
 
-use nalgebra::{DMatrix, Matrix2, Matrix3, RowVector2, RowVector3, Vector2, Vector3};
+use nalgebra::{DMatrix, Matrix2, Matrix3, Matrix6, RowVector2, RowVector3, Vector2, Vector3};
 
 /// Largest number of active object DOFs.
 const DOFS: usize = 6;
@@ -110,7 +110,7 @@ impl ModalConstraint {
     /// Decomposes Sigma = L^-1 K_c L^-T for the object mass factor L (lower triangle of
     /// `mass_factor`, M = L L^T) and the constraint stiffness K_c (symmetric, N/m and N m/rad
     /// blocks). Returns whether every mode can be shaped (K_c positive definite).
-    pub fn update(&mut self, mass_factor: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> bool {
+    pub fn update(&mut self, mass_factor: &Matrix6<f64>, stiffness: &DMatrix<f64>) -> bool {
         let m = self.m;
         for r in 0..m {
             for c in 0..m {
@@ -391,7 +391,10 @@ mod tests {
             3,
             &[900.0, 50.0, 10.0, 50.0, 700.0, -20.0, 10.0, -20.0, 400.0],
         );
-        let factor = mass.clone().cholesky().unwrap().l();
+        let mut factor = Matrix6::zeros();
+        factor
+            .view_mut((0, 0), (3, 3))
+            .copy_from(&mass.clone().cholesky().unwrap().l());
         let mut modal = ModalConstraint::new(3);
         for scale in [1.0, 1.01, 1.02] {
             assert!(modal.update(&factor, &(&stiffness * scale)));

@@ -3,7 +3,7 @@
 //! contact forces, the object's inertia and bias wrench), and the eq. (20) building blocks
 //! both evaluate from it (Q(x), I* G^+ x, the split of A_dot nu, the weight wrench).
 
-use nalgebra::{DMatrix, Matrix3, SMatrix, Vector3, Vector4};
+use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3, Vector4};
 
 use super::dense::{cholesky_in_place, cholesky_solve};
 use super::hand::{Finger, Hand};
@@ -44,9 +44,10 @@ pub(crate) struct HandWork {
     pub object_position: Vector3<f64>,
     pub object_rotation: Matrix3<f64>,
     pub twist: Twist,
-    /// S^T M_o S and its Cholesky factor.
-    pub object_mass: DMatrix<f64>,
-    pub object_mass_factor: DMatrix<f64>,
+    /// S^T M_o S and its Cholesky factor, in the leading n_o x n_o blocks (fixed storage
+    /// indexes faster than a dynamic matrix).
+    pub object_mass: Matrix6<f64>,
+    pub object_mass_factor: Matrix6<f64>,
     /// Gravity and gyroscopic wrench on the object (world) [m g; -omega x I omega].
     pub bias_wrench: Twist,
     /// Active twist indices.
@@ -55,7 +56,16 @@ pub(crate) struct HandWork {
 
 /// [m g; -omega x I_w omega]: the object's weight and gyroscopic moment (world).
 pub(crate) fn gravity_wrench(hand: &Hand, rotation: &Matrix3<f64>, omega: &Vector3<f64>) -> Twist {
-    let inertia = rotation * hand.object.inertia * rotation.transpose();
+    weight_and_gyroscopic(hand, &world_inertia(hand, rotation), omega)
+}
+
+/// The object's inertia about its centre of mass in world components, R I R^T (kg m^2).
+fn world_inertia(hand: &Hand, rotation: &Matrix3<f64>) -> Matrix3<f64> {
+    rotation * hand.object.inertia * rotation.transpose()
+}
+
+/// [m g; -omega x I_w omega] for the world inertia `inertia`.
+fn weight_and_gyroscopic(hand: &Hand, inertia: &Matrix3<f64>, omega: &Vector3<f64>) -> Twist {
     let force = hand.gravity * hand.object.mass;
     let moment = -omega.cross(&(inertia * omega));
     Twist::new(force.x, force.y, force.z, moment.x, moment.y, moment.z)
@@ -63,7 +73,6 @@ pub(crate) fn gravity_wrench(hand: &Hand, rotation: &Matrix3<f64>, omega: &Vecto
 
 impl HandWork {
     pub fn new(hand: &Hand) -> HandWork {
-        let n_o = hand.object_degrees_of_freedom().len();
         HandWork {
             fingers: hand.fingers.iter().map(FingerWork::new).collect(),
             contacts: vec![ContactWork::default(); hand.fingers.len()],
@@ -71,8 +80,8 @@ impl HandWork {
             object_position: Vector3::zeros(),
             object_rotation: Matrix3::identity(),
             twist: Twist::zeros(),
-            object_mass: DMatrix::zeros(n_o, n_o),
-            object_mass_factor: DMatrix::zeros(n_o, n_o),
+            object_mass: Matrix6::zeros(),
+            object_mass_factor: Matrix6::zeros(),
             bias_wrench: Twist::zeros(),
             active: hand
                 .object_degrees_of_freedom()
@@ -122,7 +131,7 @@ impl HandWork {
             let rate = contact.frame.transpose() * contact.rate_world.fixed_rows::<3>(0);
             contact.rate = Vector4::new(rate.x, rate.y, rate.z, contact.rate_world[3]);
         }
-        let rotational = object_rotation * hand.object.inertia * object_rotation.transpose();
+        let rotational = world_inertia(hand, object_rotation);
         for (r, &a) in self.active.iter().enumerate() {
             for (c, &b) in self.active.iter().enumerate() {
                 self.object_mass[(r, c)] = if a < 3 || b < 3 {
@@ -136,14 +145,30 @@ impl HandWork {
                 };
             }
         }
-        self.object_mass_factor.copy_from(&self.object_mass);
-        let positive = cholesky_in_place(&mut self.object_mass_factor);
+        // Block diagonal in twist order: sqrt(m) on the translations, the rotations' own
+        // factor after them.
+        self.object_mass_factor = self.object_mass;
+        let translations = self.translation_count();
+        for r in 0..translations {
+            self.object_mass_factor[(r, r)] = hand.object.mass.sqrt();
+        }
+        let rotations = self.active.len() - translations;
+        let positive = cholesky_in_place(
+            &mut self
+                .object_mass_factor
+                .view_mut((translations, translations), (rotations, rotations)),
+        );
         debug_assert!(
             positive,
             "the object inertia is validated positive definite"
         );
         let omega = Vector3::new(twist[3], twist[4], twist[5]);
-        self.bias_wrench = gravity_wrench(hand, object_rotation, &omega);
+        self.bias_wrench = weight_and_gyroscopic(hand, &rotational, &omega);
+    }
+
+    /// How many active DOFs are translations: they come first, in twist order.
+    fn translation_count(&self) -> usize {
+        self.active.iter().take_while(|&&a| a < 3).count()
     }
 
     /// Takes over another workspace of the same hand, without allocating.
@@ -154,8 +179,8 @@ impl HandWork {
         self.object_position = other.object_position;
         self.object_rotation = other.object_rotation;
         self.twist = other.twist;
-        self.object_mass.copy_from(&other.object_mass);
-        self.object_mass_factor.copy_from(&other.object_mass_factor);
+        self.object_mass = other.object_mass;
+        self.object_mass_factor = other.object_mass_factor;
         self.bias_wrench = other.bias_wrench;
     }
 
@@ -212,7 +237,18 @@ impl HandWork {
         for (r, &a) in self.active.iter().enumerate() {
             out[r] = wrench[a];
         }
-        cholesky_solve(&self.object_mass_factor, out);
+        // The mass matrix is block diagonal (see `configure`).
+        let translations = self.translation_count();
+        for value in &mut out[..translations] {
+            *value /= self.object_mass[(0, 0)];
+        }
+        let rotations = self.active.len() - translations;
+        cholesky_solve(
+            &self
+                .object_mass_factor
+                .view((translations, translations), (rotations, rotations)),
+            &mut out[translations..translations + rotations],
+        );
     }
 
     /// The full twist from active components.
@@ -238,11 +274,23 @@ pub(crate) fn quadratic(
     let n = finger.joint_count();
     work.pseudo_inverse(x, velocity);
     let terms = work.velocity_pass(finger, &velocity[..n], coriolis);
+    quadratic_from_pass(work, coriolis, &terms.tip_bias, velocity, out);
+}
+
+/// Q_i(x) from the velocity pass at the joint velocities G^+ x: `coriolis` is C(G^+ x) and
+/// `tip_bias` G_dot(G^+ x) G^+ x. Q_i(G phi_dot) is the state's own pass, because
+/// G^+ G = I for a full-rank weighted G. Writes n_i values; `scratch` holds n_i.
+pub(crate) fn quadratic_from_pass(
+    work: &FingerWork,
+    coriolis: &[f64],
+    tip_bias: &Vector4<f64>,
+    scratch: &mut [f64],
+    out: &mut [f64],
+) {
     // out = c - I* G^+ bias
-    work.pseudo_inverse(&terms.tip_bias, velocity);
-    work.mass_times(&velocity[..n], out);
-    for k in 0..n {
-        out[k] = coriolis[k] - out[k];
+    inertia_inverse(work, tip_bias, scratch, out);
+    for (value, c) in out.iter_mut().zip(coriolis) {
+        *value = c - *value;
     }
 }
 

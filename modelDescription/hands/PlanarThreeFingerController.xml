@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PlanarThreeFingerController" guid="{195f73dd-e85e-5ced-9f76-9bb8551e5f06}" description="Dynamic manipulation controller (eq. 33) of hand planar_three_finger, sampled every 0.002 s: one sample per communication step" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PlanarThreeFingerController" guid="{075b5623-8aed-5af6-98bc-fc368099b8f8}" description="Dynamic manipulation controller (eq. 33) of hand planar_three_finger, sampled every 0.002 s: one sample per communication step" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PlanarThreeFingerController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -137,11 +137,11 @@
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="finger[3].joint[1].phi" valueReference="21" description="Position of finger[3].joint[1]" causality="input" variability="continuous">
-      <Real unit="rad" start="0.5225491665091482"/>
+      <Real unit="rad" start="0.5225491665091478"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="finger[3].joint[2].phi" valueReference="22" description="Position of finger[3].joint[2]" causality="input" variability="continuous">
-      <Real unit="rad" start="-1.0460557887879607"/>
+      <Real unit="rad" start="-1.0460557887879605"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="finger[1].joint[1].phi_dot" valueReference="23" description="Velocity of finger[1].joint[1]" causality="input" variability="continuous">

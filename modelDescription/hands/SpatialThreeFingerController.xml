@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpatialThreeFingerController" guid="{5dfbcea8-5ab9-5f1c-a4e7-d03dc5474f6b}" description="Dynamic manipulation controller (eq. 33) of hand spatial_three_finger, sampled every 0.002 s: one sample per communication step" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SpatialThreeFingerController" guid="{edb9c1a5-d0af-5ac9-a62d-e8758be56511}" description="Dynamic manipulation controller (eq. 33) of hand spatial_three_finger, sampled every 0.002 s: one sample per communication step" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SpatialThreeFingerController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -149,7 +149,7 @@
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="finger[1].joint[2].phi" valueReference="24" description="Position of finger[1].joint[2]" causality="input" variability="continuous">
-      <Real unit="rad" start="0.5083487570195011"/>
+      <Real unit="rad" start="0.5083487570195012"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="finger[1].joint[3].phi" valueReference="25" description="Position of finger[1].joint[3]" causality="input" variability="continuous">
@@ -157,27 +157,27 @@
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="finger[2].joint[1].phi" valueReference="26" description="Position of finger[2].joint[1]" causality="input" variability="continuous">
-      <Real unit="rad" start="-0.00024469285979778177"/>
+      <Real unit="rad" start="-0.00024469285979774176"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="finger[2].joint[2].phi" valueReference="27" description="Position of finger[2].joint[2]" causality="input" variability="continuous">
-      <Real unit="rad" start="0.5076617555212826"/>
+      <Real unit="rad" start="0.5076617555212827"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="finger[2].joint[3].phi" valueReference="28" description="Position of finger[2].joint[3]" causality="input" variability="continuous">
-      <Real unit="rad" start="-1.045516942587108"/>
+      <Real unit="rad" start="-1.0455169425871083"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="finger[3].joint[1].phi" valueReference="29" description="Position of finger[3].joint[1]" causality="input" variability="continuous">
-      <Real unit="rad" start="0.00021530721897069287"/>
+      <Real unit="rad" start="0.00021530721897068789"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="finger[3].joint[2].phi" valueReference="30" description="Position of finger[3].joint[2]" causality="input" variability="continuous">
-      <Real unit="rad" start="0.5076617555212827"/>
+      <Real unit="rad" start="0.5076617555212829"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="finger[3].joint[3].phi" valueReference="31" description="Position of finger[3].joint[3]" causality="input" variability="continuous">
-      <Real unit="rad" start="-1.0455169425871083"/>
+      <Real unit="rad" start="-1.0455169425871085"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="finger[1].joint[1].phi_dot" valueReference="32" description="Velocity of finger[1].joint[1]" causality="input" variability="continuous">

@@ -3,7 +3,7 @@
 //! joint-space inertia I* and the Coriolis terms of the inertia power array P*; the contact
 //! map A and its rate; and the allocating [`Hand`] tools built on them.
 
-use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, SMatrix, Unit, Vector3, Vector4};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, SMatrix, Vector3, Vector4};
 
 use super::dense::{cholesky_in_place, cholesky_solve};
 use super::hand::{Finger, Hand};
@@ -73,6 +73,87 @@ pub(crate) struct FingerWork {
     weight: Matrix4<f64>,
     /// Generalised gravity forces, n.
     pub gravity_torque: Vector4<f64>,
+    /// Per revolute joint, where its sine and cosine come from.
+    angle_bases: [AngleBase; MAX_FINGER_JOINTS],
+}
+
+/// Within this distance (rad) of its base, an angle's sine and cosine come from the base by
+/// the angle-sum formula (within 2 ulp, the seventh- and eighth-order Taylor series of the
+/// offset being exact to 1e-17 there); beyond it the library computes them and the angle
+/// becomes the base.
+const NEAR_BASE: f64 = 0.05;
+
+/// An angle (rad) with its sine and cosine from the library. A joint moves little within a
+/// control period, so the Runge-Kutta stages take their sines from the base at an eighth of
+/// the cost of libm's sincos (which took 5 % of a spatial hand's period).
+#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
+struct AngleBase {
+    angle: f64,
+    sin: f64,
+    cos: f64,
+}
+
+impl AngleBase {
+    /// No base yet: an angle no joint reaches, so that the first comes from the library (and
+    /// finite, as FMU state snapshots require).
+    const UNSET: AngleBase = AngleBase {
+        angle: f64::MAX,
+        sin: 0.0,
+        cos: 1.0,
+    };
+
+    /// (sin, cos) of `angle`, from the base when near it; otherwise from the library, and a
+    /// finite `angle` becomes the base.
+    fn sin_cos(&mut self, angle: f64) -> (f64, f64) {
+        let offset = angle - self.angle;
+        if offset.abs() <= NEAR_BASE {
+            return self.at_offset(offset);
+        }
+        let (sin, cos) = angle.sin_cos();
+        if angle.is_finite() {
+            *self = AngleBase { angle, sin, cos };
+        }
+        (sin, cos)
+    }
+
+    /// (sin, cos) of the base angle plus `offset` (|offset| <= NEAR_BASE).
+    fn at_offset(&self, offset: f64) -> (f64, f64) {
+        let square = offset * offset;
+        let sin = offset
+            * (1.0
+                - square
+                    * (1.0 / 6.0)
+                    * (1.0 - square * (1.0 / 20.0) * (1.0 - square * (1.0 / 42.0))));
+        let cos = 1.0
+            - square
+                * 0.5
+                * (1.0
+                    - square
+                        * (1.0 / 12.0)
+                        * (1.0 - square * (1.0 / 30.0) * (1.0 - square * (1.0 / 56.0))));
+        (
+            self.sin * cos + self.cos * sin,
+            self.cos * cos - self.sin * sin,
+        )
+    }
+}
+
+/// The rotation by an angle with sine `sin` and cosine `cos` about the unit `axis`
+/// (Rodrigues: cos I + sin [a]x + (1 - cos) a a^T).
+fn axis_rotation(axis: &Vector3<f64>, sin: f64, cos: f64) -> Matrix3<f64> {
+    let versine = 1.0 - cos;
+    let (x, y, z) = (axis.x, axis.y, axis.z);
+    Matrix3::new(
+        x * x * versine + cos,
+        x * y * versine - z * sin,
+        x * z * versine + y * sin,
+        x * y * versine + z * sin,
+        y * y * versine + cos,
+        y * z * versine - x * sin,
+        x * z * versine - y * sin,
+        y * z * versine + x * sin,
+        z * z * versine + cos,
+    )
 }
 
 /// Whether a configuration also factors the weighted Gram matrix behind G^+ (the controller
@@ -124,6 +205,7 @@ impl FingerWork {
             inverse_ready: false,
             weight: Matrix4::identity(),
             gravity_torque: Vector4::zeros(),
+            angle_bases: [AngleBase::UNSET; MAX_FINGER_JOINTS],
         }
     }
 
@@ -146,11 +228,8 @@ impl FingerWork {
             let axis = rotation * joint.axis;
             match joint.kind {
                 JointKind::Revolute => {
-                    rotation *= nalgebra::Rotation3::from_axis_angle(
-                        &Unit::new_unchecked(joint.axis),
-                        q[j],
-                    )
-                    .matrix();
+                    let (sin, cos) = self.angle_bases[j].sin_cos(q[j]);
+                    rotation *= axis_rotation(&joint.axis, sin, cos);
                     position = origin;
                 }
                 JointKind::Prismatic => position = origin + axis * q[j],
@@ -471,5 +550,36 @@ impl Hand {
             &SMatrix::<f64, 6, 1>::from_column_slice(object_twist),
             &frame.column(0).into_owned(),
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{AngleBase, NEAR_BASE};
+
+    #[test]
+    fn sines_from_a_base_are_within_two_ulp_of_the_library() {
+        let mut worst: f64 = 0.0;
+        for base in [-3.0, -1.2, -0.3, 0.0, 0.4, 1.5707963, 2.9] {
+            let mut angle_base = AngleBase::UNSET;
+            angle_base.sin_cos(base);
+            for step in -1000..=1000 {
+                let angle = base + 0.999 * NEAR_BASE * f64::from(step) / 1000.0;
+                let (sin, cos) = angle_base.sin_cos(angle);
+                assert_eq!(angle_base.angle, base, "stays the base near it");
+                worst = worst
+                    .max((sin - angle.sin()).abs())
+                    .max((cos - angle.cos()).abs());
+            }
+        }
+        assert!(worst <= 2.0 * f64::EPSILON, "{worst:e}");
+        // The first angle and those beyond NEAR_BASE: the library's values, and a new base.
+        let mut angle_base = AngleBase::UNSET;
+        for angle in [0.01, 0.2] {
+            assert_eq!(angle_base.sin_cos(angle), angle.sin_cos());
+            assert_eq!(angle_base.angle, angle);
+        }
+        assert!(angle_base.sin_cos(f64::NAN).0.is_nan());
+        assert_eq!(angle_base.angle, 0.2, "a NaN does not become the base");
     }
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PlanarThreeFingerController" instantiationToken="{195f73dd-e85e-5ced-9f76-9bb8551e5f06}" description="Dynamic manipulation controller (eq. 33) of hand planar_three_finger, sampled every 0.002 s: one sample per communication step" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PlanarThreeFingerController" instantiationToken="{075b5623-8aed-5af6-98bc-fc368099b8f8}" description="Dynamic manipulation controller (eq. 33) of hand planar_three_finger, sampled every 0.002 s: one sample per communication step" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="PlanarThreeFingerController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -93,8 +93,8 @@
     <Float64 name="finger[1].joint[2].phi" valueReference="18" description="Position of finger[1].joint[2]" causality="input" variability="continuous" declaredType="rad" start="-1.04729842856504"/>
     <Float64 name="finger[2].joint[1].phi" valueReference="19" description="Position of finger[2].joint[1]" causality="input" variability="continuous" declaredType="rad" start="0.5234698902279376"/>
     <Float64 name="finger[2].joint[2].phi" valueReference="20" description="Position of finger[2].joint[2]" causality="input" variability="continuous" declaredType="rad" start="-1.0460557887883533"/>
-    <Float64 name="finger[3].joint[1].phi" valueReference="21" description="Position of finger[3].joint[1]" causality="input" variability="continuous" declaredType="rad" start="0.5225491665091482"/>
-    <Float64 name="finger[3].joint[2].phi" valueReference="22" description="Position of finger[3].joint[2]" causality="input" variability="continuous" declaredType="rad" start="-1.0460557887879607"/>
+    <Float64 name="finger[3].joint[1].phi" valueReference="21" description="Position of finger[3].joint[1]" causality="input" variability="continuous" declaredType="rad" start="0.5225491665091478"/>
+    <Float64 name="finger[3].joint[2].phi" valueReference="22" description="Position of finger[3].joint[2]" causality="input" variability="continuous" declaredType="rad" start="-1.0460557887879605"/>
     <Float64 name="finger[1].joint[1].phi_dot" valueReference="23" description="Velocity of finger[1].joint[1]" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
     <Float64 name="finger[1].joint[2].phi_dot" valueReference="24" description="Velocity of finger[1].joint[2]" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
     <Float64 name="finger[2].joint[1].phi_dot" valueReference="25" description="Velocity of finger[2].joint[1]" causality="input" variability="continuous" declaredType="rad/s" start="0"/>

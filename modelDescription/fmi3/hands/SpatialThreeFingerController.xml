@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="SpatialThreeFingerController" instantiationToken="{5dfbcea8-5ab9-5f1c-a4e7-d03dc5474f6b}" description="Dynamic manipulation controller (eq. 33) of hand spatial_three_finger, sampled every 0.002 s: one sample per communication step" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="SpatialThreeFingerController" instantiationToken="{edb9c1a5-d0af-5ac9-a62d-e8758be56511}" description="Dynamic manipulation controller (eq. 33) of hand spatial_three_finger, sampled every 0.002 s: one sample per communication step" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="SpatialThreeFingerController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -96,14 +96,14 @@
     <Float64 name="finger[2].friction" valueReference="21" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 2" causality="parameter" variability="fixed" initial="exact" declaredType="1" start="0.8"/>
     <Float64 name="finger[3].friction" valueReference="22" description="Coulomb friction coefficient mu (for the friction margin) of fingertip 3" causality="parameter" variability="fixed" initial="exact" declaredType="1" start="0.8"/>
     <Float64 name="finger[1].joint[1].phi" valueReference="23" description="Position of finger[1].joint[1]" causality="input" variability="continuous" declaredType="rad" start="-0.000007346410206709668"/>
-    <Float64 name="finger[1].joint[2].phi" valueReference="24" description="Position of finger[1].joint[2]" causality="input" variability="continuous" declaredType="rad" start="0.5083487570195011"/>
+    <Float64 name="finger[1].joint[2].phi" valueReference="24" description="Position of finger[1].joint[2]" causality="input" variability="continuous" declaredType="rad" start="0.5083487570195012"/>
     <Float64 name="finger[1].joint[3].phi" valueReference="25" description="Position of finger[1].joint[3]" causality="input" variability="continuous" declaredType="rad" start="-1.0469031503755086"/>
-    <Float64 name="finger[2].joint[1].phi" valueReference="26" description="Position of finger[2].joint[1]" causality="input" variability="continuous" declaredType="rad" start="-0.00024469285979778177"/>
-    <Float64 name="finger[2].joint[2].phi" valueReference="27" description="Position of finger[2].joint[2]" causality="input" variability="continuous" declaredType="rad" start="0.5076617555212826"/>
-    <Float64 name="finger[2].joint[3].phi" valueReference="28" description="Position of finger[2].joint[3]" causality="input" variability="continuous" declaredType="rad" start="-1.045516942587108"/>
-    <Float64 name="finger[3].joint[1].phi" valueReference="29" description="Position of finger[3].joint[1]" causality="input" variability="continuous" declaredType="rad" start="0.00021530721897069287"/>
-    <Float64 name="finger[3].joint[2].phi" valueReference="30" description="Position of finger[3].joint[2]" causality="input" variability="continuous" declaredType="rad" start="0.5076617555212827"/>
-    <Float64 name="finger[3].joint[3].phi" valueReference="31" description="Position of finger[3].joint[3]" causality="input" variability="continuous" declaredType="rad" start="-1.0455169425871083"/>
+    <Float64 name="finger[2].joint[1].phi" valueReference="26" description="Position of finger[2].joint[1]" causality="input" variability="continuous" declaredType="rad" start="-0.00024469285979774176"/>
+    <Float64 name="finger[2].joint[2].phi" valueReference="27" description="Position of finger[2].joint[2]" causality="input" variability="continuous" declaredType="rad" start="0.5076617555212827"/>
+    <Float64 name="finger[2].joint[3].phi" valueReference="28" description="Position of finger[2].joint[3]" causality="input" variability="continuous" declaredType="rad" start="-1.0455169425871083"/>
+    <Float64 name="finger[3].joint[1].phi" valueReference="29" description="Position of finger[3].joint[1]" causality="input" variability="continuous" declaredType="rad" start="0.00021530721897068789"/>
+    <Float64 name="finger[3].joint[2].phi" valueReference="30" description="Position of finger[3].joint[2]" causality="input" variability="continuous" declaredType="rad" start="0.5076617555212829"/>
+    <Float64 name="finger[3].joint[3].phi" valueReference="31" description="Position of finger[3].joint[3]" causality="input" variability="continuous" declaredType="rad" start="-1.0455169425871085"/>
     <Float64 name="finger[1].joint[1].phi_dot" valueReference="32" description="Velocity of finger[1].joint[1]" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
     <Float64 name="finger[1].joint[2].phi_dot" valueReference="33" description="Velocity of finger[1].joint[2]" causality="input" variability="continuous" declaredType="rad/s" start="0"/>
     <Float64 name="finger[1].joint[3].phi_dot" valueReference="34" description="Velocity of finger[1].joint[3]" causality="input" variability="continuous" declaredType="rad/s" start="0"/>

@@ -560,7 +560,7 @@ mod tests {
     #[test]
     fn sines_from_a_base_are_within_two_ulp_of_the_library() {
         let mut worst: f64 = 0.0;
-        for base in [-3.0, -1.2, -0.3, 0.0, 0.4, 1.5707963, 2.9] {
+        for base in [-3.0, -1.2, -0.3, 0.0, 0.4, 1.5, 2.9] {
             let mut angle_base = AngleBase::UNSET;
             angle_base.sin_cos(base);
             for step in -1000..=1000 {

@@ -4,19 +4,23 @@
 //! and tactile counts come back as positions in m and forces in N, through the
 //! [`Calibration`].
 
-use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
-use std::sync::{Arc, Mutex};
+mod channel;
+mod error;
+
+use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::{Duration, Instant};
 
 use crate::calibration::Calibration;
-use crate::lock::{HostLock, LockError};
+use crate::lock::HostLock;
 use crate::protocol::{
-    BoardInfo, BoardStatus, Command, CommandFlags, FaultFlags, FrameError, Hello, Message, State,
-    MAX_FINGERS, MAX_FRAME_LENGTH, PROTOCOL_VERSION,
+    BoardInfo, BoardStatus, Command, CommandFlags, FaultFlags, Hello, Message, State, MAX_FINGERS,
+    PROTOCOL_VERSION,
 };
-use crate::sync::lock;
 use crate::telemetry::{Direction, Telemetry};
-use crate::transport::{Device, FrameReceiver, LinkWriter, TransportError};
+use crate::transport::{Device, FrameReceiver, TransportError};
+use channel::CommandChannel;
+pub use channel::{HostEvent, SafeStopReason, SafeStopSender};
+pub use error::{DriverError, HandshakeError};
 
 /// Timing of the driver.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -45,142 +49,6 @@ impl DriverConfig {
             board_watchdog: period * 10,
         }
     }
-}
-
-/// Why the handshake failed.
-#[derive(Debug, thiserror::Error)]
-pub enum HandshakeError {
-    /// No board info arrived within the handshake timeout.
-    #[error("no board info within {0:?}: is the board powered, and is this its device?")]
-    Timeout(Duration),
-    /// The board's answer is not a valid frame.
-    #[error("malformed frame from the board: {0}")]
-    Malformed(FrameError),
-    /// The board answered with another message than its board info.
-    #[error("the board sent a {0} frame where its board info was expected")]
-    UnexpectedMessage(&'static str),
-    #[error(
-        "the board is in session {active:08x} with another host, whose last frame came {idle:?} \
-         ago: one host per board; it accepts a new session once that one has ended (safe stop) \
-         or been silent for its watchdog timeout"
-    )]
-    /// The board is in another host's session.
-    SessionRefused {
-        /// The other host's session id.
-        active: u32,
-        /// How long ago the other host's last frame came.
-        idle: Duration,
-    },
-    /// The board speaks another protocol version.
-    #[error("the board speaks protocol version {board}, this host speaks version {host}")]
-    ProtocolVersion {
-        /// The board's version.
-        board: u16,
-        /// This host's version.
-        host: u16,
-    },
-    /// The board has another number of fingers than the calibration.
-    #[error("the board has {board} fingers, the calibration {calibration}")]
-    FingerCount {
-        /// The board's finger count.
-        board: usize,
-        /// The calibration's finger count.
-        calibration: usize,
-    },
-    /// The board reports another value of a quantity than the host expects.
-    #[error("the board reports {quantity} = {board}, the host expects {host}")]
-    Mismatch {
-        /// Which quantity.
-        quantity: &'static str,
-        /// The board's value, as text.
-        board: String,
-        /// The host's value, as text.
-        host: String,
-    },
-}
-
-/// A driver failure; every variant names its cause.
-#[derive(Debug, thiserror::Error)]
-pub enum DriverError {
-    /// The link failed.
-    #[error("{device}: {source}")]
-    Transport {
-        /// The link, as its device string.
-        device: String,
-        /// The underlying error.
-        source: TransportError,
-    },
-    /// The handshake failed.
-    #[error("handshake with {device} failed: {problem}")]
-    Handshake {
-        /// The link, as its device string.
-        device: String,
-        /// What went wrong.
-        problem: HandshakeError,
-    },
-    /// No state frame came within the reply timeout.
-    #[error("no state frame for command {sequence} within {waited:?}")]
-    Timeout {
-        /// The command's sequence number.
-        sequence: u32,
-        /// How long the driver waited.
-        waited: Duration,
-    },
-    /// The answer was not a valid frame.
-    #[error("invalid frame in answer to command {sequence}: {error}")]
-    InvalidFrame {
-        /// The command's sequence number.
-        sequence: u32,
-        /// What is wrong with the frame.
-        error: FrameError,
-    },
-    /// Another message than a state frame came in answer.
-    #[error("a {message} frame arrived in answer to command {sequence}")]
-    UnexpectedMessage {
-        /// The command's sequence number.
-        sequence: u32,
-        /// The message type that came.
-        message: &'static str,
-    },
-    /// A call gave another number of values than the hand has fingers.
-    #[error("{what}: {got} values for {expected} fingers")]
-    FingerCount {
-        /// Which values.
-        what: &'static str,
-        /// How many the hand has.
-        expected: usize,
-        /// How many there were.
-        got: usize,
-    },
-    #[error(
-        "the state frame for command {sequence} carries {got} fingers, the hand has {expected}"
-    )]
-    /// The state frame carries another number of fingers than the hand has.
-    StateFingerCount {
-        /// The command's sequence number.
-        sequence: u32,
-        /// How many the hand has.
-        expected: usize,
-        /// How many there were.
-        got: usize,
-    },
-    /// More fingers than the protocol carries.
-    #[error("{0} fingers: the protocol carries at most {MAX_FINGERS}")]
-    TooManyFingers(usize),
-    /// A torque is not finite.
-    #[error("torque[{finger}] = {value} is not finite")]
-    InvalidTorque {
-        /// The finger (0-based).
-        finger: usize,
-        /// The torque (N m).
-        value: f64,
-    },
-    /// Writing the telemetry file failed.
-    #[error("telemetry write failed: {0}")]
-    Telemetry(std::io::Error),
-    /// The board's host lock is held or cannot be taken.
-    #[error("{0}")]
-    Locked(#[from] LockError),
 }
 
 /// What one finger measured, in SI units.
@@ -257,158 +125,6 @@ pub trait HandDriver: Send {
 
     /// A handle that sends the safe-stop command from another thread (the watchdog's).
     fn safe_stop_sender(&self) -> SafeStopSender;
-}
-
-/// Why a safe stop is sent; its word is the note of the command's telemetry row.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SafeStopReason {
-    /// A fault (the fault's own telemetry row says which).
-    Fault,
-    /// The host watchdog saw no control period within its timeout.
-    Watchdog,
-    /// The unit was terminated, reset or freed, or the master ended the run.
-    SessionEnd,
-    /// The process is exiting (an atexit handler).
-    ProcessExit,
-}
-
-impl SafeStopReason {
-    /// The telemetry note of the safe-stop command.
-    pub fn word(self) -> &'static str {
-        match self {
-            SafeStopReason::Fault => "safe_stop:fault",
-            SafeStopReason::Watchdog => "safe_stop:watchdog",
-            SafeStopReason::SessionEnd => "safe_stop:session_end",
-            SafeStopReason::ProcessExit => "safe_stop:process_exit",
-        }
-    }
-}
-
-/// A telemetry row that is not a frame: what happened on the host, with its reason.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum HostEvent {
-    /// A fault was latched (the note has its code, cause and message; a closed link is
-    /// `LinkClosed`).
-    Fault,
-    /// The safe stop could not be sent (the note says why).
-    SafeStopFailed,
-}
-
-impl HostEvent {
-    /// The telemetry `message` column of the row.
-    pub fn name(self) -> &'static str {
-        match self {
-            HostEvent::Fault => "fault",
-            HostEvent::SafeStopFailed => "safe_stop_failed",
-        }
-    }
-}
-
-/// The sending side shared by the control thread and the watchdog: one writer, one sequence
-/// counter, one telemetry file, and whether this session's safe stop has gone out.
-#[derive(Clone)]
-struct CommandChannel {
-    writer: Arc<Mutex<Box<dyn LinkWriter>>>,
-    sequence: Arc<AtomicU32>,
-    stop_sent: Arc<AtomicBool>,
-    telemetry: Option<Arc<Mutex<Telemetry>>>,
-    device: String,
-}
-
-impl CommandChannel {
-    /// Sends `message` as one frame and records it with `note`; returns when it was written.
-    fn send(&self, message: &Message, note: &str) -> Result<Instant, DriverError> {
-        let mut frame = [0u8; MAX_FRAME_LENGTH];
-        let length = message.encode_frame(&mut frame);
-        let sent = {
-            let mut writer = lock(&self.writer);
-            writer
-                .write_frame(&frame[..length])
-                .map_err(|source| DriverError::Transport {
-                    device: self.device.clone(),
-                    source,
-                })?;
-            Instant::now()
-        };
-        self.record(sent, Direction::Sent, message, note)?;
-        Ok(sent)
-    }
-
-    fn record(
-        &self,
-        at: Instant,
-        direction: Direction,
-        message: &Message,
-        note: &str,
-    ) -> Result<(), DriverError> {
-        match &self.telemetry {
-            Some(telemetry) => lock(telemetry)
-                .record(at, direction, message, note)
-                .map_err(DriverError::Telemetry),
-            None => Ok(()),
-        }
-    }
-
-    fn record_event(&self, event: HostEvent, text: &str) -> Result<(), DriverError> {
-        match &self.telemetry {
-            Some(telemetry) => lock(telemetry)
-                .record_event(Instant::now(), event.name(), text)
-                .map_err(DriverError::Telemetry),
-            None => Ok(()),
-        }
-    }
-
-    fn record_rejected(&self, at: Instant, error: &FrameError) -> Result<(), DriverError> {
-        match &self.telemetry {
-            Some(telemetry) => lock(telemetry)
-                .record_rejected(at, error)
-                .map_err(DriverError::Telemetry),
-            None => Ok(()),
-        }
-    }
-
-    fn next_sequence(&self) -> u32 {
-        self.sequence.fetch_add(1, Ordering::Relaxed)
-    }
-}
-
-/// Sends the safe-stop command; cheap to clone, usable from any thread.
-#[derive(Clone)]
-pub struct SafeStopSender {
-    channel: CommandChannel,
-    finger_count: usize,
-}
-
-impl SafeStopSender {
-    /// Sends zero currents with ENABLE clear and STOP set, as one frame, unless this session's
-    /// safe stop has already gone out (the board latches it until the next Hello; one stop per
-    /// session keeps the watchdog and a fault from sending two). A failed send is recorded and
-    /// may be retried.
-    pub fn send(&self, reason: SafeStopReason) -> Result<(), DriverError> {
-        if self.channel.stop_sent.swap(true, Ordering::AcqRel) {
-            return Ok(());
-        }
-        let sequence = self.channel.next_sequence();
-        let command = Command::safe_stop(sequence, self.finger_count)
-            .map_err(|_| DriverError::TooManyFingers(self.finger_count))?;
-        let result = self
-            .channel
-            .send(&Message::Command(command), reason.word())
-            .map(|_| ());
-        if let Err(error) = &result {
-            self.channel.stop_sent.store(false, Ordering::Release);
-            // The error itself goes to the caller; the row only keeps the file complete.
-            let _ = self
-                .channel
-                .record_event(HostEvent::SafeStopFailed, &error.to_string());
-        }
-        result
-    }
-
-    /// Whether this session's safe stop has been sent.
-    pub fn sent(&self) -> bool {
-        self.channel.stop_sent.load(Ordering::Acquire)
-    }
 }
 
 /// [`HandDriver`] over a serial or UDP link.
@@ -603,13 +319,7 @@ impl HandDriver for BoardDriver {
                 device: device.to_string(),
                 source,
             })?;
-        let channel = CommandChannel {
-            writer: Arc::new(Mutex::new(link.writer)),
-            sequence: Arc::new(AtomicU32::new(1)),
-            stop_sent: Arc::new(AtomicBool::new(false)),
-            telemetry: telemetry.map(|telemetry| Arc::new(Mutex::new(telemetry))),
-            device: link.description,
-        };
+        let channel = CommandChannel::new(link.writer, telemetry, link.description);
         let mut receiver = FrameReceiver::new(link.reader);
         let board = BoardDriver::handshake(&mut receiver, &channel, &calibration, &config)?;
         Ok(BoardDriver {

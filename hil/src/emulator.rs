@@ -11,24 +11,24 @@
 //! fixed time, corrupt the CRC of every n-th, stall (stop answering, still listening) after a
 //! board time, raise fault flags from a board time, close the link at a board time.
 
+mod config;
+mod report;
+
 use std::collections::VecDeque;
 use std::net::SocketAddr;
-use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use softfinger::plant::{PlantModel, PlantState};
-use softfinger::{ContactLaw, Parameters, Scenario};
+use softfinger::ContactLaw;
 
-use crate::calibration::Calibration;
 use crate::protocol::{
     BoardInfo, BoardStatus, Command, CommandFlags, FaultFlags, FingerReading, Hello, Message,
-    SessionRefused, State, MAX_FINGERS, MAX_FRAME_LENGTH, PROTOCOL_VERSION,
+    SessionRefused, State, MAX_FINGERS, MAX_FRAME_LENGTH,
 };
 use crate::transport::{FrameReceiver, LatestSender, Link, LinkWriter, TransportError};
-
-/// The experiment's hand (case E: K = 2500 / 2300 N/m, grasp +-4 N), the emulator's default.
-pub const DEFAULT_SCENARIO: &str = include_str!("../../examples/scenarios/case-e.toml");
+pub use config::{EmulatorConfig, EmulatorError, FaultInjection, Mode, DEFAULT_SCENARIO};
+pub use report::{EmulatorEvent, EmulatorReport};
 
 /// Longest wait between two looks at the stop flag.
 const STOP_POLL: Duration = Duration::from_millis(50);
@@ -37,234 +37,6 @@ const STOP_POLL: Duration = Duration::from_millis(50);
 const REPORT_EVENT_LIMIT: usize = 10_000;
 /// Board watchdog timeout when the Hello leaves it to the board (µs).
 const DEFAULT_BOARD_WATCHDOG_US: u64 = 20_000;
-
-/// How the emulated board's clock runs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Mode {
-    /// One period per tick of the monotonic clock.
-    RealTime,
-    /// One period per command frame.
-    Lockstep,
-}
-
-/// Faults to inject; times are board times (s).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct FaultInjection {
-    /// Drop the answer to every n-th command (n >= 1).
-    pub drop_every: Option<u32>,
-    /// Send every answer this late.
-    pub delay: Option<Duration>,
-    /// Corrupt the CRC of the answer to every n-th command (n >= 1).
-    pub corrupt_crc_every: Option<u32>,
-    /// Stop answering (but keep reading commands) from this board time on (s).
-    pub stall_after: Option<f64>,
-    /// Raise these fault flags from the given board time on (s), with the drivers disabled.
-    pub fault_flags_at: Option<(FaultFlags, f64)>,
-    /// Close the link at this board time (s).
-    pub close_at: Option<f64>,
-}
-
-/// What the emulator is.
-#[derive(Clone, Debug)]
-pub struct EmulatorConfig {
-    /// The hand behind the board.
-    pub parameters: Parameters,
-    /// The calibration the board converts with (the host's, as shipped).
-    pub calibration: Calibration,
-    /// The board's control period.
-    pub period: Duration,
-    /// Lockstep (one period per command) or real time.
-    pub mode: Mode,
-    /// Largest motor current the emulated drivers deliver (A).
-    pub current_limit: f64,
-    /// Serial number reported at handshake.
-    pub board_id: u32,
-    /// The faults to inject.
-    pub faults: FaultInjection,
-}
-
-/// A configuration that cannot run.
-#[derive(Debug, thiserror::Error)]
-pub enum EmulatorError {
-    /// The hand's scenario cannot be used.
-    #[error("scenario: {0}")]
-    Scenario(#[from] softfinger::ScenarioError),
-    /// The hand's parameters are not physical.
-    #[error("plant: {0}")]
-    Plant(#[from] softfinger::ParameterError),
-    /// The calibration and the hand have different numbers of fingers.
-    #[error("the calibration has {calibration} fingers, the hand {hand}")]
-    FingerCount {
-        /// The calibration's finger count.
-        calibration: usize,
-        /// The hand's finger count.
-        hand: usize,
-    },
-    /// A setting is not usable (the message names it).
-    #[error("{0}")]
-    Invalid(String),
-    /// The link failed.
-    #[error("link: {0}")]
-    Transport(#[from] TransportError),
-}
-
-impl EmulatorConfig {
-    /// The experiment's hand with the shipped calibration, 2 ms period, 1 A limit, no faults.
-    pub fn experiment(mode: Mode) -> Result<EmulatorConfig, EmulatorError> {
-        let scenario = Scenario::parse(DEFAULT_SCENARIO, Path::new("case-e.toml"))?;
-        Ok(EmulatorConfig {
-            parameters: scenario.parameters,
-            calibration: Calibration::shipped()
-                .map_err(|error| EmulatorError::Invalid(error.to_string()))?,
-            period: Duration::from_millis(2),
-            mode,
-            current_limit: 1.0,
-            board_id: 1,
-            faults: FaultInjection::default(),
-        })
-    }
-
-    /// The board info the emulator reports.
-    pub fn board_info(&self) -> Result<BoardInfo, EmulatorError> {
-        let fingers = self.calibration.finger_count;
-        Ok(BoardInfo {
-            protocol_version: PROTOCOL_VERSION,
-            finger_count: u8::try_from(fingers)
-                .map_err(|_| EmulatorError::Invalid(format!("{fingers} fingers")))?,
-            counts_per_revolution: self.calibration.counts_per_revolution,
-            tactile_force_scale: self.calibration.tactile_force_scale as f32,
-            tactile_centroid_scale: self.calibration.tactile_centroid_scale as f32,
-            current_limit: self.current_limit as f32,
-            period_us: u32::try_from(self.period.as_micros())
-                .map_err(|_| EmulatorError::Invalid(format!("period {:?}", self.period)))?,
-            board_id: self.board_id,
-            session_id: 0,
-        })
-    }
-}
-
-/// Something the emulated board saw or did; printed one per line by the binary.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum EmulatorEvent {
-    /// A Hello arrived and opened session `session` (stop latch cleared).
-    Handshake {
-        /// The protocol version the host speaks.
-        host_version: u16,
-        /// The session id of the Hello.
-        session: u32,
-    },
-    /// A Hello for `session` was refused: session `active` of another host is live.
-    SessionRefused {
-        /// The session id of the Hello.
-        session: u32,
-        /// The live session's id.
-        active: u32,
-    },
-    /// A command came from a host that is not the session's (UDP) and was ignored.
-    ForeignCommand {
-        /// The command's sequence number.
-        sequence: u32,
-    },
-    /// A fault was injected on the answer to command `sequence`.
-    FaultInjected {
-        /// The injected fault's name.
-        fault: &'static str,
-        /// The command's sequence number.
-        sequence: u32,
-        /// The board clock (us).
-        board_time_us: u64,
-    },
-    /// A safe-stop command arrived.
-    SafeStopReceived {
-        /// The command's sequence number.
-        sequence: u32,
-        /// The board clock (us).
-        board_time_us: u64,
-    },
-    /// The board's own watchdog tripped (real-time mode).
-    BoardWatchdogTripped {
-        /// The board clock (us).
-        board_time_us: u64,
-    },
-    /// The emulator closed the link (fault injection).
-    LinkClosed {
-        /// The board clock (us).
-        board_time_us: u64,
-    },
-}
-
-impl std::fmt::Display for EmulatorEvent {
-    fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            EmulatorEvent::Handshake {
-                host_version,
-                session,
-            } => write!(
-                formatter,
-                "event handshake host_version={host_version} session={session:08x}"
-            ),
-            EmulatorEvent::SessionRefused { session, active } => write!(
-                formatter,
-                "event session_refused session={session:08x} active={active:08x}"
-            ),
-            EmulatorEvent::ForeignCommand { sequence } => {
-                write!(formatter, "event foreign_command sequence={sequence}")
-            }
-            EmulatorEvent::FaultInjected {
-                fault,
-                sequence,
-                board_time_us,
-            } => write!(
-                formatter,
-                "event fault_injected fault={fault} sequence={sequence} board_time_us={board_time_us}"
-            ),
-            EmulatorEvent::SafeStopReceived {
-                sequence,
-                board_time_us,
-            } => write!(
-                formatter,
-                "event safe_stop_received sequence={sequence} board_time_us={board_time_us}"
-            ),
-            EmulatorEvent::BoardWatchdogTripped { board_time_us } => write!(
-                formatter,
-                "event board_watchdog_tripped board_time_us={board_time_us}"
-            ),
-            EmulatorEvent::LinkClosed { board_time_us } => {
-                write!(formatter, "event link_closed board_time_us={board_time_us}")
-            }
-        }
-    }
-}
-
-/// What happened during a run.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct EmulatorReport {
-    /// Command frames received and applied.
-    pub commands: u32,
-    /// Frames received that failed to decode, were not for the board, or carried another
-    /// finger count than the board's.
-    pub rejected_frames: u32,
-    /// The first events of the run (at most 10 000).
-    pub events: Vec<EmulatorEvent>,
-}
-
-impl EmulatorReport {
-    /// Sequence of the first command whose answer a fault was injected on.
-    pub fn first_fault_sequence(&self) -> Option<u32> {
-        self.events.iter().find_map(|event| match event {
-            EmulatorEvent::FaultInjected { sequence, .. } => Some(*sequence),
-            _ => None,
-        })
-    }
-
-    /// Sequence of the first safe-stop command received.
-    pub fn first_safe_stop_sequence(&self) -> Option<u32> {
-        self.events.iter().find_map(|event| match event {
-            EmulatorEvent::SafeStopReceived { sequence, .. } => Some(*sequence),
-            _ => None,
-        })
-    }
-}
 
 /// A state frame waiting for its send time (fault injection: delay).
 struct Pending {

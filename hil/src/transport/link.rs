@@ -1,0 +1,124 @@
+//! A link to the board as the rest of the crate sees it: its reader and writer halves, its
+//! [`TransportError`], the UDP sender the board answers, and the [`FrameReceiver`] that turns
+//! the reader's bytes into frames.
+
+use std::io;
+use std::net::SocketAddr;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use crate::protocol::{Deframer, FrameError, Message, MAX_FRAME_LENGTH};
+use crate::sync::lock;
+
+/// A link failure.
+#[derive(Debug, thiserror::Error)]
+pub enum TransportError {
+    /// The other side closed the link.
+    #[error("the link was closed by the other side ({0})")]
+    Closed(&'static str),
+    /// A system call on the link failed.
+    #[error("{operation} failed: {source}")]
+    Io {
+        /// Which operation.
+        operation: &'static str,
+        /// The underlying error.
+        source: io::Error,
+    },
+    /// Writing a frame did not complete within the write timeout.
+    #[error("writing a frame did not complete within {0:?}")]
+    WriteTimeout(Duration),
+}
+
+impl TransportError {
+    pub(super) fn io(operation: &'static str, source: io::Error) -> TransportError {
+        match source.kind() {
+            io::ErrorKind::ConnectionRefused => TransportError::Closed("connection refused"),
+            _ => TransportError::Io { operation, source },
+        }
+    }
+}
+
+/// The receiving half of a link.
+pub trait LinkReader: Send {
+    /// Reads the bytes available, waiting at most `timeout` for the first; Ok(0) when none came.
+    fn read_some(&mut self, buffer: &mut [u8], timeout: Duration) -> Result<usize, TransportError>;
+}
+
+/// The sending half of a link.
+pub trait LinkWriter: Send {
+    /// Writes one whole frame.
+    fn write_frame(&mut self, frame: &[u8]) -> Result<(), TransportError>;
+}
+
+/// An open link, split.
+pub struct Link {
+    /// The receiving half.
+    pub reader: Box<dyn LinkReader>,
+    /// The sending half.
+    pub writer: Box<dyn LinkWriter>,
+    /// Where the link goes, for messages.
+    pub description: String,
+    /// The board side of UDP: who sent the latest datagram (and gets the next answer); none
+    /// on links with a single peer.
+    pub sender: Option<LatestSender>,
+}
+
+/// The address of the latest datagram's sender on the board side of UDP, which the writer
+/// answers; shared by the link's reader and writer, read by the board for its session's host.
+#[derive(Clone, Debug, Default)]
+pub struct LatestSender(Arc<Mutex<Option<SocketAddr>>>);
+
+impl LatestSender {
+    /// The sender of the latest datagram, if any came.
+    pub fn get(&self) -> Option<SocketAddr> {
+        *lock(&self.0)
+    }
+
+    pub(super) fn set(&self, address: SocketAddr) {
+        *lock(&self.0) = Some(address);
+    }
+}
+
+/// Turns a link's byte stream into frames.
+pub struct FrameReceiver {
+    reader: Box<dyn LinkReader>,
+    chunk: [u8; MAX_FRAME_LENGTH * 4],
+    chunk_length: usize,
+    chunk_position: usize,
+    deframer: Deframer,
+}
+
+impl FrameReceiver {
+    /// Receives the frames that arrive on `reader`.
+    pub fn new(reader: Box<dyn LinkReader>) -> FrameReceiver {
+        FrameReceiver {
+            reader,
+            chunk: [0; MAX_FRAME_LENGTH * 4],
+            chunk_length: 0,
+            chunk_position: 0,
+            deframer: Deframer::default(),
+        }
+    }
+
+    /// The next frame, waiting until `deadline`; Ok(None) when none completed in time.
+    pub fn receive(
+        &mut self,
+        deadline: Instant,
+    ) -> Result<Option<Result<Message, FrameError>>, TransportError> {
+        loop {
+            while self.chunk_position < self.chunk_length {
+                let byte = self.chunk[self.chunk_position];
+                self.chunk_position += 1;
+                if let Some(frame) = self.deframer.push(byte) {
+                    return Ok(Some(frame));
+                }
+            }
+            let left = deadline.saturating_duration_since(Instant::now());
+            if left.is_zero() {
+                return Ok(None);
+            }
+            self.chunk_length = self.reader.read_some(&mut self.chunk, left)?;
+            self.chunk_position = 0;
+        }
+    }
+}

@@ -149,6 +149,16 @@ impl Fingertip {
     pub fn normal_damping(&self) -> f64 {
         self.damping[(0, 0)]
     }
+
+    /// Sets the stiffness along the contact normal, K_xx (N/m).
+    pub fn set_normal_stiffness(&mut self, stiffness: f64) {
+        self.stiffness[(0, 0)] = stiffness;
+    }
+
+    /// Sets the damping along the contact normal, B_xx (N s/m).
+    pub fn set_normal_damping(&mut self, damping: f64) {
+        self.damping[(0, 0)] = damping;
+    }
 }
 
 /// Where a fingertip touches the object.

@@ -128,15 +128,26 @@ pub trait Unit: 'static {
         time: f64,
     );
 
-    /// Advances the state from `time` by `step` seconds with the current inputs.
+    /// Advances the state from `time` by `step` seconds with the current inputs. The default
+    /// is the step of a stateless unit (its outputs a function of time and parameters): there
+    /// is nothing to advance. A unit whose data is not zero-sized must define its own, and does
+    /// not compile without it.
     fn step(
-        variables: &Self::Variables,
-        model: &Self::Model,
-        data: &mut Self::Data,
-        values: &Values,
-        time: f64,
-        step: f64,
-    ) -> Result<StepOutcome, String>;
+        _variables: &Self::Variables,
+        _model: &Self::Model,
+        _data: &mut Self::Data,
+        _values: &Values,
+        _time: f64,
+        _step: f64,
+    ) -> Result<StepOutcome, String> {
+        const {
+            assert!(
+                std::mem::size_of::<Self::Data>() == 0,
+                "a unit with state must define Unit::step"
+            )
+        };
+        Ok(StepOutcome::Completed)
+    }
 
     /// The time scale of the step rules for this model; none for a unit that checks every
     /// step itself (SoftFingerHandHIL takes exactly one board period), whose continuity

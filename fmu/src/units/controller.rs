@@ -157,57 +157,65 @@ impl Unit for SoftFingerController {
         let contact = ContactParameters::declare(&mut builder, &defaults);
         let fingers = FingerParameters::declare(&mut builder, &defaults);
         let control = ControlParameters::declare(&mut builder, &defaults);
-        let object_position = builder.input("x_o", "m", "Measured object position", 0.0);
-        let object_velocity = builder.input("v_o", "m/s", "Measured object velocity", 0.0);
+        let object_position = builder
+            .real("x_o", "m")
+            .describe("Measured object position")
+            .input(0.0);
+        let object_velocity = builder
+            .real("v_o", "m/s")
+            .describe("Measured object velocity")
+            .input(0.0);
         let angular_velocity = builder.per_finger(|b, i| {
-            b.input(
-                format!("phi_dot[{i}]"),
-                "rad/s",
-                format!("Measured motor angular velocity of finger {i}"),
-                0.0,
-            )
+            b.real(format!("phi_dot[{i}]"), "rad/s")
+                .describe(format!("Measured motor angular velocity of finger {i}"))
+                .input(0.0)
         });
         let contact_force = builder.per_finger(|b, i| {
-            b.input(
-                format!("f_c[{i}]"),
-                "N",
-                format!("Measured force of fingertip {i} on the object along +x"),
-                0.0,
-            )
+            b.real(format!("f_c[{i}]"), "N")
+                .describe(format!(
+                    "Measured force of fingertip {i} on the object along +x"
+                ))
+                .input(0.0)
         });
         let in_contact = builder.per_finger(|b, i| {
-            b.boolean_input(
-                format!("contact[{i}]"),
-                format!("Whether fingertip {i} touches the object"),
-                false,
-            )
+            b.boolean(format!("contact[{i}]"))
+                .describe(format!("Whether fingertip {i} touches the object"))
+                .input(false)
         });
-        let desired_position = builder.input("x_d", "m", "Desired object position", 0.0);
-        let desired_velocity = builder.input("v_d", "m/s", "Desired object velocity", 0.0);
-        let desired_acceleration = builder.input("a_d", "m/s2", "Desired object acceleration", 0.0);
+        let desired_position = builder
+            .real("x_d", "m")
+            .describe("Desired object position")
+            .input(0.0);
+        let desired_velocity = builder
+            .real("v_d", "m/s")
+            .describe("Desired object velocity")
+            .input(0.0);
+        let desired_acceleration = builder
+            .real("a_d", "m/s2")
+            .describe("Desired object acceleration")
+            .input(0.0);
         let inputs = builder.inputs();
         let torque = builder.per_finger(|b, i| {
-            b.output(
-                format!("tau[{i}]"),
-                "N.m",
-                format!("Joint torque command for finger {i}, eq. (33), held over T_c"),
-                &inputs,
-            )
+            b.real(format!("tau[{i}]"), "N.m")
+                .describe(format!(
+                    "Joint torque command for finger {i}, eq. (33), held over T_c"
+                ))
+                .depends_on(&inputs)
+                .output()
         });
         let tau_gamma = builder.per_finger(|b, i| {
-            b.output(
-                format!("tau_gamma[{i}]"),
-                "N.m",
-                format!("Gamma compensation contained in tau[{i}] (per gamma_mode)"),
-                &inputs,
-            )
+            b.real(format!("tau_gamma[{i}]"), "N.m")
+                .describe(format!(
+                    "Gamma compensation contained in tau[{i}] (per gamma_mode)"
+                ))
+                .depends_on(&inputs)
+                .output()
         });
-        let tracking_error = builder.output(
-            "e_o",
-            "m",
-            "Tracking error x_d - x_o at the latest sample",
-            &[desired_position.0, object_position.0],
-        );
+        let tracking_error = builder
+            .real("e_o", "m")
+            .describe("Tracking error x_d - x_o at the latest sample")
+            .depends_on(&[desired_position.0, object_position.0])
+            .output();
         let variables = ControllerVariables {
             contact,
             fingers,

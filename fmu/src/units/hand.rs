@@ -7,9 +7,7 @@ use softfinger::{ContactLaw, Parameters};
 
 use crate::declaration::{Boolean, Builder, Declaration, PerFinger, Real, Values};
 use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit};
-use crate::units::{
-    ContactParameters, FingerParameters, GeometryParameters, MAX_PERIODS_PER_STEP, PLANT_COUNTERS,
-};
+use crate::units::{PlantParameters, MAX_PERIODS_PER_STEP, PLANT_COUNTERS};
 
 /// Durations are resolved exactly to this period / 2^40 (s): the paper's control period.
 pub const BASE_PERIOD: f64 = 0.002;
@@ -120,9 +118,7 @@ impl HandOutputs {
 /// The hand's variables.
 #[derive(Debug)]
 pub struct HandVariables {
-    contact: ContactParameters,
-    fingers: FingerParameters,
-    geometry: GeometryParameters,
+    plant: PlantParameters,
     /// tau[i], joint torque input (N m).
     torque: PerFinger<Real>,
     outputs: HandOutputs,
@@ -151,9 +147,7 @@ impl Unit for SoftFingerHand {
         let defaults = Parameters::paper_case_a();
         let mut builder = Builder::default();
         let variables = HandVariables {
-            contact: ContactParameters::declare(&mut builder, &defaults),
-            fingers: FingerParameters::declare(&mut builder, &defaults),
-            geometry: GeometryParameters::declare(&mut builder, &defaults),
+            plant: PlantParameters::declare(&mut builder, &defaults),
             torque: builder.per_finger(|b, i| {
                 b.input(
                     format!("tau[{i}]"),
@@ -180,9 +174,7 @@ impl Unit for SoftFingerHand {
         _environment: &Environment,
     ) -> Result<HandModel, BuildError> {
         let mut parameters = Parameters::paper_case_a();
-        variables.contact.apply(values, &mut parameters);
-        variables.fingers.apply(values, &mut parameters);
-        variables.geometry.apply(values, &mut parameters);
+        variables.plant.apply(values, &mut parameters);
         let plant = PlantModel::new(&parameters, ContactLaw::Unilateral, BASE_PERIOD)?;
         Ok(HandModel { plant, parameters })
     }

@@ -53,7 +53,7 @@ use crate::declaration::{
 };
 use crate::unit::{BuildError, Environment, SafeStateReason, StepOutcome, Unit};
 use crate::units::hand::HandOutputs;
-use crate::units::{ContactParameters, FingerParameters, GeometryParameters};
+use crate::units::PlantParameters;
 
 // The estimate is of the hand this unit declares.
 const _: () = assert!(softfinger_hil::estimate::FINGERS == FINGERS);
@@ -64,9 +64,7 @@ pub const CALIBRATION_RESOURCE: &str = "softfinger-hand.toml";
 /// The HIL unit's variables.
 #[derive(Debug)]
 pub struct HilVariables {
-    contact: ContactParameters,
-    fingers: FingerParameters,
-    geometry: GeometryParameters,
+    plant: PlantParameters,
     /// T_c, board period = the fixed communication step (s).
     period: Real,
     device: Text,
@@ -212,114 +210,120 @@ impl Unit for SoftFingerHandHIL {
     fn declare(_: &()) -> (Declaration, HilVariables) {
         let defaults = Parameters::paper_case_a();
         let mut builder = Builder::default();
-        let contact = ContactParameters::declare(&mut builder, &defaults);
-        let fingers = FingerParameters::declare(&mut builder, &defaults);
-        let geometry = GeometryParameters::declare(&mut builder, &defaults);
-        let period = builder.parameter(
-            "T_c",
-            "s",
-            "Board control period: the fixed communication step; the board must report it at \
-             handshake",
-            defaults.controller.period,
-        );
-        let device = builder.string_parameter(
-            "device",
-            "The board's link: serial:PATH[?baud=N] (e.g. serial:/dev/ttyACM0?baud=1000000) or \
-             udp:HOST:PORT",
-            "udp:127.0.0.1:7000",
-        );
-        let realtime = builder.boolean_parameter(
-            "realtime",
-            "Pace each fmi2DoStep to the wall clock on absolute deadlines k T_c (clock_nanosleep), \
-             with SCHED_FIFO and mlockall when permitted; false steps as fast as the master calls \
-             (the emulator's lockstep mode)",
-            true,
-        );
-        let realtime_priority = builder.integer_parameter(
-            "realtime_priority",
-            "SCHED_FIFO priority of the stepping thread in real-time mode (1 lowest, 99 \
-             highest; the watchdog thread runs one above it); 0 keeps SCHED_OTHER",
-            10,
-            (0, 99),
-        );
-        let late_tolerance = builder.parameter(
-            "late_tolerance",
-            "s",
-            "How late a step's state frame may arrive after its period ended before it is a \
-             deadline overrun (fault 8); a later one within it counts in hil_late_steps. The \
-             default, 10 ms, is above the worst lateness measured on a loaded 2-core host \
-             (docs/hil-protocol.md) and half the default watchdog; real-time mode only",
-            0.01,
-        );
-        let watchdog_periods = builder.integer_parameter(
-            "watchdog_periods",
-            "Safe stop when no fmi2DoStep arrives within this many periods (host watchdog; the \
-             board's is one period longer); also bounds every call's wait on the board",
-            10,
-            (2, 1_000_000),
-        );
-        let invalid_frame_limit = builder.integer_parameter(
-            "invalid_frame_limit",
-            "Consecutive invalid state frames (CRC, framing, length) counted as late steps; one \
-             more is fault 4",
-            1,
-            (0, 1000),
-        );
-        let telemetry_file = builder.string_parameter(
-            "telemetry_file",
-            "CSV file of every frame sent and received with host and board times \
-             (docs/hil-protocol.md, Telemetry); empty for none",
-            "",
-        );
-        let calibration_file = builder.string_parameter(
-            "calibration_file",
-            "Calibration TOML of the hand; empty for the FMU's resources/softfinger-hand.toml",
-            "",
-        );
-        let calibration_overrides = builder.string_parameter(
-            "calibration_overrides",
-            "Calibration values to override, key=value separated by ';' with the calibration's \
-             keys (torque_constant[2]=0.0255; zero_position[1]=-0.0401); D[i] is the \
-             transmission",
-            "",
-        );
-        let torque = builder.per_finger(|b, i| {
-            b.input(
-                format!("tau[{i}]"),
-                "N.m",
-                format!("Joint torque of the motor of finger {i}, held over the step"),
-                0.0,
+        let plant = PlantParameters::declare(&mut builder, &defaults);
+        let period = builder
+            .real("T_c", "s")
+            .describe(
+                "Board control period: the fixed communication step; the board must report it \
+                 at handshake",
             )
+            .parameter(defaults.controller.period);
+        let device = builder
+            .text("device")
+            .describe(
+                "The board's link: serial:PATH[?baud=N] (e.g. serial:/dev/ttyACM0?baud=1000000) \
+                 or udp:HOST:PORT",
+            )
+            .parameter("udp:127.0.0.1:7000");
+        let realtime = builder
+            .boolean("realtime")
+            .describe(
+                "Pace each fmi2DoStep to the wall clock on absolute deadlines k T_c \
+                 (clock_nanosleep), with SCHED_FIFO and mlockall when permitted; false steps as \
+                 fast as the master calls (the emulator's lockstep mode)",
+            )
+            .parameter(true);
+        let realtime_priority = builder
+            .integer("realtime_priority")
+            .describe(
+                "SCHED_FIFO priority of the stepping thread in real-time mode (1 lowest, 99 \
+                 highest; the watchdog thread runs one above it); 0 keeps SCHED_OTHER",
+            )
+            .range(0, 99)
+            .parameter(10);
+        let late_tolerance = builder
+            .real("late_tolerance", "s")
+            .describe(
+                "How late a step's state frame may arrive after its period ended before it is a \
+                 deadline overrun (fault 8); a later one within it counts in hil_late_steps. The \
+                 default, 10 ms, is above the worst lateness measured on a loaded 2-core host \
+                 (docs/hil-protocol.md) and half the default watchdog; real-time mode only",
+            )
+            .parameter(0.01);
+        let watchdog_periods = builder
+            .integer("watchdog_periods")
+            .describe(
+                "Safe stop when no fmi2DoStep arrives within this many periods (host watchdog; \
+                 the board's is one period longer); also bounds every call's wait on the board",
+            )
+            .range(2, 1_000_000)
+            .parameter(10);
+        let invalid_frame_limit = builder
+            .integer("invalid_frame_limit")
+            .describe(
+                "Consecutive invalid state frames (CRC, framing, length) counted as late steps; \
+                 one more is fault 4",
+            )
+            .range(0, 1000)
+            .parameter(1);
+        let telemetry_file = builder
+            .text("telemetry_file")
+            .describe(
+                "CSV file of every frame sent and received with host and board times \
+                 (docs/hil-protocol.md, Telemetry); empty for none",
+            )
+            .parameter("");
+        let calibration_file = builder
+            .text("calibration_file")
+            .describe(
+                "Calibration TOML of the hand; empty for the FMU's resources/softfinger-hand.toml",
+            )
+            .parameter("");
+        let calibration_overrides = builder
+            .text("calibration_overrides")
+            .describe(
+                "Calibration values to override, key=value separated by ';' with the \
+                 calibration's keys (torque_constant[2]=0.0255; zero_position[1]=-0.0401); D[i] \
+                 is the transmission",
+            )
+            .parameter("");
+        let torque = builder.per_finger(|b, i| {
+            b.real(format!("tau[{i}]"), "N.m")
+                .describe(format!(
+                    "Joint torque of the motor of finger {i}, held over the step"
+                ))
+                .input(0.0)
         });
         let outputs = HandOutputs::declare(&mut builder);
-        let round_trip = builder.output(
-            "hil_round_trip",
-            "s",
-            "Time from writing the latest command frame to decoding its state frame",
-            &[],
-        );
-        let wake_up = builder.output(
-            "hil_wake_up",
-            "s",
-            "How late the latest step woke after its absolute deadline (real time; 0 otherwise)",
-            &[],
-        );
-        let late_steps = builder.integer_output(
-            "hil_late_steps",
-            "Steps whose state frame came after their period ended (real time) or was invalid \
-             within invalid_frame_limit",
-        );
-        let fault = builder.integer_output(
-            "hil_fault",
-            "Latched fault: 0 none, 1 transport, 2 link closed, 3 reply timeout, 4 invalid \
-             frames, 5 board fault, 6 emergency stop, 7 watchdog, 8 deadline overrun, 9 invalid \
-             input, 10 telemetry, 11 handshake, 12 session refused, 13 board locked \
-             (docs/hil-protocol.md)",
-        );
+        let round_trip = builder
+            .real("hil_round_trip", "s")
+            .describe("Time from writing the latest command frame to decoding its state frame")
+            .output();
+        let wake_up = builder
+            .real("hil_wake_up", "s")
+            .describe(
+                "How late the latest step woke after its absolute deadline (real time; 0 \
+                 otherwise)",
+            )
+            .output();
+        let late_steps = builder
+            .integer("hil_late_steps")
+            .describe(
+                "Steps whose state frame came after their period ended (real time) or was \
+                 invalid within invalid_frame_limit",
+            )
+            .output();
+        let fault = builder
+            .integer("hil_fault")
+            .describe(
+                "Latched fault: 0 none, 1 transport, 2 link closed, 3 reply timeout, 4 invalid \
+                 frames, 5 board fault, 6 emergency stop, 7 watchdog, 8 deadline overrun, 9 \
+                 invalid input, 10 telemetry, 11 handshake, 12 session refused, 13 board locked \
+                 (docs/hil-protocol.md)",
+            )
+            .output();
         let variables = HilVariables {
-            contact,
-            fingers,
-            geometry,
+            plant,
             period,
             device,
             realtime,
@@ -361,9 +365,7 @@ impl Unit for SoftFingerHandHIL {
         environment: &Environment,
     ) -> Result<HilModel, BuildError> {
         let mut parameters = Parameters::paper_case_a();
-        variables.contact.apply(values, &mut parameters);
-        variables.fingers.apply(values, &mut parameters);
-        variables.geometry.apply(values, &mut parameters);
+        variables.plant.apply(values, &mut parameters);
         parameters.validate()?;
         let period_seconds = values.real(variables.period);
         let late_tolerance = values.real(variables.late_tolerance);

@@ -14,8 +14,7 @@ use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit, SHORTE
 use crate::units::hand::HandOutputs;
 use crate::units::trajectory::TrajectoryOutputs;
 use crate::units::{
-    ContactParameters, ControlParameters, FingerParameters, GeometryParameters,
-    TrajectoryParameters, MAX_PERIODS_PER_STEP, PLANT_COUNTERS,
+    ControlParameters, PlantParameters, TrajectoryParameters, MAX_PERIODS_PER_STEP, PLANT_COUNTERS,
 };
 
 /// A communication point within this share of T_c of a sample instant is that instant (the
@@ -25,9 +24,7 @@ const INSTANT_TOLERANCE: f64 = 1e-9;
 /// The closed loop's variables.
 #[derive(Debug)]
 pub struct ManipulationVariables {
-    contact: ContactParameters,
-    fingers: FingerParameters,
-    geometry: GeometryParameters,
+    plant: PlantParameters,
     control: ControlParameters,
     trajectory: TrajectoryParameters,
     plant_outputs: HandOutputs,
@@ -72,39 +69,35 @@ impl Unit for SoftFingerManipulation {
         let defaults = Parameters::paper_case_a();
         let mut builder = Builder::default();
         let variables = ManipulationVariables {
-            contact: ContactParameters::declare(&mut builder, &defaults),
-            fingers: FingerParameters::declare(&mut builder, &defaults),
-            geometry: GeometryParameters::declare(&mut builder, &defaults),
+            plant: PlantParameters::declare(&mut builder, &defaults),
             control: ControlParameters::declare(&mut builder, &defaults),
             trajectory: TrajectoryParameters::declare(&mut builder, &defaults),
             plant_outputs: HandOutputs::declare(&mut builder),
             desired_motion: TrajectoryOutputs::declare(&mut builder),
-            tracking_error: builder.output("e_o", "m", "Tracking error x_d - x_o", &[]),
+            tracking_error: builder
+                .real("e_o", "m")
+                .describe("Tracking error x_d - x_o")
+                .output(),
             torque: builder.per_finger(|b, i| {
-                b.output(
-                    format!("tau[{i}]"),
-                    "N.m",
-                    format!("Joint torque of finger {i}, eq. (33), held since the latest sample"),
-                    &[],
-                )
+                b.real(format!("tau[{i}]"), "N.m")
+                    .describe(format!(
+                        "Joint torque of finger {i}, eq. (33), held since the latest sample"
+                    ))
+                    .output()
             }),
             gamma: builder.per_finger(|b, i| {
-                b.output(
-                    format!("gamma[{i}]"),
-                    "N.m",
-                    format!(
+                b.real(format!("gamma[{i}]"), "N.m")
+                    .describe(format!(
                         "Fundamental gamma of finger {i}, (I*/D) d'' from the actual deformation, eq. (28)"
-                    ),
-                    &[],
-                )
+                    ))
+                    .output()
             }),
             tau_gamma: builder.per_finger(|b, i| {
-                b.output(
-                    format!("tau_gamma[{i}]"),
-                    "N.m",
-                    format!("Gamma compensation the controller applied in tau[{i}]"),
-                    &[],
-                )
+                b.real(format!("tau_gamma[{i}]"), "N.m")
+                    .describe(format!(
+                        "Gamma compensation the controller applied in tau[{i}]"
+                    ))
+                    .output()
             }),
         };
         let declaration = builder.finish(
@@ -123,9 +116,7 @@ impl Unit for SoftFingerManipulation {
         _environment: &Environment,
     ) -> Result<ClosedLoop, BuildError> {
         let mut parameters = Parameters::paper_case_a();
-        variables.contact.apply(values, &mut parameters);
-        variables.fingers.apply(values, &mut parameters);
-        variables.geometry.apply(values, &mut parameters);
+        variables.plant.apply(values, &mut parameters);
         variables.control.apply(values, &mut parameters)?;
         variables.trajectory.apply(values, &mut parameters);
         Ok(ClosedLoop::new(&parameters, ContactLaw::Unilateral)?)

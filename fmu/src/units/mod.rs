@@ -41,35 +41,27 @@ impl ContactParameters {
     pub fn declare(builder: &mut Builder, defaults: &Parameters) -> Self {
         ContactParameters {
             stiffness: builder.per_finger(|b, i| {
-                b.parameter(
-                    format!("K[{i}]"),
-                    "N/m",
-                    format!("Normal stiffness of fingertip {i}, eq. (2)"),
-                    defaults.fingertips[i - 1].normal_stiffness(),
-                )
+                b.real(format!("K[{i}]"), "N/m")
+                    .describe(format!("Normal stiffness of fingertip {i}, eq. (2)"))
+                    .parameter(defaults.fingertips[i - 1].normal_stiffness())
             }),
             damping: builder.per_finger(|b, i| {
-                b.parameter(
-                    format!("B[{i}]"),
-                    "N.s/m",
-                    format!("Normal damping of fingertip {i}, eq. (2)"),
-                    defaults.fingertips[i - 1].normal_damping(),
-                )
+                b.real(format!("B[{i}]"), "N.s/m")
+                    .describe(format!("Normal damping of fingertip {i}, eq. (2)"))
+                    .parameter(defaults.fingertips[i - 1].normal_damping())
             }),
-            object_mass: builder.parameter(
-                "m_o",
-                "kg",
-                "Mass of the grasped object, eq. (35)",
-                defaults.object.mass,
-            ),
+            object_mass: builder
+                .real("m_o", "kg")
+                .describe("Mass of the grasped object, eq. (35)")
+                .parameter(defaults.object.mass),
         }
     }
 
     /// Writes the values into `parameters`.
     pub fn apply(&self, values: &Values, parameters: &mut Parameters) {
         for (i, tip) in parameters.fingertips.iter_mut().enumerate() {
-            tip.stiffness[(0, 0)] = values.real(self.stiffness[i]);
-            tip.damping[(0, 0)] = values.real(self.damping[i]);
+            tip.set_normal_stiffness(values.real(self.stiffness[i]));
+            tip.set_normal_damping(values.real(self.damping[i]));
         }
         parameters.object.mass = values.real(self.object_mass);
     }
@@ -91,30 +83,23 @@ impl FingerParameters {
     pub fn declare(builder: &mut Builder, defaults: &Parameters) -> Self {
         FingerParameters {
             mass: builder.per_finger(|b, i| {
-                b.parameter(
-                    format!("m_f[{i}]"),
-                    "kg",
-                    format!("Moving mass of finger {i}, eq. (38)"),
-                    defaults.fingers[i - 1].mass,
-                )
+                b.real(format!("m_f[{i}]"), "kg")
+                    .describe(format!("Moving mass of finger {i}, eq. (38)"))
+                    .parameter(defaults.fingers[i - 1].mass)
             }),
             motor_inertia: builder.per_finger(|b, i| {
-                b.parameter(
-                    format!("I_m[{i}]"),
-                    "kg.m2",
-                    format!("Rotor inertia of the motor of finger {i}, eq. (38)"),
-                    defaults.fingers[i - 1].motor_inertia,
-                )
+                b.real(format!("I_m[{i}]"), "kg.m2")
+                    .describe(format!(
+                        "Rotor inertia of the motor of finger {i}, eq. (38)"
+                    ))
+                    .parameter(defaults.fingers[i - 1].motor_inertia)
             }),
             transmission: builder.per_finger(|b, i| {
-                b.parameter(
-                    format!("D[{i}]"),
-                    "m/rad",
-                    format!(
+                b.real(format!("D[{i}]"), "m/rad")
+                    .describe(format!(
                         "Transmission of finger {i}: fingertip travel per motor angle, x = D phi"
-                    ),
-                    defaults.fingers[i - 1].transmission,
-                )
+                    ))
+                    .parameter(defaults.fingers[i - 1].transmission)
             }),
         }
     }
@@ -145,28 +130,22 @@ impl GeometryParameters {
     pub fn declare(builder: &mut Builder, defaults: &Parameters) -> Self {
         GeometryParameters {
             half_width: builder.per_finger(|b, i| {
-                b.parameter(
-                    format!("l[{i}]"),
-                    "m",
-                    format!("Distance from the object's origin to its surface at contact {i}, eq. (3)"),
-                    defaults.object.contacts[i - 1].half_width,
-                )
+                b.real(format!("l[{i}]"), "m")
+                    .describe(format!(
+                        "Distance from the object's origin to its surface at contact {i}, eq. (3)"
+                    ))
+                    .parameter(defaults.object.contacts[i - 1].half_width)
             }),
-            tip_radius: builder.parameter(
-                "r_tip",
-                "m",
-                "Radius of the hemispherical soft fingertips, eq. (3)",
-                defaults.fingertips[0].radius,
-            ),
+            tip_radius: builder
+                .real("r_tip", "m")
+                .describe("Radius of the hemispherical soft fingertips, eq. (3)")
+                .parameter(defaults.fingertips[0].radius),
             initial_deformation: builder.per_finger(|b, i| {
-                b.parameter(
-                    format!("d0[{i}]"),
-                    "m",
-                    format!(
+                b.real(format!("d0[{i}]"), "m")
+                    .describe(format!(
                         "Deformation of fingertip {i} at t = 0 (> 0 on the left, < 0 on the right), eq. (34)"
-                    ),
-                    defaults.fingertips[i - 1].initial_deformation[0],
-                )
+                    ))
+                    .parameter(defaults.fingertips[i - 1].initial_deformation[0])
             }),
         }
     }
@@ -181,6 +160,34 @@ impl GeometryParameters {
         for (i, contact) in parameters.object.contacts.iter_mut().enumerate() {
             contact.half_width = values.real(self.half_width[i]);
         }
+    }
+}
+
+/// The planar plant's parameters as one group, in declaration order: contact (K[i], B[i], m_o),
+/// fingers (m_f[i], I_m[i], D[i]) and geometry (l[i], r_tip, d0[i]). The units that contain
+/// the plant declare and apply it whole.
+#[derive(Debug)]
+pub struct PlantParameters {
+    contact: ContactParameters,
+    fingers: FingerParameters,
+    geometry: GeometryParameters,
+}
+
+impl PlantParameters {
+    /// Declares the contact, finger and geometry parameters.
+    pub fn declare(builder: &mut Builder, defaults: &Parameters) -> Self {
+        PlantParameters {
+            contact: ContactParameters::declare(builder, defaults),
+            fingers: FingerParameters::declare(builder, defaults),
+            geometry: GeometryParameters::declare(builder, defaults),
+        }
+    }
+
+    /// Writes the values into `parameters`.
+    pub fn apply(&self, values: &Values, parameters: &mut Parameters) {
+        self.contact.apply(values, parameters);
+        self.fingers.apply(values, parameters);
+        self.geometry.apply(values, parameters);
     }
 }
 
@@ -202,35 +209,32 @@ impl ControlParameters {
     pub fn declare(builder: &mut Builder, defaults: &Parameters) -> Self {
         let controller = &defaults.controller;
         ControlParameters {
-            position_gain: builder.parameter(
-                "Kp",
-                "1/s2",
-                "Position gain of the object-space controller, eq. (33)",
-                controller.position_gain,
-            ),
-            velocity_gain: builder.parameter(
-                "Kv",
-                "1/s",
-                "Velocity gain of the object-space controller, eq. (33)",
-                controller.velocity_gain,
-            ),
-            gamma_mode: builder.integer_parameter(
-                "gamma_mode",
-                "Treatment of the deformation effect gamma: 0 none, 1 model (index reduction of \
-                 the contact constraint), 2 planned (feed-forward), 3 delayed (previous sample; \
-                 unstable)",
-                controller.gamma_mode.code(),
-                (
+            position_gain: builder
+                .real("Kp", "1/s2")
+                .describe("Position gain of the object-space controller, eq. (33)")
+                .parameter(controller.position_gain),
+            velocity_gain: builder
+                .real("Kv", "1/s")
+                .describe("Velocity gain of the object-space controller, eq. (33)")
+                .parameter(controller.velocity_gain),
+            gamma_mode: builder
+                .integer("gamma_mode")
+                .describe(
+                    "Treatment of the deformation effect gamma: 0 none, 1 model (index reduction \
+                     of the contact constraint), 2 planned (feed-forward), 3 delayed (previous \
+                     sample; unstable)",
+                )
+                .range(
                     GammaMode::ALL[0].code(),
                     GammaMode::ALL[GammaMode::ALL.len() - 1].code(),
-                ),
-            ),
-            period: builder.parameter(
-                "T_c",
-                "s",
-                "Control period: the controller samples at k T_c and holds tau in between",
-                controller.period,
-            ),
+                )
+                .parameter(controller.gamma_mode.code()),
+            period: builder
+                .real("T_c", "s")
+                .describe(
+                    "Control period: the controller samples at k T_c and holds tau in between",
+                )
+                .parameter(controller.period),
         }
     }
 
@@ -269,36 +273,28 @@ impl TrajectoryParameters {
     pub fn declare(builder: &mut Builder, defaults: &Parameters) -> Self {
         let trajectory = &defaults.trajectory;
         TrajectoryParameters {
-            travel: builder.parameter(
-                "x_travel",
-                "m",
-                "Distance of the desired object move (negative towards -x)",
-                trajectory.x_travel,
-            ),
-            duration: builder.parameter(
-                "t_move",
-                "s",
-                "Duration of the desired object move",
-                trajectory.t_move,
-            ),
-            accel_fraction: builder.parameter(
-                "accel_fraction",
-                "1",
-                "Share of t_move spent accelerating (and the same share braking), in (0, 0.5]",
-                trajectory.accel_fraction,
-            ),
-            start_time: builder.parameter(
-                "t_start",
-                "s",
-                "Time at which the desired move starts, from the experiment's start time",
-                trajectory.t_start,
-            ),
-            start_position: builder.parameter(
-                "x_start",
-                "m",
-                "Desired object position before the move",
-                trajectory.x_start,
-            ),
+            travel: builder
+                .real("x_travel", "m")
+                .describe("Distance of the desired object move (negative towards -x)")
+                .parameter(trajectory.x_travel),
+            duration: builder
+                .real("t_move", "s")
+                .describe("Duration of the desired object move")
+                .parameter(trajectory.t_move),
+            accel_fraction: builder
+                .real("accel_fraction", "1")
+                .describe(
+                    "Share of t_move spent accelerating (and the same share braking), in (0, 0.5]",
+                )
+                .parameter(trajectory.accel_fraction),
+            start_time: builder
+                .real("t_start", "s")
+                .describe("Time at which the desired move starts, from the experiment's start time")
+                .parameter(trajectory.t_start),
+            start_position: builder
+                .real("x_start", "m")
+                .describe("Desired object position before the move")
+                .parameter(trajectory.x_start),
         }
     }
 

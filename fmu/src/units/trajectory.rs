@@ -5,7 +5,7 @@ use softfinger::trajectory::{Reference, TrapezoidalTrajectory as Planner};
 use softfinger::Parameters;
 
 use crate::declaration::{Builder, Declaration, Real, Values};
-use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit};
+use crate::unit::{BuildError, Environment, StepLimits, Unit};
 use crate::units::hand::BASE_PERIOD;
 use crate::units::TrajectoryParameters;
 
@@ -24,14 +24,18 @@ impl TrajectoryOutputs {
     /// Declares x_d, v_d and a_d as outputs without direct feedthrough.
     pub fn declare(builder: &mut Builder) -> Self {
         TrajectoryOutputs {
-            position: builder.output("x_d", "m", "Desired object position", &[]),
-            velocity: builder.output("v_d", "m/s", "Desired object velocity", &[]),
-            acceleration: builder.output(
-                "a_d",
-                "m/s2",
-                "Desired object acceleration (right-continuous at the profile's corners)",
-                &[],
-            ),
+            position: builder
+                .real("x_d", "m")
+                .describe("Desired object position")
+                .output(),
+            velocity: builder
+                .real("v_d", "m/s")
+                .describe("Desired object velocity")
+                .output(),
+            acceleration: builder
+                .real("a_d", "m/s2")
+                .describe("Desired object acceleration (right-continuous at the profile's corners)")
+                .output(),
         }
     }
 
@@ -106,16 +110,5 @@ impl Unit for TrapezoidalTrajectory {
         time: f64,
     ) {
         variables.outputs.write(&model.evaluate(time), values);
-    }
-
-    fn step(
-        _variables: &TrajectoryVariables,
-        _model: &Planner,
-        _data: &mut (),
-        _values: &Values,
-        _time: f64,
-        _step: f64,
-    ) -> Result<StepOutcome, String> {
-        Ok(StepOutcome::Completed)
     }
 }

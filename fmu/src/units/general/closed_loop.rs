@@ -61,12 +61,12 @@ impl Unit for GeneralManipulationUnit {
         let torque = torque_signals(&mut builder, hand, Direction::Output, &[]);
         let normal_force = (1..=hand.finger_count())
             .map(|i| {
-                builder.output(
-                    format!("finger[{i}].normal_force"),
-                    "N",
-                    format!("Normal contact force of fingertip {i} on the object; 0 when open"),
-                    &[],
-                )
+                builder
+                    .real(format!("finger[{i}].normal_force"), "N")
+                    .describe(format!(
+                        "Normal contact force of fingertip {i} on the object; 0 when open"
+                    ))
+                    .output()
             })
             .collect();
         let friction = FrictionOutputs::declare(&mut builder, hand, &[]);

@@ -128,15 +128,16 @@ impl Unit for GeneralControllerUnit {
         let contact_force = (1..=hand.finger_count())
             .map(|i| {
                 std::array::from_fn(|k| {
-                    builder.input(
-                        format!("finger[{i}].contact_force[{}]", k + 1),
-                        super::plant::FORCE_UNITS[k],
-                        format!(
+                    builder
+                        .real(
+                            format!("finger[{i}].contact_force[{}]", k + 1),
+                            super::plant::FORCE_UNITS[k],
+                        )
+                        .describe(format!(
                             "Measured contact force on the object of fingertip {i}, {}",
                             super::plant::CONTACT_AXES[k]
-                        ),
-                        0.0,
-                    )
+                        ))
+                        .input(0.0)
                 })
             })
             .collect();
@@ -145,24 +146,31 @@ impl Unit for GeneralControllerUnit {
         let torque = torque_signals(&mut builder, hand, Direction::Output, &inputs);
         let gamma_torque = (0..hand.joint_count())
             .map(|j| {
-                builder.output(
-                    format!("{}.tau_gamma", joint_name(hand, j)),
-                    hand.joints()[j].torque_unit(),
-                    format!("Gamma compensation in the force of {}", joint_name(hand, j)),
-                    &inputs,
-                )
+                builder
+                    .real(
+                        format!("{}.tau_gamma", joint_name(hand, j)),
+                        hand.joints()[j].torque_unit(),
+                    )
+                    .describe(format!(
+                        "Gamma compensation in the force of {}",
+                        joint_name(hand, j)
+                    ))
+                    .depends_on(&inputs)
+                    .output()
             })
             .collect();
         let tracking_error = hand
             .object_degrees_of_freedom()
             .iter()
             .map(|dof| {
-                builder.output(
-                    format!("tracking_error.{}", dof.name()),
-                    dof.unit(),
-                    format!("e_o = u_o^d - u_o of object coordinate {}", dof.name()),
-                    &inputs,
-                )
+                builder
+                    .real(format!("tracking_error.{}", dof.name()), dof.unit())
+                    .describe(format!(
+                        "e_o = u_o^d - u_o of object coordinate {}",
+                        dof.name()
+                    ))
+                    .depends_on(&inputs)
+                    .output()
             })
             .collect();
         let friction = FrictionOutputs::declare(&mut builder, hand, &inputs);

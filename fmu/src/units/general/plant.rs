@@ -76,12 +76,10 @@ impl Unit for GeneralHandUnit {
                 (1..=hand.finger_count())
                     .map(|i| {
                         std::array::from_fn(|k| {
-                            builder.output(
-                                format!("finger[{i}].{name}[{}]", k + 1),
-                                units[k],
-                                format!("{text} of fingertip {i}, {}", CONTACT_AXES[k]),
-                                &[],
-                            )
+                            builder
+                                .real(format!("finger[{i}].{name}[{}]", k + 1), units[k])
+                                .describe(format!("{text} of fingertip {i}, {}", CONTACT_AXES[k]))
+                                .output()
                         })
                     })
                     .collect::<Vec<[Real; 4]>>()
@@ -100,10 +98,12 @@ impl Unit for GeneralHandUnit {
         );
         let contact = (1..=hand.finger_count())
             .map(|i| {
-                builder.boolean_output(
-                    format!("finger[{i}].contact"),
-                    format!("Whether fingertip {i} touches the object (unilateral contact)"),
-                )
+                builder
+                    .boolean(format!("finger[{i}].contact"))
+                    .describe(format!(
+                        "Whether fingertip {i} touches the object (unilateral contact)"
+                    ))
+                    .output()
             })
             .collect();
         let variables = PlantVariables {

@@ -4,7 +4,7 @@
 use softfinger::general::Hand;
 
 use crate::declaration::{Builder, Declaration, Values};
-use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit};
+use crate::unit::{BuildError, Environment, StepLimits, Unit};
 
 use super::variables::{Direction, HandConfiguration, ReferenceSignals};
 
@@ -80,17 +80,6 @@ impl Unit for GeneralTaskUnit {
             values.set_real(reference.velocity[r], desired.velocity);
             values.set_real(reference.acceleration[r], desired.acceleration);
         }
-    }
-
-    fn step(
-        _variables: &TaskVariables,
-        _hand: &&'static Hand,
-        _data: &mut (),
-        _values: &Values,
-        _time: f64,
-        _step: f64,
-    ) -> Result<StepOutcome, String> {
-        Ok(StepOutcome::Completed)
     }
 }
 

@@ -148,21 +148,17 @@ impl HandParameters {
                           value: &dyn Fn(usize) -> f64| {
             (0..fingers.len())
                 .map(|i| {
-                    builder.parameter(
-                        format!("finger[{}].{name}", i + 1),
-                        unit,
-                        format!("{text} of fingertip {}", i + 1),
-                        value(i),
-                    )
+                    builder
+                        .real(format!("finger[{}].{name}", i + 1), unit)
+                        .describe(format!("{text} of fingertip {}", i + 1))
+                        .parameter(value(i))
                 })
                 .collect::<Vec<_>>()
         };
-        let object_mass = builder.parameter(
-            "object.mass",
-            "kg",
-            "Mass of the grasped object",
-            description.object.mass,
-        );
+        let object_mass = builder
+            .real("object.mass", "kg")
+            .describe("Mass of the grasped object")
+            .parameter(description.object.mass);
         let normal_stiffness = per_finger(
             builder,
             "stiffness_normal",
@@ -184,28 +180,30 @@ impl HandParameters {
                 dofs.iter()
                     .zip(values)
                     .map(|(dof, &value)| {
-                        builder.parameter(
-                            format!("{name}.{}", dof.name()),
-                            unit,
-                            format!("{name} of object coordinate {}, eq. (33)", dof.name()),
-                            value,
-                        )
+                        builder
+                            .real(format!("{name}.{}", dof.name()), unit)
+                            .describe(format!(
+                                "{name} of object coordinate {}, eq. (33)",
+                                dof.name()
+                            ))
+                            .parameter(value)
                     })
                     .collect::<Vec<_>>()
             };
             ControlParameters {
                 position_gain: gains(builder, "Kp", "1/s2", &controller.position_gain),
                 velocity_gain: gains(builder, "Kv", "1/s", &controller.velocity_gain),
-                gamma_mode: builder.integer_parameter(
-                    "gamma_mode",
-                    "Treatment of the deformation effect gamma: 0 none, 1 model, 2 planned, \
-                     3 delayed",
-                    controller.gamma_mode.code(),
-                    (
+                gamma_mode: builder
+                    .integer("gamma_mode")
+                    .describe(
+                        "Treatment of the deformation effect gamma: 0 none, 1 model, 2 planned, \
+                         3 delayed",
+                    )
+                    .range(
                         GammaMode::ALL[0].code(),
                         GammaMode::ALL[GammaMode::ALL.len() - 1].code(),
-                    ),
-                ),
+                    )
+                    .parameter(controller.gamma_mode.code()),
                 friction: per_finger(
                     builder,
                     "friction",
@@ -232,8 +230,12 @@ impl HandParameters {
         let mut description = configuration.description().clone();
         description.object.mass = values.real(self.object_mass);
         for (i, finger) in description.fingers.iter_mut().enumerate() {
-            finger.fingertip.stiffness[0][0] = values.real(self.normal_stiffness[i]);
-            finger.fingertip.damping[0][0] = values.real(self.normal_damping[i]);
+            finger
+                .fingertip
+                .set_normal_stiffness(values.real(self.normal_stiffness[i]));
+            finger
+                .fingertip
+                .set_normal_damping(values.real(self.normal_damping[i]));
         }
         if let Some(control) = &self.control {
             let controller = &mut description.controller;
@@ -293,9 +295,10 @@ pub(super) fn signal(
     description: String,
     start: f64,
 ) -> Real {
+    let variable = builder.real(name, unit).describe(description);
     match direction {
-        Direction::Output => builder.output(name, unit, description, &[]),
-        Direction::Input => builder.input(name, unit, description, start),
+        Direction::Output => variable.output(),
+        Direction::Input => variable.input(start),
     }
 }
 
@@ -480,12 +483,10 @@ pub(super) fn coordinate_outputs(
     hand.object_degrees_of_freedom()
         .iter()
         .map(|dof: &ObjectDegreeOfFreedom| {
-            builder.output(
-                format!("{prefix}.{}", dof.name()),
-                dof.unit(),
-                format!("{text} {}", dof.name()),
-                &[],
-            )
+            builder
+                .real(format!("{prefix}.{}", dof.name()), dof.unit())
+                .describe(format!("{text} {}", dof.name()))
+                .output()
         })
         .collect()
 }
@@ -506,25 +507,24 @@ impl FrictionOutputs {
             margin: fingers
                 .clone()
                 .map(|i| {
-                    builder.output(
-                        format!("finger[{i}].friction_margin"),
-                        "1",
-                        format!(
+                    builder
+                        .real(format!("finger[{i}].friction_margin"), "1")
+                        .describe(format!(
                             "Friction margin of fingertip {i}: 1 - (used / available) of the \
                              tangential force and torsional moment limits; < 0 means slipping"
-                        ),
-                        depends_on,
-                    )
+                        ))
+                        .depends_on(depends_on)
+                        .output()
                 })
                 .collect(),
             slip_risk: fingers
                 .map(|i| {
-                    builder.boolean_output(
-                        format!("finger[{i}].slip_risk"),
-                        format!(
+                    builder
+                        .boolean(format!("finger[{i}].slip_risk"))
+                        .describe(format!(
                             "Whether fingertip {i}'s friction margin is below the slip threshold"
-                        ),
-                    )
+                        ))
+                        .output()
                 })
                 .collect(),
         }
@@ -555,9 +555,10 @@ pub(super) fn torque_signals(
                 "Generalised force of {} (motor torque / D), held over each step",
                 joint_name(hand, j)
             );
+            let variable = builder.real(name, info.torque_unit()).describe(text);
             match direction {
-                Direction::Input => builder.input(name, info.torque_unit(), text, 0.0),
-                Direction::Output => builder.output(name, info.torque_unit(), text, depends_on),
+                Direction::Input => variable.input(0.0),
+                Direction::Output => variable.depends_on(depends_on).output(),
             }
         })
         .collect()

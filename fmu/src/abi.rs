@@ -2,11 +2,11 @@
 //! answers NULL pointers, converts its arguments, catches panics (turning them into fmi2Fatal
 //! with the panic text logged) and delegates to [`Instance`].
 // Unsafe code allowed: the exported `extern "C"` functions (`#[no_mangle]`) take the
-// master's raw pointers.
+// master's raw pointers. Each body is one `unsafe` block whose SAFETY comment names the
+// pointers it relies on; "`component` is live or NULL" is FMI 2.0's contract for every call on
+// an instance: NULL (answered by `with_instance`) or an instance this library returned from
+// fmi2Instantiate and has not freed.
 #![allow(unsafe_code)]
-// The bodies of the `unsafe extern "C"` functions are not yet split into `unsafe` blocks with
-// their own SAFETY comments: left to the FMI 3.0 work, which rewrites this file.
-#![allow(unsafe_op_in_unsafe_fn)]
 // The safety contract of every function here is the FMI 2.0 standard's: the master passes
 // pointers it got from this library or arrays of the stated lengths.
 #![allow(clippy::missing_safety_doc)]
@@ -38,9 +38,13 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     category_count: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    with_instance(component, functions::SET_DEBUG_LOGGING, |instance| {
-        set_debug_logging(instance, logging_on != 0, categories, category_count)
-    })
+    // SAFETY: `component` is live or NULL (module doc); `categories` is NULL or points to
+    // `category_count` C strings, as the standard requires.
+    unsafe {
+        with_instance(component, functions::SET_DEBUG_LOGGING, |instance| {
+            set_debug_logging(instance, logging_on != 0, categories, category_count)
+        })
+    }
 }
 
 /// `fmi2Instantiate`: a new instance of the unit with the given GUID (NULL, with the reason logged, when it cannot be made).
@@ -58,14 +62,19 @@ pub unsafe extern "C" fn fmi2Instantiate(
         return std::ptr::null_mut();
     }
     let instantiated = catch_unwind(AssertUnwindSafe(|| {
-        Instance::instantiate(InstantiateArguments {
-            instance_name: text(instance_name),
-            fmu_type: Some(fmu_type),
-            guid: text(guid),
-            resource_directory: text(resource_location).map(resource_directory),
-            logger: Logger::Fmi2(*callbacks),
-            logging_on: logging_on != 0,
-        })
+        // SAFETY: the three strings are NULL or NUL-terminated and `callbacks` (not NULL) points to
+        // the master's callback functions, as FMI 2.0 requires of fmi2Instantiate.
+        let arguments = unsafe {
+            InstantiateArguments {
+                instance_name: text(instance_name),
+                fmu_type: Some(fmu_type),
+                guid: text(guid),
+                resource_directory: text(resource_location).map(resource_directory),
+                logger: Logger::Fmi2(*callbacks),
+                logging_on: logging_on != 0,
+            }
+        };
+        Instance::instantiate(arguments)
     }));
     match instantiated {
         Ok(Some(instance)) => Box::into_raw(instance).cast(),
@@ -76,7 +85,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
 /// `fmi2FreeInstance`: sends the unit to its safe state and frees the instance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(component: fmi2Component) {
-    free_instance(component, functions::FREE_INSTANCE)
+    // SAFETY: `component` is NULL or an instance this library returned from fmi2Instantiate and has
+    // not freed; the master does not use it after this call (FMI 2.0).
+    unsafe { free_instance(component, functions::FREE_INSTANCE) }
 }
 
 /// `fmi2SetupExperiment`: the start time, the stop time and the tolerance.
@@ -89,39 +100,50 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stop_time_defined: fmi2Boolean,
     stop_time: fmi2Real,
 ) -> fmi2Status {
-    with_instance(component, functions::SETUP_EXPERIMENT, |instance| {
-        instance.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))
-    })
+    // SAFETY: `component` is live or NULL (module doc), the only pointer argument.
+    unsafe {
+        with_instance(component, functions::SETUP_EXPERIMENT, |instance| {
+            instance.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))
+        })
+    }
 }
 
 /// `fmi2EnterInitializationMode`: enters initialization mode.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(component: fmi2Component) -> fmi2Status {
-    with_instance(
-        component,
-        functions::ENTER_INITIALIZATION_MODE,
-        |instance| instance.enter_initialization_mode(),
-    )
+    // SAFETY: `component` is live or NULL (module doc), the only pointer argument.
+    unsafe {
+        with_instance(
+            component,
+            functions::ENTER_INITIALIZATION_MODE,
+            |instance| instance.enter_initialization_mode(),
+        )
+    }
 }
 
 /// `fmi2ExitInitializationMode`: builds the model from the parameters and leaves initialization mode.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(component: fmi2Component) -> fmi2Status {
-    with_instance(component, functions::EXIT_INITIALIZATION_MODE, |instance| {
-        instance.exit_initialization_mode()
-    })
+    // SAFETY: `component` is live or NULL (module doc), the only pointer argument.
+    unsafe {
+        with_instance(component, functions::EXIT_INITIALIZATION_MODE, |instance| {
+            instance.exit_initialization_mode()
+        })
+    }
 }
 
 /// `fmi2Terminate`: ends the simulation (the unit's safe state first).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(component: fmi2Component) -> fmi2Status {
-    with_instance(component, functions::TERMINATE, Instance::terminate)
+    // SAFETY: `component` is live or NULL (module doc), the only pointer argument.
+    unsafe { with_instance(component, functions::TERMINATE, Instance::terminate) }
 }
 
 /// `fmi2Reset`: back to the instantiated state with the start values (the unit's safe state first).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(component: fmi2Component) -> fmi2Status {
-    with_instance(component, functions::RESET, Instance::reset)
+    // SAFETY: `component` is live or NULL (module doc), the only pointer argument.
+    unsafe { with_instance(component, functions::RESET, Instance::reset) }
 }
 
 /// `fmi2GetReal`: Real values by value reference.
@@ -132,11 +154,15 @@ pub unsafe extern "C" fn fmi2GetReal(
     count: usize,
     values: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(component, functions::GET_REAL, |instance| {
-        let references = input_slice(value_references, count, "vr")?;
-        let values = output_slice(values, count, "value")?;
-        instance.get(Kind::Real, references, |index, value| values[index] = value)
-    })
+    // SAFETY: `component` is live or NULL (module doc); `value_references` and `values` point to
+    // `count` elements each (input_slice and output_slice refuse NULL unless `count` is 0).
+    unsafe {
+        with_instance(component, functions::GET_REAL, |instance| {
+            let references = input_slice(value_references, count, "vr")?;
+            let values = output_slice(values, count, "value")?;
+            instance.get(Kind::Real, references, |index, value| values[index] = value)
+        })
+    }
 }
 
 /// `fmi2GetInteger`: Integer values by value reference.
@@ -147,13 +173,17 @@ pub unsafe extern "C" fn fmi2GetInteger(
     count: usize,
     values: *mut fmi2Integer,
 ) -> fmi2Status {
-    with_instance(component, functions::GET_INTEGER, |instance| {
-        let references = input_slice(value_references, count, "vr")?;
-        let values = output_slice(values, count, "value")?;
-        instance.get(Kind::Integer, references, |index, value| {
-            values[index] = value as fmi2Integer
+    // SAFETY: `component` is live or NULL (module doc); `value_references` and `values` point to
+    // `count` elements each (input_slice and output_slice refuse NULL unless `count` is 0).
+    unsafe {
+        with_instance(component, functions::GET_INTEGER, |instance| {
+            let references = input_slice(value_references, count, "vr")?;
+            let values = output_slice(values, count, "value")?;
+            instance.get(Kind::Integer, references, |index, value| {
+                values[index] = value as fmi2Integer
+            })
         })
-    })
+    }
 }
 
 /// `fmi2GetBoolean`: Boolean values by value reference.
@@ -164,13 +194,17 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     count: usize,
     values: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(component, functions::GET_BOOLEAN, |instance| {
-        let references = input_slice(value_references, count, "vr")?;
-        let values = output_slice(values, count, "value")?;
-        instance.get(Kind::Boolean, references, |index, value| {
-            values[index] = fmi2Boolean::from(value != 0.0)
+    // SAFETY: `component` is live or NULL (module doc); `value_references` and `values` point to
+    // `count` elements each (input_slice and output_slice refuse NULL unless `count` is 0).
+    unsafe {
+        with_instance(component, functions::GET_BOOLEAN, |instance| {
+            let references = input_slice(value_references, count, "vr")?;
+            let values = output_slice(values, count, "value")?;
+            instance.get(Kind::Boolean, references, |index, value| {
+                values[index] = fmi2Boolean::from(value != 0.0)
+            })
         })
-    })
+    }
 }
 
 /// `fmi2GetString`: String values by value reference.
@@ -181,13 +215,18 @@ pub unsafe extern "C" fn fmi2GetString(
     count: usize,
     values: *mut fmi2String,
 ) -> fmi2Status {
-    with_instance(component, functions::GET_STRING, |instance| {
-        get_strings(
-            instance,
-            input_slice(value_references, count, "vr")?,
-            values,
-        )
-    })
+    // SAFETY: `component` is live or NULL (module doc); `value_references` points to `count`
+    // elements and `values` to `count` writable string pointers (NULL is refused unless `count` is
+    // 0).
+    unsafe {
+        with_instance(component, functions::GET_STRING, |instance| {
+            get_strings(
+                instance,
+                input_slice(value_references, count, "vr")?,
+                values,
+            )
+        })
+    }
 }
 
 /// `fmi2SetReal`: sets Real values by value reference.
@@ -198,11 +237,15 @@ pub unsafe extern "C" fn fmi2SetReal(
     count: usize,
     values: *const fmi2Real,
 ) -> fmi2Status {
-    with_instance(component, functions::SET_REAL, |instance| {
-        let references = input_slice(value_references, count, "vr")?;
-        let values = input_slice(values, count, "value")?;
-        instance.set(Kind::Real, references, values)
-    })
+    // SAFETY: `component` is live or NULL (module doc); `value_references` and `values` point to
+    // `count` elements each (input_slice and output_slice refuse NULL unless `count` is 0).
+    unsafe {
+        with_instance(component, functions::SET_REAL, |instance| {
+            let references = input_slice(value_references, count, "vr")?;
+            let values = input_slice(values, count, "value")?;
+            instance.set(Kind::Real, references, values)
+        })
+    }
 }
 
 /// `fmi2SetInteger`: sets Integer values by value reference.
@@ -213,14 +256,18 @@ pub unsafe extern "C" fn fmi2SetInteger(
     count: usize,
     values: *const fmi2Integer,
 ) -> fmi2Status {
-    with_instance(component, functions::SET_INTEGER, |instance| {
-        let references = input_slice(value_references, count, "vr")?;
-        let values: Vec<f64> = input_slice(values, count, "value")?
-            .iter()
-            .map(|&value| value.into())
-            .collect();
-        instance.set(Kind::Integer, references, &values)
-    })
+    // SAFETY: `component` is live or NULL (module doc); `value_references` and `values` point to
+    // `count` elements each (input_slice and output_slice refuse NULL unless `count` is 0).
+    unsafe {
+        with_instance(component, functions::SET_INTEGER, |instance| {
+            let references = input_slice(value_references, count, "vr")?;
+            let values: Vec<f64> = input_slice(values, count, "value")?
+                .iter()
+                .map(|&value| value.into())
+                .collect();
+            instance.set(Kind::Integer, references, &values)
+        })
+    }
 }
 
 /// `fmi2SetBoolean`: sets Boolean values by value reference.
@@ -231,14 +278,18 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     count: usize,
     values: *const fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(component, functions::SET_BOOLEAN, |instance| {
-        let references = input_slice(value_references, count, "vr")?;
-        let values: Vec<f64> = input_slice(values, count, "value")?
-            .iter()
-            .map(|&value| if value != 0 { 1.0 } else { 0.0 })
-            .collect();
-        instance.set(Kind::Boolean, references, &values)
-    })
+    // SAFETY: `component` is live or NULL (module doc); `value_references` and `values` point to
+    // `count` elements each (input_slice and output_slice refuse NULL unless `count` is 0).
+    unsafe {
+        with_instance(component, functions::SET_BOOLEAN, |instance| {
+            let references = input_slice(value_references, count, "vr")?;
+            let values: Vec<f64> = input_slice(values, count, "value")?
+                .iter()
+                .map(|&value| if value != 0 { 1.0 } else { 0.0 })
+                .collect();
+            instance.set(Kind::Boolean, references, &values)
+        })
+    }
 }
 
 /// `fmi2SetString`: sets String parameters by value reference.
@@ -249,13 +300,17 @@ pub unsafe extern "C" fn fmi2SetString(
     count: usize,
     values: *const fmi2String,
 ) -> fmi2Status {
-    with_instance(component, functions::SET_STRING, |instance| {
-        set_strings(
-            instance,
-            input_slice(value_references, count, "vr")?,
-            values,
-        )
-    })
+    // SAFETY: `component` is live or NULL (module doc); `value_references` points to `count`
+    // elements and `values` to `count` C strings (NULL is refused unless `count` is 0).
+    unsafe {
+        with_instance(component, functions::SET_STRING, |instance| {
+            set_strings(
+                instance,
+                input_slice(value_references, count, "vr")?,
+                values,
+            )
+        })
+    }
 }
 
 /// `fmi2GetFMUstate`: saves the instance's state into a new or the given FMU state.
@@ -264,9 +319,13 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     component: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(component, functions::GET_FMU_STATE, |instance| {
-        get_fmu_state(instance, state)
-    })
+    // SAFETY: `component` is live or NULL (module doc); `state` is NULL (refused) or points to NULL
+    // or to a state this library made for this instance.
+    unsafe {
+        with_instance(component, functions::GET_FMU_STATE, |instance| {
+            get_fmu_state(instance, state)
+        })
+    }
 }
 
 /// `fmi2SetFMUstate`: restores a saved FMU state.
@@ -275,9 +334,13 @@ pub unsafe extern "C" fn fmi2SetFMUstate(
     component: fmi2Component,
     state: fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(component, functions::SET_FMU_STATE, |instance| {
-        set_fmu_state(instance, state)
-    })
+    // SAFETY: `component` is live or NULL (module doc); `state` is NULL (refused) or a state this
+    // library made for this instance and has not freed.
+    unsafe {
+        with_instance(component, functions::SET_FMU_STATE, |instance| {
+            set_fmu_state(instance, state)
+        })
+    }
 }
 
 /// `fmi2FreeFMUstate`: frees an FMU state.
@@ -286,9 +349,13 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     component: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(component, functions::FREE_FMU_STATE, |instance| {
-        free_fmu_state(instance, state)
-    })
+    // SAFETY: `component` is live or NULL (module doc); `state` is NULL (refused) or points to NULL
+    // or to a state this library made for this instance.
+    unsafe {
+        with_instance(component, functions::FREE_FMU_STATE, |instance| {
+            free_fmu_state(instance, state)
+        })
+    }
 }
 
 /// `fmi2SerializedFMUstateSize`: the size (bytes) of an FMU state serialized.
@@ -298,11 +365,15 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    with_instance(
-        component,
-        functions::SERIALIZED_FMU_STATE_SIZE,
-        |instance| serialized_size(instance, state, size),
-    )
+    // SAFETY: `component` is live or NULL (module doc); `state` is a state this library made for
+    // this instance and `size` is writable (NULL pointers are refused).
+    unsafe {
+        with_instance(
+            component,
+            functions::SERIALIZED_FMU_STATE_SIZE,
+            |instance| serialized_size(instance, state, size),
+        )
+    }
 }
 
 /// `fmi2SerializeFMUstate`: writes an FMU state into the master's buffer.
@@ -313,9 +384,13 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    with_instance(component, functions::SERIALIZE_FMU_STATE, |instance| {
-        serialize(instance, state, bytes.cast(), size)
-    })
+    // SAFETY: `component` is live or NULL (module doc); `state` is a state this library made for
+    // this instance and `bytes` points to `size` writable bytes (NULL pointers are refused).
+    unsafe {
+        with_instance(component, functions::SERIALIZE_FMU_STATE, |instance| {
+            serialize(instance, state, bytes.cast(), size)
+        })
+    }
 }
 
 /// `fmi2DeSerializeFMUstate`: reads an FMU state from bytes, checked before it is accepted.
@@ -326,9 +401,13 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(component, functions::DESERIALIZE_FMU_STATE, |instance| {
-        deserialize(instance, bytes.cast(), size, state)
-    })
+    // SAFETY: `component` is live or NULL (module doc); `bytes` points to `size` bytes and `state`
+    // to a writable state pointer (NULL pointers are refused).
+    unsafe {
+        with_instance(component, functions::DESERIALIZE_FMU_STATE, |instance| {
+            deserialize(instance, bytes.cast(), size, state)
+        })
+    }
 }
 
 /// `fmi2GetDirectionalDerivative`: not supported (fmi2Error).
@@ -342,9 +421,12 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _seed: *const fmi2Real,
     _sensitivity: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(component, functions::GET_DIRECTIONAL_DERIVATIVE, |_| {
-        not_supported("providesDirectionalDerivative is false")
-    })
+    // SAFETY: `component` is live or NULL (module doc); the other pointers are not read.
+    unsafe {
+        with_instance(component, functions::GET_DIRECTIONAL_DERIVATIVE, |_| {
+            not_supported("providesDirectionalDerivative is false")
+        })
+    }
 }
 
 /// `fmi2SetRealInputDerivatives`: not supported (fmi2Error).
@@ -356,9 +438,12 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _orders: *const fmi2Integer,
     _values: *const fmi2Real,
 ) -> fmi2Status {
-    with_instance(component, functions::SET_REAL_INPUT_DERIVATIVES, |_| {
-        not_supported("canInterpolateInputs is false")
-    })
+    // SAFETY: `component` is live or NULL (module doc); the other pointers are not read.
+    unsafe {
+        with_instance(component, functions::SET_REAL_INPUT_DERIVATIVES, |_| {
+            not_supported("canInterpolateInputs is false")
+        })
+    }
 }
 
 /// `fmi2GetRealOutputDerivatives`: not supported (fmi2Error).
@@ -370,9 +455,12 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _orders: *const fmi2Integer,
     _values: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(component, functions::GET_REAL_OUTPUT_DERIVATIVES, |_| {
-        not_supported("maxOutputDerivativeOrder is 0")
-    })
+    // SAFETY: `component` is live or NULL (module doc); the other pointers are not read.
+    unsafe {
+        with_instance(component, functions::GET_REAL_OUTPUT_DERIVATIVES, |_| {
+            not_supported("maxOutputDerivativeOrder is 0")
+        })
+    }
 }
 
 /// `fmi2DoStep`: advances the unit from the current communication point by the step size.
@@ -383,17 +471,23 @@ pub unsafe extern "C" fn fmi2DoStep(
     communication_step_size: fmi2Real,
     _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(component, functions::DO_STEP, |instance| {
-        instance.do_step(current_communication_point, communication_step_size)
-    })
+    // SAFETY: `component` is live or NULL (module doc), the only pointer argument.
+    unsafe {
+        with_instance(component, functions::DO_STEP, |instance| {
+            instance.do_step(current_communication_point, communication_step_size)
+        })
+    }
 }
 
 /// `fmi2CancelStep`: not supported: steps are synchronous.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(component: fmi2Component) -> fmi2Status {
-    with_instance(component, functions::CANCEL_STEP, |_| {
-        not_supported("steps are synchronous")
-    })
+    // SAFETY: `component` is live or NULL (module doc), the only pointer argument.
+    unsafe {
+        with_instance(component, functions::CANCEL_STEP, |_| {
+            not_supported("steps are synchronous")
+        })
+    }
 }
 
 /// `fmi2GetStatus`: not supported (fmi2Error): steps are synchronous, no status is pending.
@@ -403,9 +497,12 @@ pub unsafe extern "C" fn fmi2GetStatus(
     _kind: fmi2StatusKind,
     _value: *mut fmi2Status,
 ) -> fmi2Status {
-    with_instance(component, functions::GET_STATUS, |_| {
-        not_supported("steps are synchronous, there is no pending status")
-    })
+    // SAFETY: `component` is live or NULL (module doc); the other pointers are not read.
+    unsafe {
+        with_instance(component, functions::GET_STATUS, |_| {
+            not_supported("steps are synchronous, there is no pending status")
+        })
+    }
 }
 
 /// `fmi2GetRealStatus`: fmi2LastSuccessfulTime: the end of the last step (s).
@@ -415,16 +512,20 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(component, functions::GET_REAL_STATUS, |instance| {
-        if kind != FMI2_LAST_SUCCESSFUL_TIME {
-            return not_supported("only fmi2LastSuccessfulTime is a Real status");
-        }
-        if value.is_null() {
-            return Err("value is NULL".into());
-        }
-        *value = instance.last_successful_time();
-        Ok(())
-    })
+    // SAFETY: `component` is live or NULL (module doc); `value` is NULL (refused before the write)
+    // or points to a writable fmi2Real.
+    unsafe {
+        with_instance(component, functions::GET_REAL_STATUS, |instance| {
+            if kind != FMI2_LAST_SUCCESSFUL_TIME {
+                return not_supported("only fmi2LastSuccessfulTime is a Real status");
+            }
+            if value.is_null() {
+                return Err("value is NULL".into());
+            }
+            *value = instance.last_successful_time();
+            Ok(())
+        })
+    }
 }
 
 /// `fmi2GetIntegerStatus`: not supported (fmi2Error): there is no Integer status.
@@ -434,9 +535,12 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     _kind: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    with_instance(component, functions::GET_INTEGER_STATUS, |_| {
-        not_supported("there is no Integer status")
-    })
+    // SAFETY: `component` is live or NULL (module doc); the other pointers are not read.
+    unsafe {
+        with_instance(component, functions::GET_INTEGER_STATUS, |_| {
+            not_supported("there is no Integer status")
+        })
+    }
 }
 
 /// `fmi2GetBooleanStatus`: fmi2Terminated: whether the unit asked to end the simulation.
@@ -446,16 +550,20 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(component, functions::GET_BOOLEAN_STATUS, |instance| {
-        if kind != FMI2_TERMINATED {
-            return not_supported("only fmi2Terminated is a Boolean status");
-        }
-        if value.is_null() {
-            return Err("value is NULL".into());
-        }
-        *value = fmi2Boolean::from(instance.terminated_by_unit());
-        Ok(())
-    })
+    // SAFETY: `component` is live or NULL (module doc); `value` is NULL (refused before the write)
+    // or points to a writable fmi2Boolean.
+    unsafe {
+        with_instance(component, functions::GET_BOOLEAN_STATUS, |instance| {
+            if kind != FMI2_TERMINATED {
+                return not_supported("only fmi2Terminated is a Boolean status");
+            }
+            if value.is_null() {
+                return Err("value is NULL".into());
+            }
+            *value = fmi2Boolean::from(instance.terminated_by_unit());
+            Ok(())
+        })
+    }
 }
 
 /// `fmi2GetStringStatus`: not supported (fmi2Error): steps are synchronous, no status is pending.
@@ -465,9 +573,12 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     _kind: fmi2StatusKind,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    with_instance(component, functions::GET_STRING_STATUS, |_| {
-        not_supported("steps are synchronous, there is no pending status")
-    })
+    // SAFETY: `component` is live or NULL (module doc); the other pointers are not read.
+    unsafe {
+        with_instance(component, functions::GET_STRING_STATUS, |_| {
+            not_supported("steps are synchronous, there is no pending status")
+        })
+    }
 }
 
 #[cfg(test)]
@@ -488,15 +599,18 @@ mod tests {
     unsafe fn instantiate(identifier: &str) -> fmi2Component {
         let unit = unit_by_identifier(identifier).expect("registered");
         let guid = std::ffi::CString::new(unit.declaration().guid.clone()).expect("no NUL");
-        let component = fmi2Instantiate(
-            c"abi-test".as_ptr(),
-            FMI2_CO_SIMULATION,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &no_callbacks(),
-            0,
-            0,
-        );
+        // SAFETY: NUL-terminated strings and callbacks that live through the call.
+        let component = unsafe {
+            fmi2Instantiate(
+                c"abi-test".as_ptr(),
+                FMI2_CO_SIMULATION,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &no_callbacks(),
+                0,
+                0,
+            )
+        };
         assert!(!component.is_null());
         component
     }

@@ -26,33 +26,19 @@ pub trait Handle: Copy {
     fn from_value_reference(value_reference: u32) -> Self;
 }
 
-impl Handle for Real {
-    const KIND: Kind = Kind::Real;
-    fn from_value_reference(value_reference: u32) -> Self {
-        Real(value_reference)
-    }
+/// `impl Handle` for each handle type and its base type.
+macro_rules! handles {
+    ($($handle:ident: $kind:expr),*) => {$(
+        impl Handle for $handle {
+            const KIND: Kind = $kind;
+            fn from_value_reference(value_reference: u32) -> Self {
+                $handle(value_reference)
+            }
+        }
+    )*};
 }
 
-impl Handle for Integer {
-    const KIND: Kind = Kind::Integer;
-    fn from_value_reference(value_reference: u32) -> Self {
-        Integer(value_reference)
-    }
-}
-
-impl Handle for Boolean {
-    const KIND: Kind = Kind::Boolean;
-    fn from_value_reference(value_reference: u32) -> Self {
-        Boolean(value_reference)
-    }
-}
-
-impl Handle for Text {
-    const KIND: Kind = Kind::String;
-    fn from_value_reference(value_reference: u32) -> Self {
-        Text(value_reference)
-    }
-}
+handles!(Real: Kind::Real, Integer: Kind::Integer, Boolean: Kind::Boolean, Text: Kind::String);
 
 /// One variable being declared: [`Builder::real`] and its siblings start it, [`describe`]
 /// (and for some types `range` or `depends_on`) add to it, and its causality (`parameter`,

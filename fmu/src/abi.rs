@@ -1,6 +1,8 @@
 //! Every exported FMI 2.0 function (common and Co-Simulation), and nothing else. Each one
 //! answers NULL pointers, converts its arguments, catches panics (turning them into fmi2Fatal
-//! with the panic text logged) and delegates to [`Instance`].
+//! with the panic text logged) and delegates to [`Instance`]. The common functions are here,
+//! those on FMU states in `fmu_state`, the Co-Simulation ones in `co_simulation`; all are
+//! re-exported here.
 // Unsafe code allowed: the exported `extern "C"` functions (`#[no_mangle]`) take the
 // master's raw pointers. Each body is one `unsafe` block whose SAFETY comment names the
 // pointers it relies on; "`component` is live or NULL" is FMI 2.0's contract for every call on
@@ -11,12 +13,24 @@
 // pointers it got from this library or arrays of the stated lengths.
 #![allow(clippy::missing_safety_doc)]
 
+mod co_simulation;
+mod fmu_state;
+
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::abi_common::*;
 use crate::declaration::Kind;
 use crate::ffi::*;
 use crate::instance::{functions, resource_directory, Instance, InstantiateArguments, Logger};
+pub use co_simulation::{
+    fmi2CancelStep, fmi2DoStep, fmi2GetBooleanStatus, fmi2GetIntegerStatus,
+    fmi2GetRealOutputDerivatives, fmi2GetRealStatus, fmi2GetStatus, fmi2GetStringStatus,
+    fmi2SetRealInputDerivatives,
+};
+pub use fmu_state::{
+    fmi2DeSerializeFMUstate, fmi2FreeFMUstate, fmi2GetFMUstate, fmi2SerializeFMUstate,
+    fmi2SerializedFMUstateSize, fmi2SetFMUstate,
+};
 
 /// `fmi2GetTypesPlatform`: the types platform of the headers, "default".
 #[no_mangle]
@@ -313,103 +327,6 @@ pub unsafe extern "C" fn fmi2SetString(
     }
 }
 
-/// `fmi2GetFMUstate`: saves the instance's state into a new or the given FMU state.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(
-    component: fmi2Component,
-    state: *mut fmi2FMUstate,
-) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc); `state` is NULL (refused) or points to NULL
-    // or to a state this library made for this instance.
-    unsafe {
-        with_instance(component, functions::GET_FMU_STATE, |instance| {
-            get_fmu_state(instance, state)
-        })
-    }
-}
-
-/// `fmi2SetFMUstate`: restores a saved FMU state.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetFMUstate(
-    component: fmi2Component,
-    state: fmi2FMUstate,
-) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc); `state` is NULL (refused) or a state this
-    // library made for this instance and has not freed.
-    unsafe {
-        with_instance(component, functions::SET_FMU_STATE, |instance| {
-            set_fmu_state(instance, state)
-        })
-    }
-}
-
-/// `fmi2FreeFMUstate`: frees an FMU state.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(
-    component: fmi2Component,
-    state: *mut fmi2FMUstate,
-) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc); `state` is NULL (refused) or points to NULL
-    // or to a state this library made for this instance.
-    unsafe {
-        with_instance(component, functions::FREE_FMU_STATE, |instance| {
-            free_fmu_state(instance, state)
-        })
-    }
-}
-
-/// `fmi2SerializedFMUstateSize`: the size (bytes) of an FMU state serialized.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-    component: fmi2Component,
-    state: fmi2FMUstate,
-    size: *mut usize,
-) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc); `state` is a state this library made for
-    // this instance and `size` is writable (NULL pointers are refused).
-    unsafe {
-        with_instance(
-            component,
-            functions::SERIALIZED_FMU_STATE_SIZE,
-            |instance| serialized_size(instance, state, size),
-        )
-    }
-}
-
-/// `fmi2SerializeFMUstate`: writes an FMU state into the master's buffer.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
-    component: fmi2Component,
-    state: fmi2FMUstate,
-    bytes: *mut fmi2Byte,
-    size: usize,
-) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc); `state` is a state this library made for
-    // this instance and `bytes` points to `size` writable bytes (NULL pointers are refused).
-    unsafe {
-        with_instance(component, functions::SERIALIZE_FMU_STATE, |instance| {
-            serialize(instance, state, bytes.cast(), size)
-        })
-    }
-}
-
-/// `fmi2DeSerializeFMUstate`: reads an FMU state from bytes, checked before it is accepted.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-    component: fmi2Component,
-    bytes: *const fmi2Byte,
-    size: usize,
-    state: *mut fmi2FMUstate,
-) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc); `bytes` points to `size` bytes and `state`
-    // to a writable state pointer (NULL pointers are refused).
-    unsafe {
-        with_instance(component, functions::DESERIALIZE_FMU_STATE, |instance| {
-            deserialize(instance, bytes.cast(), size, state)
-        })
-    }
-}
-
 /// `fmi2GetDirectionalDerivative`: not supported (fmi2Error).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
@@ -425,158 +342,6 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     unsafe {
         with_instance(component, functions::GET_DIRECTIONAL_DERIVATIVE, |_| {
             not_supported("providesDirectionalDerivative is false")
-        })
-    }
-}
-
-/// `fmi2SetRealInputDerivatives`: not supported (fmi2Error).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-    component: fmi2Component,
-    _value_references: *const fmi2ValueReference,
-    _count: usize,
-    _orders: *const fmi2Integer,
-    _values: *const fmi2Real,
-) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc); the other pointers are not read.
-    unsafe {
-        with_instance(component, functions::SET_REAL_INPUT_DERIVATIVES, |_| {
-            not_supported("canInterpolateInputs is false")
-        })
-    }
-}
-
-/// `fmi2GetRealOutputDerivatives`: not supported (fmi2Error).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-    component: fmi2Component,
-    _value_references: *const fmi2ValueReference,
-    _count: usize,
-    _orders: *const fmi2Integer,
-    _values: *mut fmi2Real,
-) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc); the other pointers are not read.
-    unsafe {
-        with_instance(component, functions::GET_REAL_OUTPUT_DERIVATIVES, |_| {
-            not_supported("maxOutputDerivativeOrder is 0")
-        })
-    }
-}
-
-/// `fmi2DoStep`: advances the unit from the current communication point by the step size.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DoStep(
-    component: fmi2Component,
-    current_communication_point: fmi2Real,
-    communication_step_size: fmi2Real,
-    _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
-) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc), the only pointer argument.
-    unsafe {
-        with_instance(component, functions::DO_STEP, |instance| {
-            instance.do_step(current_communication_point, communication_step_size)
-        })
-    }
-}
-
-/// `fmi2CancelStep`: not supported: steps are synchronous.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2CancelStep(component: fmi2Component) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc), the only pointer argument.
-    unsafe {
-        with_instance(component, functions::CANCEL_STEP, |_| {
-            not_supported("steps are synchronous")
-        })
-    }
-}
-
-/// `fmi2GetStatus`: not supported (fmi2Error): steps are synchronous, no status is pending.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(
-    component: fmi2Component,
-    _kind: fmi2StatusKind,
-    _value: *mut fmi2Status,
-) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc); the other pointers are not read.
-    unsafe {
-        with_instance(component, functions::GET_STATUS, |_| {
-            not_supported("steps are synchronous, there is no pending status")
-        })
-    }
-}
-
-/// `fmi2GetRealStatus`: fmi2LastSuccessfulTime: the end of the last step (s).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(
-    component: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc); `value` is NULL (refused before the write)
-    // or points to a writable fmi2Real.
-    unsafe {
-        with_instance(component, functions::GET_REAL_STATUS, |instance| {
-            if kind != FMI2_LAST_SUCCESSFUL_TIME {
-                return not_supported("only fmi2LastSuccessfulTime is a Real status");
-            }
-            if value.is_null() {
-                return Err("value is NULL".into());
-            }
-            *value = instance.last_successful_time();
-            Ok(())
-        })
-    }
-}
-
-/// `fmi2GetIntegerStatus`: not supported (fmi2Error): there is no Integer status.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
-    component: fmi2Component,
-    _kind: fmi2StatusKind,
-    _value: *mut fmi2Integer,
-) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc); the other pointers are not read.
-    unsafe {
-        with_instance(component, functions::GET_INTEGER_STATUS, |_| {
-            not_supported("there is no Integer status")
-        })
-    }
-}
-
-/// `fmi2GetBooleanStatus`: fmi2Terminated: whether the unit asked to end the simulation.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
-    component: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc); `value` is NULL (refused before the write)
-    // or points to a writable fmi2Boolean.
-    unsafe {
-        with_instance(component, functions::GET_BOOLEAN_STATUS, |instance| {
-            if kind != FMI2_TERMINATED {
-                return not_supported("only fmi2Terminated is a Boolean status");
-            }
-            if value.is_null() {
-                return Err("value is NULL".into());
-            }
-            *value = fmi2Boolean::from(instance.terminated_by_unit());
-            Ok(())
-        })
-    }
-}
-
-/// `fmi2GetStringStatus`: not supported (fmi2Error): steps are synchronous, no status is pending.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(
-    component: fmi2Component,
-    _kind: fmi2StatusKind,
-    _value: *mut fmi2String,
-) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc); the other pointers are not read.
-    unsafe {
-        with_instance(component, functions::GET_STRING_STATUS, |_| {
-            not_supported("steps are synchronous, there is no pending status")
         })
     }
 }

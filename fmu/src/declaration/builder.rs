@@ -204,43 +204,6 @@ impl Builder {
         self.start(name.into(), None)
     }
 
-    /// `real(name, unit).describe(description).input(start)` in one call, the form
-    /// `units/hand.rs` still declares its torques with.
-    pub fn input(
-        &mut self,
-        name: impl Into<String>,
-        unit: &'static str,
-        description: impl Into<String>,
-        start: f64,
-    ) -> Real {
-        self.real(name, unit).describe(description).input(start)
-    }
-
-    /// `real(name, unit).describe(description).depends_on(depends_on).output()` in one call,
-    /// the form `units/hand.rs` still declares its outputs with.
-    pub fn output(
-        &mut self,
-        name: impl Into<String>,
-        unit: &'static str,
-        description: impl Into<String>,
-        depends_on: &[u32],
-    ) -> Real {
-        self.real(name, unit)
-            .describe(description)
-            .depends_on(depends_on)
-            .output()
-    }
-
-    /// `boolean(name).describe(description).output()` in one call, the form `units/hand.rs`
-    /// still declares its contact flags with.
-    pub fn boolean_output(
-        &mut self,
-        name: impl Into<String>,
-        description: impl Into<String>,
-    ) -> Boolean {
-        self.boolean(name).describe(description).output()
-    }
-
     /// Declares one variable per finger: `declare(builder, i)` gets the 1-based finger index.
     pub fn per_finger<T>(
         &mut self,

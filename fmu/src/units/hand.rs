@@ -39,59 +39,53 @@ impl HandOutputs {
     /// Declares the plant's outputs; none depends directly on an input.
     pub fn declare(builder: &mut Builder) -> Self {
         HandOutputs {
-            object_position: builder.output("x_o", "m", "Object position along x", &[]),
-            object_velocity: builder.output("v_o", "m/s", "Object velocity along x", &[]),
-            object_acceleration: builder.output(
-                "a_o",
-                "m/s2",
-                "Object acceleration, sum of the contact forces over m_o, eq. (35)",
-                &[],
-            ),
+            object_position: builder
+                .real("x_o", "m")
+                .describe("Object position along x")
+                .output(),
+            object_velocity: builder
+                .real("v_o", "m/s")
+                .describe("Object velocity along x")
+                .output(),
+            object_acceleration: builder
+                .real("a_o", "m/s2")
+                .describe("Object acceleration, sum of the contact forces over m_o, eq. (35)")
+                .output(),
             finger_position: builder.per_finger(|b, i| {
-                b.output(
-                    format!("x_f[{i}]"),
-                    "m",
-                    format!("Fingertip joint position of finger {i}, x = D phi"),
-                    &[],
-                )
+                b.real(format!("x_f[{i}]"), "m")
+                    .describe(format!("Fingertip joint position of finger {i}, x = D phi"))
+                    .output()
             }),
             angle: builder.per_finger(|b, i| {
-                b.output(
-                    format!("phi[{i}]"),
-                    "rad",
-                    format!("Motor angle of finger {i}"),
-                    &[],
-                )
+                b.real(format!("phi[{i}]"), "rad")
+                    .describe(format!("Motor angle of finger {i}"))
+                    .output()
             }),
             angular_velocity: builder.per_finger(|b, i| {
-                b.output(
-                    format!("phi_dot[{i}]"),
-                    "rad/s",
-                    format!("Motor angular velocity of finger {i}"),
-                    &[],
-                )
+                b.real(format!("phi_dot[{i}]"), "rad/s")
+                    .describe(format!("Motor angular velocity of finger {i}"))
+                    .output()
             }),
             deformation: builder.per_finger(|b, i| {
-                b.output(
-                    format!("d[{i}]"),
-                    "m",
-                    format!("Deformation of fingertip {i}, d = x_f - x_o - Delta, eq. (3)"),
-                    &[],
-                )
+                b.real(format!("d[{i}]"), "m")
+                    .describe(format!(
+                        "Deformation of fingertip {i}, d = x_f - x_o - Delta, eq. (3)"
+                    ))
+                    .output()
             }),
             contact_force: builder.per_finger(|b, i| {
-                b.output(
-                    format!("f_c[{i}]"),
-                    "N",
-                    format!("Force of fingertip {i} on the object along +x, eq. (2); 0 when open"),
-                    &[],
-                )
+                b.real(format!("f_c[{i}]"), "N")
+                    .describe(format!(
+                        "Force of fingertip {i} on the object along +x, eq. (2); 0 when open"
+                    ))
+                    .output()
             }),
             contact: builder.per_finger(|b, i| {
-                b.boolean_output(
-                    format!("contact[{i}]"),
-                    format!("Whether fingertip {i} touches the object (unilateral contact)"),
-                )
+                b.boolean(format!("contact[{i}]"))
+                    .describe(format!(
+                        "Whether fingertip {i} touches the object (unilateral contact)"
+                    ))
+                    .output()
             }),
         }
     }
@@ -149,12 +143,11 @@ impl Unit for SoftFingerHand {
         let variables = HandVariables {
             plant: PlantParameters::declare(&mut builder, &defaults),
             torque: builder.per_finger(|b, i| {
-                b.input(
-                    format!("tau[{i}]"),
-                    "N.m",
-                    format!("Joint torque of the motor of finger {i}, held over the step"),
-                    0.0,
-                )
+                b.real(format!("tau[{i}]"), "N.m")
+                    .describe(format!(
+                        "Joint torque of the motor of finger {i}, held over the step"
+                    ))
+                    .input(0.0)
             }),
             outputs: HandOutputs::declare(&mut builder),
         };

@@ -42,7 +42,7 @@ type JointVectors = [Vector3<f64>; MAX_FINGER_JOINTS];
 
 /// The per-finger workspace: everything at one configuration and velocity. The matrices are
 /// 4 x 4 with the finger's n joints in their leading rows or columns.
-#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
 pub(crate) struct FingerWork {
     joint_count: usize,
     origin: JointVectors,

@@ -198,15 +198,20 @@ impl ModalConstraint {
                     let tangent = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
                     let cosine = 1.0 / (tangent * tangent + 1.0).sqrt();
                     let sine = tangent * cosine;
-                    for k in 0..m {
+                    // J^T Sigma J on the symmetric matrix: the (p, q) entry vanishes, the
+                    // diagonal moves by t a_pq, and rows and columns p and q mix elsewhere.
+                    self.sigma[p][p] -= tangent * entry;
+                    self.sigma[q][q] += tangent * entry;
+                    self.sigma[p][q] = 0.0;
+                    self.sigma[q][p] = 0.0;
+                    for k in (0..m).filter(|&k| k != p && k != q) {
                         let (kp, kq) = (self.sigma[k][p], self.sigma[k][q]);
-                        self.sigma[k][p] = cosine * kp - sine * kq;
-                        self.sigma[k][q] = sine * kp + cosine * kq;
-                    }
-                    for k in 0..m {
-                        let (pk, qk) = (self.sigma[p][k], self.sigma[q][k]);
-                        self.sigma[p][k] = cosine * pk - sine * qk;
-                        self.sigma[q][k] = sine * pk + cosine * qk;
+                        let (rotated_p, rotated_q) =
+                            (cosine * kp - sine * kq, sine * kp + cosine * kq);
+                        self.sigma[k][p] = rotated_p;
+                        self.sigma[p][k] = rotated_p;
+                        self.sigma[k][q] = rotated_q;
+                        self.sigma[q][k] = rotated_q;
                     }
                     for k in 0..m {
                         let (kp, kq) = (self.basis[k][p], self.basis[k][q]);

@@ -13,7 +13,7 @@ pub(crate) type Twist = SMatrix<f64, 6, 1>;
 pub(crate) type ContactMap = SMatrix<f64, 4, 6>;
 
 /// Per-contact quantities at one state.
-#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub(crate) struct ContactWork {
     /// Contact frame in the world (columns inward normal, tangent 1, tangent 2).
     pub frame: Matrix3<f64>,
@@ -173,8 +173,8 @@ impl HandWork {
 
     /// Takes over another workspace of the same hand, without allocating.
     pub fn copy_from(&mut self, other: &HandWork) {
-        self.fingers.clone_from_slice(&other.fingers);
-        self.contacts.clone_from_slice(&other.contacts);
+        self.fingers.copy_from_slice(&other.fingers);
+        self.contacts.copy_from_slice(&other.contacts);
         self.coriolis.copy_from_slice(&other.coriolis);
         self.object_position = other.object_position;
         self.object_rotation = other.object_rotation;

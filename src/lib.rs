@@ -11,6 +11,7 @@
 pub mod analysis;
 pub mod controller;
 pub mod general;
+pub mod hand_analysis;
 pub mod hand_run;
 pub mod hand_sweep;
 pub mod metrics;

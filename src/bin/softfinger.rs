@@ -1,6 +1,6 @@
 //! `softfinger`: the command-line program of the soft-fingertip manipulation core. It runs a
 //! scenario file through the closed loop of Fig. 2 (CSV, plot, metrics), reproduces the paper's
-//! figures and summary for every case, prints the linear analysis of a scenario, runs parameter
+//! figures and summary for every case, prints the linear analysis of a scenario or hand file, runs parameter
 //! studies, runs any hand file through the general n_f-finger model, and animates runs in 3D.
 #![forbid(unsafe_code)]
 
@@ -13,6 +13,8 @@ mod analyse;
 mod error;
 #[path = "softfinger/hand.rs"]
 mod hand;
+#[path = "softfinger/hand_analyse.rs"]
+mod hand_analyse;
 #[path = "softfinger/hand_sweep.rs"]
 mod hand_sweep;
 #[path = "softfinger/heat_map.rs"]
@@ -21,6 +23,8 @@ mod heat_map;
 mod paper;
 #[path = "softfinger/plots.rs"]
 mod plots;
+#[path = "softfinger/pole_plot.rs"]
+mod pole_plot;
 #[path = "softfinger/run.rs"]
 mod run;
 #[path = "softfinger/sweep.rs"]
@@ -80,13 +84,24 @@ enum Command {
         stability of every case. Prints the path of every file written."
     )]
     Paper(PaperArguments),
-    /// Print the linear analysis of a scenario's closed loop for every gamma mode
+    /// Print the linear analysis of a scenario's or hand file's closed loop for every gamma mode
     #[command(
         long_about = "For the scenario's parameters and each gamma mode (none, model, \
         planned, delayed): the continuous closed-loop characteristic polynomial with its roots, \
         and the dominant sampled-data poles at T_c with their modulus and equivalent continuous \
         s = ln(z)/T_c, the spectral radius and the growth rate. The scenario's own mode is \
-        marked."
+        marked.\n\n\
+        For a hand file (a TOML file with [[fingers]], see examples/hands/): the general \
+        closed loop's one-period map (sample, then the plant over T_c), linearised about the \
+        initial grasp with the reference held there by central differences of whole periods; \
+        per gamma mode the dominant eigenvalues z with their growth rate ln|z|/T_c (1/s), \
+        frequency arg z/(2 pi T_c) (Hz) and the coordinates their eigenvectors live in (joint \
+        positions and rates, object position, rotation and twist, controller memory), every \
+        eigenvalue outside the unit circle, the spectral radius and the verdict. Values nothing \
+        reads (a torsion state without torsional stiffness, another mode's memory) are left \
+        out as neutral.\n\n\
+        --plot FILE draws the eigenvalues of every mode in the z plane (with the unit circle) \
+        and as s = ln(z)/T_c into a PNG."
     )]
     Analyse(AnalyseArguments),
     /// Run a parameter study (grid or seeded random samples) on all cores
@@ -238,8 +253,11 @@ struct SweepArguments {
 
 #[derive(Debug, Args)]
 struct AnalyseArguments {
-    /// The scenario file (TOML)
-    scenario: PathBuf,
+    /// The scenario or hand file (TOML)
+    file: PathBuf,
+    /// Draw the poles of every gamma mode into this PNG file
+    #[arg(long, value_name = "FILE")]
+    plot: Option<PathBuf>,
 }
 
 /// Parses a duration that must be finite and positive.
@@ -280,7 +298,10 @@ fn execute(command: Command) -> CliResult<()> {
             arguments.plot.as_deref(),
         )?),
         Command::Paper(arguments) => paper::command(&arguments.out, &arguments.scenarios, &print),
-        Command::Analyse(arguments) => print(&analyse::command(&arguments.scenario)?),
+        Command::Analyse(arguments) => print(&analyse::command(
+            &arguments.file,
+            arguments.plot.as_deref(),
+        )?),
         Command::Sweep(arguments) if arguments.plan_only => {
             sweep::plan(&arguments.sweep, &arguments.out, &print)
         }

@@ -7,6 +7,10 @@ use super::error::GeneralError;
 use super::hand::Hand;
 use super::plant::GeneralPlant;
 
+mod state_vector;
+
+pub use state_vector::{LoopStateError, LoopStateLabel};
+
 /// Plant, controller and desired trajectory of one hand, with their buffers.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct GeneralClosedLoop {

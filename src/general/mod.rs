@@ -32,7 +32,7 @@ mod object;
 mod plant;
 mod work;
 
-pub use closed_loop::GeneralClosedLoop;
+pub use closed_loop::{GeneralClosedLoop, LoopStateError, LoopStateLabel};
 pub use controller::{GeneralController, GeneralMeasurement, GeneralReference};
 pub use description::{
     ContactDescription, ControllerDescription, FingerDescription, FingertipDescription,

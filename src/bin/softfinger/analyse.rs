@@ -1,4 +1,5 @@
-//! `softfinger analyse`: the linear analysis of a scenario's closed loop for every gamma mode.
+//! `softfinger analyse`: the linear analysis of a scenario's closed loop for every gamma mode
+//! (a hand file goes to `hand_analyse.rs`).
 
 use std::path::Path;
 
@@ -7,6 +8,8 @@ use softfinger::analysis::{self, ContinuousAnalysis, SampledAnalysis};
 use softfinger::{GammaMode, Parameters, Scenario};
 
 use crate::error::{CliError, CliResult};
+use crate::hand_analyse;
+use crate::pole_plot::{self, ModePoles};
 use crate::table::{significant, Table};
 
 /// How many of the largest-modulus sampled-data poles are listed.
@@ -14,8 +17,12 @@ const POLES_SHOWN: usize = 6;
 /// Significant digits of the printed numbers.
 const DIGITS: usize = 6;
 
-/// The `analyse` command: returns the text for standard output.
-pub fn command(path: &Path) -> CliResult<String> {
+/// The `analyse` command on a scenario or, when the file has fingers, a hand file: returns the
+/// text for standard output; with `plot`, writes the pole plot there.
+pub fn command(path: &Path, plot: Option<&Path>) -> CliResult<String> {
+    if softfinger::hand_sweep::is_hand_file(path) {
+        return hand_analyse::command(path, plot);
+    }
     let scenario = Scenario::load(path)?;
     let parameters = &scenario.parameters;
     let own_mode = parameters.controller.gamma_mode;
@@ -25,6 +32,7 @@ pub fn command(path: &Path) -> CliResult<String> {
         scenario.description,
         parameter_line(parameters)
     );
+    let mut poles = Vec::new();
     for mode in GammaMode::ALL {
         let sampled = analysis::sampled(parameters, mode)
             .map_err(|error| CliError::new(format!("{}: {error}", path.display())))?;
@@ -37,6 +45,16 @@ pub fn command(path: &Path) -> CliResult<String> {
         text += &continuous_report(&analysis::continuous(parameters, mode));
         text += &sampled_report(&sampled, parameters.controller.period);
         text += "\n";
+        poles.push(ModePoles {
+            mode,
+            poles: sampled.poles,
+            period: parameters.controller.period,
+        });
+    }
+    if let Some(file) = plot {
+        let title = format!("{}: poles of the sampled closed loop", scenario.name);
+        pole_plot::draw(&title, &poles, file)?;
+        text += &format!("{}\n", file.display());
     }
     Ok(text)
 }

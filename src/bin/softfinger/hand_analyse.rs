@@ -133,9 +133,14 @@ fn report(analysis: &HandAnalysis) -> String {
         ]);
     }
     let verdict = match analysis.stability() {
-        Stability::Grows => format!(
-            "the sampled loop grows ({unstable} eigenvalues or pairs outside the unit circle)"
-        ),
+        Stability::Grows => {
+            let noun = if unstable == 1 {
+                "eigenvalue or pair"
+            } else {
+                "eigenvalues or pairs"
+            };
+            format!("the sampled loop grows ({unstable} {noun} outside the unit circle)")
+        }
         Stability::Marginal => "the sampled loop is marginal (largest |z| within 1e-6 of 1)".into(),
         Stability::Decays => "the sampled loop decays".into(),
     };

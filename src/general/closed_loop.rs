@@ -7,9 +7,7 @@ use super::error::GeneralError;
 use super::hand::Hand;
 use super::plant::GeneralPlant;
 
-mod state_vector;
-
-pub use state_vector::{LoopStateError, LoopStateLabel};
+pub(super) mod state_vector;
 
 /// Plant, controller and desired trajectory of one hand, with their buffers.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]

@@ -32,7 +32,8 @@ mod object;
 mod plant;
 mod work;
 
-pub use closed_loop::{GeneralClosedLoop, LoopStateError, LoopStateLabel};
+pub use closed_loop::state_vector::{LoopStateError, LoopStateLabel};
+pub use closed_loop::GeneralClosedLoop;
 pub use controller::{GeneralController, GeneralMeasurement, GeneralReference};
 pub use description::{
     ContactDescription, ControllerDescription, FingerDescription, FingertipDescription,

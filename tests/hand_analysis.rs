@@ -108,6 +108,9 @@ fn the_eigenvalues_do_not_move_when_the_step_is_halved() {
             // halved. The stability verdicts are 2 % away from 1.
             assert!(moved < 1e-4, "{name} {mode:?}: {moved:e}");
             assert!(radius < 5e-5, "{name} {mode:?}: {radius:e}");
+            // Newton's method made the held initial grasp a fixed point of the map.
+            println!("  hold point max |F(z) - z| = {:.1e}", full.hold_residual);
+            assert!(full.hold_residual < 1e-12, "{name} {mode:?}");
         }
     }
 }
@@ -200,6 +203,7 @@ fn the_spatial_hand_grows_without_gamma_and_planned_and_decays_with_model() {
         &persistent(&none.eigenvalues),
         &persistent(&planned.eigenvalues),
     );
+    println!("none and planned eigenvalues (|z| >= 0.5) apart by {moved:.1e}");
     assert!(moved < 1e-4, "{moved:e}");
     assert_eq!(model.stability(), Stability::Decays);
     assert!(model.spectral_radius < 0.99, "{}", model.spectral_radius);

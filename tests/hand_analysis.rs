@@ -81,6 +81,69 @@ fn the_loop_state_round_trips_and_a_wrong_length_is_an_error() {
 }
 
 #[test]
+fn the_loop_state_is_the_whole_state() {
+    // Two loops at the same time with different histories (one kicked off the other's path
+    // 20 periods before), set to one loop state, run the same next period: no memory lives
+    // outside the state vector. They agree to the integrator's tolerance, not bit for bit:
+    // the adaptive integrator's next step length is carried between periods and is not a
+    // state of the equations. (Dropping model gamma's commanded velocity from the state
+    // fails this by 1.7e-2; planned gamma's y-model would pass, being driven by the reference
+    // alone, the same in both histories.)
+    let mut description = hand("spatial-three-finger");
+    for mode in GammaMode::ALL {
+        description.controller.gamma_mode = mode;
+        let hand = Hand::new(&description).unwrap();
+        let mut first = GeneralClosedLoop::new(&hand).unwrap();
+        for _ in 0..20 {
+            first.step().unwrap();
+        }
+        let mut second = first.clone();
+        let labels = first.loop_state_labels();
+        let kicked: Vec<f64> = second
+            .loop_state()
+            .unwrap()
+            .iter()
+            .zip(&labels)
+            .map(|(value, label)| value + if label.unit == "1" { 0.0 } else { 1e-5 })
+            .collect();
+        second.set_loop_state(&kicked).unwrap();
+        for _ in 0..20 {
+            first.step().unwrap();
+            second.step().unwrap();
+        }
+        let state = first.loop_state().unwrap();
+        let apart = state
+            .iter()
+            .zip(&second.loop_state().unwrap())
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        second.set_loop_state(&state).unwrap();
+        first.sample_then_integrate().unwrap();
+        second.sample_then_integrate().unwrap();
+        let next = second.loop_state().unwrap();
+        let (worst, label) = first
+            .loop_state()
+            .unwrap()
+            .iter()
+            .zip(&next)
+            .zip(&labels)
+            .map(|((x, y), label)| ((x - y).abs(), &label.name))
+            .fold((0.0, &labels[0].name), |best, next| {
+                if next.0 > best.0 {
+                    next
+                } else {
+                    best
+                }
+            });
+        println!(
+            "{}: histories {apart:.1e} apart; after the same state, {worst:.1e} ({label})",
+            mode.name()
+        );
+        assert!(worst < 1e-9, "{mode:?}: {worst:e} in {label}");
+    }
+}
+
+#[test]
 fn the_eigenvalues_do_not_move_when_the_step_is_halved() {
     for name in [
         "kim-two-finger",

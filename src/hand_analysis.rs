@@ -409,7 +409,8 @@ fn sorted(mut values: Vec<Complex<f64>>) -> Vec<Complex<f64>> {
 }
 
 /// The mode of eigenvalue `z`: its rates and the largest components of its eigenvector, by
-/// inverse iteration on (A - z I) with z moved off the exact eigenvalue by a relative 1e-10.
+/// inverse iteration on (A - z I) with z moved off the exact eigenvalue by 1e-10 (1 + |z|)
+/// (so that z = 0 is moved too).
 fn describe_mode(
     matrix: &DMatrix<f64>,
     coordinates: &[Coordinate],
@@ -417,7 +418,7 @@ fn describe_mode(
     period: f64,
 ) -> LoopMode {
     let dimension = matrix.nrows();
-    let shift = z * Complex::new(1.0 + 1e-10, 1e-10);
+    let shift = z + Complex::new(1e-10, 1e-10) * (1.0 + z.norm());
     let system = DMatrix::from_fn(dimension, dimension, |r, c| {
         Complex::new(matrix[(r, c)], 0.0)
             - if r == c {

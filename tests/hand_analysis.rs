@@ -397,6 +397,24 @@ fn the_command_line_analyses_a_hand_file_and_draws_its_poles() {
     assert!(stdout.contains("the sampled loop decays"), "{stdout}");
     let png = std::fs::read(&plot).unwrap();
     assert_eq!(&png[1..4], b"PNG");
+    std::fs::remove_file(&plot).unwrap();
+
+    // A scenario's poles are drawn too.
+    let scenario = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenarios/case-b.toml");
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_softfinger"))
+        .arg("analyse")
+        .arg(&scenario)
+        .arg("--plot")
+        .arg(&plot)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(String::from_utf8_lossy(&output.stdout).contains("this scenario's mode"));
+    assert_eq!(&std::fs::read(&plot).unwrap()[1..4], b"PNG");
     std::fs::remove_dir_all(&directory).unwrap();
 
     // A hand file with a bad value is an error that names the key.

@@ -42,6 +42,9 @@ pub enum HandAnalysisError {
     /// A period of the loop failed (e.g. it diverged within one period of the hold point).
     #[error("{0}")]
     Loop(#[from] LoopStateError),
+    /// The differencing step is not a finite positive number.
+    #[error("the differencing step {0} must be finite and > 0")]
+    InvalidStep(f64),
 }
 
 impl From<GeneralError> for HandAnalysisError {
@@ -167,6 +170,9 @@ pub fn analyse(
     mode: GammaMode,
     step: f64,
 ) -> Result<HandAnalysis, HandAnalysisError> {
+    if !(step.is_finite() && step > 0.0) {
+        return Err(HandAnalysisError::InvalidStep(step));
+    }
     let mut held = description.clone();
     held.controller.gamma_mode = mode;
     held.task.moves.clear();
@@ -251,7 +257,8 @@ struct Linearisation {
 }
 
 impl PeriodMap {
-    /// After the loop's first sample (so the controller has started), before its second.
+    /// After the loop's first sample (so the controller has started), before its second: the
+    /// starting guess of the hold point.
     fn new(mut base: GeneralClosedLoop) -> Result<PeriodMap, HandAnalysisError> {
         base.sample_then_integrate()?;
         Ok(PeriodMap { base })
@@ -347,6 +354,14 @@ impl PeriodMap {
             for row in 0..dimension {
                 matrix[(row, column)] = (up[row] - down[row]) / (2.0 * step);
             }
+        }
+        // Non-finite entries would stall the SVD and the eigenvalue iteration.
+        if let Some(&value) = matrix.iter().find(|value| !value.is_finite()) {
+            return Err(GeneralError::NotFinite {
+                what: "the linearised period map".into(),
+                value,
+            }
+            .into());
         }
         Ok(Linearisation {
             matrix,

@@ -78,6 +78,13 @@ fn the_loop_state_round_trips_and_a_wrong_length_is_an_error() {
         error.contains(&format!("{} values", state.len() - 1)),
         "{error}"
     );
+    let mut broken = state.clone();
+    *broken.last_mut().unwrap() = f64::NAN;
+    let error = restored.set_loop_state(&broken).unwrap_err().to_string();
+    assert!(
+        error.contains("controller.torsion[3]") && error.contains("NaN"),
+        "{error}"
+    );
 }
 
 #[test]
@@ -140,6 +147,15 @@ fn the_loop_state_is_the_whole_state() {
             mode.name()
         );
         assert!(worst < 1e-9, "{mode:?}: {worst:e} in {label}");
+    }
+}
+
+#[test]
+fn a_step_that_is_not_positive_is_an_error() {
+    let description = hand("kim-two-finger");
+    for step in [0.0, -1e-7, f64::NAN] {
+        let error = hand_analysis::analyse(&description, GammaMode::None, step).unwrap_err();
+        assert!(error.to_string().contains("differencing step"), "{error}");
     }
 }
 

@@ -93,6 +93,14 @@ impl GeneralClosedLoop {
                 got: values.len(),
             });
         }
+        // serde_json has no NaN: a non-finite value is refused here, by name.
+        let labels = self.loop_state_labels();
+        if let Some((label, &value)) = labels.iter().zip(values).find(|(_, v)| !v.is_finite()) {
+            return Err(LoopStateError::General(GeneralError::NotFinite {
+                what: format!("loop state value {}", label.name),
+                value,
+            }));
+        }
         self.plant
             .set_state_values(&self.hand, &values[..plant_count])?;
         let mut controller = self.controller_value()?;

@@ -7,6 +7,8 @@ use super::error::GeneralError;
 use super::hand::Hand;
 use super::plant::GeneralPlant;
 
+pub(super) mod state_vector;
+
 /// Plant, controller and desired trajectory of one hand, with their buffers.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct GeneralClosedLoop {

@@ -32,6 +32,7 @@ mod object;
 mod plant;
 mod work;
 
+pub use closed_loop::state_vector::{LoopStateError, LoopStateLabel};
 pub use closed_loop::GeneralClosedLoop;
 pub use controller::{GeneralController, GeneralMeasurement, GeneralReference};
 pub use description::{

@@ -14,11 +14,16 @@
 //! duration is a product of at most a few dozen of them, exact to round-off, and a contact event
 //! is located by bisection on that dyadic grid to T / 2^40 (1.8e-15 s for T = 2 ms) without
 //! allocating.
+//!
+//! The continuous-time view for integrators outside the plant (Model Exchange) is in
+//! `plant/continuous.rs`: the generator, the state rate and the contact indicators.
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::general::{GeneralError, GeneralPlant, Hand, HandDescription};
+use crate::general::{GeneralPlant, Hand, HandDescription};
 use crate::parameters::{ParameterError, Parameters};
+
+mod continuous;
 
 /// Whether a fingertip can pull on the object.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -263,67 +268,6 @@ impl PlantModel {
         }
     }
 
-    /// The generator M of z' = M z for a contact set: the general model's equations of motion
-    /// (`src/general`) for this hand. For the planar hand (prismatic fingers along x, an
-    /// object that only translates in x, no gravity) they are affine in the state within a
-    /// contact set, so the columns M e_j = f(e_j) - f(0) and the constant column f(0) are exact.
-    fn generator(
-        &self,
-        hand: &Hand,
-        general: &mut GeneralPlant,
-        set: u32,
-    ) -> Result<DMatrix<f64>, GeneralError> {
-        let dimension = self.layout.dimension();
-        let origin = self.general_rate(hand, general, set, &DVector::zeros(dimension))?;
-        let mut generator = DMatrix::zeros(dimension, dimension);
-        generator.set_column(self.layout.constant(), &origin);
-        for column in 0..self.layout.constant() {
-            let mut unit = DVector::zeros(dimension);
-            unit[column] = 1.0;
-            let rate = self.general_rate(hand, general, set, &unit)?;
-            generator.set_column(column, &(rate - &origin));
-        }
-        Ok(generator)
-    }
-
-    /// z' for the augmented planar state z in contact set `set`, from the general plant's
-    /// equations of motion: joint i is fingertip i's position x_i (m) and its generalised
-    /// force the held u_i = tau_i / D_i (N); the object's x is the general object's x.
-    fn general_rate(
-        &self,
-        hand: &Hand,
-        general: &mut GeneralPlant,
-        set: u32,
-        z: &DVector<f64>,
-    ) -> Result<DVector<f64>, GeneralError> {
-        let layout = self.layout;
-        let n = layout.fingers;
-        let general_layout = general.layout();
-        let joint_velocity = general_layout.velocity();
-        let (object_position, object_velocity) =
-            (general_layout.position(), general_layout.twist());
-        let mut values = general.state_values().to_vec();
-        values[object_velocity..object_velocity + 6].fill(0.0);
-        for i in 0..n {
-            values[i] = z[layout.finger_position(i)];
-            values[joint_velocity + i] = z[layout.finger_velocity(i)];
-        }
-        values[object_position] = z[layout.object_position()];
-        values[object_velocity] = z[layout.object_velocity()];
-        let torques: Vec<f64> = (0..n).map(|i| z[layout.input(i)]).collect();
-        let closed: Vec<bool> = (0..n).map(|i| set & (1 << i) != 0).collect();
-        let mut derivative = vec![0.0; values.len()];
-        general.state_derivative(hand, &values, &torques, &closed, &mut derivative)?;
-        let mut rate = DVector::zeros(layout.dimension());
-        for i in 0..n {
-            rate[layout.finger_position(i)] = derivative[i];
-            rate[layout.finger_velocity(i)] = derivative[joint_velocity + i];
-        }
-        rate[layout.object_position()] = derivative[object_position];
-        rate[layout.object_velocity()] = derivative[object_velocity];
-        Ok(rate)
-    }
-
     /// Deformation d_i (m) and its rate (m/s) in state z, eq. (3).
     fn deformation(&self, z: &DVector<f64>, i: usize) -> (f64, f64) {
         let layout = self.layout;
@@ -459,31 +403,6 @@ impl PlantModel {
         *contact_set = self.contact_set_of(z);
     }
 
-    /// The rate of [`PlantState::values`] in the state's contact set, for an integrator outside
-    /// the plant: [x_f', v_f', x_o', v_o', u'] (m/s, m/s^2, N/s; u' = 0, the torques are held).
-    /// Exact: the propagators are the exponentials of the same generator.
-    pub fn state_rate(&self, state: &PlantState) -> Vec<f64> {
-        let rate = &self.generators[self.table_index(state.contact_set)] * &state.z;
-        rate.as_slice()[..rate.len() - 1].to_vec()
-    }
-
-    /// Where the contact set changes, two functions of the state per fingertip: the
-    /// compression side_i d_i (m) and the compressive force side_i (K_i d_i + B_i d_i') (N).
-    /// Fingertip i touches while the first is positive and the second not negative, so the
-    /// contact set changes only where one of them changes sign. Empty for the bilateral law.
-    pub fn contact_indicators(&self, state: &PlantState) -> Vec<f64> {
-        if self.contact_law == ContactLaw::Bilateral {
-            return Vec::new();
-        }
-        (0..self.layout.fingers)
-            .flat_map(|i| {
-                let (d, rate) = self.deformation(&state.z, i);
-                let force = self.stiffness[i] * d + self.damping[i] * rate;
-                [self.side[i] * d, self.side[i] * force]
-            })
-            .collect()
-    }
-
     /// Contact force f_i of fingertip i on the object, along +x (N), eq. (2); zero when open.
     pub fn contact_force(&self, state: &PlantState, i: usize) -> f64 {
         if state.contact_set & (1 << i) == 0 {
@@ -612,146 +531,11 @@ impl PlantState {
 mod tests {
     use super::*;
 
-    /// The paper's planar equations (35), (38) with eq. (2) written out: x_i' = v_i,
-    /// m_i v_i' = u_i - f_i, m_o v_o' = sum f_i, f_i = K_i (x_i - x_o - Delta_i) + B_i (v_i - v_o)
-    /// for the closed contacts.
-    fn planar_generator(model: &PlantModel, set: u32) -> DMatrix<f64> {
-        let layout = model.layout;
-        let mut m = DMatrix::zeros(layout.dimension(), layout.dimension());
-        let (xo, vo, one) = (
-            layout.object_position(),
-            layout.object_velocity(),
-            layout.constant(),
-        );
-        m[(xo, vo)] = 1.0;
-        for i in 0..layout.fingers {
-            let (x, v) = (layout.finger_position(i), layout.finger_velocity(i));
-            let mass = model.effective_mass[i];
-            m[(x, v)] = 1.0;
-            m[(v, layout.input(i))] = 1.0 / mass;
-            if set & (1 << i) != 0 {
-                let (k, b) = (model.stiffness[i], model.damping[i]);
-                let force = [
-                    (x, k),
-                    (xo, -k),
-                    (v, b),
-                    (vo, -b),
-                    (one, -k * model.offset[i]),
-                ];
-                for (column, coefficient) in force {
-                    m[(v, column)] -= coefficient / mass;
-                    m[(vo, column)] += coefficient / model.object_mass;
-                }
-            }
-        }
-        m
-    }
-
-    #[test]
-    fn the_general_models_equations_of_motion_are_the_papers_planar_ones() {
-        let mut damped = Parameters::paper_case_a();
-        damped.fingertips[0].stiffness[(0, 0)] = 425.0;
-        for tip in &mut damped.fingertips {
-            tip.damping[(0, 0)] = 3.0;
-        }
-        for parameters in [Parameters::paper_case_a(), damped] {
-            let model = PlantModel::new(&parameters, ContactLaw::Unilateral, 0.002).unwrap();
-            let hand = Hand::new(&HandDescription::from_planar(&parameters)).unwrap();
-            let mut general = GeneralPlant::new(&hand);
-            for set in 0..4 {
-                let derived = model.generator(&hand, &mut general, set).unwrap();
-                let written = planar_generator(&model, set);
-                let scale = written.abs().max();
-                let difference = (&derived - &written).abs().max();
-                assert!(
-                    difference <= 1e-12 * scale,
-                    "set {set}: {difference} of {scale}"
-                );
-                // Affine: the generator also gives the general rate at an arbitrary state.
-                let z = DVector::from_fn(model.layout.dimension(), |j, _| {
-                    if j == model.layout.constant() {
-                        1.0
-                    } else {
-                        0.01 * (j as f64 + 1.0).sin()
-                    }
-                });
-                let rate = model.general_rate(&hand, &mut general, set, &z).unwrap();
-                let difference = (&derived * &z - &rate).abs().max();
-                assert!(
-                    difference <= 1e-12 * scale * z.abs().max(),
-                    "set {set}: {difference}"
-                );
-            }
-        }
-    }
-
-    #[test]
-    fn the_state_rate_integrated_is_the_propagated_plant() {
-        let parameters = Parameters::paper_case_a();
-        let model = PlantModel::new(&parameters, ContactLaw::Unilateral, 0.002).unwrap();
-        let mut propagated = model.initial_state(&parameters);
-        for i in 0..2 {
-            model.set_torque(&mut propagated, i, 0.01 * (i as f64 + 1.0));
-        }
-        let mut integrated = propagated.clone();
-        // Both contacts stay closed over the period (the initial grasp): classic RK4 with 400
-        // substeps of the rate, against the exact propagation.
-        assert_eq!(integrated.contact_set, 0b11);
-        let substeps = 400;
-        let h = 0.002 / substeps as f64;
-        let rate_at = |state: &PlantState, values: &[f64]| {
-            let mut probe = state.clone();
-            probe.set_values(&model, values);
-            model.state_rate(&probe)
-        };
-        let mut y = integrated.values().to_vec();
-        for _ in 0..substeps {
-            let at = |k: &[f64], scale: f64| -> Vec<f64> {
-                y.iter().zip(k).map(|(y, k)| y + scale * h * k).collect()
-            };
-            let k1 = rate_at(&integrated, &y);
-            let k2 = rate_at(&integrated, &at(&k1, 0.5));
-            let k3 = rate_at(&integrated, &at(&k2, 0.5));
-            let k4 = rate_at(&integrated, &at(&k3, 1.0));
-            for j in 0..y.len() {
-                y[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-            }
-        }
-        integrated.set_values(&model, &y);
-        model.advance(&mut propagated, 0.002).unwrap();
-        assert_eq!(propagated.contact_set, 0b11);
-        for (a, b) in integrated.values().iter().zip(propagated.values()) {
-            assert!((a - b).abs() <= 1e-11 * (1.0 + b.abs()), "{a} against {b}");
-        }
-        assert_eq!(model.state_rate(&propagated)[model.layout.input(0)], 0.0);
-    }
-
-    #[test]
-    fn contact_indicators_change_sign_where_the_contact_set_does() {
-        let parameters = Parameters::paper_case_a();
-        let model = PlantModel::new(&parameters, ContactLaw::Unilateral, 0.002).unwrap();
-        let mut state = model.initial_state(&parameters);
-        let indicators = model.contact_indicators(&state);
-        assert_eq!(indicators.len(), 4);
-        assert!(indicators.iter().all(|&g| g > 0.0), "{indicators:?}");
-        // Finger 1 (left) moved away from the object: no compression, no contact.
-        let mut values = state.values().to_vec();
-        values[model.layout.finger_position(0)] -= 0.01;
-        state.set_values(&model, &values);
-        let indicators = model.contact_indicators(&state);
-        assert!(indicators[0] < 0.0 && indicators[1] < 0.0 && indicators[2] > 0.0);
-        assert_eq!(state.contact_set, 0b10);
-        let bilateral = PlantModel::new(&parameters, ContactLaw::Bilateral, 0.002).unwrap();
-        assert!(bilateral
-            .contact_indicators(&bilateral.initial_state(&parameters))
-            .is_empty());
-    }
-
     #[test]
     fn squared_levels_match_the_matrix_exponential() {
         let parameters = Parameters::paper_case_a();
         let model = PlantModel::new(&parameters, ContactLaw::Bilateral, 0.002).unwrap();
-        let generator = planar_generator(&model, model.effective_set(0));
+        let generator = model.generators[model.table_index(0)].clone();
         let levels = propagator_levels(&generator, 0.002);
         for level in [0usize, 13, 30, 39, 40] {
             let duration = 0.002 * 2f64.powi(level as i32 - FRACTION_BITS as i32);

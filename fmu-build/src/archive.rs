@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use softfinger_fmu::declaration::Declaration;
 use softfinger_fmu::model_description::generate;
+use softfinger_fmu::unit::ModelExchange;
 use zip::write::SimpleFileOptions;
 use zip::ZipWriter;
 
@@ -52,16 +53,21 @@ pub(crate) fn finish(archive: ZipWriter<File>, archive_path: &Path) -> Result<()
         .map_err(|error| PackageError::Io(archive_path.to_path_buf(), error))
 }
 
-/// Writes `<output>/<Id>.fmu` for one unit and returns its path.
+/// Writes `<output>/<Id>.fmu` for one unit (Co-Simulation, and Model Exchange when the unit
+/// has `model_exchange`) and returns its path.
 pub fn write_fmu(
     declaration: &Declaration,
+    model_exchange: Option<&ModelExchange>,
     library: &[u8],
     output: &Path,
 ) -> Result<PathBuf, PackageError> {
     let identifier = declaration.model_identifier;
     let path = output.join(format!("{identifier}.fmu"));
     let binary = format!("binaries/linux64/{identifier}.so");
-    let pages = [generate(declaration), documentation(declaration)];
+    let pages = [
+        generate(declaration, model_exchange),
+        documentation(declaration),
+    ];
     write_archive(declaration, &pages, &binary, library, path)
 }
 

@@ -9,7 +9,7 @@
 //! - `SoftFingerManipulation`: the closed loop's samples ([`ClosedLoop::run`]);
 //! - `TrapezoidalTrajectory`: the planner's x_d, v_d, a_d at each sample instant;
 //! - `SoftFingerHand`: the plant driven by the closed loop's torques, tau_k held over
-//!   [t_k, t_k + T_c);
+//!   [t_k, t_k + T_c) (its accelerations a_f at t_k with tau_k, their direct feedthrough);
 //! - `SoftFingerController`: the controller fed the closed loop's measurements; at t_k its
 //!   outputs are those after the inputs of row t_k are set (direct feedthrough).
 
@@ -136,9 +136,13 @@ fn sample_row(sample: &Sample) -> Row {
         .collect()
 }
 
-/// What the hand shows of the plant in `state` at `time`, computed by the plant model.
+/// What the hand shows of the plant in `state` (its torques held) at `time`, computed by the
+/// plant model.
 fn plant_row(plant: &PlantModel, state: &PlantState, time: f64) -> Row {
     let (object_position, object_velocity) = plant.object_motion(state);
+    let layout = plant.layout();
+    let mut rate = vec![0.0; plant.continuous_state_count()];
+    plant.continuous_rate(state, &mut rate);
     let mut row = vec![
         ("time".to_owned(), time),
         ("x_o".to_owned(), object_position),
@@ -159,6 +163,8 @@ fn plant_row(plant: &PlantModel, state: &PlantState, time: f64) -> Row {
                 format!("contact[{finger}]"),
                 boolean(plant.in_contact(state, i)),
             ),
+            (format!("v_f[{finger}]"), velocity),
+            (format!("a_f[{finger}]"), rate[layout.finger_velocity(i)]),
         ]);
     }
     row
@@ -176,10 +182,11 @@ fn hand_rows(parameters: &Parameters, samples: &[Sample]) -> Result<Vec<Row>, Pa
     let mut state = plant.initial_state(parameters);
     let mut rows = Vec::with_capacity(samples.len());
     for sample in samples {
-        rows.push(plant_row(&plant, &state, sample.time));
+        // Set first: a_f at t_k feeds tau_k through, as the FMU's after the inputs of t_k.
         for (i, &torque) in sample.tau.iter().enumerate() {
             plant.set_torque(&mut state, i, torque);
         }
+        rows.push(plant_row(&plant, &state, sample.time));
         plant
             .advance(&mut state, parameters.controller.period)
             .map_err(|error| PackageError::InvalidCase(error.to_string()))?;

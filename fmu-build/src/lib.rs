@@ -38,7 +38,12 @@ pub fn build_all() -> Result<Vec<PathBuf>, PackageError> {
     std::fs::create_dir_all(&output).map_err(|error| PackageError::Io(output.clone(), error))?;
     let mut written = Vec::new();
     for unit in units() {
-        written.push(write_fmu(unit.declaration(), &library, &output)?);
+        written.push(write_fmu(
+            unit.declaration(),
+            unit.model_exchange(),
+            &library,
+            &output,
+        )?);
         written.push(fmi3::write_fmu(unit.declaration(), &library, &output)?);
     }
     for system in [SYSTEM, HIL_SYSTEM] {
@@ -81,7 +86,12 @@ pub fn build_hands(hand_files: &[PathBuf]) -> Result<Vec<PathBuf>, PackageError>
         .iter()
         .flatten()
         .flat_map(|declaration| {
-            [write_fmu, fmi3::write_fmu].map(|write| write(declaration, &library, &output))
+            // The generated units are Co-Simulation only (issue 12 leaves their Model Exchange
+            // to the general model's rewrite).
+            [
+                write_fmu(declaration, None, &library, &output),
+                fmi3::write_fmu(declaration, &library, &output),
+            ]
         })
         .collect()
 }

@@ -60,7 +60,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     let instantiated = catch_unwind(AssertUnwindSafe(|| {
         Instance::instantiate(InstantiateArguments {
             instance_name: text(instance_name),
-            fmu_type: Some(fmu_type),
+            fmu_type,
             guid: text(guid),
             resource_directory: text(resource_location).map(resource_directory),
             logger: Logger::Fmi2(*callbacks),

@@ -38,11 +38,32 @@ pub unsafe fn with_instance(
     function: Function,
     body: impl FnOnce(&mut Instance) -> CallResult,
 ) -> fmi2Status {
+    run_call(component, function, Instance::call, body)
+}
+
+/// As [`with_instance`] for a Model Exchange function: an instance created for Co-Simulation
+/// answers Error, the log saying why.
+pub unsafe fn with_model_exchange_instance(
+    component: *mut c_void,
+    function: Function,
+    body: impl FnOnce(&mut Instance) -> CallResult,
+) -> fmi2Status {
+    run_call(component, function, Instance::call_model_exchange, body)
+}
+
+/// Runs `call(instance, function, body)` on the instance behind `component` with panics
+/// caught (turned into Fatal); NULL answers Error.
+unsafe fn run_call<B: FnOnce(&mut Instance) -> CallResult>(
+    component: *mut c_void,
+    function: Function,
+    call: fn(&mut Instance, Function, B) -> fmi2Status,
+    body: B,
+) -> fmi2Status {
     if component.is_null() {
         return crate::ffi::FMI2_ERROR;
     }
     let instance = component.cast::<Instance>();
-    match catch_unwind(AssertUnwindSafe(|| (*instance).call(function, body))) {
+    match catch_unwind(AssertUnwindSafe(|| call(&mut *instance, function, body))) {
         Ok(status) => status,
         Err(payload) => (*instance).fatal(function, &panic_text(payload.as_ref())),
     }

@@ -22,6 +22,8 @@ pub const FMI2_FATAL: fmi2Status = 4;
 
 /// `fmi2Type`: `fmi2ModelExchange` = 0, `fmi2CoSimulation` = 1.
 pub type fmi2Type = c_uint;
+/// `fmi2ModelExchange`.
+pub const FMI2_MODEL_EXCHANGE: fmi2Type = 0;
 /// `fmi2CoSimulation`.
 pub const FMI2_CO_SIMULATION: fmi2Type = 1;
 
@@ -85,4 +87,22 @@ pub struct fmi2CallbackFunctions {
     pub step_finished: fmi2StepFinished,
     /// Passed back to the logger.
     pub component_environment: fmi2ComponentEnvironment,
+}
+
+/// `fmi2EventInfo`: what fmi2NewDiscreteStates tells the master.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct fmi2EventInfo {
+    /// Whether the master must call fmi2NewDiscreteStates again.
+    pub new_discrete_states_needed: fmi2Boolean,
+    /// Whether the unit asks to end the simulation.
+    pub terminate_simulation: fmi2Boolean,
+    /// Whether the nominals of the continuous states changed.
+    pub nominals_of_continuous_states_changed: fmi2Boolean,
+    /// Whether the continuous states jumped (the integrator must restart from them).
+    pub values_of_continuous_states_changed: fmi2Boolean,
+    /// Whether `next_event_time` holds the next time event.
+    pub next_event_time_defined: fmi2Boolean,
+    /// The next time event (s), when defined.
+    pub next_event_time: fmi2Real,
 }

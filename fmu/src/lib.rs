@@ -17,9 +17,12 @@
 
 pub mod abi;
 pub mod abi_common;
+pub mod continuous;
 pub mod declaration;
 pub mod ffi;
+pub mod fmi2_model_exchange;
 pub mod fmi3;
+pub mod function_table;
 pub mod instance;
 pub mod lifecycle;
 pub mod lifetime;
@@ -27,6 +30,7 @@ pub mod log_categories;
 pub mod logger;
 pub mod model_description;
 pub mod registry;
+pub mod resource_uri;
 pub mod snapshot;
 pub mod unit;
 pub mod units;

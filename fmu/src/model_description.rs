@@ -7,6 +7,7 @@ use quick_xml::Writer;
 pub use crate::declaration::DEFAULT_EXPERIMENT;
 use crate::declaration::{Causality, Declaration};
 use crate::log_categories::LOG_CATEGORIES;
+use crate::unit::ModelExchange;
 
 /// The generationTool attribute.
 pub(crate) const GENERATOR: &str = concat!("softfinger-fmu ", env!("CARGO_PKG_VERSION"));
@@ -118,9 +119,15 @@ pub(crate) struct OutputDependencies {
     pub initial: Vec<u32>,
 }
 
-/// Every output of `declaration` in declaration order with its dependencies.
-pub(crate) fn output_dependencies(declaration: &Declaration) -> Vec<OutputDependencies> {
+/// Every output of `declaration` in declaration order with its dependencies. With Model
+/// Exchange the continuous states are knowns too: every output may depend on any of them (a
+/// superset of the exact dependencies), besides its direct feedthrough of inputs.
+pub(crate) fn output_dependencies(
+    declaration: &Declaration,
+    model_exchange: Option<&ModelExchange>,
+) -> Vec<OutputDependencies> {
     let parameters: Vec<u32> = declaration.parameters().map(|index| index as u32).collect();
+    let states = state_references(model_exchange);
     declaration
         .variables
         .iter()
@@ -128,10 +135,29 @@ pub(crate) fn output_dependencies(declaration: &Declaration) -> Vec<OutputDepend
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(index, variable)| OutputDependencies {
             value_reference: index as u32,
-            feedthrough: variable.depends_on.clone(),
+            feedthrough: [states.as_slice(), &variable.depends_on].concat(),
             initial: [parameters.as_slice(), &variable.depends_on].concat(),
         })
         .collect()
+}
+
+/// Value references of the continuous states (none without Model Exchange).
+pub(crate) fn state_references(model_exchange: Option<&ModelExchange>) -> Vec<u32> {
+    model_exchange.map_or_else(Vec::new, |interface| {
+        interface.states.iter().map(|&(state, _)| state).collect()
+    })
+}
+
+/// The state whose derivative the variable `value_reference` is, if any.
+pub(crate) fn state_of_derivative(
+    model_exchange: Option<&ModelExchange>,
+    value_reference: u32,
+) -> Option<u32> {
+    model_exchange?
+        .states
+        .iter()
+        .find(|&&(_, derivative)| derivative == value_reference)
+        .map(|&(state, _)| state)
 }
 
 /// `<UnitDefinitions>` with `definitions` (the same element in FMI 2.0 and FMI 3.0).
@@ -217,9 +243,35 @@ fn write_unknown(
     Ok(())
 }
 
-fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Result<()> {
+/// `<ModelExchange>`: the unit integrated by the importer's solver (FMI 2.0 §3.3).
+fn write_model_exchange(w: &mut Writer<Vec<u8>>, declaration: &Declaration) -> std::io::Result<()> {
+    let capabilities = declaration.capabilities;
+    w.create_element("ModelExchange")
+        .with_attributes([
+            ("modelIdentifier", declaration.model_identifier),
+            ("needsExecutionTool", "false"),
+            ("completedIntegratorStepNotNeeded", "true"),
+            (
+                "canBeInstantiatedOnlyOncePerProcess",
+                flag(capabilities.once_per_process),
+            ),
+            ("canNotUseMemoryManagementFunctions", "true"),
+            ("canGetAndSetFMUstate", flag(capabilities.fmu_state)),
+            ("canSerializeFMUstate", flag(capabilities.fmu_state)),
+            ("providesDirectionalDerivative", "false"),
+        ])
+        .write_empty()?;
+    Ok(())
+}
+
+fn write(
+    declaration: &Declaration,
+    model_exchange: Option<&ModelExchange>,
+    writer: &mut Writer<Vec<u8>>,
+) -> std::io::Result<()> {
     let identifier = declaration.model_identifier;
     let capabilities = declaration.capabilities;
+    let event_indicators = model_exchange.map_or(0, |interface| interface.event_indicators);
     writer
         .create_element("fmiModelDescription")
         .with_attributes([
@@ -230,9 +282,12 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
             ("version", env!("CARGO_PKG_VERSION")),
             ("generationTool", GENERATOR),
             ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", "0"),
+            ("numberOfEventIndicators", &event_indicators.to_string()),
         ])
         .write_inner_content(|w| {
+            if model_exchange.is_some() {
+                write_model_exchange(w, declaration)?;
+            }
             w.create_element("CoSimulation")
                 .with_attributes([
                     ("modelIdentifier", identifier),
@@ -289,6 +344,11 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
                                 if let Some(max) = variable.max {
                                     type_attributes.push(("max", number(max)));
                                 }
+                                if let Some(state) =
+                                    state_of_derivative(model_exchange, index as u32)
+                                {
+                                    type_attributes.push(("derivative", (state + 1).to_string()));
+                                }
                                 w.create_element(variable.kind.name())
                                     .with_attributes(
                                         type_attributes.iter().map(|(k, v)| (*k, v.as_str())),
@@ -301,13 +361,27 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
                 })?;
             w.create_element("ModelStructure")
                 .write_inner_content(|w| {
-                    let outputs = output_dependencies(declaration);
+                    let outputs = output_dependencies(declaration, model_exchange);
                     w.create_element("Outputs").write_inner_content(|w| {
                         for output in &outputs {
                             write_unknown(w, output.value_reference, &output.feedthrough)?;
                         }
                         Ok(())
                     })?;
+                    if let Some(interface) = model_exchange {
+                        let states = state_references(model_exchange);
+                        w.create_element("Derivatives").write_inner_content(|w| {
+                            for &(_, derivative) in &interface.states {
+                                let inputs = &declaration.variables[derivative as usize].depends_on;
+                                write_unknown(
+                                    w,
+                                    derivative,
+                                    &[states.as_slice(), inputs].concat(),
+                                )?;
+                            }
+                            Ok(())
+                        })?;
+                    }
                     w.create_element("InitialUnknowns")
                         .write_inner_content(|w| {
                             for output in &outputs {
@@ -322,21 +396,19 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
     Ok(())
 }
 
-/// The modelDescription.xml of a unit.
-pub fn generate(declaration: &Declaration) -> String {
-    render(declaration, write)
+/// The modelDescription.xml of a unit: Co-Simulation, and Model Exchange as well when the unit
+/// has that interface (one FMU holding both).
+pub fn generate(declaration: &Declaration, model_exchange: Option<&ModelExchange>) -> String {
+    render(|writer| write(declaration, model_exchange, writer))
 }
 
-/// The document `write` makes of `declaration`, indented by two spaces, with a final newline.
-pub(crate) fn render(
-    declaration: &Declaration,
-    write: fn(&Declaration, &mut Writer<Vec<u8>>) -> std::io::Result<()>,
-) -> String {
+/// The document `write` makes, indented by two spaces, with a final newline.
+pub(crate) fn render(write: impl FnOnce(&mut Writer<Vec<u8>>) -> std::io::Result<()>) -> String {
     let mut writer = Writer::new_with_indent(Vec::new(), b' ', 2);
     // Writing into a Vec cannot fail.
     writer
         .write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
-        .and_then(|()| write(declaration, &mut writer))
+        .and_then(|()| write(&mut writer))
         .expect("writing XML into memory");
     let mut text = String::from_utf8(writer.into_inner()).expect("quick-xml writes UTF-8");
     text.push('\n');

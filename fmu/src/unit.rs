@@ -82,6 +82,16 @@ pub const SHORTEST_STEP: f64 = 1e-6;
 /// instants are no longer apart in floating point (2^52 T_c is 285,000 years at 2 ms).
 pub const LATEST_TIME_IN_PERIODS: f64 = (1u64 << 52) as f64;
 
+/// What a unit's Model Exchange interface declares (FMI 2.0 §3, FMI 3.0 §3).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ModelExchange {
+    /// The continuous states in state-vector order: (value reference of the state, value
+    /// reference of its derivative). Both are Real outputs of the declaration.
+    pub states: Vec<(u32, u32)>,
+    /// Number of event indicators.
+    pub event_indicators: usize,
+}
+
 /// What the instance offers a unit while it builds its model.
 pub struct Environment<'a> {
     /// The FMU's resources/ directory, when fmuResourceLocation named a local one.
@@ -161,6 +171,38 @@ pub trait Unit: 'static {
     fn check_data(_model: &Self::Model, _data: &Self::Data, _time: f64) -> Result<(), String> {
         Ok(())
     }
+
+    /// The unit's Model Exchange interface; none for a Co-Simulation-only unit, whose other
+    /// Model Exchange hooks are then never called.
+    fn model_exchange(_variables: &Self::Variables) -> Option<ModelExchange> {
+        None
+    }
+
+    /// Writes the continuous states, in the order of [`ModelExchange::states`].
+    fn continuous_states(_model: &Self::Model, _data: &Self::Data, _states: &mut [f64]) {}
+
+    /// Overwrites the continuous states (finite, checked by the caller); between events the
+    /// discrete state (a contact set) stays as it is.
+    fn set_continuous_states(_model: &Self::Model, _data: &mut Self::Data, _states: &[f64]) {}
+
+    /// Writes the derivatives of the continuous states for the current inputs.
+    fn derivatives(
+        _variables: &Self::Variables,
+        _model: &Self::Model,
+        _data: &mut Self::Data,
+        _values: &Values,
+        _derivatives: &mut [f64],
+    ) {
+    }
+
+    /// Writes the event indicators: an event happens where one changes sign.
+    fn event_indicators(_model: &Self::Model, _data: &Self::Data, _indicators: &mut [f64]) {}
+
+    /// Writes the nominal magnitudes of the continuous states (their units).
+    fn nominals(_model: &Self::Model, _nominals: &mut [f64]) {}
+
+    /// At an event: takes the discrete state that the continuous state implies.
+    fn update_discrete_states(_model: &Self::Model, _data: &mut Self::Data) {}
 
     /// Puts whatever the unit drives outside the process into a safe state. Called first on
     /// every path that ends or suspends stepping (see [`SafeStateReason`]); must not block for

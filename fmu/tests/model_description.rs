@@ -8,6 +8,7 @@ use softfinger_fmu::declaration::{Causality, Declaration};
 use softfinger_fmu::fmi3::model_description as fmi3;
 use softfinger_fmu::model_description::generate;
 use softfinger_fmu::registry::{unit_by_identifier, units};
+use softfinger_fmu::unit::ModelExchange;
 use softfinger_fmu::units::general::hand_units;
 
 /// The shipped hand files whose generated units' descriptions are kept in
@@ -24,14 +25,22 @@ fn repository() -> PathBuf {
 
 /// Every declaration with the path of its committed copy: the paper's units in
 /// `modelDescription/`, the shipped hands' units in `modelDescription/hands/`.
-fn declarations_and_copies() -> Vec<(&'static Declaration, PathBuf)> {
+fn declarations_and_copies() -> Vec<(
+    &'static Declaration,
+    Option<&'static ModelExchange>,
+    PathBuf,
+)> {
     let directory = repository().join("modelDescription");
-    let mut pairs: Vec<(&'static Declaration, PathBuf)> = units()
+    let mut pairs: Vec<(
+        &'static Declaration,
+        Option<&'static ModelExchange>,
+        PathBuf,
+    )> = units()
         .iter()
         .map(|unit| {
             let declaration = unit.declaration();
             let path = directory.join(format!("{}.xml", declaration.model_identifier));
-            (declaration, path)
+            (declaration, unit.model_exchange(), path)
         })
         .collect();
     for file in SHIPPED_HANDS {
@@ -42,7 +51,7 @@ fn declarations_and_copies() -> Vec<(&'static Declaration, PathBuf)> {
             let copy = directory
                 .join("hands")
                 .join(format!("{}.xml", declaration.model_identifier));
-            pairs.push((declaration, copy));
+            pairs.push((declaration, None, copy));
         }
     }
     pairs
@@ -62,15 +71,16 @@ fn fmi3_copy(path: &std::path::Path) -> PathBuf {
 fn committed_model_descriptions_are_current() {
     let bless = std::env::var_os("SOFTFINGER_BLESS").is_some();
     let mut stale = Vec::new();
-    let both_standards = declarations_and_copies()
-        .into_iter()
-        .flat_map(|(declaration, path)| {
-            let fmi3_path = fmi3_copy(&path);
-            [
-                (generate(declaration), path),
-                (fmi3::generate(declaration), fmi3_path),
-            ]
-        });
+    let both_standards =
+        declarations_and_copies()
+            .into_iter()
+            .flat_map(|(declaration, model_exchange, path)| {
+                let fmi3_path = fmi3_copy(&path);
+                [
+                    (generate(declaration, model_exchange), path),
+                    (fmi3::generate(declaration), fmi3_path),
+                ]
+            });
     for (generated, path) in both_standards {
         if bless {
             std::fs::create_dir_all(path.parent().expect("a directory"))
@@ -93,7 +103,7 @@ fn committed_model_descriptions_are_current() {
 fn every_unit_has_its_own_guid_and_documented_variables() {
     let declarations: Vec<&Declaration> = declarations_and_copies()
         .into_iter()
-        .map(|(declaration, _)| declaration)
+        .map(|(declaration, _, _)| declaration)
         .collect();
     let mut guids: Vec<&str> = declarations.iter().map(|d| d.guid.as_str()).collect();
     guids.sort_unstable();
@@ -132,7 +142,7 @@ fn direct_feedthrough_is_declared_with_one_based_indices() {
     let controller = unit_by_identifier("SoftFingerController")
         .expect("controller registered")
         .declaration();
-    let document = generate(controller);
+    let document = generate(controller, None);
     let index_of = |name: &str| {
         1 + controller
             .variables
@@ -160,15 +170,30 @@ fn direct_feedthrough_is_declared_with_one_based_indices() {
         error.contains(&format!("dependencies=\"{} {}\"", expected[0], expected[1])),
         "{error}"
     );
-    // The hand's outputs are states: no direct feedthrough, an empty list (not a missing one).
+    // The hand's outputs are functions of its state: no direct feedthrough, an empty list
+    // (not a missing one), but for the finger accelerations, which feed the torque through.
     let hand = unit_by_identifier("SoftFingerHand")
         .expect("hand registered")
         .declaration();
-    let document = generate(hand);
+    let document = generate(hand, None);
+    let hand_index = |name: &str| {
+        1 + hand
+            .variables
+            .iter()
+            .position(|v| v.name == name)
+            .expect("declared")
+    };
     for (position, variable) in hand.variables.iter().enumerate() {
         if variable.causality == Causality::Output {
             let line = unknown_line(&document, "Outputs", position + 1);
-            assert!(line.contains("dependencies=\"\""), "{line}");
+            let expected = match variable.name.strip_prefix("a_f") {
+                Some(finger) => hand_index(&format!("tau{finger}")).to_string(),
+                None => String::new(),
+            };
+            assert!(
+                line.contains(&format!("dependencies=\"{expected}\"")),
+                "{line}"
+            );
         }
     }
 }

@@ -89,7 +89,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         }
         Instance::instantiate(InstantiateArguments {
             instance_name: text(instance_name),
-            fmu_type: None,
+            fmu_type: crate::ffi::FMI2_CO_SIMULATION,
             guid: text(instantiation_token),
             resource_directory: text(resource_path).map(resource_directory),
             logger,

@@ -47,7 +47,7 @@ pub fn time_reference(declaration: &Declaration) -> u32 {
 
 /// The `fmi3*` functions and the states they may be called in (FMI 3.0 §3.2 and §4.2).
 pub mod functions {
-    use crate::instance::{
+    use crate::function_table::{
         Function, ALIVE, FATAL, INITIALIZATION, INSTANTIATED, READABLE, STEP_COMPLETE, STEP_FAILED,
         WRITABLE,
     };

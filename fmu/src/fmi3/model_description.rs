@@ -178,7 +178,7 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
                 })?;
             w.create_element("ModelStructure")
                 .write_inner_content(|w| {
-                    let outputs = output_dependencies(declaration);
+                    let outputs = output_dependencies(declaration, None);
                     for output in &outputs {
                         write_unknown(w, "Output", output.value_reference, &output.feedthrough)?;
                     }
@@ -199,5 +199,5 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
 
 /// The FMI 3.0 modelDescription.xml of a unit.
 pub fn generate(declaration: &Declaration) -> String {
-    render(declaration, write)
+    render(|writer| write(declaration, writer))
 }

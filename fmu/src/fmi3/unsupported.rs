@@ -21,9 +21,8 @@ use std::ffi::{c_char, c_void, CString};
 use super::{fmi3Boolean, fmi3Instance, fmi3Status, status, time_reference};
 use crate::abi_common::{input_slice, not_supported, text, with_instance};
 use crate::ffi::FMI2_ERROR;
-use crate::instance::{
-    CallResult, Function, Instance, Logger, ALIVE, LOG_CATEGORIES, READABLE, WRITABLE,
-};
+use crate::function_table::{ALIVE, READABLE, WRITABLE};
+use crate::instance::{CallResult, Function, Instance, Logger, LOG_CATEGORIES};
 use crate::logger::{Fmi3LogMessage, Standard};
 
 /// Refuses value references given to the getter or setter of `type_name`, a type no variable

@@ -3,10 +3,12 @@
 //! ([`UnitState`]). A leaf below `units/`: the registry and the hand-file units both register
 //! through it.
 
+use crate::continuous::{Continuous, ContinuousModel};
 use crate::declaration::{Declaration, Values};
 use crate::snapshot::conform;
 use crate::unit::{
-    BuildError, Environment, SafeStateReason, StepLimits, StepOutcome, Unit, LATEST_TIME_IN_PERIODS,
+    BuildError, Environment, ModelExchange, SafeStateReason, StepLimits, StepOutcome, Unit,
+    LATEST_TIME_IN_PERIODS,
 };
 
 /// A unit's declaration and variable handles, behind a type-erased interface.
@@ -15,6 +17,8 @@ pub trait RegisteredUnit: Send + Sync {
     fn declaration(&self) -> &Declaration;
     /// A fresh model state for a new instance.
     fn new_state(&'static self) -> Box<dyn UnitState>;
+    /// The unit's Model Exchange interface; none for a Co-Simulation-only unit.
+    fn model_exchange(&self) -> Option<&ModelExchange>;
 }
 
 /// The part of an instance that depends on the unit: model, state and the hooks on them.
@@ -45,6 +49,8 @@ pub trait UnitState: Send {
     fn safe_state(&self, reason: SafeStateReason);
     /// Drops model and state.
     fn clear(&mut self);
+    /// The continuous-time view of model and state (Model Exchange), when a state exists.
+    fn continuous(&mut self) -> Option<Box<dyn ContinuousModel + '_>>;
     /// The state in the snapshot encoding, when there is one.
     fn save(&self) -> Result<Option<Vec<u8>>, String>;
     /// Checks a state written by [`UnitState::save`] against the model for the parameters in
@@ -73,6 +79,7 @@ pub trait UnitState: Send {
 struct Registered<U: Unit> {
     declaration: Declaration,
     variables: U::Variables,
+    model_exchange: Option<ModelExchange>,
 }
 
 struct Prepared<U: Unit> {
@@ -109,6 +116,10 @@ impl<U: Unit> RegisteredUnit for Registered<U> {
             unit: self,
             prepared: None,
         })
+    }
+
+    fn model_exchange(&self) -> Option<&ModelExchange> {
+        self.model_exchange.as_ref()
     }
 }
 
@@ -224,6 +235,17 @@ impl<U: Unit> UnitState for State<U> {
         self.prepared = None;
     }
 
+    fn continuous(&mut self) -> Option<Box<dyn ContinuousModel + '_>> {
+        let variables = &self.unit.variables;
+        self.prepared.as_mut().map(|prepared| {
+            Box::new(Continuous::<U> {
+                variables,
+                model: &prepared.model,
+                data: &mut prepared.data,
+            }) as Box<dyn ContinuousModel + '_>
+        })
+    }
+
     fn save(&self) -> Result<Option<Vec<u8>>, String> {
         self.prepared
             .as_ref()
@@ -290,8 +312,10 @@ impl<U: Unit> UnitState for State<U> {
 /// Declares unit `U` for `configuration`.
 pub(crate) fn register<U: Unit>(configuration: &U::Configuration) -> Box<dyn RegisteredUnit> {
     let (declaration, variables) = U::declare(configuration);
+    let model_exchange = U::model_exchange(&variables);
     Box::new(Registered::<U> {
         declaration,
         variables,
+        model_exchange,
     })
 }

@@ -1,18 +1,26 @@
 //! `SoftFingerHand`: the plant alone (eqs. 1-19, 35, 38): finger joints with motors, soft
 //! fingertips with unilateral contact and the rigid object. The joint torques are inputs held
-//! over each communication step (zero-order hold).
+//! over each communication step (zero-order hold). Co-Simulation and Model Exchange: the
+//! continuous states are the plant's [x_f, v_f, x_o, v_o], their derivatives the exact rate of
+//! the plant within its contact set, and four event indicators locate contact changes.
 
 use softfinger::plant::{PlantModel, PlantState};
 use softfinger::{ContactLaw, Parameters};
 
-use crate::declaration::{Boolean, Builder, Declaration, PerFinger, Real, Values};
-use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit};
+use crate::declaration::{Boolean, Builder, Declaration, PerFinger, Real, Values, FINGERS};
+use crate::unit::{BuildError, Environment, ModelExchange, StepLimits, StepOutcome, Unit};
 use crate::units::{
     ContactParameters, FingerParameters, GeometryParameters, MAX_PERIODS_PER_STEP, PLANT_COUNTERS,
 };
 
 /// Durations are resolved exactly to this period / 2^40 (s): the paper's control period.
 pub const BASE_PERIOD: f64 = 0.002;
+
+/// Nominal magnitude of the position states (m): the scale of the paper's fingertip offsets
+/// and object motion, centimetres. Integrators scale their absolute tolerance by it.
+const NOMINAL_POSITION: f64 = 0.01;
+/// Nominal magnitude of the velocity states (m/s).
+const NOMINAL_VELOCITY: f64 = 0.01;
 
 /// The measurements the hand puts out, shared with the closed loop's declaration.
 #[derive(Debug)]
@@ -126,7 +134,24 @@ pub struct HandVariables {
     /// tau[i], joint torque input (N m).
     torque: PerFinger<Real>,
     outputs: HandOutputs,
+    /// v_f[i], fingertip joint velocity D phi_dot (m/s): a continuous state.
+    finger_velocity: PerFinger<Real>,
+    /// a_f[i], fingertip joint acceleration (m/s^2): the derivative of v_f[i], directly
+    /// dependent on tau[i].
+    finger_acceleration: PerFinger<Real>,
 }
+
+impl HandVariables {
+    /// Holds the torque inputs in the plant state.
+    fn hold_torques(&self, plant: &PlantModel, state: &mut PlantState, values: &Values) {
+        for (i, &torque) in self.torque.iter().enumerate() {
+            plant.set_torque(state, i, values.real(torque));
+        }
+    }
+}
+
+/// Number of continuous states: x_f, v_f per finger, x_o, v_o.
+const STATES: usize = 2 * FINGERS + 2;
 
 /// The hand's model: the plant with its propagators and the parameters for its initial state.
 #[derive(Debug)]
@@ -150,19 +175,46 @@ impl Unit for SoftFingerHand {
     fn declare(_: &()) -> (Declaration, HandVariables) {
         let defaults = Parameters::paper_case_a();
         let mut builder = Builder::default();
+        let contact = ContactParameters::declare(&mut builder, &defaults);
+        let fingers = FingerParameters::declare(&mut builder, &defaults);
+        let geometry = GeometryParameters::declare(&mut builder, &defaults);
+        let torque = builder.per_finger(|b, i| {
+            b.input(
+                format!("tau[{i}]"),
+                "N.m",
+                format!("Joint torque of the motor of finger {i}, held over the step"),
+                0.0,
+            )
+        });
+        let outputs = HandOutputs::declare(&mut builder);
+        // Declared last, so the other variables keep their value references.
+        let finger_velocity = builder.per_finger(|b, i| {
+            b.output(
+                format!("v_f[{i}]"),
+                "m/s",
+                format!("Fingertip joint velocity of finger {i}, D phi_dot"),
+                &[],
+            )
+        });
+        let finger_acceleration = builder.per_finger(|b, i| {
+            b.output(
+                format!("a_f[{i}]"),
+                "m/s2",
+                format!(
+                    "Fingertip joint acceleration of finger {i}, (tau/D - f_c) / m*: depends \
+                     directly on tau[{i}]"
+                ),
+                &[torque[i - 1].0],
+            )
+        });
         let variables = HandVariables {
-            contact: ContactParameters::declare(&mut builder, &defaults),
-            fingers: FingerParameters::declare(&mut builder, &defaults),
-            geometry: GeometryParameters::declare(&mut builder, &defaults),
-            torque: builder.per_finger(|b, i| {
-                b.input(
-                    format!("tau[{i}]"),
-                    "N.m",
-                    format!("Joint torque of the motor of finger {i}, held over the step"),
-                    0.0,
-                )
-            }),
-            outputs: HandOutputs::declare(&mut builder),
+            contact,
+            fingers,
+            geometry,
+            torque,
+            outputs,
+            finger_velocity,
+            finger_acceleration,
         };
         let declaration = builder.finish(
             "SoftFingerHand",
@@ -199,6 +251,7 @@ impl Unit for SoftFingerHand {
         })
     }
 
+    /// The outputs for the current state and torques (a_f feeds the torque through).
     fn evaluate(
         variables: &HandVariables,
         model: &HandModel,
@@ -206,7 +259,19 @@ impl Unit for SoftFingerHand {
         values: &mut Values,
         _time: f64,
     ) {
+        variables.hold_torques(&model.plant, data, values);
         variables.outputs.write(&model.plant, data, values);
+        let mut rate = [0.0; STATES];
+        model.plant.continuous_rate(data, &mut rate);
+        let layout = model.plant.layout();
+        for i in 0..model.plant.finger_count() {
+            let (_, velocity) = model.plant.finger_motion(data, i);
+            values.set_real(variables.finger_velocity[i], velocity);
+            values.set_real(
+                variables.finger_acceleration[i],
+                rate[layout.finger_velocity(i)],
+            );
+        }
     }
 
     fn step(
@@ -217,13 +282,68 @@ impl Unit for SoftFingerHand {
         _time: f64,
         step: f64,
     ) -> Result<StepOutcome, String> {
-        for (i, &torque) in variables.torque.iter().enumerate() {
-            model.plant.set_torque(data, i, values.real(torque));
-        }
+        variables.hold_torques(&model.plant, data, values);
         model
             .plant
             .advance(data, step)
             .map(|()| StepOutcome::Completed)
             .map_err(|e| e.to_string())
+    }
+    /// The plant's continuous states in its own order, [x_f, v_f, x_o, v_o], each with its
+    /// derivative variable, and two contact indicators per fingertip.
+    fn model_exchange(variables: &HandVariables) -> Option<ModelExchange> {
+        let outputs = &variables.outputs;
+        let positions =
+            (0..FINGERS).map(|i| (outputs.finger_position[i].0, variables.finger_velocity[i].0));
+        let velocities = (0..FINGERS).map(|i| {
+            (
+                variables.finger_velocity[i].0,
+                variables.finger_acceleration[i].0,
+            )
+        });
+        let object = [
+            (outputs.object_position.0, outputs.object_velocity.0),
+            (outputs.object_velocity.0, outputs.object_acceleration.0),
+        ];
+        Some(ModelExchange {
+            states: positions.chain(velocities).chain(object).collect(),
+            event_indicators: 2 * FINGERS,
+        })
+    }
+
+    fn continuous_states(model: &HandModel, data: &PlantState, states: &mut [f64]) {
+        states.copy_from_slice(&data.values()[..model.plant.continuous_state_count()]);
+    }
+
+    fn set_continuous_states(model: &HandModel, data: &mut PlantState, states: &[f64]) {
+        model.plant.set_continuous_states(data, states);
+    }
+
+    fn derivatives(
+        variables: &HandVariables,
+        model: &HandModel,
+        data: &mut PlantState,
+        values: &Values,
+        derivatives: &mut [f64],
+    ) {
+        variables.hold_torques(&model.plant, data, values);
+        model.plant.continuous_rate(data, derivatives);
+    }
+
+    fn event_indicators(model: &HandModel, data: &PlantState, indicators: &mut [f64]) {
+        indicators.copy_from_slice(&model.plant.contact_indicators(data));
+    }
+
+    fn nominals(model: &HandModel, nominals: &mut [f64]) {
+        let layout = model.plant.layout();
+        nominals.fill(NOMINAL_POSITION);
+        for i in 0..FINGERS {
+            nominals[layout.finger_velocity(i)] = NOMINAL_VELOCITY;
+        }
+        nominals[layout.object_velocity()] = NOMINAL_VELOCITY;
+    }
+
+    fn update_discrete_states(model: &HandModel, data: &mut PlantState) {
+        model.plant.update_contact_set(data);
     }
 }

@@ -1,0 +1,412 @@
+//! Model Exchange masters, well-behaved and misusing (issue 12), through the exported FMI 2.0
+//! C functions: the states of the ME state machine each function is allowed in (a call in any
+//! other answers fmi2Error and leaves the instance in the error state), continuous states that
+//! are not finite refused naming the state, arrays of the wrong length refused, the contact set
+//! frozen between events and taken in Event Mode, FMU states kept per interface, and units
+//! without Model Exchange refusing it.
+// Unsafe code allowed: drives the units through the library's exported C functions.
+#![allow(unsafe_code)]
+
+use std::ffi::CString;
+
+use softfinger_fmu::abi::*;
+use softfinger_fmu::declaration::Declaration;
+use softfinger_fmu::ffi::*;
+use softfinger_fmu::fmi2_model_exchange::*;
+use softfinger_fmu::registry::unit_by_identifier;
+
+/// The hand's continuous states and event indicators.
+const STATES: usize = 6;
+const INDICATORS: usize = 4;
+
+fn no_callbacks() -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: std::ptr::null_mut(),
+    }
+}
+
+fn declaration(identifier: &str) -> &'static Declaration {
+    unit_by_identifier(identifier)
+        .expect("registered")
+        .declaration()
+}
+
+/// fmi2Instantiate of `identifier` for `fmu_type`; NULL when refused.
+fn instantiate(identifier: &str, fmu_type: fmi2Type) -> fmi2Component {
+    let guid = CString::new(declaration(identifier).guid.clone()).expect("no NUL");
+    // SAFETY: valid C strings and callbacks that outlive the call.
+    unsafe {
+        fmi2Instantiate(
+            c"me-master".as_ptr(),
+            fmu_type,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &no_callbacks(),
+            0,
+            0,
+        )
+    }
+}
+
+/// A Model Exchange instance of SoftFingerHand, freed on drop.
+struct Hand(fmi2Component);
+
+impl Hand {
+    /// Instantiated for Model Exchange (not initialized).
+    fn new() -> Hand {
+        let raw = instantiate("SoftFingerHand", FMI2_MODEL_EXCHANGE);
+        assert!(
+            !raw.is_null(),
+            "SoftFingerHand instantiates for Model Exchange"
+        );
+        Hand(raw)
+    }
+
+    /// Initialized: in Event Mode after fmi2ExitInitializationMode.
+    fn in_event_mode() -> Hand {
+        let hand = Hand::new();
+        // SAFETY: a live component.
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(hand.0, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);
+            assert_eq!(fmi2EnterInitializationMode(hand.0), FMI2_OK);
+            assert_eq!(fmi2ExitInitializationMode(hand.0), FMI2_OK);
+        }
+        hand
+    }
+
+    /// Initialized, the event iteration done, in Continuous-Time Mode.
+    fn in_continuous_time_mode() -> Hand {
+        let hand = Hand::in_event_mode();
+        assert_eq!(hand.new_discrete_states().0, FMI2_OK);
+        // SAFETY: a live component.
+        assert_eq!(unsafe { fmi2EnterContinuousTimeMode(hand.0) }, FMI2_OK);
+        hand
+    }
+
+    fn new_discrete_states(&self) -> (fmi2Status, fmi2EventInfo) {
+        let mut info = fmi2EventInfo {
+            new_discrete_states_needed: 7,
+            terminate_simulation: 7,
+            nominals_of_continuous_states_changed: 7,
+            values_of_continuous_states_changed: 7,
+            next_event_time_defined: 7,
+            next_event_time: 7.0,
+        };
+        // SAFETY: a live component and a writable event info.
+        let status = unsafe { fmi2NewDiscreteStates(self.0, &mut info) };
+        (status, info)
+    }
+
+    fn states(&self) -> (fmi2Status, Vec<f64>) {
+        let mut states = vec![0.0; STATES];
+        // SAFETY: a live component and an array of the stated length.
+        let status = unsafe { fmi2GetContinuousStates(self.0, states.as_mut_ptr(), STATES) };
+        (status, states)
+    }
+
+    fn set_states(&self, states: &[f64]) -> fmi2Status {
+        // SAFETY: a live component and an array of the stated length.
+        unsafe { fmi2SetContinuousStates(self.0, states.as_ptr(), states.len()) }
+    }
+
+    fn derivatives(&self) -> (fmi2Status, Vec<f64>) {
+        let mut derivatives = vec![0.0; STATES];
+        // SAFETY: a live component and an array of the stated length.
+        let status = unsafe { fmi2GetDerivatives(self.0, derivatives.as_mut_ptr(), STATES) };
+        (status, derivatives)
+    }
+
+    fn indicators(&self) -> (fmi2Status, Vec<f64>) {
+        let mut indicators = vec![0.0; INDICATORS];
+        // SAFETY: a live component and an array of the stated length.
+        let status = unsafe { fmi2GetEventIndicators(self.0, indicators.as_mut_ptr(), INDICATORS) };
+        (status, indicators)
+    }
+
+    fn real(&self, name: &str) -> f64 {
+        let reference = reference("SoftFingerHand", name);
+        let mut value = f64::NAN;
+        // SAFETY: a live component and one-element arrays.
+        let status = unsafe { fmi2GetReal(self.0, &reference, 1, &mut value) };
+        assert_eq!(status, FMI2_OK, "fmi2GetReal({name})");
+        value
+    }
+
+    fn boolean(&self, name: &str) -> bool {
+        let reference = reference("SoftFingerHand", name);
+        let mut value = 0;
+        // SAFETY: a live component and one-element arrays.
+        let status = unsafe { fmi2GetBoolean(self.0, &reference, 1, &mut value) };
+        assert_eq!(status, FMI2_OK, "fmi2GetBoolean({name})");
+        value != 0
+    }
+
+    fn set_real(&self, name: &str, value: f64) -> fmi2Status {
+        let reference = reference("SoftFingerHand", name);
+        // SAFETY: a live component and one-element arrays.
+        unsafe { fmi2SetReal(self.0, &reference, 1, &value) }
+    }
+
+    /// fmi2Reset, which the error state allows: back to Instantiated.
+    fn reset(&self) {
+        // SAFETY: a live component.
+        assert_eq!(unsafe { fmi2Reset(self.0) }, FMI2_OK);
+    }
+}
+
+impl Drop for Hand {
+    fn drop(&mut self) {
+        // SAFETY: the component is live until here.
+        unsafe { fmi2FreeInstance(self.0) }
+    }
+}
+
+fn reference(identifier: &str, name: &str) -> u32 {
+    declaration(identifier)
+        .variables
+        .iter()
+        .position(|variable| variable.name == name)
+        .unwrap_or_else(|| panic!("{identifier} declares {name}")) as u32
+}
+
+/// The state-vector names, in the order of the modelDescription's <Derivatives>.
+const STATE_NAMES: [&str; STATES] = ["x_f[1]", "x_f[2]", "v_f[1]", "v_f[2]", "x_o", "v_o"];
+const DERIVATIVE_NAMES: [&str; STATES] = ["v_f[1]", "v_f[2]", "a_f[1]", "a_f[2]", "v_o", "a_o"];
+
+#[test]
+fn a_well_behaved_master_reads_states_derivatives_and_indicators_that_agree_with_the_outputs() {
+    let hand = Hand::in_continuous_time_mode();
+    assert_eq!(hand.set_real("tau[1]", 0.02), FMI2_OK);
+    let (status, states) = hand.states();
+    assert_eq!(status, FMI2_OK);
+    for (value, name) in states.iter().zip(STATE_NAMES) {
+        assert_eq!(*value, hand.real(name), "{name}");
+    }
+    let (status, derivatives) = hand.derivatives();
+    assert_eq!(status, FMI2_OK);
+    for (value, name) in derivatives.iter().zip(DERIVATIVE_NAMES) {
+        let output = hand.real(name);
+        // a_o is the contact forces over m_o, the derivative the generator's row: equal to
+        // round-off.
+        assert!(
+            (value - output).abs() <= 1e-12 * (1.0 + output.abs()),
+            "{name}: {value} against {output}"
+        );
+    }
+    // The torque feeds through into the finger's acceleration.
+    let before = derivatives[2];
+    assert_eq!(hand.set_real("tau[1]", 0.05), FMI2_OK);
+    assert!(hand.derivatives().1[2] > before);
+    // The initial grasp: both fingertips compressed with compressive forces.
+    let (status, indicators) = hand.indicators();
+    assert_eq!(status, FMI2_OK);
+    assert!(indicators.iter().all(|&g| g > 0.0), "{indicators:?}");
+    let mut nominals = vec![0.0; STATES];
+    // SAFETY: a live component and arrays of the stated lengths.
+    unsafe {
+        assert_eq!(
+            fmi2GetNominalsOfContinuousStates(hand.0, nominals.as_mut_ptr(), STATES),
+            FMI2_OK
+        );
+        assert!(nominals.iter().all(|&nominal| nominal > 0.0));
+        assert_eq!(fmi2SetTime(hand.0, 0.001), FMI2_OK);
+        let (mut enter_event_mode, mut terminate) = (7, 7);
+        assert_eq!(
+            fmi2CompletedIntegratorStep(hand.0, 1, &mut enter_event_mode, &mut terminate),
+            FMI2_OK
+        );
+        assert_eq!((enter_event_mode, terminate), (0, 0));
+        assert_eq!(fmi2EnterEventMode(hand.0), FMI2_OK);
+        assert_eq!(fmi2Terminate(hand.0), FMI2_OK);
+    }
+}
+
+#[test]
+fn the_contact_set_is_frozen_between_events_and_taken_in_event_mode() {
+    let hand = Hand::in_continuous_time_mode();
+    let (_, mut states) = hand.states();
+    // Finger 1 (left of the object) pulled 1 cm away: its compression indicator turns negative.
+    states[0] -= 0.01;
+    assert_eq!(hand.set_states(&states), FMI2_OK);
+    let (_, indicators) = hand.indicators();
+    assert!(indicators[0] < 0.0 && indicators[2] > 0.0, "{indicators:?}");
+    assert!(hand.boolean("contact[1]"), "frozen until the event");
+    // SAFETY: a live component.
+    assert_eq!(unsafe { fmi2EnterEventMode(hand.0) }, FMI2_OK);
+    let (status, info) = hand.new_discrete_states();
+    assert_eq!(status, FMI2_OK);
+    assert_eq!(
+        (
+            info.new_discrete_states_needed,
+            info.terminate_simulation,
+            info.values_of_continuous_states_changed,
+            info.next_event_time_defined
+        ),
+        (0, 0, 0, 0)
+    );
+    assert!(!hand.boolean("contact[1]"));
+    assert_eq!(hand.real("f_c[1]"), 0.0);
+    assert!(hand.boolean("contact[2]"));
+}
+
+#[test]
+fn calls_outside_their_states_answer_fmi2_error() {
+    // SAFETY: a live component and arrays of the stated lengths in every call.
+    unsafe {
+        type Call = Box<dyn Fn(&Hand) -> fmi2Status>;
+        let set_states: Call = Box::new(|hand| hand.set_states(&[0.0; STATES]));
+        let new_discrete: Call = Box::new(|hand| hand.new_discrete_states().0);
+        let derivatives: Call = Box::new(|hand| hand.derivatives().0);
+        let continuous_time: Call = Box::new(|hand| fmi2EnterContinuousTimeMode(hand.0));
+        let completed: Call = Box::new(|hand| {
+            let (mut enter, mut terminate) = (0, 0);
+            fmi2CompletedIntegratorStep(hand.0, 1, &mut enter, &mut terminate)
+        });
+        let step: Call = Box::new(|hand| fmi2DoStep(hand.0, 0.0, 0.002, 1));
+        let set_time: Call = Box::new(|hand| fmi2SetTime(hand.0, 0.0));
+        let event_mode: Call = Box::new(|hand| fmi2EnterEventMode(hand.0));
+        // (how to get there, the call that is illegal there)
+        let cases: Vec<(&str, fn() -> Hand, Call)> = vec![
+            ("Instantiated", Hand::new, derivatives),
+            ("Instantiated", Hand::new, set_time),
+            ("Instantiated", Hand::new, event_mode),
+            ("EventMode", Hand::in_event_mode, set_states),
+            ("EventMode", Hand::in_event_mode, completed),
+            ("EventMode", Hand::in_event_mode, step),
+            (
+                "ContinuousTimeMode",
+                Hand::in_continuous_time_mode,
+                new_discrete,
+            ),
+            (
+                "ContinuousTimeMode",
+                Hand::in_continuous_time_mode,
+                continuous_time,
+            ),
+        ];
+        for (index, (state, make, call)) in cases.into_iter().enumerate() {
+            let hand = make();
+            assert_eq!(call(&hand), FMI2_ERROR, "case {index} in {state}");
+            // The error state: only getters, FMU states, reset and free remain.
+            assert_eq!(fmi2EnterEventMode(hand.0), FMI2_ERROR, "case {index}");
+            hand.reset();
+        }
+    }
+}
+
+#[test]
+fn continuous_states_that_are_not_finite_or_of_the_wrong_count_are_refused() {
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for position in 0..STATES {
+            let hand = Hand::in_continuous_time_mode();
+            let (_, original) = hand.states();
+            let mut states = original.clone();
+            states[position] = bad;
+            assert_eq!(hand.set_states(&states), FMI2_ERROR, "{bad} at {position}");
+            // Refused whole: the states are the ones before.
+            assert_eq!(hand.states(), (FMI2_OK, original), "{bad} at {position}");
+        }
+    }
+    let hand = Hand::in_continuous_time_mode();
+    let (_, states) = hand.states();
+    assert_eq!(hand.set_states(&states[..STATES - 1]), FMI2_ERROR);
+    hand.reset();
+    let hand = Hand::in_continuous_time_mode();
+    let mut too_many = vec![0.0; INDICATORS + 1];
+    // SAFETY: a live component; NULL and a long array are what the test passes.
+    unsafe {
+        assert_eq!(
+            fmi2GetEventIndicators(hand.0, too_many.as_mut_ptr(), too_many.len()),
+            FMI2_ERROR
+        );
+        hand.reset();
+        let hand = Hand::in_continuous_time_mode();
+        assert_eq!(
+            fmi2GetDerivatives(hand.0, std::ptr::null_mut(), STATES),
+            FMI2_ERROR
+        );
+        let hand = Hand::in_continuous_time_mode();
+        assert_eq!(
+            fmi2NewDiscreteStates(hand.0, std::ptr::null_mut()),
+            FMI2_ERROR
+        );
+        assert_eq!(fmi2SetTime(std::ptr::null_mut(), 0.0), FMI2_ERROR);
+        let hand = Hand::in_continuous_time_mode();
+        assert_eq!(fmi2SetTime(hand.0, f64::NAN), FMI2_ERROR);
+    }
+}
+
+#[test]
+fn units_without_model_exchange_refuse_it_and_co_simulation_instances_refuse_its_calls() {
+    for identifier in [
+        "SoftFingerManipulation",
+        "SoftFingerController",
+        "TrapezoidalTrajectory",
+    ] {
+        assert!(
+            instantiate(identifier, FMI2_MODEL_EXCHANGE).is_null(),
+            "{identifier} has no Model Exchange"
+        );
+        assert!(instantiate(identifier, 2).is_null(), "fmuType 2");
+    }
+    for identifier in ["SoftFingerController", "SoftFingerHand"] {
+        let raw = instantiate(identifier, FMI2_CO_SIMULATION);
+        assert!(!raw.is_null());
+        let mut states = [0.0; STATES];
+        // SAFETY: a live component and arrays of the stated lengths.
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(raw, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);
+            assert_eq!(fmi2EnterInitializationMode(raw), FMI2_OK);
+            assert_eq!(fmi2ExitInitializationMode(raw), FMI2_OK);
+            assert_eq!(
+                fmi2GetContinuousStates(raw, states.as_mut_ptr(), STATES),
+                FMI2_ERROR,
+                "{identifier}"
+            );
+            assert_eq!(fmi2Reset(raw), FMI2_OK);
+            fmi2FreeInstance(raw);
+        }
+    }
+}
+
+#[test]
+fn fmu_states_restore_within_their_interface_only() {
+    let hand = Hand::in_continuous_time_mode();
+    let (_, original) = hand.states();
+    let mut state: fmi2FMUstate = std::ptr::null_mut();
+    let mut size = 0;
+    // SAFETY: a live component, out pointers and buffers of the reported sizes.
+    unsafe {
+        assert_eq!(fmi2GetFMUstate(hand.0, &mut state), FMI2_OK);
+        let mut moved = original.clone();
+        moved[4] += 1e-3;
+        assert_eq!(hand.set_states(&moved), FMI2_OK);
+        assert_eq!(fmi2SetFMUstate(hand.0, state), FMI2_OK);
+        assert_eq!(hand.states(), (FMI2_OK, original));
+        // Restored into Continuous-Time Mode: the integrator goes on.
+        assert_eq!(hand.set_states(&moved), FMI2_OK);
+        assert_eq!(
+            fmi2SerializedFMUstateSize(hand.0, state, &mut size),
+            FMI2_OK
+        );
+        let mut bytes = vec![0 as fmi2Byte; size];
+        assert_eq!(
+            fmi2SerializeFMUstate(hand.0, state, bytes.as_mut_ptr(), size),
+            FMI2_OK
+        );
+        assert_eq!(fmi2FreeFMUstate(hand.0, &mut state), FMI2_OK);
+        // The same unit instantiated for Co-Simulation refuses a Continuous-Time Mode state.
+        let co_simulation = instantiate("SoftFingerHand", FMI2_CO_SIMULATION);
+        let mut restored: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            fmi2DeSerializeFMUstate(co_simulation, bytes.as_ptr(), size, &mut restored),
+            FMI2_ERROR
+        );
+        assert!(restored.is_null());
+        fmi2FreeInstance(co_simulation);
+    }
+}

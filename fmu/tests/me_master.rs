@@ -258,6 +258,8 @@ fn calls_outside_their_states_answer_fmi2_error() {
     // SAFETY: a live component and arrays of the stated lengths in every call.
     unsafe {
         type Call = Box<dyn Fn(&Hand) -> fmi2Status>;
+        // How to get to the state, the state's name, a call that is illegal there.
+        type Case = (&'static str, fn() -> Hand, Call);
         let set_states: Call = Box::new(|hand| hand.set_states(&[0.0; STATES]));
         let new_discrete: Call = Box::new(|hand| hand.new_discrete_states().0);
         let derivatives: Call = Box::new(|hand| hand.derivatives().0);
@@ -269,8 +271,7 @@ fn calls_outside_their_states_answer_fmi2_error() {
         let step: Call = Box::new(|hand| fmi2DoStep(hand.0, 0.0, 0.002, 1));
         let set_time: Call = Box::new(|hand| fmi2SetTime(hand.0, 0.0));
         let event_mode: Call = Box::new(|hand| fmi2EnterEventMode(hand.0));
-        // (how to get there, the call that is illegal there)
-        let cases: Vec<(&str, fn() -> Hand, Call)> = vec![
+        let cases: Vec<Case> = vec![
             ("Instantiated", Hand::new, derivatives),
             ("Instantiated", Hand::new, set_time),
             ("Instantiated", Hand::new, event_mode),

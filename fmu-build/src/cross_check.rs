@@ -143,6 +143,7 @@ fn plant_row(plant: &PlantModel, state: &PlantState, time: f64) -> Row {
     let layout = plant.layout();
     let mut rate = vec![0.0; plant.continuous_state_count()];
     plant.continuous_rate(state, &mut rate);
+    let indicators = plant.contact_indicators(state);
     let mut row = vec![
         ("time".to_owned(), time),
         ("x_o".to_owned(), object_position),
@@ -165,6 +166,8 @@ fn plant_row(plant: &PlantModel, state: &PlantState, time: f64) -> Row {
             ),
             (format!("v_f[{finger}]"), velocity),
             (format!("a_f[{finger}]"), rate[layout.finger_velocity(i)]),
+            (format!("compression[{finger}]"), indicators[2 * i]),
+            (format!("compressive_force[{finger}]"), indicators[2 * i + 1]),
         ]);
     }
     row

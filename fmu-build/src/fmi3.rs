@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 
 use softfinger_fmu::declaration::Declaration;
 use softfinger_fmu::fmi3::model_description::generate;
+use softfinger_fmu::unit::ModelExchange;
 
 use crate::archive::write_archive;
 use crate::documentation::documentation;
@@ -16,9 +17,11 @@ pub fn directory(output: &Path) -> PathBuf {
     output.join("fmi3")
 }
 
-/// Writes `<output>/fmi3/<Id>.fmu` for one unit and returns its path.
+/// Writes `<output>/fmi3/<Id>.fmu` for one unit (Co-Simulation, and Model Exchange when the
+/// unit has `model_exchange`) and returns its path.
 pub fn write_fmu(
     declaration: &Declaration,
+    model_exchange: Option<&ModelExchange>,
     library: &[u8],
     output: &Path,
 ) -> Result<PathBuf, PackageError> {
@@ -30,7 +33,7 @@ pub fn write_fmu(
     let path = directory.join(format!("{identifier}.fmu"));
     // The same page as the FMI 2.0 FMU's, which names its standard.
     let page = documentation(declaration).replace("FMI 2.0 Co-Simulation", "FMI 3.0 Co-Simulation");
-    let pages = [generate(declaration), page];
+    let pages = [generate(declaration, model_exchange), page];
     write_archive(declaration, &pages, &binary, library, path)
 }
 
@@ -46,7 +49,7 @@ mod tests {
             .expect("registered")
             .declaration();
         let output = std::env::temp_dir().join(format!("softfinger-fmi3-{}", std::process::id()));
-        let path = write_fmu(declaration, b"the library", &output).expect("written");
+        let path = write_fmu(declaration, None, b"the library", &output).expect("written");
         assert_eq!(path, output.join("fmi3").join("SoftFingerHand.fmu"));
         let file = std::fs::File::open(&path).expect("the archive");
         let mut archive = zip::ZipArchive::new(file).expect("a zip archive");

@@ -44,7 +44,12 @@ pub fn build_all() -> Result<Vec<PathBuf>, PackageError> {
             &library,
             &output,
         )?);
-        written.push(fmi3::write_fmu(unit.declaration(), &library, &output)?);
+        written.push(fmi3::write_fmu(
+            unit.declaration(),
+            unit.model_exchange(),
+            &library,
+            &output,
+        )?);
     }
     for system in [SYSTEM, HIL_SYSTEM] {
         written.push(write_ssp(&output, &system)?);
@@ -90,7 +95,7 @@ pub fn build_hands(hand_files: &[PathBuf]) -> Result<Vec<PathBuf>, PackageError>
             // to the general model's rewrite).
             [
                 write_fmu(declaration, None, &library, &output),
-                fmi3::write_fmu(declaration, &library, &output),
+                fmi3::write_fmu(declaration, None, &library, &output),
             ]
         })
         .collect()

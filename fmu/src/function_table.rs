@@ -31,7 +31,8 @@ pub(crate) const WRITABLE: u16 =
     INSTANTIATED | INITIALIZATION | STEP_COMPLETE | RUNNING_MODEL_EXCHANGE;
 /// Where the Model Exchange getters of states and indicators may be called (FMI 2.0 §3.2.3;
 /// in Initialization Mode the model is built from the parameters first).
-const MODEL_EXCHANGE_READABLE: u16 = INITIALIZATION | RUNNING_MODEL_EXCHANGE | TERMINATED | ERROR;
+pub(crate) const MODEL_EXCHANGE_READABLE: u16 =
+    INITIALIZATION | RUNNING_MODEL_EXCHANGE | TERMINATED | ERROR;
 
 /// An FMI function and the states it may be called in (FMI 2.0 §4.2.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -162,6 +162,7 @@ impl Instance {
     /// mismatch) and copies the name and resource location.
     pub fn instantiate(arguments: InstantiateArguments) -> Option<Box<Instance>> {
         let logger = arguments.logger;
+        let requested_model_exchange = arguments.fmu_type == FMI2_MODEL_EXCHANGE;
         let standard = logger.standard();
         let name = CString::new(arguments.instance_name.unwrap_or("")).unwrap_or_default();
         let refuse = |text: String| {
@@ -171,7 +172,7 @@ impl Instance {
                 CATEGORY_ERROR,
                 &format!(
                     "{}: {}",
-                    standard.instantiate_name(),
+                    standard.instantiate_name(requested_model_exchange),
                     text.replace("fmuGUID", standard.guid_name())
                 ),
             );
@@ -203,7 +204,7 @@ impl Instance {
                     CATEGORY_WARNING,
                     &format!(
                         "{}: {problem}; a unit that reads its resources will not find them",
-                        standard.instantiate_name()
+                        standard.instantiate_name(requested_model_exchange)
                     ),
                 );
                 None
@@ -258,7 +259,7 @@ impl Instance {
         instance.texts_changed();
         instance.trace(&format!(
             "{}: {} ({}), resources at {:?}",
-            standard.instantiate_name(),
+            standard.instantiate_name(requested_model_exchange),
             declaration.model_identifier,
             declaration.guid,
             instance.resource_directory

@@ -23,11 +23,13 @@ pub enum Standard {
 }
 
 impl Standard {
-    /// The name of the function that created the instance.
-    pub fn instantiate_name(self) -> &'static str {
-        match self {
-            Standard::Fmi2 => "fmi2Instantiate",
-            Standard::Fmi3 => "fmi3InstantiateCoSimulation",
+    /// The name of the function that creates an instance for Model Exchange or (false)
+    /// Co-Simulation.
+    pub fn instantiate_name(self, model_exchange: bool) -> &'static str {
+        match (self, model_exchange) {
+            (Standard::Fmi2, _) => "fmi2Instantiate",
+            (Standard::Fmi3, false) => "fmi3InstantiateCoSimulation",
+            (Standard::Fmi3, true) => "fmi3InstantiateModelExchange",
         }
     }
 

@@ -271,7 +271,7 @@ fn write(
 ) -> std::io::Result<()> {
     let identifier = declaration.model_identifier;
     let capabilities = declaration.capabilities;
-    let event_indicators = model_exchange.map_or(0, |interface| interface.event_indicators);
+    let event_indicators = model_exchange.map_or(0, |interface| interface.event_indicators.len());
     writer
         .create_element("fmiModelDescription")
         .with_attributes([

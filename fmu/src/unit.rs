@@ -88,8 +88,10 @@ pub struct ModelExchange {
     /// The continuous states in state-vector order: (value reference of the state, value
     /// reference of its derivative). Both are Real outputs of the declaration.
     pub states: Vec<(u32, u32)>,
-    /// Number of event indicators.
-    pub event_indicators: usize,
+    /// The event indicators, in the order [`Unit::event_indicators`] writes them: value
+    /// references of Real outputs that carry their values (FMI 3.0 names them in
+    /// `<EventIndicator>`).
+    pub event_indicators: Vec<u32>,
 }
 
 /// What the instance offers a unit while it builds its model.

@@ -15,6 +15,7 @@ use std::sync::Mutex;
 use softfinger_fmu::abi_common::with_instance;
 use softfinger_fmu::declaration::{Causality, Kind};
 use softfinger_fmu::fmi3::abi::*;
+use softfinger_fmu::fmi3::model_exchange::fmi3InstantiateModelExchange;
 use softfinger_fmu::fmi3::unsupported::*;
 use softfinger_fmu::fmi3::{fmi3FMUState, fmi3Instance, fmi3Status, time_reference};
 use softfinger_fmu::instance::functions;
@@ -336,6 +337,8 @@ fn event_mode_and_the_other_interfaces_are_refused_with_a_reason() {
     let log = Box::new(Mutex::new(Vec::<String>::new()));
     let environment = (&*log as *const Mutex<Vec<String>>).cast_mut().cast();
     let guid = CString::new(paper_unit("SoftFingerHand").declaration.guid.clone()).unwrap();
+    let controller = paper_unit("SoftFingerController");
+    let controller_guid = CString::new(controller.declaration.guid.clone()).unwrap();
     // SAFETY: valid C strings; the log outlives the calls.
     unsafe {
         let instance = fmi3InstantiateCoSimulation(
@@ -353,9 +356,10 @@ fn event_mode_and_the_other_interfaces_are_refused_with_a_reason() {
             std::ptr::null(),
         );
         assert!(instance.is_null());
+        // The hand has Model Exchange (tests/python/test_me*.py), the controller not.
         let model_exchange = fmi3InstantiateModelExchange(
             c"me".as_ptr(),
-            guid.as_ptr(),
+            controller_guid.as_ptr(),
             std::ptr::null(),
             0,
             0,
@@ -391,7 +395,9 @@ fn event_mode_and_the_other_interfaces_are_refused_with_a_reason() {
     );
     assert!(lines[0].contains("eventModeUsed is true"), "{lines:?}");
     assert!(
-        lines[1].contains("Model Exchange is not provided"),
+        lines[1].contains(
+            "fmi3InstantiateModelExchange: SoftFingerController provides no Model Exchange"
+        ),
         "{lines:?}"
     );
 }

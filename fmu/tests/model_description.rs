@@ -78,7 +78,7 @@ fn committed_model_descriptions_are_current() {
                 let fmi3_path = fmi3_copy(&path);
                 [
                     (generate(declaration, model_exchange), path),
-                    (fmi3::generate(declaration), fmi3_path),
+                    (fmi3::generate(declaration, model_exchange), fmi3_path),
                 ]
             });
     for (generated, path) in both_standards {

@@ -22,7 +22,7 @@ use super::time_reference;
 use super::{fmi3Boolean, fmi3FMUState, fmi3Instance, fmi3Status, functions, status};
 use crate::abi_common::*;
 use crate::declaration::Kind;
-use crate::ffi::FMI2_ERROR;
+use crate::ffi::{fmi2Type, FMI2_CO_SIMULATION, FMI2_ERROR};
 use crate::instance::{CallResult, Instance, InstantiateArguments, Logger, LOG_CATEGORIES};
 use crate::logger::Fmi3LogMessage;
 
@@ -75,21 +75,41 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         environment: instance_environment,
         log_message,
     };
+    if event_mode_used != 0 {
+        let name = CString::new(text(instance_name).unwrap_or("")).unwrap_or_default();
+        logger.log(
+            &name,
+            FMI2_ERROR,
+            LOG_CATEGORIES[1].0,
+            "fmi3InstantiateCoSimulation: eventModeUsed is true, but the units have no \
+             Event Mode (hasEventMode=\"false\")",
+        );
+        return std::ptr::null_mut();
+    }
+    instantiate(
+        FMI2_CO_SIMULATION,
+        instance_name,
+        instantiation_token,
+        resource_path,
+        logging_on,
+        logger,
+    )
+}
+
+/// A new instance for `fmu_type` (the FMI 2 numbering of the interfaces), NULL when refused
+/// (the reason logged); panics are caught.
+pub(super) unsafe fn instantiate(
+    fmu_type: fmi2Type,
+    instance_name: *const c_char,
+    instantiation_token: *const c_char,
+    resource_path: *const c_char,
+    logging_on: fmi3Boolean,
+    logger: Logger,
+) -> fmi3Instance {
     let instantiated = catch_unwind(AssertUnwindSafe(|| {
-        if event_mode_used != 0 {
-            let name = CString::new(text(instance_name).unwrap_or("")).unwrap_or_default();
-            logger.log(
-                &name,
-                FMI2_ERROR,
-                LOG_CATEGORIES[1].0,
-                "fmi3InstantiateCoSimulation: eventModeUsed is true, but the units have no \
-                 Event Mode (hasEventMode=\"false\")",
-            );
-            return None;
-        }
         Instance::instantiate(InstantiateArguments {
             instance_name: text(instance_name),
-            fmu_type: crate::ffi::FMI2_CO_SIMULATION,
+            fmu_type,
             guid: text(instantiation_token),
             resource_directory: text(resource_path).map(resource_directory),
             logger,

@@ -17,6 +17,7 @@
 
 pub mod abi;
 pub mod model_description;
+pub mod model_exchange;
 pub mod unsupported;
 
 use std::ffi::{c_int, c_void};
@@ -48,7 +49,8 @@ pub fn time_reference(declaration: &Declaration) -> u32 {
 /// The `fmi3*` functions and the states they may be called in (FMI 3.0 §3.2 and §4.2).
 pub mod functions {
     use crate::function_table::{
-        Function, ALIVE, FATAL, INITIALIZATION, INSTANTIATED, READABLE, STEP_COMPLETE, STEP_FAILED,
+        Function, ALIVE, CONTINUOUS_TIME_MODE, EVENT_MODE, FATAL, INITIALIZATION, INSTANTIATED,
+        MODEL_EXCHANGE_READABLE, READABLE, RUNNING_MODEL_EXCHANGE, STEP_COMPLETE, STEP_FAILED,
         WRITABLE,
     };
 
@@ -59,7 +61,10 @@ pub mod functions {
         Function::new("fmi3EnterInitializationMode", INSTANTIATED);
     pub const EXIT_INITIALIZATION_MODE: Function =
         Function::new("fmi3ExitInitializationMode", INITIALIZATION);
-    pub const TERMINATE: Function = Function::new("fmi3Terminate", STEP_COMPLETE | STEP_FAILED);
+    pub const TERMINATE: Function = Function::new(
+        "fmi3Terminate",
+        STEP_COMPLETE | STEP_FAILED | RUNNING_MODEL_EXCHANGE,
+    );
     pub const RESET: Function = Function::new("fmi3Reset", ALIVE);
     pub const GET_FLOAT64: Function = Function::new("fmi3GetFloat64", READABLE);
     pub const GET_INT32: Function = Function::new("fmi3GetInt32", READABLE);
@@ -77,8 +82,31 @@ pub mod functions {
     pub const SERIALIZE_FMU_STATE: Function = Function::new("fmi3SerializeFMUState", ALIVE);
     pub const DESERIALIZE_FMU_STATE: Function = Function::new("fmi3DeserializeFMUState", ALIVE);
     pub const DO_STEP: Function = Function::new("fmi3DoStep", STEP_COMPLETE);
-    /// Only allowed in Event Mode, which is never entered.
+    /// Co-Simulation's Event Mode (`hasEventMode`) is never entered.
     pub const ENTER_STEP_MODE: Function = Function::new("fmi3EnterStepMode", 0);
-    /// Needs `hasEventMode`, which is false.
-    pub const ENTER_EVENT_MODE: Function = Function::new("fmi3EnterEventMode", 0);
+    /// Model Exchange only (Co-Simulation's `hasEventMode` is false).
+    pub const ENTER_EVENT_MODE: Function =
+        Function::new("fmi3EnterEventMode", CONTINUOUS_TIME_MODE);
+    pub const UPDATE_DISCRETE_STATES: Function =
+        Function::new("fmi3UpdateDiscreteStates", EVENT_MODE);
+    pub const ENTER_CONTINUOUS_TIME_MODE: Function =
+        Function::new("fmi3EnterContinuousTimeMode", EVENT_MODE);
+    pub const COMPLETED_INTEGRATOR_STEP: Function =
+        Function::new("fmi3CompletedIntegratorStep", CONTINUOUS_TIME_MODE);
+    pub const SET_TIME: Function = Function::new("fmi3SetTime", RUNNING_MODEL_EXCHANGE);
+    pub const SET_CONTINUOUS_STATES: Function =
+        Function::new("fmi3SetContinuousStates", CONTINUOUS_TIME_MODE);
+    pub const GET_CONTINUOUS_STATE_DERIVATIVES: Function =
+        Function::new("fmi3GetContinuousStateDerivatives", MODEL_EXCHANGE_READABLE);
+    pub const GET_EVENT_INDICATORS: Function =
+        Function::new("fmi3GetEventIndicators", MODEL_EXCHANGE_READABLE);
+    pub const GET_CONTINUOUS_STATES: Function =
+        Function::new("fmi3GetContinuousStates", MODEL_EXCHANGE_READABLE);
+    pub const GET_NOMINALS_OF_CONTINUOUS_STATES: Function =
+        Function::new("fmi3GetNominalsOfContinuousStates", MODEL_EXCHANGE_READABLE);
+    /// The counts are the modelDescription's: known in every state.
+    pub const GET_NUMBER_OF_EVENT_INDICATORS: Function =
+        Function::new("fmi3GetNumberOfEventIndicators", ALIVE);
+    pub const GET_NUMBER_OF_CONTINUOUS_STATES: Function =
+        Function::new("fmi3GetNumberOfContinuousStates", ALIVE);
 }

@@ -5,16 +5,18 @@
 //! type, one `<Float64Type>` per unit), the independent variable `time` is declared
 //! (value reference [`time_reference`]), and ModelStructure names value references. Per-finger
 //! quantities stay scalars named `K[1]`, `K[2]` as in FMI 2.0, so that the two standards share
-//! names and value references.
+//! names and value references. A unit with Model Exchange also gets `<ModelExchange>`, the
+//! `derivative` value references, `<ContinuousStateDerivative>` and `<EventIndicator>`.
 
 use quick_xml::Writer;
 
 use super::time_reference;
 use crate::declaration::{Declaration, Kind, Variable};
 use crate::model_description::{
-    flag, listed, number, output_dependencies, render, write_log_categories_and_experiment,
-    write_unit_definitions, GENERATOR, UNIT_DEFINITIONS,
+    flag, listed, number, output_dependencies, render, state_of_derivative, state_references,
+    write_log_categories_and_experiment, write_unit_definitions, GENERATOR, UNIT_DEFINITIONS,
 };
+use crate::unit::ModelExchange;
 
 /// The element name of a variable's type.
 fn element_name(kind: Kind) -> &'static str {
@@ -30,6 +32,7 @@ fn write_variable(
     w: &mut Writer<Vec<u8>>,
     value_reference: usize,
     variable: &Variable,
+    model_exchange: Option<&ModelExchange>,
 ) -> std::io::Result<()> {
     let mut attributes = vec![
         ("name", variable.name.clone()),
@@ -49,6 +52,9 @@ fn write_variable(
     }
     if let Some(max) = variable.max {
         attributes.push(("max", number(max)));
+    }
+    if let Some(state) = state_of_derivative(model_exchange, value_reference as u32) {
+        attributes.push(("derivative", state.to_string()));
     }
     let start = variable.start_text();
     // A String's start value is a child element; the others' an attribute.
@@ -76,7 +82,7 @@ fn write_variable(
     Ok(())
 }
 
-/// A ModelStructure element `name` of the output `value_reference` with its `dependencies`
+/// A ModelStructure element `name` of the variable `value_reference` with its `dependencies`
 /// (value references).
 fn write_unknown(
     w: &mut Writer<Vec<u8>>,
@@ -93,7 +99,34 @@ fn write_unknown(
     Ok(())
 }
 
-fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Result<()> {
+/// `<ModelExchange>` (FMI 3.0 §3.3): the unit integrated by the importer's solver.
+fn write_model_exchange(w: &mut Writer<Vec<u8>>, declaration: &Declaration) -> std::io::Result<()> {
+    let capabilities = declaration.capabilities;
+    w.create_element("ModelExchange")
+        .with_attributes([
+            ("modelIdentifier", declaration.model_identifier),
+            ("needsExecutionTool", "false"),
+            (
+                "canBeInstantiatedOnlyOncePerProcess",
+                flag(capabilities.once_per_process),
+            ),
+            ("canGetAndSetFMUState", flag(capabilities.fmu_state)),
+            ("canSerializeFMUState", flag(capabilities.fmu_state)),
+            ("providesDirectionalDerivatives", "false"),
+            ("providesAdjointDerivatives", "false"),
+            ("providesPerElementDependencies", "false"),
+            ("needsCompletedIntegratorStep", "false"),
+            ("providesEvaluateDiscreteStates", "false"),
+        ])
+        .write_empty()?;
+    Ok(())
+}
+
+fn write(
+    declaration: &Declaration,
+    model_exchange: Option<&ModelExchange>,
+    writer: &mut Writer<Vec<u8>>,
+) -> std::io::Result<()> {
     let identifier = declaration.model_identifier;
     let capabilities = declaration.capabilities;
     let time = time_reference(declaration).to_string();
@@ -121,6 +154,9 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
             ("variableNamingConvention", "structured"),
         ])
         .write_inner_content(|w| {
+            if model_exchange.is_some() {
+                write_model_exchange(w, declaration)?;
+            }
             w.create_element("CoSimulation")
                 .with_attributes([
                     ("modelIdentifier", identifier),
@@ -172,15 +208,25 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
                         ])
                         .write_empty()?;
                     for (value_reference, variable) in declaration.variables.iter().enumerate() {
-                        write_variable(w, value_reference, variable)?;
+                        write_variable(w, value_reference, variable, model_exchange)?;
                     }
                     Ok(())
                 })?;
             w.create_element("ModelStructure")
                 .write_inner_content(|w| {
-                    let outputs = output_dependencies(declaration, None);
+                    let outputs = output_dependencies(declaration, model_exchange);
                     for output in &outputs {
                         write_unknown(w, "Output", output.value_reference, &output.feedthrough)?;
+                    }
+                    let states = state_references(model_exchange);
+                    for &(_, derivative) in model_exchange.iter().flat_map(|me| &me.states) {
+                        let inputs = &declaration.variables[derivative as usize].depends_on;
+                        write_unknown(
+                            w,
+                            "ContinuousStateDerivative",
+                            derivative,
+                            &[states.as_slice(), inputs].concat(),
+                        )?;
                     }
                     for output in &outputs {
                         write_unknown(
@@ -190,6 +236,9 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
                             &output.initial,
                         )?;
                     }
+                    for &indicator in model_exchange.iter().flat_map(|me| &me.event_indicators) {
+                        write_unknown(w, "EventIndicator", indicator, &states)?;
+                    }
                     Ok(())
                 })?;
             Ok(())
@@ -197,7 +246,8 @@ fn write(declaration: &Declaration, writer: &mut Writer<Vec<u8>>) -> std::io::Re
     Ok(())
 }
 
-/// The FMI 3.0 modelDescription.xml of a unit.
-pub fn generate(declaration: &Declaration) -> String {
-    render(|writer| write(declaration, writer))
+/// The FMI 3.0 modelDescription.xml of a unit: Co-Simulation, and Model Exchange as well when
+/// the unit has that interface (one FMU holding both).
+pub fn generate(declaration: &Declaration, model_exchange: Option<&ModelExchange>) -> String {
+    render(|writer| write(declaration, model_exchange, writer))
 }

@@ -1,5 +1,5 @@
 //! The FMI 3.0 functions for what the units do not have: variables of the other types (Float32,
-//! the other integers, Binary, Clock), Model Exchange and Scheduled Execution, Event and
+//! the other integers, Binary, Clock), Scheduled Execution, Co-Simulation's Event Mode,
 //! Configuration Mode, clocks, derivatives and dependencies. Importers such as fmpy load every
 //! function of the standard, so each exists; each logs why it is refused and answers fmi3Error
 //! (an empty list of value references is accepted by the getters and setters, as there is
@@ -178,33 +178,6 @@ not_provided! {
         _resolutions: *const u64
     ) => "the units have no clocks";
     fmi3EvaluateDiscreteStates() => "providesEvaluateDiscreteStates is false";
-    fmi3UpdateDiscreteStates(
-        _discrete_states_need_update: *mut fmi3Boolean,
-        _terminate_simulation: *mut fmi3Boolean,
-        _nominals_changed: *mut fmi3Boolean,
-        _values_changed: *mut fmi3Boolean,
-        _next_event_time_defined: *mut fmi3Boolean,
-        _next_event_time: *mut f64
-    ) => "the units have no Event Mode (hasEventMode is false)";
-    fmi3EnterContinuousTimeMode() => "Model Exchange is not provided";
-    fmi3CompletedIntegratorStep(
-        _no_set_fmu_state_prior: fmi3Boolean,
-        _enter_event_mode: *mut fmi3Boolean,
-        _terminate_simulation: *mut fmi3Boolean
-    ) => "Model Exchange is not provided";
-    fmi3SetTime(_time: f64) => "Model Exchange is not provided";
-    fmi3SetContinuousStates(_states: *const f64, _count: usize)
-        => "Model Exchange is not provided";
-    fmi3GetContinuousStateDerivatives(_derivatives: *mut f64, _count: usize)
-        => "Model Exchange is not provided";
-    fmi3GetEventIndicators(_indicators: *mut f64, _count: usize)
-        => "Model Exchange is not provided";
-    fmi3GetContinuousStates(_states: *mut f64, _count: usize)
-        => "Model Exchange is not provided";
-    fmi3GetNominalsOfContinuousStates(_nominals: *mut f64, _count: usize)
-        => "Model Exchange is not provided";
-    fmi3GetNumberOfEventIndicators(_count: *mut usize) => "Model Exchange is not provided";
-    fmi3GetNumberOfContinuousStates(_count: *mut usize) => "Model Exchange is not provided";
     fmi3GetOutputDerivatives(
         _references: *const u32,
         _count: usize,
@@ -214,15 +187,6 @@ not_provided! {
     ) => "maxOutputDerivativeOrder is 0";
     fmi3ActivateModelPartition(_clock: u32, _activation_time: f64)
         => "Scheduled Execution is not provided";
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
-    status(with_instance(
-        instance,
-        super::functions::ENTER_EVENT_MODE,
-        |_| not_supported("hasEventMode is false"),
-    ))
 }
 
 #[no_mangle]
@@ -248,29 +212,12 @@ unsafe fn refuse_interface(
         log_message,
     };
     let name = CString::new(text(instance_name).unwrap_or("")).unwrap_or_default();
-    let message = format!("{function}: {interface} is not provided; the units are Co-Simulation");
+    let message = format!(
+        "{function}: {interface} is not provided; the units are Co-Simulation (and Model \
+         Exchange where their modelDescription.xml says so)"
+    );
     logger.log(&name, FMI2_ERROR, LOG_CATEGORIES[1].0, &message);
     std::ptr::null_mut()
-}
-
-#[no_mangle]
-#[allow(clippy::too_many_arguments)]
-pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-    instance_name: *const c_char,
-    _instantiation_token: *const c_char,
-    _resource_path: *const c_char,
-    _visible: fmi3Boolean,
-    _logging_on: fmi3Boolean,
-    environment: *mut c_void,
-    log_message: Fmi3LogMessage,
-) -> fmi3Instance {
-    refuse_interface(
-        "fmi3InstantiateModelExchange",
-        instance_name,
-        environment,
-        log_message,
-        "Model Exchange",
-    )
 }
 
 #[no_mangle]

@@ -44,6 +44,12 @@ impl Instance {
             .ok_or_else(|| "the unit provides no Model Exchange".into())
     }
 
+    /// The numbers of continuous states and of event indicators.
+    pub fn model_exchange_counts(&self) -> CallResult<(usize, usize)> {
+        let interface = self.interface()?;
+        Ok((interface.states.len(), interface.event_indicators.len()))
+    }
+
     /// Checks that an array of `count` elements matches the unit's `expected` count of `what`.
     fn check_count(count: usize, expected: usize, what: &str) -> CallResult {
         if count == expected {
@@ -121,7 +127,7 @@ impl Instance {
         let interface = self.interface()?;
         Self::check_count(
             indicators.len(),
-            interface.event_indicators,
+            interface.event_indicators.len(),
             "event indicators",
         )?;
         self.with_continuous(|view, _, _| view.event_indicators(indicators))

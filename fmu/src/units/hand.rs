@@ -139,6 +139,9 @@ pub struct HandVariables {
     /// a_f[i], fingertip joint acceleration (m/s^2): the derivative of v_f[i], directly
     /// dependent on tau[i].
     finger_acceleration: PerFinger<Real>,
+    /// The contact indicators of fingertip i: its compression (m) and its compressive
+    /// spring-damper force (N), in the plant's order (see `PlantModel::contact_indicators`).
+    contact_indicators: PerFinger<[Real; 2]>,
 }
 
 impl HandVariables {
@@ -207,7 +210,31 @@ impl Unit for SoftFingerHand {
                 &[torque[i - 1].0],
             )
         });
+        let contact_indicators = builder.per_finger(|b, i| {
+            [
+                b.output(
+                    format!("compression[{i}]"),
+                    "m",
+                    format!(
+                        "Compression of fingertip {i}, its deformation toward the object: the \
+                         contact can be closed only while it is positive (event indicator)"
+                    ),
+                    &[],
+                ),
+                b.output(
+                    format!("compressive_force[{i}]"),
+                    "N",
+                    format!(
+                        "Compressive spring-damper force of fingertip {i}, K d + B d' toward \
+                         the object, also while open: the contact stays closed only while it \
+                         is not negative (event indicator)"
+                    ),
+                    &[],
+                ),
+            ]
+        });
         let variables = HandVariables {
+            contact_indicators,
             contact,
             fingers,
             geometry,
@@ -263,6 +290,16 @@ impl Unit for SoftFingerHand {
         variables.outputs.write(&model.plant, data, values);
         let mut rate = [0.0; STATES];
         model.plant.continuous_rate(data, &mut rate);
+        let indicators = model.plant.contact_indicators(data);
+        for (handles, values_of_finger) in variables
+            .contact_indicators
+            .iter()
+            .zip(indicators.chunks(2))
+        {
+            for (&handle, &value) in handles.iter().zip(values_of_finger) {
+                values.set_real(handle, value);
+            }
+        }
         let layout = model.plant.layout();
         for i in 0..model.plant.finger_count() {
             let (_, velocity) = model.plant.finger_motion(data, i);
@@ -307,7 +344,12 @@ impl Unit for SoftFingerHand {
         ];
         Some(ModelExchange {
             states: positions.chain(velocities).chain(object).collect(),
-            event_indicators: 2 * FINGERS,
+            event_indicators: variables
+                .contact_indicators
+                .iter()
+                .flatten()
+                .map(|handle| handle.0)
+                .collect(),
         })
     }
 

@@ -1,6 +1,7 @@
-"""FMI 2.0 Model Exchange of SoftFingerHand (issue 12): one FMU holding ME and CS that fmpy's
-validator accepts, simulate_fmu runs as ME with CVode, and the plant integrated by fmpy's CVode
-equals the Co-Simulation plant (exact propagators) driven by the same torques: the closed loop's
+"""FMI 2.0 and FMI 3.0 Model Exchange of SoftFingerHand (issue 12), every test in both
+standards: one FMU holding ME and CS that fmpy's validator accepts, simulate_fmu runs as ME
+with CVode, and the plant integrated by fmpy's CVode equals the Co-Simulation plant (exact
+propagators) of the same FMU driven by the same torques: the closed loop's
 torques of each paper case, held per control period, and those torques with a pull on finger 1
 that opens the contacts (in case D the damper brings the force to zero before the deformation).
 |x_o(ME) - x_o(CS)| <= 1e-9 m at every sample, and every contact change is located within 1 us
@@ -12,6 +13,7 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Model, FMU2Slave
+from fmpy.fmi3 import FMU3Model, FMU3Slave
 from fmpy.sundials import CVodeSolver
 from fmpy.validation import validate_fmu
 
@@ -25,13 +27,68 @@ EVENT_TOLERANCE = 1e-6
 # The CS plant's event time is bisected to this (s), well inside EVENT_TOLERANCE.
 BISECTION = 1e-10
 PAPER_CASES = sorted(SCENARIOS.glob("case-*.toml"))
+STANDARDS = ["2.0", "3.0"]
+
+
+class Unit:
+    """An initialized instance of the hand through fmpy's FMU2 or FMU3 classes, with the calls
+    the tests need under one name for both standards."""
+
+    def __init__(self, hand, model_exchange, name, parameters):
+        fmi3 = hand.standard == "3.0"
+        kind = {(False, False): FMU2Slave, (False, True): FMU2Model, (True, False): FMU3Slave, (True, True): FMU3Model}[(fmi3, model_exchange)]
+        self.fmu = kind(guid=hand.description.guid, unzipDirectory=hand.directory, modelIdentifier="SoftFingerHand", instanceName=name)
+        self.fmi3 = fmi3
+        self.fmu.instantiate()
+        if not fmi3:
+            self.fmu.setupExperiment(startTime=0.0)
+        for variable, value in parameters.items():
+            self.set_reals([hand.reference(variable)], [value])
+        if fmi3:
+            self.fmu.enterInitializationMode(startTime=0.0)
+        else:
+            self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+
+    def set_reals(self, references, values):
+        (self.fmu.setFloat64 if self.fmi3 else self.fmu.setReal)(references, values)
+
+    def real(self, reference):
+        return (self.fmu.getFloat64 if self.fmi3 else self.fmu.getReal)([reference])[0]
+
+    def booleans(self, references):
+        return list(self.fmu.getBoolean(references))
+
+    def save(self):
+        return self.fmu.getFMUState() if self.fmi3 else self.fmu.getFMUstate()
+
+    def restore(self, state):
+        (self.fmu.setFMUState if self.fmi3 else self.fmu.setFMUstate)(state)
+
+    def free_state(self, state):
+        (self.fmu.freeFMUState if self.fmi3 else self.fmu.freeFMUstate)(state)
+
+    def derivatives(self):
+        """The getter of the derivatives, as CVodeSolver calls it."""
+        return self.fmu.getContinuousStateDerivatives if self.fmi3 else self.fmu.getDerivatives
+
+    def event_iteration(self):
+        update = self.fmu.updateDiscreteStates if self.fmi3 else self.fmu.newDiscreteStates
+        while update()[0]:
+            pass
+        self.fmu.enterContinuousTimeMode()
+
+    def finish(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
 
 
 class Hand:
-    """The hand FMU's description, extracted once."""
+    """The hand FMU of one standard: its description, extracted once."""
 
-    def __init__(self, fmu_directory):
-        self.path = str(fmu_directory / "SoftFingerHand.fmu")
+    def __init__(self, fmu_directory, standard):
+        self.standard = standard
+        self.path = str(fmu_directory / ("fmi3" if standard == "3.0" else "") / "SoftFingerHand.fmu")
         self.description = read_model_description(self.path)
         self.directory = extract(self.path)
         self.variables = {v.name: v for v in self.description.modelVariables}
@@ -49,21 +106,11 @@ class Hand:
             if name in self.variables and self.variables[name].causality == "parameter"
         }
 
-    def unit(self, kind, name, parameters):
-        """An initialized FMU2Slave or FMU2Model with `parameters` set."""
-        unit = kind(guid=self.description.guid, unzipDirectory=self.directory, modelIdentifier="SoftFingerHand", instanceName=name)
-        unit.instantiate()
-        unit.setupExperiment(startTime=0.0)
-        for variable, value in parameters.items():
-            unit.setReal([self.reference(variable)], [value])
-        unit.enterInitializationMode()
-        unit.exitInitializationMode()
-        return unit
 
 
-@pytest.fixture(scope="module")
-def hand(fmu_directory):
-    return Hand(fmu_directory)
+@pytest.fixture(scope="module", params=STANDARDS, ids=lambda standard: f"FMI{standard}")
+def hand(fmu_directory, request):
+    return Hand(fmu_directory, request.param)
 
 
 def closed_loop(fmu_directory, settings):
@@ -75,28 +122,27 @@ def closed_loop(fmu_directory, settings):
 def co_simulation(hand, parameters, torques):
     """x_o after each period of the CS plant, and its contact changes (time, before, after):
     a period that changes the contact set is bisected with FMU states to BISECTION."""
-    unit = hand.unit(FMU2Slave, "cs", parameters)
+    unit = Unit(hand, False, "cs", parameters)
     positions, events = [], []
     for index, torque in enumerate(torques):
         start = index * PERIOD
-        unit.setReal(hand.torque, list(torque))
-        before, saved = unit.getBoolean(hand.contact), unit.getFMUstate()
-        unit.doStep(start, PERIOD)
-        after = unit.getBoolean(hand.contact)
+        unit.set_reals(hand.torque, list(torque))
+        before, saved = unit.booleans(hand.contact), unit.save()
+        unit.fmu.doStep(start, PERIOD)
+        after = unit.booleans(hand.contact)
         if after != before:
             low, high = 0.0, PERIOD
             while high - low > BISECTION:
                 middle = 0.5 * (low + high)
-                unit.setFMUstate(saved)
-                unit.doStep(start, middle)
-                low, high = (middle, high) if unit.getBoolean(hand.contact) == before else (low, middle)
+                unit.restore(saved)
+                unit.fmu.doStep(start, middle)
+                low, high = (middle, high) if unit.booleans(hand.contact) == before else (low, middle)
             events.append((start + high, before, after))
-            unit.setFMUstate(saved)
-            unit.doStep(start, PERIOD)
-        unit.freeFMUstate(saved)
-        positions.append(unit.getReal([hand.reference("x_o")])[0])
-    unit.terminate()
-    unit.freeInstance()
+            unit.restore(saved)
+            unit.fmu.doStep(start, PERIOD)
+        unit.free_state(saved)
+        positions.append(unit.real(hand.reference("x_o")))
+    unit.finish()
     return np.array(positions), events
 
 
@@ -112,38 +158,31 @@ def model_exchange(hand, parameters, torques):
     """x_o after each period of the ME plant under fmpy's CVode, and its contact changes (time,
     before, after, the indicators that crossed). Each period starts with an event where the new
     torques are set and the solver restarts; state events come from the four indicators."""
-    unit = hand.unit(FMU2Model, "me", parameters)
-    description = hand.description
+    unit = Unit(hand, True, "me", parameters)
+    fmu, description = unit.fmu, hand.description
     solver, time, positions, events = None, 0.0, [], []
-
-    def event_iteration():
-        while unit.newDiscreteStates()[0]:
-            pass
-        unit.enterContinuousTimeMode()
-
     for index, torque in enumerate(torques):
         if index > 0:
-            unit.enterEventMode()
-        unit.setReal(hand.torque, list(torque))
-        event_iteration()
+            fmu.enterEventMode()
+        unit.set_reals(hand.torque, list(torque))
+        unit.event_iteration()
         if solver is None:
-            solver = CVodeSolver(nx=description.numberOfContinuousStates, nz=description.numberOfEventIndicators, get_x=unit.getContinuousStates, set_x=unit.setContinuousStates, get_dx=unit.getDerivatives, get_z=unit.getEventIndicators, get_nominals=unit.getNominalsOfContinuousStates, set_time=unit.setTime, input=HeldInputs(), startTime=time, relativeTolerance=RELATIVE_TOLERANCE, maxNumSteps=100000)
+            solver = CVodeSolver(nx=description.numberOfContinuousStates, nz=description.numberOfEventIndicators, get_x=fmu.getContinuousStates, set_x=fmu.setContinuousStates, get_dx=unit.derivatives(), get_z=fmu.getEventIndicators, get_nominals=fmu.getNominalsOfContinuousStates, set_time=fmu.setTime, input=HeldInputs(), startTime=time, relativeTolerance=RELATIVE_TOLERANCE, maxNumSteps=100000)
         else:
             solver.reset(time)
         end = (index + 1) * PERIOD
         while time < end and not math.isclose(time, end, rel_tol=0, abs_tol=1e-15):
             state_event, roots, time = solver.step(time, end)
-            unit.setTime(time)
-            unit.completedIntegratorStep()
+            fmu.setTime(time)
+            fmu.completedIntegratorStep()
             if state_event:
-                before = unit.getBoolean(hand.contact)
-                unit.enterEventMode()
-                event_iteration()
-                events.append((time, before, unit.getBoolean(hand.contact), list(np.flatnonzero(roots))))
+                before = unit.booleans(hand.contact)
+                fmu.enterEventMode()
+                unit.event_iteration()
+                events.append((time, before, unit.booleans(hand.contact), list(np.flatnonzero(roots))))
                 solver.reset(time)
-        positions.append(unit.getReal([hand.reference("x_o")])[0])
-    unit.terminate()
-    unit.freeInstance()
+        positions.append(unit.real(hand.reference("x_o")))
+    unit.finish()
     return np.array(positions), events
 
 
@@ -160,7 +199,7 @@ def compare(hand, parameters, torques):
     assert [event[1:3] for event in changes] == [event[1:] for event in cs_events]
     time_differences = [abs(me[0] - cs[0]) for me, cs in zip(changes, cs_events)]
     assert all(difference <= EVENT_TOLERANCE for difference in time_differences), time_differences
-    print(f"max |x_o(ME) - x_o(CS)| = {position_difference:.3e} m, contact changes {len(cs_events)}, event time differences {[f'{d:.2e}' for d in time_differences]} s")
+    print(f"FMI {hand.standard}: max |x_o(ME) - x_o(CS)| = {position_difference:.3e} m, contact changes {len(cs_events)}, event time differences {[f'{d:.2e}' for d in time_differences]} s")
     return cs_events, changes, cs_positions
 
 
@@ -171,9 +210,10 @@ def test_fmpy_finds_no_problem_in_the_hand_holding_both_interfaces(fmu_directory
     assert (description.numberOfContinuousStates, description.numberOfEventIndicators) == (6, 4)
     derivatives = [variable.name for variable in description.modelVariables if variable.derivative is not None]
     assert derivatives == ["v_o", "a_o", "v_f[1]", "v_f[2]", "a_f[1]", "a_f[2]"]
+    directory = fmu_directory / ("fmi3" if hand.standard == "3.0" else "")
     for unit in UNITS:
         if unit != "SoftFingerHand":
-            assert read_model_description(str(fmu_directory / f"{unit}.fmu")).modelExchange is None, unit
+            assert read_model_description(str(directory / f"{unit}.fmu")).modelExchange is None, unit
 
 
 def test_simulate_fmu_runs_the_hand_as_model_exchange_with_cvode(hand):

@@ -167,7 +167,10 @@ fn plant_row(plant: &PlantModel, state: &PlantState, time: f64) -> Row {
             (format!("v_f[{finger}]"), velocity),
             (format!("a_f[{finger}]"), rate[layout.finger_velocity(i)]),
             (format!("compression[{finger}]"), indicators[2 * i]),
-            (format!("compressive_force[{finger}]"), indicators[2 * i + 1]),
+            (
+                format!("compressive_force[{finger}]"),
+                indicators[2 * i + 1],
+            ),
         ]);
     }
     row

@@ -251,13 +251,14 @@ fn wrong_state_calls_are_refused_and_logged() {
 
 #[test]
 fn wrong_guid_and_wrong_fmu_type_give_null() {
-    let import = import("SoftFingerHand");
-    let binding = import.binding("SoftFingerHand").expect("binding");
+    let controller = import("SoftFingerController");
+    let hand = import("SoftFingerHand");
+    let binding = hand.binding("SoftFingerHand").expect("binding");
     let callbacks = fmi::fmi2::CallbackFunctions::default();
-    let resources = std::ffi::CString::new(import.canonical_resource_path_string()).expect("uri");
+    let resources = std::ffi::CString::new(hand.canonical_resource_path_string()).expect("uri");
     let name = c"foreign";
     let wrong = c"{00000000-0000-0000-0000-000000000000}";
-    let guid = std::ffi::CString::new(import.model_description().guid.clone()).expect("guid");
+    let guid = std::ffi::CString::new(hand.model_description().guid.clone()).expect("guid");
     // SAFETY: all pointers are valid C strings and a callbacks struct for the call's duration.
     unsafe {
         let component = binding.fmi2Instantiate(
@@ -270,10 +271,25 @@ fn wrong_guid_and_wrong_fmu_type_give_null() {
             0,
         );
         assert!(component.is_null());
+        // The hand holds Model Exchange as well; the controller is Co-Simulation only.
         let component = binding.fmi2Instantiate(
             name.as_ptr(),
             binding::fmi2Type_fmi2ModelExchange,
             guid.as_ptr(),
+            resources.as_ptr(),
+            &callbacks as *const _ as _,
+            0,
+            0,
+        );
+        assert!(!component.is_null());
+        binding.fmi2FreeInstance(component);
+        let controller_binding = controller.binding("SoftFingerController").expect("binding");
+        let controller_guid =
+            std::ffi::CString::new(controller.model_description().guid.clone()).expect("guid");
+        let component = controller_binding.fmi2Instantiate(
+            name.as_ptr(),
+            binding::fmi2Type_fmi2ModelExchange,
+            controller_guid.as_ptr(),
             resources.as_ptr(),
             &callbacks as *const _ as _,
             0,
@@ -305,7 +321,7 @@ fn wrong_guid_and_wrong_fmu_type_give_null() {
     assert!(
         lines
             .iter()
-            .any(|l| l.contains("fmuType 0 is not supported")),
+            .any(|l| l.contains("SoftFingerController provides no Model Exchange")),
         "{lines:?}"
     );
 }

@@ -331,20 +331,30 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     })
 }
 
-/// `fmi2GetDirectionalDerivative`: not supported (fmi2Error).
+/// `fmi2GetDirectionalDerivative`: exact for the plant in Model Exchange (d derivatives / d
+/// states, inputs); fmi2Error for every Co-Simulation instance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     component: fmi2Component,
-    _unknowns: *const fmi2ValueReference,
-    _unknown_count: usize,
-    _knowns: *const fmi2ValueReference,
-    _known_count: usize,
-    _seed: *const fmi2Real,
-    _sensitivity: *mut fmi2Real,
+    unknowns: *const fmi2ValueReference,
+    unknown_count: usize,
+    knowns: *const fmi2ValueReference,
+    known_count: usize,
+    seed: *const fmi2Real,
+    sensitivity: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(component, functions::GET_DIRECTIONAL_DERIVATIVE, |_| {
-        not_supported("providesDirectionalDerivative is false")
-    })
+    with_instance(
+        component,
+        functions::GET_DIRECTIONAL_DERIVATIVE,
+        |instance| {
+            instance.get_directional_derivative(
+                input_slice(unknowns, unknown_count, "vUnknown_ref")?,
+                input_slice(knowns, known_count, "vKnown_ref")?,
+                input_slice(seed, known_count, "dvKnown")?,
+                output_slice(sensitivity, unknown_count, "dvUnknown")?,
+            )
+        },
+    )
 }
 
 /// `fmi2SetRealInputDerivatives`: not supported (fmi2Error).

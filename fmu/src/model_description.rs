@@ -244,7 +244,11 @@ fn write_unknown(
 }
 
 /// `<ModelExchange>`: the unit integrated by the importer's solver (FMI 2.0 §3.3).
-fn write_model_exchange(w: &mut Writer<Vec<u8>>, declaration: &Declaration) -> std::io::Result<()> {
+fn write_model_exchange(
+    w: &mut Writer<Vec<u8>>,
+    declaration: &Declaration,
+    interface: &ModelExchange,
+) -> std::io::Result<()> {
     let capabilities = declaration.capabilities;
     w.create_element("ModelExchange")
         .with_attributes([
@@ -258,7 +262,10 @@ fn write_model_exchange(w: &mut Writer<Vec<u8>>, declaration: &Declaration) -> s
             ("canNotUseMemoryManagementFunctions", "true"),
             ("canGetAndSetFMUstate", flag(capabilities.fmu_state)),
             ("canSerializeFMUstate", flag(capabilities.fmu_state)),
-            ("providesDirectionalDerivative", "false"),
+            (
+                "providesDirectionalDerivative",
+                flag(interface.directional_derivatives),
+            ),
         ])
         .write_empty()?;
     Ok(())
@@ -285,8 +292,8 @@ fn write(
             ("numberOfEventIndicators", &event_indicators.to_string()),
         ])
         .write_inner_content(|w| {
-            if model_exchange.is_some() {
-                write_model_exchange(w, declaration)?;
+            if let Some(interface) = model_exchange {
+                write_model_exchange(w, declaration, interface)?;
             }
             w.create_element("CoSimulation")
                 .with_attributes([

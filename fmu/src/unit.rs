@@ -92,6 +92,9 @@ pub struct ModelExchange {
     /// references of Real outputs that carry their values (FMI 3.0 names them in
     /// `<EventIndicator>`).
     pub event_indicators: Vec<u32>,
+    /// Whether [`Unit::partial_derivative`] gives the Jacobian of the derivatives
+    /// (`providesDirectionalDerivative` of the Model Exchange interface).
+    pub directional_derivatives: bool,
 }
 
 /// What the instance offers a unit while it builds its model.
@@ -202,6 +205,19 @@ pub trait Unit: 'static {
 
     /// Writes the nominal magnitudes of the continuous states (their units).
     fn nominals(_model: &Self::Model, _nominals: &mut [f64]) {}
+
+    /// The partial derivative of the derivative variable `unknown` with respect to the state or
+    /// input `known` (value references) at the current state and inputs, exact; none for a
+    /// pair the unit does not differentiate.
+    fn partial_derivative(
+        _variables: &Self::Variables,
+        _model: &Self::Model,
+        _data: &Self::Data,
+        _unknown: u32,
+        _known: u32,
+    ) -> Option<f64> {
+        None
+    }
 
     /// At an event: takes the discrete state that the continuous state implies.
     fn update_discrete_states(_model: &Self::Model, _data: &mut Self::Data) {}

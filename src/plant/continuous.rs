@@ -115,10 +115,16 @@ impl PlantModel {
         &self.generators[self.table_index(set)]
     }
 
+    /// The generator in the state's contact set: the exact Jacobian of the rate with respect to
+    /// the augmented state between events.
+    pub fn generator_in(&self, state: &PlantState) -> &DMatrix<f64> {
+        self.generator_of(state.contact_set)
+    }
+
     /// Writes the rate of the continuous states [x_f', v_f', x_o', v_o'] (m/s, m/s^2) in the
     /// state's contact set into `rate` (of [`PlantModel::continuous_state_count`] entries).
     pub fn continuous_rate(&self, state: &PlantState, rate: &mut [f64]) {
-        let generator = self.generator_of(state.contact_set);
+        let generator = self.generator_in(state);
         for (row, value) in rate.iter_mut().enumerate() {
             *value = generator.row(row).tr_dot(&state.z);
         }

@@ -57,15 +57,24 @@ def load(root: Path, model: str):
     return directory / f"{model}.fmu", reference, options, inputs
 
 
-def worst_deviation(result, reference) -> tuple:
-    """Largest absolute difference over every column of the reference, and its column."""
+def worst_deviation(result, reference, names=None) -> tuple:
+    """Largest absolute difference over the columns `names` (every column of the reference by
+    default), and its column."""
     assert len(result) == len(reference), (len(result), len(reference))
-    return max((float(np.max(np.abs(np.asarray(result[name], dtype=float) - reference[name]))), name) for name in reference.dtype.names)
+    names = reference.dtype.names if names is None else names
+    return max((float(np.max(np.abs(np.asarray(result[name], dtype=float) - reference[name]))), name) for name in names)
+
+
+def feedthrough_outputs(fmu) -> set:
+    """The outputs that depend directly on an input (the hand's finger accelerations a_f)."""
+    description = read_model_description(str(fmu))
+    return {unknown.variable.name for unknown in description.outputs if any(known.causality == "input" for known in unknown.dependencies)}
 
 
 # fmpy's simulate_fmu reads the outputs at t_k before it sets the inputs of row t_k, so for the
 # controller's direct feedthrough it records the outputs for the previous row's inputs; the
-# controller is checked through the importer below, which sets the inputs first.
+# controller is checked through the importer below, which sets the inputs first. So are the
+# other units' outputs with direct feedthrough, which are left out here.
 WITHOUT_FEEDTHROUGH = [unit for unit in UNITS if unit != "SoftFingerController"]
 
 
@@ -73,6 +82,8 @@ WITHOUT_FEEDTHROUGH = [unit for unit in UNITS if unit != "SoftFingerController"]
 def test_fmpy_simulation_reproduces_the_reference(cross_check_directory, model):
     """fmpy's simulate_fmu with the _in.csv and the _ref.opt settings."""
     fmu, reference, options, inputs = load(cross_check_directory, model)
+    feedthrough = feedthrough_outputs(fmu)
+    names = [name for name in reference.dtype.names[1:] if name not in feedthrough]
     result = simulate_fmu(
         str(fmu),
         start_time=options["StartTime"],
@@ -81,9 +92,9 @@ def test_fmpy_simulation_reproduces_the_reference(cross_check_directory, model):
         output_interval=options["StepSize"],
         relative_tolerance=options["RelTol"],
         input=inputs,
-        output=list(reference.dtype.names[1:]),
+        output=names,
     )
-    deviation, name = worst_deviation(result, reference)
+    deviation, name = worst_deviation(result, reference, ["time", *names])
     assert deviation <= TOLERANCE, (name, deviation)
 
 

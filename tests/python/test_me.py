@@ -8,6 +8,7 @@ that opens the contacts (in case D the damper brings the force to zero before th
 of the CS plant's (found there by bisection of the step with FMU states)."""
 
 import math
+from ctypes import POINTER, c_double
 
 import numpy as np
 import pytest
@@ -251,3 +252,60 @@ def test_contact_opening_events_are_located_within_a_microsecond(fmu_directory, 
     first_opening_indicators = changes[0][3]
     # Indicators 2i and 2i+1 (0-based) are fingertip i's compression and compressive force.
     assert first_opening_indicators == ([1] if case == "case-d.toml" else [0, 1])
+
+
+def pointer(array):
+    """The data of a float64 array as fmpy's state functions take it."""
+    return array.ctypes.data_as(POINTER(c_double))
+
+
+def test_directional_derivatives_are_the_central_differences(hand):
+    """d(derivatives)/d(states, torques) from the FMU's directional derivatives equal central
+    finite differences of its derivatives within 1e-6 relative, at 10 random states in each of
+    two contact sets: both fingertips touching, and fingertip 1 off (taken at an event)."""
+    description = hand.description
+    states = len(description.derivatives)
+    derivatives = [unknown.variable.valueReference for unknown in description.derivatives]
+    state_references = [unknown.variable.derivative.valueReference for unknown in description.derivatives]
+    random = np.random.default_rng(12)
+    for finger_off in (False, True):
+        unit = Unit(hand, True, "jacobian", {})
+        fmu = unit.fmu
+        unit.event_iteration()
+        x = np.zeros(states)
+        fmu.getContinuousStates(pointer(x), states)
+        if finger_off:
+            x[0] -= 0.01
+            fmu.setContinuousStates(pointer(x), states)
+            fmu.enterEventMode()
+            unit.event_iteration()
+        assert unit.booleans(hand.contact) == [not finger_off, True]
+        base = x.copy()
+
+        def rate(point, torque):
+            fmu.setContinuousStates(pointer(np.ascontiguousarray(point, dtype=float)), states)
+            unit.set_reals(hand.torque, list(torque))
+            out = np.zeros(states)
+            unit.derivatives()(pointer(out), states)
+            return out
+
+        for _ in range(10):
+            point = base + random.uniform(-1e-4, 1e-4, states)
+            torque = random.uniform(-0.5, 0.5, 2)
+            knowns = state_references + hand.torque
+            for column, known in enumerate(knowns):
+                step = 1e-7
+                up, down = point.copy(), point.copy()
+                up_torque, down_torque = torque.copy(), torque.copy()
+                if column < states:
+                    up[column] += step
+                    down[column] -= step
+                else:
+                    up_torque[column - states] += step
+                    down_torque[column - states] -= step
+                central = (rate(up, up_torque) - rate(down, down_torque)) / (2 * step)
+                rate(point, torque)
+                exact = np.array(fmu.getDirectionalDerivative(derivatives, [known], [1.0]))
+                scale = max(np.max(np.abs(central)), 1e-300)
+                assert np.max(np.abs(exact - central)) <= 1e-6 * scale, (finger_off, known, exact, central)
+        unit.finish()

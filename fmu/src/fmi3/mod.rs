@@ -104,6 +104,8 @@ pub mod functions {
         Function::new("fmi3GetContinuousStates", MODEL_EXCHANGE_READABLE);
     pub const GET_NOMINALS_OF_CONTINUOUS_STATES: Function =
         Function::new("fmi3GetNominalsOfContinuousStates", MODEL_EXCHANGE_READABLE);
+    pub const GET_DIRECTIONAL_DERIVATIVE: Function =
+        Function::new("fmi3GetDirectionalDerivative", MODEL_EXCHANGE_READABLE);
     /// The counts are the modelDescription's: known in every state.
     pub const GET_NUMBER_OF_EVENT_INDICATORS: Function =
         Function::new("fmi3GetNumberOfEventIndicators", ALIVE);

@@ -100,7 +100,11 @@ fn write_unknown(
 }
 
 /// `<ModelExchange>` (FMI 3.0 §3.3): the unit integrated by the importer's solver.
-fn write_model_exchange(w: &mut Writer<Vec<u8>>, declaration: &Declaration) -> std::io::Result<()> {
+fn write_model_exchange(
+    w: &mut Writer<Vec<u8>>,
+    declaration: &Declaration,
+    interface: &ModelExchange,
+) -> std::io::Result<()> {
     let capabilities = declaration.capabilities;
     w.create_element("ModelExchange")
         .with_attributes([
@@ -112,7 +116,10 @@ fn write_model_exchange(w: &mut Writer<Vec<u8>>, declaration: &Declaration) -> s
             ),
             ("canGetAndSetFMUState", flag(capabilities.fmu_state)),
             ("canSerializeFMUState", flag(capabilities.fmu_state)),
-            ("providesDirectionalDerivatives", "false"),
+            (
+                "providesDirectionalDerivatives",
+                flag(interface.directional_derivatives),
+            ),
             ("providesAdjointDerivatives", "false"),
             ("providesPerElementDependencies", "false"),
             ("needsCompletedIntegratorStep", "false"),
@@ -154,8 +161,8 @@ fn write(
             ("variableNamingConvention", "structured"),
         ])
         .write_inner_content(|w| {
-            if model_exchange.is_some() {
-                write_model_exchange(w, declaration)?;
+            if let Some(interface) = model_exchange {
+                write_model_exchange(w, declaration, interface)?;
             }
             w.create_element("CoSimulation")
                 .with_attributes([

@@ -9,7 +9,7 @@ use std::ffi::{c_char, c_void};
 
 use super::abi::instantiate;
 use super::{fmi3Boolean, fmi3Instance, fmi3Status, functions, status};
-use crate::abi_common::{input_slice, output_slice, with_model_exchange_instance};
+use crate::abi_common::{input_slice, output_slice, with_instance, with_model_exchange_instance};
 use crate::ffi::FMI2_MODEL_EXCHANGE;
 use crate::instance::{Instance, Logger};
 use crate::logger::Fmi3LogMessage;
@@ -296,6 +296,46 @@ pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
                 }
                 *count = states;
                 Ok(())
+            },
+        )
+    })
+}
+
+/// `fmi3GetDirectionalDerivative`: exact for the plant in Model Exchange (d derivatives / d
+/// states, inputs); fmi3Error for every Co-Simulation instance.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library; the arrays hold their stated counts.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+    instance: fmi3Instance,
+    unknowns: *const u32,
+    unknown_count: usize,
+    knowns: *const u32,
+    known_count: usize,
+    seed: *const f64,
+    seed_count: usize,
+    sensitivity: *mut f64,
+    sensitivity_count: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's contract on `instance` and on each array holding its count.
+    status(unsafe {
+        with_instance(
+            instance,
+            functions::GET_DIRECTIONAL_DERIVATIVE,
+            |instance| {
+                if seed_count != known_count || sensitivity_count != unknown_count {
+                    return Err(
+                        "nSeed must equal nKnowns and nSensitivity nUnknowns (scalars)".into(),
+                    );
+                }
+                instance.get_directional_derivative(
+                    input_slice(unknowns, unknown_count, "unknowns")?,
+                    input_slice(knowns, known_count, "knowns")?,
+                    input_slice(seed, seed_count, "seed")?,
+                    output_slice(sensitivity, sensitivity_count, "sensitivity")?,
+                )
             },
         )
     })

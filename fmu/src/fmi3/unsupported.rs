@@ -1,6 +1,6 @@
 //! The FMI 3.0 functions for what the units do not have: variables of the other types (Float32,
 //! the other integers, Binary, Clock), Scheduled Execution, Co-Simulation's Event Mode,
-//! Configuration Mode, clocks, derivatives and dependencies. Importers such as fmpy load every
+//! Configuration Mode, adjoint derivatives, clocks, derivatives and dependencies. Importers such as fmpy load every
 //! function of the standard, so each exists; each logs why it is refused and answers fmi3Error
 //! (an empty list of value references is accepted by the getters and setters, as there is
 //! nothing to refuse). The instantiation functions of the other interfaces answer NULL.
@@ -118,16 +118,6 @@ not_provided! {
         _kinds: *mut c_void,
         _count: usize
     ) => "the dependencies are in modelDescription.xml";
-    fmi3GetDirectionalDerivative(
-        _unknowns: *const u32,
-        _unknown_count: usize,
-        _knowns: *const u32,
-        _known_count: usize,
-        _seed: *const f64,
-        _seed_count: usize,
-        _sensitivity: *mut f64,
-        _sensitivity_count: usize
-    ) => "providesDirectionalDerivatives is false";
     fmi3GetAdjointDerivative(
         _unknowns: *const u32,
         _unknown_count: usize,

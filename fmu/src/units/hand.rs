@@ -350,6 +350,7 @@ impl Unit for SoftFingerHand {
                 .flatten()
                 .map(|handle| handle.0)
                 .collect(),
+            directional_derivatives: true,
         })
     }
 
@@ -383,6 +384,33 @@ impl Unit for SoftFingerHand {
             nominals[layout.finger_velocity(i)] = NOMINAL_VELOCITY;
         }
         nominals[layout.object_velocity()] = NOMINAL_VELOCITY;
+    }
+
+    /// Between events the plant is linear: the partials are entries of its generator in the
+    /// state's contact set, an input's scaled by 1/D (the generator's input is tau / D).
+    fn partial_derivative(
+        variables: &HandVariables,
+        model: &HandModel,
+        data: &PlantState,
+        unknown: u32,
+        known: u32,
+    ) -> Option<f64> {
+        let states = Self::model_exchange(variables)?.states;
+        let row = states
+            .iter()
+            .position(|&(_, derivative)| derivative == unknown)?;
+        let (column, scale) = match states.iter().position(|&(state, _)| state == known) {
+            Some(column) => (column, 1.0),
+            None => {
+                let finger = variables
+                    .torque
+                    .iter()
+                    .position(|torque| torque.0 == known)?;
+                let layout = model.plant.layout();
+                (layout.input(finger), 1.0 / model.plant.transmission(finger))
+            }
+        };
+        Some(model.plant.generator_in(data)[(row, column)] * scale)
     }
 
     fn update_discrete_states(model: &HandModel, data: &mut PlantState) {

@@ -411,3 +411,57 @@ fn fmu_states_restore_within_their_interface_only() {
         fmi2FreeInstance(co_simulation);
     }
 }
+
+#[test]
+fn directional_derivatives_are_the_generators_and_refused_outside_it() {
+    let hand = Hand::in_continuous_time_mode();
+    let derivative = |name: &str| reference("SoftFingerHand", name);
+    let (x_o, v_o, a_o) = (derivative("x_o"), derivative("v_o"), derivative("a_o"));
+    let mut sensitivity = [f64::NAN; 2];
+    // SAFETY: a live component and arrays of the stated lengths.
+    unsafe {
+        // x_o' = v_o: d v_o / d v_o = 1 (v_o as the derivative of x_o), twice the seed.
+        let unknowns = [v_o, v_o];
+        let status = fmi2GetDirectionalDerivative(
+            hand.0,
+            unknowns.as_ptr(),
+            2,
+            [v_o].as_ptr(),
+            1,
+            [2.0].as_ptr(),
+            sensitivity.as_mut_ptr(),
+        );
+        assert_eq!((status, sensitivity), (FMI2_OK, [2.0, 2.0]));
+        // An output that is no derivative (x_o) as the unknown is refused.
+        let status = fmi2GetDirectionalDerivative(
+            hand.0,
+            [x_o].as_ptr(),
+            1,
+            [a_o].as_ptr(),
+            1,
+            [1.0].as_ptr(),
+            sensitivity.as_mut_ptr(),
+        );
+        assert_eq!(status, FMI2_ERROR);
+        hand.reset();
+        // A Co-Simulation instance provides none.
+        let co_simulation = instantiate("SoftFingerHand", FMI2_CO_SIMULATION);
+        assert_eq!(
+            fmi2SetupExperiment(co_simulation, 0, 0.0, 0.0, 0, 0.0),
+            FMI2_OK
+        );
+        assert_eq!(fmi2EnterInitializationMode(co_simulation), FMI2_OK);
+        assert_eq!(fmi2ExitInitializationMode(co_simulation), FMI2_OK);
+        let status = fmi2GetDirectionalDerivative(
+            co_simulation,
+            [v_o].as_ptr(),
+            1,
+            [v_o].as_ptr(),
+            1,
+            [1.0].as_ptr(),
+            sensitivity.as_mut_ptr(),
+        );
+        assert_eq!(status, FMI2_ERROR);
+        fmi2FreeInstance(co_simulation);
+    }
+}

@@ -1,14 +1,20 @@
-//! FMI 2.0 and FMI 3.0 Co-Simulation export of the soft-fingertip manipulation system (B.-H.
-//! Kim, "Motion Analysis of Soft-Fingertip Manipulation Tasks").
+//! FMI 2.0 and FMI 3.0 Co-Simulation (and, for the plant, Model Exchange) export of the
+//! soft-fingertip manipulation system (B.-H. Kim, "Motion Analysis of Soft-Fingertip
+//! Manipulation Tasks").
 //!
 //! One shared library contains every unit in both standards; `fmi2Instantiate` picks the unit
 //! by its GUID and `fmi3InstantiateCoSimulation` by its instantiationToken (the same GUID), and
 //! `fmu-build` packs the same library into each unit's FMUs. The layers:
-//! - [`abi`]: every exported `fmi2*` function, each only converting and delegating;
+//! - [`abi`]: every exported `fmi2*` function of Co-Simulation and of both interfaces, each only
+//!   converting and delegating; [`fmi2_model_exchange`]: the FMI 2.0 Model Exchange ones;
 //! - [`fmi3`]: every exported `fmi3*` function and the FMI 3.0 modelDescription.xml;
 //! - [`abi_common`]: what the two standards' functions share;
-//! - [`instance`]: the generic instance (state machine, checks, logging, FMU states), for both
-//!   standards; [`logger`]: the master's logger and names of each standard;
+//! - [`instance`]: the generic instance (state machine, checks, logging, FMU states, Model
+//!   Exchange), for both standards; [`function_table`]: the states each function is allowed
+//!   in; [`resource_uri`]: fmuResourceLocation; [`logger`]: the master's logger and names of
+//!   each standard;
+//! - [`continuous`]: a unit's continuous-time view (Model Exchange) behind a type-erased
+//!   interface;
 //! - [`lifetime`]: what the library keeps while it is loaded, freed when it is unloaded;
 //! - [`declaration`] and [`unit`]: how a unit declares its variables once and its hooks;
 //! - [`units`]: the four units; [`registry`]: the immutable list of them;

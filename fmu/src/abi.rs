@@ -81,7 +81,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let arguments = unsafe {
             InstantiateArguments {
                 instance_name: text(instance_name),
-                fmu_type: Some(fmu_type),
+                fmu_type,
                 guid: text(guid),
                 resource_directory: text(resource_location).map(resource_directory),
                 logger: Logger::Fmi2(*callbacks),
@@ -327,22 +327,34 @@ pub unsafe extern "C" fn fmi2SetString(
     }
 }
 
-/// `fmi2GetDirectionalDerivative`: not supported (fmi2Error).
+/// `fmi2GetDirectionalDerivative`: exact for the plant in Model Exchange (d derivatives / d
+/// states, inputs); fmi2Error for every Co-Simulation instance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     component: fmi2Component,
-    _unknowns: *const fmi2ValueReference,
-    _unknown_count: usize,
-    _knowns: *const fmi2ValueReference,
-    _known_count: usize,
-    _seed: *const fmi2Real,
-    _sensitivity: *mut fmi2Real,
+    unknowns: *const fmi2ValueReference,
+    unknown_count: usize,
+    knowns: *const fmi2ValueReference,
+    known_count: usize,
+    seed: *const fmi2Real,
+    sensitivity: *mut fmi2Real,
 ) -> fmi2Status {
-    // SAFETY: `component` is live or NULL (module doc); the other pointers are not read.
+    // SAFETY: `component` is live or NULL (module doc); `unknowns` and `sensitivity` point to
+    // `unknown_count` elements, `knowns` and `seed` to `known_count` (NULL is refused unless the
+    // count is 0).
     unsafe {
-        with_instance(component, functions::GET_DIRECTIONAL_DERIVATIVE, |_| {
-            not_supported("providesDirectionalDerivative is false")
-        })
+        with_instance(
+            component,
+            functions::GET_DIRECTIONAL_DERIVATIVE,
+            |instance| {
+                instance.get_directional_derivative(
+                    input_slice(unknowns, unknown_count, "vUnknown_ref")?,
+                    input_slice(knowns, known_count, "vKnown_ref")?,
+                    input_slice(seed, known_count, "dvKnown")?,
+                    output_slice(sensitivity, unknown_count, "dvUnknown")?,
+                )
+            },
+        )
     }
 }
 

@@ -1,16 +1,24 @@
 //! `SoftFingerHand`: the plant alone (eqs. 1-19, 35, 38): finger joints with motors, soft
 //! fingertips with unilateral contact and the rigid object. The joint torques are inputs held
-//! over each communication step (zero-order hold).
+//! over each communication step (zero-order hold). Co-Simulation and Model Exchange: the
+//! continuous states are the plant's [x_f, v_f, x_o, v_o], their derivatives the exact rate of
+//! the plant within its contact set, and four event indicators locate contact changes.
 
 use softfinger::plant::{PlantModel, PlantState};
 use softfinger::{ContactLaw, Parameters};
 
-use crate::declaration::{Boolean, Builder, Declaration, PerFinger, Real, Values};
-use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit};
+use crate::declaration::{Boolean, Builder, Declaration, PerFinger, Real, Values, FINGERS};
+use crate::unit::{BuildError, Environment, ModelExchange, StepLimits, StepOutcome, Unit};
 use crate::units::{PlantParameters, MAX_PERIODS_PER_STEP, PLANT_COUNTERS};
 
 /// Durations are resolved exactly to this period / 2^40 (s): the paper's control period.
 pub const BASE_PERIOD: f64 = 0.002;
+
+/// Nominal magnitude of the position states (m): the scale of the paper's fingertip offsets
+/// and object motion, centimetres. Integrators scale their absolute tolerance by it.
+const NOMINAL_POSITION: f64 = 0.01;
+/// Nominal magnitude of the velocity states (m/s).
+const NOMINAL_VELOCITY: f64 = 0.01;
 
 /// The measurements the hand puts out, shared with the closed loop's declaration.
 #[derive(Debug)]
@@ -116,7 +124,27 @@ pub struct HandVariables {
     /// tau[i], joint torque input (N m).
     torque: PerFinger<Real>,
     outputs: HandOutputs,
+    /// v_f[i], fingertip joint velocity D phi_dot (m/s): a continuous state.
+    finger_velocity: PerFinger<Real>,
+    /// a_f[i], fingertip joint acceleration (m/s^2): the derivative of v_f[i], directly
+    /// dependent on tau[i].
+    finger_acceleration: PerFinger<Real>,
+    /// The contact indicators of fingertip i: its compression (m) and its compressive
+    /// spring-damper force (N), in the plant's order (see `PlantModel::contact_indicators`).
+    contact_indicators: PerFinger<[Real; 2]>,
 }
+
+impl HandVariables {
+    /// Holds the torque inputs in the plant state.
+    fn hold_torques(&self, plant: &PlantModel, state: &mut PlantState, values: &Values) {
+        for (i, &torque) in self.torque.iter().enumerate() {
+            plant.set_torque(state, i, values.real(torque));
+        }
+    }
+}
+
+/// Number of continuous states: x_f, v_f per finger, x_o, v_o.
+const STATES: usize = 2 * FINGERS + 2;
 
 /// The hand's model: the plant with its propagators and the parameters for its initial state.
 #[derive(Debug)]
@@ -140,16 +168,54 @@ impl Unit for SoftFingerHand {
     fn declare(_: &()) -> (Declaration, HandVariables) {
         let defaults = Parameters::paper_case_a();
         let mut builder = Builder::default();
-        let variables = HandVariables {
-            plant: PlantParameters::declare(&mut builder, &defaults),
-            torque: builder.per_finger(|b, i| {
-                b.real(format!("tau[{i}]"), "N.m")
+        let plant = PlantParameters::declare(&mut builder, &defaults);
+        let torque = builder.per_finger(|b, i| {
+            b.real(format!("tau[{i}]"), "N.m")
+                .describe(format!(
+                    "Joint torque of the motor of finger {i}, held over the step"
+                ))
+                .input(0.0)
+        });
+        let outputs = HandOutputs::declare(&mut builder);
+        // Declared last, so the other variables keep their value references.
+        let finger_velocity = builder.per_finger(|b, i| {
+            b.real(format!("v_f[{i}]"), "m/s")
+                .describe(format!("Fingertip joint velocity of finger {i}, D phi_dot"))
+                .output()
+        });
+        let finger_acceleration = builder.per_finger(|b, i| {
+            b.real(format!("a_f[{i}]"), "m/s2")
+                .describe(format!(
+                    "Fingertip joint acceleration of finger {i}, (tau/D - f_c) / m*: depends \
+                     directly on tau[{i}]"
+                ))
+                .depends_on(&[torque[i - 1].0])
+                .output()
+        });
+        let contact_indicators = builder.per_finger(|b, i| {
+            [
+                b.real(format!("compression[{i}]"), "m")
                     .describe(format!(
-                        "Joint torque of the motor of finger {i}, held over the step"
+                        "Compression of fingertip {i}, its deformation toward the object: the \
+                         contact can be closed only while it is positive (event indicator)"
                     ))
-                    .input(0.0)
-            }),
-            outputs: HandOutputs::declare(&mut builder),
+                    .output(),
+                b.real(format!("compressive_force[{i}]"), "N")
+                    .describe(format!(
+                        "Compressive spring-damper force of fingertip {i}, K d + B d' toward \
+                         the object, also while open: the contact stays closed only while it \
+                         is not negative (event indicator)"
+                    ))
+                    .output(),
+            ]
+        });
+        let variables = HandVariables {
+            contact_indicators,
+            plant,
+            torque,
+            outputs,
+            finger_velocity,
+            finger_acceleration,
         };
         let declaration = builder.finish(
             "SoftFingerHand",
@@ -184,6 +250,7 @@ impl Unit for SoftFingerHand {
         })
     }
 
+    /// The outputs for the current state and torques (a_f feeds the torque through).
     fn evaluate(
         variables: &HandVariables,
         model: &HandModel,
@@ -191,7 +258,29 @@ impl Unit for SoftFingerHand {
         values: &mut Values,
         _time: f64,
     ) {
+        variables.hold_torques(&model.plant, data, values);
         variables.outputs.write(&model.plant, data, values);
+        let mut rate = [0.0; STATES];
+        model.plant.continuous_rate(data, &mut rate);
+        let indicators = model.plant.contact_indicators(data);
+        for (handles, values_of_finger) in variables
+            .contact_indicators
+            .iter()
+            .zip(indicators.chunks(2))
+        {
+            for (&handle, &value) in handles.iter().zip(values_of_finger) {
+                values.set_real(handle, value);
+            }
+        }
+        let layout = model.plant.layout();
+        for i in 0..model.plant.finger_count() {
+            let (_, velocity) = model.plant.finger_motion(data, i);
+            values.set_real(variables.finger_velocity[i], velocity);
+            values.set_real(
+                variables.finger_acceleration[i],
+                rate[layout.finger_velocity(i)],
+            );
+        }
     }
 
     fn step(
@@ -202,13 +291,101 @@ impl Unit for SoftFingerHand {
         _time: f64,
         step: f64,
     ) -> Result<StepOutcome, String> {
-        for (i, &torque) in variables.torque.iter().enumerate() {
-            model.plant.set_torque(data, i, values.real(torque));
-        }
+        variables.hold_torques(&model.plant, data, values);
         model
             .plant
             .advance(data, step)
             .map(|()| StepOutcome::Completed)
             .map_err(|e| e.to_string())
+    }
+    /// The plant's continuous states in its own order, [x_f, v_f, x_o, v_o], each with its
+    /// derivative variable, and two contact indicators per fingertip.
+    fn model_exchange(variables: &HandVariables) -> Option<ModelExchange> {
+        let outputs = &variables.outputs;
+        let positions =
+            (0..FINGERS).map(|i| (outputs.finger_position[i].0, variables.finger_velocity[i].0));
+        let velocities = (0..FINGERS).map(|i| {
+            (
+                variables.finger_velocity[i].0,
+                variables.finger_acceleration[i].0,
+            )
+        });
+        let object = [
+            (outputs.object_position.0, outputs.object_velocity.0),
+            (outputs.object_velocity.0, outputs.object_acceleration.0),
+        ];
+        Some(ModelExchange {
+            states: positions.chain(velocities).chain(object).collect(),
+            event_indicators: variables
+                .contact_indicators
+                .iter()
+                .flatten()
+                .map(|handle| handle.0)
+                .collect(),
+            directional_derivatives: true,
+        })
+    }
+
+    fn continuous_states(model: &HandModel, data: &PlantState, states: &mut [f64]) {
+        states.copy_from_slice(&data.values()[..model.plant.continuous_state_count()]);
+    }
+
+    fn set_continuous_states(model: &HandModel, data: &mut PlantState, states: &[f64]) {
+        model.plant.set_continuous_states(data, states);
+    }
+
+    fn derivatives(
+        variables: &HandVariables,
+        model: &HandModel,
+        data: &mut PlantState,
+        values: &Values,
+        derivatives: &mut [f64],
+    ) {
+        variables.hold_torques(&model.plant, data, values);
+        model.plant.continuous_rate(data, derivatives);
+    }
+
+    fn event_indicators(model: &HandModel, data: &PlantState, indicators: &mut [f64]) {
+        indicators.copy_from_slice(&model.plant.contact_indicators(data));
+    }
+
+    fn nominals(model: &HandModel, nominals: &mut [f64]) {
+        let layout = model.plant.layout();
+        nominals.fill(NOMINAL_POSITION);
+        for i in 0..FINGERS {
+            nominals[layout.finger_velocity(i)] = NOMINAL_VELOCITY;
+        }
+        nominals[layout.object_velocity()] = NOMINAL_VELOCITY;
+    }
+
+    /// Between events the plant is linear: the partials are entries of its generator in the
+    /// state's contact set, an input's scaled by 1/D (the generator's input is tau / D).
+    fn partial_derivative(
+        variables: &HandVariables,
+        model: &HandModel,
+        data: &PlantState,
+        unknown: u32,
+        known: u32,
+    ) -> Option<f64> {
+        let states = Self::model_exchange(variables)?.states;
+        let row = states
+            .iter()
+            .position(|&(_, derivative)| derivative == unknown)?;
+        let (column, scale) = match states.iter().position(|&(state, _)| state == known) {
+            Some(column) => (column, 1.0),
+            None => {
+                let finger = variables
+                    .torque
+                    .iter()
+                    .position(|torque| torque.0 == known)?;
+                let layout = model.plant.layout();
+                (layout.input(finger), 1.0 / model.plant.transmission(finger))
+            }
+        };
+        Some(model.plant.generator_in(data)[(row, column)] * scale)
+    }
+
+    fn update_discrete_states(model: &HandModel, data: &mut PlantState) {
+        model.plant.update_contact_set(data);
     }
 }

@@ -35,7 +35,7 @@ fn drift(name: &str, substeps: usize, periods: usize) -> (f64, f64) {
     let momentum = plant.linear_momentum(&hand)[0];
     let (mut worst, mut momentum_change): (f64, f64) = (0.0, 0.0);
     for _ in 0..periods {
-        plant.step(&hand, &zero, hand.control_period()).unwrap();
+        plant.advance(&hand, &zero, hand.control_period()).unwrap();
         assert!(
             (1..=hand.finger_count()).all(|i| plant.in_contact(i)),
             "{name}: a contact opened"

@@ -221,9 +221,9 @@ fn kinematics_and_inertia_agree_with_finite_differences() {
 fn three_instants(plant: &GeneralPlant, hand: &Hand, h: f64) -> [GeneralPlant; 3] {
     let torques = plant.joint_torques().to_vec();
     let mut middle = plant.clone();
-    middle.step(hand, &torques, h).unwrap();
+    middle.advance(hand, &torques, h).unwrap();
     let mut last = middle.clone();
-    last.step(hand, &torques, h).unwrap();
+    last.advance(hand, &torques, h).unwrap();
     [plant.clone(), middle, last]
 }
 

@@ -49,9 +49,9 @@ fn steps_do_not_allocate() {
     let zero = [0.0; 2];
     let before = allocations();
     for _ in 0..400 {
-        plant.step(&hand, &zero, 0.002).unwrap();
+        plant.advance(&hand, &zero, 0.002).unwrap();
     }
-    plant.step(&hand, &zero, 0.0013).unwrap();
+    plant.advance(&hand, &zero, 0.0013).unwrap();
     let after = allocations();
     assert!(plant.contact_events() > 0, "no contact event happened");
     assert_eq!(

@@ -50,7 +50,9 @@ fn the_general_plant_follows_the_planar_plant_under_the_same_torques() {
                 forces[i] = data.sample.tau[i] / joint.transmission;
             }
             planar.step(&mut data);
-            plant.step(&hand, &forces, hand.control_period()).unwrap();
+            plant
+                .advance(&hand, &forces, hand.control_period())
+                .unwrap();
             worst = worst.max((plant.object_pose().position[0] - data.sample.x_o).abs());
             for i in 0..2 {
                 worst = worst.max((plant.joint_positions()[i] - data.sample.x_f[i]).abs());

@@ -44,7 +44,7 @@ impl GeneralClosedLoop {
     pub fn step(&mut self) -> Result<(), GeneralError> {
         let period = self.hand.control_period();
         self.plant
-            .step(&self.hand, self.controller.torques(), period)?;
+            .advance(&self.hand, self.controller.torques(), period)?;
         self.sample_index += 1;
         self.take_sample()
     }

@@ -234,7 +234,7 @@ impl GeneralPlant {
     }
 
     /// The kinematics, dynamics and contact forces at the current state, when the last step
-    /// left them at hand (after [`GeneralPlant::step`] it always does); without the
+    /// left them at hand (after [`GeneralPlant::advance`] it always does); without the
     /// generalised inverse.
     pub(crate) fn work_at_state(&self) -> Option<&HandWork> {
         self.work_at_state.then_some(&self.work)

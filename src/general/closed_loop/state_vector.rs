@@ -196,7 +196,7 @@ impl GeneralClosedLoop {
         self.take_sample()?;
         let period = self.hand.control_period();
         self.plant
-            .step(&self.hand, self.controller.torques(), period)?;
+            .advance(&self.hand, self.controller.torques(), period)?;
         self.sample_index += 1;
         Ok(())
     }

@@ -13,7 +13,7 @@ use crate::general::integrator::{Integrator, Tableau, CLASSIC_RK4, DORMAND_PRINC
 
 /// Bisection steps that locate a contact change inside a step (2^-20 of it).
 const BISECTIONS: usize = 20;
-/// Contact changes located in one call of [`GeneralPlant::step`] before the rest runs with the
+/// Contact changes located in one call of [`GeneralPlant::advance`] before the rest runs with the
 /// state's set (a chattering contact cannot stall the plant).
 const MAX_EVENTS_PER_STEP: usize = 64;
 /// The adaptive step never shrinks below this share of the control period, and a control
@@ -25,7 +25,7 @@ impl GeneralPlant {
     /// Advances `duration` seconds (>= 0) with the joint torques held (N m for revolute, N for
     /// prismatic joints): adaptive steps under the hand's tolerance, or RK4 steps of at most
     /// T_c / substeps.
-    pub fn step(
+    pub fn advance(
         &mut self,
         hand: &Hand,
         joint_torques: &[f64],
@@ -52,7 +52,7 @@ impl GeneralPlant {
                     // A step cut short by a contact change continues in the new set.
                     while left > 0.0 {
                         let (_, advanced) =
-                            self.advance(hand, left, &CLASSIC_RK4, None, &mut events);
+                            self.try_step(hand, left, &CLASSIC_RK4, None, &mut events);
                         left -= advanced;
                         remaining -= advanced;
                     }
@@ -95,7 +95,7 @@ impl GeneralPlant {
             let clipped = self.step_size >= remaining;
             let h = if clipped { remaining } else { self.step_size };
             let (error, advanced) =
-                self.advance(hand, h, &DORMAND_PRINCE, Some(tolerance), &mut events);
+                self.try_step(hand, h, &DORMAND_PRINCE, Some(tolerance), &mut events);
             let factor = if error.is_finite() {
                 (0.9 * error.max(1e-12).powf(exponent)).clamp(0.2, 5.0)
             } else {
@@ -126,7 +126,7 @@ impl GeneralPlant {
     /// Returns the error estimate in units of the tolerance (0 without one; above 1: rejected,
     /// the state unchanged) and how far the state advanced: `h`, or less when the step's end
     /// implies another contact set, then the set changes where the bisection located it.
-    fn advance(
+    fn try_step(
         &mut self,
         hand: &Hand,
         h: f64,

@@ -202,7 +202,7 @@ impl Unit for GeneralHandUnit {
             *torque = values.real(*handle);
         }
         data.plant
-            .step(&model.hand, &data.torques, step)
+            .advance(&model.hand, &data.torques, step)
             .map(|()| StepOutcome::Completed)
             .map_err(|error| error.to_string())
     }

@@ -4,15 +4,6 @@
 // Unsafe code allowed: the exported FMI 3.0 `extern "C"` functions (`#[no_mangle]`) and what
 // they share with the FMI 2.0 ones take the master's raw pointers.
 #![allow(unsafe_code)]
-// The bodies of the `unsafe` functions are not yet split into `unsafe` blocks with their own
-// SAFETY comments (as in abi.rs).
-#![allow(unsafe_op_in_unsafe_fn)]
-// Public items of the FMI 3.0 files still without a doc comment (issue 13): the lint is off
-// here until they have one.
-#![allow(missing_docs)]
-// The safety contract of every function here is the FMI standards': the master passes
-// pointers it got from this library or arrays of the stated lengths.
-#![allow(clippy::missing_safety_doc)]
 
 use std::any::Any;
 use std::ffi::{c_char, c_void, CStr};
@@ -33,26 +24,38 @@ fn panic_text(payload: &(dyn Any + Send)) -> String {
 
 /// Runs `body` on the instance behind `component` under the state table of `function`; NULL
 /// answers Error (3 in both standards).
+///
+/// # Safety
+/// `component` is NULL or an instance this library instantiated and has not freed, used by no
+/// other call at the same time (both standards' contract).
 pub unsafe fn with_instance(
     component: *mut c_void,
     function: Function,
     body: impl FnOnce(&mut Instance) -> CallResult,
 ) -> fmi2Status {
-    run_call(component, function, Instance::call, body)
+    // SAFETY: the caller's contract on `component`.
+    unsafe { run_call(component, function, Instance::call, body) }
 }
 
 /// As [`with_instance`] for a Model Exchange function: an instance created for Co-Simulation
 /// answers Error, the log saying why.
+///
+/// # Safety
+/// As [`with_instance`].
 pub unsafe fn with_model_exchange_instance(
     component: *mut c_void,
     function: Function,
     body: impl FnOnce(&mut Instance) -> CallResult,
 ) -> fmi2Status {
-    run_call(component, function, Instance::call_model_exchange, body)
+    // SAFETY: the caller's contract on `component`.
+    unsafe { run_call(component, function, Instance::call_model_exchange, body) }
 }
 
 /// Runs `call(instance, function, body)` on the instance behind `component` with panics
 /// caught (turned into Fatal); NULL answers Error.
+///
+/// # Safety
+/// As [`with_instance`].
 unsafe fn run_call<B: FnOnce(&mut Instance) -> CallResult>(
     component: *mut c_void,
     function: Function,
@@ -63,26 +66,44 @@ unsafe fn run_call<B: FnOnce(&mut Instance) -> CallResult>(
         return crate::ffi::FMI2_ERROR;
     }
     let instance = component.cast::<Instance>();
-    match catch_unwind(AssertUnwindSafe(|| call(&mut *instance, function, body))) {
+    match catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `instance` is not NULL, so by the caller's contract it is a live `Instance`
+        // no other call uses; this reference ends with the closure.
+        let instance = unsafe { &mut *instance };
+        call(instance, function, body)
+    })) {
         Ok(status) => status,
-        Err(payload) => (*instance).fatal(function, &panic_text(payload.as_ref())),
+        // SAFETY: as in the closure, whose reference is gone once `catch_unwind` returns.
+        Err(payload) => unsafe { (*instance).fatal(function, &panic_text(payload.as_ref())) },
     }
 }
 
 /// Frees the instance behind `component` when `function` (the standard's FreeInstance) is
 /// allowed in its state.
+///
+/// # Safety
+/// As [`with_instance`]; after a call that frees it, `component` is dangling and must not be
+/// used again.
 pub unsafe fn free_instance(component: *mut c_void, function: Function) {
     if component.is_null() {
         return;
     }
     let instance = component.cast::<Instance>();
-    if function.allowed_in((*instance).lifecycle()) {
+    // SAFETY: `instance` is not NULL, so by the caller's contract it is a live `Instance`.
+    if function.allowed_in(unsafe { (*instance).lifecycle() }) {
         // Dropping owned memory cannot fail; a panic here could only come from a bug.
-        let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(instance))));
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            // SAFETY: `instance` came from `Box::into_raw` at instantiation and is not yet
+            // freed (caller's contract); no reference to it outlives this call.
+            drop(unsafe { Box::from_raw(instance) })
+        }));
     }
 }
 
 /// An input array of `count` elements; NULL is accepted only when empty.
+///
+/// # Safety
+/// `pointer` is NULL or points to `count` initialized elements that nothing writes to for `'a`.
 pub unsafe fn input_slice<'a, T>(
     pointer: *const T,
     count: usize,
@@ -93,11 +114,17 @@ pub unsafe fn input_slice<'a, T>(
     } else if pointer.is_null() {
         Err(Failure(format!("{what} is NULL")))
     } else {
-        Ok(std::slice::from_raw_parts(pointer, count))
+        // SAFETY: `pointer` is not NULL, so by the caller's contract it points to `count`
+        // initialized elements left unchanged for `'a`.
+        Ok(unsafe { std::slice::from_raw_parts(pointer, count) })
     }
 }
 
 /// An output array of `count` elements; NULL is accepted only when empty.
+///
+/// # Safety
+/// `pointer` is NULL or points to `count` initialized elements that nothing else reads or
+/// writes for `'a`.
 pub unsafe fn output_slice<'a, T>(
     pointer: *mut T,
     count: usize,
@@ -108,16 +135,23 @@ pub unsafe fn output_slice<'a, T>(
     } else if pointer.is_null() {
         Err(Failure(format!("{what} is NULL")))
     } else {
-        Ok(std::slice::from_raw_parts_mut(pointer, count))
+        // SAFETY: `pointer` is not NULL, so by the caller's contract it points to `count`
+        // initialized elements no one else touches for `'a`.
+        Ok(unsafe { std::slice::from_raw_parts_mut(pointer, count) })
     }
 }
 
-/// A C string argument, none when NULL.
+/// A C string argument, none when NULL (or not UTF-8).
+///
+/// # Safety
+/// `pointer` is NULL or points to a NUL-terminated string left unchanged for `'a`.
 pub unsafe fn text<'a>(pointer: *const c_char) -> Option<&'a str> {
     if pointer.is_null() {
         None
     } else {
-        CStr::from_ptr(pointer).to_str().ok()
+        // SAFETY: `pointer` is not NULL, so by the caller's contract it is a NUL-terminated
+        // string left unchanged for `'a`.
+        unsafe { CStr::from_ptr(pointer) }.to_str().ok()
     }
 }
 
@@ -127,41 +161,57 @@ pub fn not_supported(what: &str) -> CallResult {
 }
 
 /// SetDebugLogging: the category names, then the instance.
+///
+/// # Safety
+/// `categories` is NULL or points to `category_count` pointers, each NULL or a NUL-terminated
+/// string (both standards' contract).
 pub unsafe fn set_debug_logging(
     instance: &mut Instance,
     logging_on: bool,
     categories: *const *const c_char,
     category_count: usize,
 ) -> CallResult {
-    let pointers = input_slice(categories, category_count, "categories")?;
+    // SAFETY: the caller's contract on `categories` and `category_count`.
+    let pointers = unsafe { input_slice(categories, category_count, "categories") }?;
     let mut names = Vec::with_capacity(pointers.len());
     for &pointer in pointers {
-        names.push(text(pointer).ok_or("a category is NULL or not UTF-8")?);
+        // SAFETY: each category is NULL or a NUL-terminated string (caller's contract).
+        names.push(unsafe { text(pointer) }.ok_or("a category is NULL or not UTF-8")?);
     }
     instance.set_debug_logging(logging_on, &names)
 }
 
 /// GetString: pointers to the instance's NUL-terminated texts, valid until they change
 /// (both standards require them until the next call on the instance).
+///
+/// # Safety
+/// `values` is NULL or points to `references.len()` writable pointers.
 pub unsafe fn get_strings(
     instance: &mut Instance,
     references: &[u32],
     values: *mut *const c_char,
 ) -> CallResult {
-    let values = output_slice(values, references.len(), "value")?;
+    // SAFETY: the caller's contract on `values`.
+    let values = unsafe { output_slice(values, references.len(), "value") }?;
     instance.get_texts(references, |index, text| values[index] = text.as_ptr())
 }
 
 /// SetString: every text must be a UTF-8 C string.
+///
+/// # Safety
+/// `values` is NULL or points to `references.len()` pointers, each NULL or a NUL-terminated
+/// string.
 pub unsafe fn set_strings(
     instance: &mut Instance,
     references: &[u32],
     values: *const *const c_char,
 ) -> CallResult {
-    let pointers = input_slice(values, references.len(), "value")?;
+    // SAFETY: the caller's contract on `values`.
+    let pointers = unsafe { input_slice(values, references.len(), "value") }?;
     let mut texts = Vec::with_capacity(pointers.len());
     for (&reference, &pointer) in references.iter().zip(pointers) {
-        texts.push(text(pointer).ok_or_else(|| {
+        // SAFETY: each value is NULL or a NUL-terminated string (caller's contract).
+        texts.push(unsafe { text(pointer) }.ok_or_else(|| {
             Failure(format!(
                 "the value for value reference {reference} is NULL or not UTF-8"
             ))
@@ -171,16 +221,25 @@ pub unsafe fn set_strings(
 }
 
 /// GetFMUstate: a new state, or the one `*state` names when it is not NULL.
+///
+/// # Safety
+/// `state` is NULL or points to a writable FMU state pointer, NULL or one this instance made.
 pub unsafe fn get_fmu_state(instance: &mut Instance, state: *mut *mut c_void) -> CallResult {
     if state.is_null() {
         return Err("FMUstate is NULL".into());
     }
     let saved = instance.get_state()?;
-    *state = instance.keep_state((*state).cast(), saved)?.cast();
+    // SAFETY: `state` is not NULL, so by the caller's contract it points to a readable and
+    // writable FMU state pointer.
+    unsafe { *state = instance.keep_state((*state).cast(), saved)?.cast() };
     Ok(())
 }
 
-/// SetFMUstate.
+/// SetFMUstate: the instance takes the values of the saved state.
+///
+/// # Safety
+/// No pointer is read through: `state` is only compared with the instance's own states (the
+/// function is `unsafe` as its siblings are).
 pub unsafe fn set_fmu_state(instance: &mut Instance, state: *mut c_void) -> CallResult {
     if state.is_null() {
         return Err("FMUstate is NULL".into());
@@ -189,18 +248,28 @@ pub unsafe fn set_fmu_state(instance: &mut Instance, state: *mut c_void) -> Call
 }
 
 /// FreeFMUstate: frees `*state` (NULL is nothing to free) and sets it to NULL.
+///
+/// # Safety
+/// `state` is NULL or points to a readable and writable FMU state pointer.
 pub unsafe fn free_fmu_state(instance: &mut Instance, state: *mut *mut c_void) -> CallResult {
     if state.is_null() {
         return Err("FMUstate is NULL".into());
     }
-    if !(*state).is_null() {
-        instance.free_state((*state).cast())?;
-        *state = std::ptr::null_mut();
+    // SAFETY: `state` is not NULL, so by the caller's contract it points to a readable and
+    // writable FMU state pointer.
+    unsafe {
+        if !(*state).is_null() {
+            instance.free_state((*state).cast())?;
+            *state = std::ptr::null_mut();
+        }
     }
     Ok(())
 }
 
-/// SerializedFMUstateSize.
+/// SerializedFMUstateSize: the length (bytes) of the state serialized, written to `*size`.
+///
+/// # Safety
+/// `size` is NULL or points to a writable `usize`.
 pub unsafe fn serialized_size(
     instance: &mut Instance,
     state: *mut c_void,
@@ -209,11 +278,15 @@ pub unsafe fn serialized_size(
     if state.is_null() || size.is_null() {
         return Err("FMUstate or size is NULL".into());
     }
-    *size = instance.owned_state(state.cast())?.0.len();
+    // SAFETY: `size` is not NULL, so by the caller's contract it points to a writable `usize`.
+    unsafe { *size = instance.owned_state(state.cast())?.0.len() };
     Ok(())
 }
 
 /// SerializeFMUstate into `size` bytes at `bytes`.
+///
+/// # Safety
+/// `bytes` is NULL or points to `size` writable bytes.
 pub unsafe fn serialize(
     instance: &mut Instance,
     state: *mut c_void,
@@ -227,12 +300,18 @@ pub unsafe fn serialize(
     if size < saved.len() {
         return Err(format!("size {size} is less than the {} bytes needed", saved.len()).into());
     }
-    let target = output_slice(bytes, saved.len(), "serializedState")?;
+    // SAFETY: `bytes` points to `size` writable bytes (caller's contract) and `saved.len()` is
+    // no more than `size` (checked above).
+    let target = unsafe { output_slice(bytes, saved.len(), "serializedState") }?;
     target.copy_from_slice(saved);
     Ok(())
 }
 
 /// DeSerializeFMUstate: only a complete, checked state of this unit is kept.
+///
+/// # Safety
+/// `bytes` is NULL or points to `size` readable bytes; `state` is NULL or points to a readable
+/// and writable FMU state pointer.
 pub unsafe fn deserialize(
     instance: &mut Instance,
     bytes: *const u8,
@@ -242,7 +321,11 @@ pub unsafe fn deserialize(
     if state.is_null() {
         return Err("FMUstate is NULL".into());
     }
-    let saved = instance.check_serialized_state(input_slice(bytes, size, "serializedState")?)?;
-    *state = instance.keep_state((*state).cast(), saved)?.cast();
+    // SAFETY: the caller's contract on `bytes` and `size`.
+    let bytes = unsafe { input_slice(bytes, size, "serializedState") }?;
+    let saved = instance.check_serialized_state(bytes)?;
+    // SAFETY: `state` is not NULL, so by the caller's contract it points to a readable and
+    // writable FMU state pointer.
+    unsafe { *state = instance.keep_state((*state).cast(), saved)?.cast() };
     Ok(())
 }

@@ -1,18 +1,11 @@
 //! The exported FMI 3.0 Co-Simulation functions the units provide. Each converts its
 //! arguments and delegates to the same [`Instance`] as FMI 2.0, with the FMI 3 names in the
 //! log lines; panics are caught and answered with fmi3Fatal.
-// Unsafe code allowed: the exported FMI 3.0 `extern "C"` functions (`#[no_mangle]`) and what
-// they share with the FMI 2.0 ones take the master's raw pointers.
+// Unsafe code allowed: the exported FMI 3.0 `extern "C"` functions (`#[no_mangle]`) take the
+// importer's raw pointers. Each `unsafe` block's SAFETY comment names the pointers it relies
+// on; "`instance` is NULL or an instance of this library that is not freed"
+// is FMI 3.0's contract for every call on an instance.
 #![allow(unsafe_code)]
-// The bodies of the `unsafe` functions are not yet split into `unsafe` blocks with their own
-// SAFETY comments (as in abi.rs).
-#![allow(unsafe_op_in_unsafe_fn)]
-// Public items of the FMI 3.0 files still without a doc comment (issue 13): the lint is off
-// here until they have one.
-#![allow(missing_docs)]
-// The safety contract of every function here is the FMI 3.0 standard's: the importer passes
-// pointers it got from this library or arrays of the stated lengths.
-#![allow(clippy::missing_safety_doc)]
 
 use std::ffi::{c_char, c_void, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -26,11 +19,17 @@ use crate::ffi::{fmi2Type, FMI2_CO_SIMULATION, FMI2_ERROR};
 use crate::instance::{CallResult, Instance, InstantiateArguments, Logger, LOG_CATEGORIES};
 use crate::logger::Fmi3LogMessage;
 
+/// `fmi3GetVersion`: the FMI version, "3.0".
 #[no_mangle]
 pub extern "C" fn fmi3GetVersion() -> *const c_char {
     c"3.0".as_ptr()
 }
 
+/// `fmi3SetDebugLogging`: turns debug logging on or off for the given log categories.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; `categories` is NULL or
+/// points to `category_count` C strings.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetDebugLogging(
     instance: fmi3Instance,
@@ -38,11 +37,12 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     category_count: usize,
     categories: *const *const c_char,
 ) -> fmi3Status {
-    status(with_instance(
-        instance,
-        functions::SET_DEBUG_LOGGING,
-        |instance| set_debug_logging(instance, logging_on != 0, categories, category_count),
-    ))
+    // SAFETY: the caller's contract on `instance`, `categories` and `category_count`.
+    status(unsafe {
+        with_instance(instance, functions::SET_DEBUG_LOGGING, |instance| {
+            set_debug_logging(instance, logging_on != 0, categories, category_count)
+        })
+    })
 }
 
 /// The resources directory of FMI 3.0's resourcePath: an absolute path (usually with a
@@ -55,6 +55,12 @@ fn resource_directory(path: &str) -> Result<PathBuf, String> {
     }
 }
 
+/// `fmi3InstantiateCoSimulation`: a new instance of the unit with this instantiationToken for
+/// Co-Simulation; NULL, with the reason logged, when it cannot be made (or eventModeUsed is
+/// true).
+///
+/// # Safety
+/// The strings are NULL or NUL-terminated; `log_message` is NULL or the importer's callback.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
@@ -76,7 +82,9 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         log_message,
     };
     if event_mode_used != 0 {
-        let name = CString::new(text(instance_name).unwrap_or("")).unwrap_or_default();
+        // SAFETY: the caller's contract on `instance_name`.
+        let name = unsafe { text(instance_name) };
+        let name = CString::new(name.unwrap_or("")).unwrap_or_default();
         logger.log(
             &name,
             FMI2_ERROR,
@@ -86,18 +94,24 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         );
         return std::ptr::null_mut();
     }
-    instantiate(
-        FMI2_CO_SIMULATION,
-        instance_name,
-        instantiation_token,
-        resource_path,
-        logging_on,
-        logger,
-    )
+    // SAFETY: the caller's contract on the strings.
+    unsafe {
+        instantiate(
+            FMI2_CO_SIMULATION,
+            instance_name,
+            instantiation_token,
+            resource_path,
+            logging_on,
+            logger,
+        )
+    }
 }
 
 /// A new instance for `fmu_type` (the FMI 2 numbering of the interfaces), NULL when refused
 /// (the reason logged); panics are caught.
+///
+/// # Safety
+/// The strings are NULL or NUL-terminated.
 pub(super) unsafe fn instantiate(
     fmu_type: fmi2Type,
     instance_name: *const c_char,
@@ -107,14 +121,18 @@ pub(super) unsafe fn instantiate(
     logger: Logger,
 ) -> fmi3Instance {
     let instantiated = catch_unwind(AssertUnwindSafe(|| {
-        Instance::instantiate(InstantiateArguments {
-            instance_name: text(instance_name),
-            fmu_type,
-            guid: text(instantiation_token),
-            resource_directory: text(resource_path).map(resource_directory),
-            logger,
-            logging_on: logging_on != 0,
-        })
+        // SAFETY: the three strings are NULL or NUL-terminated (caller's contract).
+        let arguments = unsafe {
+            InstantiateArguments {
+                instance_name: text(instance_name),
+                fmu_type,
+                guid: text(instantiation_token),
+                resource_directory: text(resource_path).map(resource_directory),
+                logger,
+                logging_on: logging_on != 0,
+            }
+        };
+        Instance::instantiate(arguments)
     }));
     match instantiated {
         Ok(Some(instance)) => Box::into_raw(instance).cast(),
@@ -122,11 +140,22 @@ pub(super) unsafe fn instantiate(
     }
 }
 
+/// `fmi3FreeInstance`: sends the unit to its safe state and frees the instance.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; the importer does not use
+/// it after this call.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-    free_instance(instance, functions::FREE_INSTANCE);
+    // SAFETY: the caller's contract on `instance`, also that it is not used again once freed.
+    unsafe { free_instance(instance, functions::FREE_INSTANCE) };
 }
 
+/// `fmi3EnterInitializationMode`: the start and stop times (s), then Initialization Mode; the
+/// tolerance is not used.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterInitializationMode(
     instance: fmi3Instance,
@@ -136,41 +165,58 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     stop_time_defined: fmi3Boolean,
     stop_time: f64,
 ) -> fmi3Status {
-    status(with_instance(
-        instance,
-        functions::ENTER_INITIALIZATION_MODE,
-        |instance| {
+    // SAFETY: the caller's contract on `instance`, the only pointer argument.
+    status(unsafe {
+        with_instance(instance, functions::ENTER_INITIALIZATION_MODE, |instance| {
             instance.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))?;
             instance.enter_initialization_mode()
-        },
-    ))
+        })
+    })
 }
 
+/// `fmi3ExitInitializationMode`: builds the model from the parameters; Co-Simulation goes on in
+/// Step Mode, Model Exchange in Event Mode.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
-    status(with_instance(
-        instance,
-        functions::EXIT_INITIALIZATION_MODE,
-        Instance::exit_initialization_mode,
-    ))
+    // SAFETY: the caller's contract on `instance`, the only pointer argument.
+    status(unsafe {
+        with_instance(
+            instance,
+            functions::EXIT_INITIALIZATION_MODE,
+            Instance::exit_initialization_mode,
+        )
+    })
 }
 
+/// `fmi3Terminate`: ends the simulation (the unit's safe state first).
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
-    status(with_instance(
-        instance,
-        functions::TERMINATE,
-        Instance::terminate,
-    ))
+    // SAFETY: the caller's contract on `instance`, the only pointer argument.
+    status(unsafe { with_instance(instance, functions::TERMINATE, Instance::terminate) })
 }
 
+/// `fmi3Reset`: back to the instantiated state with the start values (the unit's safe state
+/// first).
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
-    status(with_instance(instance, functions::RESET, Instance::reset))
+    // SAFETY: the caller's contract on `instance`, the only pointer argument.
+    status(unsafe { with_instance(instance, functions::RESET, Instance::reset) })
 }
 
 /// The value references of a get or set: every variable is a scalar, so nValues must equal
 /// nValueReferences.
+///
+/// # Safety
+/// `value_references` is NULL or points to `reference_count` readable value references.
 pub(crate) unsafe fn scalar_references<'a>(
     value_references: *const u32,
     reference_count: usize,
@@ -183,7 +229,8 @@ pub(crate) unsafe fn scalar_references<'a>(
         )
         .into());
     }
-    input_slice(value_references, reference_count, "valueReferences")
+    // SAFETY: the caller's contract on `value_references` and `reference_count`.
+    unsafe { input_slice(value_references, reference_count, "valueReferences") }
 }
 
 /// Reads values of `kind`; `time` answers the current time.
@@ -207,6 +254,12 @@ fn get_numbers(
     Ok(())
 }
 
+/// `fmi3GetFloat64`: the values of Float64 variables (`time` among them, s), in their units.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; `value_references` and
+/// `values` are NULL or point to `reference_count` readable value references and `value_count`
+/// writable values.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetFloat64(
     instance: fmi3Instance,
@@ -215,19 +268,25 @@ pub unsafe extern "C" fn fmi3GetFloat64(
     values: *mut f64,
     value_count: usize,
 ) -> fmi3Status {
-    status(with_instance(
-        instance,
-        functions::GET_FLOAT64,
-        |instance| {
+    // SAFETY: the caller's contract on `instance`, `value_references` and `values`; the lengths are
+    // checked equal first.
+    status(unsafe {
+        with_instance(instance, functions::GET_FLOAT64, |instance| {
             let references = scalar_references(value_references, reference_count, value_count)?;
             let values = output_slice(values, value_count, "values")?;
             get_numbers(instance, Kind::Real, references, |index, value| {
                 values[index] = value
             })
-        },
-    ))
+        })
+    })
 }
 
+/// `fmi3GetInt32`: the values of Int32 variables.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; `value_references` and
+/// `values` are NULL or point to `reference_count` readable value references and `value_count`
+/// writable values.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetInt32(
     instance: fmi3Instance,
@@ -236,15 +295,25 @@ pub unsafe extern "C" fn fmi3GetInt32(
     values: *mut i32,
     value_count: usize,
 ) -> fmi3Status {
-    status(with_instance(instance, functions::GET_INT32, |instance| {
-        let references = scalar_references(value_references, reference_count, value_count)?;
-        let values = output_slice(values, value_count, "values")?;
-        get_numbers(instance, Kind::Integer, references, |index, value| {
-            values[index] = value as i32
+    // SAFETY: the caller's contract on `instance`, `value_references` and `values`; the lengths are
+    // checked equal first.
+    status(unsafe {
+        with_instance(instance, functions::GET_INT32, |instance| {
+            let references = scalar_references(value_references, reference_count, value_count)?;
+            let values = output_slice(values, value_count, "values")?;
+            get_numbers(instance, Kind::Integer, references, |index, value| {
+                values[index] = value as i32
+            })
         })
-    }))
+    })
 }
 
+/// `fmi3GetBoolean`: the values of Boolean variables (0 or 1).
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; `value_references` and
+/// `values` are NULL or point to `reference_count` readable value references and `value_count`
+/// writable values.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetBoolean(
     instance: fmi3Instance,
@@ -253,19 +322,25 @@ pub unsafe extern "C" fn fmi3GetBoolean(
     values: *mut fmi3Boolean,
     value_count: usize,
 ) -> fmi3Status {
-    status(with_instance(
-        instance,
-        functions::GET_BOOLEAN,
-        |instance| {
+    // SAFETY: the caller's contract on `instance`, `value_references` and `values`; the lengths are
+    // checked equal first.
+    status(unsafe {
+        with_instance(instance, functions::GET_BOOLEAN, |instance| {
             let references = scalar_references(value_references, reference_count, value_count)?;
             let values = output_slice(values, value_count, "values")?;
             get_numbers(instance, Kind::Boolean, references, |index, value| {
                 values[index] = fmi3Boolean::from(value != 0.0)
             })
-        },
-    ))
+        })
+    })
 }
 
+/// `fmi3GetString`: the values of String variables, valid until the next call on the instance.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; `value_references` and
+/// `values` are NULL or point to `reference_count` readable value references and `value_count`
+/// writable pointers.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetString(
     instance: fmi3Instance,
@@ -274,10 +349,14 @@ pub unsafe extern "C" fn fmi3GetString(
     values: *mut *const c_char,
     value_count: usize,
 ) -> fmi3Status {
-    status(with_instance(instance, functions::GET_STRING, |instance| {
-        let references = scalar_references(value_references, reference_count, value_count)?;
-        get_strings(instance, references, values)
-    }))
+    // SAFETY: the caller's contract on `instance`, `value_references` and `values`; the lengths are
+    // checked equal first.
+    status(unsafe {
+        with_instance(instance, functions::GET_STRING, |instance| {
+            let references = scalar_references(value_references, reference_count, value_count)?;
+            get_strings(instance, references, values)
+        })
+    })
 }
 
 /// Writes values of `kind`; `time` is the independent variable and cannot be set.
@@ -297,6 +376,12 @@ fn set_numbers(
     instance.set(kind, references, values)
 }
 
+/// `fmi3SetFloat64`: sets Float64 variables (not `time`), in their units.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; `value_references` and
+/// `values` are NULL or point to `reference_count` value references and `value_count` values, all
+/// readable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetFloat64(
     instance: fmi3Instance,
@@ -305,17 +390,23 @@ pub unsafe extern "C" fn fmi3SetFloat64(
     values: *const f64,
     value_count: usize,
 ) -> fmi3Status {
-    status(with_instance(
-        instance,
-        functions::SET_FLOAT64,
-        |instance| {
+    // SAFETY: the caller's contract on `instance`, `value_references` and `values`; the lengths are
+    // checked equal first.
+    status(unsafe {
+        with_instance(instance, functions::SET_FLOAT64, |instance| {
             let references = scalar_references(value_references, reference_count, value_count)?;
             let values = input_slice(values, value_count, "values")?;
             set_numbers(instance, Kind::Real, references, values)
-        },
-    ))
+        })
+    })
 }
 
+/// `fmi3SetInt32`: sets Int32 variables.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; `value_references` and
+/// `values` are NULL or point to `reference_count` value references and `value_count` values, all
+/// readable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetInt32(
     instance: fmi3Instance,
@@ -324,16 +415,26 @@ pub unsafe extern "C" fn fmi3SetInt32(
     values: *const i32,
     value_count: usize,
 ) -> fmi3Status {
-    status(with_instance(instance, functions::SET_INT32, |instance| {
-        let references = scalar_references(value_references, reference_count, value_count)?;
-        let values: Vec<f64> = input_slice(values, value_count, "values")?
-            .iter()
-            .map(|&value| value.into())
-            .collect();
-        set_numbers(instance, Kind::Integer, references, &values)
-    }))
+    // SAFETY: the caller's contract on `instance`, `value_references` and `values`; the lengths are
+    // checked equal first.
+    status(unsafe {
+        with_instance(instance, functions::SET_INT32, |instance| {
+            let references = scalar_references(value_references, reference_count, value_count)?;
+            let values: Vec<f64> = input_slice(values, value_count, "values")?
+                .iter()
+                .map(|&value| value.into())
+                .collect();
+            set_numbers(instance, Kind::Integer, references, &values)
+        })
+    })
 }
 
+/// `fmi3SetBoolean`: sets Boolean variables (any value but 0 is true).
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; `value_references` and
+/// `values` are NULL or point to `reference_count` value references and `value_count` values, all
+/// readable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetBoolean(
     instance: fmi3Instance,
@@ -342,20 +443,26 @@ pub unsafe extern "C" fn fmi3SetBoolean(
     values: *const fmi3Boolean,
     value_count: usize,
 ) -> fmi3Status {
-    status(with_instance(
-        instance,
-        functions::SET_BOOLEAN,
-        |instance| {
+    // SAFETY: the caller's contract on `instance`, `value_references` and `values`; the lengths are
+    // checked equal first.
+    status(unsafe {
+        with_instance(instance, functions::SET_BOOLEAN, |instance| {
             let references = scalar_references(value_references, reference_count, value_count)?;
             let values: Vec<f64> = input_slice(values, value_count, "values")?
                 .iter()
                 .map(|&value| if value != 0 { 1.0 } else { 0.0 })
                 .collect();
             set_numbers(instance, Kind::Boolean, references, &values)
-        },
-    ))
+        })
+    })
 }
 
+/// `fmi3SetString`: sets String variables (UTF-8 texts).
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; `value_references` and
+/// `values` are NULL or point to `reference_count` value references and `value_count` pointers,
+/// each NULL or a NUL-terminated string.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetString(
     instance: fmi3Instance,
@@ -364,61 +471,95 @@ pub unsafe extern "C" fn fmi3SetString(
     values: *const *const c_char,
     value_count: usize,
 ) -> fmi3Status {
-    status(with_instance(instance, functions::SET_STRING, |instance| {
-        let references = scalar_references(value_references, reference_count, value_count)?;
-        set_strings(instance, references, values)
-    }))
+    // SAFETY: the caller's contract on `instance`, `value_references` and `values`; the lengths are
+    // checked equal first.
+    status(unsafe {
+        with_instance(instance, functions::SET_STRING, |instance| {
+            let references = scalar_references(value_references, reference_count, value_count)?;
+            set_strings(instance, references, values)
+        })
+    })
 }
 
+/// `fmi3GetFMUState`: saves the instance's state into a new or the given FMU state.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; `state` is NULL or points
+/// to NULL or to a state this library made for this instance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetFMUState(
     instance: fmi3Instance,
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
-    status(with_instance(
-        instance,
-        functions::GET_FMU_STATE,
-        |instance| get_fmu_state(instance, state),
-    ))
+    // SAFETY: the caller's contract on `instance` and `state` (NULL is refused).
+    status(unsafe {
+        with_instance(instance, functions::GET_FMU_STATE, |instance| {
+            get_fmu_state(instance, state)
+        })
+    })
 }
 
+/// `fmi3SetFMUState`: restores a saved FMU state.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; `state` is NULL or a state
+/// this library made for this instance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetFMUState(
     instance: fmi3Instance,
     state: fmi3FMUState,
 ) -> fmi3Status {
-    status(with_instance(
-        instance,
-        functions::SET_FMU_STATE,
-        |instance| set_fmu_state(instance, state),
-    ))
+    // SAFETY: the caller's contract on `instance`; `state` is only compared with the instance's
+    // states.
+    status(unsafe {
+        with_instance(instance, functions::SET_FMU_STATE, |instance| {
+            set_fmu_state(instance, state)
+        })
+    })
 }
 
+/// `fmi3FreeFMUState`: frees an FMU state and sets the pointer to NULL.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; `state` is NULL or points
+/// to NULL or to a state this library made for this instance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeFMUState(
     instance: fmi3Instance,
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
-    status(with_instance(
-        instance,
-        functions::FREE_FMU_STATE,
-        |instance| free_fmu_state(instance, state),
-    ))
+    // SAFETY: the caller's contract on `instance` and `state` (NULL is refused).
+    status(unsafe {
+        with_instance(instance, functions::FREE_FMU_STATE, |instance| {
+            free_fmu_state(instance, state)
+        })
+    })
 }
 
+/// `fmi3SerializedFMUStateSize`: the size (bytes) of an FMU state serialized.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; `size` is NULL or points to
+/// a writable `usize`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     instance: fmi3Instance,
     state: fmi3FMUState,
     size: *mut usize,
 ) -> fmi3Status {
-    status(with_instance(
-        instance,
-        functions::SERIALIZED_FMU_STATE_SIZE,
-        |instance| serialized_size(instance, state, size),
-    ))
+    // SAFETY: the caller's contract on `instance` and `size` (NULL is refused).
+    status(unsafe {
+        with_instance(instance, functions::SERIALIZED_FMU_STATE_SIZE, |instance| {
+            serialized_size(instance, state, size)
+        })
+    })
 }
 
+/// `fmi3SerializeFMUState`: writes an FMU state into `size` bytes.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; `bytes` is NULL or points
+/// to `size` writable bytes.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SerializeFMUState(
     instance: fmi3Instance,
@@ -426,13 +567,20 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     bytes: *mut u8,
     size: usize,
 ) -> fmi3Status {
-    status(with_instance(
-        instance,
-        functions::SERIALIZE_FMU_STATE,
-        |instance| serialize(instance, state, bytes, size),
-    ))
+    // SAFETY: the caller's contract on `instance`, `bytes` and `size`.
+    status(unsafe {
+        with_instance(instance, functions::SERIALIZE_FMU_STATE, |instance| {
+            serialize(instance, state, bytes, size)
+        })
+    })
 }
 
+/// `fmi3DeserializeFMUState`: a new or the given FMU state from `size` serialized bytes.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; `bytes` is NULL or points
+/// to `size` readable bytes; `state` is NULL or points to NULL or to a state this library made for
+/// this instance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3DeserializeFMUState(
     instance: fmi3Instance,
@@ -440,11 +588,12 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     size: usize,
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
-    status(with_instance(
-        instance,
-        functions::DESERIALIZE_FMU_STATE,
-        |instance| deserialize(instance, bytes, size, state),
-    ))
+    // SAFETY: the caller's contract on `instance`, `bytes`, `size` and `state` (NULL is refused).
+    status(unsafe {
+        with_instance(instance, functions::DESERIALIZE_FMU_STATE, |instance| {
+            deserialize(instance, bytes, size, state)
+        })
+    })
 }
 
 /// fmi3DoStep. The units never return early and have no events; terminateSimulation is true
@@ -452,6 +601,10 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
 /// the instance is after the call: the step's end, or its start when the step was refused or
 /// discarded. The out-arguments are written whatever the status, even for a call in a state
 /// that does not allow it.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed; the four outputs are NULL
+/// or writable.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn fmi3DoStep(
@@ -466,20 +619,28 @@ pub unsafe extern "C" fn fmi3DoStep(
 ) -> fmi3Status {
     let flags = [event_handling_needed, terminate_simulation, early_return];
     let any_null = flags.iter().any(|flag| flag.is_null()) || last_successful_time.is_null();
-    let result = status(with_instance(instance, functions::DO_STEP, |instance| {
-        if any_null {
-            return Err("eventHandlingNeeded, terminateSimulation, earlyReturn or \
-                        lastSuccessfulTime is NULL"
-                .into());
-        }
-        instance.do_step(current_communication_point, communication_step_size)
-    }));
+    // SAFETY: the caller's contract on `instance`, the only pointer the call reads.
+    let result = status(unsafe {
+        with_instance(instance, functions::DO_STEP, |instance| {
+            if any_null {
+                return Err("eventHandlingNeeded, terminateSimulation, earlyReturn or \
+                            lastSuccessfulTime is NULL"
+                    .into());
+            }
+            instance.do_step(current_communication_point, communication_step_size)
+        })
+    });
     if !(instance.is_null() || any_null) {
-        let instance = &*instance.cast::<Instance>();
-        *event_handling_needed = 0;
-        *early_return = 0;
-        *terminate_simulation = fmi3Boolean::from(instance.terminated_by_unit());
-        *last_successful_time = instance.last_successful_time();
+        // SAFETY: `instance` is not NULL, so it is a live instance of this library (caller's
+        // contract) that the call above no longer borrows; the four outputs are not NULL, so
+        // they are writable.
+        unsafe {
+            let instance = &*instance.cast::<Instance>();
+            *event_handling_needed = 0;
+            *early_return = 0;
+            *terminate_simulation = fmi3Boolean::from(instance.terminated_by_unit());
+            *last_successful_time = instance.last_successful_time();
+        }
     }
     result
 }

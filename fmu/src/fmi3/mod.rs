@@ -9,9 +9,6 @@
 //!
 //! FMI 3.0 has no StepComplete: the instance's StepComplete is FMI 3's Step Mode, entered at
 //! fmi3ExitInitializationMode since the units have no Event Mode (`hasEventMode="false"`).
-// Public items of the FMI 3.0 files still without a doc comment (issue 13): the lint is off
-// here until they have one.
-#![allow(missing_docs)]
 // The C names of the FMI 3.0 headers.
 #![allow(non_camel_case_types)]
 
@@ -54,61 +51,92 @@ pub mod functions {
         WRITABLE,
     };
 
+    /// `fmi3SetDebugLogging` and the states it is allowed in.
     pub const SET_DEBUG_LOGGING: Function = Function::new("fmi3SetDebugLogging", ALIVE);
+    /// `fmi3FreeInstance` and the states it is allowed in.
     pub const FREE_INSTANCE: Function = Function::new("fmi3FreeInstance", ALIVE | FATAL);
     /// Also takes the experiment's start and stop times (fmi2SetupExperiment in FMI 2).
     pub const ENTER_INITIALIZATION_MODE: Function =
         Function::new("fmi3EnterInitializationMode", INSTANTIATED);
+    /// `fmi3ExitInitializationMode` and the states it is allowed in.
     pub const EXIT_INITIALIZATION_MODE: Function =
         Function::new("fmi3ExitInitializationMode", INITIALIZATION);
+    /// `fmi3Terminate` and the states it is allowed in.
     pub const TERMINATE: Function = Function::new(
         "fmi3Terminate",
         STEP_COMPLETE | STEP_FAILED | RUNNING_MODEL_EXCHANGE,
     );
+    /// `fmi3Reset` and the states it is allowed in.
     pub const RESET: Function = Function::new("fmi3Reset", ALIVE);
+    /// `fmi3GetFloat64` and the states it is allowed in.
     pub const GET_FLOAT64: Function = Function::new("fmi3GetFloat64", READABLE);
+    /// `fmi3GetInt32` and the states it is allowed in.
     pub const GET_INT32: Function = Function::new("fmi3GetInt32", READABLE);
+    /// `fmi3GetBoolean` and the states it is allowed in.
     pub const GET_BOOLEAN: Function = Function::new("fmi3GetBoolean", READABLE);
+    /// `fmi3GetString` and the states it is allowed in.
     pub const GET_STRING: Function = Function::new("fmi3GetString", READABLE);
+    /// `fmi3SetFloat64` and the states it is allowed in.
     pub const SET_FLOAT64: Function = Function::new("fmi3SetFloat64", WRITABLE);
+    /// `fmi3SetInt32` and the states it is allowed in.
     pub const SET_INT32: Function = Function::new("fmi3SetInt32", WRITABLE);
+    /// `fmi3SetBoolean` and the states it is allowed in.
     pub const SET_BOOLEAN: Function = Function::new("fmi3SetBoolean", WRITABLE);
+    /// `fmi3SetString` and the states it is allowed in.
     pub const SET_STRING: Function = Function::new("fmi3SetString", WRITABLE);
+    /// `fmi3GetFMUState` and the states it is allowed in.
     pub const GET_FMU_STATE: Function = Function::new("fmi3GetFMUState", ALIVE);
+    /// `fmi3SetFMUState` and the states it is allowed in.
     pub const SET_FMU_STATE: Function = Function::new("fmi3SetFMUState", ALIVE);
+    /// `fmi3FreeFMUState` and the states it is allowed in.
     pub const FREE_FMU_STATE: Function = Function::new("fmi3FreeFMUState", ALIVE);
+    /// `fmi3SerializedFMUStateSize` and the states it is allowed in.
     pub const SERIALIZED_FMU_STATE_SIZE: Function =
         Function::new("fmi3SerializedFMUStateSize", ALIVE);
+    /// `fmi3SerializeFMUState` and the states it is allowed in.
     pub const SERIALIZE_FMU_STATE: Function = Function::new("fmi3SerializeFMUState", ALIVE);
+    /// `fmi3DeserializeFMUState` and the states it is allowed in.
     pub const DESERIALIZE_FMU_STATE: Function = Function::new("fmi3DeserializeFMUState", ALIVE);
+    /// `fmi3DoStep` and the states it is allowed in.
     pub const DO_STEP: Function = Function::new("fmi3DoStep", STEP_COMPLETE);
     /// Co-Simulation's Event Mode (`hasEventMode`) is never entered.
     pub const ENTER_STEP_MODE: Function = Function::new("fmi3EnterStepMode", 0);
     /// Model Exchange only (Co-Simulation's `hasEventMode` is false).
     pub const ENTER_EVENT_MODE: Function =
         Function::new("fmi3EnterEventMode", CONTINUOUS_TIME_MODE);
+    /// `fmi3UpdateDiscreteStates` and the states it is allowed in.
     pub const UPDATE_DISCRETE_STATES: Function =
         Function::new("fmi3UpdateDiscreteStates", EVENT_MODE);
+    /// `fmi3EnterContinuousTimeMode` and the states it is allowed in.
     pub const ENTER_CONTINUOUS_TIME_MODE: Function =
         Function::new("fmi3EnterContinuousTimeMode", EVENT_MODE);
+    /// `fmi3CompletedIntegratorStep` and the states it is allowed in.
     pub const COMPLETED_INTEGRATOR_STEP: Function =
         Function::new("fmi3CompletedIntegratorStep", CONTINUOUS_TIME_MODE);
+    /// `fmi3SetTime` and the states it is allowed in.
     pub const SET_TIME: Function = Function::new("fmi3SetTime", RUNNING_MODEL_EXCHANGE);
+    /// `fmi3SetContinuousStates` and the states it is allowed in.
     pub const SET_CONTINUOUS_STATES: Function =
         Function::new("fmi3SetContinuousStates", CONTINUOUS_TIME_MODE);
+    /// `fmi3GetContinuousStateDerivatives` and the states it is allowed in.
     pub const GET_CONTINUOUS_STATE_DERIVATIVES: Function =
         Function::new("fmi3GetContinuousStateDerivatives", MODEL_EXCHANGE_READABLE);
+    /// `fmi3GetEventIndicators` and the states it is allowed in.
     pub const GET_EVENT_INDICATORS: Function =
         Function::new("fmi3GetEventIndicators", MODEL_EXCHANGE_READABLE);
+    /// `fmi3GetContinuousStates` and the states it is allowed in.
     pub const GET_CONTINUOUS_STATES: Function =
         Function::new("fmi3GetContinuousStates", MODEL_EXCHANGE_READABLE);
+    /// `fmi3GetNominalsOfContinuousStates` and the states it is allowed in.
     pub const GET_NOMINALS_OF_CONTINUOUS_STATES: Function =
         Function::new("fmi3GetNominalsOfContinuousStates", MODEL_EXCHANGE_READABLE);
+    /// `fmi3GetDirectionalDerivative` and the states it is allowed in.
     pub const GET_DIRECTIONAL_DERIVATIVE: Function =
         Function::new("fmi3GetDirectionalDerivative", MODEL_EXCHANGE_READABLE);
     /// The counts are the modelDescription's: known in every state.
     pub const GET_NUMBER_OF_EVENT_INDICATORS: Function =
         Function::new("fmi3GetNumberOfEventIndicators", ALIVE);
+    /// `fmi3GetNumberOfContinuousStates` and the states it is allowed in.
     pub const GET_NUMBER_OF_CONTINUOUS_STATES: Function =
         Function::new("fmi3GetNumberOfContinuousStates", ALIVE);
 }

@@ -1,20 +1,14 @@
 //! The FMI 3.0 functions for what the units do not have: variables of the other types (Float32,
 //! the other integers, Binary, Clock), Scheduled Execution, Co-Simulation's Event Mode,
-//! Configuration Mode, adjoint derivatives, clocks, derivatives and dependencies. Importers such as fmpy load every
-//! function of the standard, so each exists; each logs why it is refused and answers fmi3Error
-//! (an empty list of value references is accepted by the getters and setters, as there is
-//! nothing to refuse). The instantiation functions of the other interfaces answer NULL.
-// Unsafe code allowed: the exported FMI 3.0 `extern "C"` functions (`#[no_mangle]`) and what
-// they share with the FMI 2.0 ones take the master's raw pointers.
+//! Configuration Mode, adjoint derivatives, clocks, derivatives and dependencies. Importers such
+//! as fmpy load every function of the standard, so each exists; each logs why it is refused and
+//! answers fmi3Error (an empty list of value references is accepted by the getters and setters,
+//! as there is nothing to refuse). The instantiation functions of the other interfaces answer NULL.
+// Unsafe code allowed: the exported FMI 3.0 `extern "C"` functions (`#[no_mangle]`) take the
+// importer's raw pointers. Each body's `unsafe` block names the pointers it relies on;
+// "`instance` is NULL or an instance of this library that is not freed" is FMI 3.0's contract
+// for every call on an instance.
 #![allow(unsafe_code)]
-// The bodies of the `unsafe` functions are not yet split into `unsafe` blocks with their own
-// SAFETY comments (as in abi.rs).
-#![allow(unsafe_op_in_unsafe_fn)]
-// Public items of the FMI 3.0 files still without a doc comment (issue 13): the lint is off
-// here until they have one.
-#![allow(missing_docs)]
-// The safety contract of every function here is the FMI 3.0 standard's.
-#![allow(clippy::missing_safety_doc)]
 
 use std::ffi::{c_char, c_void, CString};
 
@@ -50,6 +44,13 @@ fn refuse_type(instance: &Instance, references: &[u32], type_name: &str) -> Call
 /// `$type_name`; `$extra` are its arguments after the value references.
 macro_rules! refuse_values_of {
     ($type_name:literal, $name:ident, $allowed:expr, ($($extra:ident: $extra_type:ty),*)) => {
+        #[doc = concat!(
+            "`", stringify!($name), "`: refused, no variable of the unit is ", $type_name, "."
+        )]
+        ///
+        /// # Safety
+        /// `instance` is NULL or an instance of this library that is not freed;
+        /// `value_references` is NULL or points to `reference_count` readable value references.
         #[no_mangle]
         pub unsafe extern "C" fn $name(
             instance: fmi3Instance,
@@ -58,10 +59,15 @@ macro_rules! refuse_values_of {
             $($extra: $extra_type),*
         ) -> fmi3Status {
             const FUNCTION: Function = Function::new(stringify!($name), $allowed);
-            status(with_instance(instance, FUNCTION, |instance| {
-                let references = input_slice(value_references, reference_count, "valueReferences")?;
-                refuse_type(instance, references, $type_name)
-            }))
+            // SAFETY: the caller's contract on `instance`, `value_references` and
+            // `reference_count`; the values are not read or written.
+            status(unsafe {
+                with_instance(instance, FUNCTION, |instance| {
+                    let references =
+                        input_slice(value_references, reference_count, "valueReferences")?;
+                    refuse_type(instance, references, $type_name)
+                })
+            })
         }
     };
 }
@@ -95,13 +101,18 @@ no_variables_of!("Clock", fmi3GetClock, fmi3SetClock, (_values: *mut fmi3Boolean
 macro_rules! not_provided {
     ($($name:ident($($argument:ident: $argument_type:ty),*) => $reason:literal;)*) => {
         $(
+            #[doc = concat!("`", stringify!($name), "`: refused: ", $reason, ".")]
+            ///
+            /// # Safety
+            /// `instance` is NULL or an instance of this library that is not freed.
             #[no_mangle]
             pub unsafe extern "C" fn $name(
                 instance: fmi3Instance,
                 $($argument: $argument_type),*
             ) -> fmi3Status {
                 const FUNCTION: Function = Function::new(stringify!($name), ALIVE);
-                status(with_instance(instance, FUNCTION, |_| not_supported($reason)))
+                // SAFETY: the caller's contract on `instance`; the other pointers are not read.
+                status(unsafe { with_instance(instance, FUNCTION, |_| not_supported($reason)) })
             }
         )*
     };
@@ -179,17 +190,25 @@ not_provided! {
         => "Scheduled Execution is not provided";
 }
 
+/// `fmi3EnterStepMode`: refused: the units enter Step Mode at fmi3ExitInitializationMode.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library that is not freed.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
-    status(with_instance(
-        instance,
-        super::functions::ENTER_STEP_MODE,
-        |_| not_supported("the units enter Step Mode at fmi3ExitInitializationMode"),
-    ))
+    // SAFETY: the caller's contract on `instance`, the only pointer argument.
+    status(unsafe {
+        with_instance(instance, super::functions::ENTER_STEP_MODE, |_| {
+            not_supported("the units enter Step Mode at fmi3ExitInitializationMode")
+        })
+    })
 }
 
 /// Logs through the importer's callback why an interface the units lack cannot be
 /// instantiated.
+///
+/// # Safety
+/// `instance_name` is NULL or NUL-terminated; `log_message` is NULL or the importer's callback.
 unsafe fn refuse_interface(
     function: &str,
     instance_name: *const c_char,
@@ -201,7 +220,9 @@ unsafe fn refuse_interface(
         environment,
         log_message,
     };
-    let name = CString::new(text(instance_name).unwrap_or("")).unwrap_or_default();
+    // SAFETY: the caller's contract on `instance_name`.
+    let name = unsafe { text(instance_name) };
+    let name = CString::new(name.unwrap_or("")).unwrap_or_default();
     let message = format!(
         "{function}: {interface} is not provided; the units are Co-Simulation (and Model \
          Exchange where their modelDescription.xml says so)"
@@ -210,6 +231,11 @@ unsafe fn refuse_interface(
     std::ptr::null_mut()
 }
 
+/// `fmi3InstantiateScheduledExecution`: NULL, the reason logged: Scheduled Execution is not
+/// provided.
+///
+/// # Safety
+/// `instance_name` is NULL or NUL-terminated; `log_message` is NULL or the importer's callback.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
@@ -224,11 +250,14 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
     _lock_preemption: *const c_void,
     _unlock_preemption: *const c_void,
 ) -> fmi3Instance {
-    refuse_interface(
-        "fmi3InstantiateScheduledExecution",
-        instance_name,
-        environment,
-        log_message,
-        "Scheduled Execution",
-    )
+    // SAFETY: the caller's contract on `instance_name` and `log_message`.
+    unsafe {
+        refuse_interface(
+            "fmi3InstantiateScheduledExecution",
+            instance_name,
+            environment,
+            log_message,
+            "Scheduled Execution",
+        )
+    }
 }

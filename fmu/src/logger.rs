@@ -3,9 +3,6 @@
 //! the log lines use for functions, states and types.
 // Unsafe code allowed: calls the master's C logger (FMI 2.0 and 3.0).
 #![allow(unsafe_code)]
-// Public items of the FMI 3.0 files still without a doc comment (issue 13): the lint is off
-// here until they have one.
-#![allow(missing_docs)]
 
 use std::ffi::{c_char, c_int, c_void, CString};
 

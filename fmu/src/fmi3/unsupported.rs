@@ -45,7 +45,8 @@ fn refuse_type(instance: &Instance, references: &[u32], type_name: &str) -> Call
 macro_rules! refuse_values_of {
     ($type_name:literal, $name:ident, $allowed:expr, ($($extra:ident: $extra_type:ty),*)) => {
         #[doc = concat!(
-            "`", stringify!($name), "`: refused, no variable of the unit is ", $type_name, "."
+            "`", stringify!($name), "`: no variable of the unit is ", $type_name,
+            ", so any value reference is refused (an empty list is accepted)."
         )]
         ///
         /// # Safety
@@ -101,7 +102,7 @@ no_variables_of!("Clock", fmi3GetClock, fmi3SetClock, (_values: *mut fmi3Boolean
 macro_rules! not_provided {
     ($($name:ident($($argument:ident: $argument_type:ty),*) => $reason:literal;)*) => {
         $(
-            #[doc = concat!("`", stringify!($name), "`: refused: ", $reason, ".")]
+            #[doc = concat!("`", stringify!($name), "`: refused (fmi3Error): ", $reason, ".")]
             ///
             /// # Safety
             /// `instance` is NULL or an instance of this library that is not freed.

@@ -11,7 +11,7 @@ use super::abi::instantiate;
 use super::{fmi3Boolean, fmi3Instance, fmi3Status, functions, status};
 use crate::abi_common::{input_slice, output_slice, with_instance, with_model_exchange_instance};
 use crate::ffi::FMI2_MODEL_EXCHANGE;
-use crate::instance::{Instance, Logger};
+use crate::instance::{Function, Instance, Logger};
 use crate::logger::Fmi3LogMessage;
 
 /// `fmi3InstantiateModelExchange`: a new instance of the unit with this instantiationToken for
@@ -258,21 +258,16 @@ pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
     instance: fmi3Instance,
     count: *mut usize,
 ) -> fmi3Status {
-    // SAFETY: the caller's contract on `instance`; `count` is checked for NULL first.
-    status(unsafe {
-        with_model_exchange_instance(
+    // SAFETY: the caller's contract on `instance` and `count`.
+    unsafe {
+        write_count(
             instance,
             functions::GET_NUMBER_OF_EVENT_INDICATORS,
-            |instance| {
-                let (_, indicators) = instance.model_exchange_counts()?;
-                if count.is_null() {
-                    return Err("nEventIndicators is NULL".into());
-                }
-                *count = indicators;
-                Ok(())
-            },
+            count,
+            "nEventIndicators",
+            |(_, indicators)| indicators,
         )
-    })
+    }
 }
 
 /// `fmi3GetNumberOfContinuousStates`: the modelDescription's count.
@@ -284,20 +279,40 @@ pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
     instance: fmi3Instance,
     count: *mut usize,
 ) -> fmi3Status {
-    // SAFETY: the caller's contract on `instance`; `count` is checked for NULL first.
-    status(unsafe {
-        with_model_exchange_instance(
+    // SAFETY: the caller's contract on `instance` and `count`.
+    unsafe {
+        write_count(
             instance,
             functions::GET_NUMBER_OF_CONTINUOUS_STATES,
-            |instance| {
-                let (states, _) = instance.model_exchange_counts()?;
-                if count.is_null() {
-                    return Err("nContinuousStates is NULL".into());
-                }
-                *count = states;
-                Ok(())
-            },
+            count,
+            "nContinuousStates",
+            |(states, _)| states,
         )
+    }
+}
+
+/// Writes one of the instance's Model Exchange counts, (continuous states, event indicators),
+/// to `count`; a NULL `count` is refused by its FMI name `what`.
+///
+/// # Safety
+/// `instance` is NULL or an instance of this library; `count` is NULL or writable.
+unsafe fn write_count(
+    instance: fmi3Instance,
+    function: Function,
+    count: *mut usize,
+    what: &str,
+    pick: fn((usize, usize)) -> usize,
+) -> fmi3Status {
+    // SAFETY: the caller's contract on `instance`; `count` is checked for NULL first.
+    status(unsafe {
+        with_model_exchange_instance(instance, function, |instance| {
+            let counts = instance.model_exchange_counts()?;
+            if count.is_null() {
+                return Err(format!("{what} is NULL").into());
+            }
+            *count = pick(counts);
+            Ok(())
+        })
     })
 }
 

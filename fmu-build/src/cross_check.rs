@@ -143,7 +143,8 @@ fn plant_row(plant: &PlantModel, state: &PlantState, time: f64) -> Row {
     let layout = plant.layout();
     let mut rate = vec![0.0; plant.continuous_state_count()];
     plant.continuous_rate(state, &mut rate);
-    let indicators = plant.contact_indicators(state);
+    let mut indicators = vec![0.0; plant.contact_indicator_count()];
+    plant.contact_indicators(state, &mut indicators);
     let mut row = vec![
         ("time".to_owned(), time),
         ("x_o".to_owned(), object_position),

@@ -70,29 +70,20 @@ impl PlantModel {
         Ok(rate)
     }
 
-    /// The rate of [`PlantState::values`] in the state's contact set, for an integrator outside
-    /// the plant: [x_f', v_f', x_o', v_o', u'] (m/s, m/s^2, N/s; u' = 0, the torques are held).
-    /// Exact: the propagators are the exponentials of the same generator.
-    pub fn state_rate(&self, state: &PlantState) -> Vec<f64> {
-        let rate = &self.generators[self.table_index(state.contact_set)] * &state.z;
-        rate.as_slice()[..rate.len() - 1].to_vec()
-    }
-
     /// Where the contact set changes, two functions of the state per fingertip: the
     /// compression side_i d_i (m) and the compressive force side_i (K_i d_i + B_i d_i') (N).
     /// Fingertip i touches while the first is positive and the second not negative, so the
-    /// contact set changes only where one of them changes sign. Empty for the bilateral law.
-    pub fn contact_indicators(&self, state: &PlantState) -> Vec<f64> {
+    /// contact set changes only where one of them changes sign. Writes
+    /// [`PlantModel::contact_indicator_count`] values into `indicators` (none for the bilateral law).
+    pub fn contact_indicators(&self, state: &PlantState, indicators: &mut [f64]) {
         if self.contact_law == ContactLaw::Bilateral {
-            return Vec::new();
+            return;
         }
-        (0..self.layout.fingers)
-            .flat_map(|i| {
-                let (d, rate) = self.deformation(&state.z, i);
-                let force = self.stiffness[i] * d + self.damping[i] * rate;
-                [self.side[i] * d, self.side[i] * force]
-            })
-            .collect()
+        for (i, pair) in indicators.chunks_exact_mut(2).enumerate() {
+            let (d, rate) = self.deformation(&state.z, i);
+            let force = self.stiffness[i] * d + self.damping[i] * rate;
+            pair.copy_from_slice(&[self.side[i] * d, self.side[i] * force]);
+        }
     }
 
     /// Number of continuous states: [x_f (n), v_f (n), x_o, v_o] (m, m/s).
@@ -171,10 +162,14 @@ mod tests {
         assert_eq!(integrated.contact_set, 0b11);
         let substeps = 400;
         let h = 0.002 / substeps as f64;
+        // The held torques' rate is zero.
+        let count = model.continuous_state_count();
         let rate_at = |state: &PlantState, values: &[f64]| {
             let mut probe = state.clone();
             probe.set_values(&model, values);
-            model.state_rate(&probe)
+            let mut rate = vec![0.0; values.len()];
+            model.continuous_rate(&probe, &mut rate[..count]);
+            rate
         };
         let mut y = integrated.values().to_vec();
         for _ in 0..substeps {
@@ -195,7 +190,6 @@ mod tests {
         for (a, b) in integrated.values().iter().zip(propagated.values()) {
             assert!((a - b).abs() <= 1e-11 * (1.0 + b.abs()), "{a} against {b}");
         }
-        assert_eq!(model.state_rate(&propagated)[model.layout.input(0)], 0.0);
     }
 
     #[test]
@@ -203,20 +197,19 @@ mod tests {
         let parameters = Parameters::paper_case_a();
         let model = PlantModel::new(&parameters, ContactLaw::Unilateral, 0.002).unwrap();
         let mut state = model.initial_state(&parameters);
-        let indicators = model.contact_indicators(&state);
-        assert_eq!(indicators.len(), 4);
+        let mut indicators = [0.0; 4];
+        assert_eq!(model.contact_indicator_count(), 4);
+        model.contact_indicators(&state, &mut indicators);
         assert!(indicators.iter().all(|&g| g > 0.0), "{indicators:?}");
         // Finger 1 (left) moved away from the object: no compression, no contact.
         let mut values = state.values().to_vec();
         values[model.layout.finger_position(0)] -= 0.01;
         state.set_values(&model, &values);
-        let indicators = model.contact_indicators(&state);
+        model.contact_indicators(&state, &mut indicators);
         assert!(indicators[0] < 0.0 && indicators[1] < 0.0 && indicators[2] > 0.0);
         assert_eq!(state.contact_set, 0b10);
         let bilateral = PlantModel::new(&parameters, ContactLaw::Bilateral, 0.002).unwrap();
-        assert!(bilateral
-            .contact_indicators(&bilateral.initial_state(&parameters))
-            .is_empty());
+        assert_eq!(bilateral.contact_indicator_count(), 0);
     }
 
     /// The paper's planar equations (35), (38) with eq. (2) written out: x_i' = v_i,
@@ -302,13 +295,16 @@ mod tests {
         assert_eq!((count, model.contact_indicator_count()), (6, 4));
         let mut rate = vec![0.0; count];
         model.continuous_rate(&state, &mut rate);
-        assert_eq!(rate, model.state_rate(&state)[..count]);
+        let generated = model.generator_in(&state) * &state.z;
+        assert_eq!(rate, generated.as_slice()[..count]);
         // Finger 0 pulled away: the set stays frozen until the event takes the new one.
         let mut values = state.values()[..count].to_vec();
         values[model.layout().finger_position(0)] -= 0.01;
         model.set_continuous_states(&mut state, &values);
         assert_eq!((state.contact_set, state.contact_events), (0b11, 0));
-        assert!(model.contact_indicators(&state)[0] < 0.0);
+        let mut indicators = [0.0; 4];
+        model.contact_indicators(&state, &mut indicators);
+        assert!(indicators[0] < 0.0);
         assert!(model.update_contact_set(&mut state));
         assert_eq!((state.contact_set, state.contact_events), (0b10, 1));
         assert!(!model.update_contact_set(&mut state));

@@ -262,7 +262,8 @@ impl Unit for SoftFingerHand {
         variables.outputs.write(&model.plant, data, values);
         let mut rate = [0.0; STATES];
         model.plant.continuous_rate(data, &mut rate);
-        let indicators = model.plant.contact_indicators(data);
+        let mut indicators = [0.0; 2 * FINGERS];
+        model.plant.contact_indicators(data, &mut indicators);
         for (handles, values_of_finger) in variables
             .contact_indicators
             .iter()
@@ -346,7 +347,7 @@ impl Unit for SoftFingerHand {
     }
 
     fn event_indicators(model: &HandModel, data: &PlantState, indicators: &mut [f64]) {
-        indicators.copy_from_slice(&model.plant.contact_indicators(data));
+        model.plant.contact_indicators(data, indicators);
     }
 
     fn nominals(model: &HandModel, nominals: &mut [f64]) {

@@ -68,6 +68,12 @@ pub struct GeneralPlant {
     /// Whether `work` holds the kinematics at `state` (kinematics do not depend on the torques,
     /// so a period starts from the previous period's last evaluation).
     work_at_state: bool,
+    /// Whether k[0] holds f(state) with the contact set and with `rate_torques` held: the
+    /// last stage of an accepted step (first same as last), so the next step starts without
+    /// evaluating the dynamics again.
+    rate_at_state: bool,
+    /// The joint torques k[0] was evaluated with (N m or N).
+    rate_torques: Vec<f64>,
     work: HandWork,
     stage: DVector<f64>,
     /// The embedded pair's error estimate, sum e_r k_r (state units per second).
@@ -113,6 +119,8 @@ impl GeneralPlant {
             contact_events: 0,
             step_size: hand.control_period(),
             work_at_state: false,
+            rate_at_state: false,
+            rate_torques: vec![0.0; layout.joints],
             work: HandWork::new(hand),
             k: std::array::from_fn(|_| DVector::zeros(dimension)),
             accelerations: vec![0.0; layout.joints],
@@ -138,6 +146,7 @@ impl GeneralPlant {
             self.forces[i] = contact.force;
         }
         self.work_at_state = true;
+        self.rate_at_state = false;
     }
 
     /// Time derivative at `self.stage` with the frozen contact set.
@@ -230,6 +239,7 @@ impl GeneralPlant {
         self.closed = held_set;
         self.stage.copy_from(&self.state);
         self.work_at_state = false;
+        self.rate_at_state = false;
         Ok(())
     }
 

@@ -7,6 +7,7 @@
 use nalgebra::DVector;
 
 use super::{normalise, GeneralPlant, Source};
+use crate::general::dense::cholesky_solve;
 use crate::general::error::{ensure_length, GeneralError};
 use crate::general::hand::Hand;
 use crate::general::integrator::{Integrator, Tableau, CLASSIC_RK4, DORMAND_PRINCE};
@@ -134,16 +135,26 @@ impl GeneralPlant {
         tolerance: Option<f64>,
         events: &mut usize,
     ) -> (f64, f64) {
-        // k_0 = f(state): the kinematics of the previous step's end, when they are at hand.
-        let mut first = std::mem::replace(&mut self.k[0], DVector::zeros(0));
-        if self.work_at_state {
-            self.rate_from_work(hand, Source::State, &mut first);
+        // k_0 = f(state): the previous step's last stage (shifted to the torques now held), or
+        // the kinematics of the previous step's end, when they are at hand.
+        let torques_held = self.torques == self.rate_torques;
+        if self.rate_at_state && (torques_held || self.work_at_state) {
+            if !torques_held {
+                self.shift_first_rate(hand);
+            }
         } else {
-            self.stage.copy_from(&self.state);
-            self.derivative(hand, &mut first);
-            self.work_at_state = true;
+            let mut first = std::mem::replace(&mut self.k[0], DVector::zeros(0));
+            if self.work_at_state {
+                self.rate_from_work(hand, Source::State, &mut first);
+            } else {
+                self.stage.copy_from(&self.state);
+                self.derivative(hand, &mut first);
+                self.work_at_state = true;
+            }
+            self.k[0] = first;
+            self.rate_at_state = true;
+            self.rate_torques.copy_from_slice(&self.torques);
         }
-        self.k[0] = first;
         self.stages(hand, h, tableau);
         let error = match (tolerance, tableau.error) {
             (Some(tolerance), Some((weights, last))) => {
@@ -177,6 +188,8 @@ impl GeneralPlant {
             std::mem::swap(&mut self.state, &mut self.stage);
             if self.implied_set_matches(hand) {
                 self.work_at_state = true;
+                // First same as last: f(new state) is the next step's k_0.
+                self.k.swap(0, tableau.weights.len());
             } else {
                 self.refresh(hand);
             }
@@ -199,6 +212,24 @@ impl GeneralPlant {
         *events += 1;
         self.contact_events += 1;
         (error, high)
+    }
+
+    /// k_0 <- f(state) with the torques now held, from k_0 at `rate_torques`: torques enter
+    /// only each finger's joint accelerations, through I*^-1 (the workspace is at the state).
+    fn shift_first_rate(&mut self, hand: &Hand) {
+        let velocity = self.layout.velocity();
+        for (i, finger) in hand.fingers.iter().enumerate() {
+            let (start, n) = (finger.first_joint, finger.joint_count());
+            let change = &mut self.accelerations[start..start + n];
+            for (k, value) in change.iter_mut().enumerate() {
+                *value = self.torques[start + k] - self.rate_torques[start + k];
+            }
+            cholesky_solve(&self.work.fingers[i].mass_factor, change);
+            for (k, value) in change.iter().enumerate() {
+                self.k[0][velocity + start + k] += value;
+            }
+        }
+        self.rate_torques.copy_from_slice(&self.torques);
     }
 
     /// The stages of `tableau` over h from the state (k_0 set): the new state in `stage`, and

@@ -56,7 +56,8 @@ fn the_loop_state_round_trips_and_a_wrong_length_is_an_error() {
     let state = closed_loop.loop_state().unwrap();
     assert_eq!(state.len(), closed_loop.loop_state_labels().len());
     // Written over with another state (every value moved) and restored: the same loop, so
-    // the same period, bit for bit.
+    // the same period, up to round-off (the plant's first Runge-Kutta stage of a period is its
+    // previous step's last, shifted to the new torques; the restored plant evaluates it anew).
     let mut restored = closed_loop.clone();
     let moved: Vec<f64> = state.iter().map(|value| value * 1.01 + 1e-6).collect();
     restored.set_loop_state(&moved).unwrap();
@@ -65,10 +66,17 @@ fn the_loop_state_round_trips_and_a_wrong_length_is_an_error() {
     assert_eq!(restored.loop_state().unwrap(), state);
     closed_loop.sample_then_integrate().unwrap();
     restored.sample_then_integrate().unwrap();
-    assert_eq!(
-        restored.loop_state().unwrap(),
-        closed_loop.loop_state().unwrap()
-    );
+    for (restored, original) in restored
+        .loop_state()
+        .unwrap()
+        .iter()
+        .zip(closed_loop.loop_state().unwrap())
+    {
+        assert!(
+            (restored - original).abs() <= 1e-13 * (1.0 + original.abs()),
+            "{restored:e} against {original:e}"
+        );
+    }
     assert_ne!(closed_loop.loop_state().unwrap(), state);
     let error = restored
         .set_loop_state(&state[1..])

@@ -10,7 +10,7 @@ use super::error::{invalid, HandFileError};
 use super::grasp::GraspSolver;
 use super::hand::{ControllerSettings, Finger, Hand, InitialState, Joint, ObjectModel};
 use super::joint::JointInfo;
-use super::kinematics::{FingerWork, Inverse};
+use super::kinematics::{contact_map, FingerWork, Inverse};
 use super::object::ObjectDegreeOfFreedom;
 use super::work::gravity_wrench;
 use crate::trajectory::TrapezoidalTrajectory;
@@ -215,12 +215,18 @@ impl Hand {
             .to_rotation_matrix()
             .into_inner();
         let mut grasp = GraspSolver::new(self);
-        let centres: Vec<Vector3<f64>> = self
+        let contacts: Vec<_> = self
             .fingers
             .iter()
-            .map(|f| self.initial.object_position + rotation * f.undeformed_center)
+            .map(|f| {
+                let centre = self.initial.object_position + rotation * f.undeformed_center;
+                let frame = f.contact_frame(&rotation);
+                let normal = frame.column(0).into_owned();
+                let map = contact_map(&centre, &self.initial.object_position, &normal);
+                (map, frame)
+            })
             .collect();
-        grasp.set_geometry(self, &centres, &self.initial.object_position, &rotation);
+        grasp.set_geometry(self, &contacts);
         let weight = gravity_wrench(self, &rotation, &Vector3::zeros());
         let required = -weight;
         let forces = grasp.desired_forces(self, &required);
@@ -283,8 +289,12 @@ impl Hand {
             let mut residual = f64::INFINITY;
             for _ in 0..100 {
                 work.configure(finger, &q, &self.gravity, &frame, Inverse::Needed);
-                let deformation =
-                    finger.deformation_position(&work.tip_position, &object_position, &rotation);
+                let deformation = finger.deformation_position(
+                    &frame,
+                    &work.tip_position,
+                    &object_position,
+                    &rotation,
+                );
                 let error: Vec<f64> = rows.iter().map(|&d| target[d] - deformation[d]).collect();
                 residual = error.iter().map(|e| e.abs()).fold(0.0, f64::max);
                 if residual < 1e-14 {

@@ -14,7 +14,7 @@ use super::kinematics::Inverse;
 use super::object::ObjectPose;
 use super::plant::object_coordinates_full;
 use super::work::{
-    inertia_inverse, map_rate_parts, quadratic, quadratic_from_pass, HandWork, Twist,
+    inertia_inverse, map_rate_parts, quadratic, quadratic_from_pass, ContactMap, HandWork, Twist,
 };
 use crate::parameters::GammaMode;
 
@@ -87,9 +87,9 @@ pub struct GeneralController {
     delta: Vec<f64>,
     offset: Vec<f64>,
     deviation: Vec<f64>,
-    centres: Vec<Vector3<f64>>,
+    /// Each finger's contact map and frame, for the grasp solver.
+    contacts: Vec<(ContactMap, Matrix3<f64>)>,
     force_error: Vec<Vector4<f64>>,
-    force_rate: Vec<Vector4<f64>>,
 }
 
 impl GeneralController {
@@ -152,9 +152,8 @@ impl GeneralController {
             delta: vec![0.0; m],
             offset: vec![0.0; 2 * m],
             deviation: vec![0.0; 2 * m],
-            centres: vec![Vector3::zeros(); f],
+            contacts: vec![(ContactMap::zeros(), Matrix3::identity()); f],
             force_error: vec![Vector4::zeros(); f],
-            force_rate: vec![Vector4::zeros(); f],
         }
     }
 
@@ -471,7 +470,7 @@ impl GeneralController {
         let delta_only = Twist::from_column_slice(&delta_only);
         let regulate = hand.settings.grasp_bandwidth > 0.0;
         if regulate {
-            self.regulate_grasp(hand, object_position);
+            self.regulate_grasp(hand);
         }
         for (i, finger) in hand.fingers.iter().enumerate() {
             let k = finger.joint_count();
@@ -545,13 +544,11 @@ impl GeneralController {
     /// object acceleration plus internal forces; the internal part of the force error and of
     /// the force rate drive a deformation acceleration K^-1 (w^2 e - 2 w f_dot) in the null
     /// space of the grasp map. Leaves the command (contact frame) in `force_error`.
-    fn regulate_grasp(&mut self, hand: &Hand, object_position: &Vector3<f64>) {
-        for (i, finger_work) in self.work.fingers.iter().enumerate() {
-            self.centres[i] = finger_work.tip_position;
+    fn regulate_grasp(&mut self, hand: &Hand) {
+        for (geometry, contact) in self.contacts.iter_mut().zip(&self.work.contacts) {
+            *geometry = (contact.map, contact.frame);
         }
-        let rotation = self.work.object_rotation;
-        self.grasp
-            .set_geometry(hand, &self.centres, object_position, &rotation);
+        self.grasp.set_geometry(hand, &self.contacts);
         let mut required = [0.0; 6];
         for (r, &a) in self.work.active.iter().enumerate() {
             required[a] = (0..self.commanded.len())
@@ -562,17 +559,17 @@ impl GeneralController {
         let desired = self
             .grasp
             .desired_forces(hand, &Twist::from_column_slice(&required));
+        // The projection is linear: one projection of w^2 e - 2 w f_dot.
+        let w = hand.settings.grasp_bandwidth;
         for (i, finger) in hand.fingers.iter().enumerate() {
             let contact = &self.work.contacts[i];
-            self.force_error[i] = desired[i] - contact.force;
-            self.force_rate[i] = finger.stiffness * contact.rate;
+            let force_rate = finger.stiffness * contact.rate;
+            self.force_error[i] = (desired[i] - contact.force) * (w * w) - force_rate * (2.0 * w);
         }
         self.grasp.project_internal(&mut self.force_error);
-        self.grasp.project_internal(&mut self.force_rate);
-        let w = hand.settings.grasp_bandwidth;
         for (i, compliance) in self.compliance.iter().enumerate() {
             self.force_error[i] = match compliance {
-                Some(c) => c * (self.force_error[i] * (w * w) - self.force_rate[i] * (2.0 * w)),
+                Some(c) => c * self.force_error[i],
                 None => Vector4::zeros(),
             };
         }

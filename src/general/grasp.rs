@@ -1,12 +1,11 @@
 //! The grasp solver of the generalised eq. (34): contact forces for a required object
 //! wrench through the grasp map, and internal forces in its null space.
 
-use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector4};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector4};
 
 use super::dense::{cholesky_in_place, cholesky_solve};
 use super::hand::{Finger, Hand};
-use super::kinematics::contact_map;
-use super::work::Twist;
+use super::work::{ContactMap, Twist};
 
 /// The generalised eq. (34): contact forces that give a required object wrench (least
 /// norm, through the grasp map) plus internal forces in the grasp map's null space with the
@@ -47,28 +46,12 @@ impl GraspSolver {
         }
     }
 
-    /// The grasp map for fingertip centres `centres` and the object pose.
-    pub fn set_geometry(
-        &mut self,
-        hand: &Hand,
-        centres: &[Vector3<f64>],
-        object_position: &Vector3<f64>,
-        object_rotation: &Matrix3<f64>,
-    ) {
-        // One contact map per finger; a column is the wrench of a unit force along one active
-        // direction of its contact frame.
-        let mut finger_map = None;
+    /// The grasp map from each finger's contact map A (4 x 6, world components) and contact
+    /// frame (world columns: inward normal, tangents), in finger order.
+    pub fn set_geometry(&mut self, hand: &Hand, contacts: &[(ContactMap, Matrix3<f64>)]) {
+        // A column is the wrench of a unit force along one active direction of its frame.
         for (column, &(i, d)) in self.columns.iter().enumerate() {
-            let (map, frame) = match finger_map {
-                Some((finger, map, frame)) if finger == i => (map, frame),
-                _ => {
-                    let frame = hand.fingers[i].contact_frame(object_rotation);
-                    let map =
-                        contact_map(&centres[i], object_position, &frame.column(0).into_owned());
-                    finger_map = Some((i, map, frame));
-                    (map, frame)
-                }
-            };
+            let (map, frame) = &contacts[i];
             let mut direction = Vector4::zeros();
             if d < 3 {
                 direction.fixed_rows_mut::<3>(0).copy_from(&frame.column(d));

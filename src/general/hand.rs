@@ -61,15 +61,16 @@ impl Finger {
         object_rotation * self.contact_rotation
     }
 
-    /// Translational deformation in the contact frame (m): fingertip centre minus its
+    /// Translational deformation in the contact frame `frame` (this finger's
+    /// [`Finger::contact_frame`] at `object_rotation`) (m): fingertip centre minus its
     /// undeformed place on the object, eq. (3).
     pub fn deformation_position(
         &self,
+        frame: &Matrix3<f64>,
         tip_position: &Vector3<f64>,
         object_position: &Vector3<f64>,
         object_rotation: &Matrix3<f64>,
     ) -> Vector3<f64> {
-        let frame = self.contact_frame(object_rotation);
         frame.transpose()
             * (tip_position - (object_position + object_rotation * self.undeformed_center))
     }

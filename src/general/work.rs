@@ -125,8 +125,12 @@ impl HandWork {
             let normal = contact.frame.column(0).into_owned();
             contact.map = contact_map(&work.tip_position, object_position, &normal);
             contact.rate_world = contact.velocity.tip_velocity - contact.map * twist;
-            let position =
-                finger.deformation_position(&work.tip_position, object_position, object_rotation);
+            let position = finger.deformation_position(
+                &contact.frame,
+                &work.tip_position,
+                object_position,
+                object_rotation,
+            );
             contact.deformation = Vector4::new(position.x, position.y, position.z, torsion[i]);
             let rate = contact.frame.transpose() * contact.rate_world.fixed_rows::<3>(0);
             contact.rate = Vector4::new(rate.x, rate.y, rate.z, contact.rate_world[3]);

@@ -2,7 +2,7 @@
 //! nothing (nalgebra's decompositions of dynamic matrices allocate their results).
 
 use nalgebra::storage::{RawStorage, RawStorageMut};
-use nalgebra::{DMatrix, Dim, Matrix};
+use nalgebra::{DMatrix, Dim, Matrix, Matrix4};
 
 /// out = alpha a b + beta out, by plain loops: nalgebra's gemm hands matrices above a small
 /// size to matrixmultiply, which allocates packing buffers on every call.
@@ -112,8 +112,27 @@ pub(crate) fn cholesky_in_place<R: Dim, C: Dim, S: RawStorageMut<f64, R, C>>(
     true
 }
 
+/// [`cholesky_solve`] with a factor in the leading b.len() x b.len() block of 4 x 4 storage
+/// (a finger's): one copy per length up to four, so that the loops have fixed bounds.
+pub(crate) fn cholesky_solve_small(factor: &Matrix4<f64>, b: &mut [f64]) {
+    match b.len() {
+        0 => {}
+        1 => cholesky_solve_fixed::<1>(factor, b),
+        2 => cholesky_solve_fixed::<2>(factor, b),
+        3 => cholesky_solve_fixed::<3>(factor, b),
+        _ => cholesky_solve_fixed::<4>(factor, b),
+    }
+}
+
+fn cholesky_solve_fixed<const N: usize>(factor: &Matrix4<f64>, b: &mut [f64]) {
+    if let Some(b) = b.first_chunk_mut::<N>() {
+        cholesky_solve(&factor.fixed_view::<N, N>(0, 0), b);
+    }
+}
+
 /// Solves L L^T x = b in place with the factor of [`cholesky_in_place`] in the leading
 /// b.len() x b.len() block of `factor`.
+#[inline]
 pub(crate) fn cholesky_solve<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
     factor: &Matrix<f64, R, C, S>,
     b: &mut [f64],

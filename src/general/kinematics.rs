@@ -5,7 +5,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, SMatrix, Vector3, Vector4};
 
-use super::dense::{cholesky_in_place, cholesky_solve};
+use super::dense::{cholesky_in_place, cholesky_solve_small};
 use super::hand::{Finger, Hand};
 use super::joint::JointKind;
 use super::object::ObjectPose;
@@ -62,7 +62,7 @@ pub(crate) struct FingerWork {
     /// I*, n x n.
     pub mass: Matrix4<f64>,
     /// Cholesky factor of I*.
-    pub mass_factor: Matrix4<f64>,
+    mass_factor: Matrix4<f64>,
     pub mass_ok: bool,
     /// Cholesky factor of G^T W G (W: the active contact directions).
     gram_factor: Matrix4<f64>,
@@ -220,10 +220,30 @@ impl FingerWork {
         contact_frame: &Matrix3<f64>,
         inverse: Inverse,
     ) {
-        let n = self.joint_count;
+        // One copy per joint count, so that the loops have fixed bounds and unroll.
+        match self.joint_count {
+            1 => self.configure_joints::<1>(finger, q, gravity),
+            2 => self.configure_joints::<2>(finger, q, gravity),
+            3 => self.configure_joints::<3>(finger, q, gravity),
+            _ => self.configure_joints::<MAX_FINGER_JOINTS>(finger, q, gravity),
+        }
+        self.inverse_ready = false;
+        if inverse == Inverse::Needed {
+            self.factor_inverse(finger, contact_frame);
+        }
+    }
+
+    /// [`FingerWork::configure`] without the generalised inverse for a finger of `N` joints.
+    fn configure_joints<const N: usize>(
+        &mut self,
+        finger: &Finger,
+        q: &[f64],
+        gravity: &Vector3<f64>,
+    ) {
+        let (joints, q) = (&finger.joints[..N], &q[..N]);
         let mut rotation = finger.base_rotation;
         let mut position = finger.base_position;
-        for (j, joint) in finger.joints.iter().enumerate() {
+        for (j, joint) in joints.iter().enumerate() {
             let origin = position + rotation * joint.offset;
             let axis = rotation * joint.axis;
             match joint.kind {
@@ -243,7 +263,7 @@ impl FingerWork {
         self.tip_position = position + rotation * finger.tip_offset;
         self.tip_rotation = rotation;
         self.tip_axis = rotation * finger.tip_axis;
-        for (k, joint) in finger.joints.iter().enumerate() {
+        for (k, joint) in joints.iter().enumerate() {
             let (linear, angular) = match joint.kind {
                 JointKind::Revolute => (
                     self.axis[k].cross(&(self.tip_position - self.origin[k])),
@@ -255,7 +275,7 @@ impl FingerWork {
                 .fixed_view_mut::<3, 1>(0, k)
                 .copy_from(&linear);
             self.jacobian[(3, k)] = self.tip_axis.dot(&angular);
-            for j in k..n {
+            for j in k..N {
                 let (linear, angular) = match joint.kind {
                     JointKind::Revolute => (
                         self.axis[k].cross(&(self.center_of_mass[j] - self.origin[k])),
@@ -269,7 +289,7 @@ impl FingerWork {
         }
         self.mass = Matrix4::zeros();
         self.gravity_torque = Vector4::zeros();
-        for (j, joint) in finger.joints.iter().enumerate() {
+        for (j, joint) in joints.iter().enumerate() {
             self.mass[(j, j)] += joint.reflected_inertia;
             let (linear, angular) = (&self.linear_jacobian[j], &self.angular_jacobian[j]);
             let mut inertia_columns = [Vector3::zeros(); MAX_FINGER_JOINTS];
@@ -284,17 +304,13 @@ impl FingerWork {
                 }
             }
         }
-        for k in 0..n {
-            for l in k + 1..n {
+        for k in 0..N {
+            for l in k + 1..N {
                 self.mass[(k, l)] = self.mass[(l, k)];
             }
         }
         self.mass_factor = self.mass;
-        self.mass_ok = cholesky_in_place(&mut self.mass_factor.view_mut((0, 0), (n, n)));
-        self.inverse_ready = false;
-        if inverse == Inverse::Needed {
-            self.factor_inverse(finger, contact_frame);
-        }
+        self.mass_ok = cholesky_in_place(&mut self.mass_factor.fixed_view_mut::<N, N>(0, 0));
     }
 
     /// The factor of the weighted Gram matrix behind G^+ at the configured joint positions,
@@ -333,7 +349,12 @@ impl FingerWork {
         );
         let weighted = self.jacobian.tr_mul(&(self.weight * x));
         out[..self.joint_count].copy_from_slice(&weighted.as_slice()[..self.joint_count]);
-        cholesky_solve(&self.gram_factor, &mut out[..self.joint_count]);
+        cholesky_solve_small(&self.gram_factor, &mut out[..self.joint_count]);
+    }
+
+    /// v <- I*^-1 v (length n).
+    pub fn mass_solve(&self, v: &mut [f64]) {
+        cholesky_solve_small(&self.mass_factor, v);
     }
 
     /// out = I* v.
@@ -359,12 +380,28 @@ impl FingerWork {
         qd: &[f64],
         coriolis: &mut [f64],
     ) -> VelocityTerms {
-        let n = self.joint_count;
+        // One copy per joint count, so that the loops have fixed bounds and unroll.
+        match self.joint_count {
+            1 => self.velocity_pass_joints::<1>(finger, qd, coriolis),
+            2 => self.velocity_pass_joints::<2>(finger, qd, coriolis),
+            3 => self.velocity_pass_joints::<3>(finger, qd, coriolis),
+            _ => self.velocity_pass_joints::<MAX_FINGER_JOINTS>(finger, qd, coriolis),
+        }
+    }
+
+    /// [`FingerWork::velocity_pass`] for a finger of `N` joints.
+    fn velocity_pass_joints<const N: usize>(
+        &self,
+        finger: &Finger,
+        qd: &[f64],
+        coriolis: &mut [f64],
+    ) -> VelocityTerms {
+        let (joints, qd, coriolis) = (&finger.joints[..N], &qd[..N], &mut coriolis[..N]);
         let (mut omega, mut alpha) = (Vector3::zeros(), Vector3::zeros());
         let (mut velocity, mut acceleration) = (Vector3::zeros(), Vector3::zeros());
         let mut previous = finger.base_position;
-        coriolis[..n].fill(0.0);
-        for (j, joint) in finger.joints.iter().enumerate() {
+        coriolis.fill(0.0);
+        for (j, joint) in joints.iter().enumerate() {
             let arm = self.origin[j] - previous;
             let origin_velocity = velocity + omega.cross(&arm);
             let origin_acceleration =

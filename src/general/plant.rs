@@ -5,7 +5,6 @@
 
 use nalgebra::{DVector, Matrix3, Quaternion, UnitQuaternion, Vector3, Vector4};
 
-use super::dense::cholesky_solve;
 use super::error::{ensure_length, GeneralError};
 use super::hand::Hand;
 use super::joint::JointKind;
@@ -514,7 +513,7 @@ fn dynamics(
                 - work.coriolis[start + k]
                 - out[k];
         }
-        cholesky_solve(&finger_work.mass_factor, out);
+        finger_work.mass_solve(out);
     }
     work.object_acceleration(object);
 }

@@ -7,7 +7,6 @@
 use nalgebra::DVector;
 
 use super::{normalise, GeneralPlant, Source};
-use crate::general::dense::cholesky_solve;
 use crate::general::error::{ensure_length, GeneralError};
 use crate::general::hand::Hand;
 use crate::general::integrator::{Integrator, Tableau, CLASSIC_RK4, DORMAND_PRINCE};
@@ -224,7 +223,7 @@ impl GeneralPlant {
             for (k, value) in change.iter_mut().enumerate() {
                 *value = self.torques[start + k] - self.rate_torques[start + k];
             }
-            cholesky_solve(&self.work.fingers[i].mass_factor, change);
+            self.work.fingers[i].mass_solve(change);
             for (k, value) in change.iter().enumerate() {
                 self.k[0][velocity + start + k] += value;
             }

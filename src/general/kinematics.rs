@@ -181,8 +181,8 @@ impl FingerWork {
     pub fn new(finger: &Finger) -> FingerWork {
         let n = finger.joint_count();
         assert!(
-            n <= MAX_FINGER_JOINTS,
-            "the hand file validation admits at most {MAX_FINGER_JOINTS} joints per finger"
+            (1..=MAX_FINGER_JOINTS).contains(&n),
+            "the hand file validation admits one to {MAX_FINGER_JOINTS} joints per finger"
         );
         FingerWork {
             joint_count: n,

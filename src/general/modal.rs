@@ -17,6 +17,21 @@ const SOFTEST_MODE: f64 = 1e-12;
 /// Jacobi sweeps before the eigenproblem is declared unconverged (each squares the error).
 const SWEEPS: usize = 30;
 
+/// Calls `$method::<M>` with M the constraint's number of active DOFs (1-6): one copy of the
+/// work per count, so that its loops have fixed bounds and unroll.
+macro_rules! by_dof_count {
+    ($self:ident . $method:ident ( $($argument:expr),* )) => {
+        match $self.m {
+            1 => $self.$method::<1>($($argument),*),
+            2 => $self.$method::<2>($($argument),*),
+            3 => $self.$method::<3>($($argument),*),
+            4 => $self.$method::<4>($($argument),*),
+            5 => $self.$method::<5>($($argument),*),
+            _ => $self.$method::<DOFS>($($argument),*),
+        }
+    };
+}
+
 /// [phi_0, phi_1, phi_2, phi_3](x) with phi_k(x) = sum_j (-x)^j / (2 j + k)!: for x = (w T)^2
 /// cos(w T), sin(w T) / (w T), (1 - cos(w T)) / (w T)^2 and (w T - sin(w T)) / (w T)^3, the
 /// entries of the undamped constraint's exponential in units of T.
@@ -92,7 +107,10 @@ pub(crate) struct ModalConstraint {
 
 impl ModalConstraint {
     pub fn new(m: usize) -> ModalConstraint {
-        assert!(m <= DOFS, "an object has at most six degrees of freedom");
+        assert!(
+            (1..=DOFS).contains(&m),
+            "an object has one to six degrees of freedom (the hand file validation)"
+        );
         let mut basis = [[0.0; DOFS]; DOFS];
         for (k, row) in basis.iter_mut().enumerate() {
             row[k] = 1.0;
@@ -111,7 +129,15 @@ impl ModalConstraint {
     /// `mass_factor`, M = L L^T) and the constraint stiffness K_c (symmetric, N/m and N m/rad
     /// blocks). Returns whether every mode can be shaped (K_c positive definite).
     pub fn update(&mut self, mass_factor: &Matrix6<f64>, stiffness: &DMatrix<f64>) -> bool {
-        let m = self.m;
+        by_dof_count!(self.update_with(mass_factor, stiffness))
+    }
+
+    fn update_with<const M: usize>(
+        &mut self,
+        mass_factor: &Matrix6<f64>,
+        stiffness: &DMatrix<f64>,
+    ) -> bool {
+        let m = M;
         for r in 0..m {
             for c in 0..m {
                 self.mass_factor[r][c] = if c <= r { mass_factor[(r, c)] } else { 0.0 };
@@ -124,7 +150,7 @@ impl ModalConstraint {
             for (r, value) in column.iter_mut().enumerate().take(m) {
                 *value = stiffness[(r, c)];
             }
-            self.lower_solve(&mut column);
+            self.lower_solve::<M>(&mut column);
             for r in 0..m {
                 x[r][c] = column[r];
             }
@@ -135,12 +161,12 @@ impl ModalConstraint {
             for (r, value) in column.iter_mut().enumerate().take(m) {
                 *value = x[c][r];
             }
-            self.lower_solve(&mut column);
+            self.lower_solve::<M>(&mut column);
             for r in 0..m {
                 sigma[r][c] = column[r];
             }
         }
-        self.orthonormalise_basis();
+        self.orthonormalise_basis::<M>();
         // Warm start: Sigma in the previous eigenbasis, U^T (Sigma U), symmetrised.
         let mut rotated = [[0.0; DOFS]; DOFS];
         for r in 0..m {
@@ -160,7 +186,7 @@ impl ModalConstraint {
                 self.sigma[q][p] = mean;
             }
         }
-        let converged = self.jacobi();
+        let converged = self.jacobi::<M>();
         for k in 0..m {
             self.eigenvalues[k] = self.sigma[k][k];
         }
@@ -175,8 +201,8 @@ impl ModalConstraint {
     }
 
     /// Cyclic Jacobi rotations on `sigma`, accumulated into `basis`.
-    fn jacobi(&mut self) -> bool {
-        let m = self.m;
+    fn jacobi<const M: usize>(&mut self) -> bool {
+        let m = M;
         for _ in 0..SWEEPS {
             let (mut off, mut diagonal) = (0.0, 0.0);
             for p in 0..m {
@@ -226,8 +252,8 @@ impl ModalConstraint {
 
     /// Modified Gram-Schmidt on the columns of `basis`, so that round-off in the rotations
     /// does not accumulate over a long run.
-    fn orthonormalise_basis(&mut self) {
-        let m = self.m;
+    fn orthonormalise_basis<const M: usize>(&mut self) {
+        let m = M;
         for c in 0..m {
             for previous in 0..c {
                 let dot: f64 = (0..m)
@@ -245,8 +271,8 @@ impl ModalConstraint {
     }
 
     /// v <- L^-1 v.
-    fn lower_solve(&self, v: &mut [f64; DOFS]) {
-        for i in 0..self.m {
+    fn lower_solve<const M: usize>(&self, v: &mut [f64; DOFS]) {
+        for i in 0..M {
             let mut value = v[i];
             for k in 0..i {
                 value -= self.mass_factor[i][k] * v[k];
@@ -256,20 +282,20 @@ impl ModalConstraint {
     }
 
     /// Modal coordinates of a force-like vector: U^T L^-1 v.
-    fn to_modal(&self, v: &[f64]) -> [f64; DOFS] {
+    fn to_modal<const M: usize>(&self, v: &[f64]) -> [f64; DOFS] {
         let mut scaled = [0.0; DOFS];
-        scaled[..self.m].copy_from_slice(&v[..self.m]);
-        self.lower_solve(&mut scaled);
+        scaled[..M].copy_from_slice(&v[..M]);
+        self.lower_solve::<M>(&mut scaled);
         let mut modal = [0.0; DOFS];
-        for (k, value) in modal.iter_mut().enumerate().take(self.m) {
-            *value = (0..self.m).map(|r| self.basis[r][k] * scaled[r]).sum();
+        for (k, value) in modal.iter_mut().enumerate().take(M) {
+            *value = (0..M).map(|r| self.basis[r][k] * scaled[r]).sum();
         }
         modal
     }
 
     /// The force-like vector of modal coordinates: L U v.
-    fn force_from_modal(&self, modal: &[f64; DOFS], out: &mut [f64]) {
-        let m = self.m;
+    fn force_from_modal<const M: usize>(&self, modal: &[f64; DOFS], out: &mut [f64]) {
+        let m = M;
         let mut rotated = [0.0; DOFS];
         for (r, value) in rotated.iter_mut().enumerate().take(m) {
             *value = (0..m).map(|k| self.basis[r][k] * modal[k]).sum();
@@ -280,8 +306,8 @@ impl ModalConstraint {
     }
 
     /// The acceleration-like vector of modal coordinates: L^-T U v.
-    fn acceleration_from_modal(&self, modal: &[f64; DOFS], out: &mut [f64]) {
-        let m = self.m;
+    fn acceleration_from_modal<const M: usize>(&self, modal: &[f64; DOFS], out: &mut [f64]) {
+        let m = M;
         for r in 0..m {
             out[r] = (0..m).map(|k| self.basis[r][k] * modal[k]).sum();
         }
@@ -299,14 +325,23 @@ impl ModalConstraint {
     /// dead-beat gain, evaluated mode by mode (K_c^-1 L U = L^-T U Lambda^-1). False when a
     /// mode is not controllable (delta left untouched).
     pub fn momentum_correction(&self, period: f64, state: &[f64], delta: &mut [f64]) -> bool {
-        let m = self.m;
+        by_dof_count!(self.momentum_correction_with(period, state, delta))
+    }
+
+    fn momentum_correction_with<const M: usize>(
+        &self,
+        period: f64,
+        state: &[f64],
+        delta: &mut [f64],
+    ) -> bool {
+        let m = M;
         if !self.controllable {
             return false;
         }
         let parts = [
-            self.to_modal(&state[..m]),
-            self.to_modal(&state[m..2 * m]),
-            self.to_modal(&state[2 * m..3 * m]),
+            self.to_modal::<M>(&state[..m]),
+            self.to_modal::<M>(&state[m..2 * m]),
+            self.to_modal::<M>(&state[2 * m..3 * m]),
         ];
         let mut modal = [0.0; DOFS];
         for k in 0..m {
@@ -320,7 +355,7 @@ impl ModalConstraint {
                 + gain[2] * period * period * parts[2][k];
             modal[k] = -scaled / (period.powi(3) * lambda);
         }
-        self.acceleration_from_modal(&modal, delta);
+        self.acceleration_from_modal::<M>(&modal, delta);
         true
     }
 
@@ -336,12 +371,23 @@ impl ModalConstraint {
         delta: &mut [f64],
         planned: &mut [f64],
     ) -> bool {
-        let m = self.m;
+        by_dof_count!(self.planned_step_with(period, deviation, offset, delta, planned))
+    }
+
+    fn planned_step_with<const M: usize>(
+        &self,
+        period: f64,
+        deviation: &[f64],
+        offset: &[f64],
+        delta: &mut [f64],
+        planned: &mut [f64],
+    ) -> bool {
+        let m = M;
         if !self.controllable {
             return false;
         }
-        let force = self.to_modal(&deviation[..m]);
-        let rate = self.to_modal(&deviation[m..2 * m]);
+        let force = self.to_modal::<M>(&deviation[..m]);
+        let rate = self.to_modal::<M>(&deviation[m..2 * m]);
         let (mut modal_delta, mut next_force, mut next_rate) =
             ([0.0; DOFS], [0.0; DOFS], [0.0; DOFS]);
         for k in 0..m {
@@ -357,9 +403,9 @@ impl ModalConstraint {
             next_force[k] = next[0];
             next_rate[k] = next[1] / period;
         }
-        self.acceleration_from_modal(&modal_delta, delta);
-        self.force_from_modal(&next_force, &mut planned[..m]);
-        self.force_from_modal(&next_rate, &mut planned[m..2 * m]);
+        self.acceleration_from_modal::<M>(&modal_delta, delta);
+        self.force_from_modal::<M>(&next_force, &mut planned[..m]);
+        self.force_from_modal::<M>(&next_rate, &mut planned[m..2 * m]);
         for r in 0..2 * m {
             planned[r] += offset[r];
         }

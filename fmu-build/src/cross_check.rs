@@ -1,7 +1,14 @@
 //! Reference results in the layout of the FMI cross-check repository
-//! (`fmus/2.0/cs/linux64/softfinger/<version>/<Model>/`): for every unit its FMU, the reference
-//! result `<Model>_ref.csv`, the experiment `<Model>_ref.opt`, the input `<Model>_in.csv` when
-//! the unit has inputs, and a `ReadMe.md`.
+//! (`fmus/<version>/<cs|me>/<platform>/softfinger/<version>/<Model>/`), one tree per FMI version
+//! and interface ([`TREES`]): for every unit its FMU, the reference result `<Model>_ref.csv`, the
+//! experiment `<Model>_ref.opt`, the input `<Model>_in.csv` when the unit has inputs, and a
+//! `ReadMe.md`. The Co-Simulation trees hold every model of [`MODELS`]; the Model Exchange trees
+//! the models whose unit declares Model Exchange.
+//!
+//! The cross-check rules (version 4.1, the repository's last) define the layout for FMI 1.0 and
+//! 2.0 only, with the platforms `c-code`, `darwin64`, `linux32`, `linux64`, `win32` and `win64`.
+//! The 3.0 trees follow the same layout with the FMI 3.0 platform tuple `x86_64-linux`, the
+//! directory the FMU's binary is under.
 //!
 //! The references are computed by the physics core directly, never through the FMI ABI, for
 //! the paper's case A over 1.6 s, one row per control period T_c:
@@ -9,7 +16,10 @@
 //! - `SoftFingerManipulation`: the closed loop's samples ([`ClosedLoop::run`]);
 //! - `TrapezoidalTrajectory`: the planner's x_d, v_d, a_d at each sample instant;
 //! - `SoftFingerHand`: the plant driven by the closed loop's torques, tau_k held over
-//!   [t_k, t_k + T_c) (its accelerations a_f at t_k with tau_k, their direct feedthrough);
+//!   [t_k, t_k + T_c) (its accelerations a_f at t_k with tau_k, their direct feedthrough). The
+//!   plant propagates exactly between contact events, so its samples are the continuous
+//!   trajectory that a Model Exchange importer integrates; only the input file's form differs
+//!   (a step at every t_k, see [`Table::steps`]);
 //! - `SoftFingerController`: the controller fed the closed loop's measurements; at t_k its
 //!   outputs are those after the inputs of row t_k are set (direct feedthrough).
 
@@ -24,6 +34,7 @@ use softfinger_fmu::registry::unit_by_identifier;
 
 use crate::cargo::target_directory;
 use crate::error::PackageError;
+use crate::fmi3;
 
 /// The exporting tool's name in the layout.
 pub const TOOL: &str = "softfinger";
@@ -33,9 +44,12 @@ pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 pub const START_TIME: f64 = 0.0;
 /// End of the reference experiment (s): the paper's 1.6 s move.
 pub const STOP_TIME: f64 = 1.6;
-/// Relative tolerance written into `_ref.opt`. The units propagate exactly (matrix
-/// exponentials between contact events), so no solver uses it.
+/// Relative tolerance written into the Co-Simulation trees' `_ref.opt`. The units propagate
+/// exactly (matrix exponentials between contact events), so no solver uses it.
 pub const RELATIVE_TOLERANCE: f64 = 1e-6;
+/// Relative tolerance written into the Model Exchange trees' `_ref.opt`, for the importer's
+/// variable-step solver: the references are exact, so the tightest tolerance CVode accepts.
+pub const MODEL_EXCHANGE_RELATIVE_TOLERANCE: f64 = 1e-12;
 /// The units whose references are written, in this order.
 pub const MODELS: [&str; 4] = [
     "SoftFingerManipulation",
@@ -49,12 +63,112 @@ pub fn cross_check_directory() -> PathBuf {
     target_directory().join("cross-check")
 }
 
-/// The directory of one model in a cross-check tree rooted at `root`.
-pub fn model_directory(root: &Path, model: &str) -> PathBuf {
+/// The FMI version of a cross-check tree.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Version {
+    /// FMI 2.0.
+    Fmi2,
+    /// FMI 3.0.
+    Fmi3,
+}
+
+impl Version {
+    /// The layout's `{FMI_Version}`.
+    pub fn number(self) -> &'static str {
+        match self {
+            Version::Fmi2 => "2.0",
+            Version::Fmi3 => "3.0",
+        }
+    }
+
+    /// The layout's `{Platform}`: the rules' `linux64` for 2.0, the FMI 3.0 platform tuple for
+    /// 3.0 (which the rules do not cover).
+    pub fn platform(self) -> &'static str {
+        match self {
+            Version::Fmi2 => "linux64",
+            Version::Fmi3 => "x86_64-linux",
+        }
+    }
+
+    /// Where `fmu-build` writes the FMUs of this version, under its FMI 2.0 `output`.
+    fn fmu_directory(self, output: &Path) -> PathBuf {
+        match self {
+            Version::Fmi2 => output.to_path_buf(),
+            Version::Fmi3 => fmi3::directory(output),
+        }
+    }
+}
+
+/// The FMI interface of a cross-check tree.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    /// Co-Simulation: the unit steps itself.
+    CoSimulation,
+    /// Model Exchange: the importer's solver integrates the unit.
+    ModelExchange,
+}
+
+impl Interface {
+    /// The layout's `{FMI_Type}`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::CoSimulation => "cs",
+            Interface::ModelExchange => "me",
+        }
+    }
+}
+
+/// One tree of the layout: an FMI version and an interface.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Tree {
+    /// The FMI version.
+    pub version: Version,
+    /// The interface.
+    pub interface: Interface,
+}
+
+/// Every tree written: FMI 2.0 and 3.0, Co-Simulation and Model Exchange.
+pub const TREES: [Tree; 4] = [
+    Tree {
+        version: Version::Fmi2,
+        interface: Interface::CoSimulation,
+    },
+    Tree {
+        version: Version::Fmi3,
+        interface: Interface::CoSimulation,
+    },
+    Tree {
+        version: Version::Fmi2,
+        interface: Interface::ModelExchange,
+    },
+    Tree {
+        version: Version::Fmi3,
+        interface: Interface::ModelExchange,
+    },
+];
+
+impl Tree {
+    /// The models of this tree: every model of [`MODELS`] for Co-Simulation, those whose unit
+    /// declares Model Exchange for Model Exchange (a unit missing from the library is an
+    /// error).
+    pub fn models(self) -> Result<Vec<&'static str>, PackageError> {
+        let mut models = Vec::new();
+        for model in MODELS {
+            let unit = unit_by_identifier(model).ok_or(PackageError::UnitMissing(model))?;
+            if self.interface == Interface::CoSimulation || unit.model_exchange().is_some() {
+                models.push(model);
+            }
+        }
+        Ok(models)
+    }
+}
+
+/// The directory of one model in the cross-check tree `tree` rooted at `root`.
+pub fn model_directory(root: &Path, tree: Tree, model: &str) -> PathBuf {
     root.join("fmus")
-        .join("2.0")
-        .join("cs")
-        .join("linux64")
+        .join(tree.version.number())
+        .join(tree.interface.name())
+        .join(tree.version.platform())
         .join(TOOL)
         .join(VERSION)
         .join(model)
@@ -96,10 +210,36 @@ impl Table {
         Ok(Table { header, rows })
     }
 
-    /// The CSV text: header of variable names, then one line per row with every value in the
-    /// shortest form that reads back to the same f64 (full precision).
+    /// The same inputs as steps at the sample instants, the form the rules give for a
+    /// discontinuous input (their importers interpolate linearly between rows): every t_k
+    /// after the first appears twice, first with the values of row k - 1 (held up to t_k), then
+    /// with those of row k.
+    fn steps(&self) -> Table {
+        let mut rows = Vec::with_capacity(2 * self.rows.len());
+        for (index, row) in self.rows.iter().enumerate() {
+            if let Some(previous) = index.checked_sub(1).map(|previous| &self.rows[previous]) {
+                let mut held = previous.clone();
+                held[0] = row[0];
+                rows.push(held);
+            }
+            rows.push(row.clone());
+        }
+        Table {
+            header: self.header.clone(),
+            rows,
+        }
+    }
+
+    /// The CSV text as the rules' Appendix B asks: the header of variable names in double
+    /// quotes, then one line per row with every value in the shortest form that reads back to
+    /// the same f64 (full precision).
     fn to_csv(&self) -> String {
-        let mut text = self.header.join(",");
+        let quoted: Vec<String> = self
+            .header
+            .iter()
+            .map(|name| format!("\"{name}\""))
+            .collect();
+        let mut text = quoted.join(",");
         text.push('\n');
         for row in &self.rows {
             let line: Vec<String> = row.iter().map(|value| value.to_string()).collect();
@@ -310,9 +450,10 @@ fn references() -> Result<Vec<ModelReference>, PackageError> {
             "SoftFingerHand" => (
                 hand_rows(&parameters, &samples)?,
                 "the plant model of the physics core (`PlantModel`) driven by the closed loop's \
-                 torques: at t_k the outputs are the plant's state, then tau_k (row t_k of \
-                 `SoftFingerHand_in.csv`) is held for one control period. An importer sets \
-                 tau[i] of row t_k at the communication point t_k and steps by 2 ms",
+                 torques: at t_k the outputs are the plant's state with tau_k (the inputs of \
+                 t_k in `SoftFingerHand_in.csv`), then tau_k is held for one control period. \
+                 The plant propagates exactly (matrix exponentials between contact events), so \
+                 the rows are samples of its continuous trajectory",
             ),
             "SoftFingerController" => (
                 controller_rows(&parameters, &sample_rows)?,
@@ -346,46 +487,89 @@ fn references() -> Result<Vec<ModelReference>, PackageError> {
     Ok(references)
 }
 
-/// `<Model>_ref.opt` as the cross-check rules define it.
-fn options(step_size: f64) -> String {
-    format!(
-        "StartTime, {START_TIME:?}\nStopTime, {STOP_TIME:?}\nStepSize, {step_size:?}\nRelTol, \
-         {RELATIVE_TOLERANCE:e}\n"
-    )
+/// `<Model>_ref.opt` of a tree, with the rules' four required keys: for Co-Simulation the
+/// communication step `step_size`; for Model Exchange step 0 (a variable-step solver, as the
+/// rules write it), the solver's tolerance, and the optional `OutputIntervalLength` of the
+/// reference rows.
+fn options(interface: Interface, step_size: f64) -> String {
+    let common = format!("StartTime, {START_TIME:?}\nStopTime, {STOP_TIME:?}\n");
+    match interface {
+        Interface::CoSimulation => {
+            format!("{common}StepSize, {step_size:?}\nRelTol, {RELATIVE_TOLERANCE:e}\n")
+        }
+        Interface::ModelExchange => format!(
+            "{common}StepSize, 0.0\nRelTol, {MODEL_EXCHANGE_RELATIVE_TOLERANCE:e}\n\
+             OutputIntervalLength, {step_size:?}\n"
+        ),
+    }
 }
 
-/// The ReadMe.md of one model.
-fn read_me(reference: &ModelReference, declaration: &Declaration, step_size: f64) -> String {
+/// The ReadMe.md of one model in `tree`.
+fn read_me(
+    reference: &ModelReference,
+    declaration: &Declaration,
+    tree: Tree,
+    step_size: f64,
+) -> String {
+    let model = reference.model;
+    let (interface, experiment, input_form, reproduction) = match tree.interface {
+        Interface::CoSimulation => (
+            "Co-Simulation",
+            format!("communication step {step_size} s (the control period)"),
+            "one row per communication point. The value of row t_k is held over the step from \
+             t_k: an importer sets the inputs of row t_k at the communication point t_k, then \
+             reads the outputs, then steps"
+                .to_owned(),
+            "simulating the FMU with the settings of `{model}_ref.opt` reproduces it to \
+             round-off (the repository's tests require 1e-12 on every column)"
+                .replace("{model}", model),
+        ),
+        Interface::ModelExchange => (
+            "Model Exchange",
+            format!(
+                "integrated by the importer's variable-step solver, output every {step_size} s"
+            ),
+            format!(
+                "as steps: the value given at t_k holds from t_k to t_k + {step_size} s, and \
+                 every t_k after the start appears twice, with the value before and the value \
+                 after the step, so that an importer that interpolates linearly between rows \
+                 (the rules) applies the held inputs and finds an input event at every t_k. \
+                 The reference at t_k is after that event"
+            ),
+            format!(
+                "integrating the FMU with the settings of `{model}_ref.opt` (CVode at RelTol \
+                 {MODEL_EXCHANGE_RELATIVE_TOLERANCE:e}, absolute tolerance RelTol times each \
+                 state's nominal) reproduces it to the solver's accuracy (the repository's tests, \
+                 with fmpy's CVode: every column within 1e-5 of its largest magnitude, x_o \
+                 within 1e-8 m, contact exactly)"
+            ),
+        ),
+    };
     let input = match &reference.inputs {
         Some(table) => format!(
-            "`{model}_in.csv` holds the inputs ({names}), one row per communication point; \
-             Boolean inputs are 1 (true) or 0 (false). The value of row t_k is held over the \
-             step from t_k.",
-            model = reference.model,
+            "`{model}_in.csv` holds the inputs ({names}; a Boolean input as 1 for true, 0 for \
+             false), {input_form}.",
             names = table.header[1..].join(", ")
         ),
         None => "The unit has no inputs.".to_owned(),
     };
     format!(
-        "# {model}\n\n{description}.\n\nPaper: {paper}.\n\n\
+        "# {model}\n\nFMI {version} {interface}. {description}.\n\nPaper: {paper}.\n\n\
          ## The case simulated\n\nThe paper's case A with every parameter at its default \
          (`Parameters::paper_case_a()`: K = 500 N/m, B = 0, gamma_mode = 1 model, Kp = 50, \
-         Kv = 0.012, T_c = 2 ms), from {start} s to {stop} s, communication step {step} s \
-         (the control period), no start values set.\n\n{input}\n\n\
+         Kv = 0.012, T_c = 2 ms), from {start} s to {stop} s, {experiment}, no start values \
+         set.\n\n{input}\n\n\
          ## How the references were made\n\n`{model}_ref.csv` (time and every output, one row \
-         per {step} s, every value written with the shortest decimal form that reads back to \
-         the same double) was computed by {method}. It was written by `fmu-build` \
-         (softfinger {version}) without going through the FMI interface; simulating the FMU \
-         with the settings of `{model}_ref.opt` reproduces it to round-off (the repository's \
-         tests require 1e-12 on every column).\n",
-        model = reference.model,
+         per {step_size} s, every value written with the shortest decimal form that reads back \
+         to the same double) was computed by {method}. It was written by `fmu-build` \
+         (softfinger {tool_version}) without going through the FMI interface; {reproduction}.\n",
+        version = tree.version.number(),
         description = declaration.description,
         paper = declaration.paper_reference,
         start = START_TIME,
         stop = STOP_TIME,
-        step = step_size,
         method = reference.method,
-        version = VERSION,
+        tool_version = VERSION,
     )
 }
 
@@ -403,47 +587,74 @@ fn write_file(path: &Path, contents: &[u8]) -> Result<(), PackageError> {
     std::fs::rename(&temporary, path).map_err(|error| PackageError::Io(path.to_path_buf(), error))
 }
 
-/// Writes the cross-check tree of every model into `root`, copying the FMUs from
-/// `fmu_directory`, and returns the model directories.
-pub fn write_cross_check(fmu_directory: &Path, root: &Path) -> Result<Vec<PathBuf>, PackageError> {
+/// Writes every tree of [`TREES`] into `root`, copying the FMUs from where `fmu-build` wrote
+/// them under `output`, and returns the model directories.
+pub fn write_cross_check(output: &Path, root: &Path) -> Result<Vec<PathBuf>, PackageError> {
     let step_size = Parameters::paper_case_a().controller.period;
+    let references = references()?;
     let mut written = Vec::new();
-    for reference in references()? {
-        let model = reference.model;
-        let declaration = unit_by_identifier(model)
-            .ok_or(PackageError::UnitMissing(model))?
-            .declaration();
-        let directory = model_directory(root, model);
-        std::fs::create_dir_all(&directory)
-            .map_err(|error| PackageError::Io(directory.clone(), error))?;
-        let fmu = fmu_directory.join(format!("{model}.fmu"));
-        let contents = std::fs::read(&fmu).map_err(|error| PackageError::Io(fmu.clone(), error))?;
-        write_file(&directory.join(format!("{model}.fmu")), &contents)?;
-        write_file(
-            &directory.join(format!("{model}_ref.csv")),
-            reference.outputs.to_csv().as_bytes(),
-        )?;
-        write_file(
-            &directory.join(format!("{model}_ref.opt")),
-            options(step_size).as_bytes(),
-        )?;
-        let inputs = directory.join(format!("{model}_in.csv"));
-        match &reference.inputs {
-            Some(table) => write_file(&inputs, table.to_csv().as_bytes())?,
-            None => match std::fs::remove_file(&inputs) {
-                Err(error) if error.kind() != std::io::ErrorKind::NotFound => {
-                    return Err(PackageError::Io(inputs, error))
-                }
-                _ => {}
-            },
+    for tree in TREES {
+        for model in tree.models()? {
+            let reference = references
+                .iter()
+                .find(|reference| reference.model == model)
+                .ok_or(PackageError::UnitMissing(model))?;
+            written.push(write_model(
+                &tree.version.fmu_directory(output),
+                root,
+                tree,
+                reference,
+                step_size,
+            )?);
         }
-        write_file(
-            &directory.join("ReadMe.md"),
-            read_me(&reference, declaration, step_size).as_bytes(),
-        )?;
-        written.push(directory);
     }
     Ok(written)
+}
+
+/// Writes one model's directory of `tree` and returns it.
+fn write_model(
+    fmu_directory: &Path,
+    root: &Path,
+    tree: Tree,
+    reference: &ModelReference,
+    step_size: f64,
+) -> Result<PathBuf, PackageError> {
+    let model = reference.model;
+    let declaration = unit_by_identifier(model)
+        .ok_or(PackageError::UnitMissing(model))?
+        .declaration();
+    let directory = model_directory(root, tree, model);
+    std::fs::create_dir_all(&directory)
+        .map_err(|error| PackageError::Io(directory.clone(), error))?;
+    let fmu = fmu_directory.join(format!("{model}.fmu"));
+    let contents = std::fs::read(&fmu).map_err(|error| PackageError::Io(fmu.clone(), error))?;
+    write_file(&directory.join(format!("{model}.fmu")), &contents)?;
+    write_file(
+        &directory.join(format!("{model}_ref.csv")),
+        reference.outputs.to_csv().as_bytes(),
+    )?;
+    write_file(
+        &directory.join(format!("{model}_ref.opt")),
+        options(tree.interface, step_size).as_bytes(),
+    )?;
+    let inputs = directory.join(format!("{model}_in.csv"));
+    match (&reference.inputs, tree.interface) {
+        (Some(table), Interface::CoSimulation) => write_file(&inputs, table.to_csv().as_bytes())?,
+        (Some(table), Interface::ModelExchange) => {
+            write_file(&inputs, table.steps().to_csv().as_bytes())?
+        }
+        (None, _) => match std::fs::remove_file(&inputs) {
+            Err(error) if error.kind() != std::io::ErrorKind::NotFound => {
+                return Err(PackageError::Io(inputs, error))
+            }
+            _ => {}
+        },
+    }
+    write_file(
+        &directory.join("ReadMe.md"),
+        read_me(reference, declaration, tree, step_size).as_bytes(),
+    )?;
+    Ok(directory)
 }
 
 #[cfg(test)]
@@ -453,9 +664,37 @@ mod tests {
     #[test]
     fn the_options_are_the_rules_four_keys() {
         assert_eq!(
-            options(0.002),
+            options(Interface::CoSimulation, 0.002),
             "StartTime, 0.0\nStopTime, 1.6\nStepSize, 0.002\nRelTol, 1e-6\n"
         );
+        assert_eq!(
+            options(Interface::ModelExchange, 0.002),
+            "StartTime, 0.0\nStopTime, 1.6\nStepSize, 0.0\nRelTol, 1e-12\n\
+             OutputIntervalLength, 0.002\n"
+        );
+    }
+
+    #[test]
+    fn steps_repeat_each_instant_with_the_value_held_up_to_it() {
+        let table = Table {
+            header: vec!["time".to_owned(), "tau[1]".to_owned()],
+            rows: vec![vec![0.0, 1.0], vec![0.5, 2.0], vec![1.0, 3.0]],
+        };
+        assert_eq!(
+            table.steps().to_csv(),
+            "\"time\",\"tau[1]\"\n0,1\n0.5,1\n0.5,2\n1,2\n1,3\n"
+        );
+    }
+
+    #[test]
+    fn the_model_exchange_trees_hold_the_hand_only() {
+        for tree in TREES {
+            let models = tree.models().expect("every model is registered");
+            match tree.interface {
+                Interface::CoSimulation => assert_eq!(models, MODELS, "{tree:?}"),
+                Interface::ModelExchange => assert_eq!(models, ["SoftFingerHand"], "{tree:?}"),
+            }
+        }
     }
 
     #[test]

@@ -2,7 +2,8 @@
 //! library as `binaries/linux64/<Id>.so`, documentation/index.html; FMI 3.0 units in [`fmi3`])
 //! and the SSP 1.0 packages
 //! `SoftFingerSystem.ssp` (planner, controller and hand coupled as in Fig. 2) and
-//! `SoftFingerSystemHIL.ssp` (the same with the real hand through its board). One module per
+//! `SoftFingerSystemHIL.ssp` (the same with the real hand through its board), and
+//! `fmi3/SoftFingerSystem.ssp` (the system of Fig. 2 from the FMI 3.0 units). One module per
 //! job: [`cargo`] builds the library, [`documentation`] writes the pages, [`archive`] the zip
 //! files and the FMU, [`ssp`] the system; this file runs them for every unit.
 
@@ -28,7 +29,8 @@ pub use documentation::{documentation, variable_table};
 pub use error::PackageError;
 pub use ssp::{system_connections, system_structure, write_ssp, System, HIL_SYSTEM, SYSTEM};
 
-/// Builds the library, writes every FMU and the SSP into [`output_directory`] and the
+/// Builds the library, writes every FMU and the SSP packages into [`output_directory`] (the
+/// FMI 3.0 FMUs and their `SoftFingerSystem.ssp` into [`fmi3::directory`]) and the
 /// cross-check references into [`cross_check::cross_check_directory`].
 pub fn build_all() -> Result<Vec<PathBuf>, PackageError> {
     let library_path = build_library()?;
@@ -54,6 +56,8 @@ pub fn build_all() -> Result<Vec<PathBuf>, PackageError> {
     for system in [SYSTEM, HIL_SYSTEM] {
         written.push(write_ssp(&output, &system)?);
     }
+    // The system of Fig. 2 from the FMI 3.0 units, next to them.
+    written.push(write_ssp(&fmi3::directory(&output), &SYSTEM)?);
     written.extend(cross_check::write_cross_check(
         &output,
         &cross_check::cross_check_directory(),

@@ -7,7 +7,7 @@
 
 use std::collections::HashMap;
 use std::path::PathBuf;
-use std::sync::{Mutex, OnceLock};
+use std::sync::Mutex;
 
 use fmi::fmi2::binding;
 use fmi::fmi2::import::Fmi2Import;
@@ -15,6 +15,9 @@ use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation as _, Common as Fmi3Common, Fmi3Model as _, GetSet as _};
 use fmi::traits::{FmiImport, FmiStatus};
+
+mod support;
+use support::{bits, fmu_directory};
 
 /// Log lines of every instance: (instance name, message), captured through the `log` crate,
 /// where the `fmi` crate's C logger forwards the FMU's messages.
@@ -59,19 +62,6 @@ const UNITS: [&str; 4] = [
     "SoftFingerController",
     "TrapezoidalTrajectory",
 ];
-
-/// Builds the FMUs once per test run and returns where they are.
-fn fmu_directory() -> PathBuf {
-    static BUILT: OnceLock<Result<PathBuf, String>> = OnceLock::new();
-    BUILT
-        .get_or_init(|| {
-            fmu_build::build_all()
-                .map(|_| fmu_build::output_directory())
-                .map_err(|error| error.to_string())
-        })
-        .clone()
-        .unwrap_or_else(|error| panic!("building the FMUs failed: {error}"))
-}
 
 fn import(model_identifier: &str) -> Fmi2Import {
     capture_log();
@@ -137,10 +127,6 @@ fn run(
         trace.extend_from_slice(&values);
     }
     trace
-}
-
-fn bits(values: &[f64]) -> Vec<u64> {
-    values.iter().map(|v| v.to_bits()).collect()
 }
 
 #[test]

@@ -5,7 +5,9 @@ the SSD is checked against the SSP 1.0 schema and the structure of the FMI 2 sys
 three FMI 3 FMUs it holds are driven from the SSD itself (its components, their parameter
 bindings and its connections) by a Gauss-Seidel master over fmpy's FMU3Slave. At h = T_c that
 system equals the FMI 2 system, driven by the same master from its own SSD and by test_system's
-master, bit for bit."""
+master, bit for bit. ecos runs the FMI 3 SSP itself (its Jacobi master, at T_c / 10 as
+test_system runs the FMI 2 one): equal to its run of the FMI 2 SSP bit for bit. OSP libcosim
+cannot load it (it imports FMI 1.0 and 2.0 only: open-simulation-platform/libcosim#741)."""
 
 import zipfile
 
@@ -17,7 +19,7 @@ from fmpy.fmi3 import FMU3Slave
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import read_ssd
 
-from test_system import CONNECTIONS, PERIOD, STOP, gauss_seidel_over_fmpy
+from test_system import CONNECTIONS, PERIOD, STOP, TOLERANCE, closed_loop_positions, gauss_seidel_over_fmpy, worst_error
 
 
 def systems(fmu_directory) -> dict:
@@ -151,3 +153,28 @@ def test_the_fmi3_system_equals_the_fmi2_system_bit_for_bit(fmu_directory, tmp_p
     assert np.max(np.abs(fmi3)) > 1e-3, "the object moves"
     assert np.array_equal(fmi3, fmi2)
     assert np.array_equal(fmi2, np.array(gauss_seidel_over_fmpy(fmu_directory, mode, PERIOD)))
+
+
+def ecos_positions(path, step):
+    """x_o at every T_c of the system at `path` under ecos with communication step `step`."""
+    try:
+        from ecospy.EcosSimulation import EcosSimulation
+    except (ImportError, OSError) as error:
+        pytest.skip(f"ecospy is not usable here: {error}")
+    per_period = round(PERIOD / step)
+    samples = []
+    with EcosSimulation(ssp_path=str(path), step_size=step) as simulation:
+        simulation.init()
+        for index in range(round(STOP / step)):
+            simulation.step()
+            if (index + 1) % per_period == 0:
+                samples.append(simulation.get_real("hand::x_o"))
+        simulation.terminate()
+    return np.array(samples)
+
+
+def test_ecos_runs_the_fmi3_system_as_the_fmi2_system(fmu_directory):
+    paths = systems(fmu_directory)
+    fmi3 = ecos_positions(paths["3.0"], PERIOD / 10)
+    assert np.array_equal(fmi3, ecos_positions(paths["2.0"], PERIOD / 10))
+    assert worst_error(fmi3, closed_loop_positions(fmu_directory, 1)) < TOLERANCE

@@ -1,6 +1,7 @@
 //! `cargo run --release -p fmu-build`: builds the shared library and writes every unit's FMU
-//! and `SoftFingerSystem.ssp` into `<target>/fmu`, and the FMI cross-check reference results
-//! into `<target>/cross-check` (`<target>` is `CARGO_TARGET_DIR` or `<workspace>/target`).
+//! and the SSP packages into `<target>/fmu` (the FMI 3.0 ones into `<target>/fmu/fmi3`), and the
+//! FMI cross-check reference results into `<target>/cross-check` (`<target>` is
+//! `CARGO_TARGET_DIR` or `<workspace>/target`).
 //! `-- --hand FILE` writes the units of that hand file instead (see `docs/general-model.md`).
 
 use std::path::PathBuf;

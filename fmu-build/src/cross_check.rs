@@ -48,7 +48,8 @@ pub const STOP_TIME: f64 = 1.6;
 /// exactly (matrix exponentials between contact events), so no solver uses it.
 pub const RELATIVE_TOLERANCE: f64 = 1e-6;
 /// Relative tolerance written into the Model Exchange trees' `_ref.opt`, for the importer's
-/// variable-step solver: the references are exact, so the tightest tolerance CVode accepts.
+/// variable-step solver: the references are exact, so a tight one (the tolerance the
+/// repository's Model Exchange tests integrate the hand with).
 pub const MODEL_EXCHANGE_RELATIVE_TOLERANCE: f64 = 1e-12;
 /// The units whose references are written, in this order.
 pub const MODELS: [&str; 4] = [
@@ -520,9 +521,10 @@ fn read_me(
              t_k: an importer sets the inputs of row t_k at the communication point t_k, then \
              reads the outputs, then steps"
                 .to_owned(),
-            "simulating the FMU with the settings of `{model}_ref.opt` reproduces it to \
-             round-off (the repository's tests require 1e-12 on every column)"
-                .replace("{model}", model),
+            format!(
+                "simulating the FMU with the settings of `{model}_ref.opt` reproduces it to \
+                 round-off (the repository's tests require 1e-12 on every column)"
+            ),
         ),
         Interface::ModelExchange => (
             "Model Exchange",

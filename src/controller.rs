@@ -9,6 +9,9 @@ use nalgebra::{
 use crate::parameters::{GammaMode, Parameters};
 use crate::trajectory::Reference;
 
+mod derivative;
+pub use derivative::SampleInput;
+
 /// What the controller reads at a sample instant t_k.
 #[derive(Clone, Copy, Debug)]
 pub struct Measurement<'a> {

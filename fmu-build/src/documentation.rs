@@ -38,7 +38,7 @@ pub fn documentation(declaration: &Declaration) -> String {
          <h2>Paper</h2>\n<p>{reference}</p>\n\
          <h2>Variables</h2>\n<table>\n<tr><th>value reference</th><th>name</th><th>causality</th>\
          <th>type</th><th>unit</th><th>start</th><th>description</th></tr>\n{rows}</table>\n\
-         <h2>Capabilities</h2>\n<p>{capabilities}; no directional derivatives. Errors are logged \
+         <h2>Capabilities</h2>\n<p>{capabilities}. Errors are logged \
          with the function name.</p>\n\
          </body>\n</html>\n",
         id = html(declaration.model_identifier),
@@ -87,6 +87,11 @@ fn capability_text(declaration: &Declaration) -> String {
     if capabilities.once_per_process {
         parts.push("one instance per process");
     }
+    parts.push(if capabilities.directional_derivatives {
+        "exact directional derivatives of the outputs with respect to the inputs (and states)"
+    } else {
+        "no directional derivatives in Co-Simulation"
+    });
     parts.join("; ")
 }
 

@@ -327,8 +327,8 @@ pub unsafe extern "C" fn fmi2SetString(
     }
 }
 
-/// `fmi2GetDirectionalDerivative`: exact for the plant in Model Exchange (d derivatives / d
-/// states, inputs); fmi2Error for every Co-Simulation instance.
+/// `fmi2GetDirectionalDerivative`: exact partial derivatives of outputs with respect to states
+/// and inputs, in Model Exchange and Co-Simulation, for the units that declare them.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     component: fmi2Component,

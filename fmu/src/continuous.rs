@@ -19,8 +19,6 @@ pub trait ContinuousModel {
     fn nominals(&self, nominals: &mut [f64]);
     /// At an event: takes the discrete state the continuous state implies.
     fn update_discrete_states(&mut self);
-    /// d `unknown` / d `known` (value references of a derivative and of a state or input).
-    fn partial_derivative(&self, unknown: u32, known: u32) -> Option<f64>;
 }
 
 /// The continuous view of unit `U`'s model and state.
@@ -59,9 +57,5 @@ impl<U: Unit> ContinuousModel for Continuous<'_, U> {
 
     fn update_discrete_states(&mut self) {
         U::update_discrete_states(self.model, self.data);
-    }
-
-    fn partial_derivative(&self, unknown: u32, known: u32) -> Option<f64> {
-        U::partial_derivative(self.variables, self.model, self.data, unknown, known)
     }
 }

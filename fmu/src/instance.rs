@@ -3,7 +3,7 @@
 //! functions in `abi`, `fmi2_model_exchange` (FMI 2.0) and `fmi3` (FMI 3.0) only convert
 //! pointers and delegate here; the log lines use the names of the standard the instance was
 //! created through ([`Standard`]). Its other jobs are in the files below `instance/`: values,
-//! Co-Simulation steps, Model Exchange, FMU states.
+//! Co-Simulation steps, Model Exchange, directional derivatives, FMU states.
 //!
 //! Every call is checked against the states it is allowed in ([`crate::function_table`]).
 //! Whenever a call fails with fmi2Error the instance enters the error state, where only what
@@ -20,6 +20,7 @@
 //! [`Unit::safe_state`]: crate::unit::Unit::safe_state
 //! [`StepOutcome::Terminate`]: crate::unit::StepOutcome::Terminate
 
+mod derivatives;
 mod fmu_state;
 mod model_exchange;
 mod step;

@@ -313,7 +313,10 @@ fn write(
                     ("canNotUseMemoryManagementFunctions", "true"),
                     ("canGetAndSetFMUstate", flag(capabilities.fmu_state)),
                     ("canSerializeFMUstate", flag(capabilities.fmu_state)),
-                    ("providesDirectionalDerivative", "false"),
+                    (
+                        "providesDirectionalDerivative",
+                        flag(capabilities.directional_derivatives),
+                    ),
                 ])
                 .write_empty()?;
             write_unit_definitions(w, &used_units(declaration))?;

@@ -92,7 +92,7 @@ pub struct ModelExchange {
     /// references of Real outputs that carry their values (FMI 3.0 names them in
     /// `<EventIndicator>`).
     pub event_indicators: Vec<u32>,
-    /// Whether [`Unit::partial_derivative`] gives the Jacobian of the derivatives
+    /// Whether [`Unit::partial_derivative`] answers every declared pair in Model Exchange
     /// (`providesDirectionalDerivative` of the Model Exchange interface).
     pub directional_derivatives: bool,
 }
@@ -217,13 +217,20 @@ pub trait Unit: 'static {
     /// Writes the nominal magnitudes of the continuous states (their units).
     fn nominals(_model: &Self::Model, _nominals: &mut [f64]) {}
 
-    /// The partial derivative of the derivative variable `unknown` with respect to the state or
-    /// input `known` (value references) at the current state and inputs, exact; none for a
-    /// pair the unit does not differentiate.
+    /// The exact partial derivative d `unknown` / d `known` at the current state, inputs in
+    /// `values` and `time` (s since the start time): `unknown` a Real output (state derivatives
+    /// are outputs here), `known` a continuous state or a Real input that the ModelStructure
+    /// lists among its dependencies (value references; the generic layer checks both). None
+    /// for a pair the unit does not differentiate. Used by both interfaces, as the flags
+    /// [`ModelExchange::directional_derivatives`] and
+    /// [`crate::declaration::Capabilities::directional_derivatives`] declare.
+    #[allow(clippy::too_many_arguments)]
     fn partial_derivative(
         _variables: &Self::Variables,
         _model: &Self::Model,
         _data: &Self::Data,
+        _values: &Values,
+        _time: f64,
         _unknown: u32,
         _known: u32,
     ) -> Option<f64> {

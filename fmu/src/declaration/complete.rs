@@ -37,6 +37,10 @@ pub struct Capabilities {
     /// `canGetAndSetFMUstate` and `canSerializeFMUstate`: without them the FMU state functions
     /// answer fmi2Error.
     pub fmu_state: bool,
+    /// `providesDirectionalDerivative(s)` of the Co-Simulation interface: the unit's
+    /// [`crate::unit::Unit::partial_derivative`] answers every output / known pair the
+    /// ModelStructure declares at a communication point.
+    pub directional_derivatives: bool,
 }
 
 impl Capabilities {
@@ -45,6 +49,7 @@ impl Capabilities {
         variable_step_size: true,
         once_per_process: false,
         fmu_state: true,
+        directional_derivatives: false,
     };
 }
 

@@ -130,9 +130,12 @@ pub mod functions {
     /// `fmi3GetNominalsOfContinuousStates` and the states it is allowed in.
     pub const GET_NOMINALS_OF_CONTINUOUS_STATES: Function =
         Function::new("fmi3GetNominalsOfContinuousStates", MODEL_EXCHANGE_READABLE);
-    /// `fmi3GetDirectionalDerivative` and the states it is allowed in.
-    pub const GET_DIRECTIONAL_DERIVATIVE: Function =
-        Function::new("fmi3GetDirectionalDerivative", MODEL_EXCHANGE_READABLE);
+    /// `fmi3GetDirectionalDerivative` and the states it is allowed in: those of the Model
+    /// Exchange getters, and Step Mode for Co-Simulation.
+    pub const GET_DIRECTIONAL_DERIVATIVE: Function = Function::new(
+        "fmi3GetDirectionalDerivative",
+        MODEL_EXCHANGE_READABLE | STEP_COMPLETE,
+    );
     /// The counts are the modelDescription's: known in every state.
     pub const GET_NUMBER_OF_EVENT_INDICATORS: Function =
         Function::new("fmi3GetNumberOfEventIndicators", ALIVE);

@@ -174,7 +174,10 @@ fn write(
                     ),
                     ("canGetAndSetFMUState", flag(capabilities.fmu_state)),
                     ("canSerializeFMUState", flag(capabilities.fmu_state)),
-                    ("providesDirectionalDerivatives", "false"),
+                    (
+                        "providesDirectionalDerivatives",
+                        flag(capabilities.directional_derivatives),
+                    ),
                     ("providesAdjointDerivatives", "false"),
                     ("providesPerElementDependencies", "false"),
                     (

@@ -316,8 +316,8 @@ unsafe fn write_count(
     })
 }
 
-/// `fmi3GetDirectionalDerivative`: exact for the plant in Model Exchange (d derivatives / d
-/// states, inputs); fmi3Error for every Co-Simulation instance.
+/// `fmi3GetDirectionalDerivative`: exact partial derivatives of outputs with respect to states
+/// and inputs, in Model Exchange and Co-Simulation, for the units that declare them.
 ///
 /// # Safety
 /// `instance` is NULL or an instance of this library; the arrays hold their stated counts.

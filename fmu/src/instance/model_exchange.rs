@@ -140,67 +140,6 @@ impl Instance {
         self.with_continuous(|view, _, _| view.nominals(nominals))
     }
 
-    /// fmi2GetDirectionalDerivative in Model Exchange: `sensitivity` = J `seed`, J the exact
-    /// partial derivatives of the `unknowns` (derivatives of states) with respect to the
-    /// `knowns` (states, inputs) at the current state, inputs and contact set. Co-Simulation
-    /// instances provide none.
-    pub fn get_directional_derivative(
-        &mut self,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
-        sensitivity: &mut [f64],
-    ) -> CallResult {
-        let interface = self.interface()?;
-        if !(self.model_exchange && interface.directional_derivatives) {
-            return Err(
-                "not supported: providesDirectionalDerivative is false for this \
-                        interface (Model Exchange of the plant only)"
-                    .into(),
-            );
-        }
-        if let Some(value) = seed.iter().find(|value| !value.is_finite()) {
-            return Err(format!("the seed {value} must be finite").into());
-        }
-        let declaration = self.declaration();
-        let name = |reference: u32| {
-            declaration.variable(reference).map_or_else(
-                || format!("value reference {reference}"),
-                |v| v.name.clone(),
-            )
-        };
-        let partials = self.with_continuous(|view, _, _| {
-            unknowns
-                .iter()
-                .map(|&unknown| {
-                    knowns
-                        .iter()
-                        .map(|&known| {
-                            view.partial_derivative(unknown, known)
-                                .ok_or((unknown, known))
-                        })
-                        .collect::<Result<Vec<f64>, (u32, u32)>>()
-                })
-                .collect::<Result<Vec<_>, _>>()
-        })?;
-        let rows = partials.map_err(|(unknown, known)| {
-            format!(
-                "d {} / d {} is not provided: the unknowns must be derivatives of continuous \
-                 states and the knowns continuous states or inputs",
-                name(unknown),
-                name(known)
-            )
-        })?;
-        for (value, row) in sensitivity.iter_mut().zip(rows) {
-            *value = row
-                .iter()
-                .zip(seed)
-                .map(|(partial, seed)| partial * seed)
-                .sum();
-        }
-        Ok(())
-    }
-
     /// fmi2EnterEventMode.
     pub fn enter_event_mode(&mut self) -> CallResult {
         self.lifecycle = Lifecycle::EventMode;

@@ -8,11 +8,13 @@
 //! inputs held from the step's start.
 
 use serde::{Deserialize, Serialize};
-use softfinger::controller::{ControllerModel, ControllerState, Measurement};
+use softfinger::controller::{ControllerModel, ControllerState, Measurement, SampleInput};
 use softfinger::trajectory::Reference;
 use softfinger::Parameters;
 
-use crate::declaration::{Boolean, Builder, Declaration, PerFinger, Real, Values, FINGERS};
+use crate::declaration::{
+    Boolean, Builder, Capabilities, Declaration, PerFinger, Real, Values, FINGERS,
+};
 use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit, SHORTEST_STEP};
 use crate::units::{ContactParameters, ControlParameters, FingerParameters, MAX_PERIODS_PER_STEP};
 
@@ -126,6 +128,38 @@ impl ControllerUnitModel {
         held
     }
 
+    /// The input of eq. (33) that the Real input `known` feeds, and d(that input) / d known:
+    /// D_j for phi_dot[j] (the controller reads D_j phi_dot_j), 1 for the others.
+    fn sample_input(
+        &self,
+        variables: &ControllerVariables,
+        known: u32,
+    ) -> Option<(SampleInput, f64)> {
+        let is = |handle: Real| handle.0 == known;
+        let single = [
+            (variables.object_position, SampleInput::ObjectPosition),
+            (variables.object_velocity, SampleInput::ObjectVelocity),
+            (variables.desired_position, SampleInput::DesiredPosition),
+            (variables.desired_velocity, SampleInput::DesiredVelocity),
+            (
+                variables.desired_acceleration,
+                SampleInput::DesiredAcceleration,
+            ),
+        ];
+        if let Some(&(_, input)) = single.iter().find(|(handle, _)| is(*handle)) {
+            return Some((input, 1.0));
+        }
+        (0..FINGERS).find_map(|j| {
+            if is(variables.angular_velocity[j]) {
+                Some((SampleInput::FingerVelocity(j), self.transmission[j]))
+            } else if is(variables.contact_force[j]) {
+                Some((SampleInput::ContactForce(j), 1.0))
+            } else {
+                None
+            }
+        })
+    }
+
     /// Takes sample `index` with the inputs in `values` and keeps it.
     fn commit(
         &self,
@@ -232,13 +266,18 @@ impl Unit for SoftFingerController {
             tau_gamma,
             tracking_error,
         };
-        let declaration = builder.finish(
-            "SoftFingerController",
-            "Dynamic manipulation controller of eq. (33), sampled every T_c with zero-order \
-             hold on tau, with the gamma compensation selected by gamma_mode",
-            "B.-H. Kim, Motion Analysis of Soft-Fingertip Manipulation Tasks: Sec. 3, eqs. \
-             (20)-(34), Fig. 2 (controller)",
-        );
+        let declaration = builder
+            .finish(
+                "SoftFingerController",
+                "Dynamic manipulation controller of eq. (33), sampled every T_c with zero-order \
+                 hold on tau, with the gamma compensation selected by gamma_mode",
+                "B.-H. Kim, Motion Analysis of Soft-Fingertip Manipulation Tasks: Sec. 3, eqs. \
+                 (20)-(34), Fig. 2 (controller)",
+            )
+            .with_capabilities(Capabilities {
+                directional_derivatives: true,
+                ..Capabilities::SIMULATION
+            });
         (declaration, variables)
     }
 
@@ -315,6 +354,52 @@ impl Unit for SoftFingerController {
             values.set_real(variables.tau_gamma[i], held.tau_gamma[i]);
         }
         values.set_real(variables.tracking_error, held.tracking_error);
+    }
+
+    /// At a sample instant not yet committed the outputs are eq. (33) of the inputs set now:
+    /// the partials are its exact Jacobian (`ControllerModel::sample_partials`, derived there),
+    /// with the Boolean contact flags as set. Anywhere else the outputs hold the latest sample
+    /// and do not depend on the inputs: every partial is 0.
+    fn partial_derivative(
+        variables: &ControllerVariables,
+        model: &ControllerUnitModel,
+        data: &ControllerData,
+        values: &Values,
+        time: f64,
+        unknown: u32,
+        known: u32,
+    ) -> Option<f64> {
+        let (input, scale) = model.sample_input(variables, known)?;
+        let unknown_is = |handles: &PerFinger<Real>| handles.iter().position(|h| h.0 == unknown);
+        let (torque_of, tau_gamma_of) = (
+            unknown_is(&variables.torque),
+            unknown_is(&variables.tau_gamma),
+        );
+        if torque_of.is_none() && tau_gamma_of.is_none() && variables.tracking_error.0 != unknown {
+            return None;
+        }
+        let sampling = model
+            .sample_instant(time)
+            .is_some_and(|index| data.committed_sample != Some(index));
+        if !sampling {
+            return Some(0.0);
+        }
+        let in_contact: PerFinger<bool> =
+            std::array::from_fn(|i| values.boolean(variables.in_contact[i]));
+        let (mut torque, mut tau_gamma) = ([0.0; FINGERS], [0.0; FINGERS]);
+        let tracking_error = model.controller.sample_partials(
+            &data.memory,
+            &in_contact,
+            input,
+            &mut torque,
+            &mut tau_gamma,
+        );
+        let partial = match (torque_of, tau_gamma_of) {
+            (Some(i), _) => torque[i],
+            (_, Some(i)) => tau_gamma[i],
+            _ => tracking_error,
+        };
+        Some(partial * scale)
     }
 
     fn step(

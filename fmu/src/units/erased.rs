@@ -51,6 +51,17 @@ pub trait UnitState: Send {
     fn clear(&mut self);
     /// The continuous-time view of model and state (Model Exchange), when a state exists.
     fn continuous(&mut self) -> Option<Box<dyn ContinuousModel + '_>>;
+    /// d `unknown` / d `known` at the current state, the inputs in `values` and `time` (s
+    /// since the start time), for a pair the ModelStructure declares
+    /// ([`Unit::partial_derivative`]); none without a state or when the unit gives none.
+    fn partial_derivative(
+        &self,
+        values: &mut [f64],
+        texts: &[String],
+        time: f64,
+        unknown: u32,
+        known: u32,
+    ) -> Option<f64>;
     /// The state in the snapshot encoding, when there is one.
     fn save(&self) -> Result<Option<Vec<u8>>, String>;
     /// Checks a state written by [`UnitState::save`] against the model for the parameters in
@@ -244,6 +255,26 @@ impl<U: Unit> UnitState for State<U> {
                 data: &mut prepared.data,
             }) as Box<dyn ContinuousModel + '_>
         })
+    }
+
+    fn partial_derivative(
+        &self,
+        values: &mut [f64],
+        texts: &[String],
+        time: f64,
+        unknown: u32,
+        known: u32,
+    ) -> Option<f64> {
+        let prepared = self.prepared.as_ref()?;
+        U::partial_derivative(
+            &self.unit.variables,
+            &prepared.model,
+            &prepared.data,
+            &Values::new(values, texts),
+            time,
+            unknown,
+            known,
+        )
     }
 
     fn save(&self) -> Result<Option<Vec<u8>>, String> {

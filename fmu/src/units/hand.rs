@@ -7,7 +7,9 @@
 use softfinger::plant::{PlantModel, PlantState};
 use softfinger::{ContactLaw, Parameters};
 
-use crate::declaration::{Boolean, Builder, Declaration, PerFinger, Real, Values, FINGERS};
+use crate::declaration::{
+    Boolean, Builder, Capabilities, Declaration, PerFinger, Real, Values, FINGERS,
+};
 use crate::unit::{BuildError, Environment, ModelExchange, StepLimits, StepOutcome, Unit};
 use crate::units::{PlantParameters, MAX_PERIODS_PER_STEP, PLANT_COUNTERS};
 
@@ -135,6 +137,98 @@ pub struct HandVariables {
 }
 
 impl HandVariables {
+    /// The Jacobian row of the Real output `output` over the augmented state z = [x_f (n), v_f
+    /// (n), x_o, v_o, u (n), 1] in the state's contact set, exact: within a contact set every
+    /// output is linear in z. With e_k the unit row of entry k and, for fingertip i, side_i = +1
+    /// on the left and -1 on the right, the rows are
+    /// - x_o, v_o, x_f[i], v_f[i]: e_x_o, e_v_o, e_x_f,i, e_v_f,i;
+    /// - phi[i] = x_f,i / D_i, phi_dot[i] = v_f,i / D_i: e_x_f,i / D_i, e_v_f,i / D_i;
+    /// - d[i] = x_f,i - x_o - Delta_i (eq. 3): e_x_f,i - e_x_o;
+    /// - f_c[i] = K_i d_i + B_i d_i' while touching, 0 while open (eq. 2): K_i (e_x_f,i - e_x_o)
+    ///   + B_i (e_v_f,i - e_v_o), or zero;
+    /// - compression[i] = side_i d_i, compressive_force[i] = side_i (K_i d_i + B_i d_i'): side_i
+    ///   times the rows of d[i] and of the touching f_c[i], in either contact set;
+    /// - a_o and a_f[i], the derivatives of v_o and v_f,i: their rows of the generator M_set of
+    ///   z' = M_set z (eqs. 15, 16, 35, 38), which holds the inputs' 1 / m*_i.
+    ///
+    /// None for anything that is not a Real output.
+    fn output_row(&self, model: &HandModel, data: &PlantState, output: u32) -> Option<Vec<f64>> {
+        let plant = &model.plant;
+        let layout = plant.layout();
+        let mut row = vec![0.0; layout.dimension()];
+        let outputs = &self.outputs;
+        let is = |handle: Real| handle.0 == output;
+        let generator = plant.generator_in(data);
+        let generator_row = |row: &mut [f64], index: usize| {
+            for (entry, value) in row.iter_mut().zip(generator.row(index).iter()) {
+                *entry = *value;
+            }
+        };
+        if is(outputs.object_position) {
+            row[layout.object_position()] = 1.0;
+            return Some(row);
+        }
+        if is(outputs.object_velocity) {
+            row[layout.object_velocity()] = 1.0;
+            return Some(row);
+        }
+        if is(outputs.object_acceleration) {
+            generator_row(&mut row, layout.object_velocity());
+            return Some(row);
+        }
+        let i = (0..plant.finger_count()).find(|&i| {
+            [
+                outputs.finger_position[i],
+                outputs.angle[i],
+                outputs.angular_velocity[i],
+                outputs.deformation[i],
+                outputs.contact_force[i],
+                self.finger_velocity[i],
+                self.finger_acceleration[i],
+                self.contact_indicators[i][0],
+                self.contact_indicators[i][1],
+            ]
+            .into_iter()
+            .any(is)
+        })?;
+        let (position, velocity) = (layout.finger_position(i), layout.finger_velocity(i));
+        let transmission = plant.transmission(i);
+        let (stiffness, damping) = plant.contact_constants(i);
+        let side = model.parameters.object.contacts[i].side.sign();
+        // The rows of d_i and of the spring-damper force K_i d_i + B_i d_i'.
+        let deformation = |row: &mut [f64], scale: f64| {
+            row[position] = scale;
+            row[layout.object_position()] = -scale;
+        };
+        let force = |row: &mut [f64], scale: f64| {
+            deformation(row, scale * stiffness);
+            row[velocity] = scale * damping;
+            row[layout.object_velocity()] = -scale * damping;
+        };
+        if is(outputs.finger_position[i]) {
+            row[position] = 1.0;
+        } else if is(self.finger_velocity[i]) {
+            row[velocity] = 1.0;
+        } else if is(outputs.angle[i]) {
+            row[position] = 1.0 / transmission;
+        } else if is(outputs.angular_velocity[i]) {
+            row[velocity] = 1.0 / transmission;
+        } else if is(outputs.deformation[i]) {
+            deformation(&mut row, 1.0);
+        } else if is(outputs.contact_force[i]) {
+            if plant.in_contact(data, i) {
+                force(&mut row, 1.0);
+            }
+        } else if is(self.contact_indicators[i][0]) {
+            deformation(&mut row, side);
+        } else if is(self.contact_indicators[i][1]) {
+            force(&mut row, side);
+        } else {
+            generator_row(&mut row, velocity);
+        }
+        Some(row)
+    }
+
     /// Holds the torque inputs in the plant state.
     fn hold_torques(&self, plant: &PlantModel, state: &mut PlantState, values: &Values) {
         for (i, &torque) in self.torque.iter().enumerate() {
@@ -217,13 +311,18 @@ impl Unit for SoftFingerHand {
             finger_velocity,
             finger_acceleration,
         };
-        let declaration = builder.finish(
-            "SoftFingerHand",
-            "Planar two-finger hand with motors, soft fingertips (unilateral spring-damper \
-             contact) and a rigid object: the plant of the soft-fingertip manipulation system",
-            "B.-H. Kim, Motion Analysis of Soft-Fingertip Manipulation Tasks: Sec. 4.1, Fig. 3, \
-             eqs. (1)-(19), (35), (38)",
-        );
+        let declaration = builder
+            .finish(
+                "SoftFingerHand",
+                "Planar two-finger hand with motors, soft fingertips (unilateral spring-damper \
+                 contact) and a rigid object: the plant of the soft-fingertip manipulation system",
+                "B.-H. Kim, Motion Analysis of Soft-Fingertip Manipulation Tasks: Sec. 4.1, Fig. \
+                 3, eqs. (1)-(19), (35), (38)",
+            )
+            .with_capabilities(Capabilities {
+                directional_derivatives: true,
+                ..Capabilities::SIMULATION
+            });
         (declaration, variables)
     }
 
@@ -359,31 +458,41 @@ impl Unit for SoftFingerHand {
         nominals[layout.object_velocity()] = NOMINAL_VELOCITY;
     }
 
-    /// Between events the plant is linear: the partials are entries of its generator in the
-    /// state's contact set, an input's scaled by 1/D (the generator's input is tau / D).
+    /// Between contact events every Real output is linear in the augmented state z = [x_f, v_f,
+    /// x_o, v_o, u = tau / D] (`HandVariables::output_row`), in both interfaces: d output / d
+    /// state is the row's entry, d output / d tau[i] the entry of u_i over D_i.
     fn partial_derivative(
         variables: &HandVariables,
         model: &HandModel,
         data: &PlantState,
+        _values: &Values,
+        _time: f64,
         unknown: u32,
         known: u32,
     ) -> Option<f64> {
-        let states = Self::model_exchange(variables)?.states;
-        let row = states
-            .iter()
-            .position(|&(_, derivative)| derivative == unknown)?;
-        let (column, scale) = match states.iter().position(|&(state, _)| state == known) {
-            Some(column) => (column, 1.0),
-            None => {
-                let finger = variables
-                    .torque
-                    .iter()
-                    .position(|torque| torque.0 == known)?;
-                let layout = model.plant.layout();
-                (layout.input(finger), 1.0 / model.plant.transmission(finger))
-            }
+        let row = variables.output_row(model, data, unknown)?;
+        let layout = model.plant.layout();
+        let outputs = &variables.outputs;
+        let column = |handle: Real| (handle.0 == known).then_some(1.0);
+        let (index, scale) = if let Some(scale) = column(outputs.object_position) {
+            (layout.object_position(), scale)
+        } else if let Some(scale) = column(outputs.object_velocity) {
+            (layout.object_velocity(), scale)
+        } else {
+            (0..FINGERS).find_map(|i| {
+                column(outputs.finger_position[i])
+                    .map(|scale| (layout.finger_position(i), scale))
+                    .or_else(|| {
+                        column(variables.finger_velocity[i])
+                            .map(|scale| (layout.finger_velocity(i), scale))
+                    })
+                    .or_else(|| {
+                        column(variables.torque[i])
+                            .map(|_| (layout.input(i), 1.0 / model.plant.transmission(i)))
+                    })
+            })?
         };
-        Some(model.plant.generator_in(data)[(row, column)] * scale)
+        Some(row[index] * scale)
     }
 
     fn update_discrete_states(model: &HandModel, data: &mut PlantState) {

@@ -354,6 +354,7 @@ impl Unit for SoftFingerHandHIL {
                 variable_step_size: false,
                 once_per_process: true,
                 fmu_state: false,
+                directional_derivatives: false,
             })
             .with_resource(CALIBRATION_RESOURCE, SHIPPED_CALIBRATION);
         (declaration, variables)

@@ -413,7 +413,7 @@ fn fmu_states_restore_within_their_interface_only() {
 }
 
 #[test]
-fn directional_derivatives_are_the_generators_and_refused_outside_it() {
+fn directional_derivatives_are_the_generators_and_refused_for_undeclared_pairs() {
     let hand = Hand::in_continuous_time_mode();
     let derivative = |name: &str| reference("SoftFingerHand", name);
     let (x_o, v_o, a_o) = (derivative("x_o"), derivative("v_o"), derivative("a_o"));
@@ -432,7 +432,7 @@ fn directional_derivatives_are_the_generators_and_refused_outside_it() {
             sensitivity.as_mut_ptr(),
         );
         assert_eq!((status, sensitivity), (FMI2_OK, [2.0, 2.0]));
-        // An output that is no derivative (x_o) as the unknown is refused.
+        // A known that is neither a state nor an input (a_o) is refused.
         let status = fmi2GetDirectionalDerivative(
             hand.0,
             [x_o].as_ptr(),
@@ -444,7 +444,8 @@ fn directional_derivatives_are_the_generators_and_refused_outside_it() {
         );
         assert_eq!(status, FMI2_ERROR);
         hand.reset();
-        // A Co-Simulation instance provides none.
+        // A Co-Simulation instance answers the same pair the same (its ModelStructure is
+        // shared; fmu/tests/directional_derivatives.rs checks every pair in both interfaces).
         let co_simulation = instantiate("SoftFingerHand", FMI2_CO_SIMULATION);
         assert_eq!(
             fmi2SetupExperiment(co_simulation, 0, 0.0, 0.0, 0, 0.0),
@@ -461,7 +462,7 @@ fn directional_derivatives_are_the_generators_and_refused_outside_it() {
             [1.0].as_ptr(),
             sensitivity.as_mut_ptr(),
         );
-        assert_eq!(status, FMI2_ERROR);
+        assert_eq!((status, sensitivity[0]), (FMI2_OK, 1.0));
         fmi2FreeInstance(co_simulation);
     }
 }

@@ -1,7 +1,8 @@
 //! Directional derivatives (issue 12) through the exported FMI 2.0 and FMI 3.0 functions:
 //! every output / known pair that the committed modelDescription.xml declares in
 //! `<ModelStructure>` equals a central finite difference made through the FMU's own set and
-//! get calls, within 1e-6 of the largest partial of that output, at 10 random states or inputs
+//! get calls, within 1e-6 of the largest partial of that output, and every pair it does not
+//! declare is 0 as its central difference is, at 10 random states or inputs
 //! for each of the paper's cases A-E: the plant `SoftFingerHand` in Model Exchange and
 //! Co-Simulation with both fingertips touching and with fingertip 1 off, the controller
 //! `SoftFingerController` in Co-Simulation at sample instants (first and later samples, every
@@ -579,32 +580,28 @@ fn scenario(name: &str) -> Parameters {
         .parameters
 }
 
-/// Checks every declared pair of `instance` at its current state: the FMU's directional
-/// derivative d unknown / d known against the central difference of the unknown read after
-/// `perturb(known, +h)` and `perturb(known, -h)` (`perturb(known, 0)` restores), within 1e-6
-/// of the unknown's largest partial; and one call with every declared pair and a random seed
-/// against the Jacobian times the seed. Returns how many pairs were checked.
-fn check_declared_pairs(
+/// Checks the columns of `knowns` at the current state of `instance`, each from one call with
+/// every Real output as unknown: a declared pair's directional derivative d unknown / d known
+/// against the central difference of the unknown read after `perturb(known, +h)` and
+/// `perturb(known, -h)` (`perturb(known, 0)` restores), within 1e-6 of the unknown's largest
+/// partial; a pair the ModelStructure does not declare is exactly 0, and so is its central
+/// difference (the declared sparsity is true). Then one call with every column and a random
+/// seed against the Jacobian times the seed. Returns how many declared pairs were checked.
+fn check_columns(
     instance: &Instance,
     pairs: &[(u32, Vec<u32>)],
+    knowns: &[u32],
     step: f64,
     random: &mut Random,
     mut perturb: impl FnMut(u32, f64),
     context: &str,
 ) -> usize {
     let names = &declaration(instance.identifier).variables;
-    let mut knowns: Vec<u32> = pairs.iter().flat_map(|(_, k)| k.clone()).collect();
-    knowns.sort_unstable();
-    knowns.dedup();
-    let mut checked = 0;
-    // Rows of (known, exact, central) per unknown.
+    let unknowns: Vec<u32> = pairs.iter().map(|&(unknown, _)| unknown).collect();
+    // Per unknown: (known, exact, central) of its declared pairs.
     let mut rows: Vec<Vec<(u32, f64, f64)>> = vec![Vec::new(); pairs.len()];
-    for &known in &knowns {
-        let unknowns: Vec<u32> = pairs
-            .iter()
-            .filter(|(_, k)| k.contains(&known))
-            .map(|&(u, _)| u)
-            .collect();
+    let mut columns = Vec::new();
+    for &known in knowns {
         perturb(known, step);
         let up = instance.reals(&unknowns);
         perturb(known, -step);
@@ -612,15 +609,23 @@ fn check_declared_pairs(
         perturb(known, 0.0);
         let (status, exact) = instance.directional_derivative(&unknowns, &[known], &[1.0]);
         assert_eq!(status, 0, "{context}: {:?}", instance.lines());
-        for (index, &unknown) in unknowns.iter().enumerate() {
-            let central = (up[index] - down[index]) / (2.0 * step);
-            let row = pairs
-                .iter()
-                .position(|&(u, _)| u == unknown)
-                .expect("listed");
-            rows[row].push((known, exact[index], central));
+        for (row, (unknown, declared)) in pairs.iter().enumerate() {
+            let central = (up[row] - down[row]) / (2.0 * step);
+            if declared.contains(&known) {
+                rows[row].push((known, exact[row], central));
+            } else {
+                assert!(
+                    exact[row] == 0.0 && central == 0.0,
+                    "{context}: d {} / d {} is not declared, yet exact {} and central {central}",
+                    names[*unknown as usize].name,
+                    names[known as usize].name,
+                    exact[row]
+                );
+            }
         }
+        columns.push(exact);
     }
+    let mut checked = 0;
     for ((unknown, _), row) in pairs.iter().zip(&rows) {
         let scale = row.iter().fold(0.0_f64, |m, &(_, e, _)| m.max(e.abs()));
         for &(known, exact, central) in row {
@@ -633,35 +638,27 @@ fn check_declared_pairs(
             checked += 1;
         }
     }
-    // The vector path: J seed for the unknowns that depend on every known of the call.
-    let common: Vec<u32> = knowns
-        .iter()
-        .copied()
-        .filter(|known| pairs.iter().all(|(_, k)| k.contains(known)))
-        .collect();
-    if !common.is_empty() {
-        let unknowns: Vec<u32> = pairs.iter().map(|&(u, _)| u).collect();
-        let seed: Vec<f64> = common.iter().map(|_| random.uniform(-1.0, 1.0)).collect();
-        let (status, sensitivity) = instance.directional_derivative(&unknowns, &common, &seed);
-        assert_eq!(status, 0, "{context}: {:?}", instance.lines());
-        for (row, value) in rows.iter().zip(sensitivity) {
-            let expected: f64 = row
-                .iter()
-                .filter_map(|&(known, exact, _)| {
-                    common
-                        .iter()
-                        .position(|&c| c == known)
-                        .map(|i| exact * seed[i])
-                })
-                .sum();
-            let scale = row.iter().fold(0.0_f64, |m, &(_, e, _)| m.max(e.abs()));
-            assert!(
-                (value - expected).abs() <= 1e-12 * scale * common.len() as f64,
-                "{context}: J seed {value} vs {expected}"
-            );
-        }
+    let seed: Vec<f64> = knowns.iter().map(|_| random.uniform(-1.0, 1.0)).collect();
+    let (status, sensitivity) = instance.directional_derivative(&unknowns, knowns, &seed);
+    assert_eq!(status, 0, "{context}: {:?}", instance.lines());
+    for (row, value) in sensitivity.iter().enumerate() {
+        let terms = columns.iter().zip(&seed).map(|(column, s)| column[row] * s);
+        let expected: f64 = terms.clone().sum();
+        let size = terms.fold(0.0_f64, |m, t| m.max(t.abs()));
+        assert!(
+            (value - expected).abs() <= 1e-15 * size * knowns.len() as f64,
+            "{context}: J seed {value} vs {expected}"
+        );
     }
     checked
+}
+
+/// Every known of the declared pairs.
+fn knowns_of(pairs: &[(u32, Vec<u32>)]) -> Vec<u32> {
+    let mut knowns: Vec<u32> = pairs.iter().flat_map(|(_, k)| k.clone()).collect();
+    knowns.sort_unstable();
+    knowns.dedup();
+    knowns
 }
 
 const HAND: &str = "SoftFingerHand";
@@ -697,9 +694,10 @@ fn check_model_exchange_hand(
     hand.set_states(states);
     assert_eq!(hand.set_reals(&hand_torques(), torques), 0);
     let step = 1e-7;
-    check_declared_pairs(
+    check_columns(
         hand,
         pairs,
+        &knowns_of(pairs),
         step,
         random,
         |known, offset| {
@@ -814,18 +812,10 @@ fn the_co_simulation_hand_matches_central_differences_in_both_contact_sets() {
                     // The torques: central differences through the CS unit's own set and get.
                     let applied = [random.uniform(-0.5, 0.5), random.uniform(-0.5, 0.5)];
                     assert_eq!(hand.set_reals(&torques, &applied), 0);
-                    let torque_pairs: Vec<(u32, Vec<u32>)> = pairs
-                        .iter()
-                        .map(|(unknown, knowns)| {
-                            let inputs = knowns.iter().copied().filter(|k| torques.contains(k));
-                            (*unknown, inputs.collect::<Vec<u32>>())
-                        })
-                        .filter(|(_, knowns)| !knowns.is_empty())
-                        .collect();
-                    assert_eq!(torque_pairs.len(), 2, "only a_f[i] feeds tau[i] through");
-                    check_declared_pairs(
+                    let through = check_columns(
                         &hand,
-                        &torque_pairs,
+                        &pairs,
+                        &torques,
                         1e-7,
                         &mut random,
                         |known, offset| {
@@ -837,6 +827,7 @@ fn the_co_simulation_hand_matches_central_differences_in_both_contact_sets() {
                         },
                         &context,
                     );
+                    assert_eq!(through, 2, "only a_f[i] feeds tau[i] through");
                     // The states cannot be set in Co-Simulation: a Model Exchange instance at
                     // the same state and torques makes the central differences, and the CS
                     // unit's partials must equal the ME unit's there.
@@ -946,9 +937,10 @@ fn the_controller_matches_central_differences_at_and_between_samples() {
                     let inputs = random_inputs(&mut random);
                     assert_eq!(controller.set_reals(&reals, &inputs), 0);
                     let check = |random: &mut Random, context: &str| {
-                        check_declared_pairs(
+                        check_columns(
                             &controller,
                             &pairs,
+                            &reals,
                             1e-6,
                             random,
                             |known, offset| {
@@ -1044,31 +1036,16 @@ fn misuse_answers_error_with_a_log_line() {
             &[1.0],
             "unknown value reference 9999",
         );
-        // Pairs the ModelStructure does not declare: no feedthrough of tau[2] to a_f[1], no
-        // parameter among the knowns, a Boolean known, an output as known.
-        let not_declared = "is not declared: the ModelStructure lists";
-        refused(
-            HAND,
-            &[hand("a_f[1]")],
-            &[hand("tau[2]")],
-            &[1.0],
-            not_declared,
-        );
-        refused(HAND, &[hand("x_o")], &[hand("K[1]")], &[1.0], not_declared);
-        refused(HAND, &[hand("x_o")], &[hand("d[1]")], &[1.0], not_declared);
+        // Knowns that are none: a parameter, an output that is no state, a Boolean input.
+        let not_a_known = "is not a known: the knowns are the Real variables the ModelStructure";
+        refused(HAND, &[hand("x_o")], &[hand("K[1]")], &[1.0], not_a_known);
+        refused(HAND, &[hand("x_o")], &[hand("d[1]")], &[1.0], not_a_known);
         refused(
             CONTROLLER,
             &[controller("tau[1]")],
             &[controller("contact[1]")],
             &[1.0],
-            not_declared,
-        );
-        refused(
-            CONTROLLER,
-            &[controller("e_o")],
-            &[controller("v_o")],
-            &[1.0],
-            not_declared,
+            not_a_known,
         );
         // Unknowns that are not Real outputs: an input, a Boolean output.
         refused(

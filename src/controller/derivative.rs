@@ -28,9 +28,10 @@
 //!   sample P is the measured [F, S], adding d delta / df_j = -g_0,
 //!   d delta / dw_j = -g_1 K_j (j in C) and d delta / dv_o = g_1 sum_(j in C) K_j.
 //! - `model`: delta = -L [m_o (v_o - v_c), F - m_o a, S] with the momentum gain L of set C and
-//!   the commanded velocity v_c from memory, so d delta / dq = -(L_0 m_o dv_o/dq
-//!   + L_1 (dF/dq - m_o da/dq) + L_2 dS/dq); at the first sample v_c is the measured v_o, the
-//!   momentum term is 0 whatever the inputs and its derivative drops out.
+//!   the commanded velocity v_c from memory, so
+//!   d delta / dq = -(L_0 m_o dv_o/dq + L_1 (dF/dq - m_o da/dq) + L_2 dS/dq); at the first
+//!   sample v_c is the measured v_o, the momentum term is 0 whatever the inputs and its
+//!   derivative drops out.
 //!
 //! Where eq. (33) is not differentiable: the contact flags switch the constraint model and S
 //! (they are Boolean inputs, not knowns of a derivative), and the first sample switches the
@@ -85,9 +86,9 @@ impl ControllerModel {
         let mut contact_set = 0usize;
         let mut total_force = 0.0;
         let mut stiffness_rate = 0.0;
-        for j in 0..n {
+        for (j, &touching) in in_contact.iter().enumerate().take(n) {
             total_force += force(j);
-            if in_contact[j] {
+            if touching {
                 contact_set |= 1 << j;
                 stiffness_rate += self.stiffness[j] * deformation_rate(j);
             }

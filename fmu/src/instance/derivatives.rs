@@ -1,8 +1,8 @@
 //! Directional derivatives of an instance (FMI 2.0 §2.1.9, FMI 3.0 §2.2.11), in both
 //! interfaces: `sensitivity` = J `seed`, J the exact partial derivatives of Real outputs with
 //! respect to continuous states and Real inputs at the current state, inputs and time. The
-//! pairs a master may ask are the ones the ModelStructure declares (the same list the
-//! modelDescription.xml writes); the unit answers each from its own equations
+//! ModelStructure (the same lists the modelDescription.xml writes) says which knowns there are
+//! and which pairs are not identically zero; the unit answers those from its own equations
 //! ([`crate::unit::Unit::partial_derivative`]).
 
 use super::{CallResult, Instance};
@@ -23,8 +23,9 @@ impl Instance {
     }
 
     /// fmi2GetDirectionalDerivative (fmi3GetDirectionalDerivative): the unknowns are Real
-    /// outputs (state derivatives among them), the knowns continuous states or Real inputs,
-    /// each pair among the dependencies the ModelStructure declares. In Initialization Mode
+    /// outputs (state derivatives among them), the knowns the continuous states and Real inputs
+    /// that the ModelStructure lists among the outputs' dependencies; the unit answers the pairs
+    /// it declares, and a pair it does not is identically zero. In Initialization Mode
     /// the unknowns would be the initial unknowns, whose derivatives with respect to the
     /// parameters are not provided.
     pub fn get_directional_derivative(
@@ -73,6 +74,12 @@ impl Instance {
             }
         }
         let dependencies = output_dependencies(declaration, self.unit.model_exchange());
+        let declared = |unknown: u32| {
+            dependencies
+                .iter()
+                .find(|output| output.value_reference == unknown)
+                .map_or(&[][..], |output| output.feedthrough.as_slice())
+        };
         for &unknown in unknowns {
             let variable = &declaration.variables[unknown as usize];
             if variable.causality != Causality::Output || variable.kind != Kind::Real {
@@ -82,37 +89,40 @@ impl Instance {
                 )
                 .into());
             }
-            let declared = dependencies
-                .iter()
-                .find(|output| output.value_reference == unknown)
-                .map_or(&[][..], |output| output.feedthrough.as_slice());
-            for &known in knowns {
-                if !(declared.contains(&known)
-                    && declaration.variables[known as usize].kind == Kind::Real)
-                {
-                    let listed: Vec<&str> = declared
-                        .iter()
-                        .filter(|&&reference| {
-                            declaration.variables[reference as usize].kind == Kind::Real
-                        })
-                        .map(|&reference| name(reference).as_str())
-                        .collect();
-                    return Err(format!(
-                        "d {} / d {} is not declared: the ModelStructure lists {} as depending \
-                         on the Real knowns [{}]",
-                        variable.name,
-                        name(known),
-                        variable.name,
-                        listed.join(", ")
-                    )
-                    .into());
-                }
+        }
+        // The knowns: every Real variable some output's dependencies list (the states and the
+        // Real inputs with direct feedthrough).
+        let mut all_knowns: Vec<u32> = dependencies
+            .iter()
+            .flat_map(|output| output.feedthrough.iter().copied())
+            .filter(|&reference| declaration.variables[reference as usize].kind == Kind::Real)
+            .collect();
+        all_knowns.sort_unstable();
+        all_knowns.dedup();
+        for &known in knowns {
+            if !all_knowns.contains(&known) {
+                let listed: Vec<&str> = all_knowns
+                    .iter()
+                    .map(|&reference| name(reference).as_str())
+                    .collect();
+                return Err(format!(
+                    "{} is not a known: the knowns are the Real variables the ModelStructure \
+                     lists among the outputs' dependencies ([{}])",
+                    name(known),
+                    listed.join(", ")
+                )
+                .into());
             }
         }
         let time = self.time - self.start_time;
         for (value, &unknown) in sensitivity.iter_mut().zip(unknowns) {
             let mut sum = 0.0;
             for (&known, &direction) in knowns.iter().zip(seed) {
+                // A known the unknown's dependencies do not list: identically zero, as the
+                // ModelStructure declares (FMI 2.0 §2.2.8, FMI 3.0 `dependencies`).
+                if !declared(unknown).contains(&known) {
+                    continue;
+                }
                 let partial = self
                     .state
                     .partial_derivative(&mut self.values, &self.texts, time, unknown, known)

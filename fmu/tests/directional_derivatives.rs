@@ -25,6 +25,7 @@ use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::Path;
 use std::sync::Mutex;
 
+use softfinger::scenario::PAPER_CASES as CASES;
 use softfinger::{GammaMode, Parameters, Scenario};
 use softfinger_fmu::abi::*;
 use softfinger_fmu::declaration::{Declaration, Kind};
@@ -36,16 +37,6 @@ use softfinger_fmu::registry::unit_by_identifier;
 
 const FMI3_OK: c_int = 0;
 const FMI3_ERROR: c_int = 3;
-
-/// The paper's cases A-E.
-const CASES: [&str; 6] = [
-    "case-a",
-    "case-b",
-    "case-c",
-    "case-c-gamma",
-    "case-d",
-    "case-e",
-];
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Standard {
@@ -447,28 +438,14 @@ impl Instance {
         let mut sensitivity = vec![f64::NAN; unknowns.len()];
         // SAFETY: a live instance and arrays of the stated lengths.
         let status = unsafe {
-            match self.standard {
-                Standard::Fmi2 => fmi2GetDirectionalDerivative(
-                    self.raw,
-                    unknowns.as_ptr(),
-                    unknowns.len(),
-                    knowns.as_ptr(),
-                    knowns.len(),
-                    seed.as_ptr(),
-                    sensitivity.as_mut_ptr(),
-                ) as c_int,
-                Standard::Fmi3 => fmi3GetDirectionalDerivative(
-                    self.raw,
-                    unknowns.as_ptr(),
-                    unknowns.len(),
-                    knowns.as_ptr(),
-                    knowns.len(),
-                    seed.as_ptr(),
-                    seed.len(),
-                    sensitivity.as_mut_ptr(),
-                    sensitivity.len(),
-                ),
-            }
+            raw_directional_derivative(
+                self.standard,
+                self.raw,
+                (unknowns.as_ptr(), unknowns.len()),
+                (knowns.as_ptr(), knowns.len()),
+                seed.as_ptr(),
+                sensitivity.as_mut_ptr(),
+            )
         };
         (status, sensitivity)
     }
@@ -554,6 +531,46 @@ impl Instance {
                     assert_eq!(fmi3EnterContinuousTimeMode(self.raw), FMI3_OK);
                 }
             }
+        }
+    }
+}
+
+/// Get*DirectionalDerivative of `standard` with the pointers as given: unknowns and knowns with
+/// their counts, the seed as long as the knowns, the sensitivity as the unknowns.
+///
+/// # Safety
+/// `raw` is NULL or a live instance; each pointer is NULL or holds its count.
+unsafe fn raw_directional_derivative(
+    standard: Standard,
+    raw: *mut c_void,
+    (unknowns, unknown_count): (*const u32, usize),
+    (knowns, known_count): (*const u32, usize),
+    seed: *const f64,
+    sensitivity: *mut f64,
+) -> c_int {
+    // SAFETY: the caller's contract.
+    unsafe {
+        match standard {
+            Standard::Fmi2 => fmi2GetDirectionalDerivative(
+                raw,
+                unknowns,
+                unknown_count,
+                knowns,
+                known_count,
+                seed,
+                sensitivity,
+            ) as c_int,
+            Standard::Fmi3 => fmi3GetDirectionalDerivative(
+                raw,
+                unknowns,
+                unknown_count,
+                knowns,
+                known_count,
+                seed,
+                known_count,
+                sensitivity,
+                unknown_count,
+            ),
         }
     }
 }
@@ -1012,72 +1029,79 @@ fn misuse_answers_error_with_a_log_line() {
     let hand = |name: &str| reference(HAND, name);
     let controller = |name: &str| reference(CONTROLLER, name);
     for standard in STANDARDS {
-        let refused = |identifier: &'static str,
-                       unknowns: &[u32],
-                       knowns: &[u32],
-                       seed: &[f64],
-                       reason: &str| {
-            let instance = case_a(identifier, standard);
-            let (status, _) = instance.directional_derivative(unknowns, knowns, seed);
-            assert_refused(&instance, status, reason);
-        };
-        // Unknown value references, as unknown and as known.
-        refused(
-            HAND,
-            &[9999],
-            &[hand("tau[1]")],
-            &[1.0],
-            "unknown value reference 9999",
-        );
-        refused(
-            HAND,
-            &[hand("a_f[1]")],
-            &[9999],
-            &[1.0],
-            "unknown value reference 9999",
-        );
-        // Knowns that are none: a parameter, an output that is no state, a Boolean input.
+        let trajectory = reference("TrapezoidalTrajectory", "x_d");
         let not_a_known = "is not a known: the knowns are the Real variables the ModelStructure";
-        refused(HAND, &[hand("x_o")], &[hand("K[1]")], &[1.0], not_a_known);
-        refused(HAND, &[hand("x_o")], &[hand("d[1]")], &[1.0], not_a_known);
-        refused(
-            CONTROLLER,
-            &[controller("tau[1]")],
-            &[controller("contact[1]")],
-            &[1.0],
-            not_a_known,
-        );
-        // Unknowns that are not Real outputs: an input, a Boolean output.
-        refused(
-            HAND,
-            &[hand("tau[1]")],
-            &[hand("tau[1]")],
-            &[1.0],
-            "tau[1] is not a Real output",
-        );
-        refused(
-            HAND,
-            &[hand("contact[1]")],
-            &[hand("x_o")],
-            &[1.0],
-            "contact[1] is not a Real output",
-        );
-        // A seed that is not finite.
-        refused(
-            HAND,
-            &[hand("a_f[1]")],
-            &[hand("tau[1]")],
-            &[f64::NAN],
-            "the seed NaN of tau[1] must be finite",
-        );
-        // A unit that provides none.
-        refused(
-            "TrapezoidalTrajectory",
-            &[reference("TrapezoidalTrajectory", "x_d")],
-            &[reference("TrapezoidalTrajectory", "x_d")],
-            &[1.0],
-            "TrapezoidalTrajectory provides no directional derivatives in Co-Simulation",
-        );
+        // (unit, unknown, known, seed, what the log line says), one fresh instance each.
+        let misuse: [(&'static str, u32, u32, f64, &str); 10] = [
+            // Unknown value references, as unknown and as known.
+            (
+                HAND,
+                9999,
+                hand("tau[1]"),
+                1.0,
+                "unknown value reference 9999",
+            ),
+            (
+                HAND,
+                hand("a_f[1]"),
+                9999,
+                1.0,
+                "unknown value reference 9999",
+            ),
+            // Knowns that are none: a parameter, an output that is no state, a Boolean input.
+            (HAND, hand("x_o"), hand("K[1]"), 1.0, not_a_known),
+            (HAND, hand("x_o"), hand("d[1]"), 1.0, not_a_known),
+            (
+                CONTROLLER,
+                controller("tau[1]"),
+                controller("contact[1]"),
+                1.0,
+                not_a_known,
+            ),
+            // Unknowns that are not Real outputs: an input, a Boolean output.
+            (
+                HAND,
+                hand("tau[1]"),
+                hand("tau[1]"),
+                1.0,
+                "tau[1] is not a Real output",
+            ),
+            (
+                HAND,
+                hand("contact[1]"),
+                hand("x_o"),
+                1.0,
+                "contact[1] is not a Real output",
+            ),
+            // A seed that is not finite.
+            (
+                HAND,
+                hand("a_f[1]"),
+                hand("tau[1]"),
+                f64::NAN,
+                "the seed NaN of tau[1] must be finite",
+            ),
+            (
+                HAND,
+                hand("a_f[1]"),
+                hand("tau[1]"),
+                f64::INFINITY,
+                "the seed inf of tau[1] must be finite",
+            ),
+            // A unit that provides none.
+            (
+                "TrapezoidalTrajectory",
+                trajectory,
+                trajectory,
+                1.0,
+                "TrapezoidalTrajectory provides no directional derivatives in Co-Simulation",
+            ),
+        ];
+        for (identifier, unknown, known, seed, reason) in misuse {
+            let instance = case_a(identifier, standard);
+            let (status, _) = instance.directional_derivative(&[unknown], &[known], &[seed]);
+            assert_refused(&instance, status, reason);
+        }
 
         // Wrong states: before initialization, and in Initialization Mode.
         let instance = Instance::new(HAND, standard, false);
@@ -1094,56 +1118,28 @@ fn misuse_answers_error_with_a_log_line() {
         let instance = case_a(HAND, standard);
         let mut sensitivity = [0.0];
         let known = hand("tau[1]");
-        // SAFETY: a live instance; the NULL arrays are the misuse under test.
+        // SAFETY: a live instance; the NULL array is the misuse under test.
         let status = unsafe {
-            match standard {
-                Standard::Fmi2 => fmi2GetDirectionalDerivative(
-                    instance.raw,
-                    std::ptr::null(),
-                    1,
-                    &known,
-                    1,
-                    [1.0].as_ptr(),
-                    sensitivity.as_mut_ptr(),
-                ) as c_int,
-                Standard::Fmi3 => fmi3GetDirectionalDerivative(
-                    instance.raw,
-                    std::ptr::null(),
-                    1,
-                    &known,
-                    1,
-                    [1.0].as_ptr(),
-                    1,
-                    sensitivity.as_mut_ptr(),
-                    1,
-                ),
-            }
+            raw_directional_derivative(
+                standard,
+                instance.raw,
+                (std::ptr::null(), 1),
+                (&known, 1),
+                [1.0].as_ptr(),
+                sensitivity.as_mut_ptr(),
+            )
         };
         assert_refused(&instance, status, "NULL");
         // SAFETY: a NULL instance is the misuse under test.
         let status = unsafe {
-            match standard {
-                Standard::Fmi2 => fmi2GetDirectionalDerivative(
-                    std::ptr::null_mut(),
-                    &known,
-                    1,
-                    &known,
-                    1,
-                    [1.0].as_ptr(),
-                    sensitivity.as_mut_ptr(),
-                ) as c_int,
-                Standard::Fmi3 => fmi3GetDirectionalDerivative(
-                    std::ptr::null_mut(),
-                    &known,
-                    1,
-                    &known,
-                    1,
-                    [1.0].as_ptr(),
-                    1,
-                    sensitivity.as_mut_ptr(),
-                    1,
-                ),
-            }
+            raw_directional_derivative(
+                standard,
+                std::ptr::null_mut(),
+                (&known, 1),
+                (&known, 1),
+                [1.0].as_ptr(),
+                sensitivity.as_mut_ptr(),
+            )
         };
         assert_eq!(status, 3, "a NULL instance answers Error");
     }

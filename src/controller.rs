@@ -9,8 +9,7 @@ use nalgebra::{
 use crate::parameters::{GammaMode, Parameters};
 use crate::trajectory::Reference;
 
-mod derivative;
-pub use derivative::SampleInput;
+pub mod derivative;
 
 /// What the controller reads at a sample instant t_k.
 #[derive(Clone, Copy, Debug)]

@@ -8,7 +8,8 @@
 //! inputs held from the step's start.
 
 use serde::{Deserialize, Serialize};
-use softfinger::controller::{ControllerModel, ControllerState, Measurement, SampleInput};
+use softfinger::controller::derivative::SampleInput;
+use softfinger::controller::{ControllerModel, ControllerState, Measurement};
 use softfinger::trajectory::Reference;
 use softfinger::Parameters;
 

@@ -144,8 +144,8 @@ impl HandVariables {
     /// - x_o, v_o, x_f[i], v_f[i]: e_x_o, e_v_o, e_x_f,i, e_v_f,i;
     /// - phi[i] = x_f,i / D_i, phi_dot[i] = v_f,i / D_i: e_x_f,i / D_i, e_v_f,i / D_i;
     /// - d[i] = x_f,i - x_o - Delta_i (eq. 3): e_x_f,i - e_x_o;
-    /// - f_c[i] = K_i d_i + B_i d_i' while touching, 0 while open (eq. 2): K_i (e_x_f,i - e_x_o)
-    ///   + B_i (e_v_f,i - e_v_o), or zero;
+    /// - f_c[i] = K_i d_i + B_i d_i' while touching, 0 while open (eq. 2): the sum of
+    ///   K_i (e_x_f,i - e_x_o) and B_i (e_v_f,i - e_v_o), or zero;
     /// - compression[i] = side_i d_i, compressive_force[i] = side_i (K_i d_i + B_i d_i'): side_i
     ///   times the rows of d[i] and of the touching f_c[i], in either contact set;
     /// - a_o and a_f[i], the derivatives of v_o and v_f,i: their rows of the generator M_set of

@@ -9,6 +9,8 @@ use nalgebra::{
 use crate::parameters::{GammaMode, Parameters};
 use crate::trajectory::Reference;
 
+pub mod derivative;
+
 /// What the controller reads at a sample instant t_k.
 #[derive(Clone, Copy, Debug)]
 pub struct Measurement<'a> {

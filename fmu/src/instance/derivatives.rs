@@ -1,0 +1,142 @@
+//! Directional derivatives of an instance (FMI 2.0 §2.1.9, FMI 3.0 §2.2.11), in both
+//! interfaces: `sensitivity` = J `seed`, J the exact partial derivatives of Real outputs with
+//! respect to continuous states and Real inputs at the current state, inputs and time. The
+//! ModelStructure (the same lists the modelDescription.xml writes) says which knowns there are
+//! and which pairs are not identically zero; the unit answers those from its own equations
+//! ([`crate::unit::Unit::partial_derivative`]).
+
+use super::{CallResult, Instance};
+use crate::declaration::{Causality, Kind};
+use crate::lifecycle::Lifecycle;
+use crate::model_description::output_dependencies;
+
+impl Instance {
+    /// Whether the interface this instance was created for provides directional derivatives.
+    fn provides_directional_derivatives(&self) -> bool {
+        if self.model_exchange {
+            self.unit
+                .model_exchange()
+                .is_some_and(|interface| interface.directional_derivatives)
+        } else {
+            self.declaration().capabilities.directional_derivatives
+        }
+    }
+
+    /// fmi2GetDirectionalDerivative (fmi3GetDirectionalDerivative): the unknowns are Real
+    /// outputs (state derivatives among them), the knowns the continuous states and Real inputs
+    /// that the ModelStructure lists among the outputs' dependencies; the unit answers the pairs
+    /// it declares, and a pair it does not is identically zero. In Initialization Mode
+    /// the unknowns would be the initial unknowns, whose derivatives with respect to the
+    /// parameters are not provided.
+    pub fn get_directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> CallResult {
+        let declaration = self.declaration();
+        if !self.provides_directional_derivatives() {
+            let interface = if self.model_exchange {
+                "Model Exchange"
+            } else {
+                "Co-Simulation"
+            };
+            return Err(format!(
+                "not supported: {} provides no directional derivatives in {interface} \
+                 (providesDirectionalDerivative is false)",
+                declaration.model_identifier
+            )
+            .into());
+        }
+        if self.lifecycle == Lifecycle::InitializationMode {
+            return Err(
+                "not supported in Initialization Mode, where the unknowns are the \
+                        initial unknowns: the partial derivatives are provided after \
+                        initialization"
+                    .into(),
+            );
+        }
+        if !self.state.is_prepared() {
+            return Err(
+                "the partial derivatives are not available: the unit was not initialized".into(),
+            );
+        }
+        let name = |reference: u32| &declaration.variables[reference as usize].name;
+        for &reference in unknowns.iter().chain(knowns) {
+            if declaration.variable(reference).is_none() {
+                return Err(format!("unknown value reference {reference}").into());
+            }
+        }
+        for (&known, &value) in knowns.iter().zip(seed) {
+            if !value.is_finite() {
+                return Err(format!("the seed {value} of {} must be finite", name(known)).into());
+            }
+        }
+        let dependencies = output_dependencies(declaration, self.unit.model_exchange());
+        let declared = |unknown: u32| {
+            dependencies
+                .iter()
+                .find(|output| output.value_reference == unknown)
+                .map_or(&[][..], |output| output.feedthrough.as_slice())
+        };
+        for &unknown in unknowns {
+            let variable = &declaration.variables[unknown as usize];
+            if variable.causality != Causality::Output || variable.kind != Kind::Real {
+                return Err(format!(
+                    "{} is not a Real output: the unknowns are the Real outputs",
+                    variable.name
+                )
+                .into());
+            }
+        }
+        // The knowns: every Real variable some output's dependencies list (the states and the
+        // Real inputs with direct feedthrough).
+        let mut all_knowns: Vec<u32> = dependencies
+            .iter()
+            .flat_map(|output| output.feedthrough.iter().copied())
+            .filter(|&reference| declaration.variables[reference as usize].kind == Kind::Real)
+            .collect();
+        all_knowns.sort_unstable();
+        all_knowns.dedup();
+        for &known in knowns {
+            if !all_knowns.contains(&known) {
+                let listed: Vec<&str> = all_knowns
+                    .iter()
+                    .map(|&reference| name(reference).as_str())
+                    .collect();
+                return Err(format!(
+                    "{} is not a known: the knowns are the Real variables the ModelStructure \
+                     lists among the outputs' dependencies ([{}])",
+                    name(known),
+                    listed.join(", ")
+                )
+                .into());
+            }
+        }
+        let time = self.time - self.start_time;
+        for (value, &unknown) in sensitivity.iter_mut().zip(unknowns) {
+            let mut sum = 0.0;
+            for (&known, &direction) in knowns.iter().zip(seed) {
+                // A known the unknown's dependencies do not list: identically zero, as the
+                // ModelStructure declares (FMI 2.0 §2.2.8, FMI 3.0 `dependencies`).
+                if !declared(unknown).contains(&known) {
+                    continue;
+                }
+                let partial = self
+                    .state
+                    .partial_derivative(&mut self.values, &self.texts, time, unknown, known)
+                    .ok_or_else(|| {
+                        format!(
+                            "d {} / d {} is not provided by the unit",
+                            name(unknown),
+                            name(known)
+                        )
+                    })?;
+                sum += partial * direction;
+            }
+            *value = sum;
+        }
+        Ok(())
+    }
+}

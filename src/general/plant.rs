@@ -13,6 +13,7 @@ use super::kinematics::Inverse;
 use super::object::ObjectPose;
 use super::work::{HandWork, Twist};
 
+mod continuous;
 mod stepping;
 
 /// Which state vector the workspace was configured at.

@@ -9,12 +9,13 @@ use crate::unit::Unit;
 pub trait ContinuousModel {
     /// Writes the continuous states.
     fn states(&self, states: &mut [f64]);
-    /// Overwrites the continuous states (finite, checked by the caller).
-    fn set_states(&mut self, states: &[f64]);
+    /// Overwrites the continuous states (finite, checked by the caller); an error names a
+    /// state the unit cannot take.
+    fn set_states(&mut self, states: &[f64]) -> Result<(), String>;
     /// Writes the derivatives for the inputs in `values` and `texts`.
     fn derivatives(&mut self, values: &mut [f64], texts: &[String], derivatives: &mut [f64]);
     /// Writes the event indicators.
-    fn event_indicators(&self, indicators: &mut [f64]);
+    fn event_indicators(&mut self, indicators: &mut [f64]);
     /// Writes the nominal magnitudes of the continuous states.
     fn nominals(&self, nominals: &mut [f64]);
     /// At an event: takes the discrete state the continuous state implies.
@@ -35,8 +36,8 @@ impl<U: Unit> ContinuousModel for Continuous<'_, U> {
         U::continuous_states(self.model, self.data, states);
     }
 
-    fn set_states(&mut self, states: &[f64]) {
-        U::set_continuous_states(self.model, self.data, states);
+    fn set_states(&mut self, states: &[f64]) -> Result<(), String> {
+        U::set_continuous_states(self.model, self.data, states)
     }
 
     fn derivatives(&mut self, values: &mut [f64], texts: &[String], derivatives: &mut [f64]) {
@@ -49,7 +50,7 @@ impl<U: Unit> ContinuousModel for Continuous<'_, U> {
         );
     }
 
-    fn event_indicators(&self, indicators: &mut [f64]) {
+    fn event_indicators(&mut self, indicators: &mut [f64]) {
         U::event_indicators(self.model, self.data, indicators);
     }
 

@@ -198,8 +198,15 @@ pub trait Unit: 'static {
     fn continuous_states(_model: &Self::Model, _data: &Self::Data, _states: &mut [f64]) {}
 
     /// Overwrites the continuous states (finite, checked by the caller); between events the
-    /// discrete state (a contact set) stays as it is.
-    fn set_continuous_states(_model: &Self::Model, _data: &mut Self::Data, _states: &[f64]) {}
+    /// discrete state (a contact set) stays as it is. A state the unit cannot take (a zero
+    /// orientation quaternion) is an error naming its variable.
+    fn set_continuous_states(
+        _model: &Self::Model,
+        _data: &mut Self::Data,
+        _states: &[f64],
+    ) -> Result<(), String> {
+        Ok(())
+    }
 
     /// Writes the derivatives of the continuous states for the current inputs.
     fn derivatives(
@@ -212,7 +219,7 @@ pub trait Unit: 'static {
     }
 
     /// Writes the event indicators: an event happens where one changes sign.
-    fn event_indicators(_model: &Self::Model, _data: &Self::Data, _indicators: &mut [f64]) {}
+    fn event_indicators(_model: &Self::Model, _data: &mut Self::Data, _indicators: &mut [f64]) {}
 
     /// Writes the nominal magnitudes of the continuous states (their units).
     fn nominals(_model: &Self::Model, _nominals: &mut [f64]) {}

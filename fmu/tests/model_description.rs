@@ -51,7 +51,7 @@ fn declarations_and_copies() -> Vec<(
             let copy = directory
                 .join("hands")
                 .join(format!("{}.xml", declaration.model_identifier));
-            pairs.push((declaration, None, copy));
+            pairs.push((declaration, unit.model_exchange(), copy));
         }
     }
     pairs

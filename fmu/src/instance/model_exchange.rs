@@ -95,7 +95,7 @@ impl Instance {
                 return Err(format!("continuous state {name} = {value} must be finite").into());
             }
         }
-        self.with_continuous(|view, _, _| view.set_states(states))?;
+        self.with_continuous(|view, _, _| view.set_states(states))??;
         self.outputs_current = false;
         Ok(())
     }

@@ -331,8 +331,13 @@ impl Unit for SoftFingerHand {
         states.copy_from_slice(&data.values()[..model.plant.continuous_state_count()]);
     }
 
-    fn set_continuous_states(model: &HandModel, data: &mut PlantState, states: &[f64]) {
+    fn set_continuous_states(
+        model: &HandModel,
+        data: &mut PlantState,
+        states: &[f64],
+    ) -> Result<(), String> {
         model.plant.set_continuous_states(data, states);
+        Ok(())
     }
 
     fn derivatives(
@@ -346,7 +351,7 @@ impl Unit for SoftFingerHand {
         model.plant.continuous_rate(data, derivatives);
     }
 
-    fn event_indicators(model: &HandModel, data: &PlantState, indicators: &mut [f64]) {
+    fn event_indicators(model: &HandModel, data: &mut PlantState, indicators: &mut [f64]) {
         model.plant.contact_indicators(data, indicators);
     }
 

@@ -1,15 +1,18 @@
 //! `<Hand>Hand`: the general plant of a hand file (serial-chain fingers with motors, 4-DOF soft
 //! contacts, the rigid object). The joint torques are inputs held over each step.
+//! Co-Simulation and Model Exchange: the continuous states are the plant's state vector
+//! [phi, phi_dot, p_o, q_o, v_o, omega_o, psi], their derivatives the plant's own rate with the
+//! contact set frozen, and two indicators per fingertip locate its contact changes.
 
 use serde::{Deserialize, Serialize};
 use softfinger::general::{GeneralPlant, Hand};
 
 use crate::declaration::{Boolean, Builder, Declaration, Real, Values};
-use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit};
+use crate::unit::{BuildError, Environment, ModelExchange, StepLimits, StepOutcome, Unit};
 
 use super::variables::{
-    coordinate_outputs, integrating_step_limits, torque_signals, Direction, HandConfiguration,
-    HandParameters, JointSignals, ObjectSignals,
+    coordinate_outputs, integrating_step_limits, joint_name, rate_unit, sized, torque_signals,
+    Direction, HandConfiguration, HandParameters, JointSignals, ObjectSignals,
 };
 
 /// The plant's variables.
@@ -29,6 +32,131 @@ pub struct PlantVariables {
     deformation: Vec<[Real; 4]>,
     /// Whether each fingertip touches the object.
     contact: Vec<Boolean>,
+    /// The derivatives of the continuous states that are not states themselves.
+    rates: StateRates,
+    /// Per fingertip: its normal compression d_n (m) and normal spring-damper force (N), the
+    /// event indicators (see `GeneralPlant::contact_indicators`).
+    contact_indicators: Vec<[Real; 2]>,
+    /// The continuous states and their derivatives, in the plant's state-vector order.
+    states: Vec<(Real, Real)>,
+}
+
+/// Outputs declared for Model Exchange (in both interfaces): the rates of the states whose
+/// rates are not states themselves.
+#[derive(Debug)]
+struct StateRates {
+    /// phi_ddot per joint (rad/s^2 or m/s^2), depending directly on its finger's torques.
+    joint_acceleration: Vec<Real>,
+    /// q_o_dot (1/s).
+    orientation_rate: [Real; 4],
+    /// v_o_dot (m/s^2), world frame.
+    acceleration: [Real; 3],
+    /// omega_o_dot (rad/s^2), world frame.
+    angular_acceleration: [Real; 3],
+    /// Deformation rate per fingertip, contact frame (m/s, m/s, m/s, rad/s): the last is the
+    /// rate of the torsion state.
+    deformation_rate: Vec<[Real; 4]>,
+}
+
+impl StateRates {
+    /// Declares them after every other variable, so that those keep their value references.
+    fn declare(builder: &mut Builder, hand: &Hand, torque: &[Real]) -> Self {
+        let joints = hand.joints();
+        let joint_acceleration = (0..joints.len())
+            .map(|j| {
+                let finger = hand.finger_joint_range(joints[j].finger - 1);
+                let torques: Vec<u32> = torque[finger].iter().map(|handle| handle.0).collect();
+                builder
+                    .real(
+                        format!("{}.phi_ddot", joint_name(hand, j)),
+                        rate_unit(rate_unit(joints[j].unit())),
+                    )
+                    .describe(format!(
+                        "Acceleration of {}: depends directly on its finger's torques",
+                        joint_name(hand, j)
+                    ))
+                    .depends_on(&torques)
+                    .output()
+            })
+            .collect();
+        let mut vector = |name: &str, unit: &'static str, text: &str, components: &[&str]| {
+            (0..components.len())
+                .map(|k| {
+                    builder
+                        .real(format!("object.{name}[{}]", k + 1), unit)
+                        .describe(format!("{text} {}", components[k]))
+                        .output()
+                })
+                .collect::<Vec<_>>()
+        };
+        let axes = ["x", "y", "z"];
+        let orientation_rate = vector(
+            "orientation_rate",
+            "1/s",
+            "Rate of the object orientation quaternion, component",
+            &["w", "x", "y", "z"],
+        );
+        let acceleration = vector(
+            "acceleration",
+            "m/s2",
+            "Object linear acceleration, world",
+            &axes,
+        );
+        let angular_acceleration = vector(
+            "angular_acceleration",
+            "rad/s2",
+            "Object angular acceleration about world",
+            &axes,
+        );
+        let deformation_rate = (1..=hand.finger_count())
+            .map(|i| {
+                std::array::from_fn(|k| {
+                    builder
+                        .real(
+                            format!("finger[{i}].deformation_rate[{}]", k + 1),
+                            rate_unit(DEFORMATION_UNITS[k]),
+                        )
+                        .describe(format!(
+                            "Rate of the deformation of fingertip {i} (contact frame), {}",
+                            CONTACT_AXES[k]
+                        ))
+                        .output()
+                })
+            })
+            .collect();
+        StateRates {
+            joint_acceleration,
+            orientation_rate: sized(orientation_rate),
+            acceleration: sized(acceleration),
+            angular_acceleration: sized(angular_acceleration),
+            deformation_rate,
+        }
+    }
+}
+
+/// The event indicators of each fingertip, declared after the rates.
+fn declare_contact_indicators(builder: &mut Builder, hand: &Hand) -> Vec<[Real; 2]> {
+    (1..=hand.finger_count())
+        .map(|i| {
+            [
+                builder
+                    .real(format!("finger[{i}].compression"), "m")
+                    .describe(format!(
+                        "Normal deformation of fingertip {i} into the object: the contact can \
+                         be closed only while it is positive (event indicator)"
+                    ))
+                    .output(),
+                builder
+                    .real(format!("finger[{i}].compressive_force"), "N")
+                    .describe(format!(
+                        "Normal spring-damper force of fingertip {i}, first rows of K d + B \
+                         d_dot, also while open: the contact stays closed only while it is not \
+                         negative (event indicator)"
+                    ))
+                    .output(),
+            ]
+        })
+        .collect()
 }
 
 /// The hand, and the plant at its initial state.
@@ -36,14 +164,28 @@ pub struct PlantVariables {
 pub struct PlantModel {
     hand: Hand,
     initial: GeneralPlant,
+    /// Index of the orientation quaternion's first component among the continuous states.
+    orientation_state: usize,
 }
 
-/// The plant and the torque buffer it is stepped with.
+/// The plant and the buffers it is stepped and evaluated with.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct PlantData {
     plant: GeneralPlant,
     /// The inputs of the current step (N m or N), so that stepping allocates nothing.
     torques: Vec<f64>,
+    /// The state's rate and the contact indicators, for the outputs.
+    rate: Vec<f64>,
+    indicators: Vec<f64>,
+}
+
+impl PlantData {
+    /// Takes the torque inputs from `values`.
+    fn hold_torques(&mut self, variables: &PlantVariables, values: &Values) {
+        for (torque, handle) in self.torques.iter_mut().zip(&variables.torque) {
+            *torque = values.real(*handle);
+        }
+    }
 }
 
 /// The plant unit of a hand file.
@@ -106,7 +248,9 @@ impl Unit for GeneralHandUnit {
                     .output()
             })
             .collect();
-        let variables = PlantVariables {
+        let rates = StateRates::declare(&mut builder, hand, &torque);
+        let contact_indicators = declare_contact_indicators(&mut builder, hand);
+        let mut variables = PlantVariables {
             configuration,
             parameters,
             torque,
@@ -116,7 +260,11 @@ impl Unit for GeneralHandUnit {
             contact_force,
             deformation,
             contact,
+            rates,
+            contact_indicators,
+            states: Vec::new(),
         };
+        variables.states = variables.continuous_states();
         let declaration = configuration.finish(
             builder,
             "Hand",
@@ -139,13 +287,26 @@ impl Unit for GeneralHandUnit {
             .parameters
             .build(variables.configuration, values)?;
         let initial = GeneralPlant::new(&hand);
-        Ok(PlantModel { hand, initial })
+        let orientation = variables.object.orientation[0];
+        let orientation_state = variables
+            .states
+            .iter()
+            .position(|&(state, _)| state == orientation)
+            .expect("the orientation is a continuous state");
+        Ok(PlantModel {
+            hand,
+            initial,
+            orientation_state,
+        })
     }
 
     fn initial_data(model: &PlantModel) -> PlantData {
+        let plant = model.initial.clone();
         PlantData {
-            plant: model.initial.clone(),
             torques: vec![0.0; model.hand.joint_count()],
+            rate: vec![0.0; plant.continuous_state_count()],
+            indicators: vec![0.0; 2 * model.hand.finger_count()],
+            plant,
         }
     }
 
@@ -160,7 +321,19 @@ impl Unit for GeneralHandUnit {
         values: &mut Values,
         _time: f64,
     ) {
-        let (hand, plant) = (&model.hand, &data.plant);
+        data.hold_torques(variables, values);
+        let hand = &model.hand;
+        let computed = data
+            .plant
+            .continuous_rate(hand, &data.torques, &mut data.rate)
+            .and_then(|()| data.plant.contact_indicators(hand, &mut data.indicators));
+        if computed.is_err() {
+            // The buffers are the hand's sizes: unreachable, but never a stale value.
+            data.rate.fill(f64::NAN);
+            data.indicators.fill(f64::NAN);
+        }
+        variables.write_rates(&data.rate, &data.indicators, &data.plant, values);
+        let plant = &data.plant;
         for (j, (&position, &velocity)) in plant
             .joint_positions()
             .iter()
@@ -198,12 +371,145 @@ impl Unit for GeneralHandUnit {
         _time: f64,
         step: f64,
     ) -> Result<StepOutcome, String> {
-        for (torque, handle) in data.torques.iter_mut().zip(&variables.torque) {
-            *torque = values.real(*handle);
-        }
+        data.hold_torques(variables, values);
         data.plant
             .advance(&model.hand, &data.torques, step)
             .map(|()| StepOutcome::Completed)
             .map_err(|error| error.to_string())
+    }
+
+    /// The plant's state vector in its own order, each value with its derivative variable, and
+    /// two contact indicators per fingertip. No directional derivatives (docs/fmi.md).
+    fn model_exchange(variables: &PlantVariables) -> Option<ModelExchange> {
+        Some(ModelExchange {
+            states: variables
+                .states
+                .iter()
+                .map(|(state, derivative)| (state.0, derivative.0))
+                .collect(),
+            event_indicators: variables
+                .contact_indicators
+                .iter()
+                .flatten()
+                .map(|handle| handle.0)
+                .collect(),
+            directional_derivatives: false,
+        })
+    }
+
+    fn continuous_states(_model: &PlantModel, data: &PlantData, states: &mut [f64]) {
+        states.copy_from_slice(data.plant.state_values());
+    }
+
+    fn set_continuous_states(
+        model: &PlantModel,
+        data: &mut PlantData,
+        states: &[f64],
+    ) -> Result<(), String> {
+        let quaternion = &states[model.orientation_state..model.orientation_state + 4];
+        if quaternion.iter().all(|&component| component == 0.0) {
+            return Err(
+                "the orientation quaternion object.orientation[1..4] is zero: it must be a \
+                 rotation (any non-zero length; it is normalised)"
+                    .into(),
+            );
+        }
+        data.plant
+            .set_continuous_state(&model.hand, states)
+            .map_err(|error| error.to_string())
+    }
+
+    fn derivatives(
+        variables: &PlantVariables,
+        model: &PlantModel,
+        data: &mut PlantData,
+        values: &Values,
+        derivatives: &mut [f64],
+    ) {
+        data.hold_torques(variables, values);
+        if data
+            .plant
+            .continuous_rate(&model.hand, &data.torques, derivatives)
+            .is_err()
+        {
+            // The instance checked the length: unreachable, and then refused as not finite.
+            derivatives.fill(f64::NAN);
+        }
+    }
+
+    fn event_indicators(model: &PlantModel, data: &mut PlantData, indicators: &mut [f64]) {
+        if data
+            .plant
+            .contact_indicators(&model.hand, indicators)
+            .is_err()
+        {
+            indicators.fill(f64::NAN);
+        }
+    }
+
+    fn nominals(model: &PlantModel, nominals: &mut [f64]) {
+        if model
+            .initial
+            .continuous_nominals(&model.hand, nominals)
+            .is_err()
+        {
+            nominals.fill(1.0);
+        }
+    }
+
+    fn update_discrete_states(model: &PlantModel, data: &mut PlantData) {
+        data.plant.update_contact_set(&model.hand);
+    }
+}
+
+impl PlantVariables {
+    /// Writes the derivative of every state and the contact indicators (the derivatives that
+    /// are states themselves, velocities, get the same values as from the plant's accessors).
+    fn write_rates(
+        &self,
+        rate: &[f64],
+        indicators: &[f64],
+        plant: &GeneralPlant,
+        values: &mut Values,
+    ) {
+        for (&(_, derivative), &value) in self.states.iter().zip(rate) {
+            values.set_real(derivative, value);
+        }
+        for (i, handles) in self.rates.deformation_rate.iter().enumerate() {
+            let deformation_rate = plant.deformation_rate(i + 1);
+            for (&handle, &value) in handles.iter().zip(&deformation_rate) {
+                values.set_real(handle, value);
+            }
+        }
+        for (handles, pair) in self.contact_indicators.iter().zip(indicators.chunks(2)) {
+            for (&handle, &value) in handles.iter().zip(pair) {
+                values.set_real(handle, value);
+            }
+        }
+    }
+
+    /// The continuous states in the order of the plant's state vector [phi, phi_dot, p_o, q_o,
+    /// v_o, omega_o, psi] (`GeneralPlant::state_values`), each with its derivative.
+    fn continuous_states(&self) -> Vec<(Real, Real)> {
+        let (joints, object, rates) = (&self.joints, &self.object, &self.rates);
+        let pairs = |states: &[Real], derivatives: &[Real]| -> Vec<(Real, Real)> {
+            states
+                .iter()
+                .copied()
+                .zip(derivatives.iter().copied())
+                .collect()
+        };
+        let torsion: Vec<Real> = self.deformation.iter().map(|d| d[3]).collect();
+        let torsion_rate: Vec<Real> = rates.deformation_rate.iter().map(|d| d[3]).collect();
+        [
+            pairs(&joints.position, &joints.velocity),
+            pairs(&joints.velocity, &rates.joint_acceleration),
+            pairs(&object.position, &object.velocity),
+            pairs(&object.orientation, &rates.orientation_rate),
+            pairs(&object.velocity, &rates.acceleration),
+            pairs(&object.angular_velocity, &rates.angular_acceleration),
+            pairs(&torsion, &torsion_rate),
+        ]
+        .concat()
     }
 }

@@ -8,7 +8,7 @@
 
 use std::path::{Path, PathBuf};
 
-use softfinger_fmu::declaration::Declaration;
+use softfinger_fmu::registry::RegisteredUnit;
 use softfinger_fmu::registry::units;
 use softfinger_fmu::units::general::declare_hand_units;
 
@@ -61,41 +61,36 @@ pub fn build_all() -> Result<Vec<PathBuf>, PackageError> {
     Ok(written)
 }
 
-/// The declarations of the units generated from the hand file at `path`.
-pub fn hand_declarations(path: &Path) -> Result<Vec<Declaration>, PackageError> {
+/// The units generated from the hand file at `path`, declared (their declarations and Model
+/// Exchange interfaces).
+pub fn hand_units(path: &Path) -> Result<Vec<Box<dyn RegisteredUnit>>, PackageError> {
     let text = std::fs::read_to_string(path)
         .map_err(|error| PackageError::Io(path.to_path_buf(), error))?;
-    let units =
-        declare_hand_units(&text, &path.display().to_string()).map_err(PackageError::Hand)?;
-    Ok(units
-        .iter()
-        .map(|unit| unit.declaration().clone())
-        .collect())
+    declare_hand_units(&text, &path.display().to_string()).map_err(PackageError::Hand)
 }
 
 /// Builds the library and writes the FMUs of every hand file in `hand_files` into
-/// [`output_directory`]: `<Hand>Hand`, `<Hand>Controller`, `<Hand>Task` and
-/// `<Hand>Manipulation`.
+/// [`output_directory`]: `<Hand>Hand` (Co-Simulation and Model Exchange), `<Hand>Controller`,
+/// `<Hand>Task` and `<Hand>Manipulation`.
 pub fn build_hands(hand_files: &[PathBuf]) -> Result<Vec<PathBuf>, PackageError> {
     // Every file is checked before the (slow) library build.
-    let declarations = hand_files
+    let units = hand_files
         .iter()
-        .map(|path| hand_declarations(path))
+        .map(|path| hand_units(path))
         .collect::<Result<Vec<_>, _>>()?;
     let library_path = build_library()?;
     let library = std::fs::read(&library_path)
         .map_err(|error| PackageError::Io(library_path.clone(), error))?;
     let output = output_directory();
     std::fs::create_dir_all(&output).map_err(|error| PackageError::Io(output.clone(), error))?;
-    declarations
+    units
         .iter()
         .flatten()
-        .flat_map(|declaration| {
-            // The generated units are Co-Simulation only (issue 12 leaves their Model Exchange
-            // to the general model's rewrite).
+        .flat_map(|unit| {
+            let (declaration, model_exchange) = (unit.declaration(), unit.model_exchange());
             [
-                write_fmu(declaration, None, &library, &output),
-                fmi3::write_fmu(declaration, None, &library, &output),
+                write_fmu(declaration, model_exchange, &library, &output),
+                fmi3::write_fmu(declaration, model_exchange, &library, &output),
             ]
         })
         .collect()

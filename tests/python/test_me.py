@@ -5,203 +5,33 @@ propagators) of the same FMU driven by the same torques: the closed loop's
 torques of each paper case, held per control period, and those torques with a pull on finger 1
 that opens the contacts (in case D the damper brings the force to zero before the deformation).
 |x_o(ME) - x_o(CS)| <= 1e-9 m at every sample, and every contact change is located within 1 us
-of the CS plant's (found there by bisection of the step with FMU states)."""
+of the CS plant's (found there by bisection of the step with FMU states). The machinery is shared with
+the generated hands' test, test_hands_me.py, in model_exchange_support.py."""
 
-import math
 from ctypes import POINTER, c_double
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description, simulate_fmu
-from fmpy.fmi2 import FMU2Model, FMU2Slave
-from fmpy.fmi3 import FMU3Model, FMU3Slave
-from fmpy.sundials import CVodeSolver
+from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
 from conftest import SCENARIOS, UNITS, load_scenario, start_values
+from model_exchange_support import POSITION_TOLERANCE, RELATIVE_TOLERANCE, STANDARDS, Instance, Plant, compare
 
 PERIOD = 0.002
-# CVode's relative tolerance (the absolute one is it times each state's nominal, 1 cm or 1 cm/s).
-RELATIVE_TOLERANCE = 1e-12
-POSITION_TOLERANCE = 1e-9
-EVENT_TOLERANCE = 1e-6
-# The CS plant's event time is bisected to this (s), well inside EVENT_TOLERANCE.
-BISECTION = 1e-10
 PAPER_CASES = sorted(SCENARIOS.glob("case-*.toml"))
-STANDARDS = ["2.0", "3.0"]
-
-
-class Unit:
-    """An initialized instance of the hand through fmpy's FMU2 or FMU3 classes, with the calls
-    the tests need under one name for both standards."""
-
-    def __init__(self, hand, model_exchange, name, parameters):
-        fmi3 = hand.standard == "3.0"
-        kind = {(False, False): FMU2Slave, (False, True): FMU2Model, (True, False): FMU3Slave, (True, True): FMU3Model}[(fmi3, model_exchange)]
-        self.fmu = kind(guid=hand.description.guid, unzipDirectory=hand.directory, modelIdentifier="SoftFingerHand", instanceName=name)
-        self.fmi3 = fmi3
-        self.fmu.instantiate()
-        if not fmi3:
-            self.fmu.setupExperiment(startTime=0.0)
-        for variable, value in parameters.items():
-            self.set_reals([hand.reference(variable)], [value])
-        if fmi3:
-            self.fmu.enterInitializationMode(startTime=0.0)
-        else:
-            self.fmu.enterInitializationMode()
-        self.fmu.exitInitializationMode()
-
-    def set_reals(self, references, values):
-        (self.fmu.setFloat64 if self.fmi3 else self.fmu.setReal)(references, values)
-
-    def real(self, reference):
-        return (self.fmu.getFloat64 if self.fmi3 else self.fmu.getReal)([reference])[0]
-
-    def booleans(self, references):
-        return list(self.fmu.getBoolean(references))
-
-    def save(self):
-        return self.fmu.getFMUState() if self.fmi3 else self.fmu.getFMUstate()
-
-    def restore(self, state):
-        (self.fmu.setFMUState if self.fmi3 else self.fmu.setFMUstate)(state)
-
-    def free_state(self, state):
-        (self.fmu.freeFMUState if self.fmi3 else self.fmu.freeFMUstate)(state)
-
-    def derivatives(self):
-        """The getter of the derivatives, as CVodeSolver calls it."""
-        return self.fmu.getContinuousStateDerivatives if self.fmi3 else self.fmu.getDerivatives
-
-    def event_iteration(self):
-        update = self.fmu.updateDiscreteStates if self.fmi3 else self.fmu.newDiscreteStates
-        while update()[0]:
-            pass
-        self.fmu.enterContinuousTimeMode()
-
-    def finish(self):
-        self.fmu.terminate()
-        self.fmu.freeInstance()
-
-
-class Hand:
-    """The hand FMU of one standard: its description, extracted once."""
-
-    def __init__(self, fmu_directory, standard):
-        self.standard = standard
-        self.path = str(fmu_directory / ("fmi3" if standard == "3.0" else "") / "SoftFingerHand.fmu")
-        self.description = read_model_description(self.path)
-        self.directory = extract(self.path)
-        self.variables = {v.name: v for v in self.description.modelVariables}
-        self.torque = [self.reference("tau[1]"), self.reference("tau[2]")]
-        self.contact = [self.reference("contact[1]"), self.reference("contact[2]")]
-
-    def reference(self, name):
-        return self.variables[name].valueReference
-
-    def parameters(self, scenario_start_values):
-        """The scenario's values of the hand's parameters (the closed loop has more)."""
-        return {
-            name: float(value)
-            for name, value in scenario_start_values.items()
-            if name in self.variables and self.variables[name].causality == "parameter"
-        }
-
 
 
 @pytest.fixture(scope="module", params=STANDARDS, ids=lambda standard: f"FMI{standard}")
 def hand(fmu_directory, request):
-    return Hand(fmu_directory, request.param)
+    path = fmu_directory / ("fmi3" if request.param == "3.0" else "") / "SoftFingerHand.fmu"
+    return Plant(path, request.param, ["tau[1]", "tau[2]"], ["contact[1]", "contact[2]"], ["x_o"])
 
 
 def closed_loop(fmu_directory, settings):
     """The closed-loop unit's torques (row k: tau_k, held over [t_k, t_k+1)) and its x_o."""
     result = simulate_fmu(str(fmu_directory / "SoftFingerManipulation.fmu"), start_values=start_values(settings), stop_time=settings["t_stop"], output_interval=PERIOD, output=["x_o", "tau[1]", "tau[2]"])
     return np.column_stack([result["tau[1]"], result["tau[2]"]])[:-1], result["x_o"][1:]
-
-
-def co_simulation(hand, parameters, torques):
-    """x_o after each period of the CS plant, and its contact changes (time, before, after):
-    a period that changes the contact set is bisected with FMU states to BISECTION."""
-    unit = Unit(hand, False, "cs", parameters)
-    positions, events = [], []
-    for index, torque in enumerate(torques):
-        start = index * PERIOD
-        unit.set_reals(hand.torque, list(torque))
-        before, saved = unit.booleans(hand.contact), unit.save()
-        unit.fmu.doStep(start, PERIOD)
-        after = unit.booleans(hand.contact)
-        if after != before:
-            low, high = 0.0, PERIOD
-            while high - low > BISECTION:
-                middle = 0.5 * (low + high)
-                unit.restore(saved)
-                unit.fmu.doStep(start, middle)
-                low, high = (middle, high) if unit.booleans(hand.contact) == before else (low, middle)
-            events.append((start + high, before, after))
-            unit.restore(saved)
-            unit.fmu.doStep(start, PERIOD)
-        unit.free_state(saved)
-        positions.append(unit.real(hand.reference("x_o")))
-    unit.finish()
-    return np.array(positions), events
-
-
-class HeldInputs:
-    """The torques are set on the FMU at each period's event; CVode's root function asks its
-    input to apply itself, which has nothing to do here."""
-
-    def apply(self, *arguments, **keywords):
-        pass
-
-
-def model_exchange(hand, parameters, torques):
-    """x_o after each period of the ME plant under fmpy's CVode, and its contact changes (time,
-    before, after, the indicators that crossed). Each period starts with an event where the new
-    torques are set and the solver restarts; state events come from the four indicators."""
-    unit = Unit(hand, True, "me", parameters)
-    fmu, description = unit.fmu, hand.description
-    solver, time, positions, events = None, 0.0, [], []
-    for index, torque in enumerate(torques):
-        if index > 0:
-            fmu.enterEventMode()
-        unit.set_reals(hand.torque, list(torque))
-        unit.event_iteration()
-        if solver is None:
-            solver = CVodeSolver(nx=description.numberOfContinuousStates, nz=description.numberOfEventIndicators, get_x=fmu.getContinuousStates, set_x=fmu.setContinuousStates, get_dx=unit.derivatives(), get_z=fmu.getEventIndicators, get_nominals=fmu.getNominalsOfContinuousStates, set_time=fmu.setTime, input=HeldInputs(), startTime=time, relativeTolerance=RELATIVE_TOLERANCE, maxNumSteps=100000)
-        else:
-            solver.reset(time)
-        end = (index + 1) * PERIOD
-        while time < end and not math.isclose(time, end, rel_tol=0, abs_tol=1e-15):
-            state_event, roots, time = solver.step(time, end)
-            fmu.setTime(time)
-            fmu.completedIntegratorStep()
-            if state_event:
-                before = unit.booleans(hand.contact)
-                fmu.enterEventMode()
-                unit.event_iteration()
-                events.append((time, before, unit.booleans(hand.contact), list(np.flatnonzero(roots))))
-                solver.reset(time)
-        positions.append(unit.real(hand.reference("x_o")))
-    unit.finish()
-    return np.array(positions), events
-
-
-def compare(hand, parameters, torques):
-    """Runs both plants; asserts x_o within POSITION_TOLERANCE and the same contact changes
-    within EVENT_TOLERANCE; returns the CS events, the ME events and the differences."""
-    cs_positions, cs_events = co_simulation(hand, parameters, torques)
-    me_positions, me_events = model_exchange(hand, parameters, torques)
-    # Indicator crossings that leave the contact set as it is (a force crossing zero while the
-    # fingertip is already off) are events for the integrator only.
-    changes = [event for event in me_events if event[1] != event[2]]
-    position_difference = np.max(np.abs(me_positions - cs_positions))
-    assert position_difference <= POSITION_TOLERANCE, position_difference
-    assert [event[1:3] for event in changes] == [event[1:] for event in cs_events]
-    time_differences = [abs(me[0] - cs[0]) for me, cs in zip(changes, cs_events)]
-    assert all(difference <= EVENT_TOLERANCE for difference in time_differences), time_differences
-    print(f"FMI {hand.standard}: max |x_o(ME) - x_o(CS)| = {position_difference:.3e} m, contact changes {len(cs_events)}, event time differences {[f'{d:.2e}' for d in time_differences]} s")
-    return cs_events, changes, cs_positions
 
 
 def test_fmpy_finds_no_problem_in_the_hand_holding_both_interfaces(fmu_directory, hand):
@@ -235,7 +65,7 @@ def test_the_me_plant_under_cvode_is_the_cs_plant_over_the_paper_cases(fmu_direc
     torques, loop_positions = closed_loop(fmu_directory, settings)
     _, _, cs_positions = compare(hand, hand.parameters(start_values(settings)), torques)
     # The recorded torques are the loop's: the CS plant they drive is the closed loop's plant.
-    assert np.max(np.abs(cs_positions - loop_positions)) <= 1e-12
+    assert np.max(np.abs(cs_positions[:, 0] - loop_positions)) <= 1e-12
 
 
 @pytest.mark.parametrize("case", ["case-a.toml", "case-d.toml"])
@@ -269,7 +99,7 @@ def test_directional_derivatives_are_the_central_differences(hand):
     state_references = [unknown.variable.derivative.valueReference for unknown in description.derivatives]
     random = np.random.default_rng(12)
     for finger_off in (False, True):
-        unit = Unit(hand, True, "jacobian", {})
+        unit = Instance(hand, True, "jacobian", {})
         fmu = unit.fmu
         unit.event_iteration()
         x = np.zeros(states)

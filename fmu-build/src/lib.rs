@@ -8,8 +8,8 @@
 
 use std::path::{Path, PathBuf};
 
-use softfinger_fmu::registry::RegisteredUnit;
 use softfinger_fmu::registry::units;
+use softfinger_fmu::registry::RegisteredUnit;
 use softfinger_fmu::units::general::declare_hand_units;
 
 mod archive;

@@ -1,33 +1,31 @@
 //! Model Exchange masters, well-behaved and misusing (issue 12), through the exported FMI 2.0
-//! C functions: the states of the ME state machine each function is allowed in (a call in any
-//! other answers fmi2Error and leaves the instance in the error state), continuous states that
-//! are not finite refused naming the state, arrays of the wrong length refused, the contact set
-//! frozen between events and taken in Event Mode, FMU states kept per interface, and units
-//! without Model Exchange refusing it.
+//! C functions, for every unit with Model Exchange (SoftFingerHand and the `<Hand>Hand` of each
+//! shipped hand file): the states of the ME state machine each function is allowed in (a call
+//! in any other answers fmi2Error and leaves the instance in the error state), continuous
+//! states that are not finite refused naming the state, arrays of the wrong length refused,
+//! states and derivatives equal to the outputs they are, the contact set frozen between events
+//! and taken in Event Mode, FMU states kept per interface, and units without Model Exchange
+//! refusing it.
 // Unsafe code allowed: drives the units through the library's exported C functions.
 #![allow(unsafe_code)]
 
+#[path = "support/units.rs"]
+mod support;
+
 use std::ffi::CString;
+use std::sync::OnceLock;
 
 use softfinger_fmu::abi::*;
 use softfinger_fmu::declaration::Declaration;
 use softfinger_fmu::ffi::*;
 use softfinger_fmu::fmi2_model_exchange::*;
 use softfinger_fmu::registry::unit_by_identifier;
+use softfinger_fmu::unit::ModelExchange;
+use softfinger_fmu::units::general::hand_units;
+use support::{no_callbacks, resources_of, HAND_FILES};
 
-/// The hand's continuous states and event indicators.
+/// SoftFingerHand's continuous states.
 const STATES: usize = 6;
-const INDICATORS: usize = 4;
-
-fn no_callbacks() -> fmi2CallbackFunctions {
-    fmi2CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: std::ptr::null_mut(),
-    }
-}
 
 fn declaration(identifier: &str) -> &'static Declaration {
     unit_by_identifier(identifier)
@@ -35,16 +33,99 @@ fn declaration(identifier: &str) -> &'static Declaration {
         .declaration()
 }
 
-/// fmi2Instantiate of `identifier` for `fmu_type`; NULL when refused.
-fn instantiate(identifier: &str, fmu_type: fmi2Type) -> fmi2Component {
-    let guid = CString::new(declaration(identifier).guid.clone()).expect("no NUL");
+/// A unit with Model Exchange and what instantiating it needs.
+struct MeUnit {
+    declaration: &'static Declaration,
+    interface: &'static ModelExchange,
+    /// The file URI of the resources (for the units of a hand file).
+    resources: Option<CString>,
+}
+
+impl MeUnit {
+    /// SoftFingerHand, declared once.
+    fn paper() -> &'static MeUnit {
+        static HAND: OnceLock<MeUnit> = OnceLock::new();
+        HAND.get_or_init(|| {
+            let unit = unit_by_identifier("SoftFingerHand").expect("registered");
+            MeUnit {
+                declaration: unit.declaration(),
+                interface: unit.model_exchange().expect("Model Exchange"),
+                resources: None,
+            }
+        })
+    }
+
+    /// The `<Hand>Hand` of the shipped hand file `file`.
+    fn generated(file: &str) -> MeUnit {
+        let (directory, text) = resources_of(file);
+        let units = hand_units(&text, file).expect("a valid shipped hand");
+        let plant = &units[0];
+        MeUnit {
+            declaration: plant.declaration(),
+            interface: plant.model_exchange().expect("Model Exchange"),
+            resources: Some(
+                CString::new(format!("file://{}", directory.display())).expect("no NUL"),
+            ),
+        }
+    }
+
+    /// The generated hand units of every shipped hand file, declared once.
+    fn generated_hands() -> &'static [MeUnit] {
+        static HANDS: OnceLock<Vec<MeUnit>> = OnceLock::new();
+        HANDS.get_or_init(|| {
+            HAND_FILES
+                .iter()
+                .map(|file| MeUnit::generated(file))
+                .collect()
+        })
+    }
+
+    /// Every unit with Model Exchange.
+    fn all() -> impl Iterator<Item = &'static MeUnit> {
+        std::iter::once(MeUnit::paper()).chain(MeUnit::generated_hands())
+    }
+
+    fn name(&self) -> &'static str {
+        self.declaration.model_identifier
+    }
+
+    fn states(&self) -> usize {
+        self.interface.states.len()
+    }
+
+    fn indicators(&self) -> usize {
+        self.interface.event_indicators.len()
+    }
+
+    fn reference(&self, name: &str) -> u32 {
+        self.declaration
+            .variables
+            .iter()
+            .position(|variable| variable.name == name)
+            .unwrap_or_else(|| panic!("{} declares {name}", self.name())) as u32
+    }
+
+    /// fmi2Instantiate for `fmu_type`; NULL when refused.
+    fn instantiate(&self, fmu_type: fmi2Type) -> fmi2Component {
+        instantiate_with(self.declaration, self.resources.as_ref(), fmu_type)
+    }
+}
+
+/// fmi2Instantiate of the unit of `declaration` for `fmu_type`; NULL when refused.
+fn instantiate_with(
+    declaration: &Declaration,
+    resources: Option<&CString>,
+    fmu_type: fmi2Type,
+) -> fmi2Component {
+    let guid = CString::new(declaration.guid.clone()).expect("no NUL");
+    let resources = resources.map_or(std::ptr::null(), |uri| uri.as_ptr());
     // SAFETY: valid C strings and callbacks that outlive the call.
     unsafe {
         fmi2Instantiate(
             c"me-master".as_ptr(),
             fmu_type,
             guid.as_ptr(),
-            std::ptr::null(),
+            resources,
             &no_callbacks(),
             0,
             0,
@@ -52,23 +133,39 @@ fn instantiate(identifier: &str, fmu_type: fmi2Type) -> fmi2Component {
     }
 }
 
-/// A Model Exchange instance of SoftFingerHand, freed on drop.
-struct Hand(fmi2Component);
+/// fmi2Instantiate of the paper's unit `identifier` for `fmu_type`; NULL when refused.
+fn instantiate(identifier: &str, fmu_type: fmi2Type) -> fmi2Component {
+    instantiate_with(declaration(identifier), None, fmu_type)
+}
+
+/// A Model Exchange instance of a unit, freed on drop.
+struct Instance<'u>(fmi2Component, &'u MeUnit);
+
+/// A Model Exchange instance of SoftFingerHand.
+type Hand = Instance<'static>;
 
 impl Hand {
+    /// SoftFingerHand in Continuous-Time Mode.
+    fn in_continuous_time_mode() -> Hand {
+        Instance::in_continuous_time_mode_of(MeUnit::paper())
+    }
+}
+
+impl<'u> Instance<'u> {
     /// Instantiated for Model Exchange (not initialized).
-    fn new() -> Hand {
-        let raw = instantiate("SoftFingerHand", FMI2_MODEL_EXCHANGE);
+    fn of(unit: &'u MeUnit) -> Instance<'u> {
+        let raw = unit.instantiate(FMI2_MODEL_EXCHANGE);
         assert!(
             !raw.is_null(),
-            "SoftFingerHand instantiates for Model Exchange"
+            "{} instantiates for Model Exchange",
+            unit.name()
         );
-        Hand(raw)
+        Instance(raw, unit)
     }
 
     /// Initialized: in Event Mode after fmi2ExitInitializationMode.
-    fn in_event_mode() -> Hand {
-        let hand = Hand::new();
+    fn in_event_mode_of(unit: &'u MeUnit) -> Instance<'u> {
+        let hand = Instance::of(unit);
         // SAFETY: a live component.
         unsafe {
             assert_eq!(fmi2SetupExperiment(hand.0, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);
@@ -79,8 +176,8 @@ impl Hand {
     }
 
     /// Initialized, the event iteration done, in Continuous-Time Mode.
-    fn in_continuous_time_mode() -> Hand {
-        let hand = Hand::in_event_mode();
+    fn in_continuous_time_mode_of(unit: &'u MeUnit) -> Instance<'u> {
+        let hand = Instance::in_event_mode_of(unit);
         assert_eq!(hand.new_discrete_states().0, FMI2_OK);
         // SAFETY: a live component.
         assert_eq!(unsafe { fmi2EnterContinuousTimeMode(hand.0) }, FMI2_OK);
@@ -102,9 +199,10 @@ impl Hand {
     }
 
     fn states(&self) -> (fmi2Status, Vec<f64>) {
-        let mut states = vec![0.0; STATES];
+        let count = self.1.states();
+        let mut states = vec![0.0; count];
         // SAFETY: a live component and an array of the stated length.
-        let status = unsafe { fmi2GetContinuousStates(self.0, states.as_mut_ptr(), STATES) };
+        let status = unsafe { fmi2GetContinuousStates(self.0, states.as_mut_ptr(), count) };
         (status, states)
     }
 
@@ -114,21 +212,23 @@ impl Hand {
     }
 
     fn derivatives(&self) -> (fmi2Status, Vec<f64>) {
-        let mut derivatives = vec![0.0; STATES];
+        let count = self.1.states();
+        let mut derivatives = vec![0.0; count];
         // SAFETY: a live component and an array of the stated length.
-        let status = unsafe { fmi2GetDerivatives(self.0, derivatives.as_mut_ptr(), STATES) };
+        let status = unsafe { fmi2GetDerivatives(self.0, derivatives.as_mut_ptr(), count) };
         (status, derivatives)
     }
 
     fn indicators(&self) -> (fmi2Status, Vec<f64>) {
-        let mut indicators = vec![0.0; INDICATORS];
+        let count = self.1.indicators();
+        let mut indicators = vec![0.0; count];
         // SAFETY: a live component and an array of the stated length.
-        let status = unsafe { fmi2GetEventIndicators(self.0, indicators.as_mut_ptr(), INDICATORS) };
+        let status = unsafe { fmi2GetEventIndicators(self.0, indicators.as_mut_ptr(), count) };
         (status, indicators)
     }
 
     fn real(&self, name: &str) -> f64 {
-        let reference = reference("SoftFingerHand", name);
+        let reference = self.1.reference(name);
         let mut value = f64::NAN;
         // SAFETY: a live component and one-element arrays.
         let status = unsafe { fmi2GetReal(self.0, &reference, 1, &mut value) };
@@ -137,7 +237,7 @@ impl Hand {
     }
 
     fn boolean(&self, name: &str) -> bool {
-        let reference = reference("SoftFingerHand", name);
+        let reference = self.1.reference(name);
         let mut value = 0;
         // SAFETY: a live component and one-element arrays.
         let status = unsafe { fmi2GetBoolean(self.0, &reference, 1, &mut value) };
@@ -146,7 +246,7 @@ impl Hand {
     }
 
     fn set_real(&self, name: &str, value: f64) -> fmi2Status {
-        let reference = reference("SoftFingerHand", name);
+        let reference = self.1.reference(name);
         // SAFETY: a live component and one-element arrays.
         unsafe { fmi2SetReal(self.0, &reference, 1, &value) }
     }
@@ -158,7 +258,7 @@ impl Hand {
     }
 }
 
-impl Drop for Hand {
+impl Drop for Instance<'_> {
     fn drop(&mut self) {
         // SAFETY: the component is live until here.
         unsafe { fmi2FreeInstance(self.0) }
@@ -257,87 +357,113 @@ fn the_contact_set_is_frozen_between_events_and_taken_in_event_mode() {
 fn calls_outside_their_states_answer_fmi2_error() {
     // SAFETY: a live component and arrays of the stated lengths in every call.
     unsafe {
-        type Call = Box<dyn Fn(&Hand) -> fmi2Status>;
+        type Call = Box<dyn Fn(&Instance) -> fmi2Status>;
+        type Make = fn(&'static MeUnit) -> Instance<'static>;
         // How to get to the state, the state's name, a call that is illegal there.
-        type Case = (&'static str, fn() -> Hand, Call);
-        let set_states: Call = Box::new(|hand| hand.set_states(&[0.0; STATES]));
-        let new_discrete: Call = Box::new(|hand| hand.new_discrete_states().0);
-        let derivatives: Call = Box::new(|hand| hand.derivatives().0);
-        let continuous_time: Call = Box::new(|hand| fmi2EnterContinuousTimeMode(hand.0));
-        let completed: Call = Box::new(|hand| {
-            let (mut enter, mut terminate) = (0, 0);
-            fmi2CompletedIntegratorStep(hand.0, 1, &mut enter, &mut terminate)
-        });
-        let step: Call = Box::new(|hand| fmi2DoStep(hand.0, 0.0, 0.002, 1));
-        let set_time: Call = Box::new(|hand| fmi2SetTime(hand.0, 0.0));
-        let event_mode: Call = Box::new(|hand| fmi2EnterEventMode(hand.0));
-        let cases: Vec<Case> = vec![
-            ("Instantiated", Hand::new, derivatives),
-            ("Instantiated", Hand::new, set_time),
-            ("Instantiated", Hand::new, event_mode),
-            ("EventMode", Hand::in_event_mode, set_states),
-            ("EventMode", Hand::in_event_mode, completed),
-            ("EventMode", Hand::in_event_mode, step),
-            (
-                "ContinuousTimeMode",
-                Hand::in_continuous_time_mode,
-                new_discrete,
-            ),
-            (
-                "ContinuousTimeMode",
-                Hand::in_continuous_time_mode,
-                continuous_time,
-            ),
-        ];
-        for (index, (state, make, call)) in cases.into_iter().enumerate() {
-            let hand = make();
-            assert_eq!(call(&hand), FMI2_ERROR, "case {index} in {state}");
-            // The error state: only getters, FMU states, reset and free remain.
-            assert_eq!(fmi2EnterEventMode(hand.0), FMI2_ERROR, "case {index}");
-            hand.reset();
+        type Case = (&'static str, Make, Call);
+        for unit in MeUnit::all() {
+            let set_states: Call = Box::new(|hand| hand.set_states(&vec![0.0; hand.1.states()]));
+            let new_discrete: Call = Box::new(|hand| hand.new_discrete_states().0);
+            let derivatives: Call = Box::new(|hand| hand.derivatives().0);
+            let continuous_time: Call = Box::new(|hand| fmi2EnterContinuousTimeMode(hand.0));
+            let completed: Call = Box::new(|hand| {
+                let (mut enter, mut terminate) = (0, 0);
+                fmi2CompletedIntegratorStep(hand.0, 1, &mut enter, &mut terminate)
+            });
+            let step: Call = Box::new(|hand| fmi2DoStep(hand.0, 0.0, 0.002, 1));
+            let set_time: Call = Box::new(|hand| fmi2SetTime(hand.0, 0.0));
+            let event_mode: Call = Box::new(|hand| fmi2EnterEventMode(hand.0));
+            let cases: Vec<Case> = vec![
+                ("Instantiated", Instance::of, derivatives),
+                ("Instantiated", Instance::of, set_time),
+                ("Instantiated", Instance::of, event_mode),
+                ("EventMode", Instance::in_event_mode_of, set_states),
+                ("EventMode", Instance::in_event_mode_of, completed),
+                ("EventMode", Instance::in_event_mode_of, step),
+                (
+                    "ContinuousTimeMode",
+                    Instance::in_continuous_time_mode_of,
+                    new_discrete,
+                ),
+                (
+                    "ContinuousTimeMode",
+                    Instance::in_continuous_time_mode_of,
+                    continuous_time,
+                ),
+            ];
+            for (index, (state, make, call)) in cases.into_iter().enumerate() {
+                let hand = make(unit);
+                let name = unit.name();
+                assert_eq!(call(&hand), FMI2_ERROR, "{name}: case {index} in {state}");
+                // The error state: only getters, FMU states, reset and free remain.
+                assert_eq!(
+                    fmi2EnterEventMode(hand.0),
+                    FMI2_ERROR,
+                    "{name}: case {index}"
+                );
+                hand.reset();
+            }
         }
     }
 }
 
 #[test]
 fn continuous_states_that_are_not_finite_or_of_the_wrong_count_are_refused() {
-    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        for position in 0..STATES {
-            let hand = Hand::in_continuous_time_mode();
-            let (_, original) = hand.states();
-            let mut states = original.clone();
-            states[position] = bad;
-            assert_eq!(hand.set_states(&states), FMI2_ERROR, "{bad} at {position}");
-            // Refused whole: the states are the ones before.
-            assert_eq!(hand.states(), (FMI2_OK, original), "{bad} at {position}");
+    for unit in MeUnit::all() {
+        let name = unit.name();
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for position in 0..unit.states() {
+                let hand = Instance::in_continuous_time_mode_of(unit);
+                let (_, original) = hand.states();
+                let mut states = original.clone();
+                states[position] = bad;
+                assert_eq!(
+                    hand.set_states(&states),
+                    FMI2_ERROR,
+                    "{name}: {bad} at {position}"
+                );
+                // Refused whole: the states are the ones before.
+                assert_eq!(
+                    hand.states(),
+                    (FMI2_OK, original),
+                    "{name}: {bad} at {position}"
+                );
+            }
         }
-    }
-    let hand = Hand::in_continuous_time_mode();
-    let (_, states) = hand.states();
-    assert_eq!(hand.set_states(&states[..STATES - 1]), FMI2_ERROR);
-    hand.reset();
-    let hand = Hand::in_continuous_time_mode();
-    let mut too_many = vec![0.0; INDICATORS + 1];
-    // SAFETY: a live component; NULL and a long array are what the test passes.
-    unsafe {
+        let hand = Instance::in_continuous_time_mode_of(unit);
+        let (_, states) = hand.states();
         assert_eq!(
-            fmi2GetEventIndicators(hand.0, too_many.as_mut_ptr(), too_many.len()),
-            FMI2_ERROR
+            hand.set_states(&states[..unit.states() - 1]),
+            FMI2_ERROR,
+            "{name}"
         );
         hand.reset();
-        let hand = Hand::in_continuous_time_mode();
-        assert_eq!(
-            fmi2GetDerivatives(hand.0, std::ptr::null_mut(), STATES),
-            FMI2_ERROR
-        );
-        let hand = Hand::in_continuous_time_mode();
-        assert_eq!(
-            fmi2NewDiscreteStates(hand.0, std::ptr::null_mut()),
-            FMI2_ERROR
-        );
-        assert_eq!(fmi2SetTime(std::ptr::null_mut(), 0.0), FMI2_ERROR);
-        let hand = Hand::in_continuous_time_mode();
-        assert_eq!(fmi2SetTime(hand.0, f64::NAN), FMI2_ERROR);
+        let hand = Instance::in_continuous_time_mode_of(unit);
+        let mut too_many = vec![0.0; unit.indicators() + 1];
+        // SAFETY: a live component; NULL and a long array are what the test passes.
+        unsafe {
+            assert_eq!(
+                fmi2GetEventIndicators(hand.0, too_many.as_mut_ptr(), too_many.len()),
+                FMI2_ERROR,
+                "{name}"
+            );
+            hand.reset();
+            let hand = Instance::in_continuous_time_mode_of(unit);
+            assert_eq!(
+                fmi2GetDerivatives(hand.0, std::ptr::null_mut(), unit.states()),
+                FMI2_ERROR,
+                "{name}"
+            );
+            let hand = Instance::in_continuous_time_mode_of(unit);
+            assert_eq!(
+                fmi2NewDiscreteStates(hand.0, std::ptr::null_mut()),
+                FMI2_ERROR,
+                "{name}"
+            );
+            assert_eq!(fmi2SetTime(std::ptr::null_mut(), 0.0), FMI2_ERROR);
+            let hand = Instance::in_continuous_time_mode_of(unit);
+            assert_eq!(fmi2SetTime(hand.0, f64::NAN), FMI2_ERROR, "{name}");
+        }
     }
 }
 
@@ -376,7 +502,13 @@ fn units_without_model_exchange_refuse_it_and_co_simulation_instances_refuse_its
 
 #[test]
 fn fmu_states_restore_within_their_interface_only() {
-    let hand = Hand::in_continuous_time_mode();
+    for unit in MeUnit::all() {
+        fmu_states_restore_within_the_interface_of(unit);
+    }
+}
+
+fn fmu_states_restore_within_the_interface_of(unit: &MeUnit) {
+    let hand = Instance::in_continuous_time_mode_of(unit);
     let (_, original) = hand.states();
     let mut state: fmi2FMUstate = std::ptr::null_mut();
     let mut size = 0;
@@ -384,7 +516,8 @@ fn fmu_states_restore_within_their_interface_only() {
     unsafe {
         assert_eq!(fmi2GetFMUstate(hand.0, &mut state), FMI2_OK);
         let mut moved = original.clone();
-        moved[4] += 1e-3;
+        // The first state is a finger's position (m or rad).
+        moved[0] += 1e-3;
         assert_eq!(hand.set_states(&moved), FMI2_OK);
         assert_eq!(fmi2SetFMUstate(hand.0, state), FMI2_OK);
         assert_eq!(hand.states(), (FMI2_OK, original));
@@ -401,7 +534,7 @@ fn fmu_states_restore_within_their_interface_only() {
         );
         assert_eq!(fmi2FreeFMUstate(hand.0, &mut state), FMI2_OK);
         // The same unit instantiated for Co-Simulation refuses a Continuous-Time Mode state.
-        let co_simulation = instantiate("SoftFingerHand", FMI2_CO_SIMULATION);
+        let co_simulation = unit.instantiate(FMI2_CO_SIMULATION);
         let mut restored: fmi2FMUstate = std::ptr::null_mut();
         assert_eq!(
             fmi2DeSerializeFMUstate(co_simulation, bytes.as_ptr(), size, &mut restored),
@@ -463,5 +596,157 @@ fn directional_derivatives_are_the_generators_and_refused_outside_it() {
         );
         assert_eq!(status, FMI2_ERROR);
         fmi2FreeInstance(co_simulation);
+    }
+}
+
+#[test]
+fn states_derivatives_and_indicators_are_the_outputs_they_name() {
+    for unit in MeUnit::all() {
+        let name = unit.name();
+        let hand = Instance::in_continuous_time_mode_of(unit);
+        let (status, states) = hand.states();
+        assert_eq!(status, FMI2_OK, "{name}");
+        let (status, derivatives) = hand.derivatives();
+        assert_eq!(status, FMI2_OK, "{name}");
+        let (status, indicators) = hand.indicators();
+        assert_eq!(status, FMI2_OK, "{name}");
+        for (k, &(state, derivative)) in unit.interface.states.iter().enumerate() {
+            let variables = &unit.declaration.variables;
+            let (state_name, derivative_name) = (
+                &variables[state as usize].name,
+                &variables[derivative as usize].name,
+            );
+            assert_eq!(states[k], hand.real(state_name), "{name}: {state_name}");
+            let output = hand.real(derivative_name);
+            assert!(
+                (derivatives[k] - output).abs() <= 1e-12 * (1.0 + output.abs()),
+                "{name}: {derivative_name}: {} against {output}",
+                derivatives[k]
+            );
+        }
+        for (&indicator, &value) in unit.interface.event_indicators.iter().zip(&indicators) {
+            let indicator_name = &unit.declaration.variables[indicator as usize].name;
+            assert_eq!(value, hand.real(indicator_name), "{name}: {indicator_name}");
+        }
+        // The initial grasp: every fingertip compressed with a compressive force.
+        assert!(
+            indicators.iter().all(|&g| g > 0.0),
+            "{name}: {indicators:?}"
+        );
+        let mut nominals = vec![0.0; unit.states()];
+        // SAFETY: a live component and an array of the stated length.
+        let status = unsafe {
+            fmi2GetNominalsOfContinuousStates(hand.0, nominals.as_mut_ptr(), unit.states())
+        };
+        assert_eq!(status, FMI2_OK, "{name}");
+        assert!(nominals.iter().all(|&nominal| nominal > 0.0), "{name}");
+        // A torque feeds through into the derivatives.
+        let torque = unit
+            .declaration
+            .variables
+            .iter()
+            .find(|variable| variable.causality == softfinger_fmu::declaration::Causality::Input)
+            .expect("the plant has torque inputs");
+        assert_eq!(hand.set_real(&torque.name, 0.05), FMI2_OK, "{name}");
+        assert_ne!(hand.derivatives().1, derivatives, "{name}: {}", torque.name);
+    }
+}
+
+#[test]
+fn a_generated_hands_contact_set_is_frozen_between_events_and_taken_in_event_mode() {
+    let hand = Instance::in_continuous_time_mode_of(&MeUnit::generated_hands()[0]);
+    assert_eq!(hand.1.name(), "KimTwoFingerHand");
+    let (_, mut states) = hand.states();
+    // Finger 1's prismatic joint (left of the object, pressing along +x) pulled back 1 cm: its
+    // compression indicator turns negative.
+    states[0] -= 0.01;
+    assert_eq!(hand.set_states(&states), FMI2_OK);
+    let (_, indicators) = hand.indicators();
+    assert!(indicators[0] < 0.0 && indicators[2] > 0.0, "{indicators:?}");
+    assert!(hand.boolean("finger[1].contact"), "frozen until the event");
+    assert!(
+        hand.real("finger[1].contact_force[1]") < 0.0,
+        "the frozen set's spring pulls the object until the event"
+    );
+    // SAFETY: a live component.
+    assert_eq!(unsafe { fmi2EnterEventMode(hand.0) }, FMI2_OK);
+    let (status, info) = hand.new_discrete_states();
+    assert_eq!(status, FMI2_OK);
+    assert_eq!(
+        (
+            info.new_discrete_states_needed,
+            info.values_of_continuous_states_changed
+        ),
+        (0, 0)
+    );
+    assert!(!hand.boolean("finger[1].contact"));
+    assert_eq!(hand.real("finger[1].contact_force[1]"), 0.0);
+    assert!(hand.boolean("finger[2].contact"));
+    // The object's acceleration is finger 2's push alone now.
+    let (_, derivatives) = hand.derivatives();
+    let acceleration = hand.1.reference("object.acceleration[1]");
+    let row = hand
+        .1
+        .interface
+        .states
+        .iter()
+        .position(|&(_, derivative)| derivative == acceleration)
+        .expect("v_o's derivative");
+    assert!(derivatives[row] < 0.0, "finger 2 pushes towards -x");
+}
+
+#[test]
+fn a_zero_orientation_quaternion_is_refused() {
+    for unit in MeUnit::generated_hands() {
+        let hand = Instance::in_continuous_time_mode_of(unit);
+        let (_, original) = hand.states();
+        let first = unit.reference("object.orientation[1]");
+        let start = unit
+            .interface
+            .states
+            .iter()
+            .position(|&(state, _)| state == first)
+            .expect("the orientation is a state");
+        let mut states = original.clone();
+        states[start..start + 4].fill(0.0);
+        assert_eq!(hand.set_states(&states), FMI2_ERROR, "{}", unit.name());
+        assert_eq!(
+            hand.states(),
+            (FMI2_OK, original.clone()),
+            "{}",
+            unit.name()
+        );
+        hand.reset();
+        // Any other length is a rotation: normalised.
+        let hand = Instance::in_continuous_time_mode_of(unit);
+        let mut states = original.clone();
+        for component in &mut states[start..start + 4] {
+            *component *= 2.0;
+        }
+        assert_eq!(hand.set_states(&states), FMI2_OK, "{}", unit.name());
+        assert_eq!(hand.states(), (FMI2_OK, original), "{}", unit.name());
+    }
+}
+
+#[test]
+fn generated_hands_provide_no_directional_derivatives() {
+    for unit in MeUnit::generated_hands() {
+        assert!(!unit.interface.directional_derivatives);
+        let hand = Instance::in_continuous_time_mode_of(unit);
+        let (state, derivative) = unit.interface.states[0];
+        let mut sensitivity = [f64::NAN];
+        // SAFETY: a live component and arrays of the stated lengths.
+        let status = unsafe {
+            fmi2GetDirectionalDerivative(
+                hand.0,
+                [derivative].as_ptr(),
+                1,
+                [state].as_ptr(),
+                1,
+                [1.0].as_ptr(),
+                sensitivity.as_mut_ptr(),
+            )
+        };
+        assert_eq!(status, FMI2_ERROR, "{}", unit.name());
     }
 }

@@ -41,8 +41,8 @@ impl UnitUnderTest {
     }
 }
 
-/// A directory holding `hand.toml` for the hand file `file`.
-fn resources_of(file: &str) -> (PathBuf, String) {
+/// A directory holding `hand.toml` for the hand file `file`, and the file's text.
+pub fn resources_of(file: &str) -> (PathBuf, String) {
     let source = format!("{}/../examples/hands/{file}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&source).expect("a shipped hand file");
     let directory = std::env::temp_dir().join(format!(

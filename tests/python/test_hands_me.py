@@ -20,8 +20,8 @@ from conftest import HANDS, SHIPPED_HANDS
 from model_exchange_support import POSITION_TOLERANCE, STANDARDS, Plant, compare
 
 # CVode's relative tolerance for the generated hands: at 1e-12 the rotation of the planar and
-# spatial hands' objects, which the recorded torques drive open loop, drifts by up to 3e-9 rad
-# from the CS plant's over the task; at 1e-13 by 1e-9 rad.
+# spatial hands' objects, which the recorded torques drive open loop, drifts by up to 3.6e-8 rad
+# from the CS plant's over the task; at 1e-13 by 3.1e-9 rad (docs/fmi.md).
 RELATIVE_TOLERANCE = 1e-13
 POSE = ["object.position[1]", "object.position[2]", "object.position[3]", "object.orientation[1]", "object.orientation[2]", "object.orientation[3]", "object.orientation[4]"]
 PREFIXES = {prefix: file for file, prefix in SHIPPED_HANDS.items()}

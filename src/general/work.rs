@@ -212,13 +212,18 @@ impl HandWork {
     /// Whether contact i's deformation implies a closed contact: compressive along the normal,
     /// and the normal spring-damper force pushes (no adhesion).
     pub fn implied_closed(&self, hand: &Hand, i: usize) -> bool {
+        self.contacts[i].deformation[0] > 0.0 && self.normal_force(hand, i) >= 0.0
+    }
+
+    /// Finger i's normal spring-damper force K_n d + B_n d_dot (N; the first rows of its K and
+    /// B), also while the contact is open.
+    pub fn normal_force(&self, hand: &Hand, i: usize) -> f64 {
         let (finger, contact) = (&hand.fingers[i], &self.contacts[i]);
-        let normal_force = finger
+        finger
             .stiffness
             .row(0)
             .dot(&contact.deformation.transpose())
-            + finger.damping.row(0).dot(&contact.rate.transpose());
-        contact.deformation[0] > 0.0 && normal_force >= 0.0
+            + finger.damping.row(0).dot(&contact.rate.transpose())
     }
 
     /// force_world from force.

@@ -181,7 +181,7 @@ def main():
         "|---|---|",
         *rows,
         "",
-        f"Ratio ours / MuJoCo (2 ms step, noslip 10): {result['ratio_ours_to_mujoco']:.1f}",
+        f"Ratio ours / MuJoCo (2 ms step, noslip 10): {result['ratio_ours_to_mujoco']:.2f}",
         "",
         "Twin's object height error at the end of the task (m): "
         + ", ".join(f"{name}: {value:.2e}" for name, value in result["twin"]["final_object_z_error_m"].items()),

@@ -15,6 +15,7 @@ use std::sync::Mutex;
 use softfinger_fmu::abi_common::with_instance;
 use softfinger_fmu::declaration::{Causality, Kind};
 use softfinger_fmu::fmi3::abi::*;
+use softfinger_fmu::fmi3::fmu_state::*;
 use softfinger_fmu::fmi3::model_exchange::fmi3InstantiateModelExchange;
 use softfinger_fmu::fmi3::unsupported::*;
 use softfinger_fmu::fmi3::{fmi3FMUState, fmi3Instance, fmi3Status, time_reference};

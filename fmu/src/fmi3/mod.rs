@@ -3,7 +3,7 @@
 //! `time`. The instance, its checks and its FMU states are the FMI 2 ones ([`crate::instance`]);
 //! only the arguments differ:
 //! - [`abi`]: the functions the units provide (lifecycle, Float64/Int32/Boolean/String values,
-//!   steps, FMU states);
+//!   steps); [`fmu_state`]: their FMU states;
 //! - [`unsupported`]: every other function of the standard, answering fmi3Error with the reason;
 //! - [`model_description`]: the FMI 3.0 modelDescription.xml from the same declarations.
 //!
@@ -13,6 +13,7 @@
 #![allow(non_camel_case_types)]
 
 pub mod abi;
+pub mod fmu_state;
 pub mod model_description;
 pub mod model_exchange;
 pub mod unsupported;

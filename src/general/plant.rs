@@ -22,6 +22,15 @@ enum Source {
     Stage,
 }
 
+/// Which contact set the forces at a state take.
+#[derive(Clone, Copy)]
+enum ContactSet {
+    /// The set the state implies (the contact rule).
+    Implied,
+    /// The plant's current set, frozen.
+    Frozen,
+}
+
 /// State layout: [phi (n), phi_dot (n), p_o (3), q_o (4: w, x, y, z), nu (6), psi (n_f)].
 #[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
 pub(crate) struct Layout {
@@ -133,6 +142,11 @@ impl GeneralPlant {
 
     /// Re-evaluates the contact set and forces at the current state.
     fn refresh(&mut self, hand: &Hand) {
+        self.evaluate_at_state(hand, ContactSet::Implied);
+    }
+
+    /// The kinematics at the state, and the contact forces of the contact set `set`.
+    fn evaluate_at_state(&mut self, hand: &Hand, set: ContactSet) {
         configure(
             &mut self.work,
             hand,
@@ -140,7 +154,10 @@ impl GeneralPlant {
             &self.state,
             Inverse::NotNeeded,
         );
-        self.work.set_forces(hand, None);
+        match set {
+            ContactSet::Implied => self.work.set_forces(hand, None),
+            ContactSet::Frozen => self.work.set_forces(hand, Some(&self.closed)),
+        }
         for (i, contact) in self.work.contacts.iter().enumerate() {
             self.closed[i] = contact.closed;
             self.forces[i] = contact.force;

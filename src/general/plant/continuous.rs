@@ -6,11 +6,10 @@
 
 use nalgebra::DVector;
 
-use super::{configure, normalise, GeneralPlant, Source};
+use super::{normalise, ContactSet, GeneralPlant, Source};
 use crate::general::error::{ensure_length, GeneralError};
 use crate::general::hand::Hand;
 use crate::general::joint::JointKind;
-use crate::general::kinematics::Inverse;
 
 /// Contact indicators per fingertip: its normal compression (m) and its normal spring-damper
 /// force (N), in this order.
@@ -42,25 +41,8 @@ impl GeneralPlant {
         ensure_length("plant state", values, self.layout.dimension())?;
         self.state.copy_from_slice(values);
         normalise(&mut self.state, self.layout);
-        self.configure_at_state(hand);
+        self.evaluate_at_state(hand, ContactSet::Frozen);
         Ok(())
-    }
-
-    /// The kinematics at the state, and the contact forces of the frozen set.
-    fn configure_at_state(&mut self, hand: &Hand) {
-        configure(
-            &mut self.work,
-            hand,
-            self.layout,
-            &self.state,
-            Inverse::NotNeeded,
-        );
-        self.work.set_forces(hand, Some(&self.closed));
-        for (force, contact) in self.forces.iter_mut().zip(&self.work.contacts) {
-            *force = contact.force;
-        }
-        self.work_at_state = true;
-        self.rate_at_state = false;
     }
 
     /// Writes to `rate` the time derivative of the state with the joint forces `torques`
@@ -83,7 +65,7 @@ impl GeneralPlant {
         }
         self.torques.copy_from_slice(torques);
         if !self.work_at_state {
-            self.configure_at_state(hand);
+            self.evaluate_at_state(hand, ContactSet::Frozen);
         }
         // k_0 = f(state) with these torques: a step from here may start from it.
         let mut derivative = std::mem::replace(&mut self.k[0], DVector::zeros(0));
@@ -114,7 +96,7 @@ impl GeneralPlant {
             });
         }
         if !self.work_at_state {
-            self.configure_at_state(hand);
+            self.evaluate_at_state(hand, ContactSet::Frozen);
         }
         let pairs = indicators.chunks_exact_mut(CONTACT_INDICATORS_PER_FINGER);
         for (i, pair) in pairs.enumerate() {
@@ -129,7 +111,7 @@ impl GeneralPlant {
     /// [`GeneralPlant::contact_events`]).
     pub fn update_contact_set(&mut self, hand: &Hand) -> bool {
         if !self.work_at_state {
-            self.configure_at_state(hand);
+            self.evaluate_at_state(hand, ContactSet::Frozen);
         }
         let changed =
             (0..self.layout.fingers).any(|i| self.work.implied_closed(hand, i) != self.closed[i]);

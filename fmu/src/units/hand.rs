@@ -45,6 +45,17 @@ pub struct HandOutputs {
     pub object_acceleration: Real,
 }
 
+/// Declares the joint torque inputs tau[i] (N m), held over a step.
+pub fn declare_torques(builder: &mut Builder) -> PerFinger<Real> {
+    builder.per_finger(|b, i| {
+        b.real(format!("tau[{i}]"), "N.m")
+            .describe(format!(
+                "Joint torque of the motor of finger {i}, held over the step"
+            ))
+            .input(0.0)
+    })
+}
+
 impl HandOutputs {
     /// Declares the plant's outputs; none depends directly on an input.
     pub fn declare(builder: &mut Builder) -> Self {
@@ -263,13 +274,7 @@ impl Unit for SoftFingerHand {
         let defaults = Parameters::paper_case_a();
         let mut builder = Builder::default();
         let plant = PlantParameters::declare(&mut builder, &defaults);
-        let torque = builder.per_finger(|b, i| {
-            b.real(format!("tau[{i}]"), "N.m")
-                .describe(format!(
-                    "Joint torque of the motor of finger {i}, held over the step"
-                ))
-                .input(0.0)
-        });
+        let torque = declare_torques(&mut builder);
         let outputs = HandOutputs::declare(&mut builder);
         // Declared last, so the other variables keep their value references.
         let finger_velocity = builder.per_finger(|b, i| {

@@ -52,7 +52,7 @@ use crate::declaration::{
     Boolean, Builder, Capabilities, Declaration, Integer, PerFinger, Real, Text, Values, FINGERS,
 };
 use crate::unit::{BuildError, Environment, SafeStateReason, StepOutcome, Unit};
-use crate::units::hand::HandOutputs;
+use crate::units::hand::{declare_torques, HandOutputs};
 use crate::units::PlantParameters;
 
 // The estimate is of the hand this unit declares.
@@ -287,13 +287,7 @@ impl Unit for SoftFingerHandHIL {
                  is the transmission",
             )
             .parameter("");
-        let torque = builder.per_finger(|b, i| {
-            b.real(format!("tau[{i}]"), "N.m")
-                .describe(format!(
-                    "Joint torque of the motor of finger {i}, held over the step"
-                ))
-                .input(0.0)
-        });
+        let torque = declare_torques(&mut builder);
         let outputs = HandOutputs::declare(&mut builder);
         let round_trip = builder
             .real("hil_round_trip", "s")

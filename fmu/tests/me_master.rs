@@ -105,6 +105,18 @@ impl MeUnit {
             .unwrap_or_else(|| panic!("{} declares {name}", self.name())) as u32
     }
 
+    /// Whether the ModelStructure declares d `output` / d `known`: every output depends on
+    /// the continuous states, and on the inputs it names.
+    fn declares(&self, output: u32, known: u32) -> bool {
+        self.interface
+            .states
+            .iter()
+            .any(|&(state, _)| state == known)
+            || self.declaration.variables[output as usize]
+                .depends_on
+                .contains(&known)
+    }
+
     /// fmi2Instantiate for `fmu_type`; NULL when refused.
     fn instantiate(&self, fmu_type: fmi2Type) -> fmi2Component {
         instantiate_with(self.declaration, self.resources.as_ref(), fmu_type)
@@ -249,6 +261,96 @@ impl<'u> Instance<'u> {
         let reference = self.1.reference(name);
         // SAFETY: a live component and one-element arrays.
         unsafe { fmi2SetReal(self.0, &reference, 1, &value) }
+    }
+
+    fn reals(&self, references: &[u32]) -> Vec<f64> {
+        let mut values = vec![f64::NAN; references.len()];
+        // SAFETY: a live component and arrays of the stated length.
+        let status = unsafe {
+            fmi2GetReal(
+                self.0,
+                references.as_ptr(),
+                references.len(),
+                values.as_mut_ptr(),
+            )
+        };
+        assert_eq!(status, FMI2_OK, "fmi2GetReal");
+        values
+    }
+
+    fn set_reals(&self, references: &[u32], values: &[f64]) {
+        // SAFETY: a live component and arrays of the stated length.
+        let status = unsafe {
+            fmi2SetReal(
+                self.0,
+                references.as_ptr(),
+                references.len(),
+                values.as_ptr(),
+            )
+        };
+        assert_eq!(status, FMI2_OK, "fmi2SetReal");
+    }
+
+    /// The partial derivatives of `unknowns` with respect to `known` (a seed of 1).
+    fn directional_derivative(&self, unknowns: &[u32], known: u32) -> Vec<f64> {
+        let mut sensitivity = vec![f64::NAN; unknowns.len()];
+        // SAFETY: a live component and arrays of the stated lengths.
+        let status = unsafe {
+            fmi2GetDirectionalDerivative(
+                self.0,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                [known].as_ptr(),
+                1,
+                [1.0].as_ptr(),
+                sensitivity.as_mut_ptr(),
+            )
+        };
+        assert_eq!(status, FMI2_OK, "fmi2GetDirectionalDerivative");
+        sensitivity
+    }
+
+    /// From states around `grasp` until one implies an open contact, then takes that set in
+    /// Event Mode and returns to Continuous-Time Mode.
+    fn take_a_set_with_an_open_contact(
+        &self,
+        grasp: &[f64],
+        nominals: &[f64],
+        random: &mut Random,
+    ) {
+        for attempt in 0.. {
+            assert!(
+                attempt < 1000,
+                "{}: no state opens a contact",
+                self.1.name()
+            );
+            let scale = 0.05 * f64::from(1 + attempt % 8);
+            let state: Vec<f64> = grasp
+                .iter()
+                .zip(nominals)
+                .map(|(value, nominal)| value + scale * nominal * random.symmetric())
+                .collect();
+            assert_eq!(self.set_states(&state), FMI2_OK);
+            if self
+                .indicators()
+                .1
+                .iter()
+                .any(|&indicator| indicator <= 0.0)
+            {
+                break;
+            }
+        }
+        // SAFETY: a live component.
+        assert_eq!(unsafe { fmi2EnterEventMode(self.0) }, FMI2_OK);
+        assert_eq!(self.new_discrete_states().0, FMI2_OK);
+        // SAFETY: a live component.
+        assert_eq!(unsafe { fmi2EnterContinuousTimeMode(self.0) }, FMI2_OK);
+        let fingers = self.1.indicators() / 2;
+        assert!(
+            (1..=fingers).any(|i| !self.boolean(&format!("finger[{i}].contact"))),
+            "{}: a fingertip is open",
+            self.1.name()
+        );
     }
 
     /// fmi2Reset, which the error state allows: back to Instantiated.
@@ -729,25 +831,129 @@ fn a_zero_orientation_quaternion_is_refused() {
     }
 }
 
+/// A deterministic generator (xorshift64*), uniform in [-1, 1).
+struct Random(u64);
+
+impl Random {
+    fn symmetric(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let bits = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11;
+        2.0 * (bits as f64 / (1u64 << 53) as f64) - 1.0
+    }
+}
+
+/// Every declared pair of a generated hand's Jacobian, the Real outputs over the continuous
+/// states and torques, equals a central difference through the FMU's own set and get calls
+/// within 1e-6 of the largest partial of its output (plus 1e-9 for rows that are all but
+/// zero), and every pair not declared answers 0 as its central difference is, at 10 random
+/// states within a tenth of the nominals of the grasp with random torques, in the grasp's
+/// contact set and in one with a fingertip open. The outputs are not affine here (rotations,
+/// the inertia's configuration dependence), so the central differences carry a truncation
+/// error: steps of 1e-6 nominal (1e-6 N m or N for the torques) keep it and the round-off
+/// near 1e-9 of each row (`src/general/plant/outputs.rs` measures the same at the plant).
 #[test]
-fn generated_hands_provide_no_directional_derivatives() {
+fn generated_hands_directional_derivatives_are_the_central_differences_in_both_contact_sets() {
+    use softfinger_fmu::declaration::{Causality, Kind};
     for unit in MeUnit::generated_hands() {
-        assert!(!unit.interface.directional_derivatives);
-        let hand = Instance::in_continuous_time_mode_of(unit);
-        let (state, derivative) = unit.interface.states[0];
-        let mut sensitivity = [f64::NAN];
-        // SAFETY: a live component and arrays of the stated lengths.
-        let status = unsafe {
-            fmi2GetDirectionalDerivative(
-                hand.0,
-                [derivative].as_ptr(),
-                1,
-                [state].as_ptr(),
-                1,
-                [1.0].as_ptr(),
-                sensitivity.as_mut_ptr(),
-            )
+        let name = unit.name();
+        assert!(unit.interface.directional_derivatives, "{name}");
+        let variables = &unit.declaration.variables;
+        let of = |causality: Causality| -> Vec<u32> {
+            (0..variables.len() as u32)
+                .filter(|&r| {
+                    let variable = &variables[r as usize];
+                    variable.causality == causality && variable.kind == Kind::Real
+                })
+                .collect()
         };
-        assert_eq!(status, FMI2_ERROR, "{}", unit.name());
+        let (outputs, torques) = (of(Causality::Output), of(Causality::Input));
+        let states: Vec<u32> = unit
+            .interface
+            .states
+            .iter()
+            .map(|&(state, _)| state)
+            .collect();
+        let hand = Instance::in_continuous_time_mode_of(unit);
+        let (_, grasp) = hand.states();
+        let mut nominals = vec![0.0; unit.states()];
+        // SAFETY: a live component and an array of the stated length.
+        let status = unsafe {
+            fmi2GetNominalsOfContinuousStates(hand.0, nominals.as_mut_ptr(), unit.states())
+        };
+        assert_eq!(status, FMI2_OK, "{name}");
+        let mut random = Random(0x9e37_79b9_7f4a_7c15);
+        for set in ["the grasp", "a fingertip open"] {
+            if set == "a fingertip open" {
+                hand.take_a_set_with_an_open_contact(&grasp, &nominals, &mut random);
+            }
+            for sample in 0..10 {
+                let state: Vec<f64> = grasp
+                    .iter()
+                    .zip(&nominals)
+                    .map(|(value, nominal)| value + 0.1 * nominal * random.symmetric())
+                    .collect();
+                let torque: Vec<f64> = torques.iter().map(|_| 0.05 * random.symmetric()).collect();
+                assert_eq!(hand.set_states(&state), FMI2_OK, "{name}");
+                let (_, state) = hand.states();
+                hand.set_reals(&torques, &torque);
+                let knowns: Vec<(u32, f64)> = states
+                    .iter()
+                    .zip(&nominals)
+                    .map(|(&known, &nominal)| (known, 1e-6 * nominal))
+                    .chain(torques.iter().map(|&known| (known, 1e-6)))
+                    .collect();
+                let mut exact = Vec::new();
+                let mut differences = Vec::new();
+                for &(known, step) in &knowns {
+                    exact.push(hand.directional_derivative(&outputs, known));
+                    let shifted = |sign: f64| {
+                        match states.iter().position(|&s| s == known) {
+                            Some(k) => {
+                                let mut shifted = state.clone();
+                                shifted[k] += sign * step;
+                                assert_eq!(hand.set_states(&shifted), FMI2_OK);
+                            }
+                            None => {
+                                let j = torques.iter().position(|&t| t == known).unwrap();
+                                let mut shifted = torque.clone();
+                                shifted[j] += sign * step;
+                                hand.set_reals(&torques, &shifted);
+                            }
+                        }
+                        let values = hand.reals(&outputs);
+                        assert_eq!(hand.set_states(&state), FMI2_OK);
+                        hand.set_reals(&torques, &torque);
+                        values
+                    };
+                    let (up, down) = (shifted(1.0), shifted(-1.0));
+                    differences.push(
+                        up.iter()
+                            .zip(&down)
+                            .map(|(u, d)| (u - d) / (2.0 * step))
+                            .collect::<Vec<f64>>(),
+                    );
+                }
+                for (row, &output) in outputs.iter().enumerate() {
+                    let largest = exact.iter().map(|c| c[row].abs()).fold(0.0, f64::max);
+                    for (column, &(known, _)) in knowns.iter().enumerate() {
+                        let (partial, difference) = (exact[column][row], differences[column][row]);
+                        let what = format!(
+                            "{name}, {set}, sample {sample}: d {} / d {}: {partial} against \
+                             {difference}",
+                            variables[output as usize].name, variables[known as usize].name
+                        );
+                        assert!(
+                            (partial - difference).abs() <= 1e-6 * largest + 1e-9,
+                            "{what}"
+                        );
+                        if !unit.declares(output, known) {
+                            assert_eq!(partial, 0.0, "undeclared: {what}");
+                        }
+                    }
+                }
+            }
+        }
     }
 }

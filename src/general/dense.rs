@@ -4,6 +4,8 @@
 use nalgebra::storage::{RawStorage, RawStorageMut};
 use nalgebra::{DMatrix, Dim, Matrix, Matrix4};
 
+use super::scalar::Real;
+
 /// out = alpha a b + beta out, by plain loops: nalgebra's gemm hands matrices above a small
 /// size to matrixmultiply, which allocates packing buffers on every call.
 pub(crate) fn multiply<R1, C1, S1, R2, C2, S2, R3, C3, S3>(
@@ -87,8 +89,8 @@ pub(crate) fn lu_solve_in_place(a: &mut DMatrix<f64>, b: &mut DMatrix<f64>) -> b
 
 /// Cholesky factorisation in place (lower triangle holds L); false if not positive definite.
 /// Works on any square matrix or view (the per-finger blocks are views of 4 x 4 matrices).
-pub(crate) fn cholesky_in_place<R: Dim, C: Dim, S: RawStorageMut<f64, R, C>>(
-    a: &mut Matrix<f64, R, C, S>,
+pub(crate) fn cholesky_in_place<T: Real, R: Dim, C: Dim, S: RawStorageMut<T, R, C>>(
+    a: &mut Matrix<T, R, C, S>,
 ) -> bool {
     let n = a.nrows();
     for j in 0..n {
@@ -96,7 +98,8 @@ pub(crate) fn cholesky_in_place<R: Dim, C: Dim, S: RawStorageMut<f64, R, C>>(
         for k in 0..j {
             diagonal -= a[(j, k)] * a[(j, k)];
         }
-        if diagonal.is_nan() || diagonal <= 0.0 {
+        // Not positive, or NaN.
+        if diagonal.partial_cmp(&T::zero()) != Some(std::cmp::Ordering::Greater) {
             return false;
         }
         let root = diagonal.sqrt();
@@ -114,17 +117,17 @@ pub(crate) fn cholesky_in_place<R: Dim, C: Dim, S: RawStorageMut<f64, R, C>>(
 
 /// [`cholesky_solve`] with a factor in the leading b.len() x b.len() block of 4 x 4 storage
 /// (a finger's): one copy per length up to four, so that the loops have fixed bounds.
-pub(crate) fn cholesky_solve_small(factor: &Matrix4<f64>, b: &mut [f64]) {
+pub(crate) fn cholesky_solve_small<T: Real>(factor: &Matrix4<T>, b: &mut [T]) {
     match b.len() {
         0 => {}
-        1 => cholesky_solve_fixed::<1>(factor, b),
-        2 => cholesky_solve_fixed::<2>(factor, b),
-        3 => cholesky_solve_fixed::<3>(factor, b),
-        _ => cholesky_solve_fixed::<4>(factor, b),
+        1 => cholesky_solve_fixed::<T, 1>(factor, b),
+        2 => cholesky_solve_fixed::<T, 2>(factor, b),
+        3 => cholesky_solve_fixed::<T, 3>(factor, b),
+        _ => cholesky_solve_fixed::<T, 4>(factor, b),
     }
 }
 
-fn cholesky_solve_fixed<const N: usize>(factor: &Matrix4<f64>, b: &mut [f64]) {
+fn cholesky_solve_fixed<T: Real, const N: usize>(factor: &Matrix4<T>, b: &mut [T]) {
     if let Some(b) = b.first_chunk_mut::<N>() {
         cholesky_solve(&factor.fixed_view::<N, N>(0, 0), b);
     }
@@ -133,9 +136,9 @@ fn cholesky_solve_fixed<const N: usize>(factor: &Matrix4<f64>, b: &mut [f64]) {
 /// Solves L L^T x = b in place with the factor of [`cholesky_in_place`] in the leading
 /// b.len() x b.len() block of `factor`.
 #[inline]
-pub(crate) fn cholesky_solve<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
-    factor: &Matrix<f64, R, C, S>,
-    b: &mut [f64],
+pub(crate) fn cholesky_solve<T: Real, R: Dim, C: Dim, S: RawStorage<T, R, C>>(
+    factor: &Matrix<T, R, C, S>,
+    b: &mut [T],
 ) {
     let n = b.len();
     for i in 0..n {

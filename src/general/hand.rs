@@ -8,6 +8,7 @@ use super::description::{HandDescription, DEFAULT_INTEGRATOR_TOLERANCE};
 use super::integrator::Integrator;
 use super::joint::{JointInfo, JointKind};
 use super::object::{ObjectDegreeOfFreedom, ObjectPose};
+use super::scalar::Real;
 use crate::parameters::GammaMode;
 use crate::trajectory::TrapezoidalTrajectory;
 
@@ -57,22 +58,25 @@ impl Finger {
     }
 
     /// Contact frame in the world for an object orientation.
-    pub fn contact_frame(&self, object_rotation: &Matrix3<f64>) -> Matrix3<f64> {
-        object_rotation * self.contact_rotation
+    #[inline]
+    pub fn contact_frame<T: Real>(&self, object_rotation: &Matrix3<T>) -> Matrix3<T> {
+        object_rotation * T::lift(&self.contact_rotation)
     }
 
     /// Translational deformation in the contact frame `frame` (this finger's
     /// [`Finger::contact_frame`] at `object_rotation`) (m): fingertip centre minus its
     /// undeformed place on the object, eq. (3).
-    pub fn deformation_position(
+    #[inline]
+    pub fn deformation_position<T: Real>(
         &self,
-        frame: &Matrix3<f64>,
-        tip_position: &Vector3<f64>,
-        object_position: &Vector3<f64>,
-        object_rotation: &Matrix3<f64>,
-    ) -> Vector3<f64> {
+        frame: &Matrix3<T>,
+        tip_position: &Vector3<T>,
+        object_position: &Vector3<T>,
+        object_rotation: &Matrix3<T>,
+    ) -> Vector3<T> {
         frame.transpose()
-            * (tip_position - (object_position + object_rotation * self.undeformed_center))
+            * (tip_position
+                - (object_position + object_rotation * T::lift(&self.undeformed_center)))
     }
 }
 

@@ -9,6 +9,7 @@ use super::dense::{cholesky_in_place, cholesky_solve_small};
 use super::hand::{Finger, Hand};
 use super::joint::JointKind;
 use super::object::ObjectPose;
+use super::scalar::{AngleBase, Real};
 
 /// Kinematics and dynamics of one finger at one state (allocating; for tests and tools).
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
@@ -38,111 +39,50 @@ pub struct FingerKinematics {
 pub(crate) const MAX_FINGER_JOINTS: usize = 4;
 
 /// One vector per joint of a finger.
-type JointVectors = [Vector3<f64>; MAX_FINGER_JOINTS];
+type JointVectors<T> = [Vector3<T>; MAX_FINGER_JOINTS];
 
 /// The per-finger workspace: everything at one configuration and velocity. The matrices are
 /// 4 x 4 with the finger's n joints in their leading rows or columns.
 #[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
-pub(crate) struct FingerWork {
+pub(crate) struct FingerWork<T: Real = f64> {
     joint_count: usize,
-    origin: JointVectors,
-    axis: JointVectors,
-    position: JointVectors,
-    center_of_mass: JointVectors,
-    inertia_world: [Matrix3<f64>; MAX_FINGER_JOINTS],
+    origin: JointVectors<T>,
+    axis: JointVectors<T>,
+    position: JointVectors<T>,
+    center_of_mass: JointVectors<T>,
+    inertia_world: [Matrix3<T>; MAX_FINGER_JOINTS],
     /// Link centre-of-mass Jacobian columns, linear and angular: [link][column], zero for
     /// column > link.
-    linear_jacobian: [JointVectors; MAX_FINGER_JOINTS],
-    angular_jacobian: [JointVectors; MAX_FINGER_JOINTS],
-    pub tip_position: Vector3<f64>,
-    pub tip_rotation: Matrix3<f64>,
-    pub tip_axis: Vector3<f64>,
+    linear_jacobian: [JointVectors<T>; MAX_FINGER_JOINTS],
+    angular_jacobian: [JointVectors<T>; MAX_FINGER_JOINTS],
+    pub tip_position: Vector3<T>,
+    pub tip_rotation: Matrix3<T>,
+    pub tip_axis: Vector3<T>,
     /// G, 4 x n.
-    pub jacobian: Matrix4<f64>,
+    pub jacobian: Matrix4<T>,
     /// I*, n x n.
-    pub mass: Matrix4<f64>,
+    pub mass: Matrix4<T>,
     /// Cholesky factor of I*.
-    mass_factor: Matrix4<f64>,
+    mass_factor: Matrix4<T>,
     pub mass_ok: bool,
     /// Cholesky factor of G^T W G (W: the active contact directions).
-    gram_factor: Matrix4<f64>,
+    gram_factor: Matrix4<T>,
     pub gram_ok: bool,
     /// Whether the Gram factor belongs to the current configuration.
     inverse_ready: bool,
     /// Weight on the world fingertip components: the active contact directions.
-    weight: Matrix4<f64>,
+    weight: Matrix4<T>,
     /// Generalised gravity forces, n.
-    pub gravity_torque: Vector4<f64>,
+    pub gravity_torque: Vector4<T>,
     /// Per revolute joint, where its sine and cosine come from.
     angle_bases: [AngleBase; MAX_FINGER_JOINTS],
 }
 
-/// Within this distance (rad) of its base, an angle's sine and cosine come from the base by
-/// the angle-sum formula (within 2 ulp, the seventh- and eighth-order Taylor series of the
-/// offset being exact to 1e-17 there); beyond it the library computes them and the angle
-/// becomes the base.
-const NEAR_BASE: f64 = 0.05;
-
-/// An angle (rad) with its sine and cosine from the library. A joint moves little within a
-/// control period, so the Runge-Kutta stages take their sines from the base at an eighth of
-/// the cost of libm's sincos (which took 5 % of a spatial hand's period).
-#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
-struct AngleBase {
-    angle: f64,
-    sin: f64,
-    cos: f64,
-}
-
-impl AngleBase {
-    /// No base yet: an angle no joint reaches, so that the first comes from the library (and
-    /// finite, as FMU state snapshots require).
-    const UNSET: AngleBase = AngleBase {
-        angle: f64::MAX,
-        sin: 0.0,
-        cos: 1.0,
-    };
-
-    /// (sin, cos) of `angle`, from the base when near it; otherwise from the library, and a
-    /// finite `angle` becomes the base.
-    fn sin_cos(&mut self, angle: f64) -> (f64, f64) {
-        let offset = angle - self.angle;
-        if offset.abs() <= NEAR_BASE {
-            return self.at_offset(offset);
-        }
-        let (sin, cos) = angle.sin_cos();
-        if angle.is_finite() {
-            *self = AngleBase { angle, sin, cos };
-        }
-        (sin, cos)
-    }
-
-    /// (sin, cos) of the base angle plus `offset` (|offset| <= NEAR_BASE).
-    fn at_offset(&self, offset: f64) -> (f64, f64) {
-        let square = offset * offset;
-        let sin = offset
-            * (1.0
-                - square
-                    * (1.0 / 6.0)
-                    * (1.0 - square * (1.0 / 20.0) * (1.0 - square * (1.0 / 42.0))));
-        let cos = 1.0
-            - square
-                * 0.5
-                * (1.0
-                    - square
-                        * (1.0 / 12.0)
-                        * (1.0 - square * (1.0 / 30.0) * (1.0 - square * (1.0 / 56.0))));
-        (
-            self.sin * cos + self.cos * sin,
-            self.cos * cos - self.sin * sin,
-        )
-    }
-}
-
 /// The rotation by an angle with sine `sin` and cosine `cos` about the unit `axis`
 /// (Rodrigues: cos I + sin [a]x + (1 - cos) a a^T).
-fn axis_rotation(axis: &Vector3<f64>, sin: f64, cos: f64) -> Matrix3<f64> {
-    let versine = 1.0 - cos;
-    let (x, y, z) = (axis.x, axis.y, axis.z);
+fn axis_rotation<T: Real>(axis: &Vector3<f64>, sin: T, cos: T) -> Matrix3<T> {
+    let versine = T::one() - cos;
+    let (x, y, z) = (T::from(axis.x), T::from(axis.y), T::from(axis.z));
     Matrix3::new(
         x * x * versine + cos,
         x * y * versine - z * sin,
@@ -165,20 +105,30 @@ pub(crate) enum Inverse {
 }
 
 /// Output of one velocity pass.
-#[derive(Clone, Copy, Debug, Default, serde::Serialize, serde::Deserialize)]
-pub(crate) struct VelocityTerms {
+#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
+pub(crate) struct VelocityTerms<T: Real = f64> {
     /// G phi_dot (world components, rotation about the tip axis last).
-    pub tip_velocity: Vector4<f64>,
+    pub tip_velocity: Vector4<T>,
     /// G_dot phi_dot.
-    pub tip_bias: Vector4<f64>,
+    pub tip_bias: Vector4<T>,
 }
 
-fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+impl<T: Real> Default for VelocityTerms<T> {
+    fn default() -> Self {
+        VelocityTerms {
+            tip_velocity: Vector4::zeros(),
+            tip_bias: Vector4::zeros(),
+        }
+    }
 }
 
-impl FingerWork {
-    pub fn new(finger: &Finger) -> FingerWork {
+fn skew<T: Real>(v: &Vector3<T>) -> Matrix3<T> {
+    let zero = T::zero();
+    Matrix3::new(zero, -v.z, v.y, v.z, zero, -v.x, -v.y, v.x, zero)
+}
+
+impl<T: Real> FingerWork<T> {
+    pub fn new(finger: &Finger) -> FingerWork<T> {
         let n = finger.joint_count();
         assert!(
             (1..=MAX_FINGER_JOINTS).contains(&n),
@@ -215,9 +165,9 @@ impl FingerWork {
     pub fn configure(
         &mut self,
         finger: &Finger,
-        q: &[f64],
+        q: &[T],
         gravity: &Vector3<f64>,
-        contact_frame: &Matrix3<f64>,
+        contact_frame: &Matrix3<T>,
         inverse: Inverse,
     ) {
         // One copy per joint count, so that the loops have fixed bounds and unroll.
@@ -237,18 +187,19 @@ impl FingerWork {
     fn configure_joints<const N: usize>(
         &mut self,
         finger: &Finger,
-        q: &[f64],
+        q: &[T],
         gravity: &Vector3<f64>,
     ) {
         let (joints, q) = (&finger.joints[..N], &q[..N]);
-        let mut rotation = finger.base_rotation;
-        let mut position = finger.base_position;
+        let gravity: Vector3<T> = T::lift(gravity);
+        let mut rotation: Matrix3<T> = T::lift(&finger.base_rotation);
+        let mut position: Vector3<T> = T::lift(&finger.base_position);
         for (j, joint) in joints.iter().enumerate() {
-            let origin = position + rotation * joint.offset;
-            let axis = rotation * joint.axis;
+            let origin = position + rotation * T::lift(&joint.offset);
+            let axis = rotation * T::lift(&joint.axis);
             match joint.kind {
                 JointKind::Revolute => {
-                    let (sin, cos) = self.angle_bases[j].sin_cos(q[j]);
+                    let (sin, cos) = q[j].joint_sin_cos(&mut self.angle_bases[j]);
                     rotation *= axis_rotation(&joint.axis, sin, cos);
                     position = origin;
                 }
@@ -257,12 +208,12 @@ impl FingerWork {
             self.origin[j] = origin;
             self.axis[j] = axis;
             self.position[j] = position;
-            self.center_of_mass[j] = position + rotation * joint.center_of_mass;
-            self.inertia_world[j] = rotation * joint.inertia * rotation.transpose();
+            self.center_of_mass[j] = position + rotation * T::lift(&joint.center_of_mass);
+            self.inertia_world[j] = rotation * T::lift(&joint.inertia) * rotation.transpose();
         }
-        self.tip_position = position + rotation * finger.tip_offset;
+        self.tip_position = position + rotation * T::lift(&finger.tip_offset);
         self.tip_rotation = rotation;
-        self.tip_axis = rotation * finger.tip_axis;
+        self.tip_axis = rotation * T::lift(&finger.tip_axis);
         for (k, joint) in joints.iter().enumerate() {
             let (linear, angular) = match joint.kind {
                 JointKind::Revolute => (
@@ -290,17 +241,18 @@ impl FingerWork {
         self.mass = Matrix4::zeros();
         self.gravity_torque = Vector4::zeros();
         for (j, joint) in joints.iter().enumerate() {
-            self.mass[(j, j)] += joint.reflected_inertia;
+            let mass = T::from(joint.mass);
+            self.mass[(j, j)] += T::from(joint.reflected_inertia);
             let (linear, angular) = (&self.linear_jacobian[j], &self.angular_jacobian[j]);
             let mut inertia_columns = [Vector3::zeros(); MAX_FINGER_JOINTS];
             for l in 0..=j {
                 inertia_columns[l] = self.inertia_world[j] * angular[l];
             }
             for k in 0..=j {
-                self.gravity_torque[k] += joint.mass * linear[k].dot(gravity);
+                self.gravity_torque[k] += mass * linear[k].dot(&gravity);
                 for l in 0..=k {
-                    self.mass[(k, l)] += joint.mass * linear[k].dot(&linear[l])
-                        + angular[k].dot(&inertia_columns[l]);
+                    self.mass[(k, l)] +=
+                        mass * linear[k].dot(&linear[l]) + angular[k].dot(&inertia_columns[l]);
                 }
             }
         }
@@ -315,7 +267,7 @@ impl FingerWork {
 
     /// The factor of the weighted Gram matrix behind G^+ at the configured joint positions,
     /// for a workspace configured without it.
-    pub fn factor_inverse(&mut self, finger: &Finger, contact_frame: &Matrix3<f64>) {
+    pub fn factor_inverse(&mut self, finger: &Finger, contact_frame: &Matrix3<T>) {
         let n = self.joint_count;
         // W = T E T^T: the active contact directions, expressed in world components.
         let mut weight = Matrix4::zeros();
@@ -327,22 +279,27 @@ impl FingerWork {
                 block += outer;
             }
         }
-        weight[(3, 3)] = if finger.active[3] { 1.0 } else { 0.0 };
+        weight[(3, 3)] = if finger.active[3] {
+            T::one()
+        } else {
+            T::zero()
+        };
         self.weight = weight;
         self.inverse_ready = true;
-        let scale = self.jacobian.amax().max(1e-300);
+        let scale = self.jacobian.amax().max(T::from(1e-300));
         // G^T (W G); the columns beyond n are zero.
         self.gram_factor = self.jacobian.transpose() * (weight * self.jacobian);
-        let largest = (0..n).map(|k| self.gram_factor[(k, k)]).fold(0.0, f64::max);
+        let largest = (0..n)
+            .map(|k| self.gram_factor[(k, k)])
+            .fold(T::zero(), |a, b| a.max(b));
+        let floor = T::from(1e-12) * largest.max(scale * scale * T::from(1e-30));
         self.gram_ok = cholesky_in_place(&mut self.gram_factor.view_mut((0, 0), (n, n)))
-            && (0..n).all(|k| {
-                self.gram_factor[(k, k)].powi(2) > 1e-12 * largest.max(scale * scale * 1e-30)
-            });
+            && (0..n).all(|k| self.gram_factor[(k, k)].powi(2) > floor);
     }
 
     /// out = G^+ x, the generalised inverse weighted by the active contact directions
     /// ((G^T W G)^-1 G^T W x): exact, G^+ G = I, for a full-rank weighted G.
-    pub fn pseudo_inverse(&self, x: &Vector4<f64>, out: &mut [f64]) {
+    pub fn pseudo_inverse(&self, x: &Vector4<T>, out: &mut [T]) {
         debug_assert!(
             self.inverse_ready,
             "configured without the generalised inverse"
@@ -353,33 +310,26 @@ impl FingerWork {
     }
 
     /// v <- I*^-1 v (length n).
-    pub fn mass_solve(&self, v: &mut [f64]) {
+    pub fn mass_solve(&self, v: &mut [T]) {
         cholesky_solve_small(&self.mass_factor, v);
     }
 
     /// out = I* v.
-    pub fn mass_times(&self, v: &[f64], out: &mut [f64]) {
+    pub fn mass_times(&self, v: &[T], out: &mut [T]) {
         for k in 0..self.joint_count {
-            out[k] = (0..self.joint_count)
-                .map(|l| self.mass[(k, l)] * v[l])
-                .sum();
+            out[k] = (0..self.joint_count).fold(T::zero(), |sum, l| sum + self.mass[(k, l)] * v[l]);
         }
     }
 
     /// out = G^T f.
-    pub fn jacobian_transpose_times(&self, f: &Vector4<f64>, out: &mut [f64]) {
+    pub fn jacobian_transpose_times(&self, f: &Vector4<T>, out: &mut [T]) {
         out[..self.joint_count]
             .copy_from_slice(&self.jacobian.tr_mul(f).as_slice()[..self.joint_count]);
     }
 
     /// One forward pass at joint velocities `qd` (with zero joint acceleration): fills
     /// `coriolis` (phi_dot^T P* phi_dot, length n) and returns G phi_dot and G_dot phi_dot.
-    pub fn velocity_pass(
-        &self,
-        finger: &Finger,
-        qd: &[f64],
-        coriolis: &mut [f64],
-    ) -> VelocityTerms {
+    pub fn velocity_pass(&self, finger: &Finger, qd: &[T], coriolis: &mut [T]) -> VelocityTerms<T> {
         // One copy per joint count, so that the loops have fixed bounds and unroll.
         match self.joint_count {
             1 => self.velocity_pass_joints::<1>(finger, qd, coriolis),
@@ -393,14 +343,14 @@ impl FingerWork {
     fn velocity_pass_joints<const N: usize>(
         &self,
         finger: &Finger,
-        qd: &[f64],
-        coriolis: &mut [f64],
-    ) -> VelocityTerms {
+        qd: &[T],
+        coriolis: &mut [T],
+    ) -> VelocityTerms<T> {
         let (joints, qd, coriolis) = (&finger.joints[..N], &qd[..N], &mut coriolis[..N]);
         let (mut omega, mut alpha) = (Vector3::zeros(), Vector3::zeros());
         let (mut velocity, mut acceleration) = (Vector3::zeros(), Vector3::zeros());
-        let mut previous = finger.base_position;
-        coriolis.fill(0.0);
+        let mut previous: Vector3<T> = T::lift(&finger.base_position);
+        coriolis.fill(T::zero());
         for (j, joint) in joints.iter().enumerate() {
             let arm = self.origin[j] - previous;
             let origin_velocity = velocity + omega.cross(&arm);
@@ -420,7 +370,7 @@ impl FingerWork {
                     acceleration = origin_acceleration
                         + alpha.cross(&slide)
                         + omega.cross(&omega.cross(&slide))
-                        + 2.0 * omega.cross(&axis_rate);
+                        + omega.cross(&axis_rate) * T::from(2.0);
                 }
             }
             previous = self.position[j];
@@ -430,7 +380,8 @@ impl FingerWork {
             let inertia = &self.inertia_world[j];
             let moment = inertia * alpha + omega.cross(&(inertia * omega));
             for k in 0..=j {
-                coriolis[k] += joint.mass * self.linear_jacobian[j][k].dot(&com_acceleration)
+                coriolis[k] += T::from(joint.mass)
+                    * self.linear_jacobian[j][k].dot(&com_acceleration)
                     + self.angular_jacobian[j][k].dot(&moment);
             }
         }
@@ -458,13 +409,13 @@ impl FingerWork {
 /// A (4 x 6) of finger i: the fingertip-space velocity of the object's material point at the
 /// fingertip centre, [I, -[r]x; 0, n^T] with r = p_tip - p_o and n the contact normal (world),
 /// eqs. (4)-(6) as W R.
-pub(crate) fn contact_map(
-    tip_position: &Vector3<f64>,
-    object_position: &Vector3<f64>,
-    normal: &Vector3<f64>,
-) -> SMatrix<f64, 4, 6> {
+pub(crate) fn contact_map<T: Real>(
+    tip_position: &Vector3<T>,
+    object_position: &Vector3<T>,
+    normal: &Vector3<T>,
+) -> SMatrix<T, 4, 6> {
     let arm = tip_position - object_position;
-    let mut map = SMatrix::<f64, 4, 6>::zeros();
+    let mut map = SMatrix::<T, 4, 6>::zeros();
     map.fixed_view_mut::<3, 3>(0, 0).fill_with_identity();
     map.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-skew(&arm)));
     map[(3, 3)] = normal.x;
@@ -587,36 +538,5 @@ impl Hand {
             &SMatrix::<f64, 6, 1>::from_column_slice(object_twist),
             &frame.column(0).into_owned(),
         )
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::{AngleBase, NEAR_BASE};
-
-    #[test]
-    fn sines_from_a_base_are_within_two_ulp_of_the_library() {
-        let mut worst: f64 = 0.0;
-        for base in [-3.0, -1.2, -0.3, 0.0, 0.4, 1.5, 2.9] {
-            let mut angle_base = AngleBase::UNSET;
-            angle_base.sin_cos(base);
-            for step in -1000..=1000 {
-                let angle = base + 0.999 * NEAR_BASE * f64::from(step) / 1000.0;
-                let (sin, cos) = angle_base.sin_cos(angle);
-                assert_eq!(angle_base.angle, base, "stays the base near it");
-                worst = worst
-                    .max((sin - angle.sin()).abs())
-                    .max((cos - angle.cos()).abs());
-            }
-        }
-        assert!(worst <= 2.0 * f64::EPSILON, "{worst:e}");
-        // The first angle and those beyond NEAR_BASE: the library's values, and a new base.
-        let mut angle_base = AngleBase::UNSET;
-        for angle in [0.01, 0.2] {
-            assert_eq!(angle_base.sin_cos(angle), angle.sin_cos());
-            assert_eq!(angle_base.angle, angle);
-        }
-        assert!(angle_base.sin_cos(f64::NAN).0.is_nan());
-        assert_eq!(angle_base.angle, 0.2, "a NaN does not become the base");
     }
 }

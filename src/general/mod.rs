@@ -30,6 +30,7 @@ mod modal;
 mod model_terms;
 mod object;
 mod plant;
+mod scalar;
 mod work;
 
 pub use closed_loop::state_vector::{LoopStateError, LoopStateLabel};
@@ -47,4 +48,5 @@ pub use joint::{JointInfo, JointKind};
 pub use kinematics::FingerKinematics;
 pub use model_terms::{model_terms, ModelTerms};
 pub use object::{ObjectDegreeOfFreedom, ObjectPose};
+pub use plant::outputs::PlantOutputs;
 pub use plant::GeneralPlant;

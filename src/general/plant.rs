@@ -10,9 +10,11 @@ use super::hand::Hand;
 use super::joint::JointKind;
 use super::kinematics::Inverse;
 use super::object::ObjectPose;
+use super::scalar::Real;
 use super::work::{HandWork, Twist};
 
 mod continuous;
+pub(super) mod outputs;
 mod stepping;
 
 /// Which state vector the workspace was configured at.
@@ -151,7 +153,7 @@ impl GeneralPlant {
             &mut self.work,
             hand,
             self.layout,
-            &self.state,
+            self.state.as_slice(),
             Inverse::NotNeeded,
         );
         match set {
@@ -172,7 +174,7 @@ impl GeneralPlant {
             &mut self.work,
             hand,
             self.layout,
-            &self.stage,
+            self.stage.as_slice(),
             Inverse::NotNeeded,
         );
         self.rate_from_work(hand, Source::Stage, out);
@@ -193,29 +195,14 @@ impl GeneralPlant {
             Source::State => &self.state,
             Source::Stage => &self.stage,
         };
-        let n = layout.joints;
-        for j in 0..n {
-            out[j] = values[layout.velocity() + j];
-            out[layout.velocity() + j] = self.accelerations[j];
-        }
-        let twist = self.work.twist;
-        for a in 0..3 {
-            out[layout.position() + a] = twist[a];
-        }
-        let o = layout.orientation();
-        let q = Quaternion::new(values[o], values[o + 1], values[o + 2], values[o + 3]);
-        let rate = Quaternion::new(0.0, twist[3], twist[4], twist[5]) * q * 0.5;
-        out[o] = rate.w;
-        out[o + 1] = rate.i;
-        out[o + 2] = rate.j;
-        out[o + 3] = rate.k;
-        let acceleration = self.work.expand(&self.object_acceleration);
-        for a in 0..6 {
-            out[layout.twist() + a] = acceleration[a];
-        }
-        for (i, contact) in self.work.contacts.iter().enumerate() {
-            out[layout.torsion() + i] = contact.rate_world[3];
-        }
+        write_rate(
+            layout,
+            &self.work,
+            values.as_slice(),
+            &self.accelerations,
+            &self.object_acceleration,
+            out.as_mut_slice(),
+        );
     }
 
     /// The equations of motion: writes to `rate` the time derivative of the state `values`
@@ -271,7 +258,13 @@ impl GeneralPlant {
     /// the held torques and the current contact set (allocates; for [`super::model_terms`]).
     pub(crate) fn evaluate(&self, hand: &Hand) -> (HandWork, Vec<f64>, Vec<f64>) {
         let mut work = HandWork::new(hand);
-        configure(&mut work, hand, self.layout, &self.state, Inverse::Needed);
+        configure(
+            &mut work,
+            hand,
+            self.layout,
+            self.state.as_slice(),
+            Inverse::Needed,
+        );
         work.set_forces(hand, Some(&self.closed));
         let mut accelerations = vec![0.0; self.layout.joints];
         let mut object = vec![0.0; hand.object_degrees_of_freedom().len()];
@@ -306,7 +299,7 @@ impl GeneralPlant {
 
     /// Object pose.
     pub fn object_pose(&self) -> ObjectPose {
-        let (position, rotation) = pose(&self.state, self.layout);
+        let (position, rotation) = pose(self.state.as_slice(), self.layout);
         ObjectPose::new(position, rotation)
     }
 
@@ -418,7 +411,7 @@ impl GeneralPlant {
     pub fn set_state_values(&mut self, hand: &Hand, values: &[f64]) -> Result<(), GeneralError> {
         ensure_length("plant state", values, self.layout.dimension())?;
         self.state.copy_from_slice(values);
-        normalise(&mut self.state, self.layout);
+        normalise(self.state.as_mut_slice(), self.layout);
         self.refresh(hand);
         for (i, contact) in self.work.contacts.iter().enumerate() {
             self.forces[i] = contact.force;
@@ -460,7 +453,7 @@ fn finger_potential(hand: &Hand, plant: &GeneralPlant) -> f64 {
     potential
 }
 
-fn pose(state: &DVector<f64>, layout: Layout) -> (Vector3<f64>, UnitQuaternion<f64>) {
+fn pose<T: Real>(state: &[T], layout: Layout) -> (Vector3<T>, UnitQuaternion<T>) {
     let p = layout.position();
     let o = layout.orientation();
     (
@@ -474,30 +467,30 @@ fn pose(state: &DVector<f64>, layout: Layout) -> (Vector3<f64>, UnitQuaternion<f
     )
 }
 
-fn normalise(state: &mut DVector<f64>, layout: Layout) {
+#[inline]
+fn normalise<T: Real>(state: &mut [T], layout: Layout) {
     let o = layout.orientation();
     let norm = (0..4)
-        .map(|k| state[o + k] * state[o + k])
-        .sum::<f64>()
+        .fold(T::zero(), |sum, k| sum + state[o + k] * state[o + k])
         .sqrt();
-    if norm > 0.0 {
+    if norm > T::zero() {
         for k in 0..4 {
             state[o + k] /= norm;
         }
     }
 }
 
-fn configure(
-    work: &mut HandWork,
+fn configure<T: Real>(
+    work: &mut HandWork<T>,
     hand: &Hand,
     layout: Layout,
-    state: &DVector<f64>,
+    state: &[T],
     inverse: Inverse,
 ) {
     let (position, rotation) = pose(state, layout);
-    let rotation: Matrix3<f64> = rotation.to_rotation_matrix().into_inner();
-    let twist = Twist::from_column_slice(&state.as_slice()[layout.twist()..layout.twist() + 6]);
-    let s = state.as_slice();
+    let rotation: Matrix3<T> = rotation.to_rotation_matrix().into_inner();
+    let twist = Twist::from_column_slice(&state[layout.twist()..layout.twist() + 6]);
+    let s = state;
     work.configure(
         hand,
         &s[..layout.joints],
@@ -512,12 +505,12 @@ fn configure(
 
 /// Joint accelerations I*^-1 (tau + tau_gravity - P* terms - G^T T_fc) per finger and the
 /// active object accelerations.
-fn dynamics(
+fn dynamics<T: Real>(
     hand: &Hand,
-    work: &HandWork,
-    torques: &[f64],
-    accelerations: &mut [f64],
-    object: &mut [f64],
+    work: &HandWork<T>,
+    torques: &[T],
+    accelerations: &mut [T],
+    object: &mut [T],
 ) {
     for (i, finger) in hand.fingers.iter().enumerate() {
         let n = finger.joint_count();
@@ -536,16 +529,64 @@ fn dynamics(
     work.object_acceleration(object);
 }
 
+/// Writes to `out` the time derivative of the state `values` from the workspace configured
+/// there, the joint accelerations and the active object accelerations.
+fn write_rate<T: Real>(
+    layout: Layout,
+    work: &HandWork<T>,
+    values: &[T],
+    accelerations: &[T],
+    object_acceleration: &[T],
+    out: &mut [T],
+) {
+    let n = layout.joints;
+    for j in 0..n {
+        out[j] = values[layout.velocity() + j];
+        out[layout.velocity() + j] = accelerations[j];
+    }
+    let twist = work.twist;
+    for a in 0..3 {
+        out[layout.position() + a] = twist[a];
+    }
+    let o = layout.orientation();
+    let q = Quaternion::new(values[o], values[o + 1], values[o + 2], values[o + 3]);
+    let rate = Quaternion::new(T::zero(), twist[3], twist[4], twist[5]) * q * T::from(0.5);
+    out[o] = rate.w;
+    out[o + 1] = rate.i;
+    out[o + 2] = rate.j;
+    out[o + 3] = rate.k;
+    let acceleration = work.expand(object_acceleration);
+    for a in 0..6 {
+        out[layout.twist() + a] = acceleration[a];
+    }
+    for (i, contact) in work.contacts.iter().enumerate() {
+        out[layout.torsion() + i] = contact.rate_world[3];
+    }
+}
+
 /// All six object coordinates: position (m) and the rotation vector of R R(0)^T (rad).
 pub(crate) fn object_coordinates_full(hand: &Hand, pose: &ObjectPose) -> [f64; 6] {
-    let relative = pose.rotation() * hand.initial.object_rotation.inverse();
-    let rotation = relative.scaled_axis();
+    coordinates_at(hand, &Vector3::from(pose.position), &pose.rotation())
+}
+
+/// [`object_coordinates_full`] of a pose in any scalar.
+fn coordinates_at<T: Real>(
+    hand: &Hand,
+    position: &Vector3<T>,
+    rotation: &UnitQuaternion<T>,
+) -> [T; 6] {
+    let relative = rotation * hand.initial.object_rotation.inverse().cast::<T>();
+    let mut vector = relative.scaled_axis();
+    if relative.imag() == Vector3::zeros() {
+        // At no rotation the vector is zero, but not its derivative: 2 v / |w| to first order.
+        let sign = if relative.w < T::zero() {
+            -T::one()
+        } else {
+            T::one()
+        };
+        vector += relative.imag() * (T::from(2.0) * sign / relative.w.abs());
+    }
     [
-        pose.position[0],
-        pose.position[1],
-        pose.position[2],
-        rotation.x,
-        rotation.y,
-        rotation.z,
+        position.x, position.y, position.z, vector.x, vector.y, vector.z,
     ]
 }

@@ -8,75 +8,101 @@ use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3, Vector4};
 use super::dense::{cholesky_in_place, cholesky_solve};
 use super::hand::{Finger, Hand};
 use super::kinematics::{contact_map, FingerWork, Inverse, VelocityTerms};
+use super::scalar::Real;
 
-pub(crate) type Twist = SMatrix<f64, 6, 1>;
-pub(crate) type ContactMap = SMatrix<f64, 4, 6>;
+pub(crate) type Twist<T = f64> = SMatrix<T, 6, 1>;
+pub(crate) type ContactMap<T = f64> = SMatrix<T, 4, 6>;
 
 /// Per-contact quantities at one state.
-#[derive(Clone, Copy, Debug, Default, serde::Serialize, serde::Deserialize)]
-pub(crate) struct ContactWork {
+#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
+pub(crate) struct ContactWork<T: Real = f64> {
     /// Contact frame in the world (columns inward normal, tangent 1, tangent 2).
-    pub frame: Matrix3<f64>,
+    pub frame: Matrix3<T>,
     /// A = W R block (4 x 6, world components).
-    pub map: ContactMap,
+    pub map: ContactMap<T>,
     /// G phi_dot and G_dot phi_dot.
-    pub velocity: VelocityTerms,
+    pub velocity: VelocityTerms<T>,
     /// Deformation rate d_dot = G phi_dot - A nu (world components, torsion last).
-    pub rate_world: Vector4<f64>,
+    pub rate_world: Vector4<T>,
     /// Deformation in the contact frame (m, m, m, rad).
-    pub deformation: Vector4<f64>,
+    pub deformation: Vector4<T>,
     /// Its time derivative in the contact frame.
-    pub rate: Vector4<f64>,
+    pub rate: Vector4<T>,
     /// Contact force ON the object, contact frame (N, N, N, N m); zero when open.
-    pub force: Vector4<f64>,
+    pub force: Vector4<T>,
     /// The same in world components (moment about the normal last).
-    pub force_world: Vector4<f64>,
+    pub force_world: Vector4<T>,
     pub closed: bool,
+}
+
+/// An open contact with everything zero (the frame too, until configured).
+impl<T: Real> Default for ContactWork<T> {
+    fn default() -> Self {
+        ContactWork {
+            frame: Matrix3::zeros(),
+            map: ContactMap::zeros(),
+            velocity: VelocityTerms::default(),
+            rate_world: Vector4::zeros(),
+            deformation: Vector4::zeros(),
+            rate: Vector4::zeros(),
+            force: Vector4::zeros(),
+            force_world: Vector4::zeros(),
+            closed: false,
+        }
+    }
 }
 
 /// Everything the plant and the controller evaluate at one state, preallocated.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
-pub(crate) struct HandWork {
-    pub fingers: Vec<FingerWork>,
-    pub contacts: Vec<ContactWork>,
+pub(crate) struct HandWork<T: Real = f64> {
+    pub fingers: Vec<FingerWork<T>>,
+    pub contacts: Vec<ContactWork<T>>,
     /// phi_dot^T P* phi_dot per joint.
-    pub coriolis: Vec<f64>,
-    pub object_position: Vector3<f64>,
-    pub object_rotation: Matrix3<f64>,
-    pub twist: Twist,
+    pub coriolis: Vec<T>,
+    pub object_position: Vector3<T>,
+    pub object_rotation: Matrix3<T>,
+    pub twist: Twist<T>,
     /// S^T M_o S and its Cholesky factor, in the leading n_o x n_o blocks (fixed storage
     /// indexes faster than a dynamic matrix).
-    pub object_mass: Matrix6<f64>,
-    pub object_mass_factor: Matrix6<f64>,
+    pub object_mass: Matrix6<T>,
+    pub object_mass_factor: Matrix6<T>,
     /// Gravity and gyroscopic wrench on the object (world) [m g; -omega x I omega].
-    pub bias_wrench: Twist,
+    pub bias_wrench: Twist<T>,
     /// Active twist indices.
     pub active: Vec<usize>,
 }
 
 /// [m g; -omega x I_w omega]: the object's weight and gyroscopic moment (world).
-pub(crate) fn gravity_wrench(hand: &Hand, rotation: &Matrix3<f64>, omega: &Vector3<f64>) -> Twist {
+pub(crate) fn gravity_wrench<T: Real>(
+    hand: &Hand,
+    rotation: &Matrix3<T>,
+    omega: &Vector3<T>,
+) -> Twist<T> {
     weight_and_gyroscopic(hand, &world_inertia(hand, rotation), omega)
 }
 
 /// The object's inertia about its centre of mass in world components, R I R^T (kg m^2).
-fn world_inertia(hand: &Hand, rotation: &Matrix3<f64>) -> Matrix3<f64> {
-    rotation * hand.object.inertia * rotation.transpose()
+fn world_inertia<T: Real>(hand: &Hand, rotation: &Matrix3<T>) -> Matrix3<T> {
+    rotation * T::lift(&hand.object.inertia) * rotation.transpose()
 }
 
 /// [m g; -omega x I_w omega] for the world inertia `inertia`.
-fn weight_and_gyroscopic(hand: &Hand, inertia: &Matrix3<f64>, omega: &Vector3<f64>) -> Twist {
-    let force = hand.gravity * hand.object.mass;
+fn weight_and_gyroscopic<T: Real>(
+    hand: &Hand,
+    inertia: &Matrix3<T>,
+    omega: &Vector3<T>,
+) -> Twist<T> {
+    let force: Vector3<T> = T::lift(&(hand.gravity * hand.object.mass));
     let moment = -omega.cross(&(inertia * omega));
     Twist::new(force.x, force.y, force.z, moment.x, moment.y, moment.z)
 }
 
-impl HandWork {
-    pub fn new(hand: &Hand) -> HandWork {
+impl<T: Real> HandWork<T> {
+    pub fn new(hand: &Hand) -> HandWork<T> {
         HandWork {
             fingers: hand.fingers.iter().map(FingerWork::new).collect(),
             contacts: vec![ContactWork::default(); hand.fingers.len()],
-            coriolis: vec![0.0; hand.joint_count()],
+            coriolis: vec![T::zero(); hand.joint_count()],
             object_position: Vector3::zeros(),
             object_rotation: Matrix3::identity(),
             twist: Twist::zeros(),
@@ -97,12 +123,12 @@ impl HandWork {
     pub fn configure(
         &mut self,
         hand: &Hand,
-        q: &[f64],
-        qd: &[f64],
-        object_position: &Vector3<f64>,
-        object_rotation: &Matrix3<f64>,
-        twist: &Twist,
-        torsion: &[f64],
+        q: &[T],
+        qd: &[T],
+        object_position: &Vector3<T>,
+        object_rotation: &Matrix3<T>,
+        twist: &Twist<T>,
+        torsion: &[T],
         inverse: Inverse,
     ) {
         self.object_position = *object_position;
@@ -136,13 +162,14 @@ impl HandWork {
             contact.rate = Vector4::new(rate.x, rate.y, rate.z, contact.rate_world[3]);
         }
         let rotational = world_inertia(hand, object_rotation);
+        let mass = T::from(hand.object.mass);
         for (r, &a) in self.active.iter().enumerate() {
             for (c, &b) in self.active.iter().enumerate() {
                 self.object_mass[(r, c)] = if a < 3 || b < 3 {
                     if a == b {
-                        hand.object.mass
+                        mass
                     } else {
-                        0.0
+                        T::zero()
                     }
                 } else {
                     rotational[(a - 3, b - 3)]
@@ -154,7 +181,7 @@ impl HandWork {
         self.object_mass_factor = self.object_mass;
         let translations = self.translation_count();
         for r in 0..translations {
-            self.object_mass_factor[(r, r)] = hand.object.mass.sqrt();
+            self.object_mass_factor[(r, r)] = mass.sqrt();
         }
         let rotations = self.active.len() - translations;
         let positive = cholesky_in_place(
@@ -176,7 +203,7 @@ impl HandWork {
     }
 
     /// Takes over another workspace of the same hand, without allocating.
-    pub fn copy_from(&mut self, other: &HandWork) {
+    pub fn copy_from(&mut self, other: &HandWork<T>) {
         self.fingers.copy_from_slice(&other.fingers);
         self.contacts.copy_from_slice(&other.contacts);
         self.coriolis.copy_from_slice(&other.coriolis);
@@ -199,7 +226,8 @@ impl HandWork {
             };
             let contact = &mut self.contacts[i];
             contact.closed = closed;
-            let force = finger.stiffness * contact.deformation + finger.damping * contact.rate;
+            let force = T::lift(&finger.stiffness) * contact.deformation
+                + T::lift(&finger.damping) * contact.rate;
             contact.force = if contact.closed {
                 force
             } else {
@@ -212,18 +240,23 @@ impl HandWork {
     /// Whether contact i's deformation implies a closed contact: compressive along the normal,
     /// and the normal spring-damper force pushes (no adhesion).
     pub fn implied_closed(&self, hand: &Hand, i: usize) -> bool {
-        self.contacts[i].deformation[0] > 0.0 && self.normal_force(hand, i) >= 0.0
+        self.contacts[i].deformation[0] > T::zero() && self.normal_force(hand, i) >= T::zero()
     }
 
     /// Finger i's normal spring-damper force K_n d + B_n d_dot (N; the first rows of its K and
     /// B), also while the contact is open.
-    pub fn normal_force(&self, hand: &Hand, i: usize) -> f64 {
+    pub fn normal_force(&self, hand: &Hand, i: usize) -> T {
         let (finger, contact) = (&hand.fingers[i], &self.contacts[i]);
         finger
             .stiffness
             .row(0)
+            .map(T::from)
             .dot(&contact.deformation.transpose())
-            + finger.damping.row(0).dot(&contact.rate.transpose())
+            + finger
+                .damping
+                .row(0)
+                .map(T::from)
+                .dot(&contact.rate.transpose())
     }
 
     /// force_world from force.
@@ -234,14 +267,14 @@ impl HandWork {
     }
 
     /// Sum of A_i^T f_i: the contact wrench on the object (world, about its centre of mass).
-    pub fn contact_wrench(&self) -> Twist {
+    pub fn contact_wrench(&self) -> Twist<T> {
         self.contacts.iter().fold(Twist::zeros(), |sum, c| {
             sum + c.map.transpose() * c.force_world
         })
     }
 
     /// Active object acceleration M_a^-1 S^T (contact + gravity + gyroscopic wrench).
-    pub fn object_acceleration(&self, out: &mut [f64]) {
+    pub fn object_acceleration(&self, out: &mut [T]) {
         let wrench = self.contact_wrench() + self.bias_wrench;
         for (r, &a) in self.active.iter().enumerate() {
             out[r] = wrench[a];
@@ -261,7 +294,7 @@ impl HandWork {
     }
 
     /// The full twist from active components.
-    pub fn expand(&self, active: &[f64]) -> Twist {
+    pub fn expand(&self, active: &[T]) -> Twist<T> {
         let mut twist = Twist::zeros();
         for (r, &a) in self.active.iter().enumerate() {
             twist[a] = active[r];

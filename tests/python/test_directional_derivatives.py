@@ -1,12 +1,13 @@
 """Directional derivatives in Co-Simulation through an independent importer (issue 12):
-providesDirectionalDerivative(s) is true on the CoSimulation interfaces of SoftFingerHand and
-SoftFingerController, in FMI 2.0 and FMI 3.0 (fmpy reads the FMI 2 flag; it parses no FMI 3
+providesDirectionalDerivative(s) is true on the CoSimulation interfaces of SoftFingerHand,
+SoftFingerController and every generated <Hand>Hand, in FMI 2.0 and FMI 3.0 (fmpy reads the FMI 2 flag; it parses no FMI 3
 one, so that is read from the XML), and fmpy's getDirectionalDerivative answers, for every
 output with the inputs its ModelStructure dependencies list (as fmpy parses them), the central
 differences of the outputs through fmpy's own set and get calls: the controller at a sample
-instant with random inputs in every gamma mode, the hand after a step with random torques. The
+instant with random inputs in every gamma mode, the hands after a step with random torques. The
 outputs are affine in those inputs there, so the differences carry round-off only. Every pair,
-the states' columns and the misuse are checked in fmu/tests/directional_derivatives.rs."""
+the states' columns and the misuse are checked in fmu/tests/directional_derivatives.rs (the
+paper's units) and fmu/tests/me_master.rs (the generated hands)."""
 
 import xml.etree.ElementTree as ElementTree
 from pathlib import Path
@@ -16,6 +17,8 @@ import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi3 import FMU3Slave
+
+from conftest import SHIPPED_HANDS
 
 STANDARDS = ["2.0", "3.0"]
 STEP = 1e-6
@@ -125,6 +128,23 @@ def test_the_hand_answers_its_feedthrough_after_a_step(fmu_directory, standard):
         hand.fmu.doStep(currentCommunicationPoint=time, communicationStepSize=0.002)
         time += 0.002
         values = list(random.uniform(-0.5, 0.5, 2))
+        hand.set_reals(torques, values)
+        hand.check_against_central_differences(torques, values)
+    hand.finish()
+
+
+@pytest.mark.parametrize("standard", STANDARDS, ids=lambda standard: f"FMI{standard}")
+@pytest.mark.parametrize("prefix", SHIPPED_HANDS.values())
+def test_a_generated_hand_answers_its_feedthrough_after_a_step(hand_fmu_directory, standard, prefix):
+    random = np.random.default_rng(35)
+    hand = Slave(hand_fmu_directory, f"{prefix}Hand", standard)
+    assert hand.provides_directional_derivatives
+    torques = [v.valueReference for v in hand.description.modelVariables if v.causality == "input"]
+    time = 0.0
+    for _ in range(10):
+        hand.fmu.doStep(currentCommunicationPoint=time, communicationStepSize=0.002)
+        time += 0.002
+        values = list(random.uniform(-0.05, 0.05, len(torques)))
         hand.set_reals(torques, values)
         hand.check_against_central_differences(torques, values)
     hand.finish()

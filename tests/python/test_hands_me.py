@@ -10,6 +10,8 @@ located within 1 us of the CS plant's. The machinery is model_exchange_support.p
 with test_me.py."""
 
 import tomllib
+import xml.etree.ElementTree as ElementTree
+from pathlib import Path
 
 import fmpy
 import numpy as np
@@ -71,7 +73,10 @@ def test_fmpy_finds_no_problem_in_the_hand_holding_both_interfaces(hand):
     assert validate_fmu(plant.path) == []
     description = plant.description
     assert description.modelExchange is not None and description.coSimulation is not None
-    assert not description.modelExchange.providesDirectionalDerivative
+    # fmpy parses the FMI 2 flag only: read both standards' from the XML.
+    root = ElementTree.parse(Path(plant.directory) / "modelDescription.xml").getroot()
+    flag = "providesDirectionalDerivatives" if plant.standard == "3.0" else "providesDirectionalDerivative"
+    assert [root.find(interface).get(flag) for interface in ("ModelExchange", "CoSimulation")] == ["true", "true"]
     joints, fingers = len(plant.torque), len(plant.contact)
     # The general plant's state vector: phi, phi_dot, p_o, q_o, v_o, omega_o, psi.
     assert description.numberOfContinuousStates == 2 * joints + 13 + fingers

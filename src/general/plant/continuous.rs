@@ -40,7 +40,7 @@ impl GeneralPlant {
     ) -> Result<(), GeneralError> {
         ensure_length("plant state", values, self.layout.dimension())?;
         self.state.copy_from_slice(values);
-        normalise(&mut self.state, self.layout);
+        normalise(self.state.as_mut_slice(), self.layout);
         self.evaluate_at_state(hand, ContactSet::Frozen);
         Ok(())
     }
@@ -162,13 +162,16 @@ impl GeneralPlant {
 }
 
 #[cfg(test)]
-mod tests {
-    use crate::general::{GeneralClosedLoop, GeneralPlant, Hand, HandDescription};
+pub(super) mod tests {
+    use crate::general::closed_loop::GeneralClosedLoop;
+    use crate::general::description::HandDescription;
+    use crate::general::hand::Hand;
+    use crate::general::plant::GeneralPlant;
 
     use super::CONTACT_INDICATORS_PER_FINGER;
 
     /// Every shipped hand with its plant after 20 periods of its closed loop (moving, grasped).
-    fn shipped_plants() -> Vec<(Hand, GeneralPlant)> {
+    pub(in crate::general::plant) fn shipped_plants() -> Vec<(Hand, GeneralPlant)> {
         [
             "kim-two-finger.toml",
             "planar-three-finger.toml",
@@ -191,7 +194,12 @@ mod tests {
     }
 
     /// A deterministic perturbation of every state component, `scale` times its nominal.
-    fn perturbed(hand: &Hand, plant: &GeneralPlant, seed: usize, scale: f64) -> Vec<f64> {
+    pub(in crate::general::plant) fn perturbed(
+        hand: &Hand,
+        plant: &GeneralPlant,
+        seed: usize,
+        scale: f64,
+    ) -> Vec<f64> {
         let mut nominals = vec![0.0; plant.continuous_state_count()];
         plant.continuous_nominals(hand, &mut nominals).unwrap();
         plant

@@ -247,7 +247,7 @@ impl GeneralPlant {
                     self.stage.axpy(h * coefficient, &self.k[r], 1.0);
                 }
             }
-            normalise(&mut self.stage, self.layout);
+            normalise(self.stage.as_mut_slice(), self.layout);
             let mut derivative = std::mem::replace(&mut self.k[stage], DVector::zeros(0));
             self.derivative(hand, &mut derivative);
             self.k[stage] = derivative;

@@ -2,12 +2,15 @@
 //! contacts, the rigid object). The joint torques are inputs held over each step.
 //! Co-Simulation and Model Exchange: the continuous states are the plant's state vector
 //! [phi, phi_dot, p_o, q_o, v_o, omega_o, psi], their derivatives the plant's own rate with the
-//! contact set frozen, and two indicators per fingertip locate its contact changes.
+//! contact set frozen, and two indicators per fingertip locate its contact changes. Exact
+//! directional derivatives of every Real output with respect to the states and torques, in
+//! both interfaces, by dual numbers through the plant's equations
+//! (`GeneralPlant::output_derivatives`).
 
 use serde::{Deserialize, Serialize};
-use softfinger::general::{GeneralPlant, Hand};
+use softfinger::general::{GeneralPlant, Hand, PlantOutputs};
 
-use crate::declaration::{Boolean, Builder, Declaration, Real, Values};
+use crate::declaration::{Boolean, Builder, Capabilities, Declaration, Real, Values};
 use crate::unit::{BuildError, Environment, ModelExchange, StepLimits, StepOutcome, Unit};
 
 use super::variables::{
@@ -174,9 +177,9 @@ pub struct PlantData {
     plant: GeneralPlant,
     /// The inputs of the current step (N m or N), so that stepping allocates nothing.
     torques: Vec<f64>,
-    /// The state's rate and the contact indicators, for the outputs.
-    rate: Vec<f64>,
-    indicators: Vec<f64>,
+    /// The continuous outputs (sized for the hand), written to the variables by
+    /// [`PlantVariables::each_output`].
+    outputs: PlantOutputs,
 }
 
 impl PlantData {
@@ -265,16 +268,21 @@ impl Unit for GeneralHandUnit {
             states: Vec::new(),
         };
         variables.states = variables.continuous_states();
-        let declaration = configuration.finish(
-            builder,
-            "Hand",
-            format!(
-                "Plant of hand {}: {} fingers with motors, 4-DOF soft fingertips (unilateral \
-                 spring-damper contact) and a rigid object",
-                hand.name(),
-                hand.finger_count()
-            ),
-        );
+        let declaration = configuration
+            .finish(
+                builder,
+                "Hand",
+                format!(
+                    "Plant of hand {}: {} fingers with motors, 4-DOF soft fingertips \
+                     (unilateral spring-damper contact) and a rigid object",
+                    hand.name(),
+                    hand.finger_count()
+                ),
+            )
+            .with_capabilities(Capabilities {
+                directional_derivatives: true,
+                ..Capabilities::SIMULATION
+            });
         (declaration, variables)
     }
 
@@ -301,12 +309,10 @@ impl Unit for GeneralHandUnit {
     }
 
     fn initial_data(model: &PlantModel) -> PlantData {
-        let plant = model.initial.clone();
         PlantData {
+            plant: model.initial.clone(),
             torques: vec![0.0; model.hand.joint_count()],
-            rate: vec![0.0; plant.continuous_state_count()],
-            indicators: vec![0.0; 2 * model.hand.finger_count()],
-            plant,
+            outputs: PlantOutputs::new(&model.hand),
         }
     }
 
@@ -323,44 +329,72 @@ impl Unit for GeneralHandUnit {
     ) {
         data.hold_torques(variables, values);
         let hand = &model.hand;
-        let computed = data
+        if data
             .plant
-            .continuous_rate(hand, &data.torques, &mut data.rate)
-            .and_then(|()| data.plant.contact_indicators(hand, &mut data.indicators));
-        if computed.is_err() {
+            .outputs(hand, &data.torques, &mut data.outputs)
+            .is_err()
+        {
             // The buffers are the hand's sizes: unreachable, but never a stale value.
-            data.rate.fill(f64::NAN);
-            data.indicators.fill(f64::NAN);
+            data.outputs.rate.fill(f64::NAN);
         }
-        variables.write_rates(&data.rate, &data.indicators, &data.plant, values);
-        let plant = &data.plant;
-        for (j, (&position, &velocity)) in plant
-            .joint_positions()
+        variables.each_output(&data.outputs, |handle, value| {
+            values.set_real(handle, value)
+        });
+        for (i, &handle) in variables.contact.iter().enumerate() {
+            values.set_boolean(handle, data.plant.in_contact(i + 1));
+        }
+    }
+
+    /// d `unknown` / d `known` for a known that is a continuous state or a torque input: one
+    /// evaluation of the plant's equations in dual numbers seeded along the known.
+    fn partial_derivative(
+        variables: &PlantVariables,
+        model: &PlantModel,
+        data: &PlantData,
+        values: &Values,
+        _time: f64,
+        unknown: u32,
+        known: u32,
+    ) -> Option<f64> {
+        let hand = &model.hand;
+        let mut state_direction = vec![0.0; data.plant.continuous_state_count()];
+        let mut torque_direction = vec![0.0; hand.joint_count()];
+        match variables
+            .states
             .iter()
-            .zip(plant.joint_velocities())
-            .enumerate()
+            .position(|&(state, _)| state.0 == known)
         {
-            values.set_real(variables.joints.position[j], position);
-            values.set_real(variables.joints.velocity[j], velocity);
-        }
-        variables
-            .object
-            .write(values, &plant.object_pose(), &plant.object_twist());
-        for (handle, coordinate) in variables
-            .coordinates
-            .iter()
-            .zip(plant.object_coordinates(hand))
-        {
-            values.set_real(*handle, coordinate);
-        }
-        for i in 0..hand.finger_count() {
-            let (force, deformation) = (plant.contact_forces(i + 1), plant.deformation(i + 1));
-            for k in 0..4 {
-                values.set_real(variables.contact_force[i][k], force[k]);
-                values.set_real(variables.deformation[i][k], deformation[k]);
+            Some(state) => state_direction[state] = 1.0,
+            None => {
+                let torque = variables
+                    .torque
+                    .iter()
+                    .position(|handle| handle.0 == known)?;
+                torque_direction[torque] = 1.0;
             }
-            values.set_boolean(variables.contact[i], plant.in_contact(i + 1));
         }
+        let torques: Vec<f64> = variables
+            .torque
+            .iter()
+            .map(|&handle| values.real(handle))
+            .collect();
+        let mut derivatives = PlantOutputs::default();
+        data.plant
+            .output_derivatives(
+                hand,
+                &torques,
+                &state_direction,
+                &torque_direction,
+                &mut derivatives,
+            )
+            .ok()?;
+        let mut partial = None;
+        variables.each_output(&derivatives, |handle, value| {
+            if handle.0 == unknown {
+                partial = Some(value);
+            }
+        });
+        partial
     }
 
     fn step(
@@ -379,7 +413,7 @@ impl Unit for GeneralHandUnit {
     }
 
     /// The plant's state vector in its own order, each value with its derivative variable, and
-    /// two contact indicators per fingertip. No directional derivatives (docs/fmi.md).
+    /// two contact indicators per fingertip, and directional derivatives.
     fn model_exchange(variables: &PlantVariables) -> Option<ModelExchange> {
         Some(ModelExchange {
             states: variables
@@ -393,7 +427,7 @@ impl Unit for GeneralHandUnit {
                 .flatten()
                 .map(|handle| handle.0)
                 .collect(),
-            directional_derivatives: false,
+            directional_derivatives: true,
         })
     }
 
@@ -463,28 +497,32 @@ impl Unit for GeneralHandUnit {
 }
 
 impl PlantVariables {
-    /// Writes the derivative of every state and the contact indicators (the derivatives that
-    /// are states themselves, velocities, get the same values as from the plant's accessors).
-    fn write_rates(
-        &self,
-        rate: &[f64],
-        indicators: &[f64],
-        plant: &GeneralPlant,
-        values: &mut Values,
-    ) {
-        for (&(_, derivative), &value) in self.states.iter().zip(rate) {
-            values.set_real(derivative, value);
+    /// Every Real output with its value in `outputs`, values and derivatives alike (a
+    /// variable that is both a state and a derivative, such as a joint velocity, comes twice
+    /// with the same value).
+    fn each_output(&self, outputs: &PlantOutputs, mut write: impl FnMut(Real, f64)) {
+        for (k, &(state, derivative)) in self.states.iter().enumerate() {
+            write(state, outputs.state[k]);
+            write(derivative, outputs.rate[k]);
         }
-        for (i, handles) in self.rates.deformation_rate.iter().enumerate() {
-            let deformation_rate = plant.deformation_rate(i + 1);
-            for (&handle, &value) in handles.iter().zip(&deformation_rate) {
-                values.set_real(handle, value);
+        for i in 0..self.deformation.len() {
+            for k in 0..4 {
+                write(self.deformation[i][k], outputs.deformation[i][k]);
+                write(
+                    self.rates.deformation_rate[i][k],
+                    outputs.deformation_rate[i][k],
+                );
+                write(self.contact_force[i][k], outputs.contact_force[i][k]);
+            }
+            for (&handle, &value) in self.contact_indicators[i]
+                .iter()
+                .zip(&outputs.indicators[i])
+            {
+                write(handle, value);
             }
         }
-        for (handles, pair) in self.contact_indicators.iter().zip(indicators.chunks(2)) {
-            for (&handle, &value) in handles.iter().zip(pair) {
-                values.set_real(handle, value);
-            }
+        for (&handle, &value) in self.coordinates.iter().zip(&outputs.coordinates) {
+            write(handle, value);
         }
     }
 

@@ -391,22 +391,6 @@ impl ObjectSignals {
         }
     }
 
-    pub(super) fn write(
-        &self,
-        values: &mut Values,
-        pose: &softfinger::general::ObjectPose,
-        twist: &[f64; 6],
-    ) {
-        for k in 0..3 {
-            values.set_real(self.position[k], pose.position[k]);
-            values.set_real(self.velocity[k], twist[k]);
-            values.set_real(self.angular_velocity[k], twist[3 + k]);
-        }
-        for k in 0..4 {
-            values.set_real(self.orientation[k], pose.orientation[k]);
-        }
-    }
-
     pub(super) fn read(&self, values: &Values) -> (softfinger::general::ObjectPose, [f64; 6]) {
         let pose = softfinger::general::ObjectPose {
             position: self.position.map(|handle| values.real(handle)),

@@ -2,7 +2,9 @@
 //! the plant's adaptive Dormand-Prince steps at the default tolerance, the task) for the shipped
 //! spatial three-finger hand and for generated hands of n_f = 2, 3, 4, 8, 16 three-joint
 //! fingers around a sphere; and one sample of the general controller on the paper's hand
-//! against a whole period of the planar core's closed loop in the same process. Run with
+//! against a whole period of the planar core's closed loop in the same process; and, on the
+//! spatial hand, one directional derivative of the plant's outputs (dual numbers, the FMUs'
+//! Jacobian column) against one evaluation of its equations of motion. Run with
 //! `cargo bench --bench general`.
 // criterion_group! defines an undocumented public function.
 #![allow(missing_docs)]
@@ -12,7 +14,7 @@ use std::hint::black_box;
 
 use softfinger::general::{
     GeneralClosedLoop, GeneralController, GeneralMeasurement, GeneralReference, Hand,
-    HandDescription,
+    HandDescription, PlantOutputs,
 };
 use softfinger::{ClosedLoop, ContactLaw, Parameters};
 
@@ -106,5 +108,57 @@ fn paper_hand_controller(criterion: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, control_period, paper_hand_controller);
+/// What a Jacobian costs: one column of the spatial hand's output derivatives
+/// (`GeneralPlant::output_derivatives` along the first joint angle, as an FMU's
+/// fmi2GetDirectionalDerivative computes it) against one evaluation of the state's derivative
+/// (`GeneralPlant::state_derivative`, kinematics included), at the grasp after 20 periods. Both
+/// allocate a little (the derivative its dual workspace).
+fn spatial_plant_derivatives(criterion: &mut Criterion) {
+    let mut group = criterion.benchmark_group("spatial_plant");
+    let description = HandDescription::load(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("examples/hands/spatial-three-finger.toml"),
+    )
+    .unwrap();
+    let hand = Hand::new(&description).unwrap();
+    let mut closed_loop = GeneralClosedLoop::new(&hand).unwrap();
+    for _ in 0..20 {
+        closed_loop.step().unwrap();
+    }
+    let mut plant = closed_loop.plant().clone();
+    let state = plant.state_values().to_vec();
+    let torques = plant.joint_torques().to_vec();
+    let closed: Vec<bool> = (1..=hand.finger_count())
+        .map(|i| plant.in_contact(i))
+        .collect();
+    let mut rate = vec![0.0; state.len()];
+    group.bench_function("state_derivative", |bencher| {
+        bencher.iter(|| {
+            plant
+                .state_derivative(&hand, &state, &torques, &closed, &mut rate)
+                .unwrap();
+            black_box(rate[0])
+        })
+    });
+    let mut direction = vec![0.0; state.len()];
+    direction[0] = 1.0;
+    let no_torque = vec![0.0; torques.len()];
+    let mut derivatives = PlantOutputs::new(&hand);
+    group.bench_function("output_derivatives_column", |bencher| {
+        bencher.iter(|| {
+            plant
+                .output_derivatives(&hand, &torques, &direction, &no_torque, &mut derivatives)
+                .unwrap();
+            black_box(derivatives.rate[0])
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    control_period,
+    paper_hand_controller,
+    spatial_plant_derivatives
+);
 criterion_main!(benches);

@@ -244,6 +244,27 @@ pub trait Unit: 'static {
         None
     }
 
+    /// `sensitivity` = J `seed` for the Real outputs `unknowns` over the knowns `knowns` (the
+    /// generic layer has checked them as for [`Unit::partial_derivative`]) in one evaluation,
+    /// for a unit that evaluates its equations along the seed (forward-mode automatic
+    /// differentiation). Nothing masks the pairs the ModelStructure omits, so they must be
+    /// identically zero in the unit's equations. None: the generic layer sums the declared
+    /// pairs of [`Unit::partial_derivative`].
+    #[allow(clippy::too_many_arguments)]
+    fn directional_derivative(
+        _variables: &Self::Variables,
+        _model: &Self::Model,
+        _data: &Self::Data,
+        _values: &Values,
+        _time: f64,
+        _unknowns: &[u32],
+        _knowns: &[u32],
+        _seed: &[f64],
+        _sensitivity: &mut [f64],
+    ) -> Option<()> {
+        None
+    }
+
     /// At an event: takes the discrete state that the continuous state implies.
     fn update_discrete_states(_model: &Self::Model, _data: &mut Self::Data) {}
 

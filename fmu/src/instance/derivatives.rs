@@ -2,8 +2,9 @@
 //! interfaces: `sensitivity` = J `seed`, J the exact partial derivatives of Real outputs with
 //! respect to continuous states and Real inputs at the current state, inputs and time. The
 //! ModelStructure (the same lists the modelDescription.xml writes) says which knowns there are
-//! and which pairs are not identically zero; the unit answers those from its own equations
-//! ([`crate::unit::Unit::partial_derivative`]).
+//! and which pairs are not identically zero; the unit answers J `seed` in one forward-mode
+//! evaluation ([`crate::unit::Unit::directional_derivative`]) or those pairs from its own
+//! equations ([`crate::unit::Unit::partial_derivative`]).
 
 use super::{CallResult, Instance};
 use crate::declaration::{Causality, Kind};
@@ -115,6 +116,21 @@ impl Instance {
             }
         }
         let time = self.time - self.start_time;
+        if self
+            .state
+            .directional_derivative(
+                &mut self.values,
+                &self.texts,
+                time,
+                unknowns,
+                knowns,
+                seed,
+                sensitivity,
+            )
+            .is_some()
+        {
+            return Ok(());
+        }
         for (value, &unknown) in sensitivity.iter_mut().zip(unknowns) {
             let mut sum = 0.0;
             for (&known, &direction) in knowns.iter().zip(seed) {

@@ -62,6 +62,19 @@ pub trait UnitState: Send {
         unknown: u32,
         known: u32,
     ) -> Option<f64>;
+    /// `sensitivity` = J `seed` in one evaluation ([`Unit::directional_derivative`]); none
+    /// without a state or when the unit answers pair by pair.
+    #[allow(clippy::too_many_arguments)]
+    fn directional_derivative(
+        &self,
+        values: &mut [f64],
+        texts: &[String],
+        time: f64,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Option<()>;
     /// The state in the snapshot encoding, when there is one.
     fn save(&self) -> Result<Option<Vec<u8>>, String>;
     /// Checks a state written by [`UnitState::save`] against the model for the parameters in
@@ -274,6 +287,30 @@ impl<U: Unit> UnitState for State<U> {
             time,
             unknown,
             known,
+        )
+    }
+
+    fn directional_derivative(
+        &self,
+        values: &mut [f64],
+        texts: &[String],
+        time: f64,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Option<()> {
+        let prepared = self.prepared.as_ref()?;
+        U::directional_derivative(
+            &self.unit.variables,
+            &prepared.model,
+            &prepared.data,
+            &Values::new(values, texts),
+            time,
+            unknowns,
+            knowns,
+            seed,
+            sensitivity,
         )
     }
 

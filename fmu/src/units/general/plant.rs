@@ -345,32 +345,37 @@ impl Unit for GeneralHandUnit {
         }
     }
 
-    /// d `unknown` / d `known` for a known that is a continuous state or a torque input: one
-    /// evaluation of the plant's equations in dual numbers seeded along the known.
-    fn partial_derivative(
+    /// J `seed` in one evaluation of the plant's equations in dual numbers seeded along the
+    /// knowns (continuous states and torque inputs). A torque reaches only its own finger's
+    /// accelerations, so the pairs the ModelStructure omits are exactly zero.
+    fn directional_derivative(
         variables: &PlantVariables,
         model: &PlantModel,
         data: &PlantData,
         values: &Values,
         _time: f64,
-        unknown: u32,
-        known: u32,
-    ) -> Option<f64> {
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Option<()> {
         let hand = &model.hand;
         let mut state_direction = vec![0.0; data.plant.continuous_state_count()];
         let mut torque_direction = vec![0.0; hand.joint_count()];
-        match variables
-            .states
-            .iter()
-            .position(|&(state, _)| state.0 == known)
-        {
-            Some(state) => state_direction[state] = 1.0,
-            None => {
-                let torque = variables
-                    .torque
-                    .iter()
-                    .position(|handle| handle.0 == known)?;
-                torque_direction[torque] = 1.0;
+        for (&known, &direction) in knowns.iter().zip(seed) {
+            match variables
+                .states
+                .iter()
+                .position(|&(state, _)| state.0 == known)
+            {
+                Some(state) => state_direction[state] += direction,
+                None => {
+                    let torque = variables
+                        .torque
+                        .iter()
+                        .position(|handle| handle.0 == known)?;
+                    torque_direction[torque] += direction;
+                }
             }
         }
         let torques: Vec<f64> = variables
@@ -378,7 +383,7 @@ impl Unit for GeneralHandUnit {
             .iter()
             .map(|&handle| values.real(handle))
             .collect();
-        let mut derivatives = PlantOutputs::default();
+        let mut derivatives = PlantOutputs::new(hand);
         data.plant
             .output_derivatives(
                 hand,
@@ -388,13 +393,17 @@ impl Unit for GeneralHandUnit {
                 &mut derivatives,
             )
             .ok()?;
-        let mut partial = None;
+        let mut outputs = Vec::new();
         variables.each_output(&derivatives, |handle, value| {
-            if handle.0 == unknown {
-                partial = Some(value);
-            }
+            outputs.push((handle.0, value))
         });
-        partial
+        for (slot, &unknown) in sensitivity.iter_mut().zip(unknowns) {
+            *slot = outputs
+                .iter()
+                .find(|&&(reference, _)| reference == unknown)?
+                .1;
+        }
+        Some(())
     }
 
     fn step(

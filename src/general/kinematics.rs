@@ -122,6 +122,7 @@ impl<T: Real> Default for VelocityTerms<T> {
     }
 }
 
+#[inline]
 fn skew<T: Real>(v: &Vector3<T>) -> Matrix3<T> {
     let zero = T::zero();
     Matrix3::new(zero, -v.z, v.y, v.z, zero, -v.x, -v.y, v.x, zero)
@@ -304,8 +305,7 @@ impl<T: Real> FingerWork<T> {
             self.inverse_ready,
             "configured without the generalised inverse"
         );
-        let weighted = self.jacobian.tr_mul(&(self.weight * x));
-        out[..self.joint_count].copy_from_slice(&weighted.as_slice()[..self.joint_count]);
+        self.jacobian_transpose_times(&(self.weight * x), out);
         cholesky_solve_small(&self.gram_factor, &mut out[..self.joint_count]);
     }
 
@@ -323,8 +323,10 @@ impl<T: Real> FingerWork<T> {
 
     /// out = G^T f.
     pub fn jacobian_transpose_times(&self, f: &Vector4<T>, out: &mut [T]) {
-        out[..self.joint_count]
-            .copy_from_slice(&self.jacobian.tr_mul(f).as_slice()[..self.joint_count]);
+        // Element by element: a slice copy of at most four values would call memcpy.
+        for (k, value) in out[..self.joint_count].iter_mut().enumerate() {
+            *value = self.jacobian.column(k).dot(f);
+        }
     }
 
     /// One forward pass at joint velocities `qd` (with zero joint acceleration): fills
@@ -409,6 +411,7 @@ impl<T: Real> FingerWork<T> {
 /// A (4 x 6) of finger i: the fingertip-space velocity of the object's material point at the
 /// fingertip centre, [I, -[r]x; 0, n^T] with r = p_tip - p_o and n the contact normal (world),
 /// eqs. (4)-(6) as W R.
+#[inline]
 pub(crate) fn contact_map<T: Real>(
     tip_position: &Vector3<T>,
     object_position: &Vector3<T>,

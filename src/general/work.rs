@@ -73,6 +73,7 @@ pub(crate) struct HandWork<T: Real = f64> {
 }
 
 /// [m g; -omega x I_w omega]: the object's weight and gyroscopic moment (world).
+#[inline]
 pub(crate) fn gravity_wrench<T: Real>(
     hand: &Hand,
     rotation: &Matrix3<T>,
@@ -82,11 +83,13 @@ pub(crate) fn gravity_wrench<T: Real>(
 }
 
 /// The object's inertia about its centre of mass in world components, R I R^T (kg m^2).
+#[inline]
 fn world_inertia<T: Real>(hand: &Hand, rotation: &Matrix3<T>) -> Matrix3<T> {
     rotation * T::lift(&hand.object.inertia) * rotation.transpose()
 }
 
 /// [m g; -omega x I_w omega] for the world inertia `inertia`.
+#[inline]
 fn weight_and_gyroscopic<T: Real>(
     hand: &Hand,
     inertia: &Matrix3<T>,

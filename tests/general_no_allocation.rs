@@ -7,7 +7,7 @@ use softfinger::GammaMode;
 
 #[path = "support/counting_allocator.rs"]
 mod counting_allocator;
-use counting_allocator::allocations;
+use counting_allocator::allocations_on_this_thread;
 
 #[test]
 fn steps_do_not_allocate() {
@@ -22,14 +22,14 @@ fn steps_do_not_allocate() {
             description.controller.gamma_mode = mode;
             let hand = Hand::new(&description).unwrap();
             let mut closed_loop = GeneralClosedLoop::new(&hand).unwrap();
-            let before = allocations();
+            let before = allocations_on_this_thread();
             for _ in 0..100 {
                 // The delayed mode diverges on purpose; its error is no allocation either.
                 if closed_loop.step().is_err() {
                     break;
                 }
             }
-            let after = allocations();
+            let after = allocations_on_this_thread();
             assert_eq!(
                 after - before,
                 0,
@@ -47,12 +47,12 @@ fn steps_do_not_allocate() {
     let hand = Hand::new(&HandDescription::load(std::path::Path::new(&path)).unwrap()).unwrap();
     let mut plant = GeneralPlant::new(&hand);
     let zero = [0.0; 2];
-    let before = allocations();
+    let before = allocations_on_this_thread();
     for _ in 0..400 {
         plant.advance(&hand, &zero, 0.002).unwrap();
     }
     plant.advance(&hand, &zero, 0.0013).unwrap();
-    let after = allocations();
+    let after = allocations_on_this_thread();
     assert!(plant.contact_events() > 0, "no contact event happened");
     assert_eq!(
         after - before,

@@ -58,6 +58,7 @@ impl GeneralClosedLoop {
             self.desired_acceleration[r] = reference.acceleration;
         }
         self.plant.contact_force_vector(&mut self.forces);
+        self.plant.factor_inverses_at_state(&self.hand);
         let measurement = GeneralMeasurement {
             joint_positions: self.plant.joint_positions(),
             joint_velocities: self.plant.joint_velocities(),

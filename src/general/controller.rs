@@ -56,9 +56,16 @@ fn to_world(frame: &Matrix3<f64>, local: &Vector4<f64>) -> Vector4<f64> {
 /// The controller with its memory and workspace.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct GeneralController {
+    /// The kinematics at a measured state; a sample at a plant's own state reads the plant's.
+    work: HandWork,
+    law: Law,
+}
+
+/// Eq. (33)'s memory and workspace, apart from the kinematics it reads.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+struct Law {
     mode: GammaMode,
     period: f64,
-    work: HandWork,
     grasp: GraspSolver,
     constraint: ConstraintWork,
     /// Planned mode: its own y-model with all contacts closed.
@@ -124,10 +131,9 @@ impl GeneralController {
                 })
             })
             .collect();
-        GeneralController {
+        let law = Law {
             mode: hand.settings.gamma_mode,
             period: hand.control_period(),
-            work: HandWork::new(hand),
             grasp: GraspSolver::new(hand),
             constraint: ConstraintWork::new(m),
             planned_model: ConstraintWork::new(m),
@@ -154,44 +160,48 @@ impl GeneralController {
             deviation: vec![0.0; 2 * m],
             contacts: vec![(ContactMap::zeros(), Matrix3::identity()); f],
             force_error: vec![Vector4::zeros(); f],
+        };
+        GeneralController {
+            work: HandWork::new(hand),
+            law,
         }
     }
 
     /// Forgets the memory (the next sample starts afresh).
     pub fn reset(&mut self, hand: &Hand) {
-        self.started = false;
-        self.torsion.copy_from_slice(&hand.initial.torsion);
+        self.law.started = false;
+        self.law.torsion.copy_from_slice(&hand.initial.torsion);
     }
 
     /// Joint torques of the latest sample (N m or N), to hold until the next.
     pub fn torques(&self) -> &[f64] {
-        &self.torques
+        &self.law.torques
     }
 
     /// The gamma compensation they contain.
     pub fn gamma_torques(&self) -> &[f64] {
-        &self.gamma_torques
+        &self.law.gamma_torques
     }
 
     /// Friction margin per fingertip: 1 - max(|f_t| / (mu f_n), |m_n| / (mu_t f_n)); 0 for an
     /// open contact (the grasp assumption is broken there too).
     pub fn friction_margins(&self) -> &[f64] {
-        &self.margins
+        &self.law.margins
     }
 
     /// Margin below the hand's slip threshold.
     pub fn slip_risk(&self) -> &[bool] {
-        &self.slip
+        &self.law.slip
     }
 
     /// The commanded object acceleration u_o_ddot^d + K_v e_dot + K_p e (active DOFs).
     pub fn commanded_acceleration(&self) -> &[f64] {
-        &self.commanded
+        &self.law.commanded
     }
 
     /// The tracking error e_o (active DOFs; rotations as rotation-vector components).
     pub fn tracking_error(&self) -> &[f64] {
-        &self.errors
+        &self.law.errors
     }
 
     /// Eq. (33) at one sample; the torques are then [`GeneralController::torques`].
@@ -204,9 +214,10 @@ impl GeneralController {
         self.compute_from(hand, measurement, reference, None)
     }
 
-    /// Eq. (33) at a sample of a plant's own state, taking over the kinematics the plant
-    /// computed at that state (`plant_work`) instead of configuring them again: the closed
-    /// loop's path. The measurement must be that state's.
+    /// Eq. (33) at a sample of a plant's own state, reading the kinematics, contact set and
+    /// forces the plant computed at that state (`plant_work`, with the generalised inverse)
+    /// instead of configuring its own: the closed loop's path. The measurement must be that
+    /// state's.
     pub(crate) fn compute_at_plant_state(
         &mut self,
         hand: &Hand,
@@ -241,56 +252,75 @@ impl GeneralController {
         if let Some(forces) = measurement.contact_forces {
             ensure_length("contact forces", forces, 4 * hand.finger_count())?;
         }
-        let rotation = measurement.object_pose.rotation();
-        let rotation_matrix = rotation.to_rotation_matrix().into_inner();
-        let position = Vector3::from(measurement.object_pose.position);
         let twist = Twist::from_column_slice(&measurement.object_twist);
-        match plant_work {
+        let work = match plant_work {
             Some(work) => {
-                self.work.copy_from(work);
-                for (i, finger) in hand.fingers.iter().enumerate() {
-                    let frame = self.work.contacts[i].frame;
-                    self.work.fingers[i].factor_inverse(finger, &frame);
-                    // The controller's own torsion estimate, as its configuration has it.
-                    self.work.contacts[i].deformation[3] = self.torsion[i];
-                }
+                debug_assert!(
+                    measurement.contact_forces.is_none_or(|forces| work
+                        .contacts
+                        .iter()
+                        .enumerate()
+                        .all(|(i, c)| c.force.as_slice() == &forces[4 * i..4 * i + 4])),
+                    "the measured forces are the plant's at its state"
+                );
+                work
             }
-            None => self.work.configure(
-                hand,
-                measurement.joint_positions,
-                measurement.joint_velocities,
-                &position,
-                &rotation_matrix,
-                &twist,
-                &self.torsion,
-                Inverse::Needed,
-            ),
-        }
-        match measurement.contact_forces {
-            Some(forces) => {
-                for i in 0..hand.finger_count() {
-                    let force = Vector4::from_column_slice(&forces[4 * i..4 * i + 4]);
-                    self.work.contacts[i].force = force;
-                    self.work.contacts[i].closed = force != Vector4::zeros();
-                    self.work.update_world_force(i);
+            None => {
+                let pose = &measurement.object_pose;
+                self.work.configure(
+                    hand,
+                    measurement.joint_positions,
+                    measurement.joint_velocities,
+                    &Vector3::from(pose.position),
+                    &pose.rotation().to_rotation_matrix().into_inner(),
+                    &twist,
+                    &self.law.torsion,
+                    Inverse::Needed,
+                );
+                match measurement.contact_forces {
+                    Some(forces) => {
+                        for i in 0..hand.finger_count() {
+                            let force = Vector4::from_column_slice(&forces[4 * i..4 * i + 4]);
+                            self.work.contacts[i].force = force;
+                            self.work.contacts[i].closed = force != Vector4::zeros();
+                            self.work.update_world_force(i);
+                        }
+                    }
+                    None => self.work.set_forces(hand, None),
                 }
+                &self.work
             }
-            None => self.work.set_forces(hand, None),
-        }
-        self.tracking(hand, &measurement.object_pose, &rotation, &twist, reference);
-        let wrench = self.work.contact_wrench() + self.work.bias_wrench;
-        let any_closed = self.work.contacts.iter().any(|c| c.closed);
+        };
+        self.law
+            .sample(hand, work, &measurement.object_pose, &twist, reference)
+    }
+}
+
+impl Law {
+    /// Eq. (33) from the kinematics and contact forces at the measured state (`work`).
+    fn sample(
+        &mut self,
+        hand: &Hand,
+        work: &HandWork,
+        pose: &ObjectPose,
+        twist: &Twist,
+        reference: &GeneralReference,
+    ) -> Result<(), GeneralError> {
+        let m = hand.object_degrees_of_freedom().len();
+        self.tracking(hand, pose, &pose.rotation(), twist, reference);
+        let wrench = work.contact_wrench() + work.bias_wrench;
+        let any_closed = work.contacts.iter().any(|c| c.closed);
         if !self.started {
-            for (r, &a) in self.work.active.iter().enumerate() {
+            for (r, &a) in work.active.iter().enumerate() {
                 self.commanded_velocity[r] = twist[a];
                 self.planned[r] = wrench[a];
             }
             // As the planar core: the measured S over the closed contacts.
-            self.set_stiffness_rate(hand, true);
+            self.set_stiffness_rate(hand, work, true);
             self.planned
                 .rows_mut(m, m)
                 .copy_from(&self.state.rows(2 * m, m));
-            for (i, contact) in self.work.contacts.iter().enumerate() {
+            for (i, contact) in work.contacts.iter().enumerate() {
                 self.previous_rate[i] = contact.rate_world;
             }
             self.started = true;
@@ -298,18 +328,17 @@ impl GeneralController {
         self.delta.fill(0.0);
         match self.mode {
             GammaMode::Model => {
-                self.set_stiffness_rate(hand, true);
-                for (r, &a) in self.work.active.iter().enumerate() {
+                self.set_stiffness_rate(hand, work, true);
+                for (r, &a) in work.active.iter().enumerate() {
                     self.state[r] = twist[a] - self.commanded_velocity[r];
                     self.state[m + r] = wrench[a];
                 }
                 // P = M (nu - v_c), y = w + g - M a.
-                let mass = &self.work.object_mass;
+                let mass = &work.object_mass;
                 for r in 0..m {
                     let (mut p, mut y) = (0.0, 0.0);
                     for c in 0..m {
-                        p += mass[(r, c)]
-                            * (twist[self.work.active[c]] - self.commanded_velocity[c]);
+                        p += mass[(r, c)] * (twist[work.active[c]] - self.commanded_velocity[c]);
                         y += mass[(r, c)] * self.commanded[c];
                     }
                     self.state[r] = p;
@@ -319,28 +348,28 @@ impl GeneralController {
                     let base = if any_closed {
                         self.commanded_velocity[r]
                     } else {
-                        twist[self.work.active[r]]
+                        twist[work.active[r]]
                     };
                     self.commanded_velocity[r] = base + self.commanded[r] * self.period;
                 }
-                self.constraint.set_contacts(hand, &self.work, true);
+                self.constraint.set_contacts(hand, work, true);
                 self.constraint.momentum_correction(
-                    &self.work,
+                    work,
                     self.period,
                     &self.state,
                     &mut self.delta,
                 );
             }
             GammaMode::Planned => {
-                self.planned_model.set_contacts(hand, &self.work, false);
-                self.planned_delta(reference);
+                self.planned_model.set_contacts(hand, work, false);
+                self.planned_delta(work, reference);
             }
             GammaMode::None | GammaMode::Delayed => {}
         }
-        self.assemble(hand, &twist, &position);
-        self.friction(hand);
+        self.assemble(hand, work, twist, &Vector3::from(pose.position));
+        self.friction(hand, work);
         // The torsion estimate for force-free measurements.
-        for (i, contact) in self.work.contacts.iter().enumerate() {
+        for (i, contact) in work.contacts.iter().enumerate() {
             self.torsion[i] += self.period * contact.rate_world[3];
         }
         if let Some((index, value)) = self
@@ -358,17 +387,17 @@ impl GeneralController {
     }
 
     /// state[2m..3m] <- S = S^T sum A^T K_w d_dot over the contacts (closed ones only, or all).
-    fn set_stiffness_rate(&mut self, hand: &Hand, closed_only: bool) {
+    fn set_stiffness_rate(&mut self, hand: &Hand, work: &HandWork, closed_only: bool) {
         let m = self.commanded.len();
         self.state.rows_mut(2 * m, m).fill(0.0);
         for (i, finger) in hand.fingers.iter().enumerate() {
-            let contact = &self.work.contacts[i];
+            let contact = &work.contacts[i];
             if closed_only && !contact.closed {
                 continue;
             }
             let world = to_world(&contact.frame, &(finger.stiffness * contact.rate));
             let wrench = contact.map.transpose() * world;
-            for (r, &a) in self.work.active.iter().enumerate() {
+            for (r, &a) in work.active.iter().enumerate() {
                 self.state[2 * m + r] += wrench[a];
             }
         }
@@ -409,11 +438,11 @@ impl GeneralController {
     /// Feed-forward along the plan: the y-model with all contacts closed run open loop towards
     /// M a_d (the planar `planned` mode): deviation = yhat - [M a_d, 0], delta = -L deviation,
     /// yhat <- Phi deviation + Gamma delta + [M a_d, 0].
-    fn planned_delta(&mut self, reference: &GeneralReference) {
+    fn planned_delta(&mut self, work: &HandWork, reference: &GeneralReference) {
         let m = self.commanded.len();
         for r in 0..m {
             self.offset[r] = (0..m)
-                .map(|c| self.work.object_mass[(r, c)] * reference.acceleration[c])
+                .map(|c| work.object_mass[(r, c)] * reference.acceleration[c])
                 .sum::<f64>();
         }
         for r in 0..2 * m {
@@ -423,7 +452,7 @@ impl GeneralController {
         if model.undamped() {
             if model
                 .modal
-                .update(&self.work.object_mass_factor, &model.stiffness)
+                .update(&work.object_mass_factor, &model.stiffness)
             {
                 model.modal.planned_step(
                     self.period,
@@ -435,7 +464,7 @@ impl GeneralController {
             }
             return;
         }
-        model.discretise(&self.work, self.period);
+        model.discretise(work, self.period);
         if !model.planned_gain() {
             return;
         }
@@ -456,27 +485,33 @@ impl GeneralController {
     }
 
     /// tau = alpha (a + delta) + beta + tau_c + mode terms + grasp regulation.
-    fn assemble(&mut self, hand: &Hand, twist: &Twist, object_position: &Vector3<f64>) {
+    fn assemble(
+        &mut self,
+        hand: &Hand,
+        work: &HandWork,
+        twist: &Twist,
+        object_position: &Vector3<f64>,
+    ) {
         let m = self.commanded.len();
         let mut target = [0.0; 6];
         for r in 0..m {
-            target[self.work.active[r]] = self.commanded[r] + self.delta[r];
+            target[work.active[r]] = self.commanded[r] + self.delta[r];
         }
         let target = Twist::from_column_slice(&target);
         let mut delta_only = [0.0; 6];
         for r in 0..m {
-            delta_only[self.work.active[r]] = self.delta[r];
+            delta_only[work.active[r]] = self.delta[r];
         }
         let delta_only = Twist::from_column_slice(&delta_only);
         let regulate = hand.settings.grasp_bandwidth > 0.0;
         if regulate {
-            self.regulate_grasp(hand);
+            self.regulate_grasp(hand, work);
         }
         for (i, finger) in hand.fingers.iter().enumerate() {
             let k = finger.joint_count();
             let start = finger.first_joint;
-            let finger_work = &self.work.fingers[i];
-            let contact = &self.work.contacts[i];
+            let finger_work = &work.fingers[i];
+            let contact = &work.contacts[i];
             let (scratch, velocity, coriolis, part) = (
                 &mut self.scratch[..k],
                 &mut self.velocity[..k],
@@ -527,7 +562,7 @@ impl GeneralController {
                 // A nu + d_dot = G phi_dot: the sampled state's own velocity pass.
                 quadratic_from_pass(
                     finger_work,
-                    &self.work.coriolis[start..start + k],
+                    &work.coriolis[start..start + k],
                     &contact.velocity.tip_bias,
                     scratch,
                     part,
@@ -544,17 +579,17 @@ impl GeneralController {
     /// object acceleration plus internal forces; the internal part of the force error and of
     /// the force rate drive a deformation acceleration K^-1 (w^2 e - 2 w f_dot) in the null
     /// space of the grasp map. Leaves the command (contact frame) in `force_error`.
-    fn regulate_grasp(&mut self, hand: &Hand) {
-        for (geometry, contact) in self.contacts.iter_mut().zip(&self.work.contacts) {
+    fn regulate_grasp(&mut self, hand: &Hand, work: &HandWork) {
+        for (geometry, contact) in self.contacts.iter_mut().zip(&work.contacts) {
             *geometry = (contact.map, contact.frame);
         }
         self.grasp.set_geometry(hand, &self.contacts);
         let mut required = [0.0; 6];
-        for (r, &a) in self.work.active.iter().enumerate() {
+        for (r, &a) in work.active.iter().enumerate() {
             required[a] = (0..self.commanded.len())
-                .map(|c| self.work.object_mass[(r, c)] * self.commanded[c])
+                .map(|c| work.object_mass[(r, c)] * self.commanded[c])
                 .sum::<f64>()
-                - self.work.bias_wrench[a];
+                - work.bias_wrench[a];
         }
         let desired = self
             .grasp
@@ -562,7 +597,7 @@ impl GeneralController {
         // The projection is linear: one projection of w^2 e - 2 w f_dot.
         let w = hand.settings.grasp_bandwidth;
         for (i, finger) in hand.fingers.iter().enumerate() {
-            let contact = &self.work.contacts[i];
+            let contact = &work.contacts[i];
             let force_rate = finger.stiffness * contact.rate;
             self.force_error[i] = (desired[i] - contact.force) * (w * w) - force_rate * (2.0 * w);
         }
@@ -576,9 +611,9 @@ impl GeneralController {
     }
 
     /// Friction margins and slip flags from the contact forces.
-    fn friction(&mut self, hand: &Hand) {
+    fn friction(&mut self, hand: &Hand, work: &HandWork) {
         for (i, finger) in hand.fingers.iter().enumerate() {
-            let contact = &self.work.contacts[i];
+            let contact = &work.contacts[i];
             self.margins[i] = friction_margin(finger, &contact.force, contact.closed);
             self.slip[i] = self.margins[i] < hand.settings.slip_threshold;
         }

@@ -247,9 +247,25 @@ impl GeneralPlant {
         Ok(())
     }
 
+    /// Factors every finger's generalised inverse into the kinematics at the current state,
+    /// when the last step left them at hand, for a controller sampling this state
+    /// ([`GeneralPlant::work_at_state`]).
+    pub(crate) fn factor_inverses_at_state(&mut self, hand: &Hand) {
+        if !self.work_at_state {
+            return;
+        }
+        for (finger, (work, contact)) in hand
+            .fingers
+            .iter()
+            .zip(self.work.fingers.iter_mut().zip(&self.work.contacts))
+        {
+            work.factor_inverse(finger, &contact.frame);
+        }
+    }
+
     /// The kinematics, dynamics and contact forces at the current state, when the last step
-    /// left them at hand (after [`GeneralPlant::advance`] it always does); without the
-    /// generalised inverse.
+    /// left them at hand (after [`GeneralPlant::advance`] it always does); with the
+    /// generalised inverses after [`GeneralPlant::factor_inverses_at_state`].
     pub(crate) fn work_at_state(&self) -> Option<&HandWork> {
         self.work_at_state.then_some(&self.work)
     }

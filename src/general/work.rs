@@ -205,19 +205,6 @@ impl<T: Real> HandWork<T> {
         self.active.iter().take_while(|&&a| a < 3).count()
     }
 
-    /// Takes over another workspace of the same hand, without allocating.
-    pub fn copy_from(&mut self, other: &HandWork<T>) {
-        self.fingers.copy_from_slice(&other.fingers);
-        self.contacts.copy_from_slice(&other.contacts);
-        self.coriolis.copy_from_slice(&other.coriolis);
-        self.object_position = other.object_position;
-        self.object_rotation = other.object_rotation;
-        self.twist = other.twist;
-        self.object_mass = other.object_mass;
-        self.object_mass_factor = other.object_mass_factor;
-        self.bias_wrench = other.bias_wrench;
-    }
-
     /// Contact forces from the deformations, with the contact set given (`closed`) or, when
     /// None, implied by the state: closed while the normal deformation is compressive and the
     /// normal spring-damper force pushes.

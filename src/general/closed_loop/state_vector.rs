@@ -22,6 +22,9 @@ const MEMORY_FIELDS: [(&str, MemoryShape); 4] = [
     ("torsion", MemoryShape::PerFinger(1)),
 ];
 
+/// The record of the controller's serde form that holds its memory fields.
+const LAW: &str = "law";
+
 /// How many values a memory field holds and how serde writes them.
 #[derive(Clone, Copy)]
 enum MemoryShape {
@@ -239,7 +242,8 @@ fn memory_numbers<'a>(
     shape: MemoryShape,
 ) -> Result<Vec<&'a Value>, LoopStateError> {
     let value = controller
-        .get(field)
+        .get(LAW)
+        .and_then(|law| law.get(field))
         .ok_or(LoopStateError::MemoryLayout(field))?;
     let data = match shape {
         MemoryShape::PlannedModel => value.get(0).ok_or(LoopStateError::MemoryLayout(field))?,
@@ -257,7 +261,8 @@ fn memory_numbers_mut<'a>(
     shape: MemoryShape,
 ) -> Result<Vec<&'a mut Value>, LoopStateError> {
     let value = controller
-        .get_mut(field)
+        .get_mut(LAW)
+        .and_then(|law| law.get_mut(field))
         .ok_or(LoopStateError::MemoryLayout(field))?;
     let data = match shape {
         MemoryShape::PlannedModel => value

@@ -26,13 +26,13 @@ fn modal_form_equals_the_exponential_path_without_dampers() {
             }
             let mut controller = closed_loop.controller().clone();
             // A state with every part non-zero, of the size of the run's.
-            let scale = controller.state.amax().max(1e-3);
-            for (k, value) in controller.state.iter_mut().enumerate() {
+            let scale = controller.law.state.amax().max(1e-3);
+            for (k, value) in controller.law.state.iter_mut().enumerate() {
                 *value += scale * (0.3 + 0.1 * k as f64);
             }
-            let work = controller.work.clone();
-            let state = controller.state.clone();
-            let model = &mut controller.constraint;
+            let work = closed_loop.plant().work_at_state().unwrap().clone();
+            let state = controller.law.state.clone();
+            let model = &mut controller.law.constraint;
             model.set_contacts(&hand, &work, true);
             assert!(model.undamped(), "{file}");
             let mut modal = vec![0.0; m];
@@ -59,7 +59,7 @@ fn modal_form_equals_the_exponential_path_without_dampers() {
             // The planned mode's step from a deviation.
             let deviation: Vec<f64> = (0..2 * m).map(|k| scale * (1.0 - 0.2 * k as f64)).collect();
             let offset = vec![0.0; 2 * m];
-            let planned_model = &mut controller.planned_model;
+            let planned_model = &mut controller.law.planned_model;
             planned_model.set_contacts(&hand, &work, false);
             let (mut delta, mut next) = (vec![0.0; m], vec![0.0; 2 * m]);
             assert!(planned_model

@@ -269,7 +269,21 @@ impl<T: Real> FingerWork<T> {
     /// The factor of the weighted Gram matrix behind G^+ at the configured joint positions,
     /// for a workspace configured without it.
     pub fn factor_inverse(&mut self, finger: &Finger, contact_frame: &Matrix3<T>) {
-        let n = self.joint_count;
+        // One copy per joint count, so that the products are n columns wide, not four.
+        match self.joint_count {
+            1 => self.factor_inverse_joints::<1>(finger, contact_frame),
+            2 => self.factor_inverse_joints::<2>(finger, contact_frame),
+            3 => self.factor_inverse_joints::<3>(finger, contact_frame),
+            _ => self.factor_inverse_joints::<MAX_FINGER_JOINTS>(finger, contact_frame),
+        }
+    }
+
+    /// [`FingerWork::factor_inverse`] for a finger of `N` joints.
+    fn factor_inverse_joints<const N: usize>(
+        &mut self,
+        finger: &Finger,
+        contact_frame: &Matrix3<T>,
+    ) {
         // W = T E T^T: the active contact directions, expressed in world components.
         let mut weight = Matrix4::zeros();
         for (direction, &active) in finger.active.iter().enumerate().take(3) {
@@ -287,15 +301,16 @@ impl<T: Real> FingerWork<T> {
         };
         self.weight = weight;
         self.inverse_ready = true;
-        let scale = self.jacobian.amax().max(T::from(1e-300));
-        // G^T (W G); the columns beyond n are zero.
-        self.gram_factor = self.jacobian.transpose() * (weight * self.jacobian);
-        let largest = (0..n)
-            .map(|k| self.gram_factor[(k, k)])
+        let jacobian = self.jacobian.fixed_columns::<N>(0);
+        let scale = jacobian.amax().max(T::from(1e-300));
+        let mut gram = self.gram_factor.fixed_view_mut::<N, N>(0, 0);
+        // G^T (W G).
+        gram.copy_from(&(jacobian.transpose() * (weight * jacobian)));
+        let largest = (0..N)
+            .map(|k| gram[(k, k)])
             .fold(T::zero(), |a, b| a.max(b));
         let floor = T::from(1e-12) * largest.max(scale * scale * T::from(1e-30));
-        self.gram_ok = cholesky_in_place(&mut self.gram_factor.view_mut((0, 0), (n, n)))
-            && (0..n).all(|k| self.gram_factor[(k, k)].powi(2) > floor);
+        self.gram_ok = cholesky_in_place(&mut gram) && (0..N).all(|k| gram[(k, k)].powi(2) > floor);
     }
 
     /// out = G^+ x, the generalised inverse weighted by the active contact directions

@@ -1,7 +1,8 @@
 //! The shipped three-finger hands in closed loop: the planar hand tracks its translation and
 //! rotation with model gamma and visibly worse without; the spatial hand holds its object
 //! against gravity with the generalised eq. (34) grasp forces and reports friction margins,
-//! flagging slip risk when the friction coefficient is lowered.
+//! flagging slip risk when the friction coefficient is lowered. The closed loop's controller,
+//! which reads the plant's kinematics, gives what a controller configuring its own does.
 
 use softfinger::general::*;
 use softfinger::GammaMode;
@@ -126,11 +127,81 @@ fn the_spatial_hand_holds_its_object_against_gravity_and_reports_friction_margin
     }
 }
 
+/// The closed loop's controller reads the plant's kinematics, contact set and forces at the
+/// sampled state; a twin with the same memory that configures its own from the measurement
+/// gives the same torques and gamma torques along every shipped hand's run in every gamma mode.
+/// Bit for bit on the paper's hand; elsewhere within 1e-6 of the largest torque: the two
+/// kinematics passes take their joint sines and cosines from different angle bases (within 2
+/// ulp, `kinematics.rs`), and the model mode's stiffness rate K (G phi_dot - A nu), a
+/// difference of nearly equal rates, amplifies that round-off (to 3e-8 on the spatial hand;
+/// elsewhere it stays below 1e-13).
+#[test]
+fn the_loops_controller_equals_one_configuring_its_own_kinematics() {
+    for name in [
+        "kim-two-finger",
+        "planar-three-finger",
+        "spatial-three-finger",
+    ] {
+        for mode in GammaMode::ALL {
+            let mut description = description(name);
+            description.controller.gamma_mode = mode;
+            let hand = Hand::new(&description).unwrap();
+            let mut closed_loop = GeneralClosedLoop::new(&hand).unwrap();
+            let mut forces = vec![0.0; 4 * hand.finger_count()];
+            for period in 0..300 {
+                let mut twin = closed_loop.controller().clone();
+                // The delayed mode diverges on purpose.
+                if closed_loop.step().is_err() {
+                    break;
+                }
+                let plant = closed_loop.plant();
+                plant.contact_force_vector(&mut forces);
+                let references: Vec<_> = (0..hand.object_degrees_of_freedom().len())
+                    .map(|r| hand.trajectory(r).evaluate(closed_loop.time()))
+                    .collect();
+                let velocity: Vec<f64> = references.iter().map(|r| r.velocity).collect();
+                let acceleration: Vec<f64> = references.iter().map(|r| r.acceleration).collect();
+                let measurement = GeneralMeasurement {
+                    joint_positions: plant.joint_positions(),
+                    joint_velocities: plant.joint_velocities(),
+                    object_pose: plant.object_pose(),
+                    object_twist: plant.object_twist(),
+                    contact_forces: Some(&forces),
+                };
+                let reference = GeneralReference {
+                    position: closed_loop.desired(),
+                    velocity: &velocity,
+                    acceleration: &acceleration,
+                };
+                twin.compute(&hand, &measurement, &reference).unwrap();
+                let loops = closed_loop.controller();
+                // Prismatic joints only: no sines, the same bits.
+                let tolerance = if name == "kim-two-finger" {
+                    0.0
+                } else {
+                    1e-6 * loops.torques().iter().fold(0.0f64, |a, b| a.max(b.abs()))
+                };
+                for (what, ours, theirs) in [
+                    ("torque", loops.torques(), twin.torques()),
+                    ("gamma torque", loops.gamma_torques(), twin.gamma_torques()),
+                ] {
+                    for (j, (a, b)) in ours.iter().zip(theirs).enumerate() {
+                        assert!(
+                            (a - b).abs() <= tolerance,
+                            "{name} {mode:?} period {period} {what}[{j}]: {a:e} against {b:e}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn the_controller_runs_on_its_own_from_measurements() {
     // The controller as a unit: inputs are the measurements and the reference; without
-    // measured contact forces it computes them from the kinematic deformation. On the
-    // closed loop's own data it gives the loop's torques.
+    // measured contact forces it computes them from the kinematic deformation (that it gives
+    // the loop's torques on the loop's own data is the test above).
     let hand = Hand::new(&description("planar-three-finger")).unwrap();
     let mut closed_loop = GeneralClosedLoop::new(&hand).unwrap();
     for _ in 0..100 {

@@ -12,11 +12,12 @@
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
 use std::hint::black_box;
 
-use softfinger::general::{
-    GeneralClosedLoop, GeneralController, GeneralMeasurement, GeneralReference, Hand,
-    HandDescription, PlantOutputs,
-};
+use softfinger::general::{GeneralClosedLoop, Hand, HandDescription, PlantOutputs};
 use softfinger::{ClosedLoop, ContactLaw, Parameters};
+
+#[path = "support/controller_sample.rs"]
+mod controller_sample;
+use controller_sample::ControllerSample;
 
 const PERIODS: u64 = 50;
 
@@ -64,7 +65,7 @@ fn paper_hand_controller(criterion: &mut Criterion) {
     let mut group = criterion.benchmark_group("paper_hand");
     let parameters = Parameters::paper_case_a();
     let planar = ClosedLoop::new(&parameters, ContactLaw::Unilateral).unwrap();
-    let mut data = planar.initial_data();
+    let data = planar.initial_data();
     group.bench_function("planar_core_control_period", |bencher| {
         bencher.iter_batched_ref(
             || data.clone(),
@@ -75,35 +76,9 @@ fn paper_hand_controller(criterion: &mut Criterion) {
             BatchSize::SmallInput,
         )
     });
-    let hand = Hand::new(&HandDescription::from_planar(&parameters)).unwrap();
-    let mut closed_loop = GeneralClosedLoop::new(&hand).unwrap();
-    for _ in 0..100 {
-        closed_loop.step().unwrap();
-        planar.step(&mut data);
-    }
-    let plant = closed_loop.plant();
-    let mut forces = vec![0.0; 4 * hand.finger_count()];
-    plant.contact_force_vector(&mut forces);
-    let desired = closed_loop.desired().to_vec();
-    let zeros = vec![0.0; desired.len()];
-    let mut controller = closed_loop.controller().clone();
+    let mut sample = ControllerSample::new();
     group.bench_function("general_controller_sample", |bencher| {
-        bencher.iter(|| {
-            let measurement = GeneralMeasurement {
-                joint_positions: plant.joint_positions(),
-                joint_velocities: plant.joint_velocities(),
-                object_pose: plant.object_pose(),
-                object_twist: plant.object_twist(),
-                contact_forces: Some(&forces),
-            };
-            let reference = GeneralReference {
-                position: &desired,
-                velocity: &zeros,
-                acceleration: &zeros,
-            };
-            controller.compute(&hand, &measurement, &reference).unwrap();
-            black_box(GeneralController::torques(&controller)[0])
-        })
+        bencher.iter(|| black_box(sample.sample()))
     });
     group.finish();
 }

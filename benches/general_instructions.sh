@@ -20,4 +20,4 @@ for hand in examples/hands/spatial-three-finger.toml examples/hands/kim-two-fing
     echo "| $hand | $(( ($(count "$hand" "$periods") - $(count "$hand" 0)) / periods )) |"
 done
 samples=1000
-echo "| paper's hand, one controller sample | $(( ($(count paper "$samples" controller) - $(count paper 0 controller)) / samples )) |"
+echo "| paper's hand, one controller sample | $(( ($(count controller "$samples") - $(count controller 0)) / samples )) |"

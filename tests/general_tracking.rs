@@ -161,13 +161,7 @@ fn the_loops_controller_equals_one_configuring_its_own_kinematics() {
                     .collect();
                 let velocity: Vec<f64> = references.iter().map(|r| r.velocity).collect();
                 let acceleration: Vec<f64> = references.iter().map(|r| r.acceleration).collect();
-                let measurement = GeneralMeasurement {
-                    joint_positions: plant.joint_positions(),
-                    joint_velocities: plant.joint_velocities(),
-                    object_pose: plant.object_pose(),
-                    object_twist: plant.object_twist(),
-                    contact_forces: Some(&forces),
-                };
+                let measurement = GeneralMeasurement::of_plant(plant, &forces);
                 let reference = GeneralReference {
                     position: closed_loop.desired(),
                     velocity: &velocity,
@@ -214,11 +208,8 @@ fn the_controller_runs_on_its_own_from_measurements() {
     for contact_forces in [Some(forces.as_slice()), None] {
         let mut controller = GeneralController::new(&hand);
         let measurement = GeneralMeasurement {
-            joint_positions: plant.joint_positions(),
-            joint_velocities: plant.joint_velocities(),
-            object_pose: plant.object_pose(),
-            object_twist: plant.object_twist(),
             contact_forces,
+            ..GeneralMeasurement::of_plant(plant, &forces)
         };
         let reference = GeneralReference {
             position: closed_loop.desired(),

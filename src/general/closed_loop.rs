@@ -59,13 +59,7 @@ impl GeneralClosedLoop {
         }
         self.plant.contact_force_vector(&mut self.forces);
         self.plant.factor_inverses_at_state(&self.hand);
-        let measurement = GeneralMeasurement {
-            joint_positions: self.plant.joint_positions(),
-            joint_velocities: self.plant.joint_velocities(),
-            object_pose: self.plant.object_pose(),
-            object_twist: self.plant.object_twist(),
-            contact_forces: Some(&self.forces),
-        };
+        let measurement = GeneralMeasurement::of_plant(&self.plant, &self.forces);
         let reference = GeneralReference {
             position: &self.desired,
             velocity: &self.desired_velocity,

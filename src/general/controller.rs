@@ -12,7 +12,7 @@ use super::grasp::{friction_margin, GraspSolver};
 use super::hand::Hand;
 use super::kinematics::Inverse;
 use super::object::ObjectPose;
-use super::plant::object_coordinates_full;
+use super::plant::{object_coordinates_full, GeneralPlant};
 use super::work::{
     inertia_inverse, map_rate_parts, quadratic, quadratic_from_pass, ContactMap, HandWork, Twist,
 };
@@ -34,6 +34,20 @@ pub struct GeneralMeasurement<'a> {
     /// kinematic deformation (with the controller's own estimate of the torsional
     /// deformation, integrated from the measured rates).
     pub contact_forces: Option<&'a [f64]>,
+}
+
+impl<'a> GeneralMeasurement<'a> {
+    /// The measurement of a plant's current state with the contact forces `contact_forces` (4
+    /// per finger, as [`GeneralPlant::contact_force_vector`] writes them).
+    pub fn of_plant(plant: &'a GeneralPlant, contact_forces: &'a [f64]) -> GeneralMeasurement<'a> {
+        GeneralMeasurement {
+            joint_positions: plant.joint_positions(),
+            joint_velocities: plant.joint_velocities(),
+            object_pose: plant.object_pose(),
+            object_twist: plant.object_twist(),
+            contact_forces: Some(contact_forces),
+        }
+    }
 }
 
 /// The desired motion of the active object DOFs at a sample (coordinates as in

@@ -132,9 +132,9 @@ fn the_spatial_hand_holds_its_object_against_gravity_and_reports_friction_margin
 /// gives the same torques and gamma torques along every shipped hand's run in every gamma mode.
 /// Bit for bit on the paper's hand; elsewhere within 1e-6 of the largest torque: the two
 /// kinematics passes take their joint sines and cosines from different angle bases (within 2
-/// ulp, `kinematics.rs`), and the model mode's stiffness rate K (G phi_dot - A nu), a
-/// difference of nearly equal rates, amplifies that round-off (to 3e-8 on the spatial hand;
-/// elsewhere it stays below 1e-13).
+/// ulp, `scalar.rs`), and the model mode's stiffness rate K (G phi_dot - A nu), a
+/// difference of nearly equal rates, amplifies that round-off (to 7e-9 on the planar and 3e-8
+/// on the spatial hand; in the other modes it stays below 1e-13).
 #[test]
 fn the_loops_controller_equals_one_configuring_its_own_kinematics() {
     for name in [

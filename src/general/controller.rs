@@ -266,6 +266,7 @@ impl GeneralController {
         if let Some(forces) = measurement.contact_forces {
             ensure_length("contact forces", forces, 4 * hand.finger_count())?;
         }
+        let rotation = measurement.object_pose.rotation();
         let twist = Twist::from_column_slice(&measurement.object_twist);
         let work = match plant_work {
             Some(work) => {
@@ -286,7 +287,7 @@ impl GeneralController {
                     measurement.joint_positions,
                     measurement.joint_velocities,
                     &Vector3::from(pose.position),
-                    &pose.rotation().to_rotation_matrix().into_inner(),
+                    &rotation.to_rotation_matrix().into_inner(),
                     &twist,
                     &self.law.torsion,
                     Inverse::Needed,
@@ -305,23 +306,26 @@ impl GeneralController {
                 &self.work
             }
         };
+        let pose = &measurement.object_pose;
         self.law
-            .sample(hand, work, &measurement.object_pose, &twist, reference)
+            .sample(hand, work, pose, &rotation, &twist, reference)
     }
 }
 
 impl Law {
-    /// Eq. (33) from the kinematics and contact forces at the measured state (`work`).
+    /// Eq. (33) from the kinematics and contact forces at the measured state (`work`) and the
+    /// measured pose (`rotation` its normalised orientation).
     fn sample(
         &mut self,
         hand: &Hand,
         work: &HandWork,
         pose: &ObjectPose,
+        rotation: &UnitQuaternion<f64>,
         twist: &Twist,
         reference: &GeneralReference,
     ) -> Result<(), GeneralError> {
         let m = hand.object_degrees_of_freedom().len();
-        self.tracking(hand, pose, &pose.rotation(), twist, reference);
+        self.tracking(hand, pose, rotation, twist, reference);
         let wrench = work.contact_wrench() + work.bias_wrench;
         let any_closed = work.contacts.iter().any(|c| c.closed);
         if !self.started {

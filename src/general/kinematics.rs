@@ -246,12 +246,14 @@ impl<T: Real> FingerWork<T> {
             self.mass[(j, j)] += T::from(joint.reflected_inertia);
             let (linear, angular) = (&self.linear_jacobian[j], &self.angular_jacobian[j]);
             let mut inertia_columns = [Vector3::zeros(); MAX_FINGER_JOINTS];
-            for l in 0..=j {
+            // `0..j + 1`, not `0..=j`: an inclusive range's extra end test keeps these loops
+            // from unrolling (9 % of a period's instructions for n_f = 16).
+            for l in 0..j + 1 {
                 inertia_columns[l] = self.inertia_world[j] * angular[l];
             }
-            for k in 0..=j {
+            for k in 0..j + 1 {
                 self.gravity_torque[k] += mass * linear[k].dot(&gravity);
-                for l in 0..=k {
+                for l in 0..k + 1 {
                     self.mass[(k, l)] +=
                         mass * linear[k].dot(&linear[l]) + angular[k].dot(&inertia_columns[l]);
                 }
@@ -396,7 +398,8 @@ impl<T: Real> FingerWork<T> {
                 acceleration + alpha.cross(&arm) + omega.cross(&omega.cross(&arm));
             let inertia = &self.inertia_world[j];
             let moment = inertia * alpha + omega.cross(&(inertia * omega));
-            for k in 0..=j {
+            // `0..j + 1`: see the mass matrix's loops in `configure_joints`.
+            for k in 0..j + 1 {
                 coriolis[k] += T::from(joint.mass)
                     * self.linear_jacobian[j][k].dot(&com_acceleration)
                     + self.angular_jacobian[j][k].dot(&moment);

@@ -19,6 +19,12 @@ fn rotation_from_vector(v: &[f64; 3]) -> UnitQuaternion<f64> {
     UnitQuaternion::from_scaled_axis(Vector3::from(*v))
 }
 
+/// The diagonal of a link inertia (kg m^2) whose off-diagonal terms are all zero.
+fn principal_diagonal(inertia: &[[f64; 3]; 3]) -> Option<Vector3<f64>> {
+    let off_diagonal_zero = (0..3).all(|r| (0..3).all(|c| r == c || inertia[r][c] == 0.0));
+    off_diagonal_zero.then(|| Vector3::new(inertia[0][0], inertia[1][1], inertia[2][2]))
+}
+
 fn orthonormal_frame(normal_outward: &Vector3<f64>, tangent: Option<&[f64; 3]>) -> Matrix3<f64> {
     let x = -normal_outward.normalize();
     let y = match tangent {
@@ -66,6 +72,7 @@ impl Hand {
                         mass: joint.link_mass,
                         center_of_mass: Vector3::from(joint.link_center_of_mass),
                         inertia: Matrix3::from_fn(|r, c| joint.link_inertia[r][c]),
+                        principal_inertia: principal_diagonal(&joint.link_inertia),
                         reflected_inertia: joint.motor_inertia
                             / (joint.transmission * joint.transmission),
                     }

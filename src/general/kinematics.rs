@@ -210,7 +210,15 @@ impl<T: Real> FingerWork<T> {
             self.axis[j] = axis;
             self.position[j] = position;
             self.center_of_mass[j] = position + rotation * T::lift(&joint.center_of_mass);
-            self.inertia_world[j] = rotation * T::lift(&joint.inertia) * rotation.transpose();
+            let body_to_world = match &joint.principal_inertia {
+                // R I with I diagonal: R's columns scaled.
+                Some(diagonal) => {
+                    let diagonal: Vector3<T> = T::lift(diagonal);
+                    Matrix3::from_fn(|r, c| rotation[(r, c)] * diagonal[c])
+                }
+                None => rotation * T::lift(&joint.inertia),
+            };
+            self.inertia_world[j] = body_to_world * rotation.transpose();
         }
         self.tip_position = position + rotation * T::lift(&finger.tip_offset);
         self.tip_rotation = rotation;

@@ -14,7 +14,7 @@ use super::kinematics::Inverse;
 use super::object::ObjectPose;
 use super::plant::{object_coordinates_full, GeneralPlant};
 use super::work::{
-    inertia_inverse, map_rate_parts, quadratic, quadratic_from_pass, ContactMap, HandWork, Twist,
+    inertia_inverse, map_rate_parts, velocity_products, ContactMap, HandWork, Twist,
 };
 use crate::parameters::GammaMode;
 
@@ -103,7 +103,6 @@ struct Law {
     velocity: Vec<f64>,
     coriolis: Vec<f64>,
     part: Vec<f64>,
-    rigid_quadratic: Vec<f64>,
     state: DVector<f64>,
     delta: Vec<f64>,
     offset: Vec<f64>,
@@ -167,7 +166,6 @@ impl GeneralController {
             velocity: vec![0.0; largest],
             coriolis: vec![0.0; largest],
             part: vec![0.0; largest],
-            rigid_quadratic: vec![0.0; largest],
             state: DVector::zeros(3 * m),
             delta: vec![0.0; m],
             offset: vec![0.0; 2 * m],
@@ -530,14 +528,12 @@ impl Law {
             let start = finger.first_joint;
             let finger_work = &work.fingers[i];
             let contact = &work.contacts[i];
-            let (scratch, velocity, coriolis, part) = (
+            let (scratch, velocity, rigid_coriolis, part) = (
                 &mut self.scratch[..k],
                 &mut self.velocity[..k],
                 &mut self.coriolis[..k],
                 &mut self.part[..k],
             );
-            // Q(A nu), in beta, and subtracted again from Q(A nu + d_dot) in the model mode.
-            let rigid_quadratic = &mut self.rigid_quadratic[..k];
             let torque = &mut self.torques[start..start + k];
             let gamma = &mut self.gamma_torques[start..start + k];
             let rigid_rate = contact.map * twist;
@@ -555,39 +551,36 @@ impl Law {
                 }
                 GammaMode::None | GammaMode::Planned => Vector4::zeros(),
             };
-            let gamma_acceleration = contact.map * delta_only + mode_acceleration;
+            let mut gamma_acceleration = contact.map * delta_only + mode_acceleration;
             let mut acceleration = contact.map * target + rigid + mode_acceleration;
             if regulate {
                 acceleration += to_world(&contact.frame, &self.force_error[i]);
             }
+            // The velocity products Q(x) = C(G^+ x) - I* G^+ G_dot(G^+ x) G^+ x (eq. 19) join
+            // those sums through their bias accelerations. beta holds Q(A nu); the model mode
+            // adds gamma2 = Q(A nu + d_dot) - Q(A nu), where A nu + d_dot = G phi_dot, whose
+            // pass is the sampled state's own: the torque then holds Q(G phi_dot) alone.
+            let rigid_bias =
+                velocity_products(finger, finger_work, &rigid_rate, velocity, rigid_coriolis);
+            let coriolis = if self.mode == GammaMode::Model {
+                let state_bias = contact.velocity.tip_bias;
+                acceleration -= state_bias;
+                gamma_acceleration += rigid_bias - state_bias;
+                &work.coriolis[start..start + k]
+            } else {
+                acceleration -= rigid_bias;
+                &rigid_coriolis[..]
+            };
             inertia_inverse(finger_work, &acceleration, scratch, torque);
             inertia_inverse(finger_work, &gamma_acceleration, scratch, gamma);
-            // beta's velocity products Q(A nu), and tau_phic.
-            quadratic(
-                finger,
-                finger_work,
-                &rigid_rate,
-                velocity,
-                coriolis,
-                rigid_quadratic,
-            );
+            // tau_phic: G^T f.
             finger_work.jacobian_transpose_times(&contact.force_world, part);
             for j in 0..k {
-                torque[j] += rigid_quadratic[j] + part[j] - finger_work.gravity_torque[j];
+                torque[j] += coriolis[j] + part[j] - finger_work.gravity_torque[j];
             }
             if self.mode == GammaMode::Model {
-                // gamma2 from the measured deformation rate: Q(A nu + d_dot) - Q(A nu), where
-                // A nu + d_dot = G phi_dot: the sampled state's own velocity pass.
-                quadratic_from_pass(
-                    finger_work,
-                    &work.coriolis[start..start + k],
-                    &contact.velocity.tip_bias,
-                    scratch,
-                    part,
-                );
                 for j in 0..k {
-                    gamma[j] += part[j] - rigid_quadratic[j];
-                    torque[j] += part[j] - rigid_quadratic[j];
+                    gamma[j] += coriolis[j] - rigid_coriolis[j];
                 }
             }
         }

@@ -303,27 +303,27 @@ pub(crate) fn quadratic(
     coriolis: &mut [f64],
     out: &mut [f64],
 ) {
-    let n = finger.joint_count();
-    work.pseudo_inverse(x, velocity);
-    let terms = work.velocity_pass(finger, &velocity[..n], coriolis);
-    quadratic_from_pass(work, coriolis, &terms.tip_bias, velocity, out);
-}
-
-/// Q_i(x) from the velocity pass at the joint velocities G^+ x: `coriolis` is C(G^+ x) and
-/// `tip_bias` G_dot(G^+ x) G^+ x. Q_i(G phi_dot) is the state's own pass, because
-/// G^+ G = I for a full-rank weighted G. Writes n_i values; `scratch` holds n_i.
-pub(crate) fn quadratic_from_pass(
-    work: &FingerWork,
-    coriolis: &[f64],
-    tip_bias: &Vector4<f64>,
-    scratch: &mut [f64],
-    out: &mut [f64],
-) {
+    let tip_bias = velocity_products(finger, work, x, velocity, coriolis);
     // out = c - I* G^+ bias
-    inertia_inverse(work, tip_bias, scratch, out);
-    for (value, c) in out.iter_mut().zip(coriolis) {
+    inertia_inverse(work, &tip_bias, velocity, out);
+    for (value, c) in out.iter_mut().zip(coriolis.iter()) {
         *value = c - *value;
     }
+}
+
+/// The velocity pass behind Q_i(x): writes C(G^+ x) into `coriolis` (n_i values) and returns
+/// G_dot(G^+ x) G^+ x; `velocity` holds n_i.
+pub(crate) fn velocity_products(
+    finger: &Finger,
+    work: &FingerWork,
+    x: &Vector4<f64>,
+    velocity: &mut [f64],
+    coriolis: &mut [f64],
+) -> Vector4<f64> {
+    let n = finger.joint_count();
+    work.pseudo_inverse(x, velocity);
+    work.velocity_pass(finger, &velocity[..n], coriolis)
+        .tip_bias
 }
 
 /// out = I* G^+ x for finger i.

@@ -412,7 +412,7 @@ impl Law {
                 continue;
             }
             let world = to_world(&contact.frame, &(finger.stiffness * contact.rate));
-            let wrench = contact.map.transpose() * world;
+            let wrench = contact.map_transpose_times(&world);
             for (r, &a) in work.active.iter().enumerate() {
                 self.state[2 * m + r] += wrench[a];
             }
@@ -536,7 +536,7 @@ impl Law {
             );
             let torque = &mut self.torques[start..start + k];
             let gamma = &mut self.gamma_torques[start..start + k];
-            let rigid_rate = contact.map * twist;
+            let rigid_rate = contact.map_times(twist);
             let (rigid, deformation) = map_rate_parts(finger_work, contact, object_position, twist);
             // Every term of the form I* G^+ x is linear in x: the fingertip accelerations are
             // summed first, the torque's (alpha (a + delta), beta's rigid part, the mode's
@@ -551,8 +551,8 @@ impl Law {
                 }
                 GammaMode::None | GammaMode::Planned => Vector4::zeros(),
             };
-            let mut gamma_acceleration = contact.map * delta_only + mode_acceleration;
-            let mut acceleration = contact.map * target + rigid + mode_acceleration;
+            let mut gamma_acceleration = contact.map_times(&delta_only) + mode_acceleration;
+            let mut acceleration = contact.map_times(&target) + rigid + mode_acceleration;
             if regulate {
                 acceleration += to_world(&contact.frame, &self.force_error[i]);
             }

@@ -20,6 +20,8 @@ pub(crate) struct ContactWork<T: Real = f64> {
     pub frame: Matrix3<T>,
     /// A = W R block (4 x 6, world components).
     pub map: ContactMap<T>,
+    /// The fingertip centre relative to the object's centre of mass, world (m): A's arm.
+    pub arm: Vector3<T>,
     /// G phi_dot and G_dot phi_dot.
     pub velocity: VelocityTerms<T>,
     /// Deformation rate d_dot = G phi_dot - A nu (world components, torsion last).
@@ -41,6 +43,7 @@ impl<T: Real> Default for ContactWork<T> {
         ContactWork {
             frame: Matrix3::zeros(),
             map: ContactMap::zeros(),
+            arm: Vector3::zeros(),
             velocity: VelocityTerms::default(),
             rate_world: Vector4::zeros(),
             deformation: Vector4::zeros(),
@@ -49,6 +52,27 @@ impl<T: Real> Default for ContactWork<T> {
             force_world: Vector4::zeros(),
             closed: false,
         }
+    }
+}
+
+impl<T: Real> ContactWork<T> {
+    /// A nu from A's parts (the arm r and the normal n) rather than its 4 x 6 product:
+    /// [v + omega x r; n . omega].
+    #[inline]
+    pub fn map_times(&self, twist: &Twist<T>) -> Vector4<T> {
+        let omega = Vector3::new(twist[3], twist[4], twist[5]);
+        let linear = Vector3::new(twist[0], twist[1], twist[2]) + omega.cross(&self.arm);
+        let normal = self.frame.column(0);
+        Vector4::new(linear.x, linear.y, linear.z, normal.dot(&omega))
+    }
+
+    /// A^T f from A's parts: the wrench about the object's centre of mass of a fingertip force
+    /// f (world, the moment about the normal last), [f; r x f + n f_4].
+    #[inline]
+    pub fn map_transpose_times(&self, force: &Vector4<T>) -> Twist<T> {
+        let linear = Vector3::new(force[0], force[1], force[2]);
+        let moment = self.arm.cross(&linear) + self.frame.column(0) * force[3];
+        Twist::new(linear.x, linear.y, linear.z, moment.x, moment.y, moment.z)
     }
 }
 
@@ -153,7 +177,8 @@ impl<T: Real> HandWork<T> {
                 work.velocity_pass(finger, &qd[range.clone()], &mut self.coriolis[range]);
             let normal = contact.frame.column(0).into_owned();
             contact.map = contact_map(&work.tip_position, object_position, &normal);
-            contact.rate_world = contact.velocity.tip_velocity - contact.map * twist;
+            contact.arm = work.tip_position - object_position;
+            contact.rate_world = contact.velocity.tip_velocity - contact.map_times(twist);
             let position = finger.deformation_position(
                 &contact.frame,
                 &work.tip_position,
@@ -259,7 +284,7 @@ impl<T: Real> HandWork<T> {
     /// Sum of A_i^T f_i: the contact wrench on the object (world, about its centre of mass).
     pub fn contact_wrench(&self) -> Twist<T> {
         self.contacts.iter().fold(Twist::zeros(), |sum, c| {
-            sum + c.map.transpose() * c.force_world
+            sum + c.map_transpose_times(&c.force_world)
         })
     }
 
@@ -354,4 +379,27 @@ pub(crate) fn map_rate_parts(
         Vector4::new(rigid.x, rigid.y, rigid.z, 0.0),
         Vector4::new(deformation.x, deformation.y, deformation.z, 0.0),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The products from A's parts are A's own 4 x 6 products.
+    #[test]
+    fn the_contact_maps_products_from_its_parts_are_the_matrix_products() {
+        let tip = Vector3::new(0.031, -0.012, 0.047);
+        let object = Vector3::new(0.002, 0.005, 0.040);
+        let normal = Vector3::new(0.6, -0.48, 0.64);
+        let mut contact = ContactWork::<f64>::default();
+        contact.frame.set_column(0, &normal);
+        contact.map = contact_map(&tip, &object, &normal);
+        contact.arm = tip - object;
+        let twist = Twist::new(0.3, -1.1, 0.7, 2.9, -0.4, 1.3);
+        let force = Vector4::new(-1.7, 0.2, 3.1, 0.05);
+        let velocity = contact.map_times(&twist) - contact.map * twist;
+        let wrench = contact.map_transpose_times(&force) - contact.map.transpose() * force;
+        assert!(velocity.amax() < 1e-15, "A nu differs by {velocity}");
+        assert!(wrench.amax() < 1e-15, "A^T f differs by {wrench}");
+    }
 }

@@ -25,7 +25,7 @@ pub(crate) struct Joint {
     pub center_of_mass: Vector3<f64>,
     pub inertia: Matrix3<f64>,
     /// The inertia's diagonal when the joint frame is a principal frame (off-diagonal terms
-    /// zero): R I R^T then needs a third of the products.
+    /// zero): R I is then R's columns scaled, a third of the products.
     pub principal_inertia: Option<Vector3<f64>>,
     /// Motor inertia reflected to the joint, I_m / D^2 (kg m^2 or kg).
     pub reflected_inertia: f64,

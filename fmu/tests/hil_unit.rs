@@ -310,12 +310,20 @@ fn the_watchdog_stops_the_hand_when_no_step_arrives() {
     let mut unit = hil_unit("watchdog", &emulator.device);
     assert_eq!(unit.set("watchdog_periods", 25.0), FMI2_OK);
     assert_eq!(unit.initialize(), FMI2_OK, "{:?}", unit.log());
+    let mut last_step = Instant::now();
     for step in 0..5 {
+        last_step = Instant::now();
         assert_eq!(unit.step(step as f64 * PERIOD, PERIOD), FMI2_OK);
     }
-    let quiet = Instant::now();
     emulator.line("event safe_stop_received");
-    assert!(quiet.elapsed() >= Duration::from_millis(50));
+    // The last kick came during the last step, so the safe stop comes no sooner than 25
+    // periods (50 ms) after that step began. (Timed from the step's return instead, the
+    // bound failed on a slow host by the part of the step after its kick.)
+    let quiet = last_step.elapsed();
+    assert!(
+        quiet >= Duration::from_millis(50),
+        "safe stop after {quiet:?}"
+    );
     assert_eq!(unit.step(5.0 * PERIOD, PERIOD), FMI2_ERROR);
     assert_eq!(unit.get("hil_fault"), 7.0);
     assert!(unit

@@ -229,7 +229,7 @@ impl Hand {
                 let centre = self.initial.object_position + rotation * f.undeformed_center;
                 let frame = f.contact_frame(&rotation);
                 let normal = frame.column(0).into_owned();
-                let map = contact_map(&centre, &self.initial.object_position, &normal);
+                let map = contact_map(&(centre - self.initial.object_position), &normal);
                 (map, frame)
             })
             .collect();

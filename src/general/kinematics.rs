@@ -435,18 +435,13 @@ impl<T: Real> FingerWork<T> {
 }
 
 /// A (4 x 6) of finger i: the fingertip-space velocity of the object's material point at the
-/// fingertip centre, [I, -[r]x; 0, n^T] with r = p_tip - p_o and n the contact normal (world),
-/// eqs. (4)-(6) as W R.
+/// fingertip centre, [I, -[r]x; 0, n^T] with the arm r = p_tip - p_o and n the contact normal
+/// (world), eqs. (4)-(6) as W R.
 #[inline]
-pub(crate) fn contact_map<T: Real>(
-    tip_position: &Vector3<T>,
-    object_position: &Vector3<T>,
-    normal: &Vector3<T>,
-) -> SMatrix<T, 4, 6> {
-    let arm = tip_position - object_position;
+pub(crate) fn contact_map<T: Real>(arm: &Vector3<T>, normal: &Vector3<T>) -> SMatrix<T, 4, 6> {
     let mut map = SMatrix::<T, 4, 6>::zeros();
     map.fixed_view_mut::<3, 3>(0, 0).fill_with_identity();
-    map.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-skew(&arm)));
+    map.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-skew(arm)));
     map[(3, 3)] = normal.x;
     map[(3, 4)] = normal.y;
     map[(3, 5)] = normal.z;
@@ -546,8 +541,7 @@ impl Hand {
     ) -> SMatrix<f64, 4, 6> {
         let frame = self.contact_frame(finger, object_pose);
         contact_map(
-            tip_position,
-            &Vector3::from(object_pose.position),
+            &(tip_position - Vector3::from(object_pose.position)),
             &frame.column(0).into_owned(),
         )
     }

@@ -176,8 +176,8 @@ impl<T: Real> HandWork<T> {
             contact.velocity =
                 work.velocity_pass(finger, &qd[range.clone()], &mut self.coriolis[range]);
             let normal = contact.frame.column(0).into_owned();
-            contact.map = contact_map(&work.tip_position, object_position, &normal);
             contact.arm = work.tip_position - object_position;
+            contact.map = contact_map(&contact.arm, &normal);
             contact.rate_world = contact.velocity.tip_velocity - contact.map_times(twist);
             let position = finger.deformation_position(
                 &contact.frame,
@@ -393,8 +393,8 @@ mod tests {
         let normal = Vector3::new(0.6, -0.48, 0.64);
         let mut contact = ContactWork::<f64>::default();
         contact.frame.set_column(0, &normal);
-        contact.map = contact_map(&tip, &object, &normal);
         contact.arm = tip - object;
+        contact.map = contact_map(&contact.arm, &normal);
         let twist = Twist::new(0.3, -1.1, 0.7, 2.9, -0.4, 1.3);
         let force = Vector4::new(-1.7, 0.2, 3.1, 0.05);
         let velocity = contact.map_times(&twist) - contact.map * twist;

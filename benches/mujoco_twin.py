@@ -1,25 +1,29 @@
-"""The speed anchor of the general model (issue 10): in one process, one 2 ms control period
-of
-  (a) the MuJoCo twin of examples/hands/spatial-three-finger.toml (python/softfinger_fmi/
-      mujoco_twin.py): write the actuator commands, mj_step over the period; at a 2 ms MuJoCo
-      step (one step per period, MuJoCo's default timestep and the hand's T_c), at 1 ms (two
-      steps), and at 2 ms without noslip (the sphere then slides out of the grasp);
-  (b) our SpatialThreeFingerManipulation.fmu: fmi2DoStep of one period, called through ctypes
+"""The speed anchor of the general model (issues 10 and 26): in one process, one 2 ms control
+period of
+  (a) the MuJoCo twin of each grasp (python/softfinger_fmi/mujoco_twin.py): write the actuator
+      commands, mj_step over the period. The spatial grasp (examples/hands/spatial-three-
+      finger.toml, its twin generated from the hand file) at a 2 ms MuJoCo step (one step per
+      period, MuJoCo's default timestep and the hand's T_c), at 1 ms (two steps), and at 2 ms
+      without noslip (the sphere then slides out of the grasp); the LEAP grasp
+      (examples/hands/leap-sphere.toml, its twin the vendored Menagerie model
+      examples/models/leap_hand/right_hand.xml with the sphere added,
+      mujoco_twin_imported.py) at a 2 ms step;
+  (b) our <Hand>Manipulation.fmu of each: fmi2DoStep of one period, called through ctypes
       directly on the FMU's shared library (the general model: task, eq. 33 with model gamma,
       plant);
   (c) the paper's SoftFingerManipulation.fmu the same way (the planar core), for reference;
 and a ctypes call of a trivial C function (libc labs), the floor of every ctypes-timed call.
 
-Every measurement is one whole task (1.5 s, or the paper's 1.6 s for (c)) per repetition, the
-time per period its mean; the repetitions of (a), (b), (c) are interleaved so that they share
-the machine's load, and the median over the repetitions is reported. Prints the medians and
-the ratio ours / MuJoCo, and writes result.json and result.md to --out.
+Every measurement is one whole task (1.5 s spatial, 1 s LEAP, the paper's 1.6 s for (c)) per
+repetition, the time per period its mean; the repetitions of every row are interleaved so
+that they share the machine's load, and the median over the repetitions is reported. Prints
+the medians and the ratio ours / MuJoCo per grasp, and writes result.json and result.md to
+--out.
 
-Needs the FMUs: cargo run --release -p fmu-build && cargo run --release -p fmu-build -- --hand
-examples/hands/spatial-three-finger.toml. Skipped (exit 0, the reason printed) when the
-`mujoco` package is not importable.
+Needs the FMUs: cargo run --release -p fmu-build, then -- --hand HAND for each grasp's hand
+file. Skipped (exit 0, the reason printed) when the `mujoco` package is not importable.
 
-Run: PYTHONPATH=python .venv/bin/python benches/mujoco_twin.py [--repetitions 7] [--out DIR]
+Run: PYTHONPATH=python .venv/bin/python benches/mujoco_twin.py [--repetitions 7] [--grasps spatial leap] [--out DIR]
 """
 
 import argparse
@@ -32,9 +36,18 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
+
 ROOT = Path(__file__).resolve().parents[1]
 TARGET = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
-HAND = ROOT / "examples" / "hands" / "spatial-three-finger.toml"
+HANDS = ROOT / "examples" / "hands"
+# Per grasp: its hand file, the MJCF it was imported from (None: the twin is generated from the
+# hand file), its closed-loop FMU, and the twins' (MuJoCo step (s), noslip iterations).
+GRASPS = {
+    "spatial": (HANDS / "spatial-three-finger.toml", None, "SpatialThreeFingerManipulation", [(0.002, 10), (0.001, 10), (0.002, 0)]),
+    "leap": (HANDS / "leap-sphere.toml", ROOT / "examples" / "models" / "leap_hand" / "right_hand.xml", "LeapSphereManipulation", [(0.002, 10)]),
+}
+ANCHOR = (0.002, 10)
 
 
 class DirectFMU:
@@ -93,15 +106,21 @@ def ctypes_floor(calls=200_000):
 
 
 def twin_run(twin, desired):
-    """One whole task of the twin; returns (seconds per period, largest |z - z_d| (m))."""
+    """One whole task of the twin; returns (seconds per period, distance of the object from
+    its desired final position (m))."""
     twin.reset()
     periods = len(twin.commands) - 1
     start = time.perf_counter_ns()
     for k in range(periods):
         twin.run_period(k)
     elapsed = time.perf_counter_ns() - start
-    error = abs(twin.object_position()[2] - desired)
-    return elapsed * 1e-9 / periods, error
+    return elapsed * 1e-9 / periods, float(np.linalg.norm(twin.object_position() - desired))
+
+
+def twin_label(grasp, timestep, noslip_iterations):
+    steps = round(0.002 / timestep)
+    step = "2 ms step" if steps == 1 else f"{timestep * 1e3:g} ms steps x {steps}"
+    return f"{grasp}: mujoco {step}, " + (f"noslip {noslip_iterations}" if noslip_iterations else "no noslip")
 
 
 def median_us(values):
@@ -111,6 +130,7 @@ def median_us(values):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--repetitions", type=int, default=7)
+    parser.add_argument("--grasps", nargs="+", choices=sorted(GRASPS), default=sorted(GRASPS))
     parser.add_argument("--out", type=Path, default=TARGET / "mujoco-twin")
     arguments = parser.parse_args()
     try:
@@ -122,35 +142,35 @@ def main():
     sys.path.insert(0, str(ROOT / "python"))
     from softfinger_fmi import mujoco_twin
 
-    fmus = {
-        "ours": TARGET / "fmu" / "SpatialThreeFingerManipulation.fmu",
-        "planar": TARGET / "fmu" / "SoftFingerManipulation.fmu",
-    }
+    fmus = {f"{grasp}: ours": TARGET / "fmu" / f"{GRASPS[grasp][2]}.fmu" for grasp in arguments.grasps}
+    fmus["planar"] = TARGET / "fmu" / "SoftFingerManipulation.fmu"
     missing = [str(path) for path in fmus.values() if not path.is_file()]
     if missing:
+        hands = " ".join(str(GRASPS[grasp][0].relative_to(ROOT)) for grasp in arguments.grasps)
         print(f"benches/mujoco_twin.py: build {missing} first (cargo run --release -p fmu-build, "
-              f"and -- --hand {HAND.relative_to(ROOT)})", file=sys.stderr)
+              f"and -- --hand HAND for each of {hands})", file=sys.stderr)
         return 1
-    hand = mujoco_twin.load_hand(HAND)
-    final = mujoco_twin.desired_object_position(hand, hand["task"]["duration"])[2]
-    twins = {
-        "mujoco 2 ms step, noslip 10": mujoco_twin.build(HAND, timestep=0.002, noslip_iterations=10),
-        "mujoco 1 ms steps x 2, noslip 10": mujoco_twin.build(HAND, timestep=0.001, noslip_iterations=10),
-        "mujoco 2 ms step, no noslip": mujoco_twin.build(HAND, timestep=0.002, noslip_iterations=0),
-    }
+    twins, finals = {}, {}
+    for grasp in arguments.grasps:
+        hand_path, source, _, variants = GRASPS[grasp]
+        hand = mujoco_twin.load_hand(hand_path)
+        for timestep, noslip_iterations in variants:
+            name = twin_label(grasp, timestep, noslip_iterations)
+            twins[name] = mujoco_twin.build(hand_path, timestep=timestep, noslip_iterations=noslip_iterations, source=source)
+            finals[name] = mujoco_twin.desired_object_position(hand, hand["task"]["duration"])
     direct = {name: DirectFMU(path, name) for name, path in fmus.items()}
     samples = {name: [] for name in [*twins, *direct, "ctypes floor"]}
     errors = {name: [] for name in twins}
     for _ in range(arguments.repetitions):
         for name, twin in twins.items():
-            seconds, error = twin_run(twin, final)
+            seconds, error = twin_run(twin, finals[name])
             samples[name].append(seconds)
             errors[name].append(error)
         for name, fmu in direct.items():
             samples[name].append(fmu.run())
         samples["ctypes floor"].append(ctypes_floor())
     medians = {name: median_us(values) for name, values in samples.items()}
-    anchor = "mujoco 2 ms step, noslip 10"
+    anchors = {grasp: twin_label(grasp, *ANCHOR) for grasp in arguments.grasps}
     result = {
         "measured": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
         "machine": f"{platform.machine()}, {os.cpu_count()} cores, load average "
@@ -158,17 +178,16 @@ def main():
         "mujoco": mujoco.__version__,
         "repetitions": arguments.repetitions,
         "median_us_per_2ms_period": medians,
-        "ratio_ours_to_mujoco": medians["ours"] / medians[anchor],
-        "twin": {
-            "solref_stiffness_per_s2": twins[anchor].stiffness,
-            "final_object_z_error_m": {name: statistics.median(values) for name, values in errors.items()},
-            "object_z_at_end_desired_m": final,
+        "ratio_ours_to_mujoco": {grasp: medians[f"{grasp}: ours"] / medians[anchor] for grasp, anchor in anchors.items()},
+        "twins": {
+            grasp: {"solref_stiffness_per_s2": twins[anchor].stiffness.tolist()} for grasp, anchor in anchors.items()
         },
+        "twin_final_object_position_error_m": {name: statistics.median(values) for name, values in errors.items()},
     }
     arguments.out.mkdir(parents=True, exist_ok=True)
     (arguments.out / "result.json").write_text(json.dumps(result, indent=2) + "\n")
     labels = {
-        "ours": "SpatialThreeFingerManipulation `fmi2DoStep` (ctypes, the general model)",
+        **{f"{grasp}: ours": f"{grasp}: {GRASPS[grasp][2]} `fmi2DoStep` (ctypes, the general model)" for grasp in arguments.grasps},
         "planar": "SoftFingerManipulation `fmi2DoStep` (ctypes, the planar core), reference",
         "ctypes floor": "a ctypes call of libc `labs` (the floor of the ctypes-timed rows)",
     }
@@ -181,10 +200,11 @@ def main():
         "|---|---|",
         *rows,
         "",
-        f"Ratio ours / MuJoCo (2 ms step, noslip 10): {result['ratio_ours_to_mujoco']:.2f}",
+        "Ratio ours / MuJoCo (2 ms step, noslip 10): "
+        + ", ".join(f"{grasp} {ratio:.2f}" for grasp, ratio in result["ratio_ours_to_mujoco"].items()),
         "",
-        "Twin's object height error at the end of the task (m): "
-        + ", ".join(f"{name}: {value:.2e}" for name, value in result["twin"]["final_object_z_error_m"].items()),
+        "Twin's object distance from its desired final position (m): "
+        + ", ".join(f"{name}: {value:.2e}" for name, value in result["twin_final_object_position_error_m"].items()),
     ])
     (arguments.out / "result.md").write_text(markdown + "\n")
     print(markdown)

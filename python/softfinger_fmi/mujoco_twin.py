@@ -44,6 +44,7 @@ import numpy as np
 # Impedance of the soft contacts: constant (dmin = dmax), so that the force per penetration
 # does not depend on the penetration.
 IMPEDANCE = 0.95
+SOLIMP = [IMPEDANCE, IMPEDANCE, 0.001, 0.5, 2]
 # Bandwidth (rad/s) and damping ratio of the joint PD actuators, against the joint's
 # reflected inertia (armature plus links).
 PD_BANDWIDTH = 40.0
@@ -76,20 +77,44 @@ def full_inertia(matrix):
     return numbers([m[0, 0], m[1, 1], m[2, 2], m[0, 1], m[0, 2], m[1, 2]])
 
 
-def mjcf(hand, timestep, noslip_iterations, stiffness, gains=None):
-    """The MJCF text of the hand's twin. `timestep` (s) is MuJoCo's step; `stiffness` the
-    direct-form solref stiffness of the contacts (MuJoCo's reference acceleration per metre of
-    penetration, 1/s^2); `gains` the (kp, kv) of every joint's PD actuator, joint by joint
-    (N m/rad, N m s/rad; default 0)."""
-    object_ = hand["object"]
-    joint_count = sum(len(finger["joints"]) for finger in hand["fingers"])
-    gains = iter([(0.0, 0.0)] * joint_count if gains is None else gains)
+def joint_names(hand):
+    """The twin's joint names in the hand file's order: a joint's `name` (an imported hand's
+    joints keep the source model's names), else finger{f}_joint{j}."""
+    return [
+        joint.get("name", f"finger{f}_joint{j}")
+        for f, finger in enumerate(hand["fingers"], start=1)
+        for j, joint in enumerate(finger["joints"], start=1)
+    ]
+
+
+def contact_radius(hand):
+    """The object sphere's radius (m): the mean distance of the file's contact points from
+    the object's origin."""
     radii = [float(np.linalg.norm(finger["contact"]["point"])) for finger in hand["fingers"]]
     radius = float(np.mean(radii))
     # The shipped file rounds its contact points to 0.1 mm.
     if max(radii) - min(radii) > 0.01 * radius:
         raise ValueError("the twin models a sphere: every contact point must lie within 1 % of one distance from the object's origin")
-    damping = 2.0 * math.sqrt(stiffness)  # critical, per unit of effective mass
+    return radius
+
+
+def friction(tip):
+    """MJCF pair friction (condim 4) of a hand file's fingertip: Coulomb twice, torsional (m),
+    the unused rolling terms."""
+    return [float(tip["friction"]), float(tip["friction"]), float(tip["torsional_friction"]), 0.0001, 0.0001]
+
+
+def mjcf(hand, timestep, noslip_iterations, stiffness, gains=None):
+    """The MJCF text of the hand's twin. `timestep` (s) is MuJoCo's step; `stiffness` the
+    direct-form solref stiffness of the contacts (MuJoCo's reference acceleration per metre of
+    penetration, 1/s^2), one for all or one per fingertip; `gains` the (kp, kv) of every joint's PD actuator, joint by joint
+    (N m/rad, N m s/rad; default 0)."""
+    object_ = hand["object"]
+    joint_count = sum(len(finger["joints"]) for finger in hand["fingers"])
+    gains = iter([(0.0, 0.0)] * joint_count if gains is None else gains)
+    names = iter(joint_names(hand))
+    radius = contact_radius(hand)
+    solrefs = contact_solrefs(hand, stiffness)
     gravity = hand.get("gravity_acceleration", [0.0, 0.0, -9.81]) if hand.get("gravity") else [0.0, 0.0, 0.0]
     lines = [
         f'<mujoco model="{hand["name"]}_twin">',
@@ -111,18 +136,15 @@ def mjcf(hand, timestep, noslip_iterations, stiffness, gains=None):
                 raise ValueError(f"fingers[{f}].joints[{j}]: the twin models revolute joints only")
             armature = joint.get("motor_inertia", 0.0) / joint["transmission"] ** 2
             indent = "      " + "  " * depth
+            name = next(names)
             lines += [
                 f'{indent}<body name="finger{f}_link{j}" pos="{numbers(joint.get("offset", [0, 0, 0]))}" gravcomp="1">',
-                f'{indent}  <joint name="finger{f}_joint{j}" type="hinge" axis="{numbers(joint["axis"])}" '
+                f'{indent}  <joint name="{name}" type="hinge" axis="{numbers(joint["axis"])}" '
                 f'armature="{armature!r}"/>',
                 f'{indent}  <inertial pos="{numbers(joint.get("link_center_of_mass", [0, 0, 0]))}" '
                 f'mass="{float(joint["link_mass"])!r}" fullinertia="{full_inertia(joint["link_inertia"])}"/>',
             ]
-            kp, kv = next(gains)
-            actuators += [
-                f'    <position name="finger{f}_hold{j}" joint="finger{f}_joint{j}" kp="{float(kp)!r}" kv="{float(kv)!r}"/>',
-                f'    <motor name="finger{f}_press{j}" joint="finger{f}_joint{j}"/>',
-            ]
+            actuators += actuator_lines(name, *next(gains))
             depth += 1
         tip = finger["fingertip"]
         indent = "      " + "  " * depth
@@ -133,10 +155,9 @@ def mjcf(hand, timestep, noslip_iterations, stiffness, gains=None):
         lines.append(f'{indent}<site name="fingertip{f}" pos="{numbers(tip.get("offset", [0, 0, 0]))}"/>')
         # Close the links, innermost first, then the base.
         lines += ["    " + "  " * level + "</body>" for level in reversed(range(depth + 1))]
-        friction = f'{float(tip["friction"])!r} {float(tip["friction"])!r} {float(tip["torsional_friction"])!r} 0.0001 0.0001'
         pairs.append(
-            f'    <pair geom1="fingertip{f}" geom2="object" condim="4" friction="{friction}" '
-            f'solref="{-float(stiffness)!r} {-float(damping)!r}" solimp="{IMPEDANCE} {IMPEDANCE} 0.001 0.5 2"/>'
+            f'    <pair geom1="fingertip{f}" geom2="object" condim="4" friction="{numbers(friction(tip))}" '
+            f'solref="{numbers(solrefs[f - 1])}" solimp="{numbers(SOLIMP)}"/>'
         )
     lines += [
         f'    <body name="object" pos="{numbers(object_["position"])}" '
@@ -155,6 +176,23 @@ def mjcf(hand, timestep, noslip_iterations, stiffness, gains=None):
         "</mujoco>",
     ]
     return "\n".join(lines) + "\n"
+
+
+def contact_solrefs(hand, stiffness):
+    """Per fingertip, the direct-form solref (-stiffness, -damping) of its contact:
+    `stiffness` (1/s^2, one for all or one per fingertip), critically damped per unit of
+    effective mass."""
+    values = np.broadcast_to(np.asarray(stiffness, float), len(hand["fingers"]))
+    return [[-float(value), -2.0 * math.sqrt(value)] for value in values]
+
+
+def actuator_lines(joint, kp, kv):
+    """MJCF of a joint's two actuators: the PD position actuator (kp N m/rad, kv N m s/rad)
+    and the feed-forward motor (N m)."""
+    return [
+        f'    <position name="{joint}_hold" joint="{joint}" kp="{float(kp)!r}" kv="{float(kv)!r}"/>',
+        f'    <motor name="{joint}_press" joint="{joint}"/>',
+    ]
 
 
 def normal_stiffness(hand):
@@ -203,7 +241,7 @@ class Twin:
     period: float
     steps_per_period: int
     commands: np.ndarray  # (periods + 1, actuators): per sample the poses and the torques
-    stiffness: float  # solref stiffness used (1/s^2)
+    stiffness: np.ndarray  # solref stiffness per fingertip (1/s^2)
     mjcf: str  # the model's MJCF text
     initial_qpos: np.ndarray  # the initial grasp
     object_address: int  # where the sphere's position starts in qpos
@@ -240,6 +278,21 @@ class Twin:
     def penetrations(self):
         return [-self.data.contact[i].dist for i in range(self.data.ncon)]
 
+    def fingertip_contacts(self):
+        """Per fingertip, its contact's (normal force (N), penetration (m)), (0, 0) when
+        it is open."""
+        import mujoco
+
+        fingertips = [self.model.geom(f"fingertip{f}").id for f in range(1, len(self.hand["fingers"]) + 1)]
+        result = np.zeros((len(fingertips), 2))
+        forces = np.zeros(6)
+        for i in range(self.data.ncon):
+            contact = self.data.contact[i]
+            mujoco.mj_contactForce(self.model, self.data, i, forces)
+            finger = fingertips.index(contact.geom1 if contact.geom1 in fingertips else contact.geom2)
+            result[finger] = forces[0], -contact.dist
+        return result
+
 
 def _place(model, data):
     """Frames and the joint axes' motion (cdof) for the current qpos: what mj_jacSite needs."""
@@ -270,24 +323,41 @@ def _inverse_kinematics(model, data, site_ids, dof_ranges, targets, iterations=5
     raise RuntimeError(f"the twin's inverse kinematics did not converge (residual {worst:.2e} m)")
 
 
+def finger_addresses(hand, model):
+    """Per finger, the qpos (= dof) addresses of its joints in the twin, found by name."""
+    import mujoco
+
+    names = iter(joint_names(hand))
+    addresses = []
+    for finger in hand["fingers"]:
+        finger_addresses = []
+        for _ in finger["joints"]:
+            joint = model.joint(next(names))
+            hinge = model.jnt_type[joint.id] == mujoco.mjtJoint.mjJNT_HINGE
+            if not hinge or model.jnt_qposadr[joint.id] != model.jnt_dofadr[joint.id]:
+                raise ValueError(f"the twin's joint {joint.name} must be a hinge ahead of the object's free joint")
+            finger_addresses.append(int(model.jnt_qposadr[joint.id]))
+        addresses.append(finger_addresses)
+    return addresses
+
+
 def _grasp_poses(hand, model, data, penetration):
     """Per sample of the task: the fingertip targets along the desired object motion, their
-    joint positions and the feed-forward joint torques G^T f_grasp."""
+    joint positions and the feed-forward joint torques G^T f_grasp, in the hand file's joint
+    order."""
     import mujoco
 
     period = hand["control_period"]
     periods = round(hand["task"]["duration"] / period)
     fingers = hand["fingers"]
     site_ids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"fingertip{f}") for f in range(1, len(fingers) + 1)]
-    dof_ranges, start = [], 0
-    for finger in fingers:
-        dof_ranges.append(list(range(start, start + len(finger["joints"]))))
-        start += len(finger["joints"])
+    dof_ranges = finger_addresses(hand, model)
+    joints = np.concatenate(dof_ranges)
     mass = hand["object"]["mass"]
     gravity = np.array(hand.get("gravity_acceleration", [0, 0, -9.81])) if hand.get("gravity") else np.zeros(3)
     internal = hand["controller"].get("internal_force", 0.0)
     jacobian = np.zeros((3, model.nv))
-    data.qpos[: start] = np.concatenate([f["initial_joint_positions"] for f in fingers])
+    data.qpos[joints] = np.concatenate([f["initial_joint_positions"] for f in fingers])
     poses, torques = [], []
     for k in range(periods + 1):
         centre = desired_object_position(hand, k * period)
@@ -303,7 +373,7 @@ def _grasp_poses(hand, model, data, penetration):
             forces.append(-internal * outward - mass * gravity / len(fingers))
         _inverse_kinematics(model, data, site_ids, dof_ranges, targets)
         _place(model, data)
-        torque = np.zeros(start)
+        torque = np.zeros(model.nv)
         for site, dofs, force, target, finger in zip(site_ids, dof_ranges, forces, targets, fingers):
             # The force acts where the spheres touch: the fingertip's radius less half the
             # penetration from its centre, towards the object.
@@ -311,14 +381,27 @@ def _grasp_poses(hand, model, data, penetration):
             touch = target - outward * (finger["fingertip"]["radius"] - penetration / 2)
             mujoco.mj_jac(model, data, jacobian, None, touch, model.site_bodyid[site])
             torque[dofs] = jacobian[:, dofs].T @ force
-        poses.append(data.qpos[:start].copy())
-        torques.append(torque)
+        poses.append(data.qpos[joints].copy())
+        torques.append(torque[joints])
     return np.array(poses), np.array(torques)
 
 
-def build(hand_path, timestep=None, noslip_iterations=10, stiffness=None):
+def model_text(hand, source, timestep, noslip_iterations, stiffness, gains=None):
+    """The twin's MJCF: generated from the hand file, or, for a hand imported from the MJCF
+    file `source`, that file with the object, the fingertips and the controller added
+    (mujoco_twin_imported)."""
+    if source is None:
+        return mjcf(hand, timestep, noslip_iterations, stiffness, gains)
+    from softfinger_fmi import mujoco_twin_imported
+
+    return mujoco_twin_imported.mjcf(hand, source, timestep, noslip_iterations, stiffness, gains)
+
+
+def build(hand_path, timestep=None, noslip_iterations=10, stiffness=None, source=None):
     """The twin of the hand file at `hand_path`, MuJoCo step `timestep` (s; by default the
-    hand's control period), contacts of solref stiffness `stiffness` (default: calibrated)."""
+    hand's control period), contacts of solref stiffness `stiffness` (default: calibrated).
+    `source`: the MJCF file the hand was imported from, whose model the twin then runs (by
+    default the twin is generated from the hand file)."""
     import mujoco
 
     hand = load_hand(hand_path)
@@ -328,47 +411,48 @@ def build(hand_path, timestep=None, noslip_iterations=10, stiffness=None):
     if abs(steps * timestep - period) > 1e-12 * period:
         raise ValueError(f"timestep {timestep} s does not divide the control period {period} s")
     if stiffness is None:
-        stiffness = calibrate_stiffness(hand_path, timestep, noslip_iterations)
-    model = mujoco.MjModel.from_xml_string(mjcf(hand, timestep, noslip_iterations, stiffness))
+        stiffness = calibrate_stiffness(hand_path, timestep, noslip_iterations, source=source)
+    stiffness = np.broadcast_to(np.asarray(stiffness, float), len(hand["fingers"])).copy()
+    model = mujoco.MjModel.from_xml_string(model_text(hand, source, timestep, noslip_iterations, stiffness))
     data = mujoco.MjData(model)
     normal = normal_stiffness(hand)
     penetration = hand["controller"].get("internal_force", 0.0) / normal
     poses, feed_forward = _grasp_poses(hand, model, data, penetration)
+    joints = np.concatenate(finger_addresses(hand, model))
     # PD gains per joint against the joint's inertia at the initial pose (diagonal of M).
-    data.qpos[: poses.shape[1]] = poses[0]
+    data.qpos[joints] = poses[0]
     mujoco.mj_forward(model, data)
     inertia = np.zeros((model.nv, model.nv))
     mujoco.mj_fullM(model, data, inertia)
-    joints = poses.shape[1]
-    gains = [(inertia[i, i] * PD_BANDWIDTH**2, 2 * PD_DAMPING_RATIO * inertia[i, i] * PD_BANDWIDTH) for i in range(joints)]
-    text = mjcf(hand, timestep, noslip_iterations, stiffness, gains)
+    gains = [(inertia[i, i] * PD_BANDWIDTH**2, 2 * PD_DAMPING_RATIO * inertia[i, i] * PD_BANDWIDTH) for i in joints]
+    text = model_text(hand, source, timestep, noslip_iterations, stiffness, gains)
     model = mujoco.MjModel.from_xml_string(text)
     data = mujoco.MjData(model)
     commands = np.empty((len(poses), model.nu))
     commands[:, 0::2] = poses  # position actuators: the pose
     commands[:, 1::2] = feed_forward  # motors: the grasp forces
     initial_qpos = np.array(model.qpos0)
-    initial_qpos[:joints] = poses[0]
+    initial_qpos[joints] = poses[0]
     object_address = int(model.jnt_qposadr[model.body("object").jntadr[0]])
     twin = Twin(hand, model, data, period, steps, commands, stiffness, text, initial_qpos, object_address)
     twin.reset()
     return twin
 
 
-def calibrate_stiffness(hand_path, timestep, noslip_iterations, holds=3, hold_time=0.3):
-    """The solref stiffness for which the twin's static grasp has the hand file's normal
-    stiffness: hold the initial grasp for `hold_time`, measure the normal force over the
-    penetration, rescale, `holds` times."""
+def calibrate_stiffness(hand_path, timestep, noslip_iterations, holds=3, hold_time=0.3, source=None):
+    """Per fingertip, the solref stiffness (1/s^2) for which the twin's static grasp has the
+    hand file's normal stiffness at that contact (MuJoCo's force per penetration scales with
+    the contact's effective mass): hold the initial grasp for `hold_time`, measure each normal
+    force over its penetration, rescale, `holds` times."""
     hand = load_hand(hand_path)
     target = normal_stiffness(hand)
-    stiffness = target / hand["object"]["mass"]
+    stiffness = np.full(len(hand["fingers"]), target / hand["object"]["mass"])
     for _ in range(holds):
-        twin = build(hand_path, timestep, noslip_iterations, stiffness)
+        twin = build(hand_path, timestep, noslip_iterations, stiffness, source)
         for _ in range(round(hold_time / twin.period)):
             twin.run_period(0)
-        forces, depths = twin.normal_forces(), twin.penetrations()
-        if len(forces) != len(hand["fingers"]) or min(depths) <= 0.0:
+        forces, depths = twin.fingertip_contacts().T
+        if min(depths) <= 0.0:
             raise RuntimeError("the twin lost a contact while calibrating its stiffness")
-        achieved = np.mean(forces) / np.mean(depths)
-        stiffness *= target / achieved
+        stiffness = stiffness * target * depths / forces
     return stiffness

@@ -331,3 +331,61 @@ def test_the_leap_closed_loop_unit_holds_the_sphere(leap_fmus):
         assert np.abs(result[f"object.{axis}"] - result[f"desired.{axis}"]).max() < 1e-8
     margins = [name for name in result.dtype.names if name.endswith(".friction_margin")]
     assert len(margins) == 4 and min(result[name].min() for name in margins) > 0.85
+
+
+@pytest.fixture(scope="module")
+def leap_twin():
+    """The MuJoCo twin of the LEAP grasp: the vendored Menagerie model itself with the sphere,
+    the fingertip spheres and the twin's controller added (softfinger_fmi.mujoco_twin_imported)."""
+    from softfinger_fmi import mujoco_twin
+
+    return mujoco_twin.build(REPOSITORY / "examples" / "hands" / "leap-sphere.toml", source=LEAP / "right_hand.xml")
+
+
+def test_the_leap_twin_is_the_menagerie_model_with_the_grasp_added(leap_twin):
+    source = mujoco.MjModel.from_xml_path(str(LEAP / "right_hand.xml"))
+    model = leap_twin.model
+    # The hand's bodies, joints and inertials as MuJoCo reads them from the vendored file,
+    # then the sphere (one body, a free joint).
+    assert model.nbody == source.nbody + 1 and model.njnt == source.njnt + 1
+    np.testing.assert_array_equal(model.body_mass[: source.nbody], source.body_mass)
+    np.testing.assert_array_equal(model.body_inertia[: source.nbody], source.body_inertia)
+    np.testing.assert_array_equal(model.jnt_axis[: source.njnt], source.jnt_axis)
+    np.testing.assert_array_equal(model.jnt_pos[: source.njnt], source.jnt_pos)
+    # The twin's fingertip spheres sit where the hand file's fingertips are.
+    hand = leap_twin.hand
+    q = np.concatenate([finger["initial_joint_positions"] for finger in hand["fingers"]])
+    expected = softfinger.hand_kinematics(hand, q)["fingertip_positions"]
+    data = mujoco.MjData(model)
+    data.qpos[: len(q)] = q
+    mujoco.mj_kinematics(model, data)
+    sites = [data.site(f"fingertip{f}").xpos for f in range(1, 5)]
+    np.testing.assert_allclose(sites, expected, atol=1e-12)
+    # Four fingertip contact pairs and nothing else that collides.
+    assert model.npair == 4 and not model.geom_contype.any() and not model.geom_conaffinity.any()
+
+
+def test_the_leap_twin_holds_the_sphere(leap_twin):
+    """The whole 1 s task: the four contacts stay closed, after a settling of 0.1 s within
+    10 % of the 2 N internal force, and the sphere stays within 1.5 mm of its place on
+    friction alone."""
+    leap_twin.reset()
+    start = leap_twin.object_position()
+    for k in range(len(leap_twin.commands) - 1):
+        leap_twin.run_period(k)
+        forces, depths = leap_twin.fingertip_contacts().T
+        assert (depths > 0).all(), f"a fingertip let go at period {k}"
+        assert np.linalg.norm(leap_twin.object_position() - start) < 1.5e-3, f"the sphere left the grasp at period {k}"
+        if k >= 50:
+            np.testing.assert_allclose(forces, 2.0, rtol=0.1, err_msg=f"period {k}")
+
+
+def test_without_its_controller_the_leap_twin_drops_the_sphere(leap_twin):
+    leap_twin.reset()
+    flags = leap_twin.model.opt.disableflags
+    leap_twin.model.opt.disableflags = flags | mujoco.mjtDisableBit.mjDSBL_ACTUATION
+    try:
+        mujoco.mj_step(leap_twin.model, leap_twin.data, nstep=150 * leap_twin.steps_per_period)
+    finally:
+        leap_twin.model.opt.disableflags = flags
+    assert leap_twin.object_position()[2] < leap_twin.hand["object"]["position"][2] - 0.02

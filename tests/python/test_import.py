@@ -389,3 +389,28 @@ def test_without_its_controller_the_leap_twin_drops_the_sphere(leap_twin):
     finally:
         leap_twin.model.opt.disableflags = flags
     assert leap_twin.object_position()[2] < leap_twin.hand["object"]["position"][2] - 0.02
+
+
+def test_the_leap_lift_is_the_leap_grasp_with_a_lift_task():
+    """examples/hands/leap-sphere-lift.toml is what the importer makes of its settings, and its
+    grasp is leap-sphere.toml's: only the name, the description and the task differ."""
+    shipped = (REPOSITORY / "examples" / "hands" / "leap-sphere-lift.toml").read_text()
+    settings = (LEAP / "leap-sphere-lift-settings.toml").read_text()
+    assert softfinger.import_hand(Path("examples/models/leap_hand/right_hand.xml"), LEAP_TIPS, settings) == shipped
+    lift, hold = tomllib.loads(shipped), tomllib.loads((REPOSITORY / "examples" / "hands" / "leap-sphere.toml").read_text())
+    for hand in (lift, hold):
+        for key in ("name", "description", "task"):
+            hand.pop(key)
+    assert lift == hold
+
+
+def test_the_leap_hand_lifts_the_sphere_5_mm():
+    """The lift task in the file's gamma mode (model): 5 mm up and 8.66 mm towards the thumb,
+    tracked to 1e-6 m, every fingertip away from slipping."""
+    result = softfinger.hand(REPOSITORY / "examples" / "hands" / "leap-sphere-lift.toml")
+    assert result.diverged_at is None
+    assert result["z"][-1] - result["z"][0] == pytest.approx(0.005, abs=1e-6)
+    assert result["x"][-1] - result["x"][0] == pytest.approx(-0.00866, abs=1e-6)
+    assert max(np.abs(result[f"e_{axis}"]).max() for axis in "xyz") < 1e-6
+    assert min(result[f"friction_margin[{f}]"].min() for f in range(1, 5)) > 0.85
+    assert not any(result[f"slip_risk[{f}]"].any() for f in range(1, 5))

@@ -7,7 +7,10 @@ body, fused bodies, armature; URDF fixed joints, rpy, rotated inertial origins, 
 prismatic joints), the fingertip positions and the joint-space inertia of the imported hand
 file (softfinger.hand_kinematics) equal MuJoCo's (its kinematics and mj_fullM, armature
 included) at 100 random configurations within the joint ranges: positions to 1e-12 m, the
-inertia to 1e-12 relative. Skipped when mujoco is not installed."""
+inertia to 1e-12 relative. The LEAP grasp's MuJoCo twin (the vendored model with the sphere
+added, the speed anchor of benches/mujoco_twin.py) holds the sphere; the LEAP lift
+(examples/hands/leap-sphere-lift.toml) lifts it 5 mm in a posture whose fingers stay away from
+their Jacobians' singularities. Skipped when mujoco is not installed."""
 
 import subprocess
 import tomllib
@@ -19,6 +22,8 @@ import pytest
 import softfinger
 
 mujoco = pytest.importorskip("mujoco", reason="the optional mujoco package is not installed (scripts/python-env)")
+
+from softfinger_fmi import mujoco_twin  # noqa: E402
 
 REPOSITORY = Path(__file__).resolve().parents[2]
 LEAP = REPOSITORY / "examples" / "models" / "leap_hand"
@@ -337,8 +342,6 @@ def test_the_leap_closed_loop_unit_holds_the_sphere(leap_fmus):
 def leap_twin():
     """The MuJoCo twin of the LEAP grasp: the vendored Menagerie model itself with the sphere,
     the fingertip spheres and the twin's controller added (softfinger_fmi.mujoco_twin_imported)."""
-    from softfinger_fmi import mujoco_twin
-
     return mujoco_twin.build(REPOSITORY / "examples" / "hands" / "leap-sphere.toml", source=LEAP / "right_hand.xml")
 
 
@@ -391,26 +394,74 @@ def test_without_its_controller_the_leap_twin_drops_the_sphere(leap_twin):
     assert leap_twin.object_position()[2] < leap_twin.hand["object"]["position"][2] - 0.02
 
 
-def test_the_leap_lift_is_the_leap_grasp_with_a_lift_task():
-    """examples/hands/leap-sphere-lift.toml is what the importer makes of its settings, and its
-    grasp is leap-sphere.toml's: only the name, the description and the task differ."""
+def test_the_leap_lift_is_the_leap_hand_and_sphere_in_another_posture():
+    """examples/hands/leap-sphere-lift.toml is what the importer makes of its settings, and it
+    has leap-sphere.toml's fingers, fingertips, sphere and controller: only the posture (and
+    with it the contacts) and the task differ."""
     shipped = (REPOSITORY / "examples" / "hands" / "leap-sphere-lift.toml").read_text()
     settings = (LEAP / "leap-sphere-lift-settings.toml").read_text()
     assert softfinger.import_hand(Path("examples/models/leap_hand/right_hand.xml"), LEAP_TIPS, settings) == shipped
     lift, hold = tomllib.loads(shipped), tomllib.loads((REPOSITORY / "examples" / "hands" / "leap-sphere.toml").read_text())
     for hand in (lift, hold):
+        for finger in hand["fingers"]:
+            for key in ("initial_joint_positions", "contact"):
+                finger.pop(key)
+            finger["fingertip"].pop("axis")  # the pressing axis: the contact's inward normal
         for key in ("name", "description", "task"):
             hand.pop(key)
     assert lift == hold
 
 
 def test_the_leap_hand_lifts_the_sphere_5_mm():
-    """The lift task in the file's gamma mode (model): 5 mm up and 8.66 mm towards the thumb,
-    tracked to 1e-6 m, every fingertip away from slipping."""
+    """The lift task in the file's gamma mode (model): 5 mm up in 0.6 s, tracked to 1e-6 m,
+    every fingertip away from slipping."""
     result = softfinger.hand(REPOSITORY / "examples" / "hands" / "leap-sphere-lift.toml")
     assert result.diverged_at is None
     assert result["z"][-1] - result["z"][0] == pytest.approx(0.005, abs=1e-6)
-    assert result["x"][-1] - result["x"][0] == pytest.approx(-0.00866, abs=1e-6)
     assert max(np.abs(result[f"e_{axis}"]).max() for axis in "xyz") < 1e-6
-    assert min(result[f"friction_margin[{f}]"].min() for f in range(1, 5)) > 0.85
+    assert min(result[f"friction_margin[{f}]"].min() for f in range(1, 5)) > 0.8
     assert not any(result[f"slip_risk[{f}]"].any() for f in range(1, 5))
+
+
+def smallest_singular_values(hand, result):
+    """Per sample of a run and per finger, the smallest singular value of the finger's 4 x 4
+    Jacobian G: the fingertip centre's velocity (m per rad) and the rotation about its
+    pressing axis (rad per rad), from MuJoCo's Jacobians of the vendored model at the run's
+    joint positions."""
+    model = mujoco.MjModel.from_xml_path(str(LEAP / "right_hand.xml"))
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    at_zero = data.xmat.copy()
+    tips = [(model.body(tip.split("@")[0]).id, np.array([float(x) for x in tip.split("@")[1].split(",")])) for tip in LEAP_TIPS]
+    # The hand file's pressing axis is given in its base frame at zero joint positions.
+    axes = []
+    for finger, (body, _) in zip(hand["fingers"], tips):
+        base = np.zeros(9)
+        mujoco.mju_quat2Mat(base, mujoco_twin.quaternion(finger["base_orientation"]))
+        axes.append(at_zero[body].reshape(3, 3).T @ base.reshape(3, 3) @ np.asarray(finger["fingertip"]["axis"]))
+    joints = [f"finger[{f}].joint[{j}].phi" for f in range(1, 5) for j in range(1, 5)]
+    values = np.zeros((len(result), 4))
+    translation, rotation = np.zeros((3, model.nv)), np.zeros((3, model.nv))
+    for k in range(len(result)):
+        data.qpos[:16] = [result[name][k] for name in joints]
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_comPos(model, data)
+        for f, ((body, offset), axis) in enumerate(zip(tips, axes)):
+            frame = data.xmat[body].reshape(3, 3)
+            mujoco.mj_jac(model, data, translation, rotation, data.xpos[body] + frame @ offset, body)
+            jacobian = np.vstack([translation[:, 4 * f : 4 * f + 4], (frame @ axis) @ rotation[:, 4 * f : 4 * f + 4]])
+            values[k, f] = np.linalg.svd(jacobian, compute_uv=False)[-1]
+    return values
+
+
+def test_the_lift_posture_keeps_every_finger_away_from_its_singularity():
+    """Along the shipped lift every finger's G keeps its smallest singular value above 5e-3;
+    the hold's posture, given the same lift, takes the thumb's below 2e-3 and diverges."""
+    lift = tomllib.loads((REPOSITORY / "examples" / "hands" / "leap-sphere-lift.toml").read_text())
+    values = smallest_singular_values(lift, softfinger.hand(lift))
+    assert values.min() > 5e-3, f"smallest singular values per finger {values.min(axis=0)}"
+    hold = tomllib.loads((REPOSITORY / "examples" / "hands" / "leap-sphere.toml").read_text())
+    hold["task"] = lift["task"]
+    result = softfinger.hand(hold)
+    assert result.diverged_at is not None
+    assert smallest_singular_values(hold, result)[:, 3].min() < 2e-3

@@ -315,17 +315,20 @@ def test_a_refusal_names_the_element_and_its_line(tmp_path):
 
 @pytest.fixture(scope="module")
 def leap_fmus(fmu_directory):
-    """The units of examples/hands/leap-sphere.toml, written by `fmu-build --hand`."""
-    subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", "--hand", "examples/hands/leap-sphere.toml"], cwd=REPOSITORY, check=True, stdout=subprocess.DEVNULL)
+    """The units of examples/hands/leap-sphere.toml and leap-sphere-lift.toml, written by
+    `fmu-build --hand`."""
+    for hand in ("leap-sphere", "leap-sphere-lift"):
+        subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", "--hand", f"examples/hands/{hand}.toml"], cwd=REPOSITORY, check=True, stdout=subprocess.DEVNULL)
     return fmu_directory
 
 
+@pytest.mark.parametrize("hand", ["LeapSphere", "LeapSphereLift"])
 @pytest.mark.parametrize("kind", ["Hand", "Controller", "Task", "Manipulation"])
-def test_the_leap_units_validate(leap_fmus, kind):
+def test_the_leap_units_validate(leap_fmus, hand, kind):
     from fmpy.validation import validate_fmu
 
     for directory in (leap_fmus, leap_fmus / "fmi3"):
-        assert validate_fmu(str(directory / f"LeapSphere{kind}.fmu")) == [], f"{directory.name}/LeapSphere{kind}"
+        assert validate_fmu(str(directory / f"{hand}{kind}.fmu")) == [], f"{directory.name}/{hand}{kind}"
 
 
 def test_the_leap_closed_loop_unit_holds_the_sphere(leap_fmus):
@@ -336,6 +339,17 @@ def test_the_leap_closed_loop_unit_holds_the_sphere(leap_fmus):
         assert np.abs(result[f"object.{axis}"] - result[f"desired.{axis}"]).max() < 1e-8
     margins = [name for name in result.dtype.names if name.endswith(".friction_margin")]
     assert len(margins) == 4 and min(result[name].min() for name in margins) > 0.85
+
+
+def test_the_leap_lift_unit_lifts_the_sphere(leap_fmus):
+    import fmpy
+
+    result = fmpy.simulate_fmu(str(leap_fmus / "LeapSphereLiftManipulation.fmu"), output_interval=0.002)
+    assert result["object.z"][-1] - result["object.z"][0] == pytest.approx(0.005, abs=1e-6)
+    for axis in "xyz":
+        assert np.abs(result[f"object.{axis}"] - result[f"desired.{axis}"]).max() < 1e-6
+    margins = [name for name in result.dtype.names if name.endswith(".friction_margin")]
+    assert len(margins) == 4 and min(result[name].min() for name in margins) > 0.8
 
 
 @pytest.fixture(scope="module")
@@ -465,3 +479,15 @@ def test_the_lift_posture_keeps_every_finger_away_from_its_singularity():
     result = softfinger.hand(hold)
     assert result.diverged_at is not None
     assert smallest_singular_values(hold, result)[:, 3].min() < 2e-3
+
+
+def test_the_lift_posture_is_what_the_search_finds():
+    """leap-sphere-lift-settings.toml's joint positions are softfinger_fmi.mujoco_twin_posture's
+    search from the hold's settings, rounded to 1 mrad."""
+    from softfinger_fmi import mujoco_twin_posture
+
+    hold = tomllib.loads((LEAP / "leap-sphere-settings.toml").read_text())
+    lift = tomllib.loads((LEAP / "leap-sphere-lift-settings.toml").read_text())
+    positions, values = mujoco_twin_posture.search(LEAP / "right_hand.xml", hold, LEAP_TIPS)
+    assert {name: round(value, 3) for name, value in positions.items()} == lift["initial_joint_positions"]
+    assert min(values.values()) > 7e-3

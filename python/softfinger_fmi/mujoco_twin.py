@@ -14,9 +14,9 @@ What MuJoCo cannot represent, and what the twin does instead:
 - The fingertip's stiffness: a MuJoCo contact is a soft constraint whose force per penetration
   depends on the effective mass at the contact. The twin gives the normal direction the
   file's normal stiffness K[1][1] at the grasp's operating point: `solref` in MuJoCo's direct
-  (negative: stiffness, damping) form, calibrated by a static hold so that the normal force
-  over the penetration is K[1][1] (`calibrate_stiffness`), critically damped, `solimp` with a
-  constant impedance. The tangential and torsional stiffness have no counterpart: MuJoCo's
+  (negative: stiffness, damping) form, calibrated by a static hold so that each contact's
+  normal force over its penetration is K[1][1] (`calibrate_stiffness`), critically damped,
+  `solimp` with a constant impedance. The tangential and torsional stiffness have no counterpart: MuJoCo's
   friction is a velocity-level constraint; `noslip_iterations` removes its creep.
 - Where the friction acts: in the hand file the tangential spring acts at the fingertip
   sphere's centre, so the sphere may turn under the object; in MuJoCo the rigid sphere is
@@ -30,6 +30,9 @@ What MuJoCo cannot represent, and what the twin does instead:
   along every normal plus an equal share of the weight), and gravity compensation of the links
   (`gravcomp`). The actuator commands of every control period are computed before the run,
   so a period is: write the commands, `mj_step` over the period.
+
+A hand imported from an MJCF file (docs/import.md) can run its source model instead of the
+generated one: `build(HAND, source=MODEL)` (mujoco_twin_imported.py; the LEAP grasp's twin).
 
 Needs the `mujoco` package (optional in scripts/python-env).
 """

@@ -264,6 +264,18 @@ class Twin:
         self.data.ctrl[:] = self.commands[k]
         mujoco.mj_step(self.model, self.data, nstep=self.steps_per_period)
 
+    def run_unactuated(self, periods):
+        """`periods` control periods with the actuators disabled: the grasp is the
+        controller's, so the object falls."""
+        import mujoco
+
+        flags = self.model.opt.disableflags
+        self.model.opt.disableflags = flags | mujoco.mjtDisableBit.mjDSBL_ACTUATION
+        try:
+            mujoco.mj_step(self.model, self.data, nstep=periods * self.steps_per_period)
+        finally:
+            self.model.opt.disableflags = flags
+
     def object_position(self):
         return self.data.qpos[self.object_address : self.object_address + 3].copy()
 

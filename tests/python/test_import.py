@@ -399,12 +399,7 @@ def test_the_leap_twin_holds_the_sphere(leap_twin):
 
 def test_without_its_controller_the_leap_twin_drops_the_sphere(leap_twin):
     leap_twin.reset()
-    flags = leap_twin.model.opt.disableflags
-    leap_twin.model.opt.disableflags = flags | mujoco.mjtDisableBit.mjDSBL_ACTUATION
-    try:
-        mujoco.mj_step(leap_twin.model, leap_twin.data, nstep=150 * leap_twin.steps_per_period)
-    finally:
-        leap_twin.model.opt.disableflags = flags
+    leap_twin.run_unactuated(150)
     assert leap_twin.object_position()[2] < leap_twin.hand["object"]["position"][2] - 0.02
 
 

@@ -68,10 +68,5 @@ def test_the_grasp_holds_the_sphere_along_the_task(twin):
 def test_without_the_controller_the_sphere_falls(twin):
     """The grasp is the controller's: with the actuators disabled the sphere drops."""
     twin.reset()
-    flags = twin.model.opt.disableflags
-    twin.model.opt.disableflags = flags | mujoco.mjtDisableBit.mjDSBL_ACTUATION
-    try:
-        mujoco.mj_step(twin.model, twin.data, nstep=150 * twin.steps_per_period)
-    finally:
-        twin.model.opt.disableflags = flags
+    twin.run_unactuated(150)
     assert twin.object_position()[2] < -0.02

@@ -4,9 +4,9 @@ period of
       commands, mj_step over the period. The spatial grasp (examples/hands/spatial-three-
       finger.toml, its twin generated from the hand file) at a 2 ms MuJoCo step (one step per
       period, MuJoCo's default timestep and the hand's T_c), at 1 ms (two steps), and at 2 ms
-      without noslip (the sphere then slides out of the grasp); the LEAP grasp
-      (examples/hands/leap-sphere.toml, its twin the vendored Menagerie model
-      examples/models/leap_hand/right_hand.xml with the sphere added,
+      without noslip (the sphere then slides out of the grasp); the LEAP hold and lift
+      (examples/hands/leap-sphere.toml, leap-sphere-lift.toml, their twins the vendored
+      Menagerie model examples/models/leap_hand/right_hand.xml with the sphere added,
       mujoco_twin_imported.py) at a 2 ms step;
   (b) our <Hand>Manipulation.fmu of each: fmi2DoStep of one period, called through ctypes
       directly on the FMU's shared library (the general model: task, eq. 33 with model gamma,
@@ -41,11 +41,13 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 TARGET = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
 HANDS = ROOT / "examples" / "hands"
+LEAP_MODEL = ROOT / "examples" / "models" / "leap_hand" / "right_hand.xml"
 # Per grasp: its hand file, the MJCF it was imported from (None: the twin is generated from the
 # hand file), its closed-loop FMU, and the twins' (MuJoCo step (s), noslip iterations).
 GRASPS = {
     "spatial": (HANDS / "spatial-three-finger.toml", None, "SpatialThreeFingerManipulation", [(0.002, 10), (0.001, 10), (0.002, 0)]),
-    "leap": (HANDS / "leap-sphere.toml", ROOT / "examples" / "models" / "leap_hand" / "right_hand.xml", "LeapSphereManipulation", [(0.002, 10)]),
+    "leap": (HANDS / "leap-sphere.toml", LEAP_MODEL, "LeapSphereManipulation", [(0.002, 10)]),
+    "leap-lift": (HANDS / "leap-sphere-lift.toml", LEAP_MODEL, "LeapSphereLiftManipulation", [(0.002, 10)]),
 }
 ANCHOR = (0.002, 10)
 

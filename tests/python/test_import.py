@@ -486,3 +486,15 @@ def test_the_lift_posture_is_what_the_search_finds():
     positions, values = mujoco_twin_posture.search(LEAP / "right_hand.xml", hold, LEAP_TIPS)
     assert {name: round(value, 3) for name, value in positions.items()} == lift["initial_joint_positions"]
     assert min(values.values()) > 7e-3
+
+
+def test_the_leap_twin_lifts_the_sphere_too():
+    """The lift's twin (the same controller along the lift's inverse kinematics) ends within
+    1.5 mm of the lifted place, every contact closed."""
+    twin = mujoco_twin.build(REPOSITORY / "examples" / "hands" / "leap-sphere-lift.toml", source=LEAP / "right_hand.xml")
+    for k in range(len(twin.commands) - 1):
+        twin.run_period(k)
+    assert (twin.fingertip_contacts()[:, 1] > 0).all()
+    desired = mujoco_twin.desired_object_position(twin.hand, twin.hand["task"]["duration"])
+    assert np.linalg.norm(twin.object_position() - desired) < 1.5e-3
+    assert twin.object_position()[2] - twin.hand["object"]["position"][2] > 4e-3

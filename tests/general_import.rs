@@ -427,25 +427,31 @@ const LEAP_FINGERTIPS: [&str; 4] = [
 ];
 
 #[test]
-fn regenerating_the_leap_hand_file_gives_the_shipped_file() {
-    // The header names the model as given, relative to the repository (the test's directory).
-    let settings_text =
-        std::fs::read_to_string("examples/models/leap_hand/leap-sphere-settings.toml").unwrap();
-    let settings = ImportSettings::parse(&settings_text).unwrap();
-    let imported = softfinger::general::import::import_file(
-        std::path::Path::new("examples/models/leap_hand/right_hand.xml"),
-        &tips(&LEAP_FINGERTIPS),
-        &settings,
-    )
-    .unwrap();
-    let shipped = std::fs::read_to_string("examples/hands/leap-sphere.toml").unwrap();
-    assert!(
-        imported.text == shipped,
-        "examples/hands/leap-sphere.toml is not what the importer makes: regenerate it with \
-         `softfinger hand import examples/models/leap_hand/right_hand.xml --fingertip ... \
-         --settings examples/models/leap_hand/leap-sphere-settings.toml --out \
-         examples/hands/leap-sphere.toml` (docs/import.md)"
-    );
+fn regenerating_the_leap_hand_files_gives_the_shipped_files() {
+    // The hold and the lift (whose settings also set the integrator's tolerance). The header
+    // names the model as given, relative to the repository (the test's directory).
+    for (settings, hand) in [
+        ("leap-sphere-settings.toml", "leap-sphere.toml"),
+        ("leap-sphere-lift-settings.toml", "leap-sphere-lift.toml"),
+    ] {
+        let settings_text =
+            std::fs::read_to_string(format!("examples/models/leap_hand/{settings}")).unwrap();
+        let settings_parsed = ImportSettings::parse(&settings_text).unwrap();
+        let imported = softfinger::general::import::import_file(
+            std::path::Path::new("examples/models/leap_hand/right_hand.xml"),
+            &tips(&LEAP_FINGERTIPS),
+            &settings_parsed,
+        )
+        .unwrap();
+        let shipped = std::fs::read_to_string(format!("examples/hands/{hand}")).unwrap();
+        assert!(
+            imported.text == shipped,
+            "examples/hands/{hand} is not what the importer makes: regenerate it with \
+             `softfinger hand import examples/models/leap_hand/right_hand.xml --fingertip ... \
+             --settings examples/models/leap_hand/{settings} --out examples/hands/{hand}` \
+             (docs/import.md)"
+        );
+    }
 }
 
 #[test]

@@ -406,7 +406,7 @@ def test_without_its_controller_the_leap_twin_drops_the_sphere(leap_twin):
 def test_the_leap_lift_is_the_leap_hand_and_sphere_in_another_posture():
     """examples/hands/leap-sphere-lift.toml is what the importer makes of its settings, and it
     has leap-sphere.toml's fingers, fingertips, sphere and controller: only the posture (and
-    with it the contacts) and the task differ."""
+    with it the contacts), the task and the integrator's tolerance differ."""
     shipped = (REPOSITORY / "examples" / "hands" / "leap-sphere-lift.toml").read_text()
     settings = (LEAP / "leap-sphere-lift-settings.toml").read_text()
     assert softfinger.import_hand(Path("examples/models/leap_hand/right_hand.xml"), LEAP_TIPS, settings) == shipped
@@ -418,6 +418,7 @@ def test_the_leap_lift_is_the_leap_hand_and_sphere_in_another_posture():
             finger["fingertip"].pop("axis")  # the pressing axis: the contact's inward normal
         for key in ("name", "description", "task"):
             hand.pop(key)
+    assert lift.pop("integrator_tolerance") == 1e-7
     assert lift == hold
 
 

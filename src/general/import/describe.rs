@@ -169,7 +169,7 @@ pub(super) fn describe(
             .clone()
             .unwrap_or_else(|| format!("imported from {origin}")),
         control_period: settings.control_period,
-        integrator_tolerance: None,
+        integrator_tolerance: settings.integrator_tolerance,
         integrator_substeps: None,
         gravity: settings.gravity,
         gravity_acceleration: array(gravity),

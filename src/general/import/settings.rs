@@ -18,6 +18,9 @@ pub struct ImportSettings {
     pub description: Option<String>,
     /// Control period T_c (s), default 0.002.
     pub control_period: f64,
+    /// The adaptive integrator's error tolerance (the hand file's key, docs/general-model.md
+    /// Sec. 6); default the hand file's, 1e-10.
+    pub integrator_tolerance: Option<f64>,
     /// Whether gravity acts (default true; its vector is the model's).
     pub gravity: bool,
     /// The soft fingertips (all alike).
@@ -43,6 +46,7 @@ impl Default for ImportSettings {
             name: None,
             description: None,
             control_period: 0.002,
+            integrator_tolerance: None,
             gravity: true,
             fingertip: SoftTipSettings::default(),
             object: ObjectSettings::default(),

@@ -16,8 +16,9 @@ What MuJoCo cannot represent, and what the twin does instead:
   file's normal stiffness K[1][1] at the grasp's operating point: `solref` in MuJoCo's direct
   (negative: stiffness, damping) form, calibrated by a static hold so that each contact's
   normal force over its penetration is K[1][1] (`calibrate_stiffness`), critically damped,
-  `solimp` with a constant impedance. The tangential and torsional stiffness have no counterpart: MuJoCo's
-  friction is a velocity-level constraint; `noslip_iterations` removes its creep.
+  `solimp` with a constant impedance. The tangential and torsional stiffness have no
+  counterpart: MuJoCo's friction is a velocity-level constraint; `noslip_iterations` removes
+  its creep.
 - Where the friction acts: in the hand file the tangential spring acts at the fingertip
   sphere's centre, so the sphere may turn under the object; in MuJoCo the rigid sphere is
   part of the last link and a sticking contact carries the object with the sphere's surface.
@@ -110,8 +111,8 @@ def friction(tip):
 def mjcf(hand, timestep, noslip_iterations, stiffness, gains=None):
     """The MJCF text of the hand's twin. `timestep` (s) is MuJoCo's step; `stiffness` the
     direct-form solref stiffness of the contacts (MuJoCo's reference acceleration per metre of
-    penetration, 1/s^2), one for all or one per fingertip; `gains` the (kp, kv) of every joint's PD actuator, joint by joint
-    (N m/rad, N m s/rad; default 0)."""
+    penetration, 1/s^2), one for all or one per fingertip; `gains` the (kp, kv) of every
+    joint's PD actuator, joint by joint (N m/rad, N m s/rad; default 0)."""
     object_ = hand["object"]
     joint_count = sum(len(finger["joints"]) for finger in hand["fingers"])
     gains = iter([(0.0, 0.0)] * joint_count if gains is None else gains)
@@ -199,8 +200,8 @@ def actuator_lines(joint, kp, kv):
 
 
 def normal_stiffness(hand):
-    """The fingertips' normal stiffness K[1][1] (N/m), one for all (the twin's contacts share
-    one calibration)."""
+    """The fingertips' normal stiffness K[1][1] (N/m), one for all: every contact of the twin
+    is calibrated to it."""
     values = {finger["fingertip"]["stiffness"][0][0] for finger in hand["fingers"]}
     if len(values) != 1:
         raise ValueError(f"the twin needs one normal stiffness for every fingertip, the file has {sorted(values)}")
@@ -345,14 +346,14 @@ def finger_addresses(hand, model):
     names = iter(joint_names(hand))
     addresses = []
     for finger in hand["fingers"]:
-        finger_addresses = []
+        finger_joints = []
         for _ in finger["joints"]:
             joint = model.joint(next(names))
             hinge = model.jnt_type[joint.id] == mujoco.mjtJoint.mjJNT_HINGE
             if not hinge or model.jnt_qposadr[joint.id] != model.jnt_dofadr[joint.id]:
                 raise ValueError(f"the twin's joint {joint.name} must be a hinge ahead of the object's free joint")
-            finger_addresses.append(int(model.jnt_qposadr[joint.id]))
-        addresses.append(finger_addresses)
+            finger_joints.append(int(model.jnt_qposadr[joint.id]))
+        addresses.append(finger_joints)
     return addresses
 
 

@@ -6,7 +6,8 @@ position actuator and a feed-forward motor per joint, gravity compensation of th
 
 What is the source model's: every body, joint axis and anchor, inertial, armature, joint
 limit and sensor. What the twin changes, to run the grasp the hand file describes:
-- the source's own actuators are replaced by the twin's controller;
+- the source's own actuators are replaced by the twin's controller, whose position servos
+  keep the source's gains (`_position_gains`);
 - its collision geoms do not collide (contype = conaffinity = 0): the hand file's only
   contacts are the fingertips' with the object, and the twin's are the same four pairs;
 - joint damping and dry friction (frictionloss) are zero: the hand file models neither;

@@ -23,7 +23,7 @@ the medians and the ratio ours / MuJoCo per grasp, and writes result.json and re
 Needs the FMUs: cargo run --release -p fmu-build, then -- --hand HAND for each grasp's hand
 file. Skipped (exit 0, the reason printed) when the `mujoco` package is not importable.
 
-Run: PYTHONPATH=python .venv/bin/python benches/mujoco_twin.py [--repetitions 7] [--grasps spatial leap] [--out DIR]
+Run: PYTHONPATH=python .venv/bin/python benches/mujoco_twin.py [--repetitions 7] [--grasps spatial leap leap-lift] [--out DIR]
 """
 
 import argparse

@@ -135,7 +135,6 @@ def search(model_path, settings, fingertips, direction=(0, 0, 1), travel=0.006, 
             value = smallest_singular_value_along(finger, candidate, centre, direction, travel, steps)
             if value > best_value:
                 best_value, best = value, candidate
-        finger.place(start)  # the next finger starts from the settings' posture of this one
         chosen.update(zip(finger.names, best.tolist()))
         values[fingertip] = best_value
     return chosen, values

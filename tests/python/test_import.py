@@ -7,7 +7,10 @@ body, fused bodies, armature; URDF fixed joints, rpy, rotated inertial origins, 
 prismatic joints), the fingertip positions and the joint-space inertia of the imported hand
 file (softfinger.hand_kinematics) equal MuJoCo's (its kinematics and mj_fullM, armature
 included) at 100 random configurations within the joint ranges: positions to 1e-12 m, the
-inertia to 1e-12 relative. Skipped when mujoco is not installed."""
+inertia to 1e-12 relative. The LEAP grasp's MuJoCo twin (the vendored model with the sphere
+added, the speed anchor of benches/mujoco_twin.py) holds the sphere; the LEAP lift
+(examples/hands/leap-sphere-lift.toml) lifts it 5 mm in a posture whose fingers stay away from
+their Jacobians' singularities. Skipped when mujoco is not installed."""
 
 import subprocess
 import tomllib
@@ -19,6 +22,8 @@ import pytest
 import softfinger
 
 mujoco = pytest.importorskip("mujoco", reason="the optional mujoco package is not installed (scripts/python-env)")
+
+from softfinger_fmi import mujoco_twin  # noqa: E402
 
 REPOSITORY = Path(__file__).resolve().parents[2]
 LEAP = REPOSITORY / "examples" / "models" / "leap_hand"
@@ -310,17 +315,20 @@ def test_a_refusal_names_the_element_and_its_line(tmp_path):
 
 @pytest.fixture(scope="module")
 def leap_fmus(fmu_directory):
-    """The units of examples/hands/leap-sphere.toml, written by `fmu-build --hand`."""
-    subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", "--hand", "examples/hands/leap-sphere.toml"], cwd=REPOSITORY, check=True, stdout=subprocess.DEVNULL)
+    """The units of examples/hands/leap-sphere.toml and leap-sphere-lift.toml, written by
+    `fmu-build --hand`."""
+    for hand in ("leap-sphere", "leap-sphere-lift"):
+        subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", "--hand", f"examples/hands/{hand}.toml"], cwd=REPOSITORY, check=True, stdout=subprocess.DEVNULL)
     return fmu_directory
 
 
+@pytest.mark.parametrize("hand", ["LeapSphere", "LeapSphereLift"])
 @pytest.mark.parametrize("kind", ["Hand", "Controller", "Task", "Manipulation"])
-def test_the_leap_units_validate(leap_fmus, kind):
+def test_the_leap_units_validate(leap_fmus, hand, kind):
     from fmpy.validation import validate_fmu
 
     for directory in (leap_fmus, leap_fmus / "fmi3"):
-        assert validate_fmu(str(directory / f"LeapSphere{kind}.fmu")) == [], f"{directory.name}/LeapSphere{kind}"
+        assert validate_fmu(str(directory / f"{hand}{kind}.fmu")) == [], f"{directory.name}/{hand}{kind}"
 
 
 def test_the_leap_closed_loop_unit_holds_the_sphere(leap_fmus):
@@ -331,3 +339,163 @@ def test_the_leap_closed_loop_unit_holds_the_sphere(leap_fmus):
         assert np.abs(result[f"object.{axis}"] - result[f"desired.{axis}"]).max() < 1e-8
     margins = [name for name in result.dtype.names if name.endswith(".friction_margin")]
     assert len(margins) == 4 and min(result[name].min() for name in margins) > 0.85
+
+
+def test_the_leap_lift_unit_lifts_the_sphere(leap_fmus):
+    import fmpy
+
+    result = fmpy.simulate_fmu(str(leap_fmus / "LeapSphereLiftManipulation.fmu"), output_interval=0.002)
+    assert result["object.z"][-1] - result["object.z"][0] == pytest.approx(0.005, abs=1e-6)
+    for axis in "xyz":
+        assert np.abs(result[f"object.{axis}"] - result[f"desired.{axis}"]).max() < 1e-6
+    margins = [name for name in result.dtype.names if name.endswith(".friction_margin")]
+    assert len(margins) == 4 and min(result[name].min() for name in margins) > 0.8
+
+
+@pytest.fixture(scope="module")
+def leap_twin():
+    """The MuJoCo twin of the LEAP grasp: the vendored Menagerie model itself with the sphere,
+    the fingertip spheres and the twin's controller added (softfinger_fmi.mujoco_twin_imported)."""
+    return mujoco_twin.build(REPOSITORY / "examples" / "hands" / "leap-sphere.toml", source=LEAP / "right_hand.xml")
+
+
+def test_the_leap_twin_is_the_menagerie_model_with_the_grasp_added(leap_twin):
+    source = mujoco.MjModel.from_xml_path(str(LEAP / "right_hand.xml"))
+    model = leap_twin.model
+    # The hand's bodies, joints and inertials as MuJoCo reads them from the vendored file,
+    # then the sphere (one body, a free joint).
+    assert model.nbody == source.nbody + 1 and model.njnt == source.njnt + 1
+    np.testing.assert_array_equal(model.body_mass[: source.nbody], source.body_mass)
+    np.testing.assert_array_equal(model.body_inertia[: source.nbody], source.body_inertia)
+    np.testing.assert_array_equal(model.jnt_axis[: source.njnt], source.jnt_axis)
+    np.testing.assert_array_equal(model.jnt_pos[: source.njnt], source.jnt_pos)
+    # The twin's fingertip spheres sit where the hand file's fingertips are.
+    hand = leap_twin.hand
+    q = np.concatenate([finger["initial_joint_positions"] for finger in hand["fingers"]])
+    expected = softfinger.hand_kinematics(hand, q)["fingertip_positions"]
+    data = mujoco.MjData(model)
+    data.qpos[: len(q)] = q
+    mujoco.mj_kinematics(model, data)
+    sites = [data.site(f"fingertip{f}").xpos for f in range(1, 5)]
+    np.testing.assert_allclose(sites, expected, atol=1e-12)
+    # Four fingertip contact pairs and nothing else that collides.
+    assert model.npair == 4 and not model.geom_contype.any() and not model.geom_conaffinity.any()
+
+
+def test_the_leap_twin_holds_the_sphere(leap_twin):
+    """The whole 1 s task: the four contacts stay closed, after a settling of 0.1 s within
+    10 % of the 2 N internal force, and the sphere stays within 1.5 mm of its place on
+    friction alone."""
+    leap_twin.reset()
+    start = leap_twin.object_position()
+    for k in range(len(leap_twin.commands) - 1):
+        leap_twin.run_period(k)
+        forces, depths = leap_twin.fingertip_contacts().T
+        assert (depths > 0).all(), f"a fingertip let go at period {k}"
+        assert np.linalg.norm(leap_twin.object_position() - start) < 1.5e-3, f"the sphere left the grasp at period {k}"
+        if k >= 50:
+            np.testing.assert_allclose(forces, 2.0, rtol=0.1, err_msg=f"period {k}")
+
+
+def test_without_its_controller_the_leap_twin_drops_the_sphere(leap_twin):
+    leap_twin.reset()
+    leap_twin.run_unactuated(150)
+    assert leap_twin.object_position()[2] < leap_twin.hand["object"]["position"][2] - 0.02
+
+
+def test_the_leap_lift_is_the_leap_hand_and_sphere_in_another_posture():
+    """examples/hands/leap-sphere-lift.toml is what the importer makes of its settings, and it
+    has leap-sphere.toml's fingers, fingertips, sphere and controller: only the posture (and
+    with it the contacts), the task and the integrator's tolerance differ."""
+    shipped = (REPOSITORY / "examples" / "hands" / "leap-sphere-lift.toml").read_text()
+    settings = (LEAP / "leap-sphere-lift-settings.toml").read_text()
+    assert softfinger.import_hand(Path("examples/models/leap_hand/right_hand.xml"), LEAP_TIPS, settings) == shipped
+    lift, hold = tomllib.loads(shipped), tomllib.loads((REPOSITORY / "examples" / "hands" / "leap-sphere.toml").read_text())
+    for hand in (lift, hold):
+        for finger in hand["fingers"]:
+            for key in ("initial_joint_positions", "contact"):
+                finger.pop(key)
+            finger["fingertip"].pop("axis")  # the pressing axis: the contact's inward normal
+        for key in ("name", "description", "task"):
+            hand.pop(key)
+    assert lift.pop("integrator_tolerance") == 1e-7
+    assert lift == hold
+
+
+def test_the_leap_hand_lifts_the_sphere_5_mm():
+    """The lift task in the file's gamma mode (model): 5 mm up in 0.6 s, tracked to 1e-6 m,
+    every fingertip away from slipping."""
+    result = softfinger.hand(REPOSITORY / "examples" / "hands" / "leap-sphere-lift.toml")
+    assert result.diverged_at is None
+    assert result["z"][-1] - result["z"][0] == pytest.approx(0.005, abs=1e-6)
+    assert max(np.abs(result[f"e_{axis}"]).max() for axis in "xyz") < 1e-6
+    assert min(result[f"friction_margin[{f}]"].min() for f in range(1, 5)) > 0.8
+    assert not any(result[f"slip_risk[{f}]"].any() for f in range(1, 5))
+
+
+def smallest_singular_values(hand, result):
+    """Per sample of a run and per finger, the smallest singular value of the finger's 4 x 4
+    Jacobian G: the fingertip centre's velocity (m per rad) and the rotation about its
+    pressing axis (rad per rad), from MuJoCo's Jacobians of the vendored model at the run's
+    joint positions."""
+    model = mujoco.MjModel.from_xml_path(str(LEAP / "right_hand.xml"))
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    at_zero = data.xmat.copy()
+    tips = [(model.body(tip.split("@")[0]).id, np.array([float(x) for x in tip.split("@")[1].split(",")])) for tip in LEAP_TIPS]
+    # The hand file's pressing axis is given in its base frame at zero joint positions.
+    axes = []
+    for finger, (body, _) in zip(hand["fingers"], tips):
+        base = np.zeros(9)
+        mujoco.mju_quat2Mat(base, mujoco_twin.quaternion(finger["base_orientation"]))
+        axes.append(at_zero[body].reshape(3, 3).T @ base.reshape(3, 3) @ np.asarray(finger["fingertip"]["axis"]))
+    joints = [f"finger[{f}].joint[{j}].phi" for f in range(1, 5) for j in range(1, 5)]
+    values = np.zeros((len(result), 4))
+    translation, rotation = np.zeros((3, model.nv)), np.zeros((3, model.nv))
+    for k in range(len(result)):
+        data.qpos[:16] = [result[name][k] for name in joints]
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_comPos(model, data)
+        for f, ((body, offset), axis) in enumerate(zip(tips, axes)):
+            frame = data.xmat[body].reshape(3, 3)
+            mujoco.mj_jac(model, data, translation, rotation, data.xpos[body] + frame @ offset, body)
+            jacobian = np.vstack([translation[:, 4 * f : 4 * f + 4], (frame @ axis) @ rotation[:, 4 * f : 4 * f + 4]])
+            values[k, f] = np.linalg.svd(jacobian, compute_uv=False)[-1]
+    return values
+
+
+def test_the_lift_posture_keeps_every_finger_away_from_its_singularity():
+    """Along the shipped lift every finger's G keeps its smallest singular value above 5e-3;
+    the hold's posture, given the same lift, takes the thumb's below 2e-3 and diverges."""
+    lift = tomllib.loads((REPOSITORY / "examples" / "hands" / "leap-sphere-lift.toml").read_text())
+    values = smallest_singular_values(lift, softfinger.hand(lift))
+    assert values.min() > 5e-3, f"smallest singular values per finger {values.min(axis=0)}"
+    hold = tomllib.loads((REPOSITORY / "examples" / "hands" / "leap-sphere.toml").read_text())
+    hold["task"] = lift["task"]
+    result = softfinger.hand(hold)
+    assert result.diverged_at is not None
+    assert smallest_singular_values(hold, result)[:, 3].min() < 2e-3
+
+
+def test_the_lift_posture_is_what_the_search_finds():
+    """leap-sphere-lift-settings.toml's joint positions are softfinger_fmi.mujoco_twin_posture's
+    search from the hold's settings, rounded to 1 mrad."""
+    from softfinger_fmi import mujoco_twin_posture
+
+    hold = tomllib.loads((LEAP / "leap-sphere-settings.toml").read_text())
+    lift = tomllib.loads((LEAP / "leap-sphere-lift-settings.toml").read_text())
+    positions, values = mujoco_twin_posture.search(LEAP / "right_hand.xml", hold, LEAP_TIPS)
+    assert {name: round(value, 3) for name, value in positions.items()} == lift["initial_joint_positions"]
+    assert min(values.values()) > 7e-3
+
+
+def test_the_leap_twin_lifts_the_sphere_too():
+    """The lift's twin (the same controller along the lift's inverse kinematics) ends within
+    1.5 mm of the lifted place, every contact closed."""
+    twin = mujoco_twin.build(REPOSITORY / "examples" / "hands" / "leap-sphere-lift.toml", source=LEAP / "right_hand.xml")
+    for k in range(len(twin.commands) - 1):
+        twin.run_period(k)
+    assert (twin.fingertip_contacts()[:, 1] > 0).all()
+    desired = mujoco_twin.desired_object_position(twin.hand, twin.hand["task"]["duration"])
+    assert np.linalg.norm(twin.object_position() - desired) < 1.5e-3
+    assert twin.object_position()[2] - twin.hand["object"]["position"][2] > 4e-3

@@ -18,9 +18,9 @@ pub struct ImportArguments {
     /// body's frame (m)
     #[arg(long = "fingertip", value_name = "NAME[@X,Y,Z]", required = true)]
     pub fingertips: Vec<FingertipChoice>,
-    /// The settings the model does not carry (TOML): [fingertip] radius, stiffness, damping,
-    /// friction; [object] shape, radius or half_size, mass, position; [initial_joint_positions]
-    /// by joint name; [controller]; [task] (docs/import.md)
+    /// The settings the model does not carry (TOML): integrator_tolerance; [fingertip] radius,
+    /// stiffness, damping, friction; [object] shape, radius or half_size, mass, position;
+    /// [initial_joint_positions] by joint name; [controller]; [task] (docs/import.md)
     #[arg(long, value_name = "FILE")]
     pub settings: Option<PathBuf>,
     /// The hand file to write

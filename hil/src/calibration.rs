@@ -19,9 +19,6 @@ pub const XM430_CALIBRATION: &str = include_str!("../calibration/xm430-w350-pair
 /// The calibration of a CiA 402 drive pair (the `canopen-slcan:` backend's default).
 pub const CIA402_CALIBRATION: &str = include_str!("../calibration/cia402-pair.toml");
 
-/// The contact threshold of the torque-based force estimate when the calibration gives none (N).
-pub const DEFAULT_CONTACT_FORCE_THRESHOLD: f64 = 0.05;
-
 /// A calibration that cannot be read or used.
 #[derive(Debug, thiserror::Error)]
 pub enum CalibrationError {
@@ -77,9 +74,9 @@ pub struct Calibration {
     pub tactile_sign: Option<Vec<f64>>,
     /// Fingertip position x_i at encoder count 0 (m).
     pub zero_position: Vec<f64>,
-    /// Rotor inertia I_m per finger (kg m^2), for the contact-force estimate from the motor
-    /// torque (which subtracts (I_m + m_i D_i^2) phi''); when not given, the estimate takes the
-    /// HIL unit's parameter `I_m[i]`.
+    /// Rotor inertia I_m per finger (kg m^2), for the observer of a hand without pads (its
+    /// finger inertia I* = I_m + m_i D_i^2); when not given, the observer takes the HIL unit's
+    /// parameter `I_m[i]`.
     #[serde(default)]
     pub motor_inertia: Option<Vec<f64>>,
     /// Viscous friction per finger, at the motor (N m s/rad); 0 when not given.
@@ -88,10 +85,6 @@ pub struct Calibration {
     /// Coulomb friction per finger, at the motor (N m); 0 when not given.
     #[serde(default)]
     pub coulomb_friction: Option<Vec<f64>>,
-    /// For a hand without pads: the pushing force above which the estimate from the motor
-    /// torque counts a finger as touching (N); 0.05 N when not given.
-    #[serde(default)]
-    pub contact_force_threshold: Option<f64>,
     /// The board serial number required at handshake; None accepts any board.
     #[serde(default)]
     pub board_id: Option<u32>,
@@ -207,13 +200,6 @@ impl Calibration {
                 ensure_positive(key, value)?;
             }
         }
-        if let Some(threshold) = self.contact_force_threshold {
-            if !(threshold.is_finite() && threshold >= 0.0) {
-                return Err(CalibrationError::Invalid(format!(
-                    "contact_force_threshold = {threshold}: must be finite and >= 0"
-                )));
-            }
-        }
         if let Some(dynamixel) = &self.dynamixel {
             ensure_positive("dynamixel.current_unit", dynamixel.current_unit)?;
             ensure_positive("dynamixel.velocity_unit", dynamixel.velocity_unit)?;
@@ -288,10 +274,15 @@ impl Calibration {
         })
     }
 
-    /// The contact threshold of the torque-based force estimate (N).
-    pub fn contact_force_threshold(&self) -> f64 {
-        self.contact_force_threshold
-            .unwrap_or(DEFAULT_CONTACT_FORCE_THRESHOLD)
+    /// Fingertip speed per unit of the drive's velocity reading, D_i times the unit at the
+    /// motor (m/s); none for a backend without a velocity reading (the board).
+    pub fn velocity_resolution(&self, finger: usize) -> Option<f64> {
+        let motor = match (&self.dynamixel, &self.canopen) {
+            (Some(dynamixel), _) => dynamixel.velocity_unit * TAU / 60.0,
+            (None, Some(canopen)) => canopen.velocity_unit,
+            (None, None) => return None,
+        };
+        Some(motor * self.transmission[finger])
     }
 
     /// I_m of finger `finger` (kg m^2), 0 when not given (the estimate then takes the HIL
@@ -328,7 +319,6 @@ impl Calibration {
         match key {
             "counts_per_revolution" => changed.counts_per_revolution = integer(value)?,
             "board_id" => changed.board_id = Some(integer(value)?),
-            "contact_force_threshold" => changed.contact_force_threshold = Some(value),
             "tactile_force_scale" if self.tactile_force_scale.is_some() => {
                 changed.tactile_force_scale = Some(value)
             }

@@ -1,39 +1,37 @@
 //! The object's motion estimated from the hand's readings. The hand measures the fingers
 //! (positions, and pad forces or motor torques), not the object.
 //!
-//! **Contact forces.** A hand with tactile pads reads them. A hand driven by servos or drives
-//! without pads measures motor current or torque instead, and the contact force follows from
-//! the finger's own dynamics (eqs. 15, 16, 38 with the motor's friction):
-//! `I*_i phi_i'' = tau_i - D_i f_i - b_i phi_i' - c_i sign(phi_i')`, so
-//! `f_i = (tau_i - I*_i phi_i'' - b_i phi_i' - c_i sign(phi_i')) / D_i`, with the measured
-//! joint torque `tau_i`, `phi_i = x_i / D_i`, the velocity the drive measures (or the backward
-//! difference of the positions), the acceleration as the backward difference of the
-//! velocities, `I*_i = I_m,i + m_i D_i^2` (the calibration's `motor_inertia` or else the unit's
-//! `I_m[i]`, and `m_f[i]`), and the calibration's friction terms `b_i`, `c_i`. A finger touches
-//! while its estimated force pushes on the object by more than the calibration's
-//! `contact_force_threshold`. docs/hil-drives.md gives the estimate's measured error.
+//! **With tactile pads** the pads give the contact forces. From each finger that touches, the
+//! deformation `d_i = f_i / K_i` (eq. 2 with B_i = 0; with damping the estimate lags by the
+//! damping force) and eq. (3) give `x_o,i = x_i - Delta_i - d_i`, with `Delta_1 = -(l_1 + r_tip)`
+//! and `Delta_2 = l_2 + r_tip`; `x_o` is their mean (held while no finger touches), `v_o` and the
+//! finger velocities are backward differences over the board's own clock between two readings.
 //!
-//! **The object.** From each finger that touches, the deformation `d_i = f_i / K_i` (eq. 2 with B_i = 0; with damping the estimate lags
-//! by the damping force) and eq. (3) give `x_o,i = x_i - Delta_i - d_i`, with
-//! `Delta_1 = -(l_1 + r_tip)` and `Delta_2 = l_2 + r_tip`; `x_o` is their mean (held while no
-//! finger touches), `v_o` and the finger velocities are backward differences over the board's
-//! own clock between two readings, and `a_o = (f_1 + f_2) / m_o` (eq. 35).
+//! **Without pads** (servos and drives measure current or torque, not the pad force) the
+//! [`Observer`] carries the hand and the object through the plant's own model, driven by the
+//! torques the motors applied and corrected by the measured finger positions and velocities:
+//! the contact forces, contact flags, object motion and finger velocities are its estimated
+//! state's. docs/hil-drives.md gives its gain and its measured error.
+//!
+//! Either way `a_o = (f_1 + f_2) / m_o` (eq. 35).
 
 use std::time::Duration;
 
 use serde::{Deserialize, Serialize};
+use softfinger::plant::PlantData;
 use softfinger::Parameters;
 
 use crate::calibration::Calibration;
 use crate::driver::{FingerMeasurement, HandReading};
+use crate::observer::{Observer, ObserverError};
 
 /// The fingers of the planar hand of Sec. 4.2 (finger 1 presses from the left, 2 from the right).
 pub const FINGERS: usize = 2;
 /// Side of each finger along x: finger 1 presses from the left, finger 2 from the right.
 const SIDE: [f64; FINGERS] = [-1.0, 1.0];
 
-/// The hand's geometry and stiffness the estimate uses.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The hand's geometry and stiffness the estimate uses, and the observer of a hand without pads.
+#[derive(Clone, Debug)]
 pub struct Estimator {
     /// K_i (N/m).
     stiffness: [f64; FINGERS],
@@ -43,28 +41,20 @@ pub struct Estimator {
     transmission: [f64; FINGERS],
     /// m_o (kg).
     object_mass: f64,
-    /// I*_i = I_m,i + m_i D_i^2, the finger's inertia at the motor (kg m^2).
-    effective_inertia: [f64; FINGERS],
-    /// b_i, viscous friction at the motor (N m s/rad).
-    viscous_friction: [f64; FINGERS],
-    /// c_i, Coulomb friction at the motor (N m).
-    coulomb_friction: [f64; FINGERS],
-    /// The pushing force above which a finger without a pad touches (N).
-    contact_threshold: f64,
+    /// The observer when the calibration has no pads.
+    observer: Option<Observer>,
 }
 
 /// The measured and estimated state of the hand and the object, from the latest reading.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Estimate {
-    /// Fingertip positions x_i (m).
+    /// Fingertip positions x_i as measured (m).
     pub finger_position: [f64; FINGERS],
-    /// Fingertip velocities (m/s): as the drive measures them, or backward differences.
+    /// Fingertip velocities (m/s): the observer's, or backward differences with pads.
     pub finger_velocity: [f64; FINGERS],
-    /// Fingertip accelerations (m/s^2), backward differences of the velocities.
-    pub finger_acceleration: [f64; FINGERS],
-    /// Pad forces on the object along +x (N).
+    /// Contact forces on the object along +x (N): the pads', or the observer's.
     pub contact_force: [f64; FINGERS],
-    /// Whether each pad reads a force.
+    /// Whether each finger touches the object.
     pub contact: [bool; FINGERS],
     /// Estimated object position (m).
     pub object_position: f64,
@@ -74,25 +64,25 @@ pub struct Estimate {
     pub board_time: f64,
     /// Round trip of the latest exchange (s).
     pub round_trip: f64,
+    /// The observer's state of the hand and the object (a hand without pads).
+    observer: Option<PlantData>,
 }
 
 impl Estimator {
     /// The estimator of the hand in `parameters` (fingertip stiffness and radius, object half
-    /// widths and mass, transmissions, finger masses and motor inertias) driven through
-    /// `calibration` (its motor inertia, when given, and friction terms).
-    pub fn new(parameters: &Parameters, calibration: &Calibration) -> Estimator {
-        let motor_inertia = |i: usize| match &calibration.motor_inertia {
-            Some(_) => calibration.motor_inertia(i),
-            None => parameters.fingers[i].motor_inertia,
+    /// widths and mass, transmissions, finger masses, motor inertias and initial deformations)
+    /// driven through `calibration` every `period` (s): with the observer when the calibration
+    /// has no pads.
+    pub fn new(
+        parameters: &Parameters,
+        calibration: &Calibration,
+        period: f64,
+    ) -> Result<Estimator, ObserverError> {
+        let observer = match calibration.pads() {
+            Some(_) => None,
+            None => Some(Observer::new(parameters, calibration, period)?),
         };
-        Estimator {
-            effective_inertia: std::array::from_fn(|i| {
-                let finger = &parameters.fingers[i];
-                motor_inertia(i) + finger.mass * finger.transmission.powi(2)
-            }),
-            viscous_friction: std::array::from_fn(|i| calibration.viscous_friction(i)),
-            coulomb_friction: std::array::from_fn(|i| calibration.coulomb_friction(i)),
-            contact_threshold: calibration.contact_force_threshold(),
+        Ok(Estimator {
             stiffness: std::array::from_fn(|i| parameters.fingertips[i].normal_stiffness()),
             offset: std::array::from_fn(|i| {
                 SIDE[i]
@@ -100,35 +90,74 @@ impl Estimator {
             }),
             transmission: std::array::from_fn(|i| parameters.fingers[i].transmission),
             object_mass: parameters.object.mass,
-        }
+            observer,
+        })
     }
 
-    /// The estimate of the first reading: nothing has moved before it as far as anyone knows.
-    pub fn first(&self, reading: &HandReading) -> Estimate {
+    /// The estimate of the first reading: nothing has moved before it as far as anyone knows
+    /// (the observer starts at rest in the initial grasp of the parameters' `d0_i`).
+    pub fn first(&self, reading: &HandReading) -> Result<Estimate, ObserverError> {
         let mut estimate = Estimate {
             board_time: reading.board_time,
             ..Estimate::default()
         };
-        self.update(&mut estimate, reading);
-        estimate.finger_velocity = [0.0; FINGERS];
-        estimate.finger_acceleration = [0.0; FINGERS];
-        estimate.object_velocity = 0.0;
-        estimate
+        match &self.observer {
+            Some(observer) => {
+                let state = observer.first(reading.fingers())?;
+                publish(observer, &state, &mut estimate, reading.fingers());
+                estimate.observer = Some(state);
+                estimate.round_trip = reading.round_trip.as_secs_f64();
+            }
+            None => {
+                self.record(
+                    &mut estimate,
+                    reading.board_time,
+                    reading.round_trip,
+                    reading.fingers(),
+                );
+                estimate.finger_velocity = [0.0; FINGERS];
+                estimate.object_velocity = 0.0;
+            }
+        }
+        Ok(estimate)
     }
 
-    /// Updates `estimate` from a reading: positions and forces as measured, the object's motion
-    /// estimated (see the module documentation).
-    pub fn update(&self, estimate: &mut Estimate, reading: &HandReading) {
-        self.record(
-            estimate,
-            reading.board_time,
-            reading.round_trip,
-            reading.fingers(),
-        );
+    /// Updates `estimate` from a reading: positions as measured, forces and the object's motion
+    /// estimated (see the module documentation). A reading that is not a number is an error.
+    pub fn update(
+        &self,
+        estimate: &mut Estimate,
+        reading: &HandReading,
+    ) -> Result<(), ObserverError> {
+        let Some(observer) = &self.observer else {
+            self.record(
+                estimate,
+                reading.board_time,
+                reading.round_trip,
+                reading.fingers(),
+            );
+            return Ok(());
+        };
+        let elapsed = reading.board_time - estimate.board_time;
+        let mut state = match estimate.observer.take() {
+            Some(state) => state,
+            None => observer.first(reading.fingers())?,
+        };
+        let updated = observer.update(&mut state, elapsed.max(0.0), reading.fingers());
+        if updated.is_ok() {
+            publish(observer, &state, estimate, reading.fingers());
+        }
+        estimate.observer = Some(state);
+        updated?;
+        if elapsed > 0.0 {
+            estimate.board_time = reading.board_time;
+        }
+        estimate.round_trip = reading.round_trip.as_secs_f64();
+        Ok(())
     }
 
-    /// [`Estimator::update`] from the reading's parts: the board time (s), the round trip and
-    /// the finger measurements.
+    /// [`Estimator::update`] of a hand with pads from the reading's parts: the board time (s),
+    /// the round trip and the finger measurements.
     fn record(
         &self,
         estimate: &mut Estimate,
@@ -141,21 +170,14 @@ impl Estimator {
         let mut touching = 0;
         for (i, finger) in fingers.iter().enumerate().take(FINGERS) {
             if elapsed > 0.0 {
-                let velocity = finger
+                estimate.finger_velocity[i] = finger
                     .velocity
                     .unwrap_or((finger.position - estimate.finger_position[i]) / elapsed);
-                estimate.finger_acceleration[i] =
-                    (velocity - estimate.finger_velocity[i]) / elapsed;
-                estimate.finger_velocity[i] = velocity;
             }
             estimate.finger_position[i] = finger.position;
-            let (force, contact) = match (finger.tactile_force, finger.motor_torque) {
-                (Some(force), _) => (force, finger.in_contact),
-                (None, Some(torque)) => {
-                    let force = self.force_from_torque(estimate, i, torque);
-                    (force, -SIDE[i] * force > self.contact_threshold)
-                }
-                (None, None) => (0.0, false),
+            let (force, contact) = match finger.tactile_force {
+                Some(force) => (force, finger.in_contact),
+                None => (0.0, false),
             };
             estimate.contact_force[i] = force;
             estimate.contact[i] = contact;
@@ -177,17 +199,6 @@ impl Estimator {
         estimate.round_trip = round_trip.as_secs_f64();
     }
 
-    /// The force of finger `i` on the object (N) from its measured joint torque `torque`
-    /// (N m) and the motion in `estimate` (see the module documentation).
-    fn force_from_torque(&self, estimate: &Estimate, i: usize, torque: f64) -> f64 {
-        let transmission = self.transmission[i];
-        let joint_velocity = estimate.finger_velocity[i] / transmission;
-        let joint_acceleration = estimate.finger_acceleration[i] / transmission;
-        let friction = self.viscous_friction[i] * joint_velocity
-            + self.coulomb_friction[i] * joint_velocity.signum() * f64::from(joint_velocity != 0.0);
-        (torque - self.effective_inertia[i] * joint_acceleration - friction) / transmission
-    }
-
     /// a_o = (f_1 + f_2) / m_o (m/s^2), eq. (35).
     pub fn object_acceleration(&self, estimate: &Estimate) -> f64 {
         estimate.contact_force.iter().sum::<f64>() / self.object_mass
@@ -203,10 +214,32 @@ impl Estimator {
         estimate.finger_velocity[i] / self.transmission[i]
     }
 
-    /// The deformation d_i = f_i / K_i of fingertip `i` (0-based) (m), eq. (2) with B_i = 0.
+    /// The deformation d_i of fingertip `i` (0-based) (m): the observer's (eq. 3), or f_i / K_i
+    /// from the pad (eq. 2 with B_i = 0).
     pub fn deformation(&self, estimate: &Estimate, i: usize) -> f64 {
-        estimate.contact_force[i] / self.stiffness[i]
+        match (&self.observer, &estimate.observer) {
+            (Some(observer), Some(state)) => observer.plant().deformation_of(state, i).0,
+            _ => estimate.contact_force[i] / self.stiffness[i],
+        }
     }
+}
+
+/// The observer's state `state` into the estimate's outputs, the finger positions as `fingers`
+/// measured them.
+fn publish(
+    observer: &Observer,
+    state: &PlantData,
+    estimate: &mut Estimate,
+    fingers: &[FingerMeasurement],
+) {
+    let plant = observer.plant();
+    for (i, finger) in fingers.iter().enumerate().take(FINGERS) {
+        estimate.finger_position[i] = finger.position;
+        estimate.finger_velocity[i] = plant.finger_motion(state, i).1;
+        estimate.contact_force[i] = plant.contact_force(state, i);
+        estimate.contact[i] = plant.in_contact(state, i);
+    }
+    (estimate.object_position, estimate.object_velocity) = plant.object_motion(state);
 }
 
 #[cfg(test)]
@@ -226,66 +259,9 @@ mod tests {
         Estimator::new(
             &Parameters::paper_case_a(),
             &Calibration::shipped().unwrap(),
-        )
-    }
-
-    #[test]
-    fn without_pads_the_force_follows_from_the_torque_by_the_finger_dynamics() {
-        let parameters = Parameters::paper_case_a();
-        let mut calibration = Calibration::shipped().unwrap();
-        calibration
-            .override_value("viscous_friction[1]", 1e-6)
-            .unwrap();
-        calibration
-            .override_value("coulomb_friction[1]", 2e-5)
-            .unwrap();
-        let estimator = Estimator::new(&parameters, &calibration);
-        let finger = &parameters.fingers[0];
-        let (transmission, inertia) = (
-            finger.transmission,
-            finger.motor_inertia + finger.mass * finger.transmission.powi(2),
-        );
-        let driven = |position: f64, velocity: f64, torque: f64| FingerMeasurement {
-            position,
-            velocity: Some(velocity),
-            motor_torque: Some(torque),
-            ..FingerMeasurement::default()
-        };
-        let mut estimate = Estimate::default();
-        estimator.record(
-            &mut estimate,
             0.002,
-            Duration::ZERO,
-            &[driven(-0.041, 0.01, 0.0), driven(0.041, 0.0, 0.0)],
-        );
-        // 2 ms later the velocity of finger 1 rose by 0.002 m/s: 1 m/s^2.
-        let torque = 6e-3;
-        estimator.record(
-            &mut estimate,
-            0.004,
-            Duration::ZERO,
-            &[driven(-0.04098, 0.012, torque), driven(0.041, 0.0, -torque)],
-        );
-        let joint_velocity = 0.012 / transmission;
-        let expected =
-            (torque - inertia * 1.0 / transmission - 1e-6 * joint_velocity - 2e-5) / transmission;
-        assert!(
-            (estimate.contact_force[0] - expected).abs() < 1e-9 * expected.abs(),
-            "{} against {expected}",
-            estimate.contact_force[0]
-        );
-        assert!((estimate.finger_acceleration[0] - 1.0).abs() < 1e-9);
-        // Finger 2 at rest pushes with -torque / D: in contact, pushing from the right.
-        assert!((estimate.contact_force[1] + torque / transmission).abs() < 1e-9);
-        assert_eq!(estimate.contact, [true, true]);
-        // A finger pulling away from the object does not touch.
-        estimator.record(
-            &mut estimate,
-            0.006,
-            Duration::ZERO,
-            &[driven(-0.04098, 0.012, -torque), driven(0.041, 0.0, torque)],
-        );
-        assert_eq!(estimate.contact, [false, false]);
+        )
+        .unwrap()
     }
 
     #[test]

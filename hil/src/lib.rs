@@ -3,7 +3,7 @@
 //! ([`transport`]), the calibration ([`calibration`]), the driver ([`driver`]), the fail-safe
 //! primitives ([`failsafe`]), telemetry ([`telemetry`]), the hand emulator ([`emulator`],
 //! binary `softfinger-hand-emulator`), and what a host session of the HIL unit is made of: the
-//! object estimate ([`estimate`]), the real-time pacing ([`pacing`]) and the session with its
+//! object estimate ([`estimate`], without pads through the [`observer`]), the real-time pacing ([`pacing`]) and the session with its
 //! process-exit stop ([`session`]).
 //!
 //! Unsafe code is confined to the `libc` calls of [`transport`] (termios, openpty, ppoll) and
@@ -31,6 +31,7 @@ pub mod driver;
 pub mod dynamixel;
 pub mod emulator;
 pub mod estimate;
+pub mod observer;
 pub mod failsafe;
 pub mod lock;
 pub mod pacing;

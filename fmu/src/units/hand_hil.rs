@@ -25,8 +25,11 @@
 //!   the safe stop too; on SIGKILL nothing runs on the host, and the board's own watchdog (set in
 //!   the Hello to `watchdog_periods + 1` periods) stops the drivers.
 //! - **The object's motion** is not measured by the board: it is estimated from the fingers that
-//!   touch ([`softfinger_hil::estimate`], eqs. 2, 3 and 35). The parameters `B[i]`, `m_f[i]`,
-//!   `I_m[i]` and `d0[i]` are accepted for the drop-in and not used: the real hand has its own.
+//!   touch ([`softfinger_hil::estimate`], eqs. 2, 3 and 35), with pads from their forces, without
+//!   pads by the model-based observer ([`softfinger_hil::observer`]), which takes the hand's
+//!   `K[i]`, `B[i]`, `m_o`, `m_f[i]`, `I_m[i]` (unless the calibration gives the motor inertia)
+//!   and `d0[i]` (the initial grasp) as its model. With pads those are accepted for the drop-in
+//!   and not used.
 //!
 //! This file is the unit's declaration and the mapping between its variables and the session;
 //! the session (the fail-safe hand, the pacing, the process-exit stop) and the estimate are the
@@ -437,7 +440,8 @@ impl Unit for SoftFingerHandHIL {
                 })?,
             )
         };
-        let estimator = Estimator::new(&parameters, &calibration);
+        let estimator = Estimator::new(&parameters, &calibration, period_seconds)
+            .map_err(|error| unit_error(error.to_string()))?;
         let driver = connect(&device, calibration, config, telemetry).map_err(|error| {
             let cause = FaultCause::of(&error);
             unit_error(format!(
@@ -461,8 +465,11 @@ impl Unit for SoftFingerHandHIL {
         let (reading, invalid) = session
             .read_initial()
             .map_err(|fault| unit_error(format!("reading the initial state: {fault}")))?;
+        let estimate = estimator
+            .first(&reading)
+            .map_err(|error| unit_error(format!("the initial reading: {error}")))?;
         let initial = HilData {
-            estimate: estimator.first(&reading),
+            estimate,
             late_steps: invalid as i32,
             ..HilData::default()
         };
@@ -543,7 +550,11 @@ impl Unit for SoftFingerHandHIL {
         }
         match paced.outcome {
             Ok(Some(reading)) => {
-                model.estimator.update(&mut data.estimate, &reading);
+                if let Err(error) = model.estimator.update(&mut data.estimate, &reading) {
+                    let fault = session.fail(FaultCause::InvalidFrames, error.to_string());
+                    data.fault = fault.cause.code();
+                    return Err(fault.to_string());
+                }
                 if paced.lateness.is_some_and(|late| late > 0) {
                     data.late_steps += 1;
                 }

@@ -207,9 +207,7 @@ impl Observer {
         }
         if elapsed > 0.0 {
             // Finite and positive: the advance cannot fail.
-            let _ = self
-                .plant
-                .advance(state, elapsed.min(LONGEST_PREDICTION));
+            let _ = self.plant.advance(state, elapsed.min(LONGEST_PREDICTION));
         }
         let set = (0..FINGERS).fold(0, |set, i| {
             set | (usize::from(self.plant.in_contact(state, i)) << i)
@@ -217,7 +215,8 @@ impl Observer {
         let values = state.values();
         let mut z = StateVector::from_column_slice(&values[..STATES]);
         let correction = if velocities {
-            let innovation = SVector::<f64, { 2 * FINGERS }>::from_fn(|row, _| measured[row] - z[row]);
+            let innovation =
+                SVector::<f64, { 2 * FINGERS }>::from_fn(|row, _| measured[row] - z[row]);
             self.full_gain[set] * innovation
         } else {
             let innovation = SVector::<f64, FINGERS>::from_fn(|row, _| measured[row] - z[row]);
@@ -370,7 +369,10 @@ mod tests {
         }
         // The grasp let go at once: the object keeps the little it was pushed, then coasts.
         let (moved, velocity) = plant.object_motion(&state);
-        assert!((moved - object).abs() < 1e-4 && velocity.abs() < 1e-3, "{moved} {velocity}");
+        assert!(
+            (moved - object).abs() < 1e-4 && velocity.abs() < 1e-3,
+            "{moved} {velocity}"
+        );
         assert_eq!(observer.gain(0).fixed_rows::<2>(4).abs().max(), 0.0);
     }
 
@@ -390,7 +392,10 @@ mod tests {
         readings[1].velocity = Some(0.0);
         readings[0].motor_torque = Some(f64::INFINITY);
         let error = observer.update(&mut state, 0.002, &readings).unwrap_err();
-        assert_eq!(error.to_string(), "finger 1: motor torque = inf is not finite");
+        assert_eq!(
+            error.to_string(),
+            "finger 1: motor torque = inf is not finite"
+        );
         let mut first = at(positions, None, 0.0);
         first[0].position = f64::NAN;
         assert!(observer.first(&first).is_err());

@@ -57,7 +57,11 @@ fn readings(samples: &[Truth], backend: Option<&Backend>, with_velocity: bool) -
                         velocity: with_velocity.then(|| {
                             backend.map_or(velocity, |b| (b.velocity)(&b.calibration, i, velocity))
                         }),
-                        motor_torque: Some(if k == 0 { 0.0 } else { samples[k - 1].torque[i] }),
+                        motor_torque: Some(if k == 0 {
+                            0.0
+                        } else {
+                            samples[k - 1].torque[i]
+                        }),
                         ..FingerMeasurement::default()
                     }
                 })
@@ -90,7 +94,12 @@ fn observer_errors(samples: &[Truth], readings: &[HandReading], estimator: &Esti
     }
 }
 
-fn accumulate(estimate: &Estimate, truth: &Truth, force: &mut Accumulator, object: &mut Accumulator) {
+fn accumulate(
+    estimate: &Estimate,
+    truth: &Truth,
+    force: &mut Accumulator,
+    object: &mut Accumulator,
+) {
     for i in 0..FINGERS {
         if truth.contact[i] {
             force.add(estimate.contact_force[i] - truth.contact_force[i]);
@@ -102,7 +111,11 @@ fn accumulate(estimate: &Estimate, truth: &Truth, force: &mut Accumulator, objec
 /// The torque-difference estimate the observer replaced: the finger's acceleration as the
 /// backward difference of its velocities (the reading's, else of the positions), the force from
 /// its dynamics, contact above 0.05 N of push, the object by eq. (3) from the fingers in contact.
-fn torque_difference_errors(samples: &[Truth], readings: &[HandReading], parameters: &Parameters) -> Errors {
+fn torque_difference_errors(
+    samples: &[Truth],
+    readings: &[HandReading],
+    parameters: &Parameters,
+) -> Errors {
     let period = parameters.controller.period;
     let (mut force, mut object) = (Accumulator::default(), Accumulator::default());
     let mut previous = [(0.0, 0.0); FINGERS];
@@ -112,13 +125,20 @@ fn torque_difference_errors(samples: &[Truth], readings: &[HandReading], paramet
         let (mut sum, mut touching) = (0.0, 0);
         for (i, finger) in reading.fingers().iter().enumerate() {
             let (last_position, last_velocity) = previous[i];
-            let velocity = finger.velocity.unwrap_or((finger.position - last_position) / period);
+            let velocity = finger
+                .velocity
+                .unwrap_or((finger.position - last_position) / period);
             let velocity = if k == 0 { 0.0 } else { velocity };
-            let acceleration = if k == 0 { 0.0 } else { (velocity - last_velocity) / period };
+            let acceleration = if k == 0 {
+                0.0
+            } else {
+                (velocity - last_velocity) / period
+            };
             previous[i] = (finger.position, velocity);
             let hand = &parameters.fingers[i];
             let inertia = hand.motor_inertia + hand.mass * hand.transmission.powi(2);
-            let pushed = (finger.motor_torque.unwrap() - inertia * acceleration / hand.transmission)
+            let pushed = (finger.motor_torque.unwrap()
+                - inertia * acceleration / hand.transmission)
                 / hand.transmission;
             let side = if i == 0 { -1.0 } else { 1.0 };
             let tip = &parameters.fingertips[i];
@@ -157,10 +177,7 @@ fn mismatched(parameters: &Parameters) -> Parameters {
 fn the_observer_follows_the_true_contact_forces_and_object_over_case_e() {
     let parameters = case_e::parameters();
     let period = parameters.controller.period;
-    let (dynamixel, canopen) = (
-        case_e::dynamixel(&parameters),
-        case_e::canopen(&parameters),
-    );
+    let (dynamixel, canopen) = (case_e::dynamixel(&parameters), case_e::canopen(&parameters));
     let unquantised = run(&parameters, &|_, torque| torque, &exact);
     let driven = |backend: &Backend| {
         run(
@@ -229,9 +246,58 @@ fn the_observer_follows_the_true_contact_forces_and_object_over_case_e() {
     // 0.75 um; 10 % off in K and m_o 0.43 N (the force read through a stiffness 10 % high) and
     // 36 um. The torque difference: 21.6 to 446 um of object error. The bounds leave room for
     // round-off, not for a worse estimate.
-    let bounds = [(1e-6, 1e-9), (1e-6, 1e-9), (0.012, 4e-6), (0.004, 1.5e-6), (0.6, 60e-6)];
+    let bounds = [
+        (1e-6, 1e-9),
+        (1e-6, 1e-9),
+        (0.012, 4e-6),
+        (0.004, 1.5e-6),
+        (0.6, 60e-6),
+    ];
     for ((new, old), (force, object)) in results.iter().zip(bounds) {
         assert!(new.force.0 < force && new.object.0 < object, "{results:?}");
         assert!(new.object.0 < old.object.0, "{results:?}");
+    }
+}
+
+/// The gains the docs quote and the poles of the estimation error they give,
+/// e+ = (I - L C) A e, which must all lie inside the unit circle.
+#[test]
+fn the_estimation_error_decays_in_every_contact_set() {
+    use nalgebra::{DMatrix, SMatrix};
+    use softfinger_hil::observer::Observer;
+    let parameters = case_e::parameters();
+    let period = parameters.controller.period;
+    for backend in [case_e::canopen(&parameters), case_e::dynamixel(&parameters)] {
+        let observer = Observer::new(&parameters, &backend.calibration, period).unwrap();
+        for set in 0..4u32 {
+            let propagator: DMatrix<f64> = (observer.plant().generator_of(set) * period).exp();
+            let transition = SMatrix::<f64, 6, 6>::from_fn(|row, column| propagator[(row, column)]);
+            let gain = observer.gain(set);
+            let output = SMatrix::<f64, 4, 6>::identity();
+            let error = (SMatrix::<f64, 6, 6>::identity() - gain * output) * transition;
+            let mut radii: Vec<f64> = error
+                .complex_eigenvalues()
+                .iter()
+                .map(|pole| pole.norm())
+                .collect();
+            radii.sort_by(f64::total_cmp);
+            if set == 3 {
+                println!(
+                    "{}: L (rows x1 x2 v1 v2 xo vo; columns x1 x2 v1 v2) = {gain:.4e}",
+                    backend.name
+                );
+            }
+            println!(
+                "{} set {set:#04b}: |poles| of the error {radii:.4?}",
+                backend.name
+            );
+            let largest = radii.last().copied().unwrap();
+            // No contact: the object is not observable and keeps its poles on the unit circle.
+            if set == 0 {
+                assert!(largest <= 1.0 + 1e-9, "{radii:?}");
+            } else {
+                assert!(largest < 1.0, "{radii:?}");
+            }
+        }
     }
 }

@@ -59,6 +59,11 @@ fn observer_updates_do_not_allocate() {
         closed |= estimate.contact[0];
     }
     let after = allocations();
-    assert_eq!(after - before, 0, "500 updates allocated {} times", after - before);
+    assert_eq!(
+        after - before,
+        0,
+        "500 updates allocated {} times",
+        after - before
+    );
     assert!(opened && closed, "the contacts opened and closed");
 }

@@ -19,7 +19,6 @@ from test_hil import (  # noqa: F401 (emulator_binary is a fixture)
     closed_loop,
     emulator_binary,
     hil_start_values,
-    hil_system_for,
     run_hil_system_in_osp,
 )
 from test_system import PERIOD, STOP
@@ -77,12 +76,13 @@ def test_case_e_through_the_canopen_backend_in_lockstep_follows_the_simulated_sy
     simulated, desired, _ = simulated_case_e
     measured, _, faults = lockstep_run
     assert len(measured) == round(STOP / PERIOD) and max(faults) == 0
-    # Without pads the unit estimates each contact force from the measured motor torque (the
-    # drive's torque actual) through the finger dynamics; that estimate, not the drives (whose
-    # readings follow the plant within their quantisation: hil/tests/canopen.rs), sets how far
-    # the HIL loop strays from the simulated one (docs/hil-drives.md). Asserted as the board
-    # protocol's test does.
+    # Without pads the observer carries the hand and the object (hil/tests/observer_error.rs:
+    # 2.5 um of object error at most with these drives' units); the target torque's unit (per
+    # mille of 16 mN m, 0.10 N at the fingertip) alone puts the same loop 3.3 um off the
+    # unquantised one (hil/tests/quantisation_floor.rs). Measured 5.8 um (the torque-difference
+    # estimate the observer replaced: 260 um); lockstep is deterministic.
     assert_tracks_like_the_simulation("CANopen backend in lockstep", measured, simulated, desired)
+    assert float(np.max(np.abs(measured - simulated))) < 10e-6
 
 
 def realtime_values(device):
@@ -91,37 +91,47 @@ def realtime_values(device):
     return values
 
 
-def test_the_defaults_run_case_e_in_real_time_through_the_canopen_backend_in_fmpy(fmu_directory, canopen_realtime, lockstep_run):
-    measured, desired, faults = closed_loop(fmu_directory, "SoftFingerHandHIL", realtime_values(canopen_realtime))
-    assert len(measured) == round(STOP / PERIOD) and max(faults) == 0
+def report_real_time(master, measured, desired, lockstep_run, simulated_case_e):
+    """Prints the real-time run's tracking and its distance from the same-step simulated loop,
+    and asserts the tracking within 2x of lockstep. In real time the drives sample at the SYNC,
+    before they apply its torque (CiA 402's synchronous TPDO), so the loop reads the hand one
+    period late: a loop of its own, not the same-step simulated one."""
     tracking = float(np.max(np.abs(measured - desired)))
     lockstep_tracking = float(np.max(np.abs(lockstep_run[0] - lockstep_run[1])))
-    print(f"case E, defaults, CANopen backend in real time in fmpy: max |e_o| = {tracking:.3e} m; lockstep {lockstep_tracking:.3e} m")
+    difference = float(np.max(np.abs(measured - simulated_case_e[0])))
+    print(f"case E, defaults, CANopen backend in real time in {master}: max |e_o| = {tracking:.3e} m; lockstep {lockstep_tracking:.3e} m; max |x_o - x_o simulated| = {difference:.3e} m")
     assert tracking <= 2.0 * lockstep_tracking
 
 
-def test_the_defaults_run_case_e_in_real_time_through_the_canopen_backend_in_a_c_master(fmu_directory, canopen_realtime, lockstep_run, tmp_path):
+def test_the_defaults_run_case_e_in_real_time_through_the_canopen_backend_in_fmpy(fmu_directory, canopen_realtime, lockstep_run, simulated_case_e):
+    measured, desired, faults = closed_loop(fmu_directory, "SoftFingerHandHIL", realtime_values(canopen_realtime))
+    assert len(measured) == round(STOP / PERIOD) and max(faults) == 0
+    report_real_time("fmpy", measured, desired, lockstep_run, simulated_case_e)
+
+
+def test_the_defaults_run_case_e_in_real_time_through_the_canopen_backend_in_a_c_master(fmu_directory, canopen_realtime, lockstep_run, simulated_case_e, tmp_path):
     binary = c_master(tmp_path)
     arguments = c_master_arguments(fmu_directory, tmp_path, realtime_values(canopen_realtime))
     run = subprocess.run([str(binary), *arguments], capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr
     rows = np.array([[float(field) for field in line.split()] for line in run.stdout.splitlines()])
     assert rows.shape == (round(STOP / PERIOD), 4) and np.all(rows[:, 3] == 0), run.stderr
-    tracking = float(np.max(np.abs(rows[:, 1] - rows[:, 2])))
-    lockstep_tracking = float(np.max(np.abs(lockstep_run[0] - lockstep_run[1])))
-    print(f"case E, defaults, CANopen backend in real time in the C master: max |e_o| = {tracking:.3e} m; lockstep {lockstep_tracking:.3e} m")
-    assert tracking <= 2.0 * lockstep_tracking
+    report_real_time("the C master", rows[:, 1], rows[:, 2], lockstep_run, simulated_case_e)
 
 
 def test_the_hil_system_runs_with_the_canopen_device_in_osp_libcosim(fmu_directory, canopen_case_a, tmp_path):
     from test_system import osp_positions
 
-    positions, desired, faults = run_hil_system_in_osp(hil_system_for(fmu_directory, tmp_path, canopen_case_a))
+    from test_hil_dynamixel import lockstep_hil_system
+
+    # No pacing and a 1 s watchdog, as every lockstep run has: the shipped 20 ms tripped once
+    # on this loaded machine while OSP stepped the lockstep emulator.
+    positions, desired, faults = run_hil_system_in_osp(lockstep_hil_system(fmu_directory, tmp_path, canopen_case_a))
     assert len(positions) == round(STOP / PERIOD) and max(faults) == 0
     simulated = np.array(osp_positions(fmu_directory, 0, PERIOD))
     difference = float(np.max(np.abs(np.array(positions) - simulated)))
     tracking = float(np.max(np.abs(np.array(desired) - simulated)))
     print(f"OSP libcosim, CANopen backend: SoftFingerSystemHIL vs SoftFingerSystem at h = T_c: max |x_o difference| = {difference:.3e} m, simulated tracking error {tracking:.3e} m")
-    # The torque-based contact-force estimate (no pads) keeps it within the simulated
-    # loop's own tracking error, not within the board's 1.3 um (which reads pads).
-    assert difference < tracking
+    # Measured 16.3 um (the observer, no pads; the board with its pads: 1.3 um): within the
+    # command unit's floor's reach, not within 1 um (docs/hil-drives.md).
+    assert difference < 30e-6 and difference < tracking

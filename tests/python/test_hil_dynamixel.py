@@ -82,25 +82,28 @@ def hil_values(device, calibration, lockstep=True):
     return values
 
 
-def ran_every_period(measured):
-    """Real time: every period of the 1.6 s ran (0 faults is asserted with it). How well the loop
-    tracks is reported, not asserted: the contact force estimated from the motor torque
-    differentiates the servos' quantised velocity between samples that the emulator's clock and
-    the host's do not align, and on this hand (31 kg of effective finger mass at the fingertip)
-    that makes the real-time loop track from 1.3 mm to much worse between runs
-    (docs/hil-drives.md)."""
+def ran_every_period(measured, simulated):
+    """Real time: every period of the 1.6 s ran (0 faults is asserted with it), within 2 mm of
+    the same-step simulated loop. The emulator's clock and the host's are not aligned, so a
+    command may act a fraction of a period late or a reading repeat one; the observer follows
+    that within what case E's poorly damped sampled loop (it grows at 1.6/s) makes of it:
+    0.29 mm to 0.79 mm in the runs measured (docs/hil-drives.md; 1.3 mm to 211 mm with the
+    torque-difference estimate the observer replaced)."""
     assert len(measured) == round(STOP / PERIOD) and np.all(np.isfinite(measured))
+    assert float(np.max(np.abs(measured - simulated))) < 2e-3
 
 
 def test_lockstep_case_e_follows_the_same_step_simulated_hand(fmu_directory, dynamixel_emulator, calibration, simulated):
     measured, desired, faults = closed_loop(fmu_directory, "SoftFingerHandHIL", hil_values(dynamixel_emulator, calibration))
     assert faults and max(faults) == 0
     difference, _ = report("lockstep", measured, simulated[0], desired)
-    # The backend's readings follow the plant within half a count (hil/tests/dynamixel.rs); the
-    # loop's difference comes from the contact force estimated from the motor torque (no pads)
-    # with case E's 31 kg effective finger mass at the fingertip (I*/D^2) and the servos'
-    # velocity and current units (docs/hil-drives.md). Lockstep is deterministic.
-    assert difference < 0.5 * float(np.max(np.abs(simulated[0] - desired)))
+    # The backend's readings follow the plant within half a count (hil/tests/dynamixel.rs) and
+    # the observer follows the plant within 0.75 um (hil/tests/observer_error.rs); what is left
+    # is the Goal Current unit itself (0.44 N at the fingertip with case E's torque constant),
+    # which alone puts the same loop 85 um off the unquantised one
+    # (hil/tests/quantisation_floor.rs). Measured 65.5 um (the torque-difference estimate the
+    # observer replaced: 239 um); lockstep is deterministic.
+    assert difference < 80e-6
 
 
 def test_the_defaults_run_case_e_in_real_time_in_fmpy(fmu_directory, realtime_dynamixel_emulator, calibration, simulated):
@@ -108,7 +111,7 @@ def test_the_defaults_run_case_e_in_real_time_in_fmpy(fmu_directory, realtime_dy
     measured, desired, faults = closed_loop(fmu_directory, "SoftFingerHandHIL", values)
     assert len(measured) == round(STOP / PERIOD) and max(faults) == 0
     report("real time, defaults, fmpy", measured, simulated[0], desired)
-    ran_every_period(measured)
+    ran_every_period(measured, simulated[0])
 
 
 def test_the_defaults_run_case_e_in_real_time_in_a_c_master(fmu_directory, realtime_dynamixel_emulator, calibration, simulated, tmp_path):
@@ -119,7 +122,7 @@ def test_the_defaults_run_case_e_in_real_time_in_a_c_master(fmu_directory, realt
     rows = np.array([[float(field) for field in line.split()] for line in run.stdout.splitlines()])
     assert rows.shape == (round(STOP / PERIOD), 4) and np.all(rows[:, 3] == 0), run.stderr
     report("real time, defaults, C master", rows[:, 1], simulated[0], rows[:, 2])
-    ran_every_period(rows[:, 1])
+    ran_every_period(rows[:, 1], simulated[0])
 
 
 def test_the_factory_baud_rate_is_refused_with_its_reason(fmu_directory, dynamixel_emulator, capsys):
@@ -137,25 +140,26 @@ def case_a_dynamixel_emulator(emulator_binary, calibration):
     yield from serving(emulator_binary, "lockstep", calibration, "--scenario", str(SCENARIOS / "case-a.toml"))
 
 
-def dynamixel_system(fmu_directory, tmp_path, device, calibration):
-    """SoftFingerSystemHIL.ssp with `device` and `calibration_file` bound, and, as the lockstep
-    runs have, no pacing and a 1 s watchdog (the shipped system's 20 ms trips on a loaded
-    machine while OSP steps a lockstep emulator): a copy."""
+def lockstep_hil_system(fmu_directory, tmp_path, device, calibration=None):
+    """SoftFingerSystemHIL.ssp with `device` (and `calibration_file`, when given) bound and, as
+    the lockstep runs have, no pacing and a 1 s watchdog (the shipped system's 20 ms trips on a
+    loaded machine while OSP steps a lockstep emulator): a copy."""
     import zipfile
 
     bound = hil_system_for(fmu_directory, tmp_path, device)
-    copy = tmp_path / "SoftFingerSystemHIL-dynamixel.ssp"
+    copy = tmp_path / "SoftFingerSystemHIL-lockstep.ssp"
     empty = '<ssv:Parameter name="calibration_file">\n                    <ssv:String value=""/>'
+    bindings = {
+        '<ssv:Boolean value="true"/>\n                  </ssv:Parameter>\n                  <ssv:Parameter name="realtime_priority">': '<ssv:Boolean value="false"/>\n                  </ssv:Parameter>\n                  <ssv:Parameter name="realtime_priority">',
+        '<ssv:Parameter name="watchdog_periods">\n                    <ssv:Integer value="10"/>': '<ssv:Parameter name="watchdog_periods">\n                    <ssv:Integer value="500"/>',
+    }
+    if calibration is not None:
+        bindings[empty] = empty.replace('value=""', f'value="{calibration}"')
     with zipfile.ZipFile(bound) as source, zipfile.ZipFile(copy, "w") as target:
         for item in source.infolist():
             data = source.read(item.filename)
             if item.filename == "SystemStructure.ssd":
                 text = data.decode()
-                bindings = {
-                    empty: empty.replace('value=""', f'value="{calibration}"'),
-                    '<ssv:Boolean value="true"/>\n                  </ssv:Parameter>\n                  <ssv:Parameter name="realtime_priority">': '<ssv:Boolean value="false"/>\n                  </ssv:Parameter>\n                  <ssv:Parameter name="realtime_priority">',
-                    '<ssv:Parameter name="watchdog_periods">\n                    <ssv:Integer value="10"/>': '<ssv:Parameter name="watchdog_periods">\n                    <ssv:Integer value="500"/>',
-                }
                 for shipped, bound in bindings.items():
                     assert text.count(shipped) == 1, shipped
                     text = text.replace(shipped, bound)
@@ -168,7 +172,7 @@ def test_the_hil_system_in_osp_libcosim_with_the_dynamixel_device(fmu_directory,
     from test_hil import compare_with_the_simulated_system, run_hil_system_in_osp
     from test_system import osp_positions
 
-    system = dynamixel_system(fmu_directory, tmp_path, case_a_dynamixel_emulator, calibration)
+    system = lockstep_hil_system(fmu_directory, tmp_path, case_a_dynamixel_emulator, calibration)
     positions, desired, faults = run_hil_system_in_osp(system)
     assert max(faults) == 0
     compare_with_the_simulated_system("OSP libcosim, Dynamixel", positions, desired, osp_positions(fmu_directory, 0, PERIOD))

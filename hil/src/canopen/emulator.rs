@@ -108,7 +108,11 @@ impl<'a> Bus<'a> {
                 "drop and corrupt intervals must be >= 1 SYNC".into(),
             ));
         }
-        let hand = EmulatedHand::new(config)?;
+        let mut hand = EmulatedHand::new(config)?;
+        // The host's initial reading is a SYNC with the drives switched on, not enabled: the
+        // hand stays in its grasp until the first enabled SYNC (in lockstep it was released for
+        // that period, which alone moved case E's object 4.4 um off the simulated loop).
+        hand.hold_until_enabled();
         let calibration = &config.calibration;
         let canopen = calibration.canopen.as_ref().ok_or_else(|| {
             EmulatorError::Invalid("the calibration has no [canopen] section".into())

@@ -56,6 +56,13 @@ impl EmulatedHand {
         })
     }
 
+    /// Holds the initial grasp until the motors are first enabled in lockstep too: for a
+    /// protocol whose initial reading with the motors off is a period of its own (a CiA 402
+    /// SYNC), so that the hand starts driven, as the same-step simulated hand does.
+    pub fn hold_until_enabled(&mut self) {
+        self.moving = false;
+    }
+
     /// The number of fingers.
     pub fn finger_count(&self) -> usize {
         self.model.finger_count()

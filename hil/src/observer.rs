@@ -39,13 +39,14 @@ const FINGERS: usize = 2;
 const STATES: usize = 2 * FINGERS + 2;
 /// Contact sets of two fingers.
 const SETS: usize = 1 << FINGERS;
-/// Standard deviation of the unknown force on each finger, held over a period (N): the size of
-/// the command's quantisation at the fingertip of the drives case E runs through (0.1 to 0.44 N
-/// per unit) over sqrt 12, which also covers friction the calibration does not give.
-pub const FINGER_DISTURBANCE: f64 = 0.05;
-/// Standard deviation of the unknown force on the object, held over a period (N): a tenth of
-/// a newton covers a fingertip stiffness 10 % off at case E's 1.6 mm deformation.
-pub const OBJECT_DISTURBANCE: f64 = 0.05;
+/// Standard deviation of the unknown force on each finger, held over a period (N): friction
+/// the calibration does not give, the drive's current loop, a command acting late. Chosen from
+/// case E's closed loops through the emulated drives against 0.05 N (docs/hil-drives.md, The
+/// observer, gives both).
+pub const FINGER_DISTURBANCE: f64 = 0.02;
+/// Standard deviation of the unknown force on the object, held over a period (N): what a
+/// fingertip stiffness or object mass off by a few per cent makes of case E's grasp.
+pub const OBJECT_DISTURBANCE: f64 = 0.02;
 /// Longest prediction of one reading (s): a clock that jumps further is not followed.
 const LONGEST_PREDICTION: f64 = 1.0;
 

@@ -241,10 +241,10 @@ fn the_observer_follows_the_true_contact_forces_and_object_over_case_e() {
         );
         results.push((new, old));
     }
-    // Measured (deterministic): exact readings 2e-13 N and 1e-16 m, the model being the plant;
-    // CiA 402 0.0061 N and 2.5 um at most; Dynamixel (its velocity unit is finer) 0.0019 N and
-    // 0.75 um; 10 % off in K and m_o 0.43 N (the force read through a stiffness 10 % high) and
-    // 36 um. The torque difference: 21.6 to 446 um of object error. The bounds leave room for
+    // Measured (deterministic): exact readings 7e-14 N and 1e-16 m, the model being the plant;
+    // CiA 402 0.0040 N and 1.6 um at most; Dynamixel (its velocity unit is finer) 0.0015 N and
+    // 0.58 um; 10 % off in K and m_o 0.43 N (the force read through a stiffness 10 % high) and
+    // 35 um. The torque difference: 21.6 to 446 um of object error. The bounds leave room for
     // round-off, not for a worse estimate.
     let bounds = [
         (1e-6, 1e-9),

@@ -10,7 +10,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import SCENARIOS
+from conftest import REPOSITORY, SCENARIOS
 from test_hil import (  # noqa: F401 (emulator_binary is a fixture)
     assert_tracks_like_the_simulation,
     c_master,
@@ -24,7 +24,7 @@ from test_hil import (  # noqa: F401 (emulator_binary is a fixture)
 from test_system import PERIOD, STOP
 
 
-def start_canopen_emulator(binary, mode, scenario=None):
+def start_canopen_emulator(binary, mode, scenario=None, calibration=None):
     """The CANopen emulator in `mode` on a new pseudo terminal: (process, device string). In
     real time its loop runs under SCHED_FIFO when permitted, as a drive's firmware runs alone."""
     arguments = ["--protocol", "canopen-slcan", "--pty", "--mode", mode, "--run-for", "120"]
@@ -32,14 +32,16 @@ def start_canopen_emulator(binary, mode, scenario=None):
         arguments += ["--priority", "20"]
     if scenario is not None:
         arguments += ["--scenario", str(scenario)]
+    if calibration is not None:
+        arguments += ["--calibration", str(calibration)]
     process = subprocess.Popen([str(binary), *arguments], stdout=subprocess.PIPE, text=True)
     kind, path = process.stdout.readline().split()
     assert kind == "pty"
     return process, f"canopen-slcan:{path}?bitrate=1000000&nodes=1,2"
 
 
-def emulated(binary, mode, scenario=None):
-    process, device = start_canopen_emulator(binary, mode, scenario)
+def emulated(binary, mode, scenario=None, calibration=None):
+    process, device = start_canopen_emulator(binary, mode, scenario, calibration)
     try:
         yield device
     finally:
@@ -77,12 +79,44 @@ def test_case_e_through_the_canopen_backend_in_lockstep_follows_the_simulated_sy
     measured, _, faults = lockstep_run
     assert len(measured) == round(STOP / PERIOD) and max(faults) == 0
     # Without pads the observer carries the hand and the object (hil/tests/observer_error.rs:
-    # 2.5 um of object error at most with these drives' units); the target torque's unit (per
+    # a few um of object error at most with these drives' units); the target torque's unit (per
     # mille of 16 mN m, 0.10 N at the fingertip) alone puts the same loop 3.3 um off the
-    # unquantised one (hil/tests/quantisation_floor.rs). Measured 5.8 um (the torque-difference
+    # unquantised one (hil/tests/quantisation_floor.rs). Measured 6.9 um (the torque-difference
     # estimate the observer replaced: 260 um); lockstep is deterministic.
     assert_tracks_like_the_simulation("CANopen backend in lockstep", measured, simulated, desired)
     assert float(np.max(np.abs(measured - simulated))) < 10e-6
+
+
+@pytest.fixture(scope="module")
+def fine_calibration(tmp_path_factory):
+    """The shipped CiA 402 pair with the drives configured finer: rated torque 0x6076 = 1 mN m
+    (target torque in uN m) and velocity actual in encoder increments per second (2 pi / 4096
+    rad/s), the units 1 um needs (docs/hil-drives.md, the floor). Both the emulator and the unit
+    read it."""
+    text = (REPOSITORY / "hil" / "calibration" / "cia402-pair.toml").read_text()
+    shipped = ("rated_torque = [0.016, 0.016]", "velocity_unit = 0.10471975511965977")
+    assert all(text.count(line) == 1 for line in shipped)
+    text = text.replace(shipped[0], "rated_torque = [0.001, 0.001]").replace(shipped[1], "velocity_unit = 0.0015339807878856412")
+    path = tmp_path_factory.mktemp("calibration") / "cia402-fine.toml"
+    path.write_text(text)
+    return path
+
+
+@pytest.fixture
+def canopen_fine_lockstep(emulator_binary, fine_calibration):  # noqa: F811
+    yield from emulated(emulator_binary, "lockstep", calibration=fine_calibration)
+
+
+def test_case_e_through_finely_configured_drives_in_lockstep_is_within_1_um_of_the_simulated_system(fmu_directory, simulated_case_e, canopen_fine_lockstep, fine_calibration):
+    values = hil_start_values(canopen_fine_lockstep)
+    values["calibration_file"] = str(fine_calibration)
+    measured, _, faults = closed_loop(fmu_directory, "SoftFingerHandHIL", values)
+    assert len(measured) == round(STOP / PERIOD) and max(faults) == 0
+    difference = float(np.max(np.abs(measured - simulated_case_e[0])))
+    print(f"case E closed loop, CANopen backend in lockstep, 0x6076 = 1 mN m, velocity in increments/s: max |x_o difference| = {difference:.3e} m")
+    # Measured 0.68 um (the shipped 16 mN m and 1 rev/min: 6.9 um, their floor 3.3 um);
+    # lockstep is deterministic.
+    assert difference < 1e-6
 
 
 def realtime_values(device):

@@ -363,10 +363,10 @@ mod tests {
             observer.update(&mut state, 0.002, &readings).unwrap();
         }
         assert!(state.values().iter().all(|value| value.is_finite()));
-        for i in 0..FINGERS {
+        for (i, away) in away.iter().enumerate() {
             assert!(!plant.in_contact(&state, i));
             assert_eq!(plant.contact_force(&state, i), 0.0);
-            assert!((plant.finger_motion(&state, i).0 - away[i]).abs() < 1e-6);
+            assert!((plant.finger_motion(&state, i).0 - away).abs() < 1e-6);
         }
         // The grasp let go at once: the object keeps the little it was pushed, then coasts.
         let (moved, velocity) = plant.object_motion(&state);

@@ -51,7 +51,10 @@ pub const OBJECT_DISTURBANCE: f64 = 0.02;
 const LONGEST_PREDICTION: f64 = 1.0;
 
 type StateVector = SVector<f64, STATES>;
-type Square = SMatrix<f64, STATES, STATES>;
+/// The readings' variances or values: x_1, x_2, v_1, v_2.
+type Readings = SVector<f64, { 2 * FINGERS }>;
+/// A square matrix over the corrected states.
+pub type Square = SMatrix<f64, STATES, STATES>;
 
 /// The observer's model: the plant, its gains and the friction the prediction subtracts.
 #[derive(Clone, Debug)]
@@ -71,6 +74,8 @@ pub struct Observer {
     initial_deformation: [f64; FINGERS],
     /// The plant's state at rest in the initial grasp, which the first reading moves.
     initial: PlantData,
+    /// The control period the gains are for (s).
+    period: f64,
 }
 
 /// What the observer cannot use.
@@ -118,34 +123,21 @@ impl Observer {
                 / 12f64.sqrt()
         });
         let disturbance = disturbance_covariance(&plant, period);
+        let variances = Readings::from([
+            position_noise[0].powi(2),
+            position_noise[1].powi(2),
+            velocity_noise[0].powi(2),
+            velocity_noise[1].powi(2),
+        ]);
         let mut full_gain = [SMatrix::zeros(); SETS];
         let mut position_gain = [SMatrix::zeros(); SETS];
         for set in 0..SETS {
             let transition = transition(&plant, set as u32, period);
-            let full_noise = SMatrix::<f64, 4, 4>::from_diagonal(&SVector::from([
-                position_noise[0].powi(2),
-                position_noise[1].powi(2),
-                velocity_noise[0].powi(2),
-                velocity_noise[1].powi(2),
-            ]));
-            full_gain[set] = kalman_gain(
-                &transition,
-                &SMatrix::<f64, 4, STATES>::identity(),
-                &disturbance,
-                &full_noise,
-            )
-            .ok_or(ObserverError::NoGain(set as u32))?;
-            let position_noise = SMatrix::<f64, 2, 2>::from_diagonal(&SVector::from([
-                position_noise[0].powi(2),
-                position_noise[1].powi(2),
-            ]));
-            position_gain[set] = kalman_gain(
-                &transition,
-                &SMatrix::<f64, 2, STATES>::identity(),
-                &disturbance,
-                &position_noise,
-            )
-            .ok_or(ObserverError::NoGain(set as u32))?;
+            let no_gain = ObserverError::NoGain(set as u32);
+            full_gain[set] =
+                kalman_gain(&transition, &disturbance, &variances).ok_or(no_gain.clone())?;
+            position_gain[set] =
+                kalman_gain(&transition, &disturbance, &variances).ok_or(no_gain)?;
         }
         Ok(Observer {
             full_gain,
@@ -158,6 +150,7 @@ impl Observer {
             }),
             initial: plant.initial_state(&parameters),
             plant,
+            period,
         })
     }
 
@@ -216,8 +209,7 @@ impl Observer {
         let values = state.values();
         let mut z = StateVector::from_column_slice(&values[..STATES]);
         let correction = if velocities {
-            let innovation =
-                SVector::<f64, { 2 * FINGERS }>::from_fn(|row, _| measured[row] - z[row]);
+            let innovation = Readings::from_fn(|row, _| measured[row] - z[row]);
             self.full_gain[set] * innovation
         } else {
             let innovation = SVector::<f64, FINGERS>::from_fn(|row, _| measured[row] - z[row]);
@@ -238,6 +230,14 @@ impl Observer {
     /// touches): rows x_1, x_2, v_1, v_2, x_o, v_o; columns the readings x_1, x_2, v_1, v_2.
     pub fn gain(&self, set: u32) -> &SMatrix<f64, STATES, { 2 * FINGERS }> {
         &self.full_gain[set as usize % SETS]
+    }
+
+    /// The estimation error's map over one period in contact set `set` with position and
+    /// velocity readings, `e+ = (I - L_s C) A_s e`: its eigenvalues are the observer's poles.
+    pub fn error_transition(&self, set: u32) -> Square {
+        let output = SMatrix::<f64, { 2 * FINGERS }, STATES>::identity();
+        let transition = transition(&self.plant, set % SETS as u32, self.period);
+        (Square::identity() - self.gain(set) * output) * transition
     }
 }
 
@@ -284,15 +284,17 @@ fn disturbance_covariance(plant: &PlantModel, period: f64) -> Square {
 }
 
 /// The steady-state gain of the filter `z+ = z- + L (y - C z-)` for `z_k+1 = A z_k + w`,
-/// `y = C z + e` with covariances `Q` of w and `R` of e: the discrete Riccati equation iterated
-/// until the gain settles; none when it does not.
+/// `y = C z + e`, with `y` the first `M` readings of `[x_1, x_2, v_1, v_2]` (so `C = [I 0]`),
+/// `Q` the covariance of w and `variances` the readings' noise: the discrete Riccati equation
+/// iterated until the gain settles; none when it does not.
 fn kalman_gain<const M: usize>(
     transition: &Square,
-    output: &SMatrix<f64, M, STATES>,
     disturbance: &Square,
-    noise: &SMatrix<f64, M, M>,
+    variances: &Readings,
 ) -> Option<SMatrix<f64, STATES, M>> {
     const ITERATIONS: usize = 100_000;
+    let output = SMatrix::<f64, M, STATES>::identity();
+    let noise = SMatrix::<f64, M, M>::from_diagonal(&variances.fixed_rows::<M>(0).into_owned());
     let mut covariance = *disturbance;
     let mut gain = SMatrix::<f64, STATES, M>::zeros();
     for _ in 0..ITERATIONS {

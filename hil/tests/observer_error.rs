@@ -263,18 +263,14 @@ fn the_observer_follows_the_true_contact_forces_and_object_over_case_e() {
 /// e+ = (I - L C) A e, which must all lie inside the unit circle.
 #[test]
 fn the_estimation_error_decays_in_every_contact_set() {
-    use nalgebra::{DMatrix, SMatrix};
     use softfinger_hil::observer::Observer;
     let parameters = case_e::parameters();
     let period = parameters.controller.period;
     for backend in [case_e::canopen(&parameters), case_e::dynamixel(&parameters)] {
         let observer = Observer::new(&parameters, &backend.calibration, period).unwrap();
         for set in 0..4u32 {
-            let propagator: DMatrix<f64> = (observer.plant().generator_of(set) * period).exp();
-            let transition = SMatrix::<f64, 6, 6>::from_fn(|row, column| propagator[(row, column)]);
+            let error = observer.error_transition(set);
             let gain = observer.gain(set);
-            let output = SMatrix::<f64, 4, 6>::identity();
-            let error = (SMatrix::<f64, 6, 6>::identity() - gain * output) * transition;
             let mut radii: Vec<f64> = error
                 .complex_eigenvalues()
                 .iter()

@@ -142,20 +142,14 @@ fn lockstep_follows_the_plant_driven_by_the_applied_torques() {
             model.set_torque(&mut plant, finger, applied);
         }
         model.advance(&mut plant, 0.002).unwrap();
-        for (finger, measurement) in reading.fingers().iter().enumerate() {
-            let (position, velocity) = model.finger_motion(&plant, finger);
-            assert!(
-                (measurement.position - position).abs() <= position_tolerance,
-                "step {k} finger {finger}: {} m read, {position} m in the plant",
-                measurement.position
-            );
-            assert!(
-                (measurement.velocity.unwrap() - velocity).abs() <= velocity_tolerance,
-                "step {k} finger {finger}: {:?} m/s read, {velocity} m/s in the plant",
-                measurement.velocity
-            );
-            assert_eq!(measurement.tactile_force, None);
-        }
+        common::assert_follows_the_plant(
+            k,
+            &reading,
+            &model,
+            &plant,
+            position_tolerance,
+            velocity_tolerance,
+        );
         travel = travel.max((reading.fingers()[0].position - start).abs());
     }
     assert!(travel > 100.0 * calibration.metres_per_count(0), "{travel}");

@@ -110,20 +110,14 @@ fn lockstep_exchanges_follow_the_plant_driven_by_the_quantised_goal_currents() {
             model.set_torque(&mut plant, finger, torque);
         }
         model.advance(&mut plant, PERIOD.as_secs_f64()).unwrap();
-        for (finger, measurement) in reading.fingers().iter().enumerate() {
-            let (position, velocity) = model.finger_motion(&plant, finger);
-            assert!(
-                (measurement.position - position).abs() <= position_tolerance,
-                "step {k} finger {finger}: {} m read, {position} m in the plant",
-                measurement.position
-            );
-            assert!(
-                (measurement.velocity.unwrap() - velocity).abs() <= velocity_tolerance,
-                "step {k} finger {finger}: {:?} m/s read, {velocity} m/s in the plant",
-                measurement.velocity
-            );
-            assert_eq!(measurement.tactile_force, None);
-        }
+        common::assert_follows_the_plant(
+            k,
+            &reading,
+            &model,
+            &plant,
+            position_tolerance,
+            velocity_tolerance,
+        );
         largest_travel = largest_travel.max((reading.fingers()[0].position - start_position).abs());
     }
     assert!(

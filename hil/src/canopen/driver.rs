@@ -22,7 +22,7 @@ use crate::driver::{
     HostEvent, SafeStopReason, SafeStopSender,
 };
 use crate::lock::HostLock;
-use crate::protocol::{BoardStatus, FaultFlags, MAX_FINGERS};
+use crate::protocol::{BoardStatus, MAX_FINGERS};
 use crate::transport::{open_serial, Device, FrameReceiver, DEFAULT_BAUD};
 
 /// The shortest wait for an adapter's or a drive's answer at start-up (the HIL unit's
@@ -322,12 +322,12 @@ impl CanopenDriver {
         } else {
             0
         };
-        Ok(HandReading::new(
+        Ok(HandReading::of_drives(
             self.sequence,
-            f64::from(self.sequence) * self.config.period.as_secs_f64(),
-            FaultFlags(0),
-            BoardStatus(status),
-            sent.elapsed(),
+            self.sequence,
+            self.config.period,
+            status,
+            sent,
             &fingers[..count],
         ))
     }

@@ -102,6 +102,27 @@ impl HandReading {
         }
     }
 
+    /// A reading of drives that send no time and report faults as errors (servos, CiA 402
+    /// drives): timed at `periods` x `period` on the hand's clock, no fault flags, `status`
+    /// bits, the round trip since `sent`.
+    pub fn of_drives(
+        sequence: u32,
+        periods: u32,
+        period: Duration,
+        status: u8,
+        sent: std::time::Instant,
+        fingers: &[FingerMeasurement],
+    ) -> HandReading {
+        HandReading::new(
+            sequence,
+            f64::from(periods) * period.as_secs_f64(),
+            FaultFlags(0),
+            BoardStatus(status),
+            sent.elapsed(),
+            fingers,
+        )
+    }
+
     /// The measurements, one per finger.
     pub fn fingers(&self) -> &[FingerMeasurement] {
         &self.fingers[..self.finger_count]

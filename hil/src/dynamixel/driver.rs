@@ -30,7 +30,7 @@ use crate::driver::{
     HostEvent, SafeStopReason, SafeStopSender,
 };
 use crate::lock::HostLock;
-use crate::protocol::{BoardStatus, FaultFlags, MAX_FINGERS};
+use crate::protocol::{BoardStatus, MAX_FINGERS};
 use crate::telemetry::Telemetry;
 use crate::transport::{open_serial, Device, FrameReceiver};
 
@@ -335,12 +335,12 @@ impl DynamixelDriver {
         if self.stop.sent() {
             status |= BoardStatus::STOP_LATCHED;
         }
-        Ok(HandReading::new(
+        Ok(HandReading::of_drives(
             self.sequence,
-            f64::from(self.driven_periods) * self.config.period.as_secs_f64(),
-            FaultFlags(0),
-            BoardStatus(status),
-            sent.elapsed(),
+            self.driven_periods,
+            self.config.period,
+            status,
+            sent,
             &fingers[..count],
         ))
     }

@@ -219,3 +219,29 @@ impl Drop for EmulatorProcess {
         }
     }
 }
+
+/// Asserts that every finger of `reading` (after `step` exchanges) is within `position_tolerance`
+/// (m) and `velocity_tolerance` (m/s) of the core's plant `plant`, and reads no pad.
+pub fn assert_follows_the_plant(
+    step: usize,
+    reading: &softfinger_hil::HandReading,
+    model: &softfinger::plant::PlantModel,
+    plant: &softfinger::plant::PlantData,
+    position_tolerance: f64,
+    velocity_tolerance: f64,
+) {
+    for (finger, measurement) in reading.fingers().iter().enumerate() {
+        let (position, velocity) = model.finger_motion(plant, finger);
+        assert!(
+            (measurement.position - position).abs() <= position_tolerance,
+            "step {step} finger {finger}: {} m read, {position} m in the plant",
+            measurement.position
+        );
+        assert!(
+            (measurement.velocity.unwrap() - velocity).abs() <= velocity_tolerance,
+            "step {step} finger {finger}: {:?} m/s read, {velocity} m/s in the plant",
+            measurement.velocity
+        );
+        assert_eq!(measurement.tactile_force, None);
+    }
+}

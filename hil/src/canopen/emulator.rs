@@ -12,9 +12,10 @@
 //! until then), then the RPDOs act for the period the SYNC starts; the drives' clock (heartbeat
 //! producer and consumer, injected fault times) runs on the monotonic clock, so a host that
 //! goes silent is stopped by the drives. Sampling at the SYNC rather than at a free-running
-//! tick matters for a hand without pads: its contact force is estimated from torque and
-//! acceleration, and a sample a fraction of a period off turns into a force error of I*/D^2
-//! (about 31 kg for the paper's finger) times the acceleration change.
+//! tick matters for a hand without pads: its contact force is estimated from the reported
+//! torque and the finger's motion (the observer), and a sample a fraction of a period off the
+//! torque that acted misleads it by I*/D^2 (about 31 kg for the paper's finger) times the
+//! acceleration change. The hand holds its grasp until the first enabled SYNC, in lockstep too.
 //!
 //! Fault injection acts on the answers to SYNC (the n-th SYNC is `sequence` n): drop both
 //! drives' TPDOs, delay them, garble a hex digit of drive 1's TPDO1 line (the serial line's

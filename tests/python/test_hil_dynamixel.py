@@ -87,7 +87,7 @@ def ran_every_period(measured, simulated):
     the same-step simulated loop. The emulator's clock and the host's are not aligned, so a
     command may act a fraction of a period late or a reading repeat one; the observer follows
     that within what case E's poorly damped sampled loop (it grows at 1.6/s) makes of it:
-    0.29 mm to 0.79 mm in the runs measured (docs/hil-drives.md; 1.3 mm to 211 mm with the
+    0.21 mm to 0.44 mm in the runs measured (docs/hil-drives.md; 1.3 mm to 211 mm with the
     torque-difference estimate the observer replaced)."""
     assert len(measured) == round(STOP / PERIOD) and np.all(np.isfinite(measured))
     assert float(np.max(np.abs(measured - simulated))) < 2e-3

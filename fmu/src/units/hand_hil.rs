@@ -361,9 +361,10 @@ impl Unit for SoftFingerHandHIL {
         let declaration = builder
             .finish(
                 "SoftFingerHandHIL",
-                "The real two-finger hand through its I/O board (hardware in the loop): a drop-in \
-                 replacement of SoftFingerHand, with the object's motion estimated from the \
-                 finger positions and the pad forces",
+                "The real two-finger hand (hardware in the loop) through its I/O board, \
+                 Dynamixel servos or CiA 402 drives: a drop-in replacement of SoftFingerHand, \
+                 with the object's motion estimated from the finger positions and the pad \
+                 forces, or without pads by an observer from the motor torques",
                 "B.-H. Kim, Motion Analysis of Soft-Fingertip Manipulation Tasks: Sec. 4.2, \
                  Fig. 12 (experimental hand); eqs. (2), (3), (35) for the estimate",
             )

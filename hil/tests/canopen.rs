@@ -402,6 +402,35 @@ fn a_port_without_an_adapter_and_a_missing_port_each_give_one_clear_error() {
     );
 }
 
+/// Runs only as the host process of the kill test (`common::kill_host`).
+#[test]
+fn host_child() {
+    common::run_host_until_killed(|device| {
+        let mut config = DriverConfig::for_period(PERIOD);
+        config.reply_timeout = Duration::from_millis(100);
+        Box::new(CanopenDriver::connect(device, calibration(), config).unwrap())
+    });
+}
+
+#[test]
+fn a_host_killed_with_sigkill_is_stopped_by_the_drives_heartbeat_consumers() {
+    let emulator = Emulator::start(emulator_config(Mode::RealTime));
+    common::kill_host(&emulator.device(""));
+    let lost =
+        emulator.wait_for(|event| matches!(event, EmulatorEvent::HeartbeatLost { node: 1, .. }));
+    let report = emulator.finish();
+    let EmulatorEvent::HeartbeatLost { silent_us, .. } = lost else {
+        unreachable!()
+    };
+    // The consumer time (20 ms), checked once a period (2 ms), counted from the last heartbeat.
+    assert!((20_000..=22_000).contains(&silent_us), "{silent_us} us");
+    assert!(report.events.iter().any(|event| matches!(
+        event,
+        EmulatorEvent::DriveState { to, .. } if *to == OPERATION_ENABLED
+    )));
+    assert_no_drive_left_enabled(&report);
+}
+
 #[test]
 fn a_host_that_goes_silent_is_stopped_by_the_drives_heartbeat_consumers() {
     let emulator = Emulator::start(emulator_config(Mode::RealTime));

@@ -255,6 +255,40 @@ fn an_unreachable_port_and_a_slow_baud_are_refused_with_their_reasons() {
     assert!(error.to_string().contains("at 57600 baud"), "{error}");
 }
 
+/// Runs only as the host process of the kill test (`common::kill_host`).
+#[test]
+fn host_child() {
+    common::run_host_until_killed(|device| {
+        let mut driver_config = DriverConfig::for_period(PERIOD);
+        driver_config.handshake_timeout = Duration::from_secs(2);
+        driver_config.reply_timeout = Duration::from_millis(50);
+        Box::new(connect(device, driver_config).unwrap())
+    });
+}
+
+#[test]
+fn a_host_killed_with_sigkill_leaves_the_stop_to_the_bus_watchdog() {
+    let (emulator, device) = start(config(Mode::RealTime), BusSettings::xm430_pair(), "1,2");
+    let killed = common::kill_host(&device);
+    for wanted in [1, 2] {
+        emulator.wait_for(
+            |event| matches!(*event, EmulatorEvent::BusWatchdogTripped { id, .. } if id == wanted),
+        );
+    }
+    let waited = killed.elapsed();
+    let report = emulator.finish();
+    // The host had enabled both servos, and what stopped them is each one's Bus Watchdog
+    // (20 ms for this driver configuration's 10 periods), not the closed pseudo terminal.
+    for wanted in [1, 2] {
+        assert!(report.events.iter().any(|event| matches!(
+            *event,
+            EmulatorEvent::TorqueEnable { id, enabled: true, .. } if id == wanted
+        )));
+    }
+    assert!(no_torque_left_on(&report, &[1, 2]), "{:?}", report.events);
+    eprintln!("Bus Watchdog tripped {waited:?} after SIGKILL");
+}
+
 #[test]
 fn a_silent_host_leaves_the_stop_to_the_bus_watchdog() {
     let (emulator, device) = start(config(Mode::RealTime), BusSettings::xm430_pair(), "1,2");

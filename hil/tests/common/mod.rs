@@ -245,3 +245,62 @@ pub fn assert_follows_the_plant(
         assert_eq!(measurement.tactile_force, None);
     }
 }
+
+/// The environment variable that makes a test binary's `host_child` test the host of a kill
+/// test: it holds the device string to drive.
+pub const HOST_CHILD_ENVIRONMENT: &str = "SOFTFINGER_HIL_HOST_CHILD";
+/// Real-time exchanges the host makes before the parent kills it.
+pub const EXCHANGES_BEFORE_KILL: u32 = 25;
+
+/// Runs only as the child of `kill_host`: connects through `connect` and exchanges the grasp
+/// torques once per period, printing each returned exchange, until it is killed.
+pub fn run_host_until_killed(connect: impl FnOnce(&Device) -> Box<dyn softfinger_hil::HandDriver>) {
+    use std::io::Write;
+    let Ok(device) = std::env::var(HOST_CHILD_ENVIRONMENT) else {
+        return;
+    };
+    let mut driver = connect(&Device::parse(&device).unwrap());
+    let mut stdout = std::io::stdout();
+    let mut next = std::time::Instant::now();
+    // Bounded, in case the parent dies first: 100 s of periods.
+    for exchange in 1..=50_000u32 {
+        driver.exchange(&grasp_torques()).unwrap();
+        writeln!(stdout, "exchanged {exchange}").unwrap();
+        stdout.flush().unwrap();
+        next += PERIOD;
+        std::thread::sleep(next.saturating_duration_since(std::time::Instant::now()));
+    }
+}
+
+/// Runs this test binary's `host_child` test as a separate process driving `device`, and sends
+/// it SIGKILL after `EXCHANGES_BEFORE_KILL` returned exchanges: no safe stop, no exit handler,
+/// the kernel closes its file descriptors. Returns the instant of the kill.
+pub fn kill_host(device: &Device) -> std::time::Instant {
+    let mut child = Command::new(std::env::current_exe().unwrap())
+        .args(["--exact", "host_child", "--nocapture", "--test-threads", "1"])
+        .env(HOST_CHILD_ENVIRONMENT, device.to_string())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut returned = 0;
+    for line in BufReader::new(child.stdout.take().unwrap())
+        .lines()
+        .map_while(Result::ok)
+    {
+        if let Some(count) = line.strip_prefix("exchanged ") {
+            returned = count.parse().unwrap();
+            if returned >= EXCHANGES_BEFORE_KILL {
+                break;
+            }
+        }
+    }
+    // std's Child::kill sends SIGKILL.
+    child.kill().unwrap();
+    let killed = std::time::Instant::now();
+    child.wait().unwrap();
+    assert!(
+        returned >= EXCHANGES_BEFORE_KILL,
+        "the host stopped after {returned} exchanges"
+    );
+    killed
+}

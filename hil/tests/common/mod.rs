@@ -277,7 +277,13 @@ pub fn run_host_until_killed(connect: impl FnOnce(&Device) -> Box<dyn softfinger
 /// the kernel closes its file descriptors. Returns the instant of the kill.
 pub fn kill_host(device: &Device) -> std::time::Instant {
     let mut child = Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "host_child", "--nocapture", "--test-threads", "1"])
+        .args([
+            "--exact",
+            "host_child",
+            "--nocapture",
+            "--test-threads",
+            "1",
+        ])
         .env(HOST_CHILD_ENVIRONMENT, device.to_string())
         .stdout(Stdio::piped())
         .spawn()

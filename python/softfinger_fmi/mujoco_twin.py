@@ -316,12 +316,15 @@ def _grasp_poses(hand, model, data, penetration):
     return np.array(poses), np.array(torques)
 
 
-def build(hand_path, timestep=None, noslip_iterations=10, stiffness=None):
+def build(hand_path, timestep=None, noslip_iterations=10, stiffness=None, internal_force=None):
     """The twin of the hand file at `hand_path`, MuJoCo step `timestep` (s; by default the
-    hand's control period), contacts of solref stiffness `stiffness` (default: calibrated)."""
+    hand's control period), contacts of solref stiffness `stiffness` (default: calibrated),
+    grasp feed-forward for `internal_force` (N; default the file's)."""
     import mujoco
 
     hand = load_hand(hand_path)
+    if internal_force is not None:
+        hand["controller"]["internal_force"] = internal_force
     period = hand["control_period"]
     timestep = period if timestep is None else timestep
     steps = round(period / timestep)

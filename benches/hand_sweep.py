@@ -1,0 +1,179 @@
+"""The hand-sweep anchor (issue 27): the same N runs of the spatial three-finger grasp
+(examples/sweeps/spatial-grasp.toml's friction x internal-force grid, scaled to FRICTIONS x
+FORCES runs) through
+
+  (a) `softfinger sweep` (the Rust CLI, RAYON_NUM_THREADS threads), its own simulation time
+      (the line `N runs of T s in S s`), and
+  (b) `mujoco.rollout.rollout` of the repository's MuJoCo twin (python/softfinger_fmi/
+      mujoco_twin.py) with one model per run (the Coulomb friction of its contact pairs set
+      per run, the grasp's feed-forward per internal force), on as many threads as (a), timed
+      around the rollout call (the models, controls and initial states are built before).
+
+Both do the hand's whole 1.5 s task (750 control periods of 2 ms; MuJoCo at a 2 ms step with
+noslip 10, the twin of benches/mujoco_twin.py). The repetitions alternate (a) and (b) so that
+they share the machine's load; the medians, both rates and the ratio softfinger / MuJoCo are
+printed and written to result.json and result.md in --out. Skipped (exit 0, the reason
+printed) when the `mujoco` package is not importable.
+
+Needs target/release/softfinger (cargo build --release --bin softfinger).
+Run: PYTHONPATH=python .venv/bin/python benches/hand_sweep.py [--repetitions 5] [--threads 2]
+"""
+
+import argparse
+import copy
+import json
+import os
+import platform
+import re
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+TARGET = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+CLI = TARGET / "release" / "softfinger"
+HAND = ROOT / "examples" / "hands" / "spatial-three-finger.toml"
+#: The grid: examples/sweeps/spatial-grasp.toml's ranges, 20 x 10 = 200 runs.
+FRICTIONS = np.linspace(0.15, 0.8, 20)  # Coulomb mu of every fingertip (1)
+FORCES = np.linspace(1.0, 6.0, 10)  # mean normal grasp force (N)
+
+
+def sweep_file(directory):
+    """The scaled spatial-grasp sweep, friction-major as the grid expands."""
+    path = directory / "spatial-grasp-scaled.toml"
+    path.write_text(
+        f'base = "{HAND}"\n\n[grid]\n'
+        f'"fingers[*].fingertip.friction" = [{", ".join(repr(float(v)) for v in FRICTIONS)}]\n'
+        f'"controller.internal_force" = [{", ".join(repr(float(v)) for v in FORCES)}]\n'
+    )
+    return path
+
+
+def softfinger_seconds(sweep, out, threads):
+    """One `softfinger sweep`: its own simulation time (s) and the number of runs."""
+    environment = dict(os.environ, RAYON_NUM_THREADS=str(threads))
+    result = subprocess.run(
+        [str(CLI), "sweep", str(sweep), "--out", str(out)],
+        check=True, capture_output=True, text=True, env=environment,
+    )
+    match = re.search(r"(\d+) runs of \S+ s in ([0-9.]+) s", result.stdout)
+    if match is None:
+        raise RuntimeError(f"softfinger sweep printed no rate:\n{result.stdout}{result.stderr}")
+    return float(match.group(2)), int(match.group(1))
+
+
+class MujocoBatch:
+    """One twin model per run with its friction and feed-forward, the controls of every run,
+    the initial states and the output buffer: everything but the rollout itself."""
+
+    def __init__(self, mujoco, twin_module, threads):
+        from mujoco import rollout
+
+        self.rollout = rollout.rollout
+        base = twin_module.build(HAND, timestep=0.002, noslip_iterations=10)
+        self.final_z = twin_module.desired_object_position(base.hand, base.hand["task"]["duration"])[2]
+        self.object_address = base.object_address
+        twins = {
+            force: twin_module.build(HAND, 0.002, 10, stiffness=base.stiffness, internal_force=force)
+            for force in FORCES
+        }
+        self.models, controls, states = [], [], []
+        spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+        for friction in FRICTIONS:
+            for force in FORCES:
+                twin = twins[force]
+                model = copy.copy(twin.model)
+                model.pair_friction[:, 0:2] = friction
+                self.models.append(model)
+                controls.append(twin.commands[:-1])
+                twin.reset()
+                state = np.empty(mujoco.mj_stateSize(model, spec))
+                mujoco.mj_getState(model, twin.data, state, spec)
+                states.append(state)
+        self.controls = np.ascontiguousarray(controls)
+        self.initial = np.array(states)
+        self.datas = [mujoco.MjData(self.models[0]) for _ in range(threads)]
+        self.states = np.empty((len(self.models), self.controls.shape[1], self.initial.shape[1]))
+
+    def seconds(self):
+        """One rollout of every run; its wall time (s)."""
+        start = time.perf_counter()
+        self.rollout(self.models, self.datas, self.initial, self.controls, state=self.states)
+        return time.perf_counter() - start
+
+    def held(self, tolerance=1e-3):
+        """Runs whose sphere ends within `tolerance` (m) of the task's final height."""
+        # FULLPHYSICS state: time, then qpos.
+        z = self.states[:, -1, 1 + self.object_address + 2]
+        return int(np.sum(np.abs(z - self.final_z) < tolerance))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--repetitions", type=int, default=5)
+    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--out", type=Path, default=TARGET / "hand-sweep")
+    arguments = parser.parse_args()
+    try:
+        import mujoco
+    except ImportError as error:
+        print(f"benches/hand_sweep.py: skipped: the mujoco package is not importable ({error}); "
+              "scripts/python-env installs it as an optional package")
+        return 0
+    if not CLI.is_file():
+        print(f"benches/hand_sweep.py: build {CLI} first (cargo build --release --bin softfinger)",
+              file=sys.stderr)
+        return 1
+    sys.path.insert(0, str(ROOT / "python"))
+    from softfinger_fmi import mujoco_twin
+
+    arguments.out.mkdir(parents=True, exist_ok=True)
+    sweep = sweep_file(arguments.out)
+    batch = MujocoBatch(mujoco, mujoco_twin, arguments.threads)
+    runs = len(batch.models)
+    samples = {"softfinger sweep": [], "mujoco.rollout": []}
+    for _ in range(arguments.repetitions):
+        seconds, swept = softfinger_seconds(sweep, arguments.out / "softfinger", arguments.threads)
+        if swept != runs:
+            raise RuntimeError(f"softfinger sweep ran {swept} runs, the rollout {runs}")
+        samples["softfinger sweep"].append(seconds)
+        samples["mujoco.rollout"].append(batch.seconds())
+    rates = {name: runs / statistics.median(values) for name, values in samples.items()}
+    ratio = rates["softfinger sweep"] / rates["mujoco.rollout"]
+    result = {
+        "measured": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+        "machine": f"{platform.machine()}, {os.cpu_count()} cores, load average "
+                   f"{' '.join(f'{x:.1f}' for x in os.getloadavg())} at the end",
+        "mujoco": mujoco.__version__,
+        "runs": runs,
+        "threads": arguments.threads,
+        "repetitions": arguments.repetitions,
+        "seconds": samples,
+        "runs_per_second": rates,
+        "ratio_softfinger_to_mujoco": ratio,
+        "mujoco_runs_holding_the_sphere_within_1_mm": batch.held(),
+    }
+    (arguments.out / "result.json").write_text(json.dumps(result, indent=2) + "\n")
+    markdown = "\n".join([
+        f"Measured {result['measured']}, {result['machine']}, MuJoCo {result['mujoco']}: "
+        f"{runs} runs of the spatial grasp's 1.5 s task on {arguments.threads} threads, median of "
+        f"{arguments.repetitions} alternating repetitions.",
+        "",
+        "| engine | median (s) | runs/s |",
+        "|---|---|---|",
+        *[f"| {name} | {statistics.median(values):.3f} | {rates[name]:.1f} |" for name, values in samples.items()],
+        "",
+        f"Ratio softfinger / mujoco.rollout: {ratio:.2f} "
+        f"(MuJoCo's sphere ends within 1 mm of the task in {result['mujoco_runs_holding_the_sphere_within_1_mm']} of {runs} runs)",
+    ])
+    (arguments.out / "result.md").write_text(markdown + "\n")
+    print(markdown)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

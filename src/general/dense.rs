@@ -4,7 +4,7 @@
 use nalgebra::storage::{RawStorage, RawStorageMut};
 use nalgebra::{DMatrix, Dim, Matrix, Matrix4};
 
-use super::scalar::Real;
+use super::scalar::{Arithmetic, Real};
 
 /// out = alpha a b + beta out, by plain loops: nalgebra's gemm hands matrices above a small
 /// size to matrixmultiply, which allocates packing buffers on every call.
@@ -89,7 +89,8 @@ pub(crate) fn lu_solve_in_place(a: &mut DMatrix<f64>, b: &mut DMatrix<f64>) -> b
 
 /// Cholesky factorisation in place (lower triangle holds L); false if not positive definite.
 /// Works on any square matrix or view (the per-finger blocks are views of 4 x 4 matrices).
-pub(crate) fn cholesky_in_place<T: Real, R: Dim, C: Dim, S: RawStorageMut<T, R, C>>(
+/// In lanes, false when any lane's matrix is not.
+pub(crate) fn cholesky_in_place<T: Arithmetic, R: Dim, C: Dim, S: RawStorageMut<T, R, C>>(
     a: &mut Matrix<T, R, C, S>,
 ) -> bool {
     let n = a.nrows();
@@ -99,10 +100,10 @@ pub(crate) fn cholesky_in_place<T: Real, R: Dim, C: Dim, S: RawStorageMut<T, R, 
             diagonal -= a[(j, k)] * a[(j, k)];
         }
         // Not positive, or NaN.
-        if diagonal.partial_cmp(&T::zero()) != Some(std::cmp::Ordering::Greater) {
+        if !diagonal.is_positive() {
             return false;
         }
-        let root = diagonal.sqrt();
+        let root = diagonal.square_root();
         a[(j, j)] = root;
         for i in j + 1..n {
             let mut value = a[(i, j)];

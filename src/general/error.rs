@@ -58,6 +58,14 @@ pub enum GeneralError {
         /// The value.
         value: f64,
     },
+    /// A finger index (0-based) beyond the hand's fingers.
+    #[error("finger {finger} does not exist: the hand has fingers 0 to {}", .count - 1)]
+    FingerIndex {
+        /// The index asked for.
+        finger: usize,
+        /// How many fingers the hand has.
+        count: usize,
+    },
     /// The plant state diverged.
     #[error("the plant state diverged at t = {time} s (an unstable closed loop leaving the grasp, or a hand stiffer than the integrator resolves within its step limits)")]
     Diverged {

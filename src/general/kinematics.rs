@@ -6,10 +6,10 @@
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, SMatrix, Vector3, Vector4};
 
 use super::dense::{cholesky_in_place, cholesky_solve_small};
-use super::hand::{Finger, HandModel};
+use super::hand::{Finger, HandModel, Joint};
 use super::joint::JointKind;
 use super::object::ObjectPose;
-use super::scalar::{AngleBase, Real};
+use super::scalar::{AngleBase, Arithmetic, Real};
 
 /// Kinematics and dynamics of one finger at one state (allocating; for tests and tools).
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
@@ -44,7 +44,7 @@ type JointVectors<T> = [Vector3<T>; MAX_FINGER_JOINTS];
 /// The per-finger terms: everything at one configuration and velocity. The matrices are
 /// 4 x 4 with the finger's n joints in their leading rows or columns.
 #[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
-pub(crate) struct FingerTerms<T: Real = f64> {
+pub(crate) struct FingerTerms<T: Arithmetic = f64> {
     joint_count: usize,
     origin: JointVectors<T>,
     axis: JointVectors<T>,
@@ -86,7 +86,7 @@ pub(crate) const UNSET_ANGLES: FingerAngles = [AngleBase::UNSET; MAX_FINGER_JOIN
 
 /// The rotation by an angle with sine `sin` and cosine `cos` about the unit `axis`
 /// (Rodrigues: cos I + sin [a]x + (1 - cos) a a^T).
-fn axis_rotation<T: Real>(axis: &Vector3<f64>, sin: T, cos: T) -> Matrix3<T> {
+fn axis_rotation<T: Arithmetic>(axis: &Vector3<f64>, sin: T, cos: T) -> Matrix3<T> {
     let versine = T::one() - cos;
     let (x, y, z) = (T::from(axis.x), T::from(axis.y), T::from(axis.z));
     Matrix3::new(
@@ -134,7 +134,10 @@ fn skew<T: Real>(v: &Vector3<T>) -> Matrix3<T> {
     Matrix3::new(zero, -v.z, v.y, v.z, zero, -v.x, -v.y, v.x, zero)
 }
 
-impl<T: Real> FingerTerms<T> {
+/// (sin, cos) of every joint angle of a finger; a prismatic joint's entry is not read.
+pub(crate) type JointSines<T> = [(T, T); MAX_FINGER_JOINTS];
+
+impl<T: Arithmetic> FingerTerms<T> {
     pub fn new(finger: &Finger) -> FingerTerms<T> {
         let n = finger.joint_count();
         assert!(
@@ -165,47 +168,53 @@ impl<T: Real> FingerTerms<T> {
         }
     }
 
-    /// Frames, Jacobians, I*, gravity forces and, when asked, the factor of the weighted Gram
-    /// matrix at joint positions `q` (sines from `angles`); `contact_frame` is the contact
-    /// frame in the world (it sets which world directions are active).
-    pub fn configure(
+    /// Frames, Jacobians, I* (with its factor) and gravity forces at joint positions `q`
+    /// whose revolute joints have the sines and cosines `sines`.
+    pub fn configure_with_sines(
         &mut self,
         finger: &Finger,
-        (q, angles): (&[T], &mut FingerAngles),
+        q: &[T],
+        sines: &JointSines<T>,
         gravity: &Vector3<f64>,
-        contact_frame: &Matrix3<T>,
-        inverse: Inverse,
     ) {
         // One copy per joint count, so that the loops have fixed bounds and unroll.
         match self.joint_count {
-            1 => self.configure_joints::<1>(finger, (q, angles), gravity),
-            2 => self.configure_joints::<2>(finger, (q, angles), gravity),
-            3 => self.configure_joints::<3>(finger, (q, angles), gravity),
-            _ => self.configure_joints::<MAX_FINGER_JOINTS>(finger, (q, angles), gravity),
-        }
-        self.inverse_ready = false;
-        if inverse == Inverse::Needed {
-            self.factor_inverse(finger, contact_frame);
+            1 => self.configure_joints::<1>(finger, q, sines, gravity),
+            2 => self.configure_joints::<2>(finger, q, sines, gravity),
+            3 => self.configure_joints::<3>(finger, q, sines, gravity),
+            _ => self.configure_joints::<MAX_FINGER_JOINTS>(finger, q, sines, gravity),
         }
     }
 
-    /// [`FingerTerms::configure`] without the generalised inverse for a finger of `N` joints.
+    /// [`FingerTerms::configure_with_sines`] for a finger of `N` joints.
+    #[inline(always)]
     fn configure_joints<const N: usize>(
         &mut self,
         finger: &Finger,
-        (q, angles): (&[T], &mut FingerAngles),
+        q: &[T],
+        sines: &JointSines<T>,
         gravity: &Vector3<f64>,
     ) {
-        let (joints, q) = (&finger.joints[..N], &q[..N]);
-        let gravity: Vector3<T> = T::lift(gravity);
+        let joints = &finger.joints[..N];
+        self.place_links::<N>(finger, &q[..N], sines);
+        self.link_jacobians::<N>(joints);
+        self.joint_space_inertia::<N>(joints, gravity);
+        self.mass_factor = self.mass;
+        self.mass_ok = cholesky_in_place(&mut self.mass_factor.fixed_view_mut::<N, N>(0, 0));
+    }
+
+    /// The joint frames, link centres of mass and world inertias, and the fingertip's pose
+    /// (eq. 1), from the base outwards.
+    #[inline(always)]
+    fn place_links<const N: usize>(&mut self, finger: &Finger, q: &[T], sines: &JointSines<T>) {
         let mut rotation: Matrix3<T> = T::lift(&finger.base_rotation);
         let mut position: Vector3<T> = T::lift(&finger.base_position);
-        for (j, joint) in joints.iter().enumerate() {
+        for (j, joint) in finger.joints[..N].iter().enumerate() {
             let origin = position + rotation * T::lift(&joint.offset);
             let axis = rotation * T::lift(&joint.axis);
             match joint.kind {
                 JointKind::Revolute => {
-                    let (sin, cos) = q[j].joint_sin_cos(&mut angles[j]);
+                    let (sin, cos) = sines[j];
                     rotation *= axis_rotation(&joint.axis, sin, cos);
                     position = origin;
                 }
@@ -228,6 +237,11 @@ impl<T: Real> FingerTerms<T> {
         self.tip_position = position + rotation * T::lift(&finger.tip_offset);
         self.tip_rotation = rotation;
         self.tip_axis = rotation * T::lift(&finger.tip_axis);
+    }
+
+    /// The fingertip Jacobian G and every link centre of mass's Jacobian columns.
+    #[inline(always)]
+    fn link_jacobians<const N: usize>(&mut self, joints: &[Joint]) {
         for (k, joint) in joints.iter().enumerate() {
             let (linear, angular) = match joint.kind {
                 JointKind::Revolute => (
@@ -252,6 +266,12 @@ impl<T: Real> FingerTerms<T> {
                 self.angular_jacobian[j][k] = angular;
             }
         }
+    }
+
+    /// I* (eq. 15: links and reflected motor inertia) and the generalised gravity forces.
+    #[inline(always)]
+    fn joint_space_inertia<const N: usize>(&mut self, joints: &[Joint], gravity: &Vector3<f64>) {
+        let gravity: Vector3<T> = T::lift(gravity);
         self.mass = Matrix4::zeros();
         self.gravity_torque = Vector4::zeros();
         for (j, joint) in joints.iter().enumerate() {
@@ -277,8 +297,32 @@ impl<T: Real> FingerTerms<T> {
                 self.mass[(k, l)] = self.mass[(l, k)];
             }
         }
-        self.mass_factor = self.mass;
-        self.mass_ok = cholesky_in_place(&mut self.mass_factor.fixed_view_mut::<N, N>(0, 0));
+    }
+}
+
+impl<T: Real> FingerTerms<T> {
+    /// Frames, Jacobians, I*, gravity forces and, when asked, the factor of the weighted Gram
+    /// matrix at joint positions `q` (sines from `angles`); `contact_frame` is the contact
+    /// frame in the world (it sets which world directions are active).
+    pub fn configure(
+        &mut self,
+        finger: &Finger,
+        (q, angles): (&[T], &mut FingerAngles),
+        gravity: &Vector3<f64>,
+        contact_frame: &Matrix3<T>,
+        inverse: Inverse,
+    ) {
+        let mut sines = [(T::zero(), T::one()); MAX_FINGER_JOINTS];
+        for (j, joint) in finger.joints.iter().enumerate() {
+            if joint.kind == JointKind::Revolute {
+                sines[j] = q[j].joint_sin_cos(&mut angles[j]);
+            }
+        }
+        self.configure_with_sines(finger, q, &sines, gravity);
+        self.inverse_ready = false;
+        if inverse == Inverse::Needed {
+            self.factor_inverse(finger, contact_frame);
+        }
     }
 
     /// The factor of the weighted Gram matrix behind G^+ at the configured joint positions,

@@ -27,6 +27,7 @@ pub mod import;
 mod integrator;
 mod joint;
 mod kinematics;
+pub mod lanes;
 mod modal;
 mod model_terms;
 mod object;

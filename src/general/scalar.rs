@@ -1,30 +1,83 @@
 //! The scalar the plant's equations are evaluated in: `f64` to simulate, or a dual number
 //! (value and directional derivative, forward-mode automatic differentiation) for the exact
 //! partial derivatives an FMU reports. The kinematics, contact forces and dynamics are written
-//! once, generic over [`Real`].
+//! once, generic over [`Real`]; the parts that need only the field's arithmetic (the finger's
+//! frames, Jacobians and inertia) over [`Arithmetic`], which the sweep's lanes
+//! ([`Lanes`]) have too.
 
-use nalgebra::{RealField, SMatrix};
+use nalgebra::{ClosedAddAssign, ClosedDivAssign, ClosedMulAssign, ClosedSubAssign};
+use nalgebra::{RealField, SMatrix, Scalar};
 use num_dual::Dual64;
 
-/// A real scalar of the plant's equations.
-pub(crate) trait Real: RealField + Copy + From<f64> {
-    /// (sin, cos) of a joint angle, from the joint's base angle when near it (see
-    /// [`AngleBase`]).
-    fn joint_sin_cos(self, base: &mut AngleBase) -> (Self, Self);
+use super::lanes::Lanes;
 
+/// The arithmetic of a scalar: the four operations, constants, the square root and a sign
+/// test, which the lanes do element by element.
+pub(crate) trait Arithmetic:
+    Scalar
+    + Copy
+    + From<f64>
+    + num_traits::Zero
+    + num_traits::One
+    + ClosedAddAssign
+    + ClosedSubAssign
+    + ClosedMulAssign
+    + ClosedDivAssign
+    + std::ops::Neg<Output = Self>
+{
     /// A matrix of constants (the hand's parameters) in this scalar; for `f64` the matrix
     /// itself, so that the simulation's arithmetic is what it would be without the generics.
     fn lift<const R: usize, const C: usize>(matrix: &SMatrix<f64, R, C>) -> SMatrix<Self, R, C>;
+
+    /// The square root (of every lane).
+    fn square_root(self) -> Self;
+
+    /// Whether the value (every lane's) is above zero; NaN is not.
+    fn is_positive(self) -> bool;
+}
+
+/// A real scalar of the plant's equations.
+pub(crate) trait Real: Arithmetic + RealField {
+    /// (sin, cos) of a joint angle, from the joint's base angle when near it (see
+    /// [`AngleBase`]).
+    fn joint_sin_cos(self, base: &mut AngleBase) -> (Self, Self);
+}
+
+impl Arithmetic for f64 {
+    #[inline(always)]
+    fn lift<const R: usize, const C: usize>(matrix: &SMatrix<f64, R, C>) -> SMatrix<f64, R, C> {
+        *matrix
+    }
+
+    #[inline(always)]
+    fn square_root(self) -> f64 {
+        self.sqrt()
+    }
+
+    #[inline(always)]
+    fn is_positive(self) -> bool {
+        self > 0.0
+    }
 }
 
 impl Real for f64 {
     fn joint_sin_cos(self, base: &mut AngleBase) -> (f64, f64) {
         base.sin_cos(self)
     }
+}
 
-    #[inline(always)]
-    fn lift<const R: usize, const C: usize>(matrix: &SMatrix<f64, R, C>) -> SMatrix<f64, R, C> {
-        *matrix
+impl Arithmetic for Dual64 {
+    fn lift<const R: usize, const C: usize>(matrix: &SMatrix<f64, R, C>) -> SMatrix<Dual64, R, C> {
+        matrix.map(Dual64::from)
+    }
+
+    fn square_root(self) -> Dual64 {
+        nalgebra::ComplexField::sqrt(self)
+    }
+
+    /// By the value, as the comparison of dual numbers is.
+    fn is_positive(self) -> bool {
+        self.re > 0.0
     }
 }
 
@@ -34,9 +87,22 @@ impl Real for Dual64 {
     fn joint_sin_cos(self, _base: &mut AngleBase) -> (Dual64, Dual64) {
         nalgebra::ComplexField::sin_cos(self)
     }
+}
 
-    fn lift<const R: usize, const C: usize>(matrix: &SMatrix<f64, R, C>) -> SMatrix<Dual64, R, C> {
-        matrix.map(Dual64::from)
+impl<const N: usize> Arithmetic for Lanes<N> {
+    #[inline(always)]
+    fn lift<const R: usize, const C: usize>(matrix: &SMatrix<f64, R, C>) -> SMatrix<Self, R, C> {
+        matrix.map(Lanes::splat)
+    }
+
+    #[inline(always)]
+    fn square_root(self) -> Lanes<N> {
+        self.sqrt()
+    }
+
+    #[inline(always)]
+    fn is_positive(self) -> bool {
+        self.all_positive()
     }
 }
 
@@ -67,7 +133,7 @@ impl AngleBase {
 
     /// (sin, cos) of `angle`, from the base when near it; otherwise from the library, and a
     /// finite `angle` becomes the base.
-    fn sin_cos(&mut self, angle: f64) -> (f64, f64) {
+    pub(crate) fn sin_cos(&mut self, angle: f64) -> (f64, f64) {
         let offset = angle - self.angle;
         if offset.abs() <= NEAR_BASE {
             return self.at_offset(offset);

@@ -1,0 +1,257 @@
+//! A lane scalar: `N` independent `f64` values (one per run of a sweep) that every arithmetic
+//! operation treats element by element, so that one pass through the equations evaluates `N`
+//! runs. Each lane's value is what the same operations in `f64` give, bit for bit: the
+//! operations are the IEEE ones, lane by lane, in the same order. The loops over `[f64; N]`
+//! are left to LLVM's vectoriser (4 x f64 per AVX2 instruction, 2 per SSE2 one); no crate is
+//! needed for that, and the lane type stays a plain array that serde and tests can read.
+
+use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+
+use nalgebra::Matrix4;
+
+use super::error::GeneralError;
+use super::hand::HandModel;
+use super::joint::JointKind;
+use super::kinematics::{FingerAngles, FingerTerms, JointSines, MAX_FINGER_JOINTS, UNSET_ANGLES};
+
+/// `N` values in lockstep, one per lane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lanes<const N: usize>(pub [f64; N]);
+
+impl<const N: usize> Lanes<N> {
+    /// Every lane `value`.
+    #[inline(always)]
+    pub fn splat(value: f64) -> Lanes<N> {
+        Lanes([value; N])
+    }
+
+    /// The lanes from a function of the lane index.
+    #[inline(always)]
+    pub fn from_fn(value: impl FnMut(usize) -> f64) -> Lanes<N> {
+        Lanes(std::array::from_fn(value))
+    }
+
+    /// Each lane's square root.
+    #[inline(always)]
+    pub fn sqrt(self) -> Lanes<N> {
+        Lanes(self.0.map(f64::sqrt))
+    }
+
+    /// Whether every lane is above zero (a NaN lane is not).
+    #[inline(always)]
+    pub fn all_positive(self) -> bool {
+        self.0.iter().all(|&value| value > 0.0)
+    }
+}
+
+impl<const N: usize> Default for Lanes<N> {
+    fn default() -> Lanes<N> {
+        Lanes::splat(0.0)
+    }
+}
+
+impl<const N: usize> From<f64> for Lanes<N> {
+    #[inline(always)]
+    fn from(value: f64) -> Lanes<N> {
+        Lanes::splat(value)
+    }
+}
+
+/// The element-wise binary operators and their assigning forms.
+macro_rules! lane_operator {
+    ($trait:ident, $method:ident, $assign_trait:ident, $assign_method:ident, $op:tt) => {
+        impl<const N: usize> $trait for Lanes<N> {
+            type Output = Lanes<N>;
+            #[inline(always)]
+            fn $method(self, other: Lanes<N>) -> Lanes<N> {
+                Lanes(std::array::from_fn(|lane| self.0[lane] $op other.0[lane]))
+            }
+        }
+        impl<const N: usize> $assign_trait for Lanes<N> {
+            #[inline(always)]
+            fn $assign_method(&mut self, other: Lanes<N>) {
+                *self = *self $op other;
+            }
+        }
+    };
+}
+
+lane_operator!(Add, add, AddAssign, add_assign, +);
+lane_operator!(Sub, sub, SubAssign, sub_assign, -);
+lane_operator!(Mul, mul, MulAssign, mul_assign, *);
+lane_operator!(Div, div, DivAssign, div_assign, /);
+
+impl<const N: usize> Neg for Lanes<N> {
+    type Output = Lanes<N>;
+    #[inline(always)]
+    fn neg(self) -> Lanes<N> {
+        Lanes(self.0.map(|value| -value))
+    }
+}
+
+impl<const N: usize> num_traits::Zero for Lanes<N> {
+    #[inline(always)]
+    fn zero() -> Lanes<N> {
+        Lanes::splat(0.0)
+    }
+
+    fn is_zero(&self) -> bool {
+        self.0.iter().all(|&value| value == 0.0)
+    }
+}
+
+impl<const N: usize> num_traits::One for Lanes<N> {
+    #[inline(always)]
+    fn one() -> Lanes<N> {
+        Lanes::splat(1.0)
+    }
+}
+
+/// One finger's configuration terms (frames, fingertip Jacobian G, joint-space inertia I*
+/// with its Cholesky factor, gravity forces; eqs. 1, 13, 15) at `L` joint configurations at
+/// once, one per lane: the first piece of the plant evaluated in lanes. Every lane's terms
+/// equal the scalar plant's at that configuration bit for bit (the sines come from each
+/// lane's own angle bases, the rest is the same arithmetic lane by lane).
+#[derive(Clone, Debug)]
+pub struct FingerLanes<const L: usize> {
+    finger: usize,
+    terms: FingerTerms<Lanes<L>>,
+    angles: [FingerAngles; L],
+}
+
+impl<const L: usize> FingerLanes<L> {
+    /// The terms of finger `finger` (0-based) of `hand`, not configured yet.
+    pub fn new(hand: &HandModel, finger: usize) -> Result<FingerLanes<L>, GeneralError> {
+        let count = hand.finger_count();
+        let model = hand
+            .fingers
+            .get(finger)
+            .ok_or(GeneralError::FingerIndex { finger, count })?;
+        Ok(FingerLanes {
+            finger,
+            terms: FingerTerms::new(model),
+            angles: [UNSET_ANGLES; L],
+        })
+    }
+
+    /// Configures every lane at its joint positions (rad for revolute, m for prismatic
+    /// joints): `joint_positions[j]` holds joint j's position in every lane.
+    pub fn configure(
+        &mut self,
+        hand: &HandModel,
+        joint_positions: &[Lanes<L>],
+    ) -> Result<(), GeneralError> {
+        let finger = &hand.fingers[self.finger];
+        let joints = finger.joint_count();
+        if joint_positions.len() != joints {
+            return Err(GeneralError::WrongLength {
+                what: "finger joint positions",
+                expected: joints,
+                got: joint_positions.len(),
+            });
+        }
+        let mut sines: JointSines<Lanes<L>> =
+            [(Lanes::splat(0.0), Lanes::splat(1.0)); MAX_FINGER_JOINTS];
+        for (j, joint) in finger.joints.iter().enumerate() {
+            if joint.kind == JointKind::Revolute {
+                for lane in 0..L {
+                    let (sin, cos) = self.angles[lane][j].sin_cos(joint_positions[j].0[lane]);
+                    (sines[j].0 .0[lane], sines[j].1 .0[lane]) = (sin, cos);
+                }
+            }
+        }
+        self.terms
+            .configure_with_sines(finger, joint_positions, &sines, &hand.gravity);
+        Ok(())
+    }
+
+    /// G (4 x n in the leading columns) of lane `lane`.
+    pub fn jacobian(&self, lane: usize) -> Matrix4<f64> {
+        self.terms.jacobian.map(|value| value.0[lane])
+    }
+
+    /// I* (n x n in the leading block) of lane `lane`.
+    pub fn mass_matrix(&self, lane: usize) -> Matrix4<f64> {
+        self.terms.mass.map(|value| value.0[lane])
+    }
+
+    /// Whether I* is positive definite in every lane (its factor exists).
+    pub fn mass_factored(&self) -> bool {
+        self.terms.mass_ok
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{FingerLanes, Lanes};
+    use crate::general::{HandDescription, HandModel};
+
+    #[test]
+    fn every_lane_of_a_finger_is_the_scalar_configuration() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/examples/hands/spatial-three-finger.toml"
+        );
+        let hand =
+            HandModel::new(&HandDescription::load(std::path::Path::new(path)).unwrap()).unwrap();
+        let configurations = [
+            [0.0, 0.5236, -1.0472],
+            [0.1, 0.6, -1.1],
+            [-0.2, 0.3, -0.9],
+            [0.05, 0.55, -1.0],
+        ];
+        let still = [0.0; 3];
+        for finger in 0..hand.finger_count() {
+            let mut lanes = FingerLanes::<4>::new(&hand, finger).unwrap();
+            let positions: Vec<Lanes<4>> = (0..3)
+                .map(|j| Lanes::from_fn(|lane| configurations[lane][j]))
+                .collect();
+            lanes.configure(&hand, &positions).unwrap();
+            assert!(lanes.mass_factored());
+            for (lane, q) in configurations.iter().enumerate() {
+                let scalar = hand.finger_kinematics(finger, q, &still, &hand.initial_object_pose());
+                let (jacobian, mass) = (lanes.jacobian(lane), lanes.mass_matrix(lane));
+                for r in 0..4 {
+                    for c in 0..3 {
+                        assert_eq!(
+                            jacobian[(r, c)].to_bits(),
+                            scalar.jacobian[(r, c)].to_bits()
+                        );
+                    }
+                }
+                for r in 0..3 {
+                    for c in 0..3 {
+                        assert_eq!(mass[(r, c)].to_bits(), scalar.mass_matrix[(r, c)].to_bits());
+                    }
+                }
+            }
+        }
+        assert!(FingerLanes::<4>::new(&hand, 3).is_err());
+        let mut lanes = FingerLanes::<2>::new(&hand, 0).unwrap();
+        assert!(
+            lanes.configure(&hand, &[Lanes::splat(0.0); 2]).is_err(),
+            "3 joints, 2 given"
+        );
+    }
+
+    #[test]
+    fn every_lane_is_the_f64_operation() {
+        let a = Lanes([1.5, -2.0, 3.25, f64::NAN]);
+        let b = Lanes([0.1, 7.0, -0.3, 1.0]);
+        let expected = |f: fn(f64, f64) -> f64| Lanes::<4>::from_fn(|lane| f(a.0[lane], b.0[lane]));
+        for (got, want) in [
+            (a + b, expected(|x, y| x + y)),
+            (a - b, expected(|x, y| x - y)),
+            (a * b, expected(|x, y| x * y)),
+            (a / b, expected(|x, y| x / y)),
+        ] {
+            for lane in 0..4 {
+                assert_eq!(got.0[lane].to_bits(), want.0[lane].to_bits(), "lane {lane}");
+            }
+        }
+        assert_eq!((-a).0[1], 2.0);
+        assert_eq!(b.sqrt().0[1], 7.0_f64.sqrt());
+        assert!(!a.all_positive(), "negative and NaN lanes");
+        assert!(Lanes([1.0, 2.0]).all_positive());
+    }
+}

@@ -63,14 +63,18 @@ macro_rules! lane_operator {
         impl<const N: usize> $trait for Lanes<N> {
             type Output = Lanes<N>;
             #[inline(always)]
-            fn $method(self, other: Lanes<N>) -> Lanes<N> {
-                Lanes(std::array::from_fn(|lane| self.0[lane] $op other.0[lane]))
+            fn $method(mut self, other: Lanes<N>) -> Lanes<N> {
+                self.$assign_method(other);
+                self
             }
         }
         impl<const N: usize> $assign_trait for Lanes<N> {
+            // A plain loop over the lanes, which LLVM turns into vector instructions.
             #[inline(always)]
             fn $assign_method(&mut self, other: Lanes<N>) {
-                *self = *self $op other;
+                for lane in 0..N {
+                    self.0[lane] = self.0[lane] $op other.0[lane];
+                }
             }
         }
     };

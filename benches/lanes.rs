@@ -1,0 +1,57 @@
+//! What lanes give on the plant's arithmetic: one finger's configuration (frames, Jacobian G,
+//! I* with its factor, gravity forces) of the spatial three-finger hand in L = 1, 2, 4 and 8
+//! lanes, timed per configuration (criterion's throughput is configurations per second). L = 1
+//! is the scalar code. Built for the x86-64 baseline by default; the AVX2 path is measured by
+//! building the same bench with `RUSTFLAGS="-C target-feature=+avx2,+fma"` (docs/performance.md).
+//! Run with `cargo bench --bench lanes`.
+// criterion_group! defines an undocumented public function.
+#![allow(missing_docs)]
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use std::hint::black_box;
+
+use softfinger::general::lanes::{FingerLanes, Lanes};
+use softfinger::general::{HandDescription, HandModel};
+
+/// Configurations per timed call, so that every width does the same work.
+const CONFIGURATIONS: usize = 8;
+
+fn configure<const L: usize>(criterion: &mut Criterion, hand: &HandModel) {
+    let mut group = criterion.benchmark_group("finger_configuration");
+    group.throughput(Throughput::Elements(CONFIGURATIONS as u64));
+    let mut lanes = FingerLanes::<L>::new(hand, 0).unwrap();
+    // Joint positions near the initial grasp, different per lane and per call.
+    let batches: Vec<Vec<Lanes<L>>> = (0..CONFIGURATIONS / L)
+        .map(|batch| {
+            (0..3)
+                .map(|joint| {
+                    Lanes::from_fn(|lane| {
+                        hand.initial_joint_positions()[joint] + 1e-3 * (batch * L + lane) as f64
+                    })
+                })
+                .collect()
+        })
+        .collect();
+    group.bench_function(format!("lanes_{L}"), |bencher| {
+        bencher.iter(|| {
+            for positions in &batches {
+                lanes.configure(hand, black_box(positions)).unwrap();
+                black_box(lanes.mass_factored());
+            }
+        })
+    });
+    group.finish();
+}
+
+fn widths(criterion: &mut Criterion) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("examples/hands/spatial-three-finger.toml");
+    let hand = HandModel::new(&HandDescription::load(&path).unwrap()).unwrap();
+    configure::<1>(criterion, &hand);
+    configure::<2>(criterion, &hand);
+    configure::<4>(criterion, &hand);
+    configure::<8>(criterion, &hand);
+}
+
+criterion_group!(benches, widths);
+criterion_main!(benches);

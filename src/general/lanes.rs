@@ -7,12 +7,13 @@
 
 use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
-use nalgebra::Matrix4;
+use nalgebra::{Matrix4, SMatrix};
 
 use super::error::GeneralError;
 use super::hand::HandModel;
 use super::joint::JointKind;
 use super::kinematics::{FingerAngles, FingerTerms, JointSines, MAX_FINGER_JOINTS, UNSET_ANGLES};
+use super::scalar::Arithmetic;
 
 /// `N` values in lockstep, one per lane.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -111,6 +112,23 @@ impl<const N: usize> num_traits::One for Lanes<N> {
     }
 }
 
+impl<const N: usize> Arithmetic for Lanes<N> {
+    #[inline(always)]
+    fn lift<const R: usize, const C: usize>(matrix: &SMatrix<f64, R, C>) -> SMatrix<Self, R, C> {
+        matrix.map(Lanes::splat)
+    }
+
+    #[inline(always)]
+    fn square_root(self) -> Lanes<N> {
+        self.sqrt()
+    }
+
+    #[inline(always)]
+    fn is_positive(self) -> bool {
+        self.all_positive()
+    }
+}
+
 /// One finger's configuration terms (frames, fingertip Jacobian G, joint-space inertia I*
 /// with its Cholesky factor, gravity forces; eqs. 1, 13, 15) at `L` joint configurations at
 /// once, one per lane: the first piece of the plant evaluated in lanes. Every lane's terms
@@ -199,7 +217,7 @@ mod tests {
         let hand =
             HandModel::new(&HandDescription::load(std::path::Path::new(path)).unwrap()).unwrap();
         let configurations = [
-            [0.0, 0.5236, -1.0472],
+            [0.0, 0.52, -1.05],
             [0.1, 0.6, -1.1],
             [-0.2, 0.3, -0.9],
             [0.05, 0.55, -1.0],

@@ -137,13 +137,36 @@ impl ModalConstraint {
         mass_factor: &Matrix6<f64>,
         stiffness: &DMatrix<f64>,
     ) -> bool {
+        let sigma = self.whitened_stiffness::<M>(mass_factor, stiffness);
+        self.orthonormalise_basis::<M>();
+        self.warm_start::<M>(&sigma);
+        let converged = self.jacobi::<M>();
+        for k in 0..M {
+            self.eigenvalues[k] = self.sigma[k][k];
+        }
+        let stiffest = self.eigenvalues[..M].iter().copied().fold(0.0, f64::max);
+        self.controllable = converged
+            && stiffest.is_finite()
+            && stiffest > 0.0
+            && self.eigenvalues[..M]
+                .iter()
+                .all(|&value| value > SOFTEST_MODE * stiffest);
+        self.controllable
+    }
+
+    /// Keeps the mass factor L and returns Sigma = L^-1 K_c L^-T: X = L^-1 K_c (forward
+    /// substitution per column), then Sigma = L^-1 X^T.
+    fn whitened_stiffness<const M: usize>(
+        &mut self,
+        mass_factor: &Matrix6<f64>,
+        stiffness: &DMatrix<f64>,
+    ) -> [[f64; DOFS]; DOFS] {
         let m = M;
         for r in 0..m {
             for c in 0..m {
                 self.mass_factor[r][c] = if c <= r { mass_factor[(r, c)] } else { 0.0 };
             }
         }
-        // X = L^-1 K_c (forward substitution per column), then Sigma = L^-1 X^T = L^-1 K_c L^-T.
         let mut x = [[0.0; DOFS]; DOFS];
         for c in 0..m {
             let mut column = [0.0; DOFS];
@@ -166,8 +189,13 @@ impl ModalConstraint {
                 sigma[r][c] = column[r];
             }
         }
-        self.orthonormalise_basis::<M>();
-        // Warm start: Sigma in the previous eigenbasis, U^T (Sigma U), symmetrised.
+        sigma
+    }
+
+    /// The Jacobi iteration's start: `sigma` in the previous eigenbasis, U^T (Sigma U),
+    /// symmetrised.
+    fn warm_start<const M: usize>(&mut self, sigma: &[[f64; DOFS]; DOFS]) {
+        let m = M;
         let mut rotated = [[0.0; DOFS]; DOFS];
         for r in 0..m {
             for q in 0..m {
@@ -186,18 +214,6 @@ impl ModalConstraint {
                 self.sigma[q][p] = mean;
             }
         }
-        let converged = self.jacobi::<M>();
-        for k in 0..m {
-            self.eigenvalues[k] = self.sigma[k][k];
-        }
-        let stiffest = self.eigenvalues[..m].iter().copied().fold(0.0, f64::max);
-        self.controllable = converged
-            && stiffest.is_finite()
-            && stiffest > 0.0
-            && self.eigenvalues[..m]
-                .iter()
-                .all(|&value| value > SOFTEST_MODE * stiffest);
-        self.controllable
     }
 
     /// Cyclic Jacobi rotations on `sigma`, accumulated into `basis`.

@@ -7,7 +7,7 @@ use nalgebra::{DMatrix, DVector};
 use super::hand::HandModel;
 use super::kinematics::contact_map_rate;
 use super::plant::HandData;
-use super::terms::{inertia_inverse, map_rate_parts, quadratic};
+use super::terms::{inertia_inverse, map_rate_parts, quadratic, HandTerms, Twist};
 
 /// The terms of eq. (20) at one plant state, tau - tau_phic = alpha nu_dot_o + beta + gamma1
 /// + gamma2 + gamma3, with the plant's own accelerations.
@@ -84,87 +84,105 @@ pub fn model_terms(hand: &HandModel, plant: &HandData) -> ModelTerms {
         deformation_rate: DVector::zeros(4 * hand.finger_count()),
         deformation_acceleration: DVector::zeros(4 * hand.finger_count()),
     };
-    let twist = state_terms.twist;
     let acceleration = state_terms.expand(&object_acceleration);
-    for (i, finger) in hand.fingers.iter().enumerate() {
-        let n = finger.joint_count();
-        let range = finger.first_joint..finger.first_joint + n;
-        let finger_terms = &state_terms.fingers[i];
-        let contact = &state_terms.contacts[i];
-        let (mut v, mut c, mut out) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
-        // d_ddot from the dynamics: u_ddot = G phi_ddot + G_dot phi_dot.
-        let mut tip_acceleration = contact.velocity.tip_bias;
-        for k in 0..n {
-            for row in 0..4 {
-                tip_acceleration[row] +=
-                    finger_terms.jacobian[(row, k)] * joint_accelerations[range.start + k];
-            }
-        }
-        let rate_map = contact_map_rate(
-            &contact
-                .velocity
-                .tip_velocity
-                .fixed_rows::<3>(0)
-                .into_owned(),
-            &twist,
-            &contact.frame.column(0).into_owned(),
-        );
-        let deformation_acceleration =
-            tip_acceleration - contact.map * acceleration - rate_map * twist;
-        terms
-            .deformation_rate
-            .fixed_rows_mut::<4>(4 * i)
-            .copy_from(&contact.rate_world);
-        terms
-            .deformation_acceleration
-            .fixed_rows_mut::<4>(4 * i)
-            .copy_from(&deformation_acceleration);
-        inertia_inverse(finger_terms, &deformation_acceleration, &mut v, &mut out);
-        terms.gamma1.rows_mut(range.start, n).copy_from_slice(&out);
-        // alpha columns.
-        for (column, &index) in state_terms.active.iter().enumerate() {
-            let x = contact.map.column(index).into_owned();
-            inertia_inverse(finger_terms, &x, &mut v, &mut out);
-            for k in 0..n {
-                terms.alpha[(range.start + k, column)] = out[k];
-            }
-        }
-        let rigid_rate = contact.map * twist;
-        let (rigid, deformation) =
-            map_rate_parts(finger_terms, contact, &state_terms.object_position, &twist);
-        quadratic(finger, finger_terms, &rigid_rate, &mut v, &mut c, &mut a);
-        inertia_inverse(finger_terms, &rigid, &mut v, &mut out);
-        for k in 0..n {
-            terms.beta[range.start + k] = out[k] + a[k] - finger_terms.gravity_torque[k];
-        }
-        quadratic(
-            finger,
-            finger_terms,
-            &contact.rate_world,
-            &mut v,
-            &mut c,
-            &mut b,
-        );
-        terms.gamma2.rows_mut(range.start, n).copy_from_slice(&b);
-        quadratic(
-            finger,
-            finger_terms,
-            &(rigid_rate + contact.rate_world),
-            &mut v,
-            &mut c,
-            &mut out,
-        );
-        let mut correction = vec![0.0; n];
-        inertia_inverse(finger_terms, &deformation, &mut v, &mut correction);
-        for k in 0..n {
-            terms.gamma3[range.start + k] = out[k] - a[k] - b[k] + correction[k];
-        }
-        finger_terms.jacobian_transpose_times(&contact.force_world, &mut out);
-        terms
-            .tau_contact
-            .rows_mut(range.start, n)
-            .copy_from_slice(&out);
+    for i in 0..hand.finger_count() {
+        add_deformation_terms(&mut terms, hand, (&state_terms, i), &acceleration);
+        add_velocity_product_terms(&mut terms, hand, (&state_terms, i));
     }
     terms
+}
+
+/// Finger i's deformation rate and acceleration (from the plant's accelerations: u_ddot = G
+/// phi_ddot + G_dot phi_dot), its gamma1 and its columns of alpha; `acceleration` is the
+/// object's acceleration as a twist.
+fn add_deformation_terms(
+    terms: &mut ModelTerms,
+    hand: &HandModel,
+    (state_terms, i): (&HandTerms, usize),
+    acceleration: &Twist,
+) {
+    let finger = &hand.fingers[i];
+    let n = finger.joint_count();
+    let range = finger.first_joint..finger.first_joint + n;
+    let finger_terms = &state_terms.fingers[i];
+    let contact = &state_terms.contacts[i];
+    let twist = state_terms.twist;
+    let (mut v, mut out) = (vec![0.0; n], vec![0.0; n]);
+    let mut tip_acceleration = contact.velocity.tip_bias;
+    for k in 0..n {
+        for row in 0..4 {
+            tip_acceleration[row] +=
+                finger_terms.jacobian[(row, k)] * terms.joint_accelerations[range.start + k];
+        }
+    }
+    let rate_map = contact_map_rate(
+        &contact
+            .velocity
+            .tip_velocity
+            .fixed_rows::<3>(0)
+            .into_owned(),
+        &twist,
+        &contact.frame.column(0).into_owned(),
+    );
+    let deformation_acceleration = tip_acceleration - contact.map * acceleration - rate_map * twist;
+    terms
+        .deformation_rate
+        .fixed_rows_mut::<4>(4 * i)
+        .copy_from(&contact.rate_world);
+    terms
+        .deformation_acceleration
+        .fixed_rows_mut::<4>(4 * i)
+        .copy_from(&deformation_acceleration);
+    inertia_inverse(finger_terms, &deformation_acceleration, &mut v, &mut out);
+    terms.gamma1.rows_mut(range.start, n).copy_from_slice(&out);
+    for (column, &index) in state_terms.active.iter().enumerate() {
+        let x = contact.map.column(index).into_owned();
+        inertia_inverse(finger_terms, &x, &mut v, &mut out);
+        for k in 0..n {
+            terms.alpha[(range.start + k, column)] = out[k];
+        }
+    }
+}
+
+/// Finger i's velocity-product terms: beta (rigid motion and weight), gamma2 and gamma3
+/// (the deformation's), and its contact torques tau_phic = G^T f (eq. 16).
+fn add_velocity_product_terms(
+    terms: &mut ModelTerms,
+    hand: &HandModel,
+    (state_terms, i): (&HandTerms, usize),
+) {
+    let finger = &hand.fingers[i];
+    let n = finger.joint_count();
+    let start = finger.first_joint;
+    let finger_terms = &state_terms.fingers[i];
+    let contact = &state_terms.contacts[i];
+    let twist = state_terms.twist;
+    let (mut v, mut c, mut out) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
+    let rigid_rate = contact.map * twist;
+    let (rigid, deformation) =
+        map_rate_parts(finger_terms, contact, &state_terms.object_position, &twist);
+    quadratic(finger, finger_terms, &rigid_rate, &mut v, &mut c, &mut a);
+    inertia_inverse(finger_terms, &rigid, &mut v, &mut out);
+    for k in 0..n {
+        terms.beta[start + k] = out[k] + a[k] - finger_terms.gravity_torque[k];
+    }
+    quadratic(
+        finger,
+        finger_terms,
+        &contact.rate_world,
+        &mut v,
+        &mut c,
+        &mut b,
+    );
+    terms.gamma2.rows_mut(start, n).copy_from_slice(&b);
+    let combined = rigid_rate + contact.rate_world;
+    quadratic(finger, finger_terms, &combined, &mut v, &mut c, &mut out);
+    let mut correction = vec![0.0; n];
+    inertia_inverse(finger_terms, &deformation, &mut v, &mut correction);
+    for k in 0..n {
+        terms.gamma3[start + k] = out[k] - a[k] - b[k] + correction[k];
+    }
+    finger_terms.jacobian_transpose_times(&contact.force_world, &mut out);
+    terms.tau_contact.rows_mut(start, n).copy_from_slice(&out);
 }

@@ -3,13 +3,11 @@
 //! partial derivatives an FMU reports. The kinematics, contact forces and dynamics are written
 //! once, generic over [`Real`]; the parts that need only the field's arithmetic (the finger's
 //! frames, Jacobians and inertia) over [`Arithmetic`], which the sweep's lanes
-//! ([`Lanes`]) have too.
+//! (`general::lanes`) have too.
 
 use nalgebra::{ClosedAddAssign, ClosedDivAssign, ClosedMulAssign, ClosedSubAssign};
 use nalgebra::{RealField, SMatrix, Scalar};
 use num_dual::Dual64;
-
-use super::lanes::Lanes;
 
 /// The arithmetic of a scalar: the four operations, constants, the square root and a sign
 /// test, which the lanes do element by element.
@@ -86,23 +84,6 @@ impl Arithmetic for Dual64 {
 impl Real for Dual64 {
     fn joint_sin_cos(self, _base: &mut AngleBase) -> (Dual64, Dual64) {
         nalgebra::ComplexField::sin_cos(self)
-    }
-}
-
-impl<const N: usize> Arithmetic for Lanes<N> {
-    #[inline(always)]
-    fn lift<const R: usize, const C: usize>(matrix: &SMatrix<f64, R, C>) -> SMatrix<Self, R, C> {
-        matrix.map(Lanes::splat)
-    }
-
-    #[inline(always)]
-    fn square_root(self) -> Lanes<N> {
-        self.sqrt()
-    }
-
-    #[inline(always)]
-    fn is_positive(self) -> bool {
-        self.all_positive()
     }
 }
 

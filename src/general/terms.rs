@@ -181,35 +181,60 @@ impl<T: Real> HandTerms<T> {
         self.object_position = *object_position;
         self.object_rotation = *object_rotation;
         self.twist = *twist;
-        for (i, finger) in hand.fingers.iter().enumerate() {
-            let range = finger.first_joint..finger.first_joint + finger.joint_count();
-            let terms = &mut self.fingers[i];
-            let contact = &mut self.contacts[i];
-            contact.frame = finger.contact_frame(object_rotation);
-            terms.configure(
-                finger,
-                (&q[range.clone()], &mut angles[i]),
-                &hand.gravity,
-                &contact.frame,
-                inverse,
-            );
-            contact.velocity =
-                terms.velocity_pass(finger, &qd[range.clone()], &mut self.coriolis[range]);
-            let normal = contact.frame.column(0).into_owned();
-            contact.arm = terms.tip_position - object_position;
-            contact.map = contact_map(&contact.arm, &normal);
-            contact.rate_world = contact.velocity.tip_velocity - contact.map_times(twist);
-            let position = finger.deformation_position(
-                &contact.frame,
-                &terms.tip_position,
-                object_position,
-                object_rotation,
-            );
-            contact.deformation = Vector4::new(position.x, position.y, position.z, torsion[i]);
-            let rate = contact.frame.transpose() * contact.rate_world.fixed_rows::<3>(0);
-            contact.rate = Vector4::new(rate.x, rate.y, rate.z, contact.rate_world[3]);
+        for i in 0..hand.fingers.len() {
+            self.configure_finger(hand, i, (q, qd, torsion), &mut angles[i], inverse);
         }
         let rotational = world_inertia(hand, object_rotation);
+        self.configure_object_inertia(hand, &rotational);
+        let omega = Vector3::new(twist[3], twist[4], twist[5]);
+        self.bias_wrench = weight_and_gyroscopic(hand, &rotational, &omega);
+    }
+
+    /// Finger i's kinematics and velocity pass, and its contact: frame, map A, deformation
+    /// and rate (eqs. 1-13), at the joint positions and velocities `q`, `qd` and the
+    /// torsions of the configuration, with the object's pose and twist already set.
+    #[inline(always)]
+    fn configure_finger(
+        &mut self,
+        hand: &HandModel,
+        i: usize,
+        (q, qd, torsion): (&[T], &[T], &[T]),
+        angles: &mut FingerAngles,
+        inverse: Inverse,
+    ) {
+        let finger = &hand.fingers[i];
+        let (object_position, object_rotation) = (&self.object_position, &self.object_rotation);
+        let range = finger.first_joint..finger.first_joint + finger.joint_count();
+        let terms = &mut self.fingers[i];
+        let contact = &mut self.contacts[i];
+        contact.frame = finger.contact_frame(object_rotation);
+        terms.configure(
+            finger,
+            (&q[range.clone()], angles),
+            &hand.gravity,
+            &contact.frame,
+            inverse,
+        );
+        contact.velocity =
+            terms.velocity_pass(finger, &qd[range.clone()], &mut self.coriolis[range]);
+        let normal = contact.frame.column(0).into_owned();
+        contact.arm = terms.tip_position - object_position;
+        contact.map = contact_map(&contact.arm, &normal);
+        contact.rate_world = contact.velocity.tip_velocity - contact.map_times(&self.twist);
+        let position = finger.deformation_position(
+            &contact.frame,
+            &terms.tip_position,
+            object_position,
+            object_rotation,
+        );
+        contact.deformation = Vector4::new(position.x, position.y, position.z, torsion[i]);
+        let rate = contact.frame.transpose() * contact.rate_world.fixed_rows::<3>(0);
+        contact.rate = Vector4::new(rate.x, rate.y, rate.z, contact.rate_world[3]);
+    }
+
+    /// The active block of the object's inertia (mass on the translations, the world
+    /// rotational inertia `rotational` on the rotations) and its factor.
+    fn configure_object_inertia(&mut self, hand: &HandModel, rotational: &Matrix3<T>) {
         let mass = T::from(hand.object.mass);
         for (r, &a) in self.active.iter().enumerate() {
             for (c, &b) in self.active.iter().enumerate() {
@@ -241,8 +266,6 @@ impl<T: Real> HandTerms<T> {
             positive,
             "the object inertia is validated positive definite"
         );
-        let omega = Vector3::new(twist[3], twist[4], twist[5]);
-        self.bias_wrench = weight_and_gyroscopic(hand, &rotational, &omega);
     }
 
     /// How many active DOFs are translations: they come first, in twist order.

@@ -123,42 +123,53 @@ impl HandData {
         dynamics(hand, &terms, &torques, &mut accelerations, &mut object);
         let mut rate = vec![zero; layout.dimension()];
         write_rate(layout, &terms, &state, &accelerations, &object, &mut rate);
-        let (position, rotation) = pose(&state, layout);
-        let coordinates = coordinates_at(hand, &position, &rotation);
-        let derivative = |value: Dual64| value.eps;
-        let derivatives = |values: &Vector4<Dual64>| values.map(derivative).into();
-        out.state = state.iter().copied().map(derivative).collect();
-        out.rate = rate.iter().copied().map(derivative).collect();
-        out.deformation = terms
-            .contacts
-            .iter()
-            .map(|c| derivatives(&c.deformation))
-            .collect();
-        out.deformation_rate = terms
-            .contacts
-            .iter()
-            .map(|c| derivatives(&c.rate))
-            .collect();
-        out.contact_force = terms
-            .contacts
-            .iter()
-            .map(|c| derivatives(&c.force))
-            .collect();
-        out.indicators = (0..layout.fingers)
-            .map(|i| {
-                [
-                    terms.contacts[i].deformation[0].eps,
-                    terms.normal_force(hand, i).eps,
-                ]
-            })
-            .collect();
-        out.coordinates = hand
-            .object_degrees_of_freedom()
-            .iter()
-            .map(|dof| coordinates[dof.twist_index()].eps)
-            .collect();
+        write_derivatives(out, hand, layout, (&terms, &state, &rate));
         Ok(())
     }
+}
+
+/// The directional derivatives (the dual parts) of the outputs at the dual `state`, its
+/// `terms` (forces set) and its `rate` into `out`.
+fn write_derivatives(
+    out: &mut PlantOutputs,
+    hand: &HandModel,
+    layout: Layout,
+    (terms, state, rate): (&HandTerms<Dual64>, &[Dual64], &[Dual64]),
+) {
+    let (position, rotation) = pose(state, layout);
+    let coordinates = coordinates_at(hand, &position, &rotation);
+    let derivative = |value: Dual64| value.eps;
+    let derivatives = |values: &Vector4<Dual64>| values.map(derivative).into();
+    out.state = state.iter().copied().map(derivative).collect();
+    out.rate = rate.iter().copied().map(derivative).collect();
+    out.deformation = terms
+        .contacts
+        .iter()
+        .map(|c| derivatives(&c.deformation))
+        .collect();
+    out.deformation_rate = terms
+        .contacts
+        .iter()
+        .map(|c| derivatives(&c.rate))
+        .collect();
+    out.contact_force = terms
+        .contacts
+        .iter()
+        .map(|c| derivatives(&c.force))
+        .collect();
+    out.indicators = (0..layout.fingers)
+        .map(|i| {
+            [
+                terms.contacts[i].deformation[0].eps,
+                terms.normal_force(hand, i).eps,
+            ]
+        })
+        .collect();
+    out.coordinates = hand
+        .object_degrees_of_freedom()
+        .iter()
+        .map(|dof| coordinates[dof.twist_index()].eps)
+        .collect();
 }
 
 #[cfg(test)]

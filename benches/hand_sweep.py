@@ -41,6 +41,9 @@ HAND = ROOT / "examples" / "hands" / "spatial-three-finger.toml"
 FRICTIONS = np.linspace(0.15, 0.8, 20)  # Coulomb mu of every fingertip (1)
 FORCES = np.linspace(1.0, 6.0, 10)  # mean normal grasp force (N)
 
+sys.path.insert(0, str(ROOT / "python"))
+from softfinger_fmi import mujoco_twin  # noqa: E402 (the repository's python/ is not installed)
+
 
 def sweep_file(directory):
     """The scaled spatial-grasp sweep, friction-major as the grid expands."""
@@ -112,25 +115,23 @@ class MujocoBatch:
         return int(np.sum(np.abs(z - self.final_z) < tolerance))
 
 
-def main():
+def parse_arguments():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--repetitions", type=int, default=5)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--out", type=Path, default=TARGET / "hand-sweep")
-    arguments = parser.parse_args()
-    try:
-        import mujoco
-    except ImportError as error:
-        print(f"benches/hand_sweep.py: skipped: the mujoco package is not importable ({error}); "
-              "scripts/python-env installs it as an optional package")
+    return parser.parse_args()
+
+
+def main():
+    arguments = parse_arguments()
+    mujoco = mujoco_twin.import_mujoco("benches/hand_sweep.py")
+    if mujoco is None:
         return 0
     if not CLI.is_file():
         print(f"benches/hand_sweep.py: build {CLI} first (cargo build --release --bin softfinger)",
               file=sys.stderr)
         return 1
-    sys.path.insert(0, str(ROOT / "python"))
-    from softfinger_fmi import mujoco_twin
-
     arguments.out.mkdir(parents=True, exist_ok=True)
     sweep = sweep_file(arguments.out)
     batch = MujocoBatch(mujoco, mujoco_twin, arguments.threads)

@@ -113,15 +113,12 @@ def main():
     parser.add_argument("--repetitions", type=int, default=7)
     parser.add_argument("--out", type=Path, default=TARGET / "mujoco-twin")
     arguments = parser.parse_args()
-    try:
-        import mujoco
-    except ImportError as error:
-        print(f"benches/mujoco_twin.py: skipped: the mujoco package is not importable ({error}); "
-              "scripts/python-env installs it as an optional package")
-        return 0
     sys.path.insert(0, str(ROOT / "python"))
     from softfinger_fmi import mujoco_twin
 
+    mujoco = mujoco_twin.import_mujoco("benches/mujoco_twin.py")
+    if mujoco is None:
+        return 0
     fmus = {
         "ours": TARGET / "fmu" / "SpatialThreeFingerManipulation.fmu",
         "planar": TARGET / "fmu" / "SoftFingerManipulation.fmu",

@@ -50,6 +50,17 @@ PD_BANDWIDTH = 40.0
 PD_DAMPING_RATIO = 0.7
 
 
+def import_mujoco(script):
+    """The `mujoco` module, or None after printing why `script` (a bench) is skipped."""
+    try:
+        import mujoco
+    except ImportError as error:
+        print(f"{script}: skipped: the mujoco package is not importable ({error}); "
+              "scripts/python-env installs it as an optional package")
+        return None
+    return mujoco
+
+
 def load_hand(path):
     """The hand file as a dict (the TOML of examples/hands/)."""
     with open(path, "rb") as handle:

@@ -9,7 +9,7 @@ use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssi
 
 use nalgebra::{Matrix4, SMatrix};
 
-use super::error::GeneralError;
+use super::error::{ensure_count, GeneralError};
 use super::hand::HandModel;
 use super::joint::JointKind;
 use super::kinematics::{FingerAngles, FingerTerms, JointSines, MAX_FINGER_JOINTS, UNSET_ANGLES};
@@ -164,14 +164,11 @@ impl<const L: usize> FingerLanes<L> {
         joint_positions: &[Lanes<L>],
     ) -> Result<(), GeneralError> {
         let finger = &hand.fingers[self.finger];
-        let joints = finger.joint_count();
-        if joint_positions.len() != joints {
-            return Err(GeneralError::WrongLength {
-                what: "finger joint positions",
-                expected: joints,
-                got: joint_positions.len(),
-            });
-        }
+        ensure_count(
+            "finger joint positions",
+            joint_positions.len(),
+            finger.joint_count(),
+        )?;
         let mut sines: JointSines<Lanes<L>> =
             [(Lanes::splat(0.0), Lanes::splat(1.0)); MAX_FINGER_JOINTS];
         for (j, joint) in finger.joints.iter().enumerate() {

@@ -1,7 +1,8 @@
 //! What lanes give on the plant's arithmetic: one finger's configuration (frames, Jacobian G,
 //! I* with its factor, gravity forces) of the spatial three-finger hand in L = 1, 2, 4 and 8
-//! lanes, timed per configuration (criterion's throughput is configurations per second). L = 1
-//! is the scalar code. Built for the x86-64 baseline by default; the AVX2 path is measured by
+//! lanes, alone and with its velocity pass (G phi_dot, phi_dot^T P* phi_dot): together the
+//! finger's share of a right-hand side. Timed per configuration (criterion's throughput is
+//! configurations per second). L = 1 is the scalar code. Built for the x86-64 baseline by default; the AVX2 path is measured by
 //! building the same bench with `RUSTFLAGS="-C target-feature=+avx2,+fma"` (docs/performance.md).
 //! Run with `cargo bench --bench lanes`.
 // criterion_group! defines an undocumented public function.
@@ -37,6 +38,19 @@ fn configure<const L: usize>(criterion: &mut Criterion, hand: &HandModel) {
             for positions in &batches {
                 lanes.configure(hand, black_box(positions)).unwrap();
                 black_box(lanes.mass_factored());
+            }
+        })
+    });
+    let (mut tip, mut coriolis) = ([Lanes::splat(0.0); 4], [Lanes::splat(0.0); 3]);
+    group.bench_function(format!("with_velocity_pass_lanes_{L}"), |bencher| {
+        bencher.iter(|| {
+            for positions in &batches {
+                lanes.configure(hand, black_box(positions)).unwrap();
+                // The positions as velocities: any values do.
+                lanes
+                    .velocity_pass(hand, positions, (&mut tip, &mut coriolis))
+                    .unwrap();
+                black_box((&tip, &coriolis));
             }
         })
     });

@@ -198,6 +198,28 @@ impl<const L: usize> FingerLanes<L> {
     pub fn mass_factored(&self) -> bool {
         self.terms.mass_ok
     }
+
+    /// The velocity pass at the configured positions and joint velocities
+    /// `joint_velocities` (rad/s or m/s, one per joint, every lane's): the fingertip's G
+    /// phi_dot, written into `tip_velocity`, and phi_dot^T P* phi_dot (N m or N) into
+    /// `coriolis`, one entry per joint.
+    pub fn velocity_pass(
+        &self,
+        hand: &HandModel,
+        joint_velocities: &[Lanes<L>],
+        (tip_velocity, coriolis): (&mut [Lanes<L>; 4], &mut [Lanes<L>]),
+    ) -> Result<(), GeneralError> {
+        let finger = &hand.fingers[self.finger];
+        ensure_count(
+            "finger joint velocities",
+            joint_velocities.len(),
+            finger.joint_count(),
+        )?;
+        ensure_count("Coriolis forces", coriolis.len(), finger.joint_count())?;
+        let terms = self.terms.velocity_pass(finger, joint_velocities, coriolis);
+        tip_velocity.copy_from_slice(terms.tip_velocity.as_slice());
+        Ok(())
+    }
 }
 
 #[cfg(test)]
@@ -219,7 +241,7 @@ mod tests {
             [-0.2, 0.3, -0.9],
             [0.05, 0.55, -1.0],
         ];
-        let still = [0.0; 3];
+        let rates = [0.3, -0.2, 0.5];
         for finger in 0..hand.finger_count() {
             let mut lanes = FingerLanes::<4>::new(&hand, finger).unwrap();
             let positions: Vec<Lanes<4>> = (0..3)
@@ -227,8 +249,22 @@ mod tests {
                 .collect();
             lanes.configure(&hand, &positions).unwrap();
             assert!(lanes.mass_factored());
+            let velocities: Vec<Lanes<4>> = (0..3)
+                .map(|j| Lanes::from_fn(|lane| rates[j] * (1.0 + lane as f64)))
+                .collect();
+            let (mut tip, mut coriolis) = ([Lanes::splat(0.0); 4], [Lanes::splat(0.0); 3]);
+            lanes
+                .velocity_pass(&hand, &velocities, (&mut tip, &mut coriolis))
+                .unwrap();
             for (lane, q) in configurations.iter().enumerate() {
-                let scalar = hand.finger_kinematics(finger, q, &still, &hand.initial_object_pose());
+                let qd = rates.map(|rate| rate * (1.0 + lane as f64));
+                let scalar = hand.finger_kinematics(finger, q, &qd, &hand.initial_object_pose());
+                for k in 0..4 {
+                    assert_eq!(tip[k].0[lane].to_bits(), scalar.tip_velocity[k].to_bits());
+                }
+                for k in 0..3 {
+                    assert_eq!(coriolis[k].0[lane].to_bits(), scalar.coriolis[k].to_bits());
+                }
                 let (jacobian, mass) = (lanes.jacobian(lane), lanes.mass_matrix(lane));
                 for r in 0..4 {
                     for c in 0..3 {

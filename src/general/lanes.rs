@@ -10,7 +10,7 @@ use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssi
 use nalgebra::{Matrix4, SMatrix};
 
 use super::error::{ensure_count, GeneralError};
-use super::hand::HandModel;
+use super::hand::{Finger, HandModel};
 use super::joint::JointKind;
 use super::kinematics::{FingerAngles, FingerTerms, JointSines, MAX_FINGER_JOINTS, UNSET_ANGLES};
 use super::scalar::Arithmetic;
@@ -163,12 +163,7 @@ impl<const L: usize> FingerLanes<L> {
         hand: &HandModel,
         joint_positions: &[Lanes<L>],
     ) -> Result<(), GeneralError> {
-        let finger = &hand.fingers[self.finger];
-        ensure_count(
-            "finger joint positions",
-            joint_positions.len(),
-            finger.joint_count(),
-        )?;
+        let finger = self.finger_of(hand, "finger joint positions", joint_positions.len())?;
         let mut sines: JointSines<Lanes<L>> =
             [(Lanes::splat(0.0), Lanes::splat(1.0)); MAX_FINGER_JOINTS];
         for (j, joint) in finger.joints.iter().enumerate() {
@@ -182,6 +177,18 @@ impl<const L: usize> FingerLanes<L> {
         self.terms
             .configure_with_sines(finger, joint_positions, &sines, &hand.gravity);
         Ok(())
+    }
+
+    /// The finger in `hand`, once `what` has its `count` values, one per joint.
+    fn finger_of<'a>(
+        &self,
+        hand: &'a HandModel,
+        what: &'static str,
+        count: usize,
+    ) -> Result<&'a Finger, GeneralError> {
+        let finger = &hand.fingers[self.finger];
+        ensure_count(what, count, finger.joint_count())?;
+        Ok(finger)
     }
 
     /// G (4 x n in the leading columns) of lane `lane`.
@@ -209,12 +216,7 @@ impl<const L: usize> FingerLanes<L> {
         joint_velocities: &[Lanes<L>],
         (tip_velocity, coriolis): (&mut [Lanes<L>; 4], &mut [Lanes<L>]),
     ) -> Result<(), GeneralError> {
-        let finger = &hand.fingers[self.finger];
-        ensure_count(
-            "finger joint velocities",
-            joint_velocities.len(),
-            finger.joint_count(),
-        )?;
+        let finger = self.finger_of(hand, "finger joint velocities", joint_velocities.len())?;
         ensure_count("Coriolis forces", coriolis.len(), finger.joint_count())?;
         let terms = self.terms.velocity_pass(finger, joint_velocities, coriolis);
         tip_velocity.copy_from_slice(terms.tip_velocity.as_slice());

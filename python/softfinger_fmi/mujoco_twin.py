@@ -55,6 +55,17 @@ PD_BANDWIDTH = 40.0
 PD_DAMPING_RATIO = 0.7
 
 
+def import_mujoco(script):
+    """The `mujoco` module, or None after printing why `script` (a bench) is skipped."""
+    try:
+        import mujoco
+    except ImportError as error:
+        print(f"{script}: skipped: the mujoco package is not importable ({error}); "
+              "scripts/python-env installs it as an optional package")
+        return None
+    return mujoco
+
+
 def load_hand(path):
     """The hand file as a dict (the TOML of examples/hands/)."""
     with open(path, "rb") as handle:
@@ -413,14 +424,18 @@ def model_text(hand, source, timestep, noslip_iterations, stiffness, gains=None)
     return mujoco_twin_imported.mjcf(hand, source, timestep, noslip_iterations, stiffness, gains)
 
 
-def build(hand_path, timestep=None, noslip_iterations=10, stiffness=None, source=None):
+def build(hand_path, timestep=None, noslip_iterations=10, stiffness=None, source=None,
+          internal_force=None):
     """The twin of the hand file at `hand_path`, MuJoCo step `timestep` (s; by default the
-    hand's control period), contacts of solref stiffness `stiffness` (default: calibrated).
-    `source`: the MJCF file the hand was imported from, whose model the twin then runs (by
-    default the twin is generated from the hand file)."""
+    hand's control period), contacts of solref stiffness `stiffness` (default: calibrated),
+    grasp feed-forward for `internal_force` (N; default the file's). `source`: the MJCF file
+    the hand was imported from, whose model the twin then runs (by default the twin is
+    generated from the hand file)."""
     import mujoco
 
     hand = load_hand(hand_path)
+    if internal_force is not None:
+        hand["controller"]["internal_force"] = internal_force
     period = hand["control_period"]
     timestep = period if timestep is None else timestep
     steps = round(period / timestep)

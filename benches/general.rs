@@ -103,7 +103,7 @@ fn spatial_plant_derivatives(criterion: &mut Criterion) {
     let mut plant = closed_loop.plant().clone();
     let state = plant.state_values().to_vec();
     let torques = plant.joint_torques().to_vec();
-    let closed: Vec<bool> = (1..=hand.finger_count())
+    let closed: Vec<bool> = (0..hand.finger_count())
         .map(|i| plant.in_contact(i))
         .collect();
     let mut rate = vec![0.0; state.len()];

@@ -215,7 +215,7 @@ fn row(closed_loop: &GeneralClosedLoop) -> HandRow {
         time: closed_loop.time(),
         desired: closed_loop.desired().to_vec(),
         actual: plant.object_coordinates(hand).collect(),
-        normal_force: (1..=hand.finger_count())
+        normal_force: (0..hand.finger_count())
             .map(|finger| plant.contact_forces(finger)[0])
             .collect(),
         friction_margin: closed_loop.friction_margins().to_vec(),
@@ -223,13 +223,13 @@ fn row(closed_loop: &GeneralClosedLoop) -> HandRow {
         torques: closed_loop.torques().to_vec(),
         joint_positions: plant.joint_positions().to_vec(),
         object_pose: plant.object_pose(),
-        deformation: (1..=hand.finger_count())
+        deformation: (0..hand.finger_count())
             .map(|finger| plant.deformation(finger))
             .collect(),
-        contact_force: (1..=hand.finger_count())
+        contact_force: (0..hand.finger_count())
             .map(|finger| plant.contact_forces(finger))
             .collect(),
-        contact: (1..=hand.finger_count())
+        contact: (0..hand.finger_count())
             .map(|finger| plant.in_contact(finger))
             .collect(),
     }

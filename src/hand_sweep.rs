@@ -272,7 +272,7 @@ impl GraspAccumulator {
         if closed_loop.slip_risk().iter().any(|&risk| risk) {
             metrics.slip_risk_samples += 1;
         }
-        for finger in 1..=hand.finger_count() {
+        for finger in 0..hand.finger_count() {
             metrics.min_normal_force = metrics
                 .min_normal_force
                 .min(plant.contact_forces(finger)[0]);

@@ -147,7 +147,7 @@ fn general_run(name: &str, description: &HandDescription, mode: GammaMode) -> u6
             parts[4].add([f64::from(u8::from(continuous.update_contact_set(&hand)))]);
         }
         parts[4].add(continuous.state_values().iter().copied());
-        let closed: Vec<bool> = (1..=hand.finger_count())
+        let closed: Vec<bool> = (0..hand.finger_count())
             .map(|i| continuous.in_contact(i))
             .collect();
         continuous

@@ -37,7 +37,7 @@ fn drift(name: &str, substeps: usize, periods: usize) -> (f64, f64) {
     for _ in 0..periods {
         plant.advance(&hand, &zero, hand.control_period()).unwrap();
         assert!(
-            (1..=hand.finger_count()).all(|i| plant.in_contact(i)),
+            (0..hand.finger_count()).all(|i| plant.in_contact(i)),
             "{name}: a contact opened"
         );
         worst = worst.max((plant.energy(&hand) - energy).abs() / energy);

@@ -270,7 +270,7 @@ fn contact_map_rate_and_gammas_agree_with_the_simulated_deformation() {
                 let rate = hand.contact_map_rate(finger, &tip_velocity, &twist, &pose);
                 worst[0] = worst[0].max((rate_fd - rate).amax() / rate.amax().max(1e-9));
                 // The deformation in the contact frame, differenced; its world rates.
-                let d = |p: &HandData| Vector4::from(p.deformation(finger + 1));
+                let d = |p: &HandData| Vector4::from(p.deformation(finger));
                 let rate_local = (d(&after) - d(&before)) / (2.0 * h);
                 let acceleration_local = (d(&after) - 2.0 * d(&middle) + d(&before)) / (h * h);
                 let frame = hand.contact_frame(finger, &pose);

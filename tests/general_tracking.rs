@@ -73,7 +73,7 @@ fn the_spatial_hand_holds_its_object_against_gravity_and_reports_friction_margin
     let (translation, rotation, closed_loop) = run(&held).unwrap();
     let hand = closed_loop.hand();
     let margins = closed_loop.friction_margins().to_vec();
-    let normals: Vec<f64> = (1..=3)
+    let normals: Vec<f64> = (0..3)
         .map(|i| closed_loop.plant().contact_forces(i)[0])
         .collect();
     println!(

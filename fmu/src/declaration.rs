@@ -17,7 +17,7 @@ mod roles;
 mod values;
 mod variable;
 
-pub use builder::{Builder, Handle, VariableBuilder};
+pub use builder::{Builder, Finger, Handle, VariableBuilder};
 pub use complete::{Capabilities, Declaration, DEFAULT_EXPERIMENT};
 pub use roles::Roles;
 pub use values::Values;

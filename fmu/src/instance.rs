@@ -41,7 +41,7 @@ pub use crate::lifecycle::Lifecycle;
 use crate::lifetime::{self, Alive};
 pub use crate::log_categories::LOG_CATEGORIES;
 pub use crate::logger::{Logger, Standard};
-use crate::registry::{RegisteredUnit, UnitState};
+use crate::registry::{Hooks, RegisteredUnit, UnitState};
 pub use crate::resource_uri::resource_directory;
 use crate::unit::{Environment, SafeStateReason};
 
@@ -315,6 +315,28 @@ impl Instance {
             },
         )
         .map_err(|error| Failure(error.to_string()))
+    }
+
+    /// Runs `body` on the unit's hooks on its model and data, bound to the values at `time`
+    /// (s); the model is built first in Initialization Mode. Without a model, an error saying
+    /// that `what` (plural) are not available.
+    fn with_hooks<T>(
+        &mut self,
+        what: &str,
+        time: f64,
+        body: impl FnOnce(&mut dyn Hooks) -> T,
+    ) -> CallResult<T> {
+        if self.lifecycle == Lifecycle::InitializationMode {
+            self.prepare()?;
+        }
+        let (mut body, mut result) = (Some(body), None);
+        let time = time - self.start_time;
+        self.state
+            .with_hooks(&mut self.values, &self.texts, time, &mut |hooks| {
+                result = body.take().map(|body| body(hooks));
+            });
+        result
+            .ok_or_else(|| format!("{what} are not available: the unit was not initialized").into())
     }
 
     /// fmi2ExitInitializationMode: builds the model from the parameters; Co-Simulation goes on

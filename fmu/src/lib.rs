@@ -13,8 +13,6 @@
 //!   Exchange), for both standards; [`function_table`]: the states each function is allowed
 //!   in; [`resource_uri`]: fmuResourceLocation; [`logger`]: the master's logger and names of
 //!   each standard;
-//! - [`continuous`]: a unit's continuous-time view (Model Exchange) behind a type-erased
-//!   interface;
 //! - [`lifetime`]: what the library keeps while it is loaded, freed when it is unloaded;
 //! - [`declaration`] and [`unit`](mod@unit): how a unit declares its variables once and its hooks;
 //! - [`units`]: the paper's units, the HIL hand and the units of any hand file;
@@ -24,7 +22,6 @@
 
 pub mod abi;
 pub mod abi_common;
-pub mod continuous;
 pub mod declaration;
 pub mod ffi;
 pub mod fmi2_model_exchange;

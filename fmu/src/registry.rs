@@ -10,7 +10,7 @@ use std::sync::OnceLock;
 use crate::lifetime::keep;
 use crate::units::controller::SoftFingerController;
 use crate::units::erased::register;
-pub use crate::units::erased::{RegisteredUnit, UnitState};
+pub use crate::units::erased::{Hooks, RegisteredUnit, UnitState};
 use crate::units::general::{hand_units, HAND_FILE};
 use crate::units::hand::SoftFingerHand;
 use crate::units::hand_hil::SoftFingerHandHIL;

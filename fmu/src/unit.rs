@@ -107,8 +107,51 @@ pub struct Environment<'a> {
     pub note: &'a dyn Fn(&str),
 }
 
-/// One FMU: a declaration of its variables and the hooks that compute with them. Times given to
-/// the hooks are measured from the experiment's start time (s).
+/// What a directional derivative is asked for: J `direction` for the Real outputs `unknowns`
+/// (value references) over the knowns `knowns`, `direction` holding one seed value per known
+/// (in the knowns' units).
+#[derive(Clone, Copy, Debug)]
+pub struct Seed<'a> {
+    /// The unknowns, Real outputs.
+    pub unknowns: &'a [u32],
+    /// The knowns, continuous states and Real inputs.
+    pub knowns: &'a [u32],
+    /// The seed value of each known.
+    pub direction: &'a [f64],
+}
+
+/// What a run-time hook reads and never changes, as MuJoCo's `mjModel`: the unit's variable
+/// handles and the model built from the parameters.
+pub struct ModelContext<'a, U: Unit + ?Sized> {
+    /// The handles of the unit's variables.
+    pub variables: &'a U::Variables,
+    /// The model built from the parameter values.
+    pub model: &'a U::Model,
+}
+
+impl<U: Unit + ?Sized> Clone for ModelContext<'_, U> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<U: Unit + ?Sized> Copy for ModelContext<'_, U> {}
+
+/// What a run-time hook works on, as MuJoCo's `mjData`: the unit's data, the instance's values
+/// (inputs to read, outputs to write) and the time.
+pub struct DataContext<'a, U: Unit + ?Sized> {
+    /// The unit's data: its state, serialized into FMU state snapshots.
+    pub data: &'a mut U::Data,
+    /// The instance's values.
+    pub values: Values<'a>,
+    /// The time since the experiment's start time (s).
+    pub time: f64,
+}
+
+/// One FMU: a declaration of its variables and the hooks that compute with them. The run-time
+/// hooks take the model context and the data context, `f(&model, &mut data)`; times are
+/// measured from the experiment's start time (s). Each hook is declared here once: the generic
+/// layer calls it through `units/erased.rs`'s `Hooks`, which binds both contexts.
 pub trait Unit: 'static {
     /// What the declaration depends on besides the unit itself: `()` for the paper's units,
     /// the hand for the units generated from a hand description file.
@@ -133,26 +176,17 @@ pub trait Unit: 'static {
     /// The state at the start time.
     fn initial_data(model: &Self::Model) -> Self::Data;
 
-    /// Writes every output for the current state and inputs at `time`. Calling it twice with
+    /// Writes every output for the current state and inputs at the data's time. Calling it twice with
     /// the same inputs gives the same outputs (it never commits anything).
-    fn evaluate(
-        variables: &Self::Variables,
-        model: &Self::Model,
-        data: &mut Self::Data,
-        values: &mut Values,
-        time: f64,
-    );
+    fn evaluate(model: &ModelContext<Self>, data: &mut DataContext<Self>);
 
-    /// Advances the state from `time` by `step` seconds with the current inputs. The default
+    /// Advances the state from the data's time by `step` seconds with the current inputs. The default
     /// is the step of a stateless unit (its outputs a function of time and parameters): there
     /// is nothing to advance. A unit whose data is not zero-sized must define its own, and does
     /// not compile without it.
     fn step(
-        _variables: &Self::Variables,
-        _model: &Self::Model,
-        _data: &mut Self::Data,
-        _values: &Values,
-        _time: f64,
+        _model: &ModelContext<Self>,
+        _data: &mut DataContext<Self>,
         _step: f64,
     ) -> Result<StepOutcome, String> {
         const {
@@ -195,14 +229,19 @@ pub trait Unit: 'static {
     }
 
     /// Writes the continuous states, in the order of [`ModelExchange::states`].
-    fn continuous_states(_model: &Self::Model, _data: &Self::Data, _states: &mut [f64]) {}
+    fn continuous_states(
+        _model: &ModelContext<Self>,
+        _data: &DataContext<Self>,
+        _states: &mut [f64],
+    ) {
+    }
 
     /// Overwrites the continuous states (finite, checked by the caller); between events the
     /// discrete state (a contact set) stays as it is. A state the unit cannot take (a zero
     /// orientation quaternion) is an error naming its variable.
     fn set_continuous_states(
-        _model: &Self::Model,
-        _data: &mut Self::Data,
+        _model: &ModelContext<Self>,
+        _data: &mut DataContext<Self>,
         _states: &[f64],
     ) -> Result<(), String> {
         Ok(())
@@ -210,66 +249,60 @@ pub trait Unit: 'static {
 
     /// Writes the derivatives of the continuous states for the current inputs.
     fn derivatives(
-        _variables: &Self::Variables,
-        _model: &Self::Model,
-        _data: &mut Self::Data,
-        _values: &Values,
+        _model: &ModelContext<Self>,
+        _data: &mut DataContext<Self>,
         _derivatives: &mut [f64],
     ) {
     }
 
     /// Writes the event indicators: an event happens where one changes sign.
-    fn event_indicators(_model: &Self::Model, _data: &mut Self::Data, _indicators: &mut [f64]) {}
+    fn event_indicators(
+        _model: &ModelContext<Self>,
+        _data: &mut DataContext<Self>,
+        _indicators: &mut [f64],
+    ) {
+    }
 
     /// Writes the nominal magnitudes of the continuous states (their units).
-    fn nominals(_model: &Self::Model, _nominals: &mut [f64]) {}
+    fn nominals(_model: &ModelContext<Self>, _nominals: &mut [f64]) {}
 
-    /// The exact partial derivative d `unknown` / d `known` at the current state, inputs in
-    /// `values` and `time` (s since the start time): `unknown` a Real output (state derivatives
+    /// The exact partial derivative d `unknown` / d `known` at the data's state, inputs and
+    /// time: `unknown` a Real output (state derivatives
     /// are outputs here), `known` a continuous state or a Real input that the ModelStructure
     /// lists among its dependencies (value references; the generic layer checks both). None
     /// for a pair the unit does not differentiate. Used by both interfaces, as the flags
     /// [`ModelExchange::directional_derivatives`] and
     /// [`crate::declaration::Capabilities::directional_derivatives`] declare.
-    #[allow(clippy::too_many_arguments)]
     fn partial_derivative(
-        _variables: &Self::Variables,
-        _model: &Self::Model,
-        _data: &Self::Data,
-        _values: &Values,
-        _time: f64,
+        _model: &ModelContext<Self>,
+        _data: &DataContext<Self>,
         _unknown: u32,
         _known: u32,
     ) -> Option<f64> {
         None
     }
 
-    /// `sensitivity` = J `seed` for the Real outputs `unknowns` over the knowns `knowns` (the
-    /// generic layer has checked them as for [`Unit::partial_derivative`]) in one evaluation,
+    /// `sensitivity` = J `seed.direction` for the Real outputs `seed.unknowns` over the knowns
+    /// `seed.knowns` (the generic layer has checked them as for [`Unit::partial_derivative`])
+    /// in one evaluation,
     /// for a unit that evaluates its equations along the seed (forward-mode automatic
     /// differentiation). Nothing masks the pairs the ModelStructure omits, so they must be
     /// identically zero in the unit's equations. None: the generic layer sums the declared
     /// pairs of [`Unit::partial_derivative`].
-    #[allow(clippy::too_many_arguments)]
     fn directional_derivative(
-        _variables: &Self::Variables,
-        _model: &Self::Model,
-        _data: &Self::Data,
-        _values: &Values,
-        _time: f64,
-        _unknowns: &[u32],
-        _knowns: &[u32],
-        _seed: &[f64],
+        _model: &ModelContext<Self>,
+        _data: &DataContext<Self>,
+        _seed: Seed,
         _sensitivity: &mut [f64],
     ) -> Option<()> {
         None
     }
 
     /// At an event: takes the discrete state that the continuous state implies.
-    fn update_discrete_states(_model: &Self::Model, _data: &mut Self::Data) {}
+    fn update_discrete_states(_model: &ModelContext<Self>, _data: &mut DataContext<Self>) {}
 
     /// Puts whatever the unit drives outside the process into a safe state. Called first on
     /// every path that ends or suspends stepping (see [`SafeStateReason`]); must not block for
     /// long and may be called more than once. Simulation units have nothing to do.
-    fn safe_state(_model: &Self::Model, _reason: SafeStateReason) {}
+    fn safe_state(_model: &ModelContext<Self>, _reason: SafeStateReason) {}
 }

@@ -5,7 +5,9 @@
 
 use std::path::Path;
 
-use super::description::{FingerDescription, HandDescription, Vector3Field};
+use super::description::{
+    FingerDescription, FingertipDescription, HandDescription, JointDescription, Vector3Field,
+};
 use super::error::{invalid, HandFileError};
 
 fn check_finite(origin: &str, key: &str, values: &[f64]) -> Result<(), HandFileError> {
@@ -92,6 +94,16 @@ impl HandDescription {
     /// Checks every value that can be checked without building the model (ranges, lengths,
     /// symmetry, names); [`super::HandModel::new`] checks the rest (reachability, rank).
     pub fn validate(&self, origin: &str) -> Result<(), HandFileError> {
+        self.validate_name(origin)?;
+        self.validate_integrator(origin)?;
+        self.validate_object(origin)?;
+        self.validate_fingers(origin)?;
+        self.validate_controller(origin)?;
+        self.validate_task(origin)
+    }
+
+    /// The name is an identifier.
+    fn validate_name(&self, origin: &str) -> Result<(), HandFileError> {
         let mut characters = self.name.chars();
         let identifier = characters
             .next()
@@ -107,6 +119,11 @@ impl HandDescription {
                 ),
             ));
         }
+        Ok(())
+    }
+
+    /// The control period and the integrator settings.
+    fn validate_integrator(&self, origin: &str) -> Result<(), HandFileError> {
         check_range(
             origin,
             "control_period",
@@ -139,6 +156,11 @@ impl HandDescription {
             }
             _ => {}
         }
+        Ok(())
+    }
+
+    /// The gravity and the object: mass, inertia, pose and its distinct DOFs.
+    fn validate_object(&self, origin: &str) -> Result<(), HandFileError> {
         check_finite(origin, "gravity_acceleration", &self.gravity_acceleration)?;
         let object = &self.object;
         check_range(
@@ -168,6 +190,11 @@ impl HandDescription {
                 ));
             }
         }
+        Ok(())
+    }
+
+    /// At least one finger, each valid.
+    fn validate_fingers(&self, origin: &str) -> Result<(), HandFileError> {
         if self.fingers.is_empty() {
             return Err(invalid(
                 origin,
@@ -178,6 +205,12 @@ impl HandDescription {
         for (index, finger) in self.fingers.iter().enumerate() {
             finger.validate(origin, &format!("fingers[{}]", index + 1))?;
         }
+        Ok(())
+    }
+
+    /// One gain of each kind per DOF, and the non-negative settings.
+    fn validate_controller(&self, origin: &str) -> Result<(), HandFileError> {
+        let dofs = &self.object.degrees_of_freedom;
         let controller = &self.controller;
         for (key, gains) in [
             ("controller.position_gain", &controller.position_gain),
@@ -211,7 +244,13 @@ impl HandDescription {
             (0.0..1.0).contains(&controller.slip_threshold),
             "must lie in [0, 1)",
         )?;
+        Ok(())
+    }
+
+    /// A positive duration and moves of active DOFs, each a valid trajectory.
+    fn validate_task(&self, origin: &str) -> Result<(), HandFileError> {
         let task = &self.task;
+        let dofs = &self.object.degrees_of_freedom;
         check_range(
             origin,
             "task.duration",
@@ -255,6 +294,14 @@ impl HandDescription {
 
 impl FingerDescription {
     fn validate(&self, origin: &str, key: &str) -> Result<(), HandFileError> {
+        self.validate_joints(origin, key)?;
+        self.fingertip
+            .validate(origin, &format!("{key}.fingertip"))?;
+        self.validate_contact(origin, &format!("{key}.contact"))
+    }
+
+    /// The base pose, and one to four valid joints with their initial positions.
+    fn validate_joints(&self, origin: &str, key: &str) -> Result<(), HandFileError> {
         check_finite(origin, &format!("{key}.base_position"), &self.base_position)?;
         check_finite(
             origin,
@@ -285,97 +332,17 @@ impl FingerDescription {
             &self.initial_joint_positions,
         )?;
         for (index, joint) in self.joints.iter().enumerate() {
-            let key = format!("{key}.joints[{}]", index + 1);
-            check_nonzero_vector(origin, &format!("{key}.axis"), &joint.axis)?;
-            check_finite(origin, &format!("{key}.offset"), &joint.offset)?;
-            check_finite(
-                origin,
-                &format!("{key}.link_center_of_mass"),
-                &joint.link_center_of_mass,
-            )?;
-            check_range(
-                origin,
-                &format!("{key}.link_mass"),
-                joint.link_mass,
-                joint.link_mass >= 0.0,
-                "must be >= 0 kg",
-            )?;
-            check_symmetric_psd(
-                origin,
-                &format!("{key}.link_inertia"),
-                &joint.link_inertia,
-                false,
-            )?;
-            check_range(
-                origin,
-                &format!("{key}.motor_inertia"),
-                joint.motor_inertia,
-                joint.motor_inertia >= 0.0,
-                "must be >= 0 kg m^2",
-            )?;
-            check_range(
-                origin,
-                &format!("{key}.transmission"),
-                joint.transmission,
-                joint.transmission != 0.0,
-                "must be non-zero (joint travel per motor radian)",
-            )?;
+            joint.validate(origin, &format!("{key}.joints[{}]", index + 1))?;
         }
-        let tip = &self.fingertip;
-        let tip_key = format!("{key}.fingertip");
-        check_finite(origin, &format!("{tip_key}.offset"), &tip.offset)?;
-        check_nonzero_vector(origin, &format!("{tip_key}.axis"), &tip.axis)?;
-        check_range(
-            origin,
-            &format!("{tip_key}.radius"),
-            tip.radius,
-            tip.radius >= 0.0,
-            "must be >= 0 m",
-        )?;
-        check_symmetric_psd(
-            origin,
-            &format!("{tip_key}.stiffness"),
-            &tip.stiffness,
-            false,
-        )?;
-        check_symmetric_psd(origin, &format!("{tip_key}.damping"), &tip.damping, false)?;
-        if tip.stiffness[0][0] <= 0.0 && tip.damping[0][0] <= 0.0 {
-            return Err(invalid(
-                origin,
-                format!("{tip_key}.stiffness"),
-                "the normal direction (row 1) needs stiffness or damping: the contact acts through it",
-            ));
-        }
-        check_range(
-            origin,
-            &format!("{tip_key}.friction"),
-            tip.friction,
-            tip.friction > 0.0,
-            "must be > 0",
-        )?;
-        check_range(
-            origin,
-            &format!("{tip_key}.torsional_friction"),
-            tip.torsional_friction,
-            tip.torsional_friction >= 0.0,
-            "must be >= 0 m",
-        )?;
-        if let Some(deformation) = &tip.initial_deformation {
-            check_finite(
-                origin,
-                &format!("{tip_key}.initial_deformation"),
-                deformation,
-            )?;
-        }
-        let contact_key = format!("{key}.contact");
-        check_finite(origin, &format!("{contact_key}.point"), &self.contact.point)?;
-        check_nonzero_vector(
-            origin,
-            &format!("{contact_key}.normal"),
-            &self.contact.normal,
-        )?;
+        Ok(())
+    }
+
+    /// The contact point and normal, and a tangent perpendicular to the normal.
+    fn validate_contact(&self, origin: &str, key: &str) -> Result<(), HandFileError> {
+        check_finite(origin, &format!("{key}.point"), &self.contact.point)?;
+        check_nonzero_vector(origin, &format!("{key}.normal"), &self.contact.normal)?;
         if let Some(tangent) = &self.contact.tangent {
-            let tangent_key = format!("{contact_key}.tangent");
+            let tangent_key = format!("{key}.tangent");
             check_nonzero_vector(origin, &tangent_key, tangent)?;
             let n = nalgebra::Vector3::from(self.contact.normal).normalize();
             let t = nalgebra::Vector3::from(*tangent).normalize();
@@ -386,6 +353,90 @@ impl FingerDescription {
                     "must be perpendicular to the normal",
                 ));
             }
+        }
+        Ok(())
+    }
+}
+
+impl JointDescription {
+    /// The axis, offsets, mass, inertias and transmission of the joint at `key`.
+    fn validate(&self, origin: &str, key: &str) -> Result<(), HandFileError> {
+        check_nonzero_vector(origin, &format!("{key}.axis"), &self.axis)?;
+        check_finite(origin, &format!("{key}.offset"), &self.offset)?;
+        check_finite(
+            origin,
+            &format!("{key}.link_center_of_mass"),
+            &self.link_center_of_mass,
+        )?;
+        check_range(
+            origin,
+            &format!("{key}.link_mass"),
+            self.link_mass,
+            self.link_mass >= 0.0,
+            "must be >= 0 kg",
+        )?;
+        check_symmetric_psd(
+            origin,
+            &format!("{key}.link_inertia"),
+            &self.link_inertia,
+            false,
+        )?;
+        check_range(
+            origin,
+            &format!("{key}.motor_inertia"),
+            self.motor_inertia,
+            self.motor_inertia >= 0.0,
+            "must be >= 0 kg m^2",
+        )?;
+        check_range(
+            origin,
+            &format!("{key}.transmission"),
+            self.transmission,
+            self.transmission != 0.0,
+            "must be non-zero (joint travel per motor radian)",
+        )?;
+        Ok(())
+    }
+}
+
+impl FingertipDescription {
+    /// The fingertip at `key`: its pose, radius, stiffness and damping (acting along the
+    /// normal), friction and initial deformation.
+    fn validate(&self, origin: &str, key: &str) -> Result<(), HandFileError> {
+        check_finite(origin, &format!("{key}.offset"), &self.offset)?;
+        check_nonzero_vector(origin, &format!("{key}.axis"), &self.axis)?;
+        check_range(
+            origin,
+            &format!("{key}.radius"),
+            self.radius,
+            self.radius >= 0.0,
+            "must be >= 0 m",
+        )?;
+        check_symmetric_psd(origin, &format!("{key}.stiffness"), &self.stiffness, false)?;
+        check_symmetric_psd(origin, &format!("{key}.damping"), &self.damping, false)?;
+        if self.stiffness[0][0] <= 0.0 && self.damping[0][0] <= 0.0 {
+            return Err(invalid(
+                origin,
+                format!("{key}.stiffness"),
+                "the normal direction (row 1) needs stiffness or damping: the contact acts through it",
+            ));
+        }
+        check_range(
+            origin,
+            &format!("{key}.friction"),
+            self.friction,
+            self.friction > 0.0,
+            "must be > 0",
+        )?;
+        check_range(
+            origin,
+            &format!("{key}.torsional_friction"),
+            self.torsional_friction,
+            self.torsional_friction >= 0.0,
+            "must be >= 0 m",
+        )?;
+        if let Some(deformation) = &self.initial_deformation {
+            check_finite(origin, &format!("{key}.initial_deformation"), deformation)?;
         }
         Ok(())
     }

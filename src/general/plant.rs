@@ -141,20 +141,20 @@ impl HandData {
             .map(move |dof| full[dof.twist_index()])
     }
 
-    /// Contact force of fingertip `finger` (1-based) ON the object in its contact frame
+    /// Contact force of fingertip `finger` (0-based) ON the object in its contact frame
     /// [normal, tangent 1, tangent 2 (N), moment about the normal (N m)]; zero when open.
     pub fn contact_forces(&self, finger: usize) -> [f64; 4] {
-        self.terms.contacts[finger - 1].force.into()
+        self.terms.contacts[finger].force.into()
     }
 
-    /// Whether fingertip `finger` (1-based) touches the object.
+    /// Whether fingertip `finger` (0-based) touches the object.
     pub fn in_contact(&self, finger: usize) -> bool {
-        self.closed[finger - 1]
+        self.closed[finger]
     }
 
-    /// Deformation of fingertip `finger` (1-based) in its contact frame (m, m, m, rad), eq. (3).
+    /// Deformation of fingertip `finger` (0-based) in its contact frame (m, m, m, rad), eq. (3).
     pub fn deformation(&self, finger: usize) -> [f64; 4] {
-        self.terms.contacts[finger - 1].deformation.into()
+        self.terms.contacts[finger].deformation.into()
     }
 
     /// All contact forces, 4 per finger, contact frame (N, N, N, N m; for a controller).

@@ -12,6 +12,20 @@ use super::variable::{Boolean, Causality, Integer, Kind, PerFinger, Real, Text, 
 /// Namespace of the unit GUIDs (UUID v5 of the URL of the FMI standard's GUID attribute text).
 const GUID_NAMESPACE: Uuid = Uuid::NAMESPACE_URL;
 
+/// A finger of the paper's hand in a per-finger declaration: its 0-based `index` into the
+/// arrays, shown one-based (`tau[1]`) as the FMI names want.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Finger {
+    /// The 0-based index.
+    pub index: usize,
+}
+
+impl std::fmt::Display for Finger {
+    fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(formatter, "{}", self.index + 1)
+    }
+}
+
 /// Collects the variables of a unit in declaration order.
 #[derive(Debug, Default)]
 pub struct Builder {
@@ -204,12 +218,12 @@ impl Builder {
         self.start(name.into(), None)
     }
 
-    /// Declares one variable per finger: `declare(builder, i)` gets the 1-based finger index.
+    /// Declares one variable per finger: `declare(builder, finger)` gets the finger.
     pub fn per_finger<T>(
         &mut self,
-        mut declare: impl FnMut(&mut Builder, usize) -> T,
+        mut declare: impl FnMut(&mut Builder, Finger) -> T,
     ) -> PerFinger<T> {
-        std::array::from_fn(|index| declare(self, index + 1))
+        std::array::from_fn(|index| declare(self, Finger { index }))
     }
 
     /// Value references of every input declared so far.

@@ -9,7 +9,8 @@
 use super::{CallResult, Instance};
 use crate::declaration::{Causality, Kind};
 use crate::lifecycle::Lifecycle;
-use crate::model_description::output_dependencies;
+use crate::model_description::{output_dependencies, OutputDependencies};
+use crate::unit::Seed;
 
 impl Instance {
     /// Whether the interface this instance was created for provides directional derivatives.
@@ -36,7 +37,53 @@ impl Instance {
         seed: &[f64],
         sensitivity: &mut [f64],
     ) -> CallResult {
+        self.check_derivatives_provided()?;
+        let dependencies = output_dependencies(self.declaration(), self.unit.model_exchange());
+        self.check_references(unknowns, knowns, seed)?;
+        self.check_unknowns(unknowns)?;
+        self.check_knowns(&dependencies, knowns)?;
         let declaration = self.declaration();
+        let declared = |unknown: u32| {
+            dependencies
+                .iter()
+                .find(|output| output.value_reference == unknown)
+                .map_or(&[][..], |output| output.feedthrough.as_slice())
+        };
+        let name = |reference: u32| &declaration.variables[reference as usize].name;
+        self.with_hooks("the partial derivatives", self.time, |hooks| {
+            let request = Seed {
+                unknowns,
+                knowns,
+                direction: seed,
+            };
+            if hooks.directional_derivative(request, sensitivity).is_some() {
+                return Ok(());
+            }
+            for (value, &unknown) in sensitivity.iter_mut().zip(unknowns) {
+                let mut sum = 0.0;
+                for (&known, &direction) in knowns.iter().zip(seed) {
+                    // A known the unknown's dependencies do not list: identically zero, as the
+                    // ModelStructure declares (FMI 2.0 §2.2.8, FMI 3.0 `dependencies`).
+                    if !declared(unknown).contains(&known) {
+                        continue;
+                    }
+                    let partial = hooks.partial_derivative(unknown, known).ok_or_else(|| {
+                        format!(
+                            "d {} / d {} is not provided by the unit",
+                            name(unknown),
+                            name(known)
+                        )
+                    })?;
+                    sum += partial * direction;
+                }
+                *value = sum;
+            }
+            Ok(())
+        })?
+    }
+
+    /// The interface provides directional derivatives, and not in Initialization Mode.
+    fn check_derivatives_provided(&self) -> CallResult {
         if !self.provides_directional_derivatives() {
             let interface = if self.model_exchange {
                 "Model Exchange"
@@ -46,7 +93,7 @@ impl Instance {
             return Err(format!(
                 "not supported: {} provides no directional derivatives in {interface} \
                  (providesDirectionalDerivative is false)",
-                declaration.model_identifier
+                self.declaration().model_identifier
             )
             .into());
         }
@@ -58,12 +105,12 @@ impl Instance {
                     .into(),
             );
         }
-        if !self.state.is_prepared() {
-            return Err(
-                "the partial derivatives are not available: the unit was not initialized".into(),
-            );
-        }
-        let name = |reference: u32| &declaration.variables[reference as usize].name;
+        Ok(())
+    }
+
+    /// Every value reference exists and every seed is finite.
+    fn check_references(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> CallResult {
+        let declaration = self.declaration();
         for &reference in unknowns.iter().chain(knowns) {
             if declaration.variable(reference).is_none() {
                 return Err(format!("unknown value reference {reference}").into());
@@ -71,18 +118,17 @@ impl Instance {
         }
         for (&known, &value) in knowns.iter().zip(seed) {
             if !value.is_finite() {
-                return Err(format!("the seed {value} of {} must be finite", name(known)).into());
+                let name = &declaration.variables[known as usize].name;
+                return Err(format!("the seed {value} of {name} must be finite").into());
             }
         }
-        let dependencies = output_dependencies(declaration, self.unit.model_exchange());
-        let declared = |unknown: u32| {
-            dependencies
-                .iter()
-                .find(|output| output.value_reference == unknown)
-                .map_or(&[][..], |output| output.feedthrough.as_slice())
-        };
+        Ok(())
+    }
+
+    /// Every unknown is a Real output.
+    fn check_unknowns(&self, unknowns: &[u32]) -> CallResult {
         for &unknown in unknowns {
-            let variable = &declaration.variables[unknown as usize];
+            let variable = &self.declaration().variables[unknown as usize];
             if variable.causality != Causality::Output || variable.kind != Kind::Real {
                 return Err(format!(
                     "{} is not a Real output: the unknowns are the Real outputs",
@@ -91,8 +137,14 @@ impl Instance {
                 .into());
             }
         }
-        // The knowns: every Real variable some output's dependencies list (the states and the
-        // Real inputs with direct feedthrough).
+        Ok(())
+    }
+
+    /// Every known is a Real variable some output's dependencies list (the states and the Real
+    /// inputs with direct feedthrough).
+    fn check_knowns(&self, dependencies: &[OutputDependencies], knowns: &[u32]) -> CallResult {
+        let declaration = self.declaration();
+        let name = |reference: u32| declaration.variables[reference as usize].name.as_str();
         let mut all_knowns: Vec<u32> = dependencies
             .iter()
             .flat_map(|output| output.feedthrough.iter().copied())
@@ -100,59 +152,21 @@ impl Instance {
             .collect();
         all_knowns.sort_unstable();
         all_knowns.dedup();
-        for &known in knowns {
-            if !all_knowns.contains(&known) {
+        match knowns.iter().find(|known| !all_knowns.contains(known)) {
+            Some(&known) => {
                 let listed: Vec<&str> = all_knowns
                     .iter()
-                    .map(|&reference| name(reference).as_str())
+                    .map(|&reference| name(reference))
                     .collect();
-                return Err(format!(
+                Err(format!(
                     "{} is not a known: the knowns are the Real variables the ModelStructure \
                      lists among the outputs' dependencies ([{}])",
                     name(known),
                     listed.join(", ")
                 )
-                .into());
+                .into())
             }
+            None => Ok(()),
         }
-        let time = self.time - self.start_time;
-        if self
-            .state
-            .directional_derivative(
-                &mut self.values,
-                &self.texts,
-                time,
-                unknowns,
-                knowns,
-                seed,
-                sensitivity,
-            )
-            .is_some()
-        {
-            return Ok(());
-        }
-        for (value, &unknown) in sensitivity.iter_mut().zip(unknowns) {
-            let mut sum = 0.0;
-            for (&known, &direction) in knowns.iter().zip(seed) {
-                // A known the unknown's dependencies do not list: identically zero, as the
-                // ModelStructure declares (FMI 2.0 §2.2.8, FMI 3.0 `dependencies`).
-                if !declared(unknown).contains(&known) {
-                    continue;
-                }
-                let partial = self
-                    .state
-                    .partial_derivative(&mut self.values, &self.texts, time, unknown, known)
-                    .ok_or_else(|| {
-                        format!(
-                            "d {} / d {} is not provided by the unit",
-                            name(unknown),
-                            name(known)
-                        )
-                    })?;
-                sum += partial * direction;
-            }
-            *value = sum;
-        }
-        Ok(())
     }
 }

@@ -116,8 +116,16 @@ impl Instance {
         Ok(snapshot)
     }
 
+    /// A snapshot fits this instance: its sizes, clock, state and values.
     fn check_snapshot(&self, snapshot: &Snapshot) -> Result<(), String> {
-        let declaration = self.declaration();
+        self.check_snapshot_sizes(snapshot)?;
+        check_snapshot_times(snapshot)?;
+        self.check_snapshot_lifecycle(snapshot)?;
+        self.check_snapshot_values(snapshot)
+    }
+
+    /// As many values and texts as the unit has.
+    fn check_snapshot_sizes(&self, snapshot: &Snapshot) -> Result<(), String> {
         if snapshot.values.len() != self.values.len() || snapshot.texts.len() != self.texts.len() {
             return Err(format!(
                 "it has {} values and {} texts, the unit {} of each",
@@ -126,19 +134,11 @@ impl Instance {
                 self.values.len()
             ));
         }
-        let (start, time) = (snapshot.start_time, snapshot.time);
-        if !(start.is_finite() && time.is_finite() && time >= start) {
-            return Err(format!(
-                "start time {start} and time {time} must be finite, time >= start time"
-            ));
-        }
-        if let Some(stop) = snapshot.stop_time {
-            if !(stop.is_finite() && stop >= start) {
-                return Err(format!(
-                    "stop time {stop} must be finite and >= the start time {start}"
-                ));
-            }
-        }
+        Ok(())
+    }
+
+    /// A state of this instance's interface that carries the unit's state where it needs one.
+    fn check_snapshot_lifecycle(&self, snapshot: &Snapshot) -> Result<(), String> {
         let state_name = self.standard().state_name(snapshot.lifecycle);
         let model_exchange_state = matches!(
             snapshot.lifecycle,
@@ -171,6 +171,12 @@ impl Instance {
             }
             _ => {}
         }
+        Ok(())
+    }
+
+    /// Every value one its variable's setter accepts, and texts only in String variables.
+    fn check_snapshot_values(&self, snapshot: &Snapshot) -> Result<(), String> {
+        let declaration = self.declaration();
         for (variable, (&value, text)) in declaration
             .variables
             .iter()
@@ -256,4 +262,22 @@ impl Instance {
         self.outputs_current = false;
         Ok(())
     }
+}
+
+/// Finite start, stop and current times (s), the time and the stop time not before the start.
+fn check_snapshot_times(snapshot: &Snapshot) -> Result<(), String> {
+    let (start, time) = (snapshot.start_time, snapshot.time);
+    if !(start.is_finite() && time.is_finite() && time >= start) {
+        return Err(format!(
+            "start time {start} and time {time} must be finite, time >= start time"
+        ));
+    }
+    if let Some(stop) = snapshot.stop_time {
+        if !(stop.is_finite() && stop >= start) {
+            return Err(format!(
+                "stop time {stop} must be finite and >= the start time {start}"
+            ));
+        }
+    }
+    Ok(())
 }

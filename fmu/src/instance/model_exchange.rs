@@ -5,9 +5,9 @@
 //! Event Mode.
 
 use super::{CallResult, Failure, Function, Instance};
-use crate::continuous::ContinuousModel;
 use crate::ffi::fmi2Status;
 use crate::lifecycle::Lifecycle;
+use crate::registry::Hooks;
 use crate::unit::ModelExchange;
 
 impl Instance {
@@ -59,19 +59,9 @@ impl Instance {
         }
     }
 
-    /// Runs `body` on the continuous-time view, the model built first in Initialization Mode.
-    fn with_continuous<T>(
-        &mut self,
-        body: impl FnOnce(&mut dyn ContinuousModel, &mut [f64], &[String]) -> T,
-    ) -> CallResult<T> {
-        if self.lifecycle == Lifecycle::InitializationMode {
-            self.prepare()?;
-        }
-        let mut view = self
-            .state
-            .continuous()
-            .ok_or("the continuous states are not available: the unit was not initialized")?;
-        Ok(body(view.as_mut(), &mut self.values, &self.texts))
+    /// Runs a Model Exchange call's `body` on the unit's hooks.
+    fn continuous<T>(&mut self, body: impl FnOnce(&mut dyn Hooks) -> T) -> CallResult<T> {
+        self.with_hooks("the continuous states", self.time, body)
     }
 
     /// fmi2SetTime: the independent variable (s), finite.
@@ -95,7 +85,7 @@ impl Instance {
                 return Err(format!("continuous state {name} = {value} must be finite").into());
             }
         }
-        self.with_continuous(|view, _, _| view.set_states(states))??;
+        self.continuous(|hooks| hooks.set_continuous_states(states))??;
         self.outputs_current = false;
         Ok(())
     }
@@ -104,7 +94,7 @@ impl Instance {
     pub fn get_continuous_states(&mut self, states: &mut [f64]) -> CallResult {
         let interface = self.interface()?;
         Self::check_count(states.len(), interface.states.len(), "continuous states")?;
-        self.with_continuous(|view, _, _| view.states(states))
+        self.continuous(|hooks| hooks.continuous_states(states))
     }
 
     /// fmi2GetDerivatives: the derivatives for the current states and inputs; one that is not
@@ -112,7 +102,7 @@ impl Instance {
     pub fn get_derivatives(&mut self, derivatives: &mut [f64]) -> CallResult {
         let interface = self.interface()?;
         Self::check_count(derivatives.len(), interface.states.len(), "derivatives")?;
-        self.with_continuous(|view, values, texts| view.derivatives(values, texts, derivatives))?;
+        self.continuous(|hooks| hooks.derivatives(derivatives))?;
         for (&value, &(_, derivative)) in derivatives.iter().zip(&interface.states) {
             if !value.is_finite() {
                 let name = &self.declaration().variables[derivative as usize].name;
@@ -130,14 +120,14 @@ impl Instance {
             interface.event_indicators.len(),
             "event indicators",
         )?;
-        self.with_continuous(|view, _, _| view.event_indicators(indicators))
+        self.continuous(|hooks| hooks.event_indicators(indicators))
     }
 
     /// fmi2GetNominalsOfContinuousStates.
     pub fn get_nominals(&mut self, nominals: &mut [f64]) -> CallResult {
         let interface = self.interface()?;
         Self::check_count(nominals.len(), interface.states.len(), "nominals")?;
-        self.with_continuous(|view, _, _| view.nominals(nominals))
+        self.continuous(|hooks| hooks.nominals(nominals))
     }
 
     /// fmi2EnterEventMode.
@@ -150,7 +140,7 @@ impl Instance {
     /// discrete state is a function of the continuous one, so it settles in this one update and
     /// the continuous states never jump: the master needs no further update.
     pub fn new_discrete_states(&mut self) -> CallResult {
-        self.with_continuous(|view, _, _| view.update_discrete_states())?;
+        self.continuous(|hooks| hooks.update_discrete_states())?;
         self.outputs_current = false;
         Ok(())
     }

@@ -140,12 +140,7 @@ impl Instance {
     /// The unit's step to `end`; the outputs change even when it fails (a unit reports why in
     /// them).
     fn advance(&mut self, request: Request, end: f64) -> CallResult {
-        let outcome = self.state.step(
-            &mut self.values,
-            &self.texts,
-            request.from - self.start_time,
-            request.step,
-        );
+        let outcome = self.with_hooks("steps", request.from, |hooks| hooks.step(request.step))?;
         self.outputs_current = false;
         match outcome.map_err(Failure)? {
             StepOutcome::Completed => self.time = end,

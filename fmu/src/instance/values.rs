@@ -30,14 +30,7 @@ impl Instance {
         if self.outputs_current {
             return Ok(());
         }
-        if self.lifecycle == Lifecycle::InitializationMode {
-            self.prepare()?;
-        }
-        if !self.state.is_prepared() {
-            return Err("outputs are not available: the unit was not initialized".into());
-        }
-        self.state
-            .evaluate(&mut self.values, &self.texts, self.time - self.start_time);
+        self.with_hooks("outputs", self.time, |hooks| hooks.evaluate())?;
         self.outputs_current = true;
         Ok(())
     }

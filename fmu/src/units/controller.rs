@@ -14,20 +14,20 @@ use softfinger::trajectory::Reference;
 use softfinger::Parameters;
 
 use crate::declaration::{
-    Boolean, Builder, Capabilities, Declaration, PerFinger, Real, Values, FINGERS,
+    Boolean, Builder, Capabilities, Declaration, PerFinger, Real, Roles, Values, FINGERS,
 };
-use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit, SHORTEST_STEP};
+use crate::unit::{
+    BuildError, DataContext, Environment, ModelContext, StepLimits, StepOutcome, Unit,
+    SHORTEST_STEP,
+};
 use crate::units::{ContactParameters, ControlParameters, FingerParameters, MAX_PERIODS_PER_STEP};
 
 /// A time counts as sample instant k when it is within this share of T_c of k T_c.
 const INSTANT_TOLERANCE: f64 = 1e-9;
 
-/// The controller's variables.
+/// The measured inputs of eq. (33).
 #[derive(Debug)]
-pub struct ControllerVariables {
-    contact: ContactParameters,
-    fingers: FingerParameters,
-    control: ControlParameters,
+struct MeasurementInputs {
     /// x_o, measured object position (m).
     object_position: Real,
     /// v_o, measured object velocity (m/s).
@@ -38,18 +38,57 @@ pub struct ControllerVariables {
     contact_force: PerFinger<Real>,
     /// contact[i], whether fingertip i touches the object.
     in_contact: PerFinger<Boolean>,
+}
+
+/// The desired object motion, inputs of eq. (33).
+#[derive(Debug)]
+struct ReferenceInputs {
     /// x_d, desired object position (m).
-    desired_position: Real,
+    position: Real,
     /// v_d, desired object velocity (m/s).
-    desired_velocity: Real,
+    velocity: Real,
     /// a_d, desired object acceleration (m/s^2).
-    desired_acceleration: Real,
+    acceleration: Real,
+}
+
+/// What the controller puts out, held from one sample to the next.
+#[derive(Debug)]
+struct CommandOutputs {
     /// tau[i], commanded joint torque (N m).
     torque: PerFinger<Real>,
     /// tau_gamma[i], gamma compensation inside tau (N m).
     tau_gamma: PerFinger<Real>,
     /// e_o, tracking error x_d - x_o at the latest sample (m).
     tracking_error: Real,
+}
+
+/// What a variable of the controller is to its partial derivatives: an output of eq. (33) (an
+/// unknown) or the input of eq. (33) it feeds (a known); fingers 0-based.
+#[derive(Clone, Copy, Debug)]
+enum Role {
+    Output(Output),
+    Input(SampleInput),
+}
+
+/// An output of eq. (33).
+#[derive(Clone, Copy, Debug)]
+enum Output {
+    Torque(usize),
+    TauGamma(usize),
+    TrackingError,
+}
+
+/// The controller's variables.
+#[derive(Debug)]
+pub struct ControllerVariables {
+    contact: ContactParameters,
+    fingers: FingerParameters,
+    control: ControlParameters,
+    measurement: MeasurementInputs,
+    reference: ReferenceInputs,
+    command: CommandOutputs,
+    /// The role of every Real input and output.
+    roles: Roles<Role>,
 }
 
 /// The controller and the fingers' transmissions D_i (m/rad) to turn phi_dot into fingertip
@@ -98,24 +137,23 @@ impl ControllerUnitModel {
         memory: &mut ControllerState,
         values: &Values,
     ) -> HeldOutputs {
-        let finger_velocity: PerFinger<f64> = std::array::from_fn(|i| {
-            self.transmission[i] * values.real(variables.angular_velocity[i])
-        });
+        let inputs = &variables.measurement;
+        let finger_velocity: PerFinger<f64> =
+            std::array::from_fn(|i| self.transmission[i] * values.real(inputs.angular_velocity[i]));
         let contact_force: PerFinger<f64> =
-            std::array::from_fn(|i| values.real(variables.contact_force[i]));
-        let in_contact: PerFinger<bool> =
-            std::array::from_fn(|i| values.boolean(variables.in_contact[i]));
+            std::array::from_fn(|i| values.real(inputs.contact_force[i]));
+        let in_contact = inputs.contact_flags(values);
         let measurement = Measurement {
-            object_position: values.real(variables.object_position),
-            object_velocity: values.real(variables.object_velocity),
+            object_position: values.real(inputs.object_position),
+            object_velocity: values.real(inputs.object_velocity),
             finger_velocity: &finger_velocity,
             contact_force: &contact_force,
             in_contact: &in_contact,
         };
         let reference = Reference {
-            position: values.real(variables.desired_position),
-            velocity: values.real(variables.desired_velocity),
-            acceleration: values.real(variables.desired_acceleration),
+            position: values.real(variables.reference.position),
+            velocity: values.real(variables.reference.velocity),
+            acceleration: values.real(variables.reference.acceleration),
         };
         let mut held = HeldOutputs::default();
         let output = self.controller.compute(
@@ -129,36 +167,20 @@ impl ControllerUnitModel {
         held
     }
 
-    /// The input of eq. (33) that the Real input `known` feeds, and d(that input) / d known:
-    /// D_j for phi_dot[j] (the controller reads D_j phi_dot_j), 1 for the others.
-    fn sample_input(
-        &self,
-        variables: &ControllerVariables,
-        known: u32,
-    ) -> Option<(SampleInput, f64)> {
-        let is = |handle: Real| handle.0 == known;
-        let single = [
-            (variables.object_position, SampleInput::ObjectPosition),
-            (variables.object_velocity, SampleInput::ObjectVelocity),
-            (variables.desired_position, SampleInput::DesiredPosition),
-            (variables.desired_velocity, SampleInput::DesiredVelocity),
-            (
-                variables.desired_acceleration,
-                SampleInput::DesiredAcceleration,
-            ),
-        ];
-        if let Some(&(_, input)) = single.iter().find(|(handle, _)| is(*handle)) {
-            return Some((input, 1.0));
+    /// d(the input of eq. (33) that a Real input feeds) / d(that Real input): D_j for
+    /// phi_dot[j] (the controller reads D_j phi_dot_j), 1 for the others.
+    fn input_scale(&self, input: SampleInput) -> f64 {
+        match input {
+            SampleInput::FingerVelocity(j) => self.transmission[j],
+            _ => 1.0,
         }
-        (0..FINGERS).find_map(|j| {
-            if is(variables.angular_velocity[j]) {
-                Some((SampleInput::FingerVelocity(j), self.transmission[j]))
-            } else if is(variables.contact_force[j]) {
-                Some((SampleInput::ContactForce(j), 1.0))
-            } else {
-                None
-            }
-        })
+    }
+
+    /// Whether `time` (s) is a sample instant whose sample is not committed yet: the outputs
+    /// then follow the inputs.
+    fn sampling(&self, data: &ControllerData, time: f64) -> bool {
+        self.sample_instant(time)
+            .is_some_and(|index| data.committed_sample != Some(index))
     }
 
     /// Takes sample `index` with the inputs in `values` and keeps it.
@@ -171,6 +193,140 @@ impl ControllerUnitModel {
     ) {
         data.held = self.sample(variables, &mut data.memory, values);
         data.committed_sample = Some(index);
+    }
+}
+
+impl MeasurementInputs {
+    fn declare(builder: &mut Builder) -> Self {
+        MeasurementInputs {
+            object_position: builder
+                .real("x_o", "m")
+                .describe("Measured object position")
+                .input(0.0),
+            object_velocity: builder
+                .real("v_o", "m/s")
+                .describe("Measured object velocity")
+                .input(0.0),
+            angular_velocity: builder.per_finger(|b, i| {
+                b.real(format!("phi_dot[{i}]"), "rad/s")
+                    .describe(format!("Measured motor angular velocity of finger {i}"))
+                    .input(0.0)
+            }),
+            contact_force: builder.per_finger(|b, i| {
+                b.real(format!("f_c[{i}]"), "N")
+                    .describe(format!(
+                        "Measured force of fingertip {i} on the object along +x"
+                    ))
+                    .input(0.0)
+            }),
+            in_contact: builder.per_finger(|b, i| {
+                b.boolean(format!("contact[{i}]"))
+                    .describe(format!("Whether fingertip {i} touches the object"))
+                    .input(false)
+            }),
+        }
+    }
+
+    /// The contact flags as set.
+    fn contact_flags(&self, values: &Values) -> PerFinger<bool> {
+        std::array::from_fn(|i| values.boolean(self.in_contact[i]))
+    }
+}
+
+impl ReferenceInputs {
+    fn declare(builder: &mut Builder) -> Self {
+        ReferenceInputs {
+            position: builder
+                .real("x_d", "m")
+                .describe("Desired object position")
+                .input(0.0),
+            velocity: builder
+                .real("v_d", "m/s")
+                .describe("Desired object velocity")
+                .input(0.0),
+            acceleration: builder
+                .real("a_d", "m/s2")
+                .describe("Desired object acceleration")
+                .input(0.0),
+        }
+    }
+}
+
+impl CommandOutputs {
+    /// Declares the outputs, tau and tau_gamma depending on every input declared before them.
+    fn declare(builder: &mut Builder, reference: &ReferenceInputs, object_position: Real) -> Self {
+        let inputs = builder.inputs();
+        CommandOutputs {
+            torque: builder.per_finger(|b, i| {
+                b.real(format!("tau[{i}]"), "N.m")
+                    .describe(format!(
+                        "Joint torque command for finger {i}, eq. (33), held over T_c"
+                    ))
+                    .depends_on(&inputs)
+                    .output()
+            }),
+            tau_gamma: builder.per_finger(|b, i| {
+                b.real(format!("tau_gamma[{i}]"), "N.m")
+                    .describe(format!(
+                        "Gamma compensation contained in tau[{i}] (per gamma_mode)"
+                    ))
+                    .depends_on(&inputs)
+                    .output()
+            }),
+            tracking_error: builder
+                .real("e_o", "m")
+                .describe("Tracking error x_d - x_o at the latest sample")
+                .depends_on(&[reference.position.0, object_position.0])
+                .output(),
+        }
+    }
+
+    /// Writes `held`.
+    fn write(&self, held: &HeldOutputs, values: &mut Values) {
+        for i in 0..FINGERS {
+            values.set_real(self.torque[i], held.torque[i]);
+            values.set_real(self.tau_gamma[i], held.tau_gamma[i]);
+        }
+        values.set_real(self.tracking_error, held.tracking_error);
+    }
+}
+
+impl ControllerVariables {
+    /// The role of each Real input and output.
+    fn roles(&self) -> Roles<Role> {
+        let (measurement, reference) = (&self.measurement, &self.reference);
+        let command = &self.command;
+        let mut roles = Roles::default();
+        for (handle, input) in [
+            (measurement.object_position, SampleInput::ObjectPosition),
+            (measurement.object_velocity, SampleInput::ObjectVelocity),
+            (reference.position, SampleInput::DesiredPosition),
+            (reference.velocity, SampleInput::DesiredVelocity),
+            (reference.acceleration, SampleInput::DesiredAcceleration),
+        ] {
+            roles.assign(handle.0, Role::Input(input));
+        }
+        roles.assign(
+            command.tracking_error.0,
+            Role::Output(Output::TrackingError),
+        );
+        for i in 0..FINGERS {
+            for (handle, role) in [
+                (
+                    measurement.angular_velocity[i],
+                    Role::Input(SampleInput::FingerVelocity(i)),
+                ),
+                (
+                    measurement.contact_force[i],
+                    Role::Input(SampleInput::ContactForce(i)),
+                ),
+                (command.torque[i], Role::Output(Output::Torque(i))),
+                (command.tau_gamma[i], Role::Output(Output::TauGamma(i))),
+            ] {
+                roles.assign(handle.0, role);
+            }
+        }
+        roles
     }
 }
 
@@ -192,81 +348,20 @@ impl Unit for SoftFingerController {
         let contact = ContactParameters::declare(&mut builder, &defaults);
         let fingers = FingerParameters::declare(&mut builder, &defaults);
         let control = ControlParameters::declare(&mut builder, &defaults);
-        let object_position = builder
-            .real("x_o", "m")
-            .describe("Measured object position")
-            .input(0.0);
-        let object_velocity = builder
-            .real("v_o", "m/s")
-            .describe("Measured object velocity")
-            .input(0.0);
-        let angular_velocity = builder.per_finger(|b, i| {
-            b.real(format!("phi_dot[{i}]"), "rad/s")
-                .describe(format!("Measured motor angular velocity of finger {i}"))
-                .input(0.0)
-        });
-        let contact_force = builder.per_finger(|b, i| {
-            b.real(format!("f_c[{i}]"), "N")
-                .describe(format!(
-                    "Measured force of fingertip {i} on the object along +x"
-                ))
-                .input(0.0)
-        });
-        let in_contact = builder.per_finger(|b, i| {
-            b.boolean(format!("contact[{i}]"))
-                .describe(format!("Whether fingertip {i} touches the object"))
-                .input(false)
-        });
-        let desired_position = builder
-            .real("x_d", "m")
-            .describe("Desired object position")
-            .input(0.0);
-        let desired_velocity = builder
-            .real("v_d", "m/s")
-            .describe("Desired object velocity")
-            .input(0.0);
-        let desired_acceleration = builder
-            .real("a_d", "m/s2")
-            .describe("Desired object acceleration")
-            .input(0.0);
-        let inputs = builder.inputs();
-        let torque = builder.per_finger(|b, i| {
-            b.real(format!("tau[{i}]"), "N.m")
-                .describe(format!(
-                    "Joint torque command for finger {i}, eq. (33), held over T_c"
-                ))
-                .depends_on(&inputs)
-                .output()
-        });
-        let tau_gamma = builder.per_finger(|b, i| {
-            b.real(format!("tau_gamma[{i}]"), "N.m")
-                .describe(format!(
-                    "Gamma compensation contained in tau[{i}] (per gamma_mode)"
-                ))
-                .depends_on(&inputs)
-                .output()
-        });
-        let tracking_error = builder
-            .real("e_o", "m")
-            .describe("Tracking error x_d - x_o at the latest sample")
-            .depends_on(&[desired_position.0, object_position.0])
-            .output();
-        let variables = ControllerVariables {
+        let measurement = MeasurementInputs::declare(&mut builder);
+        let reference = ReferenceInputs::declare(&mut builder);
+        let command =
+            CommandOutputs::declare(&mut builder, &reference, measurement.object_position);
+        let mut variables = ControllerVariables {
             contact,
             fingers,
             control,
-            object_position,
-            object_velocity,
-            angular_velocity,
-            contact_force,
-            in_contact,
-            desired_position,
-            desired_velocity,
-            desired_acceleration,
-            torque,
-            tau_gamma,
-            tracking_error,
+            measurement,
+            reference,
+            command,
+            roles: Roles::default(),
         };
+        variables.roles = variables.roles();
         let declaration = builder
             .finish(
                 "SoftFingerController",
@@ -336,25 +431,17 @@ impl Unit for SoftFingerController {
         }
     }
 
-    fn evaluate(
-        variables: &ControllerVariables,
-        model: &ControllerUnitModel,
-        data: &mut ControllerData,
-        values: &mut Values,
-        time: f64,
-    ) {
-        let held = match model.sample_instant(time) {
+    fn evaluate(model: &ModelContext<Self>, data: &mut DataContext<Self>) {
+        let ModelContext { variables, model } = *model;
+        let DataContext { data, values, time } = data;
+        let held = match model.sample_instant(*time) {
             Some(index) if data.committed_sample != Some(index) => {
                 let mut memory = data.memory.clone();
                 model.sample(variables, &mut memory, values)
             }
             _ => data.held,
         };
-        for i in 0..FINGERS {
-            values.set_real(variables.torque[i], held.torque[i]);
-            values.set_real(variables.tau_gamma[i], held.tau_gamma[i]);
-        }
-        values.set_real(variables.tracking_error, held.tracking_error);
+        variables.command.write(&held, values);
     }
 
     /// At a sample instant not yet committed the outputs are eq. (33) of the inputs set now:
@@ -362,55 +449,46 @@ impl Unit for SoftFingerController {
     /// with the Boolean contact flags as set. Anywhere else the outputs hold the latest sample
     /// and do not depend on the inputs: every partial is 0.
     fn partial_derivative(
-        variables: &ControllerVariables,
-        model: &ControllerUnitModel,
-        data: &ControllerData,
-        values: &Values,
-        time: f64,
+        model: &ModelContext<Self>,
+        data: &DataContext<Self>,
         unknown: u32,
         known: u32,
     ) -> Option<f64> {
-        let (input, scale) = model.sample_input(variables, known)?;
-        let unknown_is = |handles: &PerFinger<Real>| handles.iter().position(|h| h.0 == unknown);
-        let (torque_of, tau_gamma_of) = (
-            unknown_is(&variables.torque),
-            unknown_is(&variables.tau_gamma),
-        );
-        if torque_of.is_none() && tau_gamma_of.is_none() && variables.tracking_error.0 != unknown {
+        let ModelContext { variables, model } = *model;
+        let roles = &variables.roles;
+        let (Some(Role::Output(output)), Some(Role::Input(input))) =
+            (roles.of(unknown), roles.of(known))
+        else {
             return None;
-        }
-        let sampling = model
-            .sample_instant(time)
-            .is_some_and(|index| data.committed_sample != Some(index));
-        if !sampling {
+        };
+        if !model.sampling(data.data, data.time) {
             return Some(0.0);
         }
-        let in_contact: PerFinger<bool> =
-            std::array::from_fn(|i| values.boolean(variables.in_contact[i]));
+        let in_contact = variables.measurement.contact_flags(&data.values);
         let (mut torque, mut tau_gamma) = ([0.0; FINGERS], [0.0; FINGERS]);
         let tracking_error = model.controller.sample_partials(
-            &data.memory,
+            &data.data.memory,
             &in_contact,
             input,
             &mut torque,
             &mut tau_gamma,
         );
-        let partial = match (torque_of, tau_gamma_of) {
-            (Some(i), _) => torque[i],
-            (_, Some(i)) => tau_gamma[i],
-            _ => tracking_error,
+        let partial = match output {
+            Output::Torque(i) => torque[i],
+            Output::TauGamma(i) => tau_gamma[i],
+            Output::TrackingError => tracking_error,
         };
-        Some(partial * scale)
+        Some(partial * model.input_scale(input))
     }
 
     fn step(
-        variables: &ControllerVariables,
-        model: &ControllerUnitModel,
-        data: &mut ControllerData,
-        values: &Values,
-        time: f64,
+        model: &ModelContext<Self>,
+        data: &mut DataContext<Self>,
         step: f64,
     ) -> Result<StepOutcome, String> {
+        let ModelContext { variables, model } = *model;
+        let DataContext { data, values, time } = data;
+        let time = *time;
         let mut index = match model.sample_instant(time) {
             Some(index) => {
                 if data.committed_sample != Some(index) {

@@ -1,14 +1,14 @@
 //! A unit behind a type-erased interface: its declaration and variable handles
-//! ([`RegisteredUnit`]) and the per-instance model state that the generic layer drives
-//! ([`UnitState`]). A leaf below `units/`: the registry and the hand-file units both register
+//! ([`RegisteredUnit`]), the per-instance model and data that the generic layer keeps
+//! ([`UnitState`]), and the unit's run-time hooks on them bound to the instance's values
+//! ([`Hooks`]). A leaf below `units/`: the registry and the hand-file units both register
 //! through it.
 
-use crate::continuous::{Continuous, ContinuousModel};
 use crate::declaration::{Declaration, Values};
 use crate::snapshot::conform;
 use crate::unit::{
-    BuildError, Environment, ModelExchange, SafeStateReason, StepLimits, StepOutcome, Unit,
-    LATEST_TIME_IN_PERIODS,
+    BuildError, DataContext, Environment, ModelContext, ModelExchange, SafeStateReason, Seed,
+    StepLimits, StepOutcome, Unit, LATEST_TIME_IN_PERIODS,
 };
 
 /// A unit's declaration and variable handles, behind a type-erased interface.
@@ -33,48 +33,22 @@ pub trait UnitState: Send {
     ) -> Result<(), BuildError>;
     /// Whether a state exists (after a successful [`UnitState::prepare`]).
     fn is_prepared(&self) -> bool;
-    /// Writes the outputs for `time` (s since the start time). Requires a state.
-    fn evaluate(&mut self, values: &mut [f64], texts: &[String], time: f64);
-    /// Advances from `time` by `step` (s). Requires a state.
-    fn step(
+    /// Runs `body` on the unit's run-time hooks on the model and data, bound to the
+    /// instance's values and `time` (s since the start time); false without a state. A
+    /// callback, so that binding allocates nothing (real-time steps must not).
+    fn with_hooks(
         &mut self,
         values: &mut [f64],
         texts: &[String],
         time: f64,
-        step: f64,
-    ) -> Result<StepOutcome, String>;
+        body: &mut dyn FnMut(&mut dyn Hooks),
+    ) -> bool;
     /// The time scale of the step rules, when there is a model and the unit has one.
     fn step_limits(&self) -> Option<StepLimits>;
     /// Runs the unit's safe-state hook when there is a model.
     fn safe_state(&self, reason: SafeStateReason);
     /// Drops model and state.
     fn clear(&mut self);
-    /// The continuous-time view of model and state (Model Exchange), when a state exists.
-    fn continuous(&mut self) -> Option<Box<dyn ContinuousModel + '_>>;
-    /// d `unknown` / d `known` at the current state, the inputs in `values` and `time` (s
-    /// since the start time), for a pair the ModelStructure declares
-    /// ([`Unit::partial_derivative`]); none without a state or when the unit gives none.
-    fn partial_derivative(
-        &self,
-        values: &mut [f64],
-        texts: &[String],
-        time: f64,
-        unknown: u32,
-        known: u32,
-    ) -> Option<f64>;
-    /// `sensitivity` = J `seed` in one evaluation ([`Unit::directional_derivative`]); none
-    /// without a state or when the unit answers pair by pair.
-    #[allow(clippy::too_many_arguments)]
-    fn directional_derivative(
-        &self,
-        values: &mut [f64],
-        texts: &[String],
-        time: f64,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
-        sensitivity: &mut [f64],
-    ) -> Option<()>;
     /// The state in the snapshot encoding, when there is one.
     fn save(&self) -> Result<Option<Vec<u8>>, String>;
     /// Checks a state written by [`UnitState::save`] against the model for the parameters in
@@ -98,6 +72,79 @@ pub trait UnitState: Send {
         state: Option<&[u8]>,
         time: f64,
     ) -> Result<(), String>;
+}
+
+/// A unit's run-time hooks on one instance's model and data: each is [`Unit`]'s hook of the
+/// same name, declared and documented there, with the model and data contexts bound.
+pub trait Hooks {
+    /// [`Unit::evaluate`].
+    fn evaluate(&mut self);
+    /// [`Unit::step`] by `step` (s).
+    fn step(&mut self, step: f64) -> Result<StepOutcome, String>;
+    /// [`Unit::partial_derivative`].
+    fn partial_derivative(&self, unknown: u32, known: u32) -> Option<f64>;
+    /// [`Unit::directional_derivative`].
+    fn directional_derivative(&self, seed: Seed, sensitivity: &mut [f64]) -> Option<()>;
+    /// [`Unit::continuous_states`].
+    fn continuous_states(&self, states: &mut [f64]);
+    /// [`Unit::set_continuous_states`].
+    fn set_continuous_states(&mut self, states: &[f64]) -> Result<(), String>;
+    /// [`Unit::derivatives`].
+    fn derivatives(&mut self, derivatives: &mut [f64]);
+    /// [`Unit::event_indicators`].
+    fn event_indicators(&mut self, indicators: &mut [f64]);
+    /// [`Unit::nominals`].
+    fn nominals(&self, nominals: &mut [f64]);
+    /// [`Unit::update_discrete_states`].
+    fn update_discrete_states(&mut self);
+}
+
+/// Unit `U`'s model and data contexts, bound for one call of the generic layer.
+struct Bound<'a, U: Unit> {
+    model: ModelContext<'a, U>,
+    data: DataContext<'a, U>,
+}
+
+impl<U: Unit> Hooks for Bound<'_, U> {
+    fn evaluate(&mut self) {
+        U::evaluate(&self.model, &mut self.data);
+    }
+
+    fn step(&mut self, step: f64) -> Result<StepOutcome, String> {
+        U::step(&self.model, &mut self.data, step)
+    }
+
+    fn partial_derivative(&self, unknown: u32, known: u32) -> Option<f64> {
+        U::partial_derivative(&self.model, &self.data, unknown, known)
+    }
+
+    fn directional_derivative(&self, seed: Seed, sensitivity: &mut [f64]) -> Option<()> {
+        U::directional_derivative(&self.model, &self.data, seed, sensitivity)
+    }
+
+    fn continuous_states(&self, states: &mut [f64]) {
+        U::continuous_states(&self.model, &self.data, states);
+    }
+
+    fn set_continuous_states(&mut self, states: &[f64]) -> Result<(), String> {
+        U::set_continuous_states(&self.model, &mut self.data, states)
+    }
+
+    fn derivatives(&mut self, derivatives: &mut [f64]) {
+        U::derivatives(&self.model, &mut self.data, derivatives);
+    }
+
+    fn event_indicators(&mut self, indicators: &mut [f64]) {
+        U::event_indicators(&self.model, &mut self.data, indicators);
+    }
+
+    fn nominals(&self, nominals: &mut [f64]) {
+        U::nominals(&self.model, nominals);
+    }
+
+    fn update_discrete_states(&mut self) {
+        U::update_discrete_states(&self.model, &mut self.data);
+    }
 }
 
 struct Registered<U: Unit> {
@@ -210,37 +257,29 @@ impl<U: Unit> UnitState for State<U> {
         self.prepared.is_some()
     }
 
-    fn evaluate(&mut self, values: &mut [f64], texts: &[String], time: f64) {
-        if let Some(prepared) = &mut self.prepared {
-            U::evaluate(
-                &self.unit.variables,
-                &prepared.model,
-                &mut prepared.data,
-                &mut Values::new(values, texts),
-                time,
-            );
-        }
-    }
-
-    fn step(
+    fn with_hooks(
         &mut self,
         values: &mut [f64],
         texts: &[String],
         time: f64,
-        step: f64,
-    ) -> Result<StepOutcome, String> {
-        let prepared = self
-            .prepared
-            .as_mut()
-            .ok_or("the model is not initialized")?;
-        U::step(
-            &self.unit.variables,
-            &prepared.model,
-            &mut prepared.data,
-            &Values::new(values, texts),
-            time,
-            step,
-        )
+        body: &mut dyn FnMut(&mut dyn Hooks),
+    ) -> bool {
+        let variables = &self.unit.variables;
+        let Some(prepared) = self.prepared.as_mut() else {
+            return false;
+        };
+        body(&mut Bound::<U> {
+            model: ModelContext {
+                variables,
+                model: &prepared.model,
+            },
+            data: DataContext {
+                data: &mut prepared.data,
+                values: Values::new(values, texts),
+                time,
+            },
+        });
+        true
     }
 
     fn step_limits(&self) -> Option<StepLimits> {
@@ -251,67 +290,16 @@ impl<U: Unit> UnitState for State<U> {
 
     fn safe_state(&self, reason: SafeStateReason) {
         if let Some(prepared) = &self.prepared {
-            U::safe_state(&prepared.model, reason);
+            let model = ModelContext {
+                variables: &self.unit.variables,
+                model: &prepared.model,
+            };
+            U::safe_state(&model, reason);
         }
     }
 
     fn clear(&mut self) {
         self.prepared = None;
-    }
-
-    fn continuous(&mut self) -> Option<Box<dyn ContinuousModel + '_>> {
-        let variables = &self.unit.variables;
-        self.prepared.as_mut().map(|prepared| {
-            Box::new(Continuous::<U> {
-                variables,
-                model: &prepared.model,
-                data: &mut prepared.data,
-            }) as Box<dyn ContinuousModel + '_>
-        })
-    }
-
-    fn partial_derivative(
-        &self,
-        values: &mut [f64],
-        texts: &[String],
-        time: f64,
-        unknown: u32,
-        known: u32,
-    ) -> Option<f64> {
-        let prepared = self.prepared.as_ref()?;
-        U::partial_derivative(
-            &self.unit.variables,
-            &prepared.model,
-            &prepared.data,
-            &Values::new(values, texts),
-            time,
-            unknown,
-            known,
-        )
-    }
-
-    fn directional_derivative(
-        &self,
-        values: &mut [f64],
-        texts: &[String],
-        time: f64,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
-        sensitivity: &mut [f64],
-    ) -> Option<()> {
-        let prepared = self.prepared.as_ref()?;
-        U::directional_derivative(
-            &self.unit.variables,
-            &prepared.model,
-            &prepared.data,
-            &Values::new(values, texts),
-            time,
-            unknowns,
-            knowns,
-            seed,
-            sensitivity,
-        )
     }
 
     fn save(&self) -> Result<Option<Vec<u8>>, String> {

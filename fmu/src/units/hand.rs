@@ -10,7 +10,10 @@ use softfinger::{ContactLaw, Parameters};
 use crate::declaration::{
     Boolean, Builder, Capabilities, Declaration, PerFinger, Real, Roles, Values, FINGERS,
 };
-use crate::unit::{BuildError, Environment, ModelExchange, StepLimits, StepOutcome, Unit};
+use crate::unit::{
+    BuildError, DataContext, Environment, ModelContext, ModelExchange, StepLimits, StepOutcome,
+    Unit,
+};
 use crate::units::{PlantParameters, MAX_PERIODS_PER_STEP, PLANT_COUNTERS};
 
 /// Durations are resolved exactly to this period / 2^40 (s): the paper's control period.
@@ -268,6 +271,50 @@ fn force_row(plant: &PlantModel, i: usize, row: &mut [f64], scale: f64) {
     row[layout.object_velocity()] = -scale * damping;
 }
 
+/// v_f[i] and a_f[i], the continuous state and the derivative that are not outputs of the
+/// hand's other declarations; a_f[i] depends directly on `torque[i]`.
+fn declare_finger_rates(
+    builder: &mut Builder,
+    torque: &PerFinger<Real>,
+) -> (PerFinger<Real>, PerFinger<Real>) {
+    let finger_velocity = builder.per_finger(|b, i| {
+        b.real(format!("v_f[{i}]"), "m/s")
+            .describe(format!("Fingertip joint velocity of finger {i}, D phi_dot"))
+            .output()
+    });
+    let finger_acceleration = builder.per_finger(|b, i| {
+        b.real(format!("a_f[{i}]"), "m/s2")
+            .describe(format!(
+                "Fingertip joint acceleration of finger {i}, (tau/D - f_c) / m*: depends \
+                 directly on tau[{i}]"
+            ))
+            .depends_on(&[torque[i.index].0])
+            .output()
+    });
+    (finger_velocity, finger_acceleration)
+}
+
+/// The two event indicators of each fingertip.
+fn declare_contact_indicators(builder: &mut Builder) -> PerFinger<[Real; 2]> {
+    builder.per_finger(|b, i| {
+        [
+            b.real(format!("compression[{i}]"), "m")
+                .describe(format!(
+                    "Compression of fingertip {i}, its deformation toward the object: the \
+                     contact can be closed only while it is positive (event indicator)"
+                ))
+                .output(),
+            b.real(format!("compressive_force[{i}]"), "N")
+                .describe(format!(
+                    "Compressive spring-damper force of fingertip {i}, K d + B d' toward the \
+                     object, also while open: the contact stays closed only while it is not \
+                     negative (event indicator)"
+                ))
+                .output(),
+        ]
+    })
+}
+
 /// Number of continuous states: x_f, v_f per finger, x_o, v_o.
 const STATES: usize = 2 * FINGERS + 2;
 
@@ -297,37 +344,8 @@ impl Unit for SoftFingerHand {
         let torque = declare_torques(&mut builder);
         let outputs = HandOutputs::declare(&mut builder);
         // Declared last, so the other variables keep their value references.
-        let finger_velocity = builder.per_finger(|b, i| {
-            b.real(format!("v_f[{i}]"), "m/s")
-                .describe(format!("Fingertip joint velocity of finger {i}, D phi_dot"))
-                .output()
-        });
-        let finger_acceleration = builder.per_finger(|b, i| {
-            b.real(format!("a_f[{i}]"), "m/s2")
-                .describe(format!(
-                    "Fingertip joint acceleration of finger {i}, (tau/D - f_c) / m*: depends \
-                     directly on tau[{i}]"
-                ))
-                .depends_on(&[torque[i - 1].0])
-                .output()
-        });
-        let contact_indicators = builder.per_finger(|b, i| {
-            [
-                b.real(format!("compression[{i}]"), "m")
-                    .describe(format!(
-                        "Compression of fingertip {i}, its deformation toward the object: the \
-                         contact can be closed only while it is positive (event indicator)"
-                    ))
-                    .output(),
-                b.real(format!("compressive_force[{i}]"), "N")
-                    .describe(format!(
-                        "Compressive spring-damper force of fingertip {i}, K d + B d' toward \
-                         the object, also while open: the contact stays closed only while it \
-                         is not negative (event indicator)"
-                    ))
-                    .output(),
-            ]
-        });
+        let (finger_velocity, finger_acceleration) = declare_finger_rates(&mut builder, &torque);
+        let contact_indicators = declare_contact_indicators(&mut builder);
         let mut variables = HandVariables {
             contact_indicators,
             plant,
@@ -377,13 +395,9 @@ impl Unit for SoftFingerHand {
     }
 
     /// The outputs for the current state and torques (a_f feeds the torque through).
-    fn evaluate(
-        variables: &HandVariables,
-        model: &HandModel,
-        data: &mut PlantData,
-        values: &mut Values,
-        _time: f64,
-    ) {
+    fn evaluate(model: &ModelContext<Self>, data: &mut DataContext<Self>) {
+        let ModelContext { variables, model } = *model;
+        let DataContext { data, values, .. } = data;
         variables.hold_torques(&model.plant, data, values);
         variables.outputs.write(&model.plant, data, values);
         let mut rate = [0.0; STATES];
@@ -411,13 +425,12 @@ impl Unit for SoftFingerHand {
     }
 
     fn step(
-        variables: &HandVariables,
-        model: &HandModel,
-        data: &mut PlantData,
-        values: &Values,
-        _time: f64,
+        model: &ModelContext<Self>,
+        data: &mut DataContext<Self>,
         step: f64,
     ) -> Result<StepOutcome, String> {
+        let ModelContext { variables, model } = *model;
+        let DataContext { data, values, .. } = data;
         variables.hold_torques(&model.plant, data, values);
         model
             .plant
@@ -453,36 +466,40 @@ impl Unit for SoftFingerHand {
         })
     }
 
-    fn continuous_states(model: &HandModel, data: &PlantData, states: &mut [f64]) {
-        states.copy_from_slice(&data.values()[..model.plant.continuous_state_count()]);
+    fn continuous_states(model: &ModelContext<Self>, data: &DataContext<Self>, states: &mut [f64]) {
+        let count = model.model.plant.continuous_state_count();
+        states.copy_from_slice(&data.data.values()[..count]);
     }
 
     fn set_continuous_states(
-        model: &HandModel,
-        data: &mut PlantData,
+        model: &ModelContext<Self>,
+        data: &mut DataContext<Self>,
         states: &[f64],
     ) -> Result<(), String> {
-        model.plant.set_continuous_states(data, states);
+        model.model.plant.set_continuous_states(data.data, states);
         Ok(())
     }
 
     fn derivatives(
-        variables: &HandVariables,
-        model: &HandModel,
-        data: &mut PlantData,
-        values: &Values,
+        model: &ModelContext<Self>,
+        data: &mut DataContext<Self>,
         derivatives: &mut [f64],
     ) {
-        variables.hold_torques(&model.plant, data, values);
-        model.plant.continuous_rate(data, derivatives);
+        let ModelContext { variables, model } = *model;
+        variables.hold_torques(&model.plant, data.data, &data.values);
+        model.plant.continuous_rate(data.data, derivatives);
     }
 
-    fn event_indicators(model: &HandModel, data: &mut PlantData, indicators: &mut [f64]) {
-        model.plant.contact_indicators(data, indicators);
+    fn event_indicators(
+        model: &ModelContext<Self>,
+        data: &mut DataContext<Self>,
+        indicators: &mut [f64],
+    ) {
+        model.model.plant.contact_indicators(data.data, indicators);
     }
 
-    fn nominals(model: &HandModel, nominals: &mut [f64]) {
-        let layout = model.plant.layout();
+    fn nominals(model: &ModelContext<Self>, nominals: &mut [f64]) {
+        let layout = model.model.plant.layout();
         nominals.fill(NOMINAL_POSITION);
         for i in 0..FINGERS {
             nominals[layout.finger_velocity(i)] = NOMINAL_VELOCITY;
@@ -494,15 +511,13 @@ impl Unit for SoftFingerHand {
     /// x_o, v_o, u = tau / D] (`HandVariables::output_row`), in both interfaces: d output / d
     /// state is the row's entry, d output / d `tau[i]` the entry of u_i over D_i.
     fn partial_derivative(
-        variables: &HandVariables,
-        model: &HandModel,
-        data: &PlantData,
-        _values: &Values,
-        _time: f64,
+        model: &ModelContext<Self>,
+        data: &DataContext<Self>,
         unknown: u32,
         known: u32,
     ) -> Option<f64> {
-        let row = variables.output_row(model, data, unknown)?;
+        let ModelContext { variables, model } = *model;
+        let row = variables.output_row(model, data.data, unknown)?;
         let plant = &model.plant;
         let layout = plant.layout();
         let (index, scale) = match variables.roles.of(known)? {
@@ -516,7 +531,7 @@ impl Unit for SoftFingerHand {
         Some(row[index] * scale)
     }
 
-    fn update_discrete_states(model: &HandModel, data: &mut PlantData) {
-        model.plant.update_contact_set(data);
+    fn update_discrete_states(model: &ModelContext<Self>, data: &mut DataContext<Self>) {
+        model.model.plant.update_contact_set(data.data);
     }
 }

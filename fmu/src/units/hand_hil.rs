@@ -50,7 +50,9 @@ use softfinger_hil::{
 use crate::declaration::{
     Boolean, Builder, Capabilities, Declaration, Integer, PerFinger, Real, Text, Values, FINGERS,
 };
-use crate::unit::{BuildError, Environment, SafeStateReason, StepOutcome, Unit};
+use crate::unit::{
+    BuildError, DataContext, Environment, ModelContext, SafeStateReason, StepOutcome, Unit,
+};
 use crate::units::hand::{declare_torques, HandOutputs};
 use crate::units::PlantParameters;
 
@@ -483,13 +485,9 @@ impl Unit for SoftFingerHandHIL {
         model.initial.clone()
     }
 
-    fn evaluate(
-        variables: &HilVariables,
-        model: &HilModel,
-        data: &mut HilData,
-        values: &mut Values,
-        _time: f64,
-    ) {
+    fn evaluate(model: &ModelContext<Self>, data: &mut DataContext<Self>) {
+        let ModelContext { variables, model } = *model;
+        let DataContext { data, values, .. } = data;
         let outputs = &variables.outputs;
         let estimator = &model.estimator;
         let estimate = &data.estimate;
@@ -517,13 +515,12 @@ impl Unit for SoftFingerHandHIL {
     }
 
     fn step(
-        variables: &HilVariables,
-        model: &HilModel,
-        data: &mut HilData,
-        values: &Values,
-        _time: f64,
+        model: &ModelContext<Self>,
+        data: &mut DataContext<Self>,
         step: f64,
     ) -> Result<StepOutcome, String> {
+        let ModelContext { variables, model } = *model;
+        let DataContext { data, values, .. } = data;
         let mut session = lock(&model.session);
         if (step - model.period).abs() > 1e-9 * model.period {
             let message = format!(
@@ -574,9 +571,9 @@ impl Unit for SoftFingerHandHIL {
         Ok(StepOutcome::Completed)
     }
 
-    fn safe_state(model: &HilModel, _reason: SafeStateReason) {
+    fn safe_state(model: &ModelContext<Self>, _reason: SafeStateReason) {
         // Best effort: a failure to send is what the board's own watchdog is for, and the
         // fault that caused an error is already in the log.
-        let _ = lock(&model.session).safe_stop();
+        let _ = lock(&model.model.session).safe_stop();
     }
 }

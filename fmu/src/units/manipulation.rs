@@ -10,7 +10,10 @@ use serde::{Deserialize, Serialize};
 use softfinger::{ClosedLoop, ClosedLoopData, ContactLaw, Parameters, Sample};
 
 use crate::declaration::{Builder, Declaration, PerFinger, Real, Values, FINGERS};
-use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit, SHORTEST_STEP};
+use crate::unit::{
+    BuildError, DataContext, Environment, ModelContext, StepLimits, StepOutcome, Unit,
+    SHORTEST_STEP,
+};
 use crate::units::hand::HandOutputs;
 use crate::units::trajectory::TrajectoryOutputs;
 use crate::units::{
@@ -178,13 +181,9 @@ impl Unit for SoftFingerManipulation {
         Ok(())
     }
 
-    fn evaluate(
-        variables: &ManipulationVariables,
-        model: &ClosedLoop,
-        data: &mut ManipulationData,
-        values: &mut Values,
-        _time: f64,
-    ) {
+    fn evaluate(model: &ModelContext<Self>, data: &mut DataContext<Self>) {
+        let ModelContext { variables, model } = *model;
+        let DataContext { data, values, .. } = data;
         let current = data.between_samples.as_ref().unwrap_or(&data.at_sample);
         variables
             .plant_outputs
@@ -207,14 +206,13 @@ impl Unit for SoftFingerManipulation {
     }
 
     fn step(
-        _variables: &ManipulationVariables,
-        model: &ClosedLoop,
-        data: &mut ManipulationData,
-        _values: &Values,
-        time: f64,
+        model: &ModelContext<Self>,
+        data: &mut DataContext<Self>,
         step: f64,
     ) -> Result<StepOutcome, String> {
-        let target = time + step;
+        let model = model.model;
+        let target = data.time + step;
+        let data = &mut *data.data;
         let period = model.period();
         let tolerance = INSTANT_TOLERANCE * period;
         let at_sample = &mut data.at_sample;

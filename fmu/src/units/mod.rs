@@ -43,12 +43,12 @@ impl ContactParameters {
             stiffness: builder.per_finger(|b, i| {
                 b.real(format!("K[{i}]"), "N/m")
                     .describe(format!("Normal stiffness of fingertip {i}, eq. (2)"))
-                    .parameter(defaults.fingertips[i - 1].normal_stiffness())
+                    .parameter(defaults.fingertips[i.index].normal_stiffness())
             }),
             damping: builder.per_finger(|b, i| {
                 b.real(format!("B[{i}]"), "N.s/m")
                     .describe(format!("Normal damping of fingertip {i}, eq. (2)"))
-                    .parameter(defaults.fingertips[i - 1].normal_damping())
+                    .parameter(defaults.fingertips[i.index].normal_damping())
             }),
             object_mass: builder
                 .real("m_o", "kg")
@@ -85,21 +85,21 @@ impl FingerParameters {
             mass: builder.per_finger(|b, i| {
                 b.real(format!("m_f[{i}]"), "kg")
                     .describe(format!("Moving mass of finger {i}, eq. (38)"))
-                    .parameter(defaults.fingers[i - 1].mass)
+                    .parameter(defaults.fingers[i.index].mass)
             }),
             motor_inertia: builder.per_finger(|b, i| {
                 b.real(format!("I_m[{i}]"), "kg.m2")
                     .describe(format!(
                         "Rotor inertia of the motor of finger {i}, eq. (38)"
                     ))
-                    .parameter(defaults.fingers[i - 1].motor_inertia)
+                    .parameter(defaults.fingers[i.index].motor_inertia)
             }),
             transmission: builder.per_finger(|b, i| {
                 b.real(format!("D[{i}]"), "m/rad")
                     .describe(format!(
                         "Transmission of finger {i}: fingertip travel per motor angle, x = D phi"
                     ))
-                    .parameter(defaults.fingers[i - 1].transmission)
+                    .parameter(defaults.fingers[i.index].transmission)
             }),
         }
     }
@@ -134,7 +134,7 @@ impl GeometryParameters {
                     .describe(format!(
                         "Distance from the object's origin to its surface at contact {i}, eq. (3)"
                     ))
-                    .parameter(defaults.object.contacts[i - 1].half_width)
+                    .parameter(defaults.object.contacts[i.index].half_width)
             }),
             tip_radius: builder
                 .real("r_tip", "m")
@@ -145,7 +145,7 @@ impl GeometryParameters {
                     .describe(format!(
                         "Deformation of fingertip {i} at t = 0 (> 0 on the left, < 0 on the right), eq. (34)"
                     ))
-                    .parameter(defaults.fingertips[i - 1].initial_deformation[0])
+                    .parameter(defaults.fingertips[i.index].initial_deformation[0])
             }),
         }
     }

@@ -5,7 +5,7 @@ use softfinger::trajectory::{Reference, TrapezoidalTrajectory as Planner};
 use softfinger::Parameters;
 
 use crate::declaration::{Builder, Declaration, Real, Values};
-use crate::unit::{BuildError, Environment, StepLimits, Unit};
+use crate::unit::{BuildError, DataContext, Environment, ModelContext, StepLimits, Unit};
 use crate::units::hand::BASE_PERIOD;
 use crate::units::TrajectoryParameters;
 
@@ -102,13 +102,8 @@ impl Unit for TrapezoidalTrajectory {
         })
     }
 
-    fn evaluate(
-        variables: &TrajectoryVariables,
-        model: &Planner,
-        _data: &mut (),
-        values: &mut Values,
-        time: f64,
-    ) {
-        variables.outputs.write(&model.evaluate(time), values);
+    fn evaluate(model: &ModelContext<Self>, data: &mut DataContext<Self>) {
+        let reference = model.model.evaluate(data.time);
+        model.variables.outputs.write(&reference, &mut data.values);
     }
 }

@@ -10,6 +10,7 @@ use serde_json::Value;
 
 use super::GeneralClosedLoop;
 use crate::general::error::GeneralError;
+use crate::general::hand::HandModel;
 
 /// The controller's memory fields, in the order of the state vector: model gamma's commanded
 /// object velocity (m/s or rad/s), delayed gamma's previous deformation rates (m/s, m/s, m/s,
@@ -127,66 +128,12 @@ impl GeneralClosedLoop {
     /// Name and unit of every value of [`GeneralClosedLoop::loop_state`]: the plant's state by
     /// its coordinate names, then the memory fields.
     pub fn loop_state_labels(&self) -> Vec<LoopStateLabel> {
-        let hand = &self.hand;
         let mut labels = Vec::new();
         let mut push =
             |name: String, unit: &'static str| labels.push(LoopStateLabel { name, unit });
-        for joint in hand.joints() {
-            let name = format!("finger[{}].joint[{}].phi", joint.finger, joint.index);
-            push(name, joint.unit());
-        }
-        for joint in hand.joints() {
-            let name = format!("finger[{}].joint[{}].phi_dot", joint.finger, joint.index);
-            push(name, rate_unit(joint.unit()));
-        }
-        for axis in ["x", "y", "z"] {
-            push(format!("object.position.{axis}"), "m");
-        }
-        for axis in ["w", "x", "y", "z"] {
-            push(format!("object.orientation.{axis}"), "1");
-        }
-        for axis in ["x", "y", "z"] {
-            push(format!("object.velocity.{axis}"), "m/s");
-        }
-        for axis in ["x", "y", "z"] {
-            push(format!("object.angular_velocity.{axis}"), "rad/s");
-        }
-        for finger in 1..=hand.finger_count() {
-            push(format!("finger[{finger}].torsion"), "rad");
-        }
-        let dofs = hand.object_degrees_of_freedom();
+        plant_state_labels(&self.hand, &mut push);
         for (field, shape) in MEMORY_FIELDS {
-            let prefix = format!("controller.{field}");
-            match shape {
-                MemoryShape::PerDof => {
-                    for dof in dofs {
-                        push(format!("{prefix}.{}", dof.name()), rate_unit(dof.unit()));
-                    }
-                }
-                MemoryShape::PerFinger(1) => {
-                    for i in 1..=hand.finger_count() {
-                        push(format!("{prefix}[{i}]"), "rad");
-                    }
-                }
-                MemoryShape::PerFinger(count) => {
-                    for i in 1..=hand.finger_count() {
-                        for k in 1..=count {
-                            let unit = if k == 4 { "rad/s" } else { "m/s" };
-                            push(format!("{prefix}[{i}][{k}]"), unit);
-                        }
-                    }
-                }
-                MemoryShape::PlannedModel => {
-                    for dof in dofs {
-                        let unit = if dof.is_rotation() { "N.m" } else { "N" };
-                        push(format!("{prefix}.wrench.{}", dof.name()), unit);
-                    }
-                    for dof in dofs {
-                        let unit = if dof.is_rotation() { "N.m/s" } else { "N/s" };
-                        push(format!("{prefix}.rate.{}", dof.name()), unit);
-                    }
-                }
-            }
+            memory_labels(&self.hand, field, shape, &mut push);
         }
         labels
     }
@@ -286,5 +233,74 @@ fn flatten_mut<'a>(value: &'a mut Value, out: &mut Vec<&'a mut Value>) {
     match value {
         Value::Array(items) => items.iter_mut().for_each(|item| flatten_mut(item, out)),
         other => out.push(other),
+    }
+}
+
+/// Names and units of the plant's state [phi, phi_dot, p_o, q_o, v_o, omega_o, psi] (fingers
+/// and joints one-based, as the names want).
+fn plant_state_labels(hand: &HandModel, push: &mut impl FnMut(String, &'static str)) {
+    for joint in hand.joints() {
+        let name = format!("finger[{}].joint[{}].phi", joint.finger, joint.index);
+        push(name, joint.unit());
+    }
+    for joint in hand.joints() {
+        let name = format!("finger[{}].joint[{}].phi_dot", joint.finger, joint.index);
+        push(name, rate_unit(joint.unit()));
+    }
+    let vectors: [(&str, &[&str], &'static str); 4] = [
+        ("position", &["x", "y", "z"], "m"),
+        ("orientation", &["w", "x", "y", "z"], "1"),
+        ("velocity", &["x", "y", "z"], "m/s"),
+        ("angular_velocity", &["x", "y", "z"], "rad/s"),
+    ];
+    for (name, axes, unit) in vectors {
+        for axis in axes {
+            push(format!("object.{name}.{axis}"), unit);
+        }
+    }
+    for finger in 1..=hand.finger_count() {
+        push(format!("finger[{finger}].torsion"), "rad");
+    }
+}
+
+/// Names and units of the controller's memory field `field` of shape `shape` (fingers and
+/// components one-based, as the names want).
+fn memory_labels(
+    hand: &HandModel,
+    field: &str,
+    shape: MemoryShape,
+    push: &mut impl FnMut(String, &'static str),
+) {
+    let prefix = format!("controller.{field}");
+    let dofs = hand.object_degrees_of_freedom();
+    match shape {
+        MemoryShape::PerDof => {
+            for dof in dofs {
+                push(format!("{prefix}.{}", dof.name()), rate_unit(dof.unit()));
+            }
+        }
+        MemoryShape::PerFinger(1) => {
+            for i in 1..=hand.finger_count() {
+                push(format!("{prefix}[{i}]"), "rad");
+            }
+        }
+        MemoryShape::PerFinger(count) => {
+            for i in 1..=hand.finger_count() {
+                for k in 1..=count {
+                    let unit = if k == 4 { "rad/s" } else { "m/s" };
+                    push(format!("{prefix}[{i}][{k}]"), unit);
+                }
+            }
+        }
+        MemoryShape::PlannedModel => {
+            for dof in dofs {
+                let unit = if dof.is_rotation() { "N.m" } else { "N" };
+                push(format!("{prefix}.wrench.{}", dof.name()), unit);
+            }
+            for dof in dofs {
+                let unit = if dof.is_rotation() { "N.m/s" } else { "N/s" };
+                push(format!("{prefix}.rate.{}", dof.name()), unit);
+            }
+        }
     }
 }

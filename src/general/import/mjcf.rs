@@ -200,19 +200,7 @@ impl Reader<'_, '_> {
             self.defaults
                 .check_class(self.document, child, self.origin)?;
             match child.tag_name().name() {
-                "body" => {
-                    let body = TreeBody {
-                        name: child.attribute("name").unwrap_or_default().to_owned(),
-                        parent: Some(index),
-                        pose: self.pose(child)?,
-                        joints: Vec::new(),
-                        mass: MassProperties::ZERO,
-                        points: Vec::new(),
-                    };
-                    self.tree.bodies.push(body);
-                    let child_index = self.tree.bodies.len() - 1;
-                    self.contents(child, child_index)?;
-                }
+                "body" => self.body(child, index)?,
                 "inertial" => explicit = Some(self.inertial(child)?),
                 "joint" => {
                     let joint = self.joint(child, index)?;
@@ -231,16 +219,7 @@ impl Reader<'_, '_> {
                     }
                     geoms.push(child);
                 }
-                "site" => {
-                    let position = self.vector_of(child, "pos")?.unwrap_or_default();
-                    if let Some(name) = child.attribute("name") {
-                        self.tree.bodies[index].points.push(NamedPoint {
-                            name: name.to_owned(),
-                            position,
-                            radius: None,
-                        });
-                    }
-                }
+                "site" => self.site(child, index)?,
                 tag if IGNORED_BODY_ELEMENTS.contains(&tag) => self.tree.ignore(tag),
                 tag => {
                     return Err(self.refusal(
@@ -252,6 +231,34 @@ impl Reader<'_, '_> {
         }
         if index > 0 {
             self.tree.bodies[index].mass = self.body_mass(node, explicit, &geoms)?;
+        }
+        Ok(())
+    }
+
+    /// A child body `node` of body `parent`, with its contents.
+    fn body(&mut self, node: Node, parent: usize) -> Result<(), ImportError> {
+        let body = TreeBody {
+            name: node.attribute("name").unwrap_or_default().to_owned(),
+            parent: Some(parent),
+            pose: self.pose(node)?,
+            joints: Vec::new(),
+            mass: MassProperties::ZERO,
+            points: Vec::new(),
+        };
+        self.tree.bodies.push(body);
+        let index = self.tree.bodies.len() - 1;
+        self.contents(node, index)
+    }
+
+    /// A named `<site>` of body `index`: a point the hand file may name.
+    fn site(&mut self, node: Node, index: usize) -> Result<(), ImportError> {
+        let position = self.vector_of(node, "pos")?.unwrap_or_default();
+        if let Some(name) = node.attribute("name") {
+            self.tree.bodies[index].points.push(NamedPoint {
+                name: name.to_owned(),
+                position,
+                radius: None,
+            });
         }
         Ok(())
     }

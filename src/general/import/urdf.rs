@@ -145,6 +145,8 @@ impl Reader<'_, '_> {
         ))
     }
 
+    /// A `<joint>`: its parent and child links, its pose and, unless it is fixed, the one
+    /// degree of freedom it adds.
     fn joint<'a, 'input>(
         &self,
         node: Node<'a, 'input>,
@@ -164,35 +166,43 @@ impl Reader<'_, '_> {
                  joints cannot represent",
             ));
         }
-        let kind = match node.attribute("type").unwrap_or_default() {
-            "revolute" | "continuous" => JointKind::Revolute,
-            "prismatic" => JointKind::Prismatic,
-            "fixed" => {
-                return Ok(JointElement {
-                    node,
-                    parent,
-                    child,
-                    pose,
-                    joint: None,
-                })
-            }
-            "floating" => {
-                return Err(self.refusal(
-                    node,
-                    "a floating joint makes the link free-floating; the hand file's palm is \
-                     fixed to the world",
-                ))
-            }
-            other => {
-                return Err(self.refusal(
-                    node,
-                    format!(
-                        "type=\"{other}\": the hand file's joints are revolute, continuous or \
-                         prismatic (one degree of freedom each), or fixed"
-                    ),
-                ))
-            }
+        let joint = match self.joint_kind(node)? {
+            Some(kind) => Some(self.tree_joint(node, kind)?),
+            None => None,
         };
+        Ok(JointElement {
+            node,
+            parent,
+            child,
+            pose,
+            joint,
+        })
+    }
+
+    /// The kind of a `<joint type>`: none for a fixed joint, a refusal for what a hand file's
+    /// joints cannot be.
+    fn joint_kind(&self, node: Node) -> Result<Option<JointKind>, ImportError> {
+        match node.attribute("type").unwrap_or_default() {
+            "revolute" | "continuous" => Ok(Some(JointKind::Revolute)),
+            "prismatic" => Ok(Some(JointKind::Prismatic)),
+            "fixed" => Ok(None),
+            "floating" => Err(self.refusal(
+                node,
+                "a floating joint makes the link free-floating; the hand file's palm is fixed \
+                 to the world",
+            )),
+            other => Err(self.refusal(
+                node,
+                format!(
+                    "type=\"{other}\": the hand file's joints are revolute, continuous or \
+                     prismatic (one degree of freedom each), or fixed"
+                ),
+            )),
+        }
+    }
+
+    /// The degree of freedom of a moving `<joint>` of `kind`: its axis, limits and damping.
+    fn tree_joint(&self, node: Node, kind: JointKind) -> Result<TreeJoint, ImportError> {
         let axis = match self.child(node, "axis") {
             Some(axis) => {
                 let v = self
@@ -218,21 +228,15 @@ impl Reader<'_, '_> {
                 .map_or(0.0, |v| v[0]),
             None => 0.0,
         };
-        Ok(JointElement {
-            node,
-            parent,
-            child,
-            pose,
-            joint: Some(TreeJoint {
-                name: node.attribute("name").unwrap_or_default().to_owned(),
-                location: Location::of(self.document, node),
-                kind,
-                anchor: Vector3::zeros(),
-                axis: axis.normalize(),
-                armature: 0.0,
-                damping,
-                range,
-            }),
+        Ok(TreeJoint {
+            name: node.attribute("name").unwrap_or_default().to_owned(),
+            location: Location::of(self.document, node),
+            kind,
+            anchor: Vector3::zeros(),
+            axis: axis.normalize(),
+            armature: 0.0,
+            damping,
+            range,
         })
     }
 

@@ -100,10 +100,10 @@ impl HandData {
         changed
     }
 
-    /// Deformation rate of fingertip `finger` (1-based) in its contact frame (m/s, m/s, m/s,
+    /// Deformation rate of fingertip `finger` (0-based) in its contact frame (m/s, m/s, m/s,
     /// rad/s); its last component is the rate of the torsion state psi.
     pub fn deformation_rate(&self, finger: usize) -> [f64; 4] {
-        let rate = self.terms.contacts[finger - 1].rate;
+        let rate = self.terms.contacts[finger].rate;
         [rate[0], rate[1], rate[2], rate[3]]
     }
 
@@ -189,7 +189,7 @@ pub(super) mod tests {
     #[test]
     fn the_rate_is_the_equations_of_motion_with_the_set_frozen() {
         for (hand, mut plant) in shipped_plants() {
-            let closed: Vec<bool> = (1..=hand.finger_count())
+            let closed: Vec<bool> = (0..hand.finger_count())
                 .map(|i| plant.in_contact(i))
                 .collect();
             let torques: Vec<f64> = (0..hand.joint_count())
@@ -207,7 +207,7 @@ pub(super) mod tests {
                     .unwrap();
                 assert_eq!(rate, expected, "{}", hand.name());
                 // The set stays frozen between events whatever the state implies.
-                let frozen: Vec<bool> = (1..=hand.finger_count())
+                let frozen: Vec<bool> = (0..hand.finger_count())
                     .map(|i| plant.in_contact(i))
                     .collect();
                 assert_eq!(frozen, closed, "{}", hand.name());
@@ -230,7 +230,7 @@ pub(super) mod tests {
                 plant.update_contact_set(&hand);
                 for (i, pair) in indicators.chunks(2).enumerate() {
                     let implied = pair[0] > 0.0 && pair[1] >= 0.0;
-                    assert_eq!(plant.in_contact(i + 1), implied, "{} {seed}", hand.name());
+                    assert_eq!(plant.in_contact(i), implied, "{} {seed}", hand.name());
                     opened += usize::from(!implied);
                 }
                 // The update leaves nothing more to do: the set now matches the state.

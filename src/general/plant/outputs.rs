@@ -66,9 +66,9 @@ impl HandData {
         self.contact_indicators(hand, out.indicators.as_flattened_mut())?;
         out.state.copy_from_slice(self.state.as_slice());
         for i in 0..self.layout.fingers {
-            out.deformation[i] = self.deformation(i + 1);
-            out.deformation_rate[i] = self.deformation_rate(i + 1);
-            out.contact_force[i] = self.contact_forces(i + 1);
+            out.deformation[i] = self.deformation(i);
+            out.deformation_rate[i] = self.deformation_rate(i);
+            out.contact_force[i] = self.contact_forces(i);
         }
         for (slot, coordinate) in out
             .coordinates
@@ -203,7 +203,7 @@ mod tests {
             let values = perturbed(hand, plant, seed, 0.05 * (1 + seed % 8) as f64);
             plant.set_continuous_state(hand, &values).unwrap();
             plant.update_contact_set(hand);
-            if (1..=hand.finger_count()).any(|i| !plant.in_contact(i)) {
+            if (0..hand.finger_count()).any(|i| !plant.in_contact(i)) {
                 return;
             }
         }
@@ -221,7 +221,7 @@ mod tests {
                 if set == 1 {
                     open_a_contact(&hand, &mut plant);
                 }
-                let closed: Vec<bool> = (1..=hand.finger_count())
+                let closed: Vec<bool> = (0..hand.finger_count())
                     .map(|i| plant.in_contact(i))
                     .collect();
                 assert_eq!(closed.iter().any(|c| !c), set == 1, "{}", hand.name());

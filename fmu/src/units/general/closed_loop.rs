@@ -4,7 +4,10 @@
 use softfinger::general::{GeneralClosedLoop, HandModel};
 
 use crate::declaration::{Builder, Declaration, Real, Values};
-use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit, SHORTEST_STEP};
+use crate::unit::{
+    BuildError, DataContext, Environment, ModelContext, StepLimits, StepOutcome, Unit,
+    SHORTEST_STEP,
+};
 
 use super::task::coordinate_list;
 use super::variables::{
@@ -136,13 +139,13 @@ impl Unit for GeneralManipulationUnit {
         Ok(())
     }
 
-    fn evaluate(
-        variables: &ManipulationVariables,
-        _model: &ManipulationModel,
-        closed_loop: &mut GeneralClosedLoop,
-        values: &mut Values,
-        _time: f64,
-    ) {
+    fn evaluate(model: &ModelContext<Self>, data: &mut DataContext<Self>) {
+        let variables = model.variables;
+        let DataContext {
+            data: closed_loop,
+            values,
+            ..
+        } = data;
         let plant = closed_loop.plant();
         let hand = closed_loop.hand();
         for (handle, coordinate) in variables
@@ -159,7 +162,7 @@ impl Unit for GeneralManipulationUnit {
             values.set_real(*handle, torque);
         }
         for (i, handle) in variables.normal_force.iter().enumerate() {
-            values.set_real(*handle, plant.contact_forces(i + 1)[0]);
+            values.set_real(*handle, plant.contact_forces(i)[0]);
         }
         variables.friction.write(
             values,
@@ -169,13 +172,11 @@ impl Unit for GeneralManipulationUnit {
     }
 
     fn step(
-        _variables: &ManipulationVariables,
-        _model: &ManipulationModel,
-        closed_loop: &mut GeneralClosedLoop,
-        _values: &Values,
-        _time: f64,
+        _model: &ModelContext<Self>,
+        data: &mut DataContext<Self>,
         step: f64,
     ) -> Result<StepOutcome, String> {
+        let closed_loop = &mut *data.data;
         let period = closed_loop.hand().control_period();
         let periods = (step / period).round();
         if periods < 1.0 || (periods * period - step).abs() > PERIOD_TOLERANCE * period {

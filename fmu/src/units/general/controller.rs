@@ -6,11 +6,13 @@ use serde::{Deserialize, Serialize};
 use softfinger::general::{GeneralMeasurement, GeneralReference, HandControllerData, HandModel};
 
 use crate::declaration::{Builder, Capabilities, Declaration, Real, Values};
-use crate::unit::{BuildError, Environment, StepLimits, StepOutcome, Unit};
+use crate::unit::{
+    BuildError, DataContext, Environment, ModelContext, StepLimits, StepOutcome, Unit,
+};
 
 use super::variables::{
-    joint_name, torque_signals, Direction, FrictionOutputs, HandConfiguration, HandParameters,
-    JointSignals, ObjectSignals, ReferenceSignals,
+    contact_vectors, joint_name, torque_signals, Direction, FrictionOutputs, HandConfiguration,
+    HandParameters, JointSignals, ObjectSignals, ReferenceSignals, FORCE_UNITS,
 };
 
 /// Relative tolerance on the communication step against the control period.
@@ -112,6 +114,74 @@ impl ControllerData {
     }
 }
 
+impl ControllerVariables {
+    /// Declares the parameters and the measured and desired inputs, then the outputs, which
+    /// depend on every input.
+    fn declare(builder: &mut Builder, configuration: &'static HandConfiguration) -> Self {
+        let hand = &configuration.hand;
+        let parameters = HandParameters::declare(builder, configuration, true);
+        let joints = JointSignals::declare(builder, hand, Direction::Input);
+        let object = ObjectSignals::declare(builder, hand, Direction::Input);
+        let contact_force = contact_vectors(
+            builder,
+            hand,
+            Direction::Input,
+            ("contact_force", FORCE_UNITS),
+            &|i, axis| format!("Measured contact force on the object of fingertip {i}, {axis}"),
+        );
+        let reference = ReferenceSignals::declare(builder, hand, Direction::Input);
+        let inputs = builder.inputs();
+        ControllerVariables {
+            configuration,
+            parameters,
+            joints,
+            object,
+            contact_force,
+            reference,
+            torque: torque_signals(builder, hand, Direction::Output, &inputs),
+            gamma_torque: declare_gamma_torques(builder, hand, &inputs),
+            tracking_error: declare_tracking_errors(builder, hand, &inputs),
+            friction: FrictionOutputs::declare(builder, hand, &inputs),
+        }
+    }
+}
+
+/// The gamma compensation in each joint's force, depending on `inputs`.
+fn declare_gamma_torques(builder: &mut Builder, hand: &HandModel, inputs: &[u32]) -> Vec<Real> {
+    (0..hand.joint_count())
+        .map(|j| {
+            builder
+                .real(
+                    format!("{}.tau_gamma", joint_name(hand, j)),
+                    hand.joints()[j].torque_unit(),
+                )
+                .describe(format!(
+                    "Gamma compensation in the force of {}",
+                    joint_name(hand, j)
+                ))
+                .depends_on(inputs)
+                .output()
+        })
+        .collect()
+}
+
+/// The tracking error of each active object coordinate, depending on `inputs`.
+fn declare_tracking_errors(builder: &mut Builder, hand: &HandModel, inputs: &[u32]) -> Vec<Real> {
+    hand.object_degrees_of_freedom()
+        .iter()
+        .map(|dof| {
+            builder
+                .real(format!("tracking_error.{}", dof.name()), dof.unit())
+                .describe(format!(
+                    "e_o = u_o^d - u_o of object coordinate {}",
+                    dof.name()
+                ))
+                .depends_on(inputs)
+                .output()
+        })
+        .collect()
+}
+
 impl Unit for GeneralControllerUnit {
     type Configuration = &'static HandConfiguration;
     type Variables = ControllerVariables;
@@ -122,70 +192,7 @@ impl Unit for GeneralControllerUnit {
         let configuration = *configuration;
         let hand = &configuration.hand;
         let mut builder = Builder::default();
-        let parameters = HandParameters::declare(&mut builder, configuration, true);
-        let joints = JointSignals::declare(&mut builder, hand, Direction::Input);
-        let object = ObjectSignals::declare(&mut builder, hand, Direction::Input);
-        let contact_force = (1..=hand.finger_count())
-            .map(|i| {
-                std::array::from_fn(|k| {
-                    builder
-                        .real(
-                            format!("finger[{i}].contact_force[{}]", k + 1),
-                            super::plant::FORCE_UNITS[k],
-                        )
-                        .describe(format!(
-                            "Measured contact force on the object of fingertip {i}, {}",
-                            super::plant::CONTACT_AXES[k]
-                        ))
-                        .input(0.0)
-                })
-            })
-            .collect();
-        let reference = ReferenceSignals::declare(&mut builder, hand, Direction::Input);
-        let inputs = builder.inputs();
-        let torque = torque_signals(&mut builder, hand, Direction::Output, &inputs);
-        let gamma_torque = (0..hand.joint_count())
-            .map(|j| {
-                builder
-                    .real(
-                        format!("{}.tau_gamma", joint_name(hand, j)),
-                        hand.joints()[j].torque_unit(),
-                    )
-                    .describe(format!(
-                        "Gamma compensation in the force of {}",
-                        joint_name(hand, j)
-                    ))
-                    .depends_on(&inputs)
-                    .output()
-            })
-            .collect();
-        let tracking_error = hand
-            .object_degrees_of_freedom()
-            .iter()
-            .map(|dof| {
-                builder
-                    .real(format!("tracking_error.{}", dof.name()), dof.unit())
-                    .describe(format!(
-                        "e_o = u_o^d - u_o of object coordinate {}",
-                        dof.name()
-                    ))
-                    .depends_on(&inputs)
-                    .output()
-            })
-            .collect();
-        let friction = FrictionOutputs::declare(&mut builder, hand, &inputs);
-        let variables = ControllerVariables {
-            configuration,
-            parameters,
-            joints,
-            object,
-            contact_force,
-            reference,
-            torque,
-            gamma_torque,
-            tracking_error,
-            friction,
-        };
+        let variables = ControllerVariables::declare(&mut builder, configuration);
         let declaration = configuration
             .finish(
                 builder,
@@ -235,13 +242,9 @@ impl Unit for GeneralControllerUnit {
         })
     }
 
-    fn evaluate(
-        variables: &ControllerVariables,
-        hand: &HandModel,
-        data: &mut ControllerData,
-        values: &mut Values,
-        _time: f64,
-    ) {
+    fn evaluate(model: &ModelContext<Self>, data: &mut DataContext<Self>) {
+        let (variables, hand) = (model.variables, model.model);
+        let DataContext { data, values, .. } = data;
         data.read(variables, values);
         // A non-finite input is refused by the generic layer; what remains is reported by
         // the step that commits the sample.
@@ -267,13 +270,12 @@ impl Unit for GeneralControllerUnit {
     }
 
     fn step(
-        variables: &ControllerVariables,
-        hand: &HandModel,
-        data: &mut ControllerData,
-        values: &Values,
-        _time: f64,
+        model: &ModelContext<Self>,
+        data: &mut DataContext<Self>,
         step: f64,
     ) -> Result<StepOutcome, String> {
+        let (variables, hand) = (model.variables, model.model);
+        let DataContext { data, values, .. } = data;
         let period = hand.control_period();
         if (step - period).abs() > STEP_TOLERANCE * period {
             return Err(format!(

@@ -19,6 +19,7 @@ use crate::units::erased::{register, RegisteredUnit};
 mod closed_loop;
 mod controller;
 mod plant;
+mod plant_variables;
 mod task;
 mod variables;
 

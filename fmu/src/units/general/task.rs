@@ -4,7 +4,7 @@
 use softfinger::general::HandModel;
 
 use crate::declaration::{Builder, Declaration, Values};
-use crate::unit::{BuildError, Environment, StepLimits, Unit};
+use crate::unit::{BuildError, DataContext, Environment, ModelContext, StepLimits, Unit};
 
 use super::variables::{Direction, HandConfiguration, ReferenceSignals};
 
@@ -66,16 +66,12 @@ impl Unit for GeneralTaskUnit {
         })
     }
 
-    fn evaluate(
-        variables: &TaskVariables,
-        hand: &&'static HandModel,
-        _data: &mut (),
-        values: &mut Values,
-        time: f64,
-    ) {
+    fn evaluate(model: &ModelContext<Self>, data: &mut DataContext<Self>) {
+        let (variables, hand) = (model.variables, model.model);
+        let DataContext { values, time, .. } = data;
         let reference = &variables.reference;
         for r in 0..hand.object_degrees_of_freedom().len() {
-            let desired = hand.trajectory(r).evaluate(time);
+            let desired = hand.trajectory(r).evaluate(*time);
             values.set_real(reference.position[r], desired.position);
             values.set_real(reference.velocity[r], desired.velocity);
             values.set_real(reference.acceleration[r], desired.acceleration);

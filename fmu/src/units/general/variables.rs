@@ -334,25 +334,73 @@ impl JointSignals {
     }
 }
 
+/// The three world axes, for the components of an object vector.
+pub(super) const AXES: [&str; 3] = ["x", "y", "z"];
+/// The components of a quaternion.
+pub(super) const QUATERNION: [&str; 4] = ["w", "x", "y", "z"];
+/// The units of a contact force in its contact frame.
+pub(super) const FORCE_UNITS: [&str; 4] = ["N", "N", "N", "N.m"];
+/// The units of a deformation in its contact frame.
+pub(super) const DEFORMATION_UNITS: [&str; 4] = ["m", "m", "m", "rad"];
+/// The axes of a contact frame.
+pub(super) const CONTACT_AXES: [&str; 4] = ["normal", "tangent 1", "tangent 2", "about the normal"];
+
+/// `object.<name>[k]` for each of `components` (k one-based, as the names want), described as
+/// `<text> <component>`, with the start values `start` of an input.
+pub(super) fn object_vector(
+    builder: &mut Builder,
+    direction: Direction,
+    (name, unit, text): (&str, &'static str, &str),
+    components: &[&str],
+    start: &[f64],
+) -> Vec<Real> {
+    (0..components.len())
+        .map(|k| {
+            signal(
+                builder,
+                direction,
+                format!("object.{name}[{}]", k + 1),
+                unit,
+                format!("{text} {}", components[k]),
+                start[k],
+            )
+        })
+        .collect()
+}
+
+/// `finger[i].<name>[k]`, the four contact-frame components of a vector per fingertip (i and
+/// k one-based, as the names want), each described by `describe(i, axis)`.
+pub(super) fn contact_vectors(
+    builder: &mut Builder,
+    hand: &HandModel,
+    direction: Direction,
+    (name, units): (&str, [&'static str; 4]),
+    describe: &dyn Fn(usize, &str) -> String,
+) -> Vec<[Real; 4]> {
+    (1..=hand.finger_count())
+        .map(|i| {
+            std::array::from_fn(|k| {
+                signal(
+                    builder,
+                    direction,
+                    format!("finger[{i}].{name}[{}]", k + 1),
+                    units[k],
+                    describe(i, CONTACT_AXES[k]),
+                    0.0,
+                )
+            })
+        })
+        .collect()
+}
+
 impl ObjectSignals {
     pub(super) fn declare(builder: &mut Builder, hand: &HandModel, direction: Direction) -> Self {
         let pose = hand.initial_object_pose();
         let mut vector =
             |name: &str, unit: &'static str, text: &str, components: &[&str], start: &[f64]| {
-                (0..components.len())
-                    .map(|k| {
-                        signal(
-                            builder,
-                            direction,
-                            format!("object.{name}[{}]", k + 1),
-                            unit,
-                            format!("{text} {}", components[k]),
-                            start[k],
-                        )
-                    })
-                    .collect::<Vec<_>>()
+                object_vector(builder, direction, (name, unit, text), components, start)
             };
-        let axes = ["x", "y", "z"];
+        let axes = AXES;
         let position = vector(
             "position",
             "m",
@@ -364,7 +412,7 @@ impl ObjectSignals {
             "orientation",
             "1",
             "Object orientation quaternion (object to world), component",
-            &["w", "x", "y", "z"],
+            &QUATERNION,
             &pose.orientation,
         );
         let velocity = vector(

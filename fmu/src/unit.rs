@@ -176,14 +176,14 @@ pub trait Unit: 'static {
     /// The state at the start time.
     fn initial_data(model: &Self::Model) -> Self::Data;
 
-    /// Writes every output for the current state and inputs at the data's time. Calling it twice with
-    /// the same inputs gives the same outputs (it never commits anything).
+    /// Writes every output for the current state and inputs at the data's time. Calling it
+    /// twice with the same inputs gives the same outputs (it never commits anything).
     fn evaluate(model: &ModelContext<Self>, data: &mut DataContext<Self>);
 
-    /// Advances the state from the data's time by `step` seconds with the current inputs. The default
-    /// is the step of a stateless unit (its outputs a function of time and parameters): there
-    /// is nothing to advance. A unit whose data is not zero-sized must define its own, and does
-    /// not compile without it.
+    /// Advances the state from the data's time by `step` seconds with the current inputs. The
+    /// default is the step of a stateless unit (its outputs a function of time and
+    /// parameters): there is nothing to advance. A unit whose data is not zero-sized must define
+    /// its own, and does not compile without it.
     fn step(
         _model: &ModelContext<Self>,
         _data: &mut DataContext<Self>,
@@ -267,10 +267,10 @@ pub trait Unit: 'static {
     fn nominals(_model: &ModelContext<Self>, _nominals: &mut [f64]) {}
 
     /// The exact partial derivative d `unknown` / d `known` at the data's state, inputs and
-    /// time: `unknown` a Real output (state derivatives
-    /// are outputs here), `known` a continuous state or a Real input that the ModelStructure
-    /// lists among its dependencies (value references; the generic layer checks both). None
-    /// for a pair the unit does not differentiate. Used by both interfaces, as the flags
+    /// time: `unknown` a Real output (state derivatives are outputs here), `known` a
+    /// continuous state or a Real input that the ModelStructure lists among its dependencies
+    /// (value references; the generic layer checks both). None for a pair the unit does not
+    /// differentiate. Used by both interfaces, as the flags
     /// [`ModelExchange::directional_derivatives`] and
     /// [`crate::declaration::Capabilities::directional_derivatives`] declare.
     fn partial_derivative(

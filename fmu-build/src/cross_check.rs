@@ -386,15 +386,14 @@ fn options(interface: Interface, step_size: f64) -> String {
     }
 }
 
-/// The ReadMe.md of one model in `tree`.
-fn read_me(
-    reference: &ModelReference,
-    declaration: &Declaration,
-    tree: Tree,
+/// What a ReadMe says of `interface` for `model` at `step_size` (s): the interface's name,
+/// the experiment, the form of the inputs table and how the reference is reproduced.
+fn interface_texts(
+    interface: Interface,
+    model: &str,
     step_size: f64,
-) -> String {
-    let model = reference.model;
-    let (interface, experiment, input_form, reproduction) = match tree.interface {
+) -> (&'static str, String, String, String) {
+    match interface {
         Interface::CoSimulation => (
             "Co-Simulation",
             format!("communication step {step_size} s (the control period)"),
@@ -427,7 +426,19 @@ fn read_me(
                  within 1e-8 m, contact exactly)"
             ),
         ),
-    };
+    }
+}
+
+/// The ReadMe.md of one model in `tree`.
+fn read_me(
+    reference: &ModelReference,
+    declaration: &Declaration,
+    tree: Tree,
+    step_size: f64,
+) -> String {
+    let model = reference.model;
+    let (interface, experiment, input_form, reproduction) =
+        interface_texts(tree.interface, model, step_size);
     let input = match &reference.inputs {
         Some(table) => format!(
             "`{model}_in.csv` holds the inputs ({names}; a Boolean input as 1 for true, 0 for \

@@ -156,6 +156,28 @@ fn write_system(
         "ssd:System",
         &[("name", system.name), ("description", system.description)],
     )?;
+    write_elements(w, system, components, &connections)?;
+    write_connections(w, &connections)?;
+    end(w, "ssd:System")?;
+    let (start_time, stop_time, _) = DEFAULT_EXPERIMENT;
+    empty(
+        w,
+        "ssd:DefaultExperiment",
+        &[
+            ("startTime", &start_time.to_string()),
+            ("stopTime", &stop_time.to_string()),
+        ],
+    )?;
+    end(w, "ssd:SystemStructureDescription")
+}
+
+/// `<ssd:Elements>`: one component per FMU, with its connectors and parameter bindings.
+fn write_elements(
+    w: &mut XmlWriter,
+    system: &System,
+    components: &[(&str, &Declaration)],
+    connections: &[Connection],
+) -> std::io::Result<()> {
     start(w, "ssd:Elements", &[])?;
     for (element, declaration) in components {
         let source = format!("resources/{}.fmu", declaration.model_identifier);
@@ -168,13 +190,18 @@ fn write_system(
                 ("source", &source),
             ],
         )?;
-        write_connectors(w, element, declaration, &connections)?;
+        write_connectors(w, element, declaration, connections)?;
         write_parameter_bindings(w, element, declaration, system)?;
         end(w, "ssd:Component")?;
     }
     end(w, "ssd:Elements")?;
+    Ok(())
+}
+
+/// `<ssd:Connections>`: one connection per wire between the components.
+fn write_connections(w: &mut XmlWriter, connections: &[Connection]) -> std::io::Result<()> {
     start(w, "ssd:Connections", &[])?;
-    for (start_element, start_connector, end_element, end_connector) in &connections {
+    for (start_element, start_connector, end_element, end_connector) in connections {
         empty(
             w,
             "ssd:Connection",
@@ -187,17 +214,7 @@ fn write_system(
         )?;
     }
     end(w, "ssd:Connections")?;
-    end(w, "ssd:System")?;
-    let (start_time, stop_time, _) = DEFAULT_EXPERIMENT;
-    empty(
-        w,
-        "ssd:DefaultExperiment",
-        &[
-            ("startTime", &start_time.to_string()),
-            ("stopTime", &stop_time.to_string()),
-        ],
-    )?;
-    end(w, "ssd:SystemStructureDescription")
+    Ok(())
 }
 
 /// The connectors of one element: its inputs and outputs that a connection uses.

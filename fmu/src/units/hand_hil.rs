@@ -56,17 +56,14 @@ use crate::unit::{
 
 mod variables;
 
-pub use variables::HilVariables;
+use variables::{unit_error, Diagnostics};
+pub use variables::{
+    HilVariables, CALIBRATION_RESOURCE, CANOPEN_CALIBRATION_RESOURCE,
+    DYNAMIXEL_CALIBRATION_RESOURCE,
+};
 
 // The estimate is of the hand this unit declares.
 const _: () = assert!(softfinger_hil::estimate::FINGERS == FINGERS);
-
-/// The board's calibration file in the FMU's resources/ directory.
-pub const CALIBRATION_RESOURCE: &str = "softfinger-hand.toml";
-/// The calibration of a Dynamixel XM430-W350 pair in the FMU's resources/ directory.
-pub const DYNAMIXEL_CALIBRATION_RESOURCE: &str = "xm430-w350-pair.toml";
-/// The calibration of a CiA 402 drive pair in the FMU's resources/ directory.
-pub const CANOPEN_CALIBRATION_RESOURCE: &str = "cia402-pair.toml";
 
 /// What the unit puts out, from the latest reading; the FMU-state payload (never saved: the
 /// unit has no FMU states, its state is the hand's).
@@ -105,8 +102,17 @@ impl std::fmt::Debug for HilModel {
 #[derive(Debug)]
 pub struct SoftFingerHandHIL;
 
-fn unit_error(message: impl Into<String>) -> BuildError {
-    BuildError::Unit(message.into())
+/// Puts out `data`'s diagnostics and the latest exchange's round trip (s).
+fn write_diagnostics(
+    diagnostics: &Diagnostics,
+    data: &HilData,
+    round_trip: f64,
+    values: &mut Values,
+) {
+    values.set_real(diagnostics.round_trip, round_trip);
+    values.set_real(diagnostics.wake_up, data.wake_up);
+    values.set_integer(diagnostics.late_steps, data.late_steps);
+    values.set_integer(diagnostics.fault, data.fault);
 }
 
 /// The session's timing, checked.
@@ -311,9 +317,7 @@ impl Unit for SoftFingerHandHIL {
             values.set_real(outputs.contact_force[i], estimate.contact_force[i]);
             values.set_boolean(outputs.contact[i], estimate.contact[i]);
         }
-        variables
-            .diagnostics
-            .write(data, estimate.round_trip, values);
+        write_diagnostics(&variables.diagnostics, data, estimate.round_trip, values);
     }
 
     fn step(

@@ -5,14 +5,17 @@
 use softfinger::Parameters;
 use softfinger_hil::{Calibration, Device};
 
-use super::{
-    unit_error, HilData, CALIBRATION_RESOURCE, CANOPEN_CALIBRATION_RESOURCE,
-    DYNAMIXEL_CALIBRATION_RESOURCE,
-};
 use crate::declaration::{Boolean, Builder, Integer, PerFinger, Real, Text, Values, FINGERS};
 use crate::unit::{BuildError, Environment};
 use crate::units::hand::{declare_torques, HandOutputs};
 use crate::units::PlantParameters;
+
+/// The board's calibration file in the FMU's resources/ directory.
+pub const CALIBRATION_RESOURCE: &str = "softfinger-hand.toml";
+/// The calibration of a Dynamixel XM430-W350 pair in the FMU's resources/ directory.
+pub const DYNAMIXEL_CALIBRATION_RESOURCE: &str = "xm430-w350-pair.toml";
+/// The calibration of a CiA 402 drive pair in the FMU's resources/ directory.
+pub const CANOPEN_CALIBRATION_RESOURCE: &str = "cia402-pair.toml";
 
 /// The HIL unit's variables.
 #[derive(Debug)]
@@ -52,11 +55,11 @@ pub(super) struct CalibrationParameters {
 #[derive(Debug)]
 pub(super) struct Diagnostics {
     /// hil_round_trip (s).
-    round_trip: Real,
+    pub(super) round_trip: Real,
     /// hil_wake_up (s).
-    wake_up: Real,
-    late_steps: Integer,
-    fault: Integer,
+    pub(super) wake_up: Real,
+    pub(super) late_steps: Integer,
+    pub(super) fault: Integer,
 }
 
 impl HilVariables {
@@ -273,14 +276,6 @@ impl Diagnostics {
             fault,
         }
     }
-
-    /// Puts out `data`'s diagnostics and the latest exchange's round trip (s).
-    pub(super) fn write(&self, data: &HilData, round_trip: f64, values: &mut Values) {
-        values.set_real(self.round_trip, round_trip);
-        values.set_real(self.wake_up, data.wake_up);
-        values.set_integer(self.late_steps, data.late_steps);
-        values.set_integer(self.fault, data.fault);
-    }
 }
 
 /// The shipped calibration file for the backend `device` names.
@@ -290,6 +285,11 @@ fn calibration_resource(device: &Device) -> &'static str {
         Device::Dynamixel { .. } => DYNAMIXEL_CALIBRATION_RESOURCE,
         Device::CanopenSlcan { .. } => CANOPEN_CALIBRATION_RESOURCE,
     }
+}
+
+/// A unit error with `message`.
+pub(super) fn unit_error(message: impl Into<String>) -> BuildError {
+    BuildError::Unit(message.into())
 }
 
 /// Applies `key=value` pairs separated by `;` (calibration keys, e.g. `torque_constant[2]=0.03`).

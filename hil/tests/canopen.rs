@@ -416,19 +416,11 @@ fn host_child() {
 fn a_host_killed_with_sigkill_is_stopped_by_the_drives_heartbeat_consumers() {
     let emulator = Emulator::start(emulator_config(Mode::RealTime));
     common::kill_host(&emulator.device(""));
-    let lost =
-        emulator.wait_for(|event| matches!(event, EmulatorEvent::HeartbeatLost { node: 1, .. }));
-    let report = emulator.finish();
-    let EmulatorEvent::HeartbeatLost { silent_us, .. } = lost else {
-        unreachable!()
-    };
-    // The consumer time (20 ms), checked once a period (2 ms), counted from the last heartbeat.
-    assert!((20_000..=22_000).contains(&silent_us), "{silent_us} us");
+    let report = assert_stopped_by_the_heartbeat_consumers(emulator);
     assert!(report.events.iter().any(|event| matches!(
         event,
         EmulatorEvent::DriveState { to, .. } if *to == OPERATION_ENABLED
     )));
-    assert_no_drive_left_enabled(&report);
 }
 
 #[test]
@@ -446,13 +438,19 @@ fn a_host_that_goes_silent_is_stopped_by_the_drives_heartbeat_consumers() {
     }
     // The host dies: no safe stop, no more heartbeats (the link stays open, as a hung host's).
     std::mem::forget(driver);
+    assert_stopped_by_the_heartbeat_consumers(emulator);
+}
+
+/// Waits until the drives' heartbeat consumers stop a host that went silent; checks that they
+/// fired after their consumer time (20 ms, checked once a period: 2 ms) and left no drive
+/// enabled; returns the emulator's report.
+fn assert_stopped_by_the_heartbeat_consumers(emulator: Emulator) -> EmulatorReport {
     let lost =
         emulator.wait_for(|event| matches!(event, EmulatorEvent::HeartbeatLost { node: 1, .. }));
     let report = emulator.finish();
     let EmulatorEvent::HeartbeatLost { silent_us, .. } = lost else {
         unreachable!()
     };
-    // The consumer time (20 ms), checked once a period (2 ms).
     assert!((20_000..=22_000).contains(&silent_us), "{silent_us} us");
     for node in [1, 2] {
         assert!(report.events.iter().any(|event| matches!(
@@ -461,4 +459,5 @@ fn a_host_that_goes_silent_is_stopped_by_the_drives_heartbeat_consumers() {
         )));
     }
     assert_no_drive_left_enabled(&report);
+    report
 }

@@ -1,7 +1,9 @@
-//! Driver-level timing against the emulator binary in real-time mode, over UDP and a pseudo
-//! terminal, and through the CANopen backend (`--protocol canopen-slcan`, two CiA 402 drives
-//! behind an SLCAN adapter on a pseudo terminal): the host wakes on absolute 2 ms deadlines (clock_nanosleep, CLOCK_MONOTONIC,
-//! TIMER_ABSTIME) and does one fail-safe step per period. Prints wake-up latency (actual minus
+//! Driver-level timing against the emulator binary in real-time mode, each backend on its
+//! emulator: the board over UDP and a pseudo terminal, the Dynamixel servos (`--protocol
+//! dynamixel`, at 1 Mbit/s: the factory 57,600 baud cannot keep 2 ms and is refused, which is
+//! printed) and the CiA 402 drives behind an SLCAN adapter (`--protocol canopen-slcan`, at its
+//! default 1 Mbit/s), each on a pseudo terminal: the host wakes on absolute 2 ms deadlines
+//! (clock_nanosleep, CLOCK_MONOTONIC, TIMER_ABSTIME) and does one fail-safe step per period. Prints wake-up latency (actual minus
 //! planned wake-up) and round trip (command written to state decoded), p50 / p99 / max, with
 //! SCHED_FIFO when the process may use it and without.
 //!
@@ -12,7 +14,7 @@ use std::io::{BufRead, BufReader};
 use std::process::{Child, ChildStdout, Command, Stdio};
 use std::time::Duration;
 
-use softfinger_hil::calibration::CIA402_CALIBRATION;
+use softfinger_hil::calibration::{CIA402_CALIBRATION, XM430_CALIBRATION};
 use softfinger_hil::connect;
 use softfinger_hil::realtime::{
     current_thread, monotonic_nanoseconds, set_scheduling, sleep_until,
@@ -32,7 +34,9 @@ fn percentiles(label: &str, samples: &mut [i128]) {
     );
 }
 
-fn start_emulator(link: &[&str]) -> (Child, BufReader<ChildStdout>, String) {
+/// Starts the emulator on `link`; the device string is `device` with the emulator's pseudo
+/// terminal in place of `PATH` (or `udp:ADDRESS` for UDP).
+fn start_emulator(link: &[&str], device: &str) -> (Child, BufReader<ChildStdout>, String) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_softfinger-hand-emulator"))
         .args(link)
         .args(["--mode", "realtime", "--run-for", "600"])
@@ -44,10 +48,8 @@ fn start_emulator(link: &[&str]) -> (Child, BufReader<ChildStdout>, String) {
     stdout
         .read_line(&mut first)
         .expect("the emulator names its link");
-    let canopen = link.contains(&"canopen-slcan");
     let device = match first.trim().split_once(' ') {
-        Some(("pty", path)) if canopen => format!("canopen-slcan:{path}"),
-        Some(("pty", path)) => format!("serial:{path}"),
+        Some(("pty", path)) => device.replace("PATH", path),
         Some(("udp", address)) => format!("udp:{address}"),
         _ => panic!("unexpected first line {first:?}"),
     };
@@ -62,10 +64,17 @@ fn run(device: &str, seconds: f64, fifo: bool) {
     let device_kind = Device::parse(device).expect("device");
     let calibration = match device_kind {
         Device::CanopenSlcan { .. } => Calibration::parse(CIA402_CALIBRATION, "cia402-pair.toml"),
+        Device::Dynamixel { .. } => Calibration::parse(XM430_CALIBRATION, "xm430-w350-pair.toml"),
         _ => Calibration::shipped(),
     }
     .expect("calibration");
-    let driver = connect(&device_kind, calibration, config, None).expect("start-up");
+    let driver = match connect(&device_kind, calibration, config, None) {
+        Ok(driver) => driver,
+        Err(refusal) => {
+            println!("{device}: refused: {refusal}");
+            return;
+        }
+    };
     let policy = FailSafePolicy {
         invalid_frame_limit: 2,
         watchdog_periods: 50,
@@ -119,13 +128,27 @@ fn main() {
         .ok()
         .and_then(|text| text.parse().ok())
         .unwrap_or(5.0);
-    for link in [
-        &["--udp", "127.0.0.1:0"][..],
-        &["--pty"][..],
-        &["--protocol", "canopen-slcan", "--pty"][..],
+    for (link, device, fifos) in [
+        (&["--udp", "127.0.0.1:0"][..], "", &[false, true][..]),
+        (&["--pty"][..], "serial:PATH", &[false, true][..]),
+        (
+            &["--protocol", "dynamixel", "--pty"][..],
+            "dynamixel:PATH",
+            &[false][..],
+        ),
+        (
+            &["--protocol", "dynamixel", "--pty"][..],
+            "dynamixel:PATH?baud=1000000",
+            &[false, true][..],
+        ),
+        (
+            &["--protocol", "canopen-slcan", "--pty"][..],
+            "canopen-slcan:PATH",
+            &[false, true][..],
+        ),
     ] {
-        for fifo in [false, true] {
-            let (mut child, stdout, device) = start_emulator(link);
+        for &fifo in fifos {
+            let (mut child, stdout, device) = start_emulator(link, device);
             run(&device, seconds, fifo);
             child.kill().expect("the emulator stops");
             child.wait().expect("the emulator is reaped");

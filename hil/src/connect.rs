@@ -3,7 +3,7 @@
 //! driver layer.
 
 use crate::calibration::Calibration;
-use crate::canopen::CanopenDriver;
+use crate::canopen::{CanopenDriver, SocketcanDriver};
 use crate::driver::{BoardDriver, DriverConfig, DriverError, HandDriver};
 use crate::dynamixel::driver::DynamixelDriver;
 use crate::telemetry::Telemetry;
@@ -41,13 +41,20 @@ pub fn connect(
             config,
             telemetry,
         )?)),
-        Device::CanopenSlcan { .. } if telemetry.is_some() => Err(DriverError::Startup {
-            device: device.to_string(),
-            problem: "telemetry_file: the canopen-slcan backend records no telemetry yet; leave \
-                      it empty"
-                .into(),
-        }),
+        Device::CanopenSlcan { .. } | Device::CanopenSocketcan { .. } if telemetry.is_some() => {
+            Err(DriverError::Startup {
+                device: device.to_string(),
+                problem: "telemetry_file: the CANopen backends record no telemetry yet; leave it \
+                          empty"
+                    .into(),
+            })
+        }
         Device::CanopenSlcan { .. } => Ok(Box::new(CanopenDriver::connect(
+            device,
+            calibration,
+            config,
+        )?)),
+        Device::CanopenSocketcan { .. } => Ok(Box::new(SocketcanDriver::connect(
             device,
             calibration,
             config,

@@ -147,6 +147,9 @@ fn lock_name(device: &Device) -> io::Result<String> {
             let name = name.strip_prefix("/dev/").unwrap_or(&name);
             format!("LCK..{}", name.trim_start_matches('/').replace('/', "_"))
         }
+        Device::CanopenSocketcan { interface, .. } => {
+            format!("softfinger-hil-can-{interface}.lock")
+        }
         Device::Udp { address } => {
             let resolved = address.to_socket_addrs()?.next().ok_or_else(|| {
                 io::Error::new(io::ErrorKind::NotFound, format!("{address}: no address"))

@@ -1,5 +1,5 @@
 //! Byte links to the board: a serial line (termios through `libc`: raw mode, configurable baud,
-//! exclusive open) or UDP, and for the emulator the board side of both (a pseudo terminal or a
+//! exclusive open), UDP, or a SocketCAN interface's CAN_RAW socket (`socketcan`), and for the emulator the board side of both (a pseudo terminal or a
 //! bound UDP socket). A link is split into a reader and a writer so that the watchdog thread can
 //! send a safe stop while the control thread waits for a reply.
 //!
@@ -12,6 +12,8 @@ mod device;
 mod link;
 #[cfg_attr(not(target_os = "linux"), path = "transport/unsupported.rs")]
 mod serial;
+#[cfg(target_os = "linux")]
+mod socketcan;
 mod udp;
 
 pub use device::{
@@ -20,5 +22,9 @@ pub use device::{
 pub use link::{
     Deframe, FrameReceiver, LatestSender, Link, LinkReader, LinkWriter, Received, TransportError,
 };
+#[cfg(not(target_os = "linux"))]
+pub use serial::open_socketcan;
 pub use serial::{is_exclusive, open_pseudo_terminal, open_serial};
+#[cfg(target_os = "linux")]
+pub use socketcan::open_socketcan;
 pub use udp::{bind_udp_board, open_udp, resolve_udp};

@@ -462,3 +462,38 @@ fn a_host_that_goes_silent_is_stopped_by_the_drives_heartbeat_consumers() {
     }
     assert_no_drive_left_enabled(&report);
 }
+
+#[test]
+fn a_socketcan_device_without_kernel_can_support_or_interface_is_fault_1_naming_it() {
+    // This machine's kernel has no PF_CAN; on one that has it, the interface does not exist.
+    let has_can = std::path::Path::new("/proc/net/can").exists();
+    let (text, expected) = if has_can {
+        (
+            "canopen-socketcan:nosuchcan0?nodes=1,2",
+            "no CAN interface \"nosuchcan0\"",
+        )
+    } else {
+        (
+            "canopen-socketcan:can0?nodes=1,2",
+            "the kernel has no CAN support (PF_CAN",
+        )
+    };
+    let device = Device::parse(text).unwrap();
+    let started = Instant::now();
+    let error = softfinger_hil::connect(&device, calibration(), test_config(), None)
+        .err()
+        .unwrap();
+    assert!(started.elapsed() < Duration::from_secs(1), "no hang");
+    assert_eq!(FaultCause::of(&error).code(), 1, "{error}");
+    let message = error.to_string();
+    assert!(
+        message.contains(expected) && message.contains(text.split('?').next().unwrap()),
+        "{message}"
+    );
+    if !has_can {
+        assert!(
+            message.contains("load the can and can_raw modules"),
+            "{message}"
+        );
+    }
+}

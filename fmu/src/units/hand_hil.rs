@@ -74,7 +74,9 @@ fn calibration_resource(device: &Device) -> &'static str {
     match device {
         Device::Serial { .. } | Device::Udp { .. } => CALIBRATION_RESOURCE,
         Device::Dynamixel { .. } => DYNAMIXEL_CALIBRATION_RESOURCE,
-        Device::CanopenSlcan { .. } => CANOPEN_CALIBRATION_RESOURCE,
+        Device::CanopenSlcan { .. } | Device::CanopenSocketcan { .. } => {
+            CANOPEN_CALIBRATION_RESOURCE
+        }
     }
 }
 
@@ -244,7 +246,8 @@ impl Unit for SoftFingerHandHIL {
                 "The hand's link and protocol: the board protocol on serial:PATH[?baud=N] (e.g. \
                  serial:/dev/ttyACM0?baud=1000000) or udp:HOST:PORT; Dynamixel Protocol 2.0 \
                  servos on dynamixel:PATH[?baud=N&ids=1,2]; CiA 402 drives through an SLCAN \
-                 adapter on canopen-slcan:PATH[?bitrate=N&nodes=1,2] (ids and nodes in finger \
+                 adapter on canopen-slcan:PATH[?bitrate=N&nodes=1,2] or on a SocketCAN \
+                 interface on canopen-socketcan:IFACE[?nodes=1,2] (ids and nodes in finger \
                  order; docs/hil-drives.md)",
             )
             .parameter("udp:127.0.0.1:7000");
@@ -301,7 +304,7 @@ impl Unit for SoftFingerHandHIL {
             .describe(
                 "Calibration TOML of the hand; empty for the FMU's shipped one of the device's \
                  backend: resources/softfinger-hand.toml (board), xm430-w350-pair.toml \
-                 (dynamixel), cia402-pair.toml (canopen-slcan)",
+                 (dynamixel), cia402-pair.toml (canopen-slcan, canopen-socketcan)",
             )
             .parameter("");
         let calibration_overrides = builder

@@ -1,5 +1,6 @@
-//! [`CanopenDriver`], the drive layer's backend for CiA 402 drives behind an SLCAN adapter:
-//! start-up ([`Startup`]), then one exchange per period — an RPDO1 per node (controlword and
+//! [`CanDriver`], the drive layer's backend for CiA 402 drives on a CAN link of any
+//! [`CanWire`] ([`CanopenDriver`] behind an SLCAN adapter, [`SocketcanDriver`] on a SocketCAN
+//! interface): start-up ([`Startup`]), then one exchange per period — an RPDO1 per node (controlword and
 //! target torque in per mille of the rated torque), SYNC and the host's heartbeat in one write;
 //! a TPDO1 (statusword, position, torque actual) and a TPDO2 (velocity) back from every node —
 //! and the safe stop of [`CanopenStopLine`] (quick stop, then disable voltage, by SDO).
@@ -10,11 +11,13 @@ use std::time::{Duration, Instant};
 use super::budget;
 use super::frame::{rpdo_cob_id, CanFrame, Service, HEARTBEAT_BASE, SYNC_COB_ID};
 use super::port::{write_frames, CanopenStopLine, Port};
-use super::slcan::{SlcanDeframer, SlcanLine};
+use super::slcan::SlcanDeframer;
+use super::socketcan::RecordDeframer;
 use super::startup::{max_torque_per_mille, Startup, HOST_NODE_ID};
 use super::state::{
     NmtState, PowerState, CONTROL_ENABLE_OPERATION, CONTROL_SWITCH_ON, STATUS_FAULT,
 };
+use super::wire::{CanWire, Incoming};
 use crate::calibration::{Calibration, CanopenCalibration};
 use crate::driver::receive::{receive_until, Verdict};
 use crate::driver::{
@@ -23,7 +26,7 @@ use crate::driver::{
 };
 use crate::lock::HostLock;
 use crate::protocol::{BoardStatus, MAX_FINGERS};
-use crate::transport::{open_serial, Device, FrameReceiver, DEFAULT_BAUD};
+use crate::transport::{Device, FrameReceiver, DEFAULT_CAN_BITRATE};
 
 /// The shortest wait for an adapter's or a drive's answer at start-up (the HIL unit's
 /// handshake timeout is its watchdog's, 20 ms by default).
@@ -42,9 +45,9 @@ struct NodeReading {
     has_tpdo2: bool,
 }
 
-/// The drive layer's CANopen backend.
-pub struct CanopenDriver {
-    port: Port,
+/// The drive layer's CANopen backend, on the wire `W`.
+pub struct CanDriver<W: CanWire> {
+    port: Port<W>,
     stop: SafeStopSender,
     nodes: Vec<u8>,
     calibration: Calibration,
@@ -65,6 +68,22 @@ pub struct CanopenDriver {
     _lock: HostLock,
 }
 
+/// The CANopen backend behind an SLCAN adapter (`canopen-slcan:`).
+pub type CanopenDriver = CanDriver<SlcanDeframer>;
+/// The CANopen backend on a SocketCAN interface (`canopen-socketcan:`).
+pub type SocketcanDriver = CanDriver<RecordDeframer>;
+
+/// The bitrate (bit/s) and the node ids of a CANopen device; None for other devices.
+fn can_bus(device: &Device) -> Option<(u32, &[u8])> {
+    match device {
+        Device::CanopenSlcan { bitrate, nodes, .. } => Some((*bitrate, nodes)),
+        // The interface's bitrate is not the host's to know portably: the bus budget assumes
+        // classic CAN's highest (docs/hil-drives.md).
+        Device::CanopenSocketcan { nodes, .. } => Some((DEFAULT_CAN_BITRATE, nodes)),
+        _ => None,
+    }
+}
+
 fn startup_error(device: &Device, problem: String) -> DriverError {
     DriverError::Startup {
         device: device.to_string(),
@@ -72,21 +91,17 @@ fn startup_error(device: &Device, problem: String) -> DriverError {
     }
 }
 
-impl CanopenDriver {
-    /// Opens the adapter of `device` (a [`Device::CanopenSlcan`]), starts and configures every
-    /// node, and leaves the drives SWITCHED ON (torque off) with their watchdogs armed.
+impl<W: CanWire> CanDriver<W> {
+    /// Opens the link of `device` (a [`Device::CanopenSlcan`] or [`Device::CanopenSocketcan`],
+    /// as `W` speaks), starts and configures every node, and leaves the drives SWITCHED ON
+    /// (torque off) with their watchdogs armed.
     pub fn connect(
         device: &Device,
         calibration: Calibration,
         config: DriverConfig,
-    ) -> Result<CanopenDriver, DriverError> {
-        let Device::CanopenSlcan {
-            path,
-            bitrate,
-            nodes,
-        } = device
-        else {
-            return Err(startup_error(device, "not a canopen-slcan device".into()));
+    ) -> Result<CanDriver<W>, DriverError> {
+        let Some((bitrate, nodes)) = can_bus(device) else {
+            return Err(startup_error(device, "not a CANopen device".into()));
         };
         let canopen = calibration.canopen.clone().ok_or_else(|| {
             startup_error(device, "the calibration has no [canopen] section".into())
@@ -104,29 +119,24 @@ impl CanopenDriver {
         }
         let consumer = config.board_watchdog.max(Duration::from_millis(1));
         let producer = (consumer / 2).max(Duration::from_millis(1));
-        budget::check(nodes.len(), config.period, producer, *bitrate)
+        budget::check(nodes.len(), config.period, producer, bitrate)
             .map_err(|problem| startup_error(device, problem))?;
         let lock = HostLock::acquire(device)?;
-        // USB CDC adapters ignore the serial baud rate; the pseudo terminal does too.
-        let link = open_serial(path, DEFAULT_BAUD, config.write_timeout).map_err(|source| {
-            DriverError::Transport {
-                device: device.to_string(),
-                source,
-            }
-        })?;
+        let link = W::open(device, config.write_timeout)?;
         let writer = Arc::new(Mutex::new(link.writer));
         let mut port = Port {
-            receiver: FrameReceiver::with_deframer(link.reader, SlcanDeframer::default()),
+            receiver: FrameReceiver::with_deframer(link.reader, W::default()),
             writer: Arc::clone(&writer),
             device: device.to_string(),
         };
-        let stop = SafeStopSender::new(Arc::new(CanopenStopLine {
+        let stop = SafeStopSender::new(Arc::new(CanopenStopLine::<W> {
             writer,
-            nodes: nodes.clone(),
+            nodes: nodes.to_vec(),
             device: device.to_string(),
+            wire: std::marker::PhantomData,
         }));
         let startup = Startup {
-            bitrate: *bitrate,
+            bitrate,
             nodes,
             calibration: &calibration,
             canopen: &canopen,
@@ -145,10 +155,10 @@ impl CanopenDriver {
             *limit = max_torque_per_mille(&calibration, &canopen, finger) as i16;
         }
         let periods = producer.as_secs_f64() / config.period.as_secs_f64();
-        Ok(CanopenDriver {
+        Ok(CanDriver {
             port,
             stop,
-            nodes: nodes.clone(),
+            nodes: nodes.to_vec(),
             calibration,
             canopen,
             config,
@@ -203,7 +213,7 @@ impl CanopenDriver {
             })?;
         }
         self.sequence = self.sequence.wrapping_add(1);
-        let sent = write_frames(&self.port.writer, &self.port.device, &frames[..count + 2])?;
+        let sent = write_frames::<W>(&self.port.writer, &self.port.device, &frames[..count + 2])?;
         let readings = self
             .collect(sent)
             .inspect_err(|_| self.resynchronise = true)?;
@@ -223,22 +233,19 @@ impl CanopenDriver {
             &mut self.port.receiver,
             sent + self.config.reply_timeout,
             &device,
-            |_, line| {
-                let frame = match line {
-                    Ok(SlcanLine::Frame(frame)) => frame,
-                    Ok(SlcanLine::Refused) => {
+            |_, received| {
+                let frame = match W::classify(received) {
+                    Incoming::Frame(frame) => frame,
+                    Incoming::Refused => {
                         return Verdict::Fail(DriverError::InvalidReply {
                             sequence,
                             problem: "the adapter refused a frame (its transmit buffer is full \
                                       or its channel closed)",
                         })
                     }
-                    Ok(_) => return Verdict::Skip,
-                    Err(error) => {
-                        return Verdict::Fail(DriverError::InvalidReply {
-                            sequence,
-                            problem: error.describe(),
-                        })
+                    Incoming::Skip => return Verdict::Skip,
+                    Incoming::Malformed(problem) => {
+                        return Verdict::Fail(DriverError::InvalidReply { sequence, problem })
                     }
                 };
                 match judge_frame(&frame, nodes, &mut readings, silent, &device, sequence) {
@@ -447,12 +454,9 @@ pub fn emergency_meaning(code: u16) -> &'static str {
     }
 }
 
-impl HandDriver for CanopenDriver {
+impl<W: CanWire> HandDriver for CanDriver<W> {
     fn describe(&self) -> String {
-        format!(
-            "CiA 402 drives behind the SLCAN adapter {}",
-            self.port.device
-        )
+        format!("CiA 402 drives behind {} {}", W::KIND, self.port.device)
     }
 
     fn finger_count(&self) -> usize {
@@ -482,11 +486,10 @@ impl HandDriver for CanopenDriver {
     }
 }
 
-impl Drop for CanopenDriver {
+impl<W: CanWire> Drop for CanDriver<W> {
     fn drop(&mut self) {
         // The session has stopped the drives already (the sender sends once per session).
         let _ = self.stop.send(SafeStopReason::SessionEnd);
-        // Close the CAN channel: the drives' heartbeat consumers then stop them if nothing did.
-        let _ = self.port.command(b"C", Duration::from_millis(10));
+        W::close_channel(&mut self.port);
     }
 }

@@ -1,18 +1,22 @@
-//! The host's side of the SLCAN adapter: frames out (several in one write), adapter commands
-//! and expedited SDO transfers with their answers, every receive through the drive layer's one
-//! receive loop ([`receive_until`]), and the safe-stop line the watchdog thread writes on.
+//! The host's side of the CAN link, generic over its [`CanWire`]: frames out (several in one
+//! write), expedited SDO transfers with their answers, every receive through the drive layer's
+//! one receive loop ([`receive_until`]), and the safe-stop line the watchdog thread writes on;
+//! for SLCAN also the adapter's commands (its [`CanWire`] implementation).
 
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use super::frame::{CanFrame, Service, SDO_REQUEST_BASE};
 use super::sdo::{abort_meaning, Address, SdoRequest, SdoResponse, SdoValue};
-use super::slcan::{self, SlcanDeframer, SlcanLine, MAX_ENCODED_LENGTH};
+use super::slcan::{self, bitrate_digit, SlcanDeframer, SlcanLine};
 use super::state::{CONTROL_DISABLE_VOLTAGE, CONTROL_QUICK_STOP};
+use super::wire::{CanWire, Incoming, MAX_ENCODED_LENGTH};
 use crate::driver::receive::{receive_until, Verdict};
 use crate::driver::{DriverError, SafeStopReason, StopLine};
 use crate::sync::lock;
-use crate::transport::{FrameReceiver, LinkWriter};
+use crate::transport::{
+    open_serial, Device, FrameReceiver, Link, LinkWriter, Received, DEFAULT_BAUD,
+};
 
 /// Most frames sent in one write (one period: an RPDO per node, SYNC, the host's heartbeat).
 pub const MAX_FRAMES_PER_WRITE: usize = 16;
@@ -20,8 +24,8 @@ pub const MAX_FRAMES_PER_WRITE: usize = 16;
 /// The writer, shared by the control thread and the watchdog's stop line.
 pub type SharedWriter = Arc<Mutex<Box<dyn LinkWriter>>>;
 
-/// Writes `frames` as SLCAN lines in one write; returns when it was written.
-pub fn write_frames(
+/// Writes `frames` encoded by the wire `W` in one write; returns when it was written.
+pub fn write_frames<W: CanWire>(
     writer: &SharedWriter,
     device: &str,
     frames: &[CanFrame],
@@ -29,10 +33,7 @@ pub fn write_frames(
     let mut buffer = [0u8; MAX_FRAMES_PER_WRITE * MAX_ENCODED_LENGTH];
     let mut length = 0;
     for frame in frames.iter().take(MAX_FRAMES_PER_WRITE) {
-        let mut line = [0; MAX_ENCODED_LENGTH];
-        let written = slcan::encode_frame(frame, &mut line);
-        buffer[length..length + written].copy_from_slice(&line[..written]);
-        length += written;
+        length += W::encode(frame, &mut buffer[length..]);
     }
     write_bytes(writer, device, &buffer[..length])
 }
@@ -58,17 +59,17 @@ fn sdo_frame(node: u8, request: SdoRequest) -> CanFrame {
         .unwrap_or_else(|| unreachable!("node {node} is at most 127"))
 }
 
-/// The host's end of the adapter: the receiver of its lines and the shared writer.
-pub struct Port {
-    /// The adapter's lines.
-    pub receiver: FrameReceiver<SlcanDeframer>,
+/// The host's end of the link: the receiver of its frames and the shared writer.
+pub struct Port<W: CanWire> {
+    /// The link's frames, as the wire decodes them.
+    pub receiver: FrameReceiver<W>,
     /// The writer, shared with the stop line.
     pub writer: SharedWriter,
     /// The device string, for messages.
     pub device: String,
 }
 
-impl Port {
+impl Port<SlcanDeframer> {
     /// Sends an adapter command (`C`, `S8`, `O`) and waits for its answer: Ok(true) for done,
     /// Ok(false) for refused; a startup error when nothing answers within `timeout`.
     pub fn command(&mut self, command: &[u8], timeout: Duration) -> Result<bool, DriverError> {
@@ -96,27 +97,104 @@ impl Port {
             ),
         })
     }
+}
 
+impl CanWire for SlcanDeframer {
+    const KIND: &'static str = "the SLCAN adapter";
+
+    /// USB CDC adapters ignore the serial baud rate (the pseudo terminal does too): the port is
+    /// opened at [`DEFAULT_BAUD`].
+    fn open(device: &Device, write_timeout: Duration) -> Result<Link, DriverError> {
+        let Device::CanopenSlcan { path, .. } = device else {
+            return Err(DriverError::Startup {
+                device: device.to_string(),
+                problem: "not a canopen-slcan device".into(),
+            });
+        };
+        open_serial(path, DEFAULT_BAUD, write_timeout).map_err(|source| DriverError::Transport {
+            device: device.to_string(),
+            source,
+        })
+    }
+
+    fn encode(frame: &CanFrame, buffer: &mut [u8]) -> usize {
+        let mut line = [0; slcan::MAX_ENCODED_LENGTH];
+        let length = slcan::encode_frame(frame, &mut line);
+        buffer[..length].copy_from_slice(&line[..length]);
+        length
+    }
+
+    fn classify(received: Received<Self>) -> Incoming {
+        match received {
+            Ok(SlcanLine::Frame(frame)) => Incoming::Frame(frame),
+            Ok(SlcanLine::Refused) => Incoming::Refused,
+            Ok(_) => Incoming::Skip,
+            Err(error) => Incoming::Malformed(error.describe()),
+        }
+    }
+
+    /// `C` (its answer either way: the channel may be closed already), `Sn`, `O`.
+    fn open_channel(
+        port: &mut Port<Self>,
+        bitrate: u32,
+        timeout: Duration,
+    ) -> Result<(), DriverError> {
+        let failed = |port: &Port<Self>, problem: String| DriverError::Startup {
+            device: port.device.clone(),
+            problem,
+        };
+        let digit = bitrate_digit(bitrate).ok_or_else(|| {
+            failed(
+                port,
+                format!("bitrate {bitrate} bit/s is not an SLCAN bitrate"),
+            )
+        })?;
+        port.command(b"C", timeout)?;
+        if !port.command(&[b'S', digit], timeout)? {
+            return Err(failed(
+                port,
+                format!(
+                    "the adapter refused the bitrate {bitrate} bit/s (S{})",
+                    digit as char
+                ),
+            ));
+        }
+        if !port.command(b"O", timeout)? {
+            return Err(failed(
+                port,
+                "the adapter refused to open the CAN channel (O)".into(),
+            ));
+        }
+        Ok(())
+    }
+
+    /// `C`: the drives' heartbeat consumers then stop them if nothing else did.
+    fn close_channel(port: &mut Port<Self>) {
+        let _ = port.command(b"C", Duration::from_millis(10));
+    }
+}
+
+impl<W: CanWire> Port<W> {
     /// Sends `frames` in one write; returns when it was written.
     pub fn send(&self, frames: &[CanFrame]) -> Result<Instant, DriverError> {
-        write_frames(&self.writer, &self.device, frames)
+        write_frames::<W>(&self.writer, &self.device, frames)
     }
 
     /// Sends `frames` and waits until `judge` accepts a frame from the bus or `timeout` ends
-    /// (Ok(None)); adapter acknowledgements and malformed lines are skipped.
+    /// (Ok(None)); adapter acknowledgements and malformed units are skipped.
     pub fn request<T>(
         &mut self,
         frames: &[CanFrame],
         timeout: Duration,
         mut judge: impl FnMut(&CanFrame) -> Option<Result<T, DriverError>>,
     ) -> Result<Option<T>, DriverError> {
-        write_frames(&self.writer, &self.device, frames)?;
+        self.send(frames)?;
         receive_until(
             &mut self.receiver,
             Instant::now() + timeout,
             &self.device,
-            |_, line| match line {
-                Ok(SlcanLine::Frame(frame)) => match judge(&frame) {
+            |_, received| match W::classify(received) {
+                Incoming::Frame(frame) => match judge(&frame) {
                     Some(Ok(value)) => Verdict::Accept(value),
                     Some(Err(error)) => Verdict::Fail(error),
                     None => Verdict::Skip,
@@ -202,16 +280,18 @@ impl Port {
 /// The drives' safe stop, written from any thread: controlword quick stop, then disable
 /// voltage, by SDO to every node (an SDO acts at once, without waiting for a SYNC, and in
 /// pre-operational too); the answers are left to the control thread's next receive.
-pub struct CanopenStopLine {
+pub struct CanopenStopLine<W: CanWire> {
     /// The shared writer.
     pub writer: SharedWriter,
     /// The node ids, in finger order.
     pub nodes: Vec<u8>,
     /// The device string, for messages.
     pub device: String,
+    /// The wire the frames are written in.
+    pub wire: std::marker::PhantomData<fn() -> W>,
 }
 
-impl StopLine for CanopenStopLine {
+impl<W: CanWire> StopLine for CanopenStopLine<W> {
     fn send_stop(&self, _reason: SafeStopReason) -> Result<(), DriverError> {
         let controlword = super::dictionary::object::CONTROLWORD;
         let mut frames =
@@ -223,7 +303,7 @@ impl StopLine for CanopenStopLine {
                 count += 1;
             }
         }
-        write_frames(&self.writer, &self.device, &frames[..count]).map(|_| ())
+        write_frames::<W>(&self.writer, &self.device, &frames[..count]).map(|_| ())
     }
 
     fn record_failure(&self, _text: &str) {}

@@ -1,4 +1,4 @@
-//! The host's start-up of the drives: the adapter opened at the bitrate, every node reset by
+//! The host's start-up of the drives: the channel opened at the bitrate, every node reset by
 //! NMT and its boot-up awaited (a missing node is named), each drive checked (device type,
 //! cyclic synchronous torque supported, rated torque as calibrated) and configured (mode 10,
 //! max torque from the current limit, heartbeat consumer of the host and producer), then
@@ -10,11 +10,11 @@ use std::time::Duration;
 use super::dictionary::{object, DRIVE_PROFILE, SUPPORTS_CYCLIC_SYNCHRONOUS_TORQUE};
 use super::frame::{CanFrame, Service, NMT_COB_ID};
 use super::port::Port;
-use super::slcan::bitrate_digit;
 use super::state::{
     PowerState, CONTROL_FAULT_RESET, CONTROL_SHUTDOWN, CONTROL_SWITCH_ON, NMT_RESET_COMMUNICATION,
     NMT_START,
 };
+use super::wire::CanWire;
 use crate::calibration::{Calibration, CanopenCalibration};
 use crate::driver::DriverError;
 
@@ -23,7 +23,7 @@ pub const HOST_NODE_ID: u8 = 0x7F;
 
 /// What start-up needs to know.
 pub struct Startup<'a> {
-    /// The SLCAN bitrate (bit/s).
+    /// The CAN bitrate (bit/s): SLCAN's to set, SocketCAN's as assumed for the messages.
     pub bitrate: u32,
     /// The node ids, in finger order.
     pub nodes: &'a [u8],
@@ -42,7 +42,7 @@ pub struct Startup<'a> {
     pub producer: Duration,
 }
 
-fn failed(port: &Port, problem: String) -> DriverError {
+fn failed<W: CanWire>(port: &Port<W>, problem: String) -> DriverError {
     DriverError::Startup {
         device: port.device.clone(),
         problem,
@@ -55,8 +55,8 @@ fn nmt(command: u8, node: u8) -> CanFrame {
 
 impl Startup<'_> {
     /// Runs the whole start-up.
-    pub fn run(&self, port: &mut Port) -> Result<(), DriverError> {
-        self.open_adapter(port)?;
+    pub fn run<W: CanWire>(&self, port: &mut Port<W>) -> Result<(), DriverError> {
+        W::open_channel(port, self.bitrate, self.timeout)?;
         self.boot(port)?;
         for (finger, &node) in self.nodes.iter().enumerate() {
             self.check(port, finger, node)?;
@@ -65,35 +65,8 @@ impl Startup<'_> {
         self.switch_on(port)
     }
 
-    /// `C` (its answer either way: the channel may be closed already), `Sn`, `O`.
-    fn open_adapter(&self, port: &mut Port) -> Result<(), DriverError> {
-        let digit = bitrate_digit(self.bitrate).ok_or_else(|| {
-            failed(
-                port,
-                format!("bitrate {} bit/s is not an SLCAN bitrate", self.bitrate),
-            )
-        })?;
-        port.command(b"C", self.timeout)?;
-        if !port.command(&[b'S', digit], self.timeout)? {
-            return Err(failed(
-                port,
-                format!(
-                    "the adapter refused the bitrate {} bit/s (S{})",
-                    self.bitrate, digit as char
-                ),
-            ));
-        }
-        if !port.command(b"O", self.timeout)? {
-            return Err(failed(
-                port,
-                "the adapter refused to open the CAN channel (O)".into(),
-            ));
-        }
-        Ok(())
-    }
-
     /// NMT reset communication to each node, then every boot-up frame.
-    fn boot(&self, port: &mut Port) -> Result<(), DriverError> {
+    fn boot<W: CanWire>(&self, port: &mut Port<W>) -> Result<(), DriverError> {
         let mut frames = Vec::with_capacity(self.nodes.len());
         frames.extend(
             self.nodes
@@ -135,7 +108,12 @@ impl Startup<'_> {
     }
 
     /// The device type, the supported modes and the rated torque against the calibration.
-    fn check(&self, port: &mut Port, finger: usize, node: u8) -> Result<(), DriverError> {
+    fn check<W: CanWire>(
+        &self,
+        port: &mut Port<W>,
+        finger: usize,
+        node: u8,
+    ) -> Result<(), DriverError> {
         let device_type = port.read(node, object::DEVICE_TYPE, self.timeout)?;
         let expected = self.canopen.device_type & 0xFFFF;
         if device_type & 0xFFFF != expected {
@@ -179,7 +157,12 @@ impl Startup<'_> {
     }
 
     /// Mode 10, max torque, heartbeat consumer and producer.
-    fn configure(&self, port: &mut Port, finger: usize, node: u8) -> Result<(), DriverError> {
+    fn configure<W: CanWire>(
+        &self,
+        port: &mut Port<W>,
+        finger: usize,
+        node: u8,
+    ) -> Result<(), DriverError> {
         let timeout = self.timeout;
         port.write(node, object::MODES_OF_OPERATION, 10, 1, timeout)?;
         let mode = port.read(node, object::MODES_DISPLAY, timeout)?;
@@ -202,7 +185,7 @@ impl Startup<'_> {
 
     /// NMT start, then shutdown and switch on by SDO (a fault reset first if a drive is in
     /// FAULT); every drive must then show SWITCHED ON.
-    fn switch_on(&self, port: &mut Port) -> Result<(), DriverError> {
+    fn switch_on<W: CanWire>(&self, port: &mut Port<W>) -> Result<(), DriverError> {
         let frames: Vec<CanFrame> = self
             .nodes
             .iter()
@@ -246,7 +229,11 @@ impl Startup<'_> {
         Ok(())
     }
 
-    fn power_state(&self, port: &mut Port, node: u8) -> Result<PowerState, DriverError> {
+    fn power_state<W: CanWire>(
+        &self,
+        port: &mut Port<W>,
+        node: u8,
+    ) -> Result<PowerState, DriverError> {
         let statusword = port.read(node, object::STATUSWORD, self.timeout)? as u16;
         Ok(PowerState::of_statusword(statusword))
     }

@@ -6,10 +6,12 @@
 //! | `serial:PATH[?baud=N]`, `udp:HOST:PORT` | the board protocol (docs/hil-protocol.md) |
 //! | `dynamixel:PATH[?baud=N&ids=1,2]` | Dynamixel Protocol 2.0 servos, ids in finger order |
 //! | `canopen-slcan:PATH[?bitrate=N&nodes=1,2]` | CiA 402 drives on CAN through an SLCAN adapter, node ids in finger order |
+//! | `canopen-socketcan:IFACE[?nodes=1,2]` | the same drives on a SocketCAN interface (its bitrate set with `ip link`) |
 
 use std::time::Duration;
 
 use super::link::{Link, TransportError};
+use super::open_socketcan;
 use super::serial::{baud_constant, open_serial};
 use super::udp::open_udp;
 
@@ -47,7 +49,17 @@ pub enum Device {
         /// The drives' node ids, in finger order.
         nodes: Vec<u8>,
     },
+    /// CANopen CiA 402 drives on a SocketCAN interface, at the bitrate set with `ip link`.
+    CanopenSocketcan {
+        /// The network interface, e.g. can0.
+        interface: String,
+        /// The drives' node ids, in finger order.
+        nodes: Vec<u8>,
+    },
 }
+
+/// Longest network interface name (IFNAMSIZ less the NUL), in bytes.
+pub const MAX_INTERFACE_NAME: usize = 15;
 
 /// Baud rate of a board serial device given without `?baud=` (bit/s).
 pub const DEFAULT_BAUD: u32 = 1_000_000;
@@ -61,8 +73,8 @@ pub const SLCAN_BITRATES: [u32; 9] = [
 ];
 
 /// The forms a device string may take, for the error messages.
-const FORMS: &str = "serial:PATH[?baud=N], udp:HOST:PORT, dynamixel:PATH[?baud=N&ids=1,2] or \
-                     canopen-slcan:PATH[?bitrate=N&nodes=1,2]";
+const FORMS: &str = "serial:PATH[?baud=N], udp:HOST:PORT, dynamixel:PATH[?baud=N&ids=1,2], \
+                     canopen-slcan:PATH[?bitrate=N&nodes=1,2] or canopen-socketcan:IFACE[?nodes=1,2]";
 
 /// A device string that cannot be used.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -197,6 +209,7 @@ impl Device {
                     nodes,
                 })
             }
+            "canopen-socketcan" => parse_socketcan(rest),
             _ => Err(format!("unknown scheme {scheme:?}")),
         }
     }
@@ -207,7 +220,7 @@ impl Device {
             Device::Serial { path, .. }
             | Device::Dynamixel { path, .. }
             | Device::CanopenSlcan { path, .. } => Some(path),
-            Device::Udp { .. } => None,
+            Device::Udp { .. } | Device::CanopenSocketcan { .. } => None,
         }
     }
 
@@ -215,7 +228,9 @@ impl Device {
     pub fn motor_count(&self) -> Option<usize> {
         match self {
             Device::Dynamixel { ids, .. } => Some(ids.len()),
-            Device::CanopenSlcan { nodes, .. } => Some(nodes.len()),
+            Device::CanopenSlcan { nodes, .. } | Device::CanopenSocketcan { nodes, .. } => {
+                Some(nodes.len())
+            }
             Device::Serial { .. } | Device::Udp { .. } => None,
         }
     }
@@ -229,8 +244,33 @@ impl Device {
             }
             Device::CanopenSlcan { path, .. } => open_serial(path, DEFAULT_BAUD, write_timeout),
             Device::Udp { address } => open_udp(address),
+            Device::CanopenSocketcan { interface, .. } => open_socketcan(interface, write_timeout),
         }
     }
+}
+
+/// `IFACE[?nodes=1,2]`: the interface carries the bitrate, so the string has none.
+fn parse_socketcan(rest: &str) -> Result<Device, String> {
+    let (interface, options) = Options::split(rest, &["nodes", "bitrate"])
+        .map_err(|problem| problem.replace("no path", "no interface name"))?;
+    if options.value("bitrate").is_some() {
+        return Err(format!(
+            "a SocketCAN interface carries its own bitrate: set it with `ip link set {interface} \
+             up type can bitrate N`, not in the device string"
+        ));
+    }
+    if interface.len() > MAX_INTERFACE_NAME
+        || interface.contains(|character: char| character == '/' || character.is_whitespace())
+    {
+        return Err(format!(
+            "{interface:?} is not a network interface name (at most {MAX_INTERFACE_NAME} bytes, \
+             no '/' or blanks)"
+        ));
+    }
+    Ok(Device::CanopenSocketcan {
+        interface: interface.to_owned(),
+        nodes: options.ids("nodes", 127)?,
+    })
 }
 
 /// Writes `ids` as `1,2`.
@@ -255,6 +295,13 @@ impl std::fmt::Display for Device {
                 "canopen-slcan:{path}?bitrate={bitrate}&nodes={}",
                 join(nodes)
             ),
+            Device::CanopenSocketcan { interface, nodes } => {
+                write!(
+                    formatter,
+                    "canopen-socketcan:{interface}?nodes={}",
+                    join(nodes)
+                )
+            }
         }
     }
 }
@@ -287,6 +334,20 @@ mod tests {
                     path: "/dev/ttyUSB0".into(),
                     baud: 1_000_000,
                     ids: vec![3, 1],
+                },
+            ),
+            (
+                "canopen-socketcan:can0",
+                Device::CanopenSocketcan {
+                    interface: "can0".into(),
+                    nodes: vec![1, 2],
+                },
+            ),
+            (
+                "canopen-socketcan:can1?nodes=3,4",
+                Device::CanopenSocketcan {
+                    interface: "can1".into(),
+                    nodes: vec![3, 4],
                 },
             ),
             (
@@ -324,6 +385,27 @@ mod tests {
                 "not one an SLCAN adapter",
             ),
             ("udp:localhost", "no port"),
+            ("canopen-socketcan:", "no interface name"),
+            (
+                "canopen-socketcan:can0?nodes=",
+                "\"\" is not an id from 1 to 127",
+            ),
+            (
+                "canopen-socketcan:can0?nodes=0,1",
+                "\"0\" is not an id from 1 to 127",
+            ),
+            ("canopen-socketcan:can0?nodes=1,x", "\"x\" is not an id"),
+            ("canopen-socketcan:can0?nodes=2,2", "id 2 is given twice"),
+            (
+                "canopen-socketcan:can0?bitrate=1000000",
+                "set it with `ip link set can0 up type can bitrate N`",
+            ),
+            ("canopen-socketcan:can0?baud=1", "unknown option \"baud=1\""),
+            (
+                "canopen-socketcan:/dev/can0",
+                "\"/dev/can0\" is not a network interface name",
+            ),
+            ("canopen-socketcan:a_very_long_can_name", "at most 15 bytes"),
         ] {
             let error = Device::parse(text).unwrap_err();
             assert!(

@@ -32,6 +32,23 @@ pub enum TransportError {
         /// The resolver's error.
         source: io::Error,
     },
+    /// The kernel cannot open a CAN socket.
+    #[error(
+        "the kernel has no CAN support (PF_CAN: {0}): load the can and can_raw modules \
+         (modprobe can_raw), or use a kernel built with CONFIG_CAN_RAW"
+    )]
+    NoCanSupport(io::Error),
+    /// No network interface has the device's name.
+    #[error(
+        "no CAN interface {interface:?} ({source}): list them with `ip -details link show type \
+         can`, bring one up with `ip link set {interface} up type can bitrate 1000000`"
+    )]
+    NoInterface {
+        /// The interface name as given.
+        interface: String,
+        /// The kernel's error.
+        source: io::Error,
+    },
     /// Writing a frame did not complete within the write timeout.
     #[error("writing a frame did not complete within {0:?}")]
     WriteTimeout(Duration),

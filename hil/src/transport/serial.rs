@@ -102,6 +102,7 @@ pub fn open_serial(path: &str, baud: u32, write_timeout: Duration) -> Result<Lin
         None,
         write_timeout,
         format!("serial:{path}?baud={baud}"),
+        None,
     )
 }
 
@@ -115,11 +116,14 @@ pub fn is_exclusive(fd: RawFd) -> io::Result<bool> {
     Ok(exclusive != 0)
 }
 
-fn fd_link(
+/// The link on `fd`; `record_length` splits each written frame into records of that many bytes,
+/// one system call each (a CAN_RAW socket's), None writes it as one stream.
+pub(super) fn fd_link(
     fd: OwnedFd,
     companion: Option<OwnedFd>,
     write_timeout: Duration,
     description: String,
+    record_length: Option<usize>,
 ) -> Result<Link, TransportError> {
     let writer = fd
         .try_clone()
@@ -132,6 +136,7 @@ fn fd_link(
         writer: Box::new(FdWriter {
             fd: writer,
             timeout: write_timeout,
+            record_length,
         }),
         description,
         sender: None,
@@ -204,11 +209,22 @@ impl LinkReader for FdReader {
 struct FdWriter {
     fd: OwnedFd,
     timeout: Duration,
+    record_length: Option<usize>,
 }
 
 impl LinkWriter for FdWriter {
     fn write_frame(&mut self, frame: &[u8]) -> Result<(), TransportError> {
         let deadline = Instant::now() + self.timeout;
+        let unit = self.record_length.unwrap_or(frame.len()).max(1);
+        frame
+            .chunks(unit)
+            .try_for_each(|record| self.write_all(record, deadline))
+    }
+}
+
+impl FdWriter {
+    /// Writes `frame` whole before `deadline`.
+    fn write_all(&mut self, frame: &[u8], deadline: Instant) -> Result<(), TransportError> {
         let mut written = 0;
         while written < frame.len() {
             let rest = &frame[written..];
@@ -222,7 +238,8 @@ impl LinkWriter for FdWriter {
             let error = io::Error::last_os_error();
             match (error.kind(), error.raw_os_error()) {
                 (io::ErrorKind::Interrupted, _) => {}
-                (io::ErrorKind::WouldBlock, _) => {
+                // ENOBUFS: a CAN interface's transmit queue is full; it drains at the bus's pace.
+                (io::ErrorKind::WouldBlock, _) | (_, Some(libc::ENOBUFS)) => {
                     let left = deadline.saturating_duration_since(Instant::now());
                     if left.is_zero() || !wait_ready(self.fd.as_raw_fd(), libc::POLLOUT, left)? {
                         return Err(TransportError::WriteTimeout(self.timeout));
@@ -274,6 +291,12 @@ pub fn open_pseudo_terminal(write_timeout: Duration) -> Result<(Link, String), T
     let path = unsafe { std::ffi::CStr::from_ptr(name.as_ptr()) }
         .to_string_lossy()
         .into_owned();
-    let link = fd_link(master, Some(slave), write_timeout, format!("pty:{path}"))?;
+    let link = fd_link(
+        master,
+        Some(slave),
+        write_timeout,
+        format!("pty:{path}"),
+        None,
+    )?;
     Ok((link, path))
 }

@@ -44,3 +44,8 @@ pub fn is_exclusive(_fd: std::ffi::c_int) -> io::Result<bool> {
 pub fn open_pseudo_terminal(_write_timeout: Duration) -> Result<(Link, String), TransportError> {
     Err(refused("openpty"))
 }
+
+/// Refused: SocketCAN is Linux's.
+pub fn open_socketcan(_interface: &str, _write_timeout: Duration) -> Result<Link, TransportError> {
+    Err(refused("socketcan open"))
+}

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SoftFingerHandHIL" guid="{07cd0450-f7c9-5088-b64d-5423c7572c33}" description="The real two-finger hand (hardware in the loop) through its I/O board, Dynamixel servos or CiA 402 drives: a drop-in replacement of SoftFingerHand, with the object&apos;s motion estimated from the finger positions and the pad forces, or without pads by an observer from the motor torques" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SoftFingerHandHIL" guid="{c0265f7e-79f8-521f-a50b-9b78e6813def}" description="The real two-finger hand (hardware in the loop) through its I/O board, Dynamixel servos or CiA 402 drives: a drop-in replacement of SoftFingerHand, with the object&apos;s motion estimated from the finger positions and the pad forces, or without pads by an observer from the motor torques" version="0.1.0" generationTool="softfinger-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SoftFingerHandHIL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -119,7 +119,7 @@
       <Real unit="s" start="0.002"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="device" valueReference="17" description="The hand&apos;s link and protocol: the board protocol on serial:PATH[?baud=N] (e.g. serial:/dev/ttyACM0?baud=1000000) or udp:HOST:PORT; Dynamixel Protocol 2.0 servos on dynamixel:PATH[?baud=N&amp;ids=1,2]; CiA 402 drives through an SLCAN adapter on canopen-slcan:PATH[?bitrate=N&amp;nodes=1,2] (ids and nodes in finger order; docs/hil-drives.md)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="device" valueReference="17" description="The hand&apos;s link and protocol: the board protocol on serial:PATH[?baud=N] (e.g. serial:/dev/ttyACM0?baud=1000000) or udp:HOST:PORT; Dynamixel Protocol 2.0 servos on dynamixel:PATH[?baud=N&amp;ids=1,2]; CiA 402 drives through an SLCAN adapter on canopen-slcan:PATH[?bitrate=N&amp;nodes=1,2] or on a SocketCAN interface on canopen-socketcan:IFACE[?nodes=1,2] (ids and nodes in finger order; docs/hil-drives.md)" causality="parameter" variability="fixed" initial="exact">
       <String start="udp:127.0.0.1:7000"/>
     </ScalarVariable>
     <!-- index 19 -->
@@ -147,7 +147,7 @@
       <String start=""/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="calibration_file" valueReference="24" description="Calibration TOML of the hand; empty for the FMU&apos;s shipped one of the device&apos;s backend: resources/softfinger-hand.toml (board), xm430-w350-pair.toml (dynamixel), cia402-pair.toml (canopen-slcan)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="calibration_file" valueReference="24" description="Calibration TOML of the hand; empty for the FMU&apos;s shipped one of the device&apos;s backend: resources/softfinger-hand.toml (board), xm430-w350-pair.toml (dynamixel), cia402-pair.toml (canopen-slcan, canopen-socketcan)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- index 26 -->

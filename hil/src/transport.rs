@@ -19,6 +19,8 @@ mod udp;
 pub use device::{
     Device, DeviceError, DEFAULT_BAUD, DEFAULT_CAN_BITRATE, DEFAULT_DYNAMIXEL_BAUD, SLCAN_BITRATES,
 };
+#[cfg(test)]
+pub(crate) use link::deframe_all;
 pub use link::{
     Deframe, FrameReceiver, LatestSender, Link, LinkReader, LinkWriter, Received, TransportError,
 };

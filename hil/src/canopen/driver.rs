@@ -5,6 +5,7 @@
 //! a TPDO1 (statusword, position, torque actual) and a TPDO2 (velocity) back from every node —
 //! and the safe stop of [`CanopenStopLine`] (quick stop, then disable voltage, by SDO).
 
+use std::marker::PhantomData;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -100,8 +101,11 @@ impl<W: CanWire> CanDriver<W> {
         calibration: Calibration,
         config: DriverConfig,
     ) -> Result<CanDriver<W>, DriverError> {
-        let Some((bitrate, nodes)) = can_bus(device) else {
-            return Err(startup_error(device, "not a CANopen device".into()));
+        let Some((bitrate, nodes)) = can_bus(device).filter(|_| W::speaks(device)) else {
+            return Err(startup_error(
+                device,
+                format!("not a device of {}", W::KIND),
+            ));
         };
         let canopen = calibration.canopen.clone().ok_or_else(|| {
             startup_error(device, "the calibration has no [canopen] section".into())
@@ -122,7 +126,12 @@ impl<W: CanWire> CanDriver<W> {
         budget::check(nodes.len(), config.period, producer, bitrate)
             .map_err(|problem| startup_error(device, problem))?;
         let lock = HostLock::acquire(device)?;
-        let link = W::open(device, config.write_timeout)?;
+        let link = device
+            .open(config.write_timeout)
+            .map_err(|source| DriverError::Transport {
+                device: device.to_string(),
+                source,
+            })?;
         let writer = Arc::new(Mutex::new(link.writer));
         let mut port = Port {
             receiver: FrameReceiver::with_deframer(link.reader, W::default()),
@@ -133,7 +142,7 @@ impl<W: CanWire> CanDriver<W> {
             writer,
             nodes: nodes.to_vec(),
             device: device.to_string(),
-            wire: std::marker::PhantomData,
+            wire: PhantomData,
         }));
         let startup = Startup {
             bitrate,
@@ -144,6 +153,7 @@ impl<W: CanWire> CanDriver<W> {
             boot_timeout: config.handshake_timeout.max(MINIMUM_BOOT_TIME),
             consumer,
             producer,
+            wire: PhantomData,
         };
         if let Err(error) = startup.run(&mut port) {
             // A drive configured before the failure must not be left switched on.

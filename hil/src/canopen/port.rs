@@ -14,9 +14,7 @@ use super::wire::{CanWire, Incoming, MAX_ENCODED_LENGTH};
 use crate::driver::receive::{receive_until, Verdict};
 use crate::driver::{DriverError, SafeStopReason, StopLine};
 use crate::sync::lock;
-use crate::transport::{
-    open_serial, Device, FrameReceiver, Link, LinkWriter, Received, DEFAULT_BAUD,
-};
+use crate::transport::{Device, FrameReceiver, LinkWriter, Received};
 
 /// Most frames sent in one write (one period: an RPDO per node, SYNC, the host's heartbeat).
 pub const MAX_FRAMES_PER_WRITE: usize = 16;
@@ -102,19 +100,8 @@ impl Port<SlcanDeframer> {
 impl CanWire for SlcanDeframer {
     const KIND: &'static str = "the SLCAN adapter";
 
-    /// USB CDC adapters ignore the serial baud rate (the pseudo terminal does too): the port is
-    /// opened at [`DEFAULT_BAUD`].
-    fn open(device: &Device, write_timeout: Duration) -> Result<Link, DriverError> {
-        let Device::CanopenSlcan { path, .. } = device else {
-            return Err(DriverError::Startup {
-                device: device.to_string(),
-                problem: "not a canopen-slcan device".into(),
-            });
-        };
-        open_serial(path, DEFAULT_BAUD, write_timeout).map_err(|source| DriverError::Transport {
-            device: device.to_string(),
-            source,
-        })
+    fn speaks(device: &Device) -> bool {
+        matches!(device, Device::CanopenSlcan { .. })
     }
 
     fn encode(frame: &CanFrame, buffer: &mut [u8]) -> usize {

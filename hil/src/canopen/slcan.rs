@@ -263,11 +263,7 @@ mod tests {
     use super::*;
 
     fn lines(bytes: &[u8]) -> Vec<Result<SlcanLine, SlcanError>> {
-        let mut deframer = SlcanDeframer::default();
-        bytes
-            .iter()
-            .filter_map(|&byte| deframer.push(byte))
-            .collect()
+        crate::transport::deframe_all(SlcanDeframer::default(), bytes)
     }
 
     fn frame(id: u16, data: &[u8]) -> SlcanLine {

@@ -2,15 +2,12 @@
 //! and writes, one per system call (identifier and flags in host byte order, the length, three
 //! padding bytes, eight data bytes). The codec refuses what CANopen's predefined connection set
 //! does not use (extended identifiers, remote and error frames) with a message; the socket is
-//! opened with a filter that keeps those out anyway (`transport::open_socketcan`).
-
-use std::time::Duration;
+//! opened with a filter that keeps those out anyway (`transport::open_socketcan`, which
+//! `Device::open` calls).
 
 use super::frame::{CanFrame, MAX_DATA_LENGTH, MAX_STANDARD_ID};
-use super::port::Port;
 use super::wire::{CanWire, Incoming};
-use crate::driver::DriverError;
-use crate::transport::{open_socketcan, Deframe, Device, Link, Received};
+use crate::transport::{Deframe, Device, Received};
 
 /// Length of one `struct can_frame` record (bytes): the kernel's CAN_MTU.
 pub const RECORD_LENGTH: usize = 16;
@@ -105,17 +102,8 @@ impl Deframe for RecordDeframer {
 impl CanWire for RecordDeframer {
     const KIND: &'static str = "the SocketCAN interface";
 
-    fn open(device: &Device, write_timeout: Duration) -> Result<Link, DriverError> {
-        let Device::CanopenSocketcan { interface, .. } = device else {
-            return Err(DriverError::Startup {
-                device: device.to_string(),
-                problem: "not a canopen-socketcan device".into(),
-            });
-        };
-        open_socketcan(interface, write_timeout).map_err(|source| DriverError::Transport {
-            device: device.to_string(),
-            source,
-        })
+    fn speaks(device: &Device) -> bool {
+        matches!(device, Device::CanopenSocketcan { .. })
     }
 
     fn encode(frame: &CanFrame, buffer: &mut [u8]) -> usize {
@@ -129,31 +117,11 @@ impl CanWire for RecordDeframer {
             Err(error) => Incoming::Malformed(error.describe()),
         }
     }
-
-    /// Nothing to do: the interface's bitrate is set with `ip link`, and it is up or the
-    /// first write fails naming it.
-    fn open_channel(
-        _port: &mut Port<Self>,
-        _bitrate: u32,
-        _timeout: Duration,
-    ) -> Result<(), DriverError> {
-        Ok(())
-    }
-
-    fn close_channel(_port: &mut Port<Self>) {}
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn records(bytes: &[u8]) -> Vec<Result<CanFrame, RecordError>> {
-        let mut deframer = RecordDeframer::default();
-        bytes
-            .iter()
-            .filter_map(|&byte| deframer.push(byte))
-            .collect()
-    }
 
     #[test]
     fn standard_frames_of_every_length_round_trip_through_their_records() {
@@ -172,7 +140,10 @@ mod tests {
         let second = CanFrame::new(0x281, &[1, 2, 3, 4]).unwrap();
         let mut stream = encode_record(&first).to_vec();
         stream.extend_from_slice(&encode_record(&second));
-        assert_eq!(records(&stream), [Ok(first), Ok(second)]);
+        assert_eq!(
+            crate::transport::deframe_all(RecordDeframer::default(), &stream),
+            [Ok(first), Ok(second)]
+        );
     }
 
     #[test]

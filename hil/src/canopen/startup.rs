@@ -5,6 +5,7 @@
 //! started (NMT operational) and switched on (SWITCHED ON, torque off until the first enabled
 //! exchange).
 
+use std::marker::PhantomData;
 use std::time::Duration;
 
 use super::dictionary::{object, DRIVE_PROFILE, SUPPORTS_CYCLIC_SYNCHRONOUS_TORQUE};
@@ -22,7 +23,7 @@ use crate::driver::DriverError;
 pub const HOST_NODE_ID: u8 = 0x7F;
 
 /// What start-up needs to know.
-pub struct Startup<'a> {
+pub struct Startup<'a, W: CanWire> {
     /// The CAN bitrate (bit/s): SLCAN's to set, SocketCAN's as assumed for the messages.
     pub bitrate: u32,
     /// The node ids, in finger order.
@@ -40,6 +41,8 @@ pub struct Startup<'a> {
     pub consumer: Duration,
     /// The drives' heartbeat producer time.
     pub producer: Duration,
+    /// The link's wire.
+    pub wire: PhantomData<fn() -> W>,
 }
 
 fn failed<W: CanWire>(port: &Port<W>, problem: String) -> DriverError {
@@ -53,9 +56,9 @@ fn nmt(command: u8, node: u8) -> CanFrame {
     CanFrame::new(NMT_COB_ID, &[command, node]).unwrap_or_else(|| unreachable!())
 }
 
-impl Startup<'_> {
+impl<W: CanWire> Startup<'_, W> {
     /// Runs the whole start-up.
-    pub fn run<W: CanWire>(&self, port: &mut Port<W>) -> Result<(), DriverError> {
+    pub fn run(&self, port: &mut Port<W>) -> Result<(), DriverError> {
         W::open_channel(port, self.bitrate, self.timeout)?;
         self.boot(port)?;
         for (finger, &node) in self.nodes.iter().enumerate() {
@@ -66,7 +69,7 @@ impl Startup<'_> {
     }
 
     /// NMT reset communication to each node, then every boot-up frame.
-    fn boot<W: CanWire>(&self, port: &mut Port<W>) -> Result<(), DriverError> {
+    fn boot(&self, port: &mut Port<W>) -> Result<(), DriverError> {
         let mut frames = Vec::with_capacity(self.nodes.len());
         frames.extend(
             self.nodes
@@ -108,12 +111,7 @@ impl Startup<'_> {
     }
 
     /// The device type, the supported modes and the rated torque against the calibration.
-    fn check<W: CanWire>(
-        &self,
-        port: &mut Port<W>,
-        finger: usize,
-        node: u8,
-    ) -> Result<(), DriverError> {
+    fn check(&self, port: &mut Port<W>, finger: usize, node: u8) -> Result<(), DriverError> {
         let device_type = port.read(node, object::DEVICE_TYPE, self.timeout)?;
         let expected = self.canopen.device_type & 0xFFFF;
         if device_type & 0xFFFF != expected {
@@ -157,12 +155,7 @@ impl Startup<'_> {
     }
 
     /// Mode 10, max torque, heartbeat consumer and producer.
-    fn configure<W: CanWire>(
-        &self,
-        port: &mut Port<W>,
-        finger: usize,
-        node: u8,
-    ) -> Result<(), DriverError> {
+    fn configure(&self, port: &mut Port<W>, finger: usize, node: u8) -> Result<(), DriverError> {
         let timeout = self.timeout;
         port.write(node, object::MODES_OF_OPERATION, 10, 1, timeout)?;
         let mode = port.read(node, object::MODES_DISPLAY, timeout)?;
@@ -185,7 +178,7 @@ impl Startup<'_> {
 
     /// NMT start, then shutdown and switch on by SDO (a fault reset first if a drive is in
     /// FAULT); every drive must then show SWITCHED ON.
-    fn switch_on<W: CanWire>(&self, port: &mut Port<W>) -> Result<(), DriverError> {
+    fn switch_on(&self, port: &mut Port<W>) -> Result<(), DriverError> {
         let frames: Vec<CanFrame> = self
             .nodes
             .iter()
@@ -229,11 +222,7 @@ impl Startup<'_> {
         Ok(())
     }
 
-    fn power_state<W: CanWire>(
-        &self,
-        port: &mut Port<W>,
-        node: u8,
-    ) -> Result<PowerState, DriverError> {
+    fn power_state(&self, port: &mut Port<W>, node: u8) -> Result<PowerState, DriverError> {
         let statusword = port.read(node, object::STATUSWORD, self.timeout)? as u16;
         Ok(PowerState::of_statusword(statusword))
     }

@@ -8,7 +8,7 @@ use std::time::Duration;
 use super::frame::CanFrame;
 use super::port::Port;
 use crate::driver::DriverError;
-use crate::transport::{Deframe, Device, Link, Received};
+use crate::transport::{Deframe, Device, Received};
 
 /// Longest encoding of one frame on any wire (bytes): SLCAN's `tIIIL` + 16 digits + `\r`.
 pub const MAX_ENCODED_LENGTH: usize = super::slcan::MAX_ENCODED_LENGTH;
@@ -33,8 +33,8 @@ pub trait CanWire: Deframe + Default + Send + Sized + 'static {
     /// What the link is, for messages ("the SLCAN adapter").
     const KIND: &'static str;
 
-    /// Opens the link `device` names; a startup error when it is not this wire's kind.
-    fn open(device: &Device, write_timeout: Duration) -> Result<Link, DriverError>;
+    /// Whether `device` is a link of this wire (`Device::open` opens it).
+    fn speaks(device: &Device) -> bool;
 
     /// Writes `frame`'s encoding at the start of `buffer` (at least [`MAX_ENCODED_LENGTH`]
     /// bytes); returns its length (bytes).
@@ -43,13 +43,17 @@ pub trait CanWire: Deframe + Default + Send + Sized + 'static {
     /// What a received unit is.
     fn classify(received: Received<Self>) -> Incoming;
 
-    /// Readies the CAN channel at `bitrate` (bit/s) before the start-up's first frame.
+    /// Readies the CAN channel at `bitrate` (bit/s) before the start-up's first frame; by
+    /// default nothing (a SocketCAN interface's bitrate is set with `ip link`, and a down
+    /// interface fails the first write, naming it).
     fn open_channel(
-        port: &mut Port<Self>,
-        bitrate: u32,
-        timeout: Duration,
-    ) -> Result<(), DriverError>;
+        _port: &mut Port<Self>,
+        _bitrate: u32,
+        _timeout: Duration,
+    ) -> Result<(), DriverError> {
+        Ok(())
+    }
 
-    /// Closes the channel when the driver is dropped, best effort.
-    fn close_channel(port: &mut Port<Self>);
+    /// Closes the channel when the driver is dropped, best effort; by default nothing.
+    fn close_channel(_port: &mut Port<Self>) {}
 }

@@ -129,6 +129,15 @@ impl Deframe for Deframer {
 /// A frame of the protocol `D` as its deframer cut it: decoded, or what is wrong with it.
 pub type Received<D> = Result<<D as Deframe>::Frame, <D as Deframe>::Error>;
 
+/// Every frame `deframer` cuts from `bytes`, in order (for the codecs' tests).
+#[cfg(test)]
+pub(crate) fn deframe_all<D: Deframe>(mut deframer: D, bytes: &[u8]) -> Vec<Received<D>> {
+    bytes
+        .iter()
+        .filter_map(|&byte| deframer.push(byte))
+        .collect()
+}
+
 /// Bytes read from the link in one call, at most: several frames of any protocol here, and a
 /// whole UDP datagram of the longest board frame.
 const CHUNK_LENGTH: usize = 4 * crate::protocol::MAX_FRAME_LENGTH;

@@ -4,6 +4,7 @@
 
 #![allow(unsafe_code)] // termios, ioctl, ppoll, read, write and openpty are C calls.
 
+use std::ffi::CString;
 use std::io;
 use std::os::fd::{AsRawFd, FromRawFd, OwnedFd, RawFd};
 use std::time::{Duration, Instant};
@@ -69,6 +70,14 @@ fn make_raw(fd: RawFd, baud: libc::speed_t) -> Result<(), TransportError> {
     Ok(())
 }
 
+/// `text` (a path or a name) as a C string for `operation`; a NUL byte in it is refused.
+pub(super) fn c_string(text: &str, operation: &'static str) -> Result<CString, TransportError> {
+    CString::new(text).map_err(|_| TransportError::Io {
+        operation,
+        source: io::Error::new(io::ErrorKind::InvalidInput, "it contains a NUL byte"),
+    })
+}
+
 /// Opens a serial device: non-blocking, raw, exclusive (TIOCEXCL: further opens fail with
 /// EBUSY, except for CAP_SYS_ADMIN), at `baud`.
 pub fn open_serial(path: &str, baud: u32, write_timeout: Duration) -> Result<Link, TransportError> {
@@ -76,10 +85,7 @@ pub fn open_serial(path: &str, baud: u32, write_timeout: Duration) -> Result<Lin
         operation: "serial open",
         source: io::Error::new(io::ErrorKind::InvalidInput, problem),
     })?;
-    let c_path = std::ffi::CString::new(path).map_err(|_| TransportError::Io {
-        operation: "serial open",
-        source: io::Error::new(io::ErrorKind::InvalidInput, "path contains a NUL byte"),
-    })?;
+    let c_path = c_string(path, "serial open")?;
     // SAFETY: `c_path` is a valid NUL-terminated string for the duration of the call.
     let raw = unsafe {
         libc::open(

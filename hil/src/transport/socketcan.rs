@@ -10,7 +10,7 @@ use std::os::fd::{AsRawFd, FromRawFd, OwnedFd};
 use std::time::Duration;
 
 use super::link::{Link, TransportError};
-use super::serial::fd_link;
+use super::serial::{c_string, fd_link};
 
 /// The error of a failed socket(PF_CAN): the kernel's missing CAN support named as such.
 pub(super) fn socket_error(source: io::Error) -> TransportError {
@@ -38,10 +38,7 @@ pub(super) fn interface_error(
 /// Opens a CAN_RAW socket on `interface` (its bitrate is set with `ip link`); `write_timeout`
 /// bounds every write, a full transmit queue included.
 pub fn open_socketcan(interface: &str, write_timeout: Duration) -> Result<Link, TransportError> {
-    let name = std::ffi::CString::new(interface).map_err(|_| TransportError::Io {
-        operation: "socketcan open",
-        source: io::Error::new(io::ErrorKind::InvalidInput, "name contains a NUL byte"),
-    })?;
+    let name = c_string(interface, "socketcan open")?;
     // SAFETY: socket takes three integers and returns a new descriptor or -1.
     let raw = unsafe {
         libc::socket(

@@ -48,7 +48,7 @@ pub fn check(
     let period_that_fits = (time.as_secs_f64() / BUS_SHARE * 1e4).ceil() / 10.0;
     let bitrate_advice = match bitrate_that_fits {
         Some(rate) => format!("a bitrate of {rate} bit/s or more"),
-        None => "more than SLCAN's 1000000 bit/s (fewer nodes per bus)".to_owned(),
+        None => "more than classic CAN's 1000000 bit/s (fewer nodes per bus)".to_owned(),
     };
     Err(format!(
         "one period carries {bits:.0} bits on the CAN bus ({nodes} drives: RPDO1, TPDO1, TPDO2 \

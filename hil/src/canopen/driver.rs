@@ -1,7 +1,8 @@
 //! [`CanDriver`], the drive layer's backend for CiA 402 drives on a CAN link of any
 //! [`CanWire`] ([`CanopenDriver`] behind an SLCAN adapter, [`SocketcanDriver`] on a SocketCAN
-//! interface): start-up ([`Startup`]), then one exchange per period — an RPDO1 per node (controlword and
-//! target torque in per mille of the rated torque), SYNC and the host's heartbeat in one write;
+//! interface): start-up ([`Startup`]), then one exchange per period — an RPDO1 per node
+//! (controlword and target torque in per mille of the rated torque), SYNC and the host's
+//! heartbeat in one write;
 //! a TPDO1 (statusword, position, torque actual) and a TPDO2 (velocity) back from every node —
 //! and the safe stop of [`CanopenStopLine`] (quick stop, then disable voltage, by SDO).
 

@@ -32,6 +32,23 @@ pub enum TransportError {
         /// The resolver's error.
         source: io::Error,
     },
+    /// The kernel cannot open a CAN socket.
+    #[error(
+        "the kernel has no CAN support (PF_CAN: {0}): load the can and can_raw modules \
+         (modprobe can_raw), or use a kernel built with CONFIG_CAN_RAW"
+    )]
+    NoCanSupport(io::Error),
+    /// No network interface has the device's name.
+    #[error(
+        "no CAN interface {interface:?} ({source}): list them with `ip -details link show type \
+         can`, bring one up with `ip link set {interface} up type can bitrate 1000000`"
+    )]
+    NoInterface {
+        /// The interface name as given.
+        interface: String,
+        /// The kernel's error.
+        source: io::Error,
+    },
     /// Writing a frame did not complete within the write timeout.
     #[error("writing a frame did not complete within {0:?}")]
     WriteTimeout(Duration),
@@ -111,6 +128,15 @@ impl Deframe for Deframer {
 
 /// A frame of the protocol `D` as its deframer cut it: decoded, or what is wrong with it.
 pub type Received<D> = Result<<D as Deframe>::Frame, <D as Deframe>::Error>;
+
+/// Every frame `deframer` cuts from `bytes`, in order (for the codecs' tests).
+#[cfg(test)]
+pub(crate) fn deframe_all<D: Deframe>(mut deframer: D, bytes: &[u8]) -> Vec<Received<D>> {
+    bytes
+        .iter()
+        .filter_map(|&byte| deframer.push(byte))
+        .collect()
+}
 
 /// Bytes read from the link in one call, at most: several frames of any protocol here, and a
 /// whole UDP datagram of the longest board frame.

@@ -13,13 +13,13 @@ use std::time::{Duration, Instant};
 use super::budget;
 use super::frame::{rpdo_cob_id, CanFrame, Service, HEARTBEAT_BASE, SYNC_COB_ID};
 use super::port::{write_frames, CanopenStopLine, Port};
+use super::port::{CanWire, Incoming};
 use super::slcan::SlcanDeframer;
 use super::socketcan::RecordDeframer;
 use super::startup::{max_torque_per_mille, Startup, HOST_NODE_ID};
 use super::state::{
     NmtState, PowerState, CONTROL_ENABLE_OPERATION, CONTROL_SWITCH_ON, STATUS_FAULT,
 };
-use super::wire::{CanWire, Incoming};
 use crate::calibration::{Calibration, CanopenCalibration};
 use crate::driver::receive::{receive_until, Verdict};
 use crate::driver::{

@@ -1,7 +1,7 @@
 //! CANopen CiA 402 drives behind an SLCAN adapter (a USB-CAN adapter speaking the Lawicel ASCII
 //! protocol) or on a SocketCAN interface, the third and fourth backends of the drive layer
 //! (docs/hil-drives.md): the CAN frames and COB-IDs ([`frame`]), the piece in which the two
-//! links differ ([`wire`]), the SLCAN codec ([`slcan`]), SocketCAN's record codec
+//! links differ (`port::CanWire`), the SLCAN codec ([`slcan`]), SocketCAN's record codec
 //! ([`socketcan`]), expedited SDO ([`sdo`]), the CiA 402 and
 //! NMT state machines ([`state`]), the emulated drive's object dictionary ([`dictionary`]) and the
 //! emulated drive itself ([`drive`]), and the bus time a period takes ([`budget`]).
@@ -18,6 +18,5 @@ pub mod slcan;
 pub mod socketcan;
 mod startup;
 pub mod state;
-pub mod wire;
 
 pub use driver::{CanDriver, CanopenDriver, SocketcanDriver};

@@ -6,7 +6,7 @@
 //! `Device::open` calls).
 
 use super::frame::{CanFrame, MAX_DATA_LENGTH, MAX_STANDARD_ID};
-use super::wire::{CanWire, Incoming};
+use super::port::{CanWire, Incoming};
 use crate::transport::{Deframe, Device, Received};
 
 /// Length of one `struct can_frame` record (bytes): the kernel's CAN_MTU.
@@ -19,6 +19,8 @@ pub const REMOTE_FLAG: u32 = 0x4000_0000;
 pub const ERROR_FLAG: u32 = 0x2000_0000;
 
 const _: () = assert!(RECORD_LENGTH == std::mem::size_of::<libc::can_frame>());
+// A record fits the port's encoding buffer.
+const _: () = assert!(RECORD_LENGTH <= super::port::MAX_ENCODED_LENGTH);
 
 /// A record that is not a standard data frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -10,12 +10,12 @@ use std::time::Duration;
 
 use super::dictionary::{object, DRIVE_PROFILE, SUPPORTS_CYCLIC_SYNCHRONOUS_TORQUE};
 use super::frame::{CanFrame, Service, NMT_COB_ID};
+use super::port::CanWire;
 use super::port::Port;
 use super::state::{
     PowerState, CONTROL_FAULT_RESET, CONTROL_SHUTDOWN, CONTROL_SWITCH_ON, NMT_RESET_COMMUNICATION,
     NMT_START,
 };
-use super::wire::CanWire;
 use crate::calibration::{Calibration, CanopenCalibration};
 use crate::driver::DriverError;
 

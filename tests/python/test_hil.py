@@ -38,26 +38,25 @@ def start_emulator(binary, mode):
     return process, f"udp:{address}"
 
 
-@pytest.fixture
-def emulator(emulator_binary):
-    """A lockstep emulator of the experiment's hand on a free UDP port; yields the device."""
-    process, device = start_emulator(emulator_binary, "lockstep")
+def serving(process, device):
+    """Yields `device`, the link of the emulator `process`; kills the emulator afterwards."""
     try:
         yield device
     finally:
         process.kill()
         process.wait()
+
+
+@pytest.fixture
+def emulator(emulator_binary):
+    """A lockstep emulator of the experiment's hand on a free UDP port; yields the device."""
+    yield from serving(*start_emulator(emulator_binary, "lockstep"))
 
 
 @pytest.fixture
 def realtime_emulator(emulator_binary):
     """A real-time emulator of the experiment's hand on a free UDP port; yields the device."""
-    process, device = start_emulator(emulator_binary, "realtime")
-    try:
-        yield device
-    finally:
-        process.kill()
-        process.wait()
+    yield from serving(*start_emulator(emulator_binary, "realtime"))
 
 
 def hil_start_values(device):

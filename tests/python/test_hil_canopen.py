@@ -20,6 +20,7 @@ from test_hil import (  # noqa: F401 (emulator_binary is a fixture)
     emulator_binary,
     hil_start_values,
     run_hil_system_in_osp,
+    serving,
 )
 from test_system import PERIOD, STOP
 
@@ -41,12 +42,8 @@ def start_canopen_emulator(binary, mode, scenario=None, calibration=None):
 
 
 def emulated(binary, mode, scenario=None, calibration=None):
-    process, device = start_canopen_emulator(binary, mode, scenario, calibration)
-    try:
-        yield device
-    finally:
-        process.kill()
-        process.wait()
+    """Yields the device of a CANopen emulator in `mode`; kills it afterwards."""
+    yield from serving(*start_canopen_emulator(binary, mode, scenario, calibration))
 
 
 @pytest.fixture

@@ -11,7 +11,7 @@ import pytest
 
 from conftest import REPOSITORY, SCENARIOS
 from test_hil import emulator_binary  # noqa: F401 (the fixture)
-from test_hil import HAND_PARAMETERS, c_master, c_master_arguments, case_e_hand_values, closed_loop, hil_start_values, hil_system_for
+from test_hil import HAND_PARAMETERS, serving, c_master, c_master_arguments, case_e_hand_values, closed_loop, hil_start_values, hil_system_for
 from test_system import PERIOD, STOP
 
 #: The baud rate docs/hil-drives.md names for a 2 ms period with two servos (0.78 ms of 2 ms).
@@ -40,24 +40,19 @@ def start(binary, mode, calibration, *extra):
     return process, f"dynamixel:{path}?baud={BAUD}&ids=1,2"
 
 
-def serving(binary, mode, calibration, *extra):
+def dynamixel_serving(binary, mode, calibration, *extra):
     """Yields the device of a Dynamixel emulator in `mode`; kills it afterwards."""
-    process, device = start(binary, mode, calibration, *extra)
-    try:
-        yield device
-    finally:
-        process.kill()
-        process.wait()
+    yield from serving(*start(binary, mode, calibration, *extra))
 
 
 @pytest.fixture
 def dynamixel_emulator(emulator_binary, calibration):
-    yield from serving(emulator_binary, "lockstep", calibration)
+    yield from dynamixel_serving(emulator_binary, "lockstep", calibration)
 
 
 @pytest.fixture
 def realtime_dynamixel_emulator(emulator_binary, calibration):
-    yield from serving(emulator_binary, "realtime", calibration)
+    yield from dynamixel_serving(emulator_binary, "realtime", calibration)
 
 
 @pytest.fixture
@@ -137,7 +132,7 @@ def test_the_factory_baud_rate_is_refused_with_its_reason(fmu_directory, dynamix
 
 @pytest.fixture
 def case_a_dynamixel_emulator(emulator_binary, calibration):
-    yield from serving(emulator_binary, "lockstep", calibration, "--scenario", str(SCENARIOS / "case-a.toml"))
+    yield from dynamixel_serving(emulator_binary, "lockstep", calibration, "--scenario", str(SCENARIOS / "case-a.toml"))
 
 
 def lockstep_hil_system(fmu_directory, tmp_path, device, calibration=None):

@@ -11,6 +11,7 @@
 //! fixed time, corrupt the CRC of every n-th, stall (stop answering, still listening) after a
 //! board time, raise fault flags from a board time, close the link at a board time.
 
+mod clock;
 mod config;
 pub mod hand;
 pub mod outgoing;
@@ -25,13 +26,12 @@ use crate::protocol::{
     SessionRefused, State, MAX_FINGERS, MAX_FRAME_LENGTH,
 };
 use crate::transport::{FrameReceiver, LatestSender, Link};
+pub use clock::EmulatorClock;
 pub use config::{EmulatorConfig, EmulatorError, FaultInjection, Mode, DEFAULT_SCENARIO};
 use hand::EmulatedHand;
 use outgoing::Outgoing;
 pub use report::{EmulatorEvent, EmulatorReport};
 
-/// Longest wait between two looks at the stop flag.
-const STOP_POLL: Duration = Duration::from_millis(50);
 /// Events kept in the report (all of them still reach the callback): a long real-time run
 /// with a periodic fault must not grow without bound.
 const REPORT_EVENT_LIMIT: usize = 10_000;
@@ -388,11 +388,10 @@ pub fn run(
     let mut receiver = FrameReceiver::new(reader);
     // Who sent the frame just received (UDP; one frame per datagram).
     let peer = || sender.as_ref().and_then(LatestSender::get);
-    let start = Instant::now();
-    let mut next_tick = start + config.period;
+    let mut clock = EmulatorClock::new(config);
     while !stop.load(Ordering::Relaxed) {
         let now = Instant::now();
-        if config.mode == Mode::RealTime && now >= next_tick {
+        if clock.tick_due(now) {
             board.advance_period();
             board.check_board_watchdog(events);
             if let Some(at) = config.faults.close_at {
@@ -400,21 +399,9 @@ pub fn run(
                     break;
                 }
             }
-            next_tick += config.period;
-            if next_tick < now {
-                // Far behind (a loaded machine): skip ahead rather than burst.
-                next_tick = now + config.period;
-            }
             continue;
         }
-        let mut deadline = now + STOP_POLL;
-        if config.mode == Mode::RealTime {
-            deadline = deadline.min(next_tick);
-        }
-        if let Some(due) = board.outgoing.next_due() {
-            deadline = deadline.min(due);
-        }
-        let frame = receiver.receive(deadline)?;
+        let frame = receiver.receive(clock.receive_deadline(now, board.outgoing.next_due()))?;
         let now = Instant::now();
         match frame {
             None => {}

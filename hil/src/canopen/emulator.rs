@@ -24,7 +24,7 @@
 
 use std::collections::VecDeque;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use super::drive::{DriveChange, DriveSample, EmulatedDrive};
 use super::frame::{CanFrame, Service};
@@ -32,12 +32,12 @@ use super::slcan::{self, SlcanDeframer, SlcanLine, MAX_ENCODED_LENGTH};
 use super::state::PowerState;
 use crate::calibration::Calibration;
 use crate::emulator::hand::EmulatedHand;
-use crate::emulator::{EmulatorConfig, EmulatorError, EmulatorEvent, EmulatorReport, Mode};
+use crate::emulator::{
+    EmulatorClock, EmulatorConfig, EmulatorError, EmulatorEvent, EmulatorReport, Mode,
+};
 use crate::protocol::FaultFlags;
 use crate::transport::{FrameReceiver, Link, LinkWriter, TransportError};
 
-/// Longest wait between two looks at the stop flag.
-const STOP_POLL: Duration = Duration::from_millis(50);
 /// Events kept in the report (all of them still reach the callback).
 const REPORT_EVENT_LIMIT: usize = 10_000;
 /// Bytes written to the link in one write, at most.
@@ -439,31 +439,20 @@ pub fn run(
         reader, mut writer, ..
     } = link;
     let mut receiver = FrameReceiver::with_deframer(reader, SlcanDeframer::default());
-    let mut next_tick = Instant::now() + config.period;
+    let mut clock = EmulatorClock::new(config);
     let close_at = config.faults.close_at.map(micros);
     while !stop.load(Ordering::Relaxed) {
         let now = Instant::now();
-        if config.mode == Mode::RealTime && now >= next_tick {
+        if clock.tick_due(now) {
             bus.time_us += bus.period_us();
             bus.tick(events);
             bus.forward(now);
-            next_tick += config.period;
-            if next_tick < now {
-                // Far behind (a loaded machine): skip ahead rather than burst.
-                next_tick = now + config.period;
-            }
         }
         if close_at.is_some_and(|at| bus.time_us >= at) {
             break;
         }
-        let mut deadline = now + STOP_POLL;
-        if config.mode == Mode::RealTime {
-            deadline = deadline.min(next_tick);
-        }
-        if let Some(pending) = bus.outgoing.front() {
-            deadline = deadline.min(pending.due);
-        }
-        match receiver.receive(deadline)? {
+        let due = bus.outgoing.front().map(|pending| pending.due);
+        match receiver.receive(clock.receive_deadline(now, due))? {
             None => {}
             Some(Err(_)) => {
                 bus.report.rejected_frames += 1;

@@ -24,11 +24,11 @@ use super::servo::{Answer, GoalWrites, Servo, ServoBus};
 use crate::calibration::{Calibration, DynamixelCalibration};
 use crate::emulator::hand::EmulatedHand;
 use crate::emulator::outgoing::Outgoing;
-use crate::emulator::{EmulatorConfig, EmulatorError, EmulatorEvent, EmulatorReport, Mode};
+use crate::emulator::{
+    EmulatorClock, EmulatorConfig, EmulatorError, EmulatorEvent, EmulatorReport, Mode,
+};
 use crate::transport::{FrameReceiver, Link};
 
-/// Longest wait between two looks at the stop flag.
-const STOP_POLL: Duration = Duration::from_millis(50);
 /// Events kept in the report (all of them reach the callback).
 const REPORT_EVENT_LIMIT: usize = 10_000;
 
@@ -372,27 +372,15 @@ pub fn run(
         reader, mut writer, ..
     } = link;
     let mut receiver = FrameReceiver::with_deframer(reader, PacketDeframer::default());
-    let mut next_tick = Instant::now() + config.period;
-    let real_time = config.mode == Mode::RealTime;
+    let mut clock = EmulatorClock::new(config);
     while !stop.load(Ordering::Relaxed) && !emulator.closing() {
         let now = Instant::now();
-        if real_time && now >= next_tick {
+        if clock.tick_due(now) {
             emulator.advance_period(events);
-            next_tick += config.period;
-            if next_tick < now {
-                // Far behind (a loaded machine): skip ahead rather than burst.
-                next_tick = now + config.period;
-            }
             continue;
         }
-        let mut deadline = now + STOP_POLL;
-        if real_time {
-            deadline = deadline.min(next_tick);
-        }
-        if let Some(due) = emulator.outgoing.next_due() {
-            deadline = deadline.min(due);
-        }
-        match receiver.receive(deadline)? {
+        let due = emulator.outgoing.next_due();
+        match receiver.receive(clock.receive_deadline(now, due))? {
             None => {}
             // Status packets are the servos' own (an echo); a broken packet is not answered.
             Some(Ok(packet)) if packet.instruction != instruction::STATUS => {

@@ -1,6 +1,7 @@
-"""The hand-sweep anchor (issue 27): the same N runs of the spatial three-finger grasp
-(examples/sweeps/spatial-grasp.toml's friction x internal-force grid, scaled to FRICTIONS x
-FORCES runs) through
+"""The hand-sweep anchor (issue 27): the same N runs of a hand's task (by default the spatial
+three-finger grasp, examples/sweeps/spatial-grasp.toml's friction x internal-force grid scaled
+to 20 x 10 runs; --hand planar-three-finger and kim-two-finger have grids of their own, GRIDS)
+through
 
   (a) `softfinger sweep` (the Rust CLI, RAYON_NUM_THREADS threads), its own simulation time
       (the line `N runs of T s in S s`), and
@@ -9,14 +10,14 @@ FORCES runs) through
       per run, the grasp's feed-forward per internal force), on as many threads as (a), timed
       around the rollout call (the models, controls and initial states are built before).
 
-Both do the hand's whole 1.5 s task (750 control periods of 2 ms; MuJoCo at a 2 ms step with
-noslip 10, the twin of benches/mujoco_twin.py). The repetitions alternate (a) and (b) so that
+Both do the hand's whole task (the spatial hand's 1.5 s are 750 control periods of 2 ms;
+MuJoCo at a 2 ms step with noslip 10, the twin of benches/mujoco_twin.py). The repetitions alternate (a) and (b) so that
 they share the machine's load; the medians, both rates and the ratio softfinger / MuJoCo are
 printed and written to result.json and result.md in --out. Skipped (exit 0, the reason
 printed) when the `mujoco` package is not importable.
 
 Needs target/release/softfinger (cargo build --release --bin softfinger).
-Run: PYTHONPATH=python .venv/bin/python benches/hand_sweep.py [--repetitions 5] [--threads 2]
+Run: PYTHONPATH=python .venv/bin/python benches/hand_sweep.py [--hand NAME] [--repetitions 5] [--threads 2]
 """
 
 import argparse
@@ -36,23 +37,30 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 TARGET = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
 CLI = TARGET / "release" / "softfinger"
-HAND = ROOT / "examples" / "hands" / "spatial-three-finger.toml"
-#: The grid: examples/sweeps/spatial-grasp.toml's ranges, 20 x 10 = 200 runs.
-FRICTIONS = np.linspace(0.15, 0.8, 20)  # Coulomb mu of every fingertip (1)
-FORCES = np.linspace(1.0, 6.0, 10)  # mean normal grasp force (N)
+HANDS = ROOT / "examples" / "hands"
+FRICTION = "fingers[*].fingertip.friction"  # Coulomb mu of every fingertip (1)
+INTERNAL_FORCE = "controller.internal_force"  # mean normal grasp force (N)
+STIFFNESS_SCALE = "fingers[*].fingertip.stiffness_scale"  # factor on every fingertip's K (1)
+OBJECT_MASS = "object.mass"  # kg
+#: Per hand, its grid of 20 x 10 = 200 runs: (axis, values) twice, the first axis major. The
+#: spatial one is examples/sweeps/spatial-grasp.toml's ranges; the paper's hand has no
+#: friction in its x-only contacts, its grid is the paper's stiffness range (425 to 500 N/m)
+#: and the object's mass; the planar fingers reach full stretch along the task above 3 N.
+GRIDS = {
+    "spatial-three-finger": ((FRICTION, np.linspace(0.15, 0.8, 20)), (INTERNAL_FORCE, np.linspace(1.0, 6.0, 10))),
+    "planar-three-finger": ((FRICTION, np.linspace(0.3, 1.0, 20)), (INTERNAL_FORCE, np.linspace(1.0, 3.0, 10))),
+    "kim-two-finger": ((STIFFNESS_SCALE, np.linspace(0.85, 1.0, 20)), (OBJECT_MASS, np.linspace(1.8, 2.6, 10))),
+}
 
 sys.path.insert(0, str(ROOT / "python"))
 from softfinger_fmi import mujoco_twin  # noqa: E402 (the repository's python/ is not installed)
 
 
-def sweep_file(directory):
-    """The scaled spatial-grasp sweep, friction-major as the grid expands."""
-    path = directory / "spatial-grasp-scaled.toml"
-    path.write_text(
-        f'base = "{HAND}"\n\n[grid]\n'
-        f'"fingers[*].fingertip.friction" = [{", ".join(repr(float(v)) for v in FRICTIONS)}]\n'
-        f'"controller.internal_force" = [{", ".join(repr(float(v)) for v in FORCES)}]\n'
-    )
+def sweep_file(directory, hand):
+    """The hand's sweep file, its first axis major as the grid expands."""
+    path = directory / f"{hand}-sweep.toml"
+    axes = "".join(f'"{axis}" = [{", ".join(repr(float(v)) for v in values)}]\n' for axis, values in GRIDS[hand])
+    path.write_text(f'base = "{HANDS / (hand + ".toml")}"\n\n[grid]\n{axes}')
     return path
 
 
@@ -69,28 +77,54 @@ def softfinger_seconds(sweep, out, threads):
     return float(match.group(2)), int(match.group(1))
 
 
-class MujocoBatch:
-    """One twin model per run with its friction and feed-forward, the controls of every run,
-    the initial states and the output buffer: everything but the rollout itself."""
+def set_on_model(model, axis, value):
+    """Sets a grid axis other than the internal force on a copy of a twin's model: the pairs'
+    Coulomb friction, their solref stiffness (and critical damping) scaled, the object's mass."""
+    if axis == FRICTION:
+        model.pair_friction[:, 0:2] = value
+    elif axis == STIFFNESS_SCALE:
+        model.pair_solref[:, 0] *= value
+        model.pair_solref[:, 1] *= np.sqrt(value)
+    elif axis == OBJECT_MASS:
+        model.body_mass[model.body("object").id] = value
+    else:
+        raise ValueError(f"the twin cannot set {axis}")
 
-    def __init__(self, mujoco, twin_module, threads):
+
+class MujocoBatch:
+    """One twin model per run with its axis values (the internal force as the twin's grasp
+    feed-forward), the controls of every run, the initial states and the output buffer:
+    everything but the rollout itself."""
+
+    def __init__(self, mujoco, twin_module, threads, hand):
         from mujoco import rollout
 
         self.rollout = rollout.rollout
-        base = twin_module.build(HAND, timestep=0.002, noslip_iterations=10)
-        self.final_z = twin_module.desired_object_position(base.hand, base.hand["task"]["duration"])[2]
-        self.object_address = base.object_address
-        twins = {
-            force: twin_module.build(HAND, 0.002, 10, stiffness=base.stiffness, internal_force=force)
-            for force in FORCES
-        }
+        path = HANDS / f"{hand}.toml"
+        base = twin_module.build(path, timestep=0.002, noslip_iterations=10)
+        self.twin = base
+        self.final = twin_module.desired_object_position(base.hand, base.hand["task"]["duration"])
+        (major, major_values), (minor, minor_values) = GRIDS[hand]
+
+        def twin_for(values):
+            force = values.get(INTERNAL_FORCE)
+            if force is None:
+                return base
+            if force not in twins:
+                twins[force] = twin_module.build(path, 0.002, 10, stiffness=base.stiffness, internal_force=force)
+            return twins[force]
+
+        twins = {}
         self.models, controls, states = [], [], []
         spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
-        for friction in FRICTIONS:
-            for force in FORCES:
-                twin = twins[force]
+        for major_value in major_values:
+            for minor_value in minor_values:
+                values = {major: major_value, minor: minor_value}
+                twin = twin_for(values)
                 model = copy.copy(twin.model)
-                model.pair_friction[:, 0:2] = friction
+                for axis, value in values.items():
+                    if axis != INTERNAL_FORCE:
+                        set_on_model(model, axis, value)
                 self.models.append(model)
                 controls.append(twin.commands[:-1])
                 twin.reset()
@@ -109,14 +143,16 @@ class MujocoBatch:
         return time.perf_counter() - start
 
     def held(self, tolerance=1e-3):
-        """Runs whose sphere ends within `tolerance` (m) of the task's final height."""
+        """Runs whose object ends within `tolerance` (m) of the task's final position."""
         # FULLPHYSICS state: time, then qpos.
-        z = self.states[:, -1, 1 + self.object_address + 2]
-        return int(np.sum(np.abs(z - self.final_z) < tolerance))
+        qpos = self.states[:, -1, 1 : 1 + self.twin.model.nq]
+        errors = [np.linalg.norm(self.twin.object_position_in(q) - self.final) for q in qpos]
+        return int(np.sum(np.array(errors) < tolerance))
 
 
 def parse_arguments():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--hand", choices=sorted(GRIDS), default="spatial-three-finger")
     parser.add_argument("--repetitions", type=int, default=5)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--out", type=Path, default=TARGET / "hand-sweep")
@@ -133,8 +169,8 @@ def main():
               file=sys.stderr)
         return 1
     arguments.out.mkdir(parents=True, exist_ok=True)
-    sweep = sweep_file(arguments.out)
-    batch = MujocoBatch(mujoco, mujoco_twin, arguments.threads)
+    sweep = sweep_file(arguments.out, arguments.hand)
+    batch = MujocoBatch(mujoco, mujoco_twin, arguments.threads, arguments.hand)
     runs = len(batch.models)
     samples = {"softfinger sweep": [], "mujoco.rollout": []}
     for _ in range(arguments.repetitions):
@@ -150,6 +186,7 @@ def main():
         "machine": f"{platform.machine()}, {os.cpu_count()} cores, load average "
                    f"{' '.join(f'{x:.1f}' for x in os.getloadavg())} at the end",
         "mujoco": mujoco.__version__,
+        "hand": arguments.hand,
         "runs": runs,
         "threads": arguments.threads,
         "repetitions": arguments.repetitions,
@@ -161,7 +198,8 @@ def main():
     (arguments.out / "result.json").write_text(json.dumps(result, indent=2) + "\n")
     markdown = "\n".join([
         f"Measured {result['measured']}, {result['machine']}, MuJoCo {result['mujoco']}: "
-        f"{runs} runs of the spatial grasp's 1.5 s task on {arguments.threads} threads, median of "
+        f"{runs} runs of the {arguments.hand} hand's {batch.twin.hand['task']['duration']} s task on "
+        f"{arguments.threads} threads, median of "
         f"{arguments.repetitions} alternating repetitions.",
         "",
         "| engine | median (s) | runs/s |",
@@ -169,7 +207,7 @@ def main():
         *[f"| {name} | {statistics.median(values):.3f} | {rates[name]:.1f} |" for name, values in samples.items()],
         "",
         f"Ratio softfinger / mujoco.rollout: {ratio:.2f} "
-        f"(MuJoCo's sphere ends within 1 mm of the task in {result['mujoco_runs_holding_the_sphere_within_1_mm']} of {runs} runs)",
+        f"(MuJoCo's object ends within 1 mm of the task in {result['mujoco_runs_holding_the_sphere_within_1_mm']} of {runs} runs)",
     ])
     (arguments.out / "result.md").write_text(markdown + "\n")
     print(markdown)

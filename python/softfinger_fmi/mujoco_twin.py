@@ -1,11 +1,14 @@
-"""A MuJoCo twin of a spatial hand file (examples/hands/spatial-three-finger.toml): the same
+"""A MuJoCo twin of a hand file (examples/hands/spatial-three-finger.toml, and the planar
+planar-three-finger.toml and kim-two-finger.toml, whose objects move in some DOFs only): the same
 fingers, links, motors and object as an MJCF model, soft frictional contacts between the
 fingertip spheres and the object, and a grasp controller inside MuJoCo, so that the general
 model's cost per control period can be set against what a MuJoCo user would run instead
 (benches/mujoco_twin.py, docs/performance.md).
 
 What is the same as the hand file: the chain of every finger (base pose, joint offsets and
-axes, link masses, centres of mass and inertias), the motors' rotor inertia reflected through
+axes, revolute joints as hinges and prismatic ones as slides, link masses, centres of mass and
+inertias), the object's degrees of freedom (a free joint, or one slide or hinge joint per
+listed DOF), the motors' rotor inertia reflected through
 the transmissions (armature = I_m / D^2), the fingertip radii, the object's mass, inertia and
 size, gravity, the friction coefficients (Coulomb and torsional, condim 4) and the task (the
 trapezoidal moves of [task]).
@@ -23,7 +26,8 @@ What MuJoCo cannot represent, and what the twin does instead:
   sphere's centre, so the sphere may turn under the object; in MuJoCo the rigid sphere is
   part of the last link and a sticking contact carries the object with the sphere's surface.
   Over the 5 mm lift the last links turn, and the object rises 0.46 mm more than the
-  fingertip centres (r_tip times the turn).
+  fingertip centres (r_tip times the turn). The planar disc, turned by rolling spheres, turns
+  up to (R + r_tip) / R = 1.25 times the task's rotation.
 - The controller: eq. (33) with the gamma compensation is the hand file's own; the twin holds
   and lifts the object with what a MuJoCo user writes: per joint a PD position actuator
   towards the inverse-kinematics pose along the task, a motor whose feed-forward torque
@@ -31,6 +35,9 @@ What MuJoCo cannot represent, and what the twin does instead:
   along every normal plus an equal share of the weight), and gravity compensation of the links
   (`gravcomp`). The actuator commands of every control period are computed before the run,
   so a period is: write the commands, `mj_step` over the period.
+- A link without rotational inertia (the paper's prismatic fingers): MuJoCo refuses a moving
+  body without inertia, so the twin gives it LINK_INERTIA_FLOOR on the diagonal, which a slide
+  joint never feels.
 
 A hand imported from an MJCF file (docs/import.md) can run its source model instead of the
 generated one: `build(HAND, source=MODEL)` (mujoco_twin_imported.py; the LEAP grasp's twin).
@@ -53,6 +60,15 @@ SOLIMP = [IMPEDANCE, IMPEDANCE, 0.001, 0.5, 2]
 # reflected inertia (armature plus links).
 PD_BANDWIDTH = 40.0
 PD_DAMPING_RATIO = 0.7
+# Diagonal inertia (kg m^2) of a link the hand file gives none (see the module's text).
+LINK_INERTIA_FLOOR = 1e-9
+# MuJoCo joint of each object DOF of a hand file: (type, axis).
+OBJECT_JOINTS = {
+    "x": ("slide", [1, 0, 0]), "y": ("slide", [0, 1, 0]), "z": ("slide", [0, 0, 1]),
+    "rx": ("hinge", [1, 0, 0]), "ry": ("hinge", [0, 1, 0]), "rz": ("hinge", [0, 0, 1]),
+}
+# The joint types a finger's joint kind becomes.
+FINGER_JOINTS = {"revolute": "hinge", "prismatic": "slide"}
 
 
 def import_mujoco(script):
@@ -87,8 +103,10 @@ def numbers(values):
 
 
 def full_inertia(matrix):
-    """MJCF fullinertia: Ixx Iyy Izz Ixy Ixz Iyz."""
+    """MJCF fullinertia: Ixx Iyy Izz Ixy Ixz Iyz (a matrix of zeros: LINK_INERTIA_FLOOR)."""
     m = np.asarray(matrix, dtype=float)
+    if not m.any():
+        m = LINK_INERTIA_FLOOR * np.eye(3)
     return numbers([m[0, 0], m[1, 1], m[2, 2], m[0, 1], m[0, 2], m[1, 2]])
 
 
@@ -147,14 +165,15 @@ def mjcf(hand, timestep, noslip_iterations, stiffness, gains=None):
         )
         depth = 0
         for j, joint in enumerate(finger["joints"], start=1):
-            if joint["kind"] != "revolute":
-                raise ValueError(f"fingers[{f}].joints[{j}]: the twin models revolute joints only")
+            kind = FINGER_JOINTS.get(joint["kind"])
+            if kind is None:
+                raise ValueError(f"fingers[{f}].joints[{j}]: the twin models revolute and prismatic joints only")
             armature = joint.get("motor_inertia", 0.0) / joint["transmission"] ** 2
             indent = "      " + "  " * depth
             name = next(names)
             lines += [
                 f'{indent}<body name="finger{f}_link{j}" pos="{numbers(joint.get("offset", [0, 0, 0]))}" gravcomp="1">',
-                f'{indent}  <joint name="{name}" type="hinge" axis="{numbers(joint["axis"])}" '
+                f'{indent}  <joint name="{name}" type="{kind}" axis="{numbers(joint["axis"])}" '
                 f'armature="{armature!r}"/>',
                 f'{indent}  <inertial pos="{numbers(joint.get("link_center_of_mass", [0, 0, 0]))}" '
                 f'mass="{float(joint["link_mass"])!r}" fullinertia="{full_inertia(joint["link_inertia"])}"/>',
@@ -177,7 +196,7 @@ def mjcf(hand, timestep, noslip_iterations, stiffness, gains=None):
     lines += [
         f'    <body name="object" pos="{numbers(object_["position"])}" '
         f'quat="{numbers(quaternion(object_.get("orientation", [0, 0, 0])))}">',
-        "      <freejoint/>",
+        *object_joint_lines(object_),
         f'      <inertial pos="0 0 0" mass="{float(object_["mass"])!r}" fullinertia="{full_inertia(object_["inertia"])}"/>',
         f'      <geom name="object" type="sphere" size="{radius!r}"/>',
         "    </body>",
@@ -191,6 +210,18 @@ def mjcf(hand, timestep, noslip_iterations, stiffness, gains=None):
         "</mujoco>",
     ]
     return "\n".join(lines) + "\n"
+
+
+def object_joint_lines(object_):
+    """MJCF of the object's joints: a free joint when it moves in all six DOFs (or the file
+    lists none), else one slide or hinge joint per listed DOF."""
+    dofs = object_.get("degrees_of_freedom", list(OBJECT_JOINTS))
+    if sorted(dofs) == sorted(OBJECT_JOINTS):
+        return ["      <freejoint/>"]
+    return [
+        f'      <joint name="object_{dof}" type="{OBJECT_JOINTS[dof][0]}" axis="{numbers(OBJECT_JOINTS[dof][1])}"/>'
+        for dof in dofs
+    ]
 
 
 def contact_solrefs(hand, stiffness):
@@ -232,17 +263,49 @@ def trapezoid(travel, t_move, accel_fraction, t_start, time):
     return travel - 0.5 * peak / t_a * remaining * remaining
 
 
-def desired_object_position(hand, time):
-    """The task's desired object position (m) at `time`; the twin's task moves translations."""
+def desired_object_pose(hand, time):
+    """The task's desired object pose at `time`: position (m) and rotation matrix, the
+    rotation moves (rx, ry, rz; rad) added to the initial rotation vector."""
     position = np.array(hand["object"]["position"], dtype=float)
+    rotation = np.array(hand["object"].get("orientation", [0.0, 0.0, 0.0]), dtype=float)
     for move in hand["task"].get("moves", []):
-        axis = "xyz".find(move["degree_of_freedom"])
-        if axis < 0 or len(move["degree_of_freedom"]) != 1:
-            raise ValueError("the twin follows translation moves only")
-        position[axis] += trapezoid(
+        dof = move["degree_of_freedom"]
+        if dof not in OBJECT_JOINTS:
+            raise ValueError(f"the twin cannot follow a move of `{dof}`")
+        travel = trapezoid(
             move["travel"], move["t_move"], move.get("accel_fraction", 0.25), move.get("t_start", 0.0), time
         )
-    return position
+        if dof.startswith("r"):
+            rotation["xyz".index(dof[1])] += travel
+        else:
+            position["xyz".index(dof)] += travel
+    return position, rotation_matrix(rotation)
+
+
+def desired_object_position(hand, time):
+    """The task's desired object position (m) at `time`."""
+    return desired_object_pose(hand, time)[0]
+
+
+def rotation_matrix(rotation_vector):
+    """The rotation matrix of a rotation vector (rad), by Rodrigues' formula."""
+    vector = np.asarray(rotation_vector, dtype=float)
+    angle = np.linalg.norm(vector)
+    if angle < 1e-15:
+        return np.eye(3)
+    axis = vector / angle
+    cross = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + math.sin(angle) * cross + (1 - math.cos(angle)) * cross @ cross
+
+
+def penetrations(hand):
+    """Per fingertip, the grasp's normal penetration (m): the file's initial deformation
+    along the normal, or else the internal force over the normal stiffness."""
+    internal = hand["controller"].get("internal_force", 0.0)
+    return [
+        float(finger["fingertip"].get("initial_deformation", [0.0])[0]) or internal / normal_stiffness(hand)
+        for finger in hand["fingers"]
+    ]
 
 
 @dataclass
@@ -259,7 +322,7 @@ class Twin:
     stiffness: np.ndarray  # solref stiffness per fingertip (1/s^2)
     mjcf: str  # the model's MJCF text
     initial_qpos: np.ndarray  # the initial grasp
-    object_address: int  # where the sphere's position starts in qpos
+    object_address: int  # where the object's first joint starts in qpos
 
     def reset(self):
         """Back to the initial grasp at t = 0."""
@@ -289,7 +352,24 @@ class Twin:
             self.model.opt.disableflags = flags
 
     def object_position(self):
-        return self.data.qpos[self.object_address : self.object_address + 3].copy()
+        """The object's position (m) now."""
+        return self.object_position_in(self.data.qpos)
+
+    def object_position_in(self, qpos):
+        """The object's position (m) in the vector of joint positions `qpos`: a free joint's
+        first three entries, or the initial position moved along each slide joint's axis."""
+        import mujoco
+
+        body = self.model.body("object").id
+        first, count = self.model.body_jntadr[body], self.model.body_jntnum[body]
+        if self.model.jnt_type[first] == mujoco.mjtJoint.mjJNT_FREE:
+            return np.array(qpos[self.object_address : self.object_address + 3])
+        position = np.array(self.hand["object"]["position"], dtype=float)
+        rotation = rotation_matrix(self.hand["object"].get("orientation", [0.0, 0.0, 0.0]))
+        for joint in range(first, first + count):
+            if self.model.jnt_type[joint] == mujoco.mjtJoint.mjJNT_SLIDE:
+                position += qpos[self.model.jnt_qposadr[joint]] * (rotation @ self.model.jnt_axis[joint])
+        return position
 
     def normal_forces(self):
         """Normal force of every active fingertip contact (N)."""
@@ -344,7 +424,7 @@ def _inverse_kinematics(model, data, site_ids, dof_ranges, targets, iterations=5
             mujoco.mj_jacSite(model, data, jacobian, None, site)
             block = jacobian[:, dofs]
             step = np.linalg.solve(block.T @ block + 1e-12 * np.eye(len(dofs)), block.T @ error)
-            data.qpos[dofs] += step  # hinge joints: qpos and dof addresses coincide
+            data.qpos[dofs] += step  # hinge and slide joints: qpos and dof addresses coincide
         if worst < 1e-13:
             return
     raise RuntimeError(f"the twin's inverse kinematics did not converge (residual {worst:.2e} m)")
@@ -360,15 +440,15 @@ def finger_addresses(hand, model):
         finger_joints = []
         for _ in finger["joints"]:
             joint = model.joint(next(names))
-            hinge = model.jnt_type[joint.id] == mujoco.mjtJoint.mjJNT_HINGE
-            if not hinge or model.jnt_qposadr[joint.id] != model.jnt_dofadr[joint.id]:
-                raise ValueError(f"the twin's joint {joint.name} must be a hinge ahead of the object's free joint")
+            one_dof = int(model.jnt_type[joint.id]) in (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
+            if not one_dof or model.jnt_qposadr[joint.id] != model.jnt_dofadr[joint.id]:
+                raise ValueError(f"the twin's joint {joint.name} must be a hinge or slide ahead of the object's joints")
             finger_joints.append(int(model.jnt_qposadr[joint.id]))
         addresses.append(finger_joints)
     return addresses
 
 
-def _grasp_poses(hand, model, data, penetration):
+def _grasp_poses(hand, model, data, depths):
     """Per sample of the task: the fingertip targets along the desired object motion, their
     joint positions and the feed-forward joint torques G^T f_grasp, in the hand file's joint
     order."""
@@ -382,30 +462,32 @@ def _grasp_poses(hand, model, data, penetration):
     joints = np.concatenate(dof_ranges)
     mass = hand["object"]["mass"]
     gravity = np.array(hand.get("gravity_acceleration", [0, 0, -9.81])) if hand.get("gravity") else np.zeros(3)
-    internal = hand["controller"].get("internal_force", 0.0)
+    normal = normal_stiffness(hand)
     jacobian = np.zeros((3, model.nv))
     data.qpos[joints] = np.concatenate([f["initial_joint_positions"] for f in fingers])
     poses, torques = [], []
     for k in range(periods + 1):
-        centre = desired_object_position(hand, k * period)
-        targets, forces = [], []
-        for finger in fingers:
-            outward = np.asarray(finger["contact"]["normal"], float)
+        centre, rotation = desired_object_pose(hand, k * period)
+        targets, forces, outwards = [], [], []
+        for finger, depth in zip(fingers, depths):
+            outward = rotation @ np.asarray(finger["contact"]["normal"], float)
             outward /= np.linalg.norm(outward)
-            point = np.asarray(finger["contact"]["point"], float)
+            point = rotation @ np.asarray(finger["contact"]["point"], float)
             radius = finger["fingertip"]["radius"]
-            targets.append(centre + point + outward * (radius - penetration))
-            # Force of the finger on the object: press along the inward normal, carry an
-            # equal share of the weight.
-            forces.append(-internal * outward - mass * gravity / len(fingers))
+            targets.append(centre + point + outward * (radius - depth))
+            outwards.append(outward)
+            # Force of the finger on the object: press along the inward normal with the
+            # grasp's normal force, carry an equal share of the weight.
+            forces.append(-normal * depth * outward - mass * gravity / len(fingers))
         _inverse_kinematics(model, data, site_ids, dof_ranges, targets)
         _place(model, data)
         torque = np.zeros(model.nv)
-        for site, dofs, force, target, finger in zip(site_ids, dof_ranges, forces, targets, fingers):
+        for site, dofs, force, target, finger, outward, depth in zip(
+            site_ids, dof_ranges, forces, targets, fingers, outwards, depths
+        ):
             # The force acts where the spheres touch: the fingertip's radius less half the
             # penetration from its centre, towards the object.
-            outward = np.asarray(finger["contact"]["normal"], float) / np.linalg.norm(finger["contact"]["normal"])
-            touch = target - outward * (finger["fingertip"]["radius"] - penetration / 2)
+            touch = target - outward * (finger["fingertip"]["radius"] - depth / 2)
             mujoco.mj_jac(model, data, jacobian, None, touch, model.site_bodyid[site])
             torque[dofs] = jacobian[:, dofs].T @ force
         poses.append(data.qpos[joints].copy())
@@ -446,9 +528,7 @@ def build(hand_path, timestep=None, noslip_iterations=10, stiffness=None, source
     stiffness = np.broadcast_to(np.asarray(stiffness, float), len(hand["fingers"])).copy()
     model = mujoco.MjModel.from_xml_string(model_text(hand, source, timestep, noslip_iterations, stiffness))
     data = mujoco.MjData(model)
-    normal = normal_stiffness(hand)
-    penetration = hand["controller"].get("internal_force", 0.0) / normal
-    poses, feed_forward = _grasp_poses(hand, model, data, penetration)
+    poses, feed_forward = _grasp_poses(hand, model, data, penetrations(hand))
     joints = np.concatenate(finger_addresses(hand, model))
     # PD gains per joint against the joint's inertia at the initial pose (diagonal of M).
     data.qpos[joints] = poses[0]

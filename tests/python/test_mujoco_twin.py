@@ -70,3 +70,31 @@ def test_without_the_controller_the_sphere_falls(twin):
     twin.reset()
     twin.run_unactuated(150)
     assert twin.object_position()[2] < -0.02
+
+
+@pytest.mark.parametrize("name", ["planar-three-finger", "kim-two-finger"])
+def test_the_planar_hands_twins_follow_their_tasks(name):
+    """The twins of the planar hands (the object on slide and hinge joints, the paper's
+    prismatic fingers on slides): every contact stays closed within 40 % of its grasp force
+    (the disc's moving grasp shifts force between its PD-driven fingers), and the object follows the task's translations (and the planar disc its rotation) within 1.5 mm
+    and 0.02 rad over the whole task."""
+    path = HAND.parent / f"{name}.toml"
+    hand = mujoco_twin.load_hand(path)
+    twin = mujoco_twin.build(path)
+    dofs = hand["object"]["degrees_of_freedom"]
+    assert twin.model.nv == sum(len(finger["joints"]) for finger in hand["fingers"]) + len(dofs)
+    grasp = np.array(mujoco_twin.penetrations(hand)) * mujoco_twin.normal_stiffness(hand)
+    twin.reset()
+    for k in range(len(twin.commands) - 1):
+        twin.run_period(k)
+        if k % 20 == 19:
+            time = (k + 1) * twin.period
+            desired = mujoco_twin.desired_object_position(hand, time)
+            assert np.linalg.norm(twin.object_position() - desired) < 1.5e-3, f"period {k}"
+            forces = twin.fingertip_contacts()[:, 0]
+            np.testing.assert_allclose(forces, grasp, rtol=0.4, err_msg=f"period {k}")
+            if "rz" in dofs:
+                angle = twin.data.qpos[twin.model.joint("object_rz").qposadr[0]]
+                rotation = mujoco_twin.desired_object_pose(hand, time)[1]
+                desired_angle = np.arctan2(rotation[1, 0], rotation[0, 0])
+                assert abs(angle - desired_angle) < 0.3 * abs(desired_angle) + 2e-3, f"period {k}"

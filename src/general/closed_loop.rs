@@ -5,8 +5,10 @@
 use super::controller::{GeneralReference, HandControllerData};
 use super::error::GeneralError;
 use super::hand::HandModel;
+use super::lanes::LaneRun;
 use super::plant::HandData;
 
+pub(super) mod lanes;
 pub(super) mod state_vector;
 
 /// Plant, controller and desired trajectory of one hand, with their buffers.
@@ -43,6 +45,21 @@ impl GeneralClosedLoop {
         let period = self.hand.control_period();
         self.plant
             .advance(&self.hand, self.controller.torques(), period)?;
+        self.sample_after_advance()
+    }
+
+    /// The plant as the lanes advance it: the hand, the plant and the held torques. Advancing
+    /// it one control period and then calling [`Self::sample_after_advance`] is [`Self::step`].
+    pub(crate) fn lane_run(&mut self) -> LaneRun<'_> {
+        LaneRun {
+            hand: &self.hand,
+            plant: &mut self.plant,
+            torques: self.controller.torques(),
+        }
+    }
+
+    /// The next sample, once the plant has advanced one control period.
+    pub(crate) fn sample_after_advance(&mut self) -> Result<(), GeneralError> {
         self.sample_index += 1;
         self.take_sample()
     }

@@ -5,6 +5,9 @@
 //! are left to LLVM's vectoriser (4 x f64 per AVX2 instruction, 2 per SSE2 one); no crate is
 //! needed for that, and the lane type stays a plain array that serde and tests can read.
 
+mod advance;
+pub use advance::{advance_in_lanes, LaneRun};
+
 use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
 use nalgebra::{Matrix4, SMatrix};

@@ -1,0 +1,115 @@
+//! Closed loops run L at a time: their plants advance together through
+//! [`advance_in_lanes`], then each loop takes its own sample (its controller and task per
+//! lane). A lane whose run ends (its last period, or an error such as a divergence) takes the
+//! next run of the queue at once, so that no run waits for another.
+
+use super::GeneralClosedLoop;
+use crate::general::error::GeneralError;
+use crate::general::lanes::{advance_in_lanes, LaneRun};
+
+/// A run that the lanes carry: its closed loop and what it makes of every period.
+pub trait LanedRun {
+    /// The run's closed loop.
+    fn closed_loop(&mut self) -> &mut GeneralClosedLoop;
+
+    /// Whether the run needs another control period.
+    fn is_running(&self) -> bool;
+
+    /// One period's outcome: `Ok` once the loop has taken its next sample, else why the
+    /// period failed (the run then ends: it is not advanced again).
+    fn period_ended(&mut self, outcome: Result<(), GeneralError>);
+}
+
+/// Runs `run` to its end alone, one [`GeneralClosedLoop::step`] per period: the scalar path.
+pub fn run_alone<Run: LanedRun>(run: &mut Run) {
+    while run.is_running() {
+        let outcome = run.closed_loop().step();
+        let failed = outcome.is_err();
+        run.period_ended(outcome);
+        if failed {
+            break;
+        }
+    }
+}
+
+/// Runs every run of `queue` to its end, up to `L` at a time, and hands each to `finish` as
+/// it ends (not in queue order). Each run's periods are bit for bit those of [`run_alone`]: the
+/// lanes only advance the plants together. The runs of one call advance by their first lane's
+/// control period; a lane whose hand has another period waits a turn (the lanes rotate), so
+/// runs of different periods are correct, only slower.
+pub fn run_in_lanes<const L: usize, Run: LanedRun>(
+    queue: impl IntoIterator<Item = Run>,
+    mut finish: impl FnMut(Run),
+) {
+    let mut queue = queue.into_iter();
+    let mut lanes: Vec<Run> = Vec::with_capacity(L);
+    let mut buffer: Vec<LaneRun<'static>> = Vec::with_capacity(L);
+    loop {
+        refill(&mut lanes, L, &mut queue, &mut finish);
+        let Some(first) = lanes.first_mut() else {
+            return;
+        };
+        let period = first.closed_loop().hand().control_period();
+        let occupied = lanes.len();
+        let mut advanced = [false; L];
+        let mut runs = recycle(std::mem::take(&mut buffer));
+        for (lane, run) in lanes.iter_mut().enumerate() {
+            let closed_loop = run.closed_loop();
+            advanced[lane] = closed_loop.hand().control_period() == period;
+            if advanced[lane] {
+                runs.push(closed_loop.lane_run());
+            }
+        }
+        let waited = runs.len() < occupied;
+        let results = advance_in_lanes::<L>(&mut runs, period);
+        buffer = recycle(runs);
+        let mut ended = [false; L];
+        let advanced_lanes = lanes
+            .iter_mut()
+            .enumerate()
+            .filter(|(lane, _)| advanced[*lane]);
+        for ((lane, run), result) in advanced_lanes.zip(results) {
+            let outcome = result.and_then(|()| run.closed_loop().sample_after_advance());
+            ended[lane] = outcome.is_err();
+            run.period_ended(outcome);
+            ended[lane] |= !run.is_running();
+        }
+        // From the back, so that swap_remove only moves lanes already visited.
+        for lane in (0..lanes.len()).rev() {
+            if ended[lane] {
+                finish(lanes.swap_remove(lane));
+            }
+        }
+        if waited {
+            lanes.rotate_left(1);
+        }
+    }
+}
+
+/// Fills `lanes` up to `width` runs from `queue`; a run that needs no period is finished at once.
+fn refill<Run: LanedRun>(
+    lanes: &mut Vec<Run>,
+    width: usize,
+    queue: &mut impl Iterator<Item = Run>,
+    finish: &mut impl FnMut(Run),
+) {
+    while lanes.len() < width {
+        let Some(run) = queue.next() else {
+            return;
+        };
+        if run.is_running() {
+            lanes.push(run);
+        } else {
+            finish(run);
+        }
+    }
+}
+
+/// An empty vector in `buffer`'s allocation, for lane runs of another borrow: std's in-place
+/// collect keeps the allocation (same element type), so a period allocates nothing.
+// filter_map, not filter: the element type changes (its borrow), which is the point.
+#[allow(clippy::unnecessary_filter_map)]
+fn recycle<'to>(mut buffer: Vec<LaneRun<'_>>) -> Vec<LaneRun<'to>> {
+    buffer.clear();
+    buffer.into_iter().filter_map(|_| None).collect()
+}

@@ -9,9 +9,13 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::general::{GeneralClosedLoop, GeneralError, HandDescription, HandModel};
+use crate::general::{GeneralClosedLoop, HandDescription, HandModel};
 use crate::parameters::GammaMode;
-use crate::sweep::{in_parallel, SweepError, SweepPlan};
+use crate::sweep::{SweepError, SweepPlan};
+
+mod lanes;
+mod table;
+pub use lanes::LaneCount;
 
 /// A hand-file sweep or one of its runs that cannot be used; the message names the sweep file,
 /// the run and the key.
@@ -356,41 +360,5 @@ impl HandSweep {
             .validate("hand")
             .map_err(|error| self.run_error(run, error.to_string()))?;
         Ok(description)
-    }
-
-    /// Runs one run's task to `t_stop`. A diverged integration is a result (its time is in
-    /// the metrics), not an error.
-    pub fn simulate(&self, run: usize) -> Result<HandRunResult, HandSweepError> {
-        let description = self.description(run)?;
-        let failure = |error: &dyn std::fmt::Display| self.run_error(run, error.to_string());
-        let hand = HandModel::new(&description).map_err(|error| failure(&error))?;
-        let mut closed_loop = GeneralClosedLoop::new(&hand).map_err(|error| failure(&error))?;
-        let mut accumulator = GraspAccumulator::new(&hand);
-        accumulator.add(&closed_loop);
-        let periods = (self.t_stop / hand.control_period()).round() as u64;
-        for _ in 0..periods {
-            match closed_loop.step() {
-                Ok(()) => accumulator.add(&closed_loop),
-                Err(GeneralError::Diverged { time }) => {
-                    accumulator.metrics.diverged_at = Some(time);
-                    break;
-                }
-                Err(error) => return Err(failure(&error)),
-            }
-        }
-        Ok(HandRunResult {
-            run,
-            values: self.plan.runs[run].clone(),
-            metrics: accumulator.metrics,
-        })
-    }
-
-    /// Simulates every run on all cores (rayon); `progress` is called once per finished run.
-    /// The results come back in run order.
-    pub fn simulate_all(
-        &self,
-        progress: impl Fn() + Sync,
-    ) -> Result<Vec<HandRunResult>, HandSweepError> {
-        in_parallel(self.plan.runs.len(), |run| self.simulate(run), progress)
     }
 }

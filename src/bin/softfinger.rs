@@ -43,6 +43,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
+use softfinger::hand_sweep::LaneCount;
 
 use crate::error::{CliError, CliResult};
 
@@ -271,6 +272,11 @@ struct SweepArguments {
     /// simulate nothing; other engines (the Dask engine in python/) run that plan
     #[arg(long)]
     plan_only: bool,
+    /// Runs a hand-file sweep advances together on each thread (1, 2, 4 or 8; default 4): their
+    /// plants share one pass of the equations, and a lane whose run ends takes the next run at
+    /// once; every run's results are bit for bit those of --lanes 1 (one run at a time)
+    #[arg(long, value_name = "N", value_parser = lane_count)]
+    lanes: Option<LaneCount>,
 }
 
 #[derive(Debug, Args)]
@@ -292,6 +298,14 @@ fn positive_seconds(text: &str) -> Result<f64, String> {
     } else {
         Err(format!("{value} s: must be a finite time > 0"))
     }
+}
+
+/// Parses a lane count: 1, 2, 4 or 8.
+fn lane_count(text: &str) -> Result<LaneCount, String> {
+    let count = text
+        .parse()
+        .map_err(|_| format!("`{text}` is not a lane count: use 1, 2, 4 or 8"))?;
+    LaneCount::new(count)
 }
 
 /// Parses a gamma mode by its name.
@@ -327,7 +341,9 @@ fn execute(command: Command) -> CliResult<()> {
         Command::Sweep(arguments) if arguments.plan_only => {
             sweep::plan(&arguments.sweep, &arguments.out, &print)
         }
-        Command::Sweep(arguments) => sweep::command(&arguments.sweep, &arguments.out, &print),
+        Command::Sweep(arguments) => {
+            sweep::command(&arguments.sweep, arguments.lanes, &arguments.out, &print)
+        }
         Command::Hand(HandArguments {
             action: Some(HandAction::Import(arguments)),
             ..

@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-use softfinger::hand_sweep::{axis_unit, GraspMetrics, HandRunResult, HandSweep};
+use softfinger::hand_sweep::{axis_unit, GraspMetrics, HandRunResult, HandSweep, LaneCount};
 use softfinger::sweep::SweepPlan;
 
 use crate::error::{CliError, CliResult};
@@ -14,69 +14,6 @@ use crate::sweep_output::{
     axis_value_text, grid_groups, simulate_with_progress, write_atomically, CellMarks,
 };
 use crate::table::{significant, Table};
-
-/// The metric columns of runs.csv after the axes: name and unit.
-fn metric_columns(sweep: &HandSweep) -> Vec<String> {
-    let mut names: Vec<String> = [
-        "min_friction_margin",
-        "slip_risk_samples",
-        "min_normal_force",
-        "max_position_error",
-        "max_rotation_error",
-    ]
-    .map(String::from)
-    .to_vec();
-    names.extend(
-        sweep
-            .base
-            .object
-            .degrees_of_freedom
-            .iter()
-            .map(|dof| format!("max_error_{}", dof.name())),
-    );
-    names.extend(["samples", "diverged", "diverged_at"].map(String::from));
-    names
-}
-
-/// A run's metric values in the order of [`metric_columns`] (empty: not diverged).
-fn metric_values(metrics: &GraspMetrics) -> Vec<String> {
-    let mut values = vec![
-        format!("{:?}", metrics.min_friction_margin),
-        metrics.slip_risk_samples.to_string(),
-        format!("{:?}", metrics.min_normal_force),
-        format!("{:?}", metrics.max_position_error),
-        format!("{:?}", metrics.max_rotation_error),
-    ];
-    values.extend(metrics.max_error.iter().map(|error| format!("{error:?}")));
-    values.extend([
-        metrics.samples.to_string(),
-        u8::from(metrics.diverged_at.is_some()).to_string(),
-        metrics
-            .diverged_at
-            .map_or(String::new(), |time| format!("{time:?}")),
-    ]);
-    values
-}
-
-/// runs.csv: the run index, the axis values and the metrics of every run; numbers read back
-/// exactly.
-fn runs_csv(sweep: &HandSweep, results: &[HandRunResult]) -> CliResult<Vec<u8>> {
-    let failure = |cause: csv::Error| CliError::new(format!("cannot format the CSV: {cause}"));
-    let mut writer = csv::Writer::from_writer(Vec::new());
-    let header = std::iter::once("run".to_string())
-        .chain(sweep.plan.axes.iter().cloned())
-        .chain(metric_columns(sweep));
-    writer.write_record(header).map_err(failure)?;
-    for result in results {
-        let row = std::iter::once(result.run.to_string())
-            .chain(result.values.iter().map(|value| format!("{value:?}")))
-            .chain(metric_values(&result.metrics));
-        writer.write_record(row).map_err(failure)?;
-    }
-    writer
-        .into_inner()
-        .map_err(|cause| CliError::new(format!("cannot format the CSV: {cause}")))
-}
 
 /// The mark of a robustness-map cell: `D t` where the run diverged at t, `S n` where n
 /// samples were at slip risk, empty otherwise.
@@ -229,20 +166,25 @@ fn summary(sweep: &HandSweep, results: &[HandRunResult], seconds: f64) -> String
     )
 }
 
-/// Runs a hand-file sweep and writes runs.csv, summary.md and, for grids of two or more axes,
-/// grasp-map-N.png and tracking-map-N.png into `out`.
+/// Runs a hand-file sweep, `lanes` runs at a time on each thread, and writes runs.csv,
+/// summary.md and, for grids of two or more axes, grasp-map-N.png and tracking-map-N.png into
+/// `out`.
 pub fn command(
     plan: SweepPlan,
+    lanes: LaneCount,
     out: &Path,
     print: &dyn Fn(&str) -> CliResult<()>,
 ) -> CliResult<()> {
     let sweep = HandSweep::from_plan(plan).map_err(|error| CliError::new(error.to_string()))?;
     std::fs::create_dir_all(out).map_err(|cause| CliError::file("create", out, cause))?;
     let (results, seconds) = simulate_with_progress(sweep.plan.runs.len(), |progress| {
-        sweep.simulate_all(progress)
+        sweep.simulate_all(lanes, progress)
     })?;
     let files: [PathBuf; 2] = [out.join("runs.csv"), out.join("summary.md")];
-    write_atomically(&files[0], &runs_csv(&sweep, &results)?)?;
+    let csv = sweep
+        .runs_csv(&results)
+        .map_err(|cause| CliError::new(format!("cannot format the CSV: {cause}")))?;
+    write_atomically(&files[0], &csv)?;
     write_atomically(&files[1], summary(&sweep, &results, seconds).as_bytes())?;
     for file in &files {
         print(&format!("{}\n", file.display()))?;
@@ -257,11 +199,13 @@ pub fn command(
         .filter(|r| r.metrics.diverged_at.is_some())
         .count();
     print(&format!(
-        "{} runs of {} s in {:.2} s ({:.1} runs/s on {} threads), {diverged} diverged\n",
+        "{} runs of {} s in {:.2} s ({:.1} runs/s on {} threads, {} lanes each), {diverged} \
+         diverged\n",
         results.len(),
         sweep.t_stop,
         seconds,
         results.len() as f64 / seconds,
-        rayon::current_num_threads()
+        rayon::current_num_threads(),
+        lanes.count()
     ))
 }

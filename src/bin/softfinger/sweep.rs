@@ -4,6 +4,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use softfinger::hand_sweep::LaneCount;
 use softfinger::metrics::Metrics;
 use softfinger::sweep::{RunResult, Sweep, SweepPlan};
 
@@ -233,11 +234,24 @@ fn summary(sweep: &Sweep, results: &[RunResult], seconds: f64) -> String {
 }
 
 /// Runs the sweep in `path` and writes runs.csv, sweep.png and summary.md into `out`; a sweep
-/// whose base is a hand file goes to [`hand_sweep::command`].
-pub fn command(path: &Path, out: &Path, print: &dyn Fn(&str) -> CliResult<()>) -> CliResult<()> {
+/// whose base is a hand file goes to [`hand_sweep::command`] with `lanes` (default 4), which a
+/// scenario sweep refuses.
+pub fn command(
+    path: &Path,
+    lanes: Option<LaneCount>,
+    out: &Path,
+    print: &dyn Fn(&str) -> CliResult<()>,
+) -> CliResult<()> {
     let plan = SweepPlan::load(path).map_err(|error| CliError::new(error.to_string()))?;
     if softfinger::hand_sweep::is_hand_file(&plan.base) {
-        return hand_sweep::command(plan, out, print);
+        return hand_sweep::command(plan, lanes.unwrap_or_default(), out, print);
+    }
+    if lanes.is_some() {
+        return Err(CliError::new(format!(
+            "{}: --lanes runs hand-file sweeps in lanes; the base {} is a scenario",
+            path.display(),
+            plan.base.display()
+        )));
     }
     let sweep = Sweep::load(path).map_err(|error| CliError::new(error.to_string()))?;
     std::fs::create_dir_all(out).map_err(|cause| CliError::file("create", out, cause))?;

@@ -152,3 +152,40 @@ def test_chunks_adapt_to_the_sweep_and_the_cluster():
     assert softfinger.chunk_size(longer, 2) == 125  # ten times longer runs, ten times fewer
     assert numpy.array_equal(numpy.concatenate([c.runs for c in softfinger.chunks(plan, 1250)]),
                              plan.runs)
+
+
+#: A hand sweep of 8 runs of 0.2 s of the spatial grasp; the delayed mode's runs diverge at
+#: 0.15-0.19 s, in the middle of every chunk of 3 and of the lanes.
+HAND = ('base = "BASE"\nt_stop = 0.2\n[grid]\n"fingers[*].fingertip.friction" = [0.3, 0.8]\n'
+        '"controller.gamma_mode" = ["model", "delayed"]\n'
+        '"controller.internal_force" = [2.0, 6.0]\n')
+
+
+def test_a_hand_sweep_in_lanes_equals_the_cli_in_process_and_on_a_local_cluster(
+        local_cluster_client, softfinger_cli, tmp_path):
+    import pickle
+
+    hand = REPOSITORY / "examples" / "hands" / "spatial-three-finger.toml"
+    sweep = tmp_path / "hand-sweep.toml"
+    sweep.write_text(HAND.replace("BASE", str(hand)))
+    expected = cli_sweep(softfinger_cli, sweep, tmp_path / "cli")
+    plan = softfinger.plan(sweep)
+    assert plan.is_hand_sweep and plan.periods_per_run == 100
+    table = softfinger.sweep(plan)
+    assert table.names == list(read_csv(tmp_path / "cli" / "runs.csv")[0])
+    assert table["diverged"].tolist() == [0, 0, 1, 1] * 2
+    table.write_csv(tmp_path / "runs.csv")
+    assert (tmp_path / "runs.csv").read_bytes() == expected
+    for index, row in enumerate(read_csv(tmp_path / "cli" / "runs.csv")):
+        for name, text in row.items():
+            value = table[name][index]
+            assert (numpy.isnan(value) if text == "" else value == float(text)), (index, name)
+    # A chunk pickles with its hand file's text and runs in lanes in the calling thread.
+    chunk = pickle.loads(pickle.dumps(plan.chunk(1, 6)))
+    assert chunk.is_hand_sweep and chunk.first_run == 1
+    for lanes in (1, 2, 8):
+        rows = chunk.simulate(parallel=False, lanes=lanes)
+        assert numpy.array_equal(rows, table.metrics[1:6], equal_nan=True), lanes
+    with pytest.raises(ValueError, match="3 lanes: use 1, 2, 4 or 8"):
+        chunk.simulate(lanes=3)
+    assert engine_csv(local_cluster_client, sweep, chunk_size=3) == expected

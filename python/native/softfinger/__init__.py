@@ -137,12 +137,13 @@ class HandResult(Table):
 
 class SweepResult(Table):
     """A sweep's runs: the columns of ``softfinger sweep``'s runs.csv (``run`` as integers,
-    the axes, the metrics; ``contact_lost_at`` NaN where contact was never lost)."""
+    the axes, the metrics of :attr:`Plan.metric_columns`; ``contact_lost_at`` NaN where contact
+    was never lost, a hand sweep's ``diverged_at`` NaN where the run did not diverge)."""
 
     def __init__(self, plan, metrics):
         columns = {"run": numpy.arange(len(plan))}
         columns.update(zip(plan.axes, plan.runs.T))
-        columns.update(zip(METRIC_COLUMNS, metrics.T))
+        columns.update(zip(plan.metric_columns, metrics.T))
         super().__init__(columns)
         self.plan = plan
         self.metrics = metrics
@@ -250,9 +251,10 @@ def progress_bar(total, enabled):
 
 
 def sweep(sweep_file, progress=False):
-    """Runs every run of a sweep (path, TOML text, dict or :class:`Plan`) on all cores in this
-    process: a :class:`SweepResult` equal to ``softfinger sweep``'s runs.csv, with a tqdm
-    progress bar when `progress`."""
+    """Runs every run of a sweep (path, TOML text, dict or :class:`Plan`; its base a scenario
+    or a hand file) on all cores in this process: a :class:`SweepResult` equal to ``softfinger
+    sweep``'s runs.csv, with a tqdm progress bar when `progress`. A hand sweep runs 4 runs at a
+    time on each core, in lanes (each run bit for bit its scalar run)."""
     plan = sweep_file if isinstance(sweep_file, Plan) else Plan(sweep_file)
     bar = progress_bar(len(plan), progress)
     parts = []
@@ -264,5 +266,5 @@ def sweep(sweep_file, progress=False):
     finally:
         if bar is not None:
             bar.close()
-    metrics = numpy.concatenate(parts) if parts else numpy.empty((0, len(METRIC_COLUMNS)))
+    metrics = numpy.concatenate(parts) if parts else numpy.empty((0, len(plan.metric_columns)))
     return SweepResult(plan, metrics)

@@ -8,7 +8,8 @@ cluster whose scheduler is at --scheduler (tcp://HOST:8786); `fmu` runs them thr
 closed-loop FMU in fmpy on such a cluster, to check the FMU against the core. Writes
 DIR/runs.csv with the same columns and rows as `softfinger sweep` (atomically), shows progress
 on standard error, and prints the file and, last, `N runs in S s (R runs/s)` (the time of the
-simulation, from the first chunk submitted to the last result).
+simulation, from the first chunk submitted to the last result). A sweep of a hand file runs
+its runs in lanes, 4 at a time in every thread (the `local` and `dask` engines).
 """
 
 import argparse
@@ -85,6 +86,9 @@ def main():
         plan = softfinger.plan(options.sweep)
     except softfinger.SoftfingerError as error:
         sys.exit(f"error: {error}")
+    if options.engine == "fmu" and plan.is_hand_sweep:
+        sys.exit(f"error: {options.sweep} sweeps a hand file: the fmu engine runs scenario sweeps "
+                 "through SoftFingerManipulation.fmu; use --engine local or dask")
     options.out.mkdir(parents=True, exist_ok=True)
     metrics, seconds = simulate(options, plan)
     path = options.out / "runs.csv"

@@ -21,7 +21,8 @@ RETRIES = 3
 
 
 def simulate_chunk(chunk):
-    """One task on a worker: the chunk's runs in the core, one after the other."""
+    """One task on a worker: the chunk's runs in the core in the worker's thread (a hand
+    sweep's 4 at a time, in lanes)."""
     return chunk.simulate(parallel=False)
 
 
@@ -45,7 +46,7 @@ def run_sweep(client, plan, on_progress=None, fmu_contents=None, chunk_size=None
     for chunk in softfinger.chunks(plan, size):
         future = client.submit(function, *extra, chunk, retries=RETRIES, pure=False)
         futures[future] = chunk.first_run
-    metrics = numpy.empty((len(plan), len(softfinger.METRIC_COLUMNS)))
+    metrics = numpy.empty((len(plan), len(plan.metric_columns)))
     for future in as_completed(futures):
         rows = future.result()
         start = futures[future]

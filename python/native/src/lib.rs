@@ -12,6 +12,7 @@ mod convert;
 mod errors;
 mod hand_import;
 mod plan;
+mod study;
 
 use numpy::PyArray1;
 use pyo3::exceptions::PyValueError;

@@ -111,17 +111,17 @@ fn laned_sweeps_write_the_scalar_sweeps_runs_csv_byte_for_byte() {
 /// A run that records its object pose and contact events after every period.
 struct RecordedRun {
     closed_loop: GeneralClosedLoop,
-    periods_left: u32,
+    periods: usize,
     poses: Vec<([f64; 3], [f64; 4], u64)>,
     diverged_at: Option<f64>,
 }
 
 impl RecordedRun {
-    fn new(description: &HandDescription, periods: u32) -> RecordedRun {
+    fn new(description: &HandDescription, periods: usize) -> RecordedRun {
         let hand = HandModel::new(description).unwrap();
         RecordedRun {
             closed_loop: GeneralClosedLoop::new(&hand).unwrap(),
-            periods_left: periods,
+            periods,
             poses: Vec::new(),
             diverged_at: None,
         }
@@ -129,26 +129,26 @@ impl RecordedRun {
 }
 
 impl LanedRun for RecordedRun {
-    fn closed_loop(&mut self) -> &mut GeneralClosedLoop {
-        &mut self.closed_loop
+    fn period_ended(&mut self, outcome: Result<(), GeneralError>) {
+        if let Err(error) = outcome {
+            let GeneralError::Diverged { time } = error else {
+                panic!("a period failed: {error}");
+            };
+            self.diverged_at = Some(time);
+            return;
+        }
+        let plant = self.closed_loop.plant();
+        let pose = plant.object_pose();
+        self.poses
+            .push((pose.position, pose.orientation, plant.contact_events()));
     }
 
     fn is_running(&self) -> bool {
-        self.periods_left > 0
+        self.diverged_at.is_none() && self.poses.len() < self.periods
     }
 
-    fn period_ended(&mut self, outcome: Result<(), GeneralError>) {
-        self.periods_left -= 1;
-        match outcome {
-            Ok(()) => {
-                let plant = self.closed_loop.plant();
-                let pose = plant.object_pose();
-                let events = plant.contact_events();
-                self.poses.push((pose.position, pose.orientation, events));
-            }
-            Err(GeneralError::Diverged { time }) => self.diverged_at = Some(time),
-            Err(error) => panic!("a period failed: {error}"),
-        }
+    fn closed_loop(&mut self) -> &mut GeneralClosedLoop {
+        &mut self.closed_loop
     }
 }
 
@@ -156,7 +156,7 @@ impl LanedRun for RecordedRun {
 /// early, and one with another control period (its lane waits for the others' turns).
 fn runs() -> Vec<RecordedRun> {
     let base = HandDescription::load(&spatial_hand_file()).unwrap();
-    let with = |change: &dyn Fn(&mut HandDescription), periods: u32| {
+    let with = |change: &dyn Fn(&mut HandDescription), periods: usize| {
         let mut description = base.clone();
         change(&mut description);
         RecordedRun::new(&description, periods)

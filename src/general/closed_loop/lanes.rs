@@ -46,34 +46,10 @@ pub fn run_in_lanes<const L: usize, Run: LanedRun>(
     let mut buffer: Vec<LaneRun<'static>> = Vec::with_capacity(L);
     loop {
         refill(&mut lanes, L, &mut queue, &mut finish);
-        let Some(first) = lanes.first_mut() else {
+        if lanes.is_empty() {
             return;
-        };
-        let period = first.closed_loop().hand().control_period();
-        let occupied = lanes.len();
-        let mut advanced = [false; L];
-        let mut runs = recycle(std::mem::take(&mut buffer));
-        for (lane, run) in lanes.iter_mut().enumerate() {
-            let closed_loop = run.closed_loop();
-            advanced[lane] = closed_loop.hand().control_period() == period;
-            if advanced[lane] {
-                runs.push(closed_loop.lane_run());
-            }
         }
-        let waited = runs.len() < occupied;
-        let results = advance_in_lanes::<L>(&mut runs, period);
-        buffer = recycle(runs);
-        let mut ended = [false; L];
-        let advanced_lanes = lanes
-            .iter_mut()
-            .enumerate()
-            .filter(|(lane, _)| advanced[*lane]);
-        for ((lane, run), result) in advanced_lanes.zip(results) {
-            let outcome = result.and_then(|()| run.closed_loop().sample_after_advance());
-            ended[lane] = outcome.is_err();
-            run.period_ended(outcome);
-            ended[lane] |= !run.is_running();
-        }
+        let (ended, waited) = one_period::<L, Run>(&mut lanes, &mut buffer);
         // From the back, so that swap_remove only moves lanes already visited.
         for lane in (0..lanes.len()).rev() {
             if ended[lane] {
@@ -84,6 +60,41 @@ pub fn run_in_lanes<const L: usize, Run: LanedRun>(
             lanes.rotate_left(1);
         }
     }
+}
+
+/// One control period of the lanes (at least one): the plants of the first lane's control
+/// period advance together, then each of those loops takes its sample. Returns which lanes'
+/// runs have ended, and whether a lane waited (its hand has another period).
+fn one_period<const L: usize, Run: LanedRun>(
+    lanes: &mut [Run],
+    buffer: &mut Vec<LaneRun<'static>>,
+) -> ([bool; L], bool) {
+    let period = lanes[0].closed_loop().hand().control_period();
+    let occupied = lanes.len();
+    let mut advanced = [false; L];
+    let mut runs = recycle(std::mem::take(buffer));
+    for (lane, run) in lanes.iter_mut().enumerate() {
+        let closed_loop = run.closed_loop();
+        advanced[lane] = closed_loop.hand().control_period() == period;
+        if advanced[lane] {
+            runs.push(closed_loop.lane_run());
+        }
+    }
+    let waited = runs.len() < occupied;
+    let results = advance_in_lanes::<L>(&mut runs, period);
+    *buffer = recycle(runs);
+    let mut ended = [false; L];
+    let advanced_lanes = lanes
+        .iter_mut()
+        .enumerate()
+        .filter(|(lane, _)| advanced[*lane]);
+    for ((lane, run), result) in advanced_lanes.zip(results) {
+        let outcome = result.and_then(|()| run.closed_loop().sample_after_advance());
+        ended[lane] = outcome.is_err();
+        run.period_ended(outcome);
+        ended[lane] |= !run.is_running();
+    }
+    (ended, waited)
 }
 
 /// Fills `lanes` up to `width` runs from `queue`; a run that needs no period is finished at once.

@@ -1,7 +1,7 @@
 //! Runs in lanes (issue 27): every run of a laned sweep is its scalar run, bit for bit, also
 //! when runs of the queue diverge or end early and their lanes take the next runs. The CLI's
-//! runs.csv of `--lanes 1` and `--lanes 2/4/8` are byte-identical, and the closed loops that
-//! `run_in_lanes` carries end where `run_alone` puts them.
+//! runs.csv of `--lanes 1` and `--lanes 2/4/8` are byte-identical, the closed loops that
+//! `run_in_lanes` carries end where `run_alone` puts them, and other lane counts are refused.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -234,4 +234,41 @@ impl LanedRun for Numbered {
     fn period_ended(&mut self, outcome: Result<(), GeneralError>) {
         self.run.period_ended(outcome);
     }
+}
+
+#[test]
+fn lane_counts_other_than_1_2_4_8_and_lanes_for_a_scenario_sweep_are_refused() {
+    let directory =
+        std::env::temp_dir().join(format!("softfinger-lanes-refused-{}", std::process::id()));
+    std::fs::create_dir_all(&directory).unwrap();
+    let scenario_sweep = directory.join("scenario.toml");
+    let case_b = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenarios/case-b.toml");
+    std::fs::write(
+        &scenario_sweep,
+        format!(
+            "base = {:?}\n[grid]\nK = [500.0]\n",
+            case_b.to_str().unwrap()
+        ),
+    )
+    .unwrap();
+    for (sweep, lanes, expected) in [
+        (sweep_file(&directory), "3", "3 lanes: use 1, 2, 4 or 8"),
+        (sweep_file(&directory), "four", "`four` is not a lane count"),
+        (
+            scenario_sweep,
+            "4",
+            "--lanes runs hand-file sweeps in lanes",
+        ),
+    ] {
+        let output = Command::new(env!("CARGO_BIN_EXE_softfinger"))
+            .args(["sweep", sweep.to_str().unwrap(), "--lanes", lanes, "--out"])
+            .arg(directory.join("out"))
+            .output()
+            .expect("the softfinger binary runs");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "--lanes {lanes}: {stderr}");
+        assert!(stderr.contains(expected), "--lanes {lanes}: {stderr}");
+        assert!(!directory.join("out").join("runs.csv").exists());
+    }
+    std::fs::remove_dir_all(&directory).unwrap();
 }

@@ -15,7 +15,7 @@ use crate::sweep::{SweepError, SweepPlan};
 
 mod lanes;
 mod table;
-pub use lanes::LaneCount;
+pub use crate::general::LaneCount;
 
 /// A hand-file sweep or one of its runs that cannot be used; the message names the sweep file,
 /// the run and the key.

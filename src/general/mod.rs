@@ -35,7 +35,7 @@ mod plant;
 mod scalar;
 mod terms;
 
-pub use closed_loop::lanes::{run_alone, run_in_lanes, LanedRun};
+pub use closed_loop::lanes::{run_all, run_alone, run_in_lanes, LaneCount, LanedRun};
 pub use closed_loop::state_vector::{LoopStateError, LoopStateLabel};
 pub use closed_loop::GeneralClosedLoop;
 pub use controller::{GeneralMeasurement, GeneralReference, HandControllerData};

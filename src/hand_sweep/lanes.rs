@@ -8,49 +8,8 @@ use std::sync::Mutex;
 
 use super::{GraspAccumulator, HandRunResult, HandSweep, HandSweepError};
 use crate::general::{
-    run_alone, run_in_lanes, GeneralClosedLoop, GeneralError, HandModel, LanedRun,
+    run_all, run_alone, GeneralClosedLoop, GeneralError, HandModel, LaneCount, LanedRun,
 };
-
-/// How many runs a thread advances together (`softfinger sweep --lanes`). Every run's results
-/// are bit for bit those of the scalar path ([`LaneCount::One`]).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum LaneCount {
-    /// One run at a time: the scalar closed loop.
-    One,
-    /// Two runs.
-    Two,
-    /// Four runs (four doubles make one AVX2 register).
-    #[default]
-    Four,
-    /// Eight runs.
-    Eight,
-}
-
-impl LaneCount {
-    /// The lane counts there are, as numbers.
-    pub const ALLOWED: [usize; 4] = [1, 2, 4, 8];
-
-    /// The lane count `count`, or an error naming the allowed ones.
-    pub fn new(count: usize) -> Result<LaneCount, String> {
-        match count {
-            1 => Ok(LaneCount::One),
-            2 => Ok(LaneCount::Two),
-            4 => Ok(LaneCount::Four),
-            8 => Ok(LaneCount::Eight),
-            _ => Err(format!("{count} lanes: use 1, 2, 4 or 8")),
-        }
-    }
-
-    /// The number of lanes.
-    pub fn count(self) -> usize {
-        match self {
-            LaneCount::One => 1,
-            LaneCount::Two => 2,
-            LaneCount::Four => 4,
-            LaneCount::Eight => 8,
-        }
-    }
-}
 
 /// One run under way: its closed loop, its metrics so far and the periods it has left.
 struct HandRun {
@@ -216,7 +175,7 @@ impl HandSweep {
                 }
             });
         let mut results = Vec::new();
-        let mut finish = |hand_run: HandRun| {
+        let finish = |hand_run: HandRun| {
             let run = hand_run.run;
             match self.end(hand_run) {
                 Ok(result) => results.push(result),
@@ -224,15 +183,7 @@ impl HandSweep {
             }
             progress();
         };
-        match lanes {
-            LaneCount::One => queue.for_each(|mut hand_run| {
-                run_alone(&mut hand_run);
-                finish(hand_run);
-            }),
-            LaneCount::Two => run_in_lanes::<2, _>(queue, finish),
-            LaneCount::Four => run_in_lanes::<4, _>(queue, finish),
-            LaneCount::Eight => run_in_lanes::<8, _>(queue, finish),
-        }
+        run_all(lanes, queue, finish);
         results
     }
 }

@@ -5,7 +5,50 @@
 
 use super::GeneralClosedLoop;
 use crate::general::error::GeneralError;
-use crate::general::lanes::{advance_in_lanes, LaneRun};
+// One path per item: the module graph (scripts/check-module-graph) reads the item's file.
+use crate::general::lanes::advance_in_lanes;
+use crate::general::lanes::LaneRun;
+
+/// How many runs a thread advances together (`softfinger sweep --lanes`) in [`run_all`]. Every
+/// run's results are bit for bit those of the scalar path ([`LaneCount::One`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum LaneCount {
+    /// One run at a time: the scalar closed loop.
+    One,
+    /// Two runs.
+    Two,
+    /// Four runs (four doubles make one AVX2 register).
+    #[default]
+    Four,
+    /// Eight runs.
+    Eight,
+}
+
+impl LaneCount {
+    /// The lane counts there are, as numbers.
+    pub const ALLOWED: [usize; 4] = [1, 2, 4, 8];
+
+    /// The lane count `count`, or an error naming the allowed ones.
+    pub fn new(count: usize) -> Result<LaneCount, String> {
+        match count {
+            1 => Ok(LaneCount::One),
+            2 => Ok(LaneCount::Two),
+            4 => Ok(LaneCount::Four),
+            8 => Ok(LaneCount::Eight),
+            _ => Err(format!("{count} lanes: use 1, 2, 4 or 8")),
+        }
+    }
+
+    /// The number of lanes.
+    pub fn count(self) -> usize {
+        match self {
+            LaneCount::One => 1,
+            LaneCount::Two => 2,
+            LaneCount::Four => 4,
+            LaneCount::Eight => 8,
+        }
+    }
+}
 
 /// A run that the lanes carry: its closed loop and what it makes of every period.
 pub trait LanedRun {
@@ -29,6 +72,24 @@ pub fn run_alone<Run: LanedRun>(run: &mut Run) {
         if failed {
             break;
         }
+    }
+}
+
+/// Runs every run of `queue` to its end, `lanes` at a time ([`run_in_lanes`]; one lane:
+/// [`run_alone`], the scalar path), and hands each to `finish` as it ends.
+pub fn run_all<Run: LanedRun>(
+    lanes: LaneCount,
+    queue: impl IntoIterator<Item = Run>,
+    mut finish: impl FnMut(Run),
+) {
+    match lanes {
+        LaneCount::One => queue.into_iter().for_each(|mut run| {
+            run_alone(&mut run);
+            finish(run);
+        }),
+        LaneCount::Two => run_in_lanes::<2, _>(queue, finish),
+        LaneCount::Four => run_in_lanes::<4, _>(queue, finish),
+        LaneCount::Eight => run_in_lanes::<8, _>(queue, finish),
     }
 }
 

@@ -171,6 +171,9 @@ def test_a_hand_sweep_in_lanes_equals_the_cli_in_process_and_on_a_local_cluster(
     expected = cli_sweep(softfinger_cli, sweep, tmp_path / "cli")
     plan = softfinger.plan(sweep)
     assert plan.is_hand_sweep and plan.periods_per_run == 100
+    # Chunks that fill the lanes: 4 runs per thread (one chunk of 8 on 2 cores in process).
+    assert softfinger.chunk_size(plan, 2) == 4
+    assert softfinger.chunk_size(plan, 2, threads_per_chunk=2) == 8
     table = softfinger.sweep(plan)
     assert table.names == list(read_csv(tmp_path / "cli" / "runs.csv")[0])
     assert table["diverged"].tolist() == [0, 0, 1, 1] * 2

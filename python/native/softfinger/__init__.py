@@ -44,6 +44,7 @@ __all__ = [
     "PAPER_CASES",
     "HandError",
     "HandResult",
+    "LANES",
     "ModelImportError",
     "Plan",
     "RunResult",
@@ -71,6 +72,10 @@ PERIODS_PER_CHUNK = 1_000_000
 
 #: Chunks per worker (or core): the others pick up the share of a slow or lost one.
 CHUNKS_PER_WORKER = 8
+
+#: Runs a thread of a hand sweep advances together (`Plan.simulate`'s default lanes): a chunk
+#: of a hand sweep holds at least this many runs per thread that runs it, so that its lanes fill.
+LANES = 4
 
 
 class Table:
@@ -226,12 +231,15 @@ def plan(sweep_file):
     return Plan(sweep_file)
 
 
-def chunk_size(plan, workers):
+def chunk_size(plan, workers, threads_per_chunk=1):
     """Runs per chunk for `workers` workers (or cores): about :data:`CHUNKS_PER_WORKER`
-    chunks each, and no chunk of more than :data:`PERIODS_PER_CHUNK` control periods."""
+    chunks each, and no chunk of more than :data:`PERIODS_PER_CHUNK` control periods; for a
+    hand sweep at least :data:`LANES` runs per thread of the `threads_per_chunk` that run a
+    chunk."""
     balanced = math.ceil(len(plan) / (max(1, workers) * CHUNKS_PER_WORKER))
     affordable = max(1, int(PERIODS_PER_CHUNK // max(1.0, plan.periods_per_run)))
-    return max(1, min(balanced, affordable))
+    filled = LANES * threads_per_chunk if plan.is_hand_sweep else 1
+    return max(1, filled, min(balanced, affordable))
 
 
 def chunks(plan, size):
@@ -259,7 +267,8 @@ def sweep(sweep_file, progress=False):
     bar = progress_bar(len(plan), progress)
     parts = []
     try:
-        for chunk in chunks(plan, chunk_size(plan, os.cpu_count() or 1)):
+        cores = os.cpu_count() or 1
+        for chunk in chunks(plan, chunk_size(plan, cores, threads_per_chunk=cores)):
             parts.append(chunk.simulate())
             if bar is not None:
                 bar.update(len(chunk))

@@ -4,7 +4,7 @@
 //! `run_in_lanes` carries end where `run_alone` puts them, and other lane counts are refused.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Output};
 
 use softfinger::general::{
     run_alone, run_in_lanes, GeneralClosedLoop, GeneralError, HandDescription, HandModel, LanedRun,
@@ -19,31 +19,43 @@ fn spatial_hand_file() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/hands/spatial-three-finger.toml")
 }
 
+/// A fresh directory for one test.
+fn scratch(test: &str) -> PathBuf {
+    let directory = std::env::temp_dir().join(format!("softfinger-{test}-{}", std::process::id()));
+    std::fs::create_dir_all(&directory).unwrap();
+    directory
+}
+
+/// A sweep file `name`.toml in `directory` of the base file `base` with `body` after it.
+fn sweep_of(directory: &Path, name: &str, base: &Path, body: &str) -> PathBuf {
+    let sweep = directory.join(format!("{name}.toml"));
+    let text = format!("base = {:?}\n{body}", base.to_str().unwrap());
+    std::fs::write(&sweep, text).unwrap();
+    sweep
+}
+
 /// 12 runs of 0.25 s: friction x gamma mode x internal force, so that the delayed mode's runs
 /// (3-5 and 9-11, unstable: docs/model.md) diverge in the middle of the queue, at 0.15-0.19 s.
 fn sweep_file(directory: &Path) -> PathBuf {
-    let sweep = directory.join("lanes.toml");
-    std::fs::write(
-        &sweep,
-        format!(
-            "base = {:?}\nt_stop = 0.25\n[grid]\n\
-             \"fingers[*].fingertip.friction\" = [0.3, 0.8]\n\
-             \"controller.gamma_mode\" = [\"model\", \"delayed\"]\n\
-             \"controller.internal_force\" = [2.0, 4.0, 6.0]\n",
-            spatial_hand_file().to_str().unwrap()
-        ),
-    )
-    .unwrap();
-    sweep
+    let grid = "t_stop = 0.25\n[grid]\n\
+                \"fingers[*].fingertip.friction\" = [0.3, 0.8]\n\
+                \"controller.gamma_mode\" = [\"model\", \"delayed\"]\n\
+                \"controller.internal_force\" = [2.0, 4.0, 6.0]\n";
+    sweep_of(directory, "lanes", &spatial_hand_file(), grid)
+}
+
+/// `softfinger sweep SWEEP --lanes LANES --out OUT`.
+fn sweep_in_lanes(sweep: &Path, lanes: &str, out: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_softfinger"))
+        .args(["sweep", sweep.to_str().unwrap(), "--lanes", lanes, "--out"])
+        .arg(out)
+        .output()
+        .expect("the softfinger binary runs")
 }
 
 /// runs.csv of `softfinger sweep --lanes LANES`.
 fn runs_csv(sweep: &Path, out: &Path, lanes: &str) -> String {
-    let output = Command::new(env!("CARGO_BIN_EXE_softfinger"))
-        .args(["sweep", sweep.to_str().unwrap(), "--lanes", lanes, "--out"])
-        .arg(out)
-        .output()
-        .expect("the softfinger binary runs");
+    let output = sweep_in_lanes(sweep, lanes, out);
     assert!(
         output.status.success(),
         "--lanes {lanes}: {}",
@@ -59,8 +71,7 @@ fn runs_csv(sweep: &Path, out: &Path, lanes: &str) -> String {
 
 #[test]
 fn laned_sweeps_write_the_scalar_sweeps_runs_csv_byte_for_byte() {
-    let directory = std::env::temp_dir().join(format!("softfinger-lanes-{}", std::process::id()));
-    std::fs::create_dir_all(&directory).unwrap();
+    let directory = scratch("lanes");
     let sweep = sweep_file(&directory);
     let scalar = runs_csv(&sweep, &directory.join("lanes-1"), "1");
     let mut reader = csv::Reader::from_reader(scalar.as_bytes());
@@ -238,19 +249,9 @@ impl LanedRun for Numbered {
 
 #[test]
 fn lane_counts_other_than_1_2_4_8_and_lanes_for_a_scenario_sweep_are_refused() {
-    let directory =
-        std::env::temp_dir().join(format!("softfinger-lanes-refused-{}", std::process::id()));
-    std::fs::create_dir_all(&directory).unwrap();
-    let scenario_sweep = directory.join("scenario.toml");
+    let directory = scratch("lanes-refused");
     let case_b = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenarios/case-b.toml");
-    std::fs::write(
-        &scenario_sweep,
-        format!(
-            "base = {:?}\n[grid]\nK = [500.0]\n",
-            case_b.to_str().unwrap()
-        ),
-    )
-    .unwrap();
+    let scenario_sweep = sweep_of(&directory, "scenario", &case_b, "[grid]\nK = [500.0]\n");
     for (sweep, lanes, expected) in [
         (sweep_file(&directory), "3", "3 lanes: use 1, 2, 4 or 8"),
         (sweep_file(&directory), "four", "`four` is not a lane count"),
@@ -260,11 +261,7 @@ fn lane_counts_other_than_1_2_4_8_and_lanes_for_a_scenario_sweep_are_refused() {
             "--lanes runs hand-file sweeps in lanes",
         ),
     ] {
-        let output = Command::new(env!("CARGO_BIN_EXE_softfinger"))
-            .args(["sweep", sweep.to_str().unwrap(), "--lanes", lanes, "--out"])
-            .arg(directory.join("out"))
-            .output()
-            .expect("the softfinger binary runs");
+        let output = sweep_in_lanes(&sweep, lanes, &directory.join("out"));
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert_eq!(output.status.code(), Some(2), "--lanes {lanes}: {stderr}");
         assert!(stderr.contains(expected), "--lanes {lanes}: {stderr}");

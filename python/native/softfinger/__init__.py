@@ -44,6 +44,7 @@ __all__ = [
     "PAPER_CASES",
     "HandError",
     "HandResult",
+    "LANES",
     "ModelImportError",
     "Plan",
     "RunResult",
@@ -71,6 +72,10 @@ PERIODS_PER_CHUNK = 1_000_000
 
 #: Chunks per worker (or core): the others pick up the share of a slow or lost one.
 CHUNKS_PER_WORKER = 8
+
+#: Runs a thread of a hand sweep advances together (`Plan.simulate`'s default lanes): a chunk
+#: of a hand sweep holds at least this many runs per thread that runs it, so that its lanes fill.
+LANES = 4
 
 
 class Table:
@@ -137,12 +142,13 @@ class HandResult(Table):
 
 class SweepResult(Table):
     """A sweep's runs: the columns of ``softfinger sweep``'s runs.csv (``run`` as integers,
-    the axes, the metrics; ``contact_lost_at`` NaN where contact was never lost)."""
+    the axes, the metrics of :attr:`Plan.metric_columns`; ``contact_lost_at`` NaN where contact
+    was never lost, a hand sweep's ``diverged_at`` NaN where the run did not diverge)."""
 
     def __init__(self, plan, metrics):
         columns = {"run": numpy.arange(len(plan))}
         columns.update(zip(plan.axes, plan.runs.T))
-        columns.update(zip(METRIC_COLUMNS, metrics.T))
+        columns.update(zip(plan.metric_columns, metrics.T))
         super().__init__(columns)
         self.plan = plan
         self.metrics = metrics
@@ -225,12 +231,15 @@ def plan(sweep_file):
     return Plan(sweep_file)
 
 
-def chunk_size(plan, workers):
+def chunk_size(plan, workers, threads_per_chunk=1):
     """Runs per chunk for `workers` workers (or cores): about :data:`CHUNKS_PER_WORKER`
-    chunks each, and no chunk of more than :data:`PERIODS_PER_CHUNK` control periods."""
+    chunks each, and no chunk of more than :data:`PERIODS_PER_CHUNK` control periods; for a
+    hand sweep at least :data:`LANES` runs per thread of the `threads_per_chunk` that run a
+    chunk."""
     balanced = math.ceil(len(plan) / (max(1, workers) * CHUNKS_PER_WORKER))
     affordable = max(1, int(PERIODS_PER_CHUNK // max(1.0, plan.periods_per_run)))
-    return max(1, min(balanced, affordable))
+    filled = LANES * threads_per_chunk if plan.is_hand_sweep else 1
+    return max(1, filled, min(balanced, affordable))
 
 
 def chunks(plan, size):
@@ -250,19 +259,21 @@ def progress_bar(total, enabled):
 
 
 def sweep(sweep_file, progress=False):
-    """Runs every run of a sweep (path, TOML text, dict or :class:`Plan`) on all cores in this
-    process: a :class:`SweepResult` equal to ``softfinger sweep``'s runs.csv, with a tqdm
-    progress bar when `progress`."""
+    """Runs every run of a sweep (path, TOML text, dict or :class:`Plan`; its base a scenario
+    or a hand file) on all cores in this process: a :class:`SweepResult` equal to ``softfinger
+    sweep``'s runs.csv, with a tqdm progress bar when `progress`. A hand sweep runs 4 runs at a
+    time on each core, in lanes (each run bit for bit its scalar run)."""
     plan = sweep_file if isinstance(sweep_file, Plan) else Plan(sweep_file)
     bar = progress_bar(len(plan), progress)
     parts = []
     try:
-        for chunk in chunks(plan, chunk_size(plan, os.cpu_count() or 1)):
+        cores = os.cpu_count() or 1
+        for chunk in chunks(plan, chunk_size(plan, cores, threads_per_chunk=cores)):
             parts.append(chunk.simulate())
             if bar is not None:
                 bar.update(len(chunk))
     finally:
         if bar is not None:
             bar.close()
-    metrics = numpy.concatenate(parts) if parts else numpy.empty((0, len(METRIC_COLUMNS)))
+    metrics = numpy.concatenate(parts) if parts else numpy.empty((0, len(plan.metric_columns)))
     return SweepResult(plan, metrics)

@@ -12,7 +12,7 @@ use super::error::{invalid, HandFileError};
 use super::grasp::GraspSolver;
 use super::hand::{ControllerSettings, Finger, HandModel, InitialState, Joint, ObjectModel};
 use super::joint::JointInfo;
-use super::kinematics::{contact_map, FingerAngles, FingerTerms, Inverse, UNSET_ANGLES};
+use super::kinematics::{contact_map, FingerAngles, FingerTerms, UNSET_ANGLES};
 use super::object::ObjectDegreeOfFreedom;
 use super::terms::gravity_wrench;
 use crate::trajectory::TrapezoidalTrajectory;
@@ -374,7 +374,6 @@ impl Placement<'_> {
             (q, &mut self.angles),
             self.gravity,
             &self.frame,
-            Inverse::Needed,
         );
     }
 

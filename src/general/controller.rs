@@ -7,7 +7,7 @@ use nalgebra::{Vector3, Vector4};
 
 use super::error::{ensure_length, GeneralError};
 use super::hand::HandModel;
-use super::kinematics::{FingerAngles, Inverse, UNSET_ANGLES};
+use super::kinematics::{FingerAngles, UNSET_ANGLES};
 use super::object::ObjectPose;
 use super::terms::{Configuration, HandTerms, Twist};
 
@@ -132,8 +132,7 @@ impl HandControllerData {
             twist,
             torsion: &self.law.torsion,
         };
-        self.terms
-            .configure(hand, &at, &mut self.angles, Inverse::Needed);
+        self.terms.configure(hand, &at, &mut self.angles);
         match measurement.contact_forces {
             Some(forces) => {
                 for (i, force) in forces.chunks_exact(4).enumerate() {

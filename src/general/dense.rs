@@ -4,7 +4,7 @@
 use nalgebra::storage::{RawStorage, RawStorageMut};
 use nalgebra::{DMatrix, Dim, Matrix, Matrix4};
 
-use super::scalar::{Arithmetic, Real};
+use super::scalar::Arithmetic;
 
 /// out = alpha a b + beta out, by plain loops: nalgebra's gemm hands matrices above a small
 /// size to matrixmultiply, which allocates packing buffers on every call.
@@ -118,7 +118,8 @@ pub(crate) fn cholesky_in_place<T: Arithmetic, R: Dim, C: Dim, S: RawStorageMut<
 
 /// [`cholesky_solve`] with a factor in the leading b.len() x b.len() block of 4 x 4 storage
 /// (a finger's): one copy per length up to four, so that the loops have fixed bounds.
-pub(crate) fn cholesky_solve_small<T: Real>(factor: &Matrix4<T>, b: &mut [T]) {
+#[inline(always)]
+pub(crate) fn cholesky_solve_small<T: Arithmetic>(factor: &Matrix4<T>, b: &mut [T]) {
     match b.len() {
         0 => {}
         1 => cholesky_solve_fixed::<T, 1>(factor, b),
@@ -128,7 +129,7 @@ pub(crate) fn cholesky_solve_small<T: Real>(factor: &Matrix4<T>, b: &mut [T]) {
     }
 }
 
-fn cholesky_solve_fixed<T: Real, const N: usize>(factor: &Matrix4<T>, b: &mut [T]) {
+fn cholesky_solve_fixed<T: Arithmetic, const N: usize>(factor: &Matrix4<T>, b: &mut [T]) {
     if let Some(b) = b.first_chunk_mut::<N>() {
         cholesky_solve(&factor.fixed_view::<N, N>(0, 0), b);
     }
@@ -137,7 +138,7 @@ fn cholesky_solve_fixed<T: Real, const N: usize>(factor: &Matrix4<T>, b: &mut [T
 /// Solves L L^T x = b in place with the factor of [`cholesky_in_place`] in the leading
 /// b.len() x b.len() block of `factor`.
 #[inline]
-pub(crate) fn cholesky_solve<T: Real, R: Dim, C: Dim, S: RawStorage<T, R, C>>(
+pub(crate) fn cholesky_solve<T: Arithmetic, R: Dim, C: Dim, S: RawStorage<T, R, C>>(
     factor: &Matrix<T, R, C, S>,
     b: &mut [T],
 ) {

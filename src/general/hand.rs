@@ -8,12 +8,12 @@ use super::description::{HandDescription, DEFAULT_INTEGRATOR_TOLERANCE};
 use super::integrator::Integrator;
 use super::joint::{JointInfo, JointKind};
 use super::object::{ObjectDegreeOfFreedom, ObjectPose};
-use super::scalar::Real;
+use super::scalar::Arithmetic;
 use crate::parameters::GammaMode;
 use crate::trajectory::TrapezoidalTrajectory;
 
 /// One joint of a chain, in SI units, axis normalised.
-#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub(crate) struct Joint {
     pub kind: JointKind,
     /// Unit axis in the frame before the joint.
@@ -60,9 +60,23 @@ impl Finger {
         self.joints.len()
     }
 
+    /// Whether `other` has this finger's chain, inertias and contact geometry: the fingertip's
+    /// stiffness, damping and friction may differ (they are per lane, or the controller's).
+    fn same_chain(&self, other: &Finger) -> bool {
+        self.base_position == other.base_position
+            && self.base_rotation == other.base_rotation
+            && self.joints == other.joints
+            && self.first_joint == other.first_joint
+            && self.tip_offset == other.tip_offset
+            && self.tip_axis == other.tip_axis
+            && self.active == other.active
+            && self.contact_rotation == other.contact_rotation
+            && self.undeformed_center == other.undeformed_center
+    }
+
     /// Contact frame in the world for an object orientation.
     #[inline]
-    pub fn contact_frame<T: Real>(&self, object_rotation: &Matrix3<T>) -> Matrix3<T> {
+    pub fn contact_frame<T: Arithmetic>(&self, object_rotation: &Matrix3<T>) -> Matrix3<T> {
         object_rotation * T::lift(&self.contact_rotation)
     }
 
@@ -70,7 +84,7 @@ impl Finger {
     /// [`Finger::contact_frame`] at `object_rotation`) (m): fingertip centre minus its
     /// undeformed place on the object, eq. (3).
     #[inline]
-    pub fn deformation_position<T: Real>(
+    pub fn deformation_position<T: Arithmetic>(
         &self,
         frame: &Matrix3<T>,
         tip_position: &Vector3<T>,
@@ -128,6 +142,24 @@ pub struct HandModel {
 }
 
 impl HandModel {
+    /// Whether runs of this hand and of `other` can share SIMD lanes
+    /// (`general::lanes::advance_in_lanes`): the same finger chains and inertias, contact
+    /// geometry, gravity, object DOFs, integrator and control period. Fingertip stiffness,
+    /// damping and friction, the object's mass and inertia, the controller's settings and the
+    /// task may differ.
+    pub fn can_share_lanes(&self, other: &HandModel) -> bool {
+        self.fingers.len() == other.fingers.len()
+            && self
+                .fingers
+                .iter()
+                .zip(&other.fingers)
+                .all(|(finger, theirs)| finger.same_chain(theirs))
+            && self.gravity == other.gravity
+            && self.dofs == other.dofs
+            && self.integrator() == other.integrator()
+            && self.control_period() == other.control_period()
+    }
+
     /// The hand's identifier (from the file).
     pub fn name(&self) -> &str {
         &self.description.name

@@ -22,15 +22,15 @@ pub enum Integrator {
 /// An explicit Runge-Kutta method: stages k_0..k_{s-1} with k_0 = f(x), the new state
 /// x + h sum b_r k_r, and for an embedded pair the error weights of k_0..k_{s-1} and of
 /// f(new state) (first same as last).
-pub(super) struct Tableau {
-    pub(super) nodes: &'static [&'static [f64]],
-    pub(super) weights: &'static [f64],
-    pub(super) error: Option<(&'static [f64], f64)>,
-    pub(super) order: f64,
+pub(crate) struct Tableau {
+    pub(crate) nodes: &'static [&'static [f64]],
+    pub(crate) weights: &'static [f64],
+    pub(crate) error: Option<(&'static [f64], f64)>,
+    pub(crate) order: f64,
 }
 
 /// Dormand and Prince (1980), RK5(4)7M.
-pub(super) const DORMAND_PRINCE: Tableau = Tableau {
+pub(crate) const DORMAND_PRINCE: Tableau = Tableau {
     nodes: &[
         &[],
         &[1.0 / 5.0],

@@ -9,7 +9,7 @@ use super::dense::{cholesky_in_place, cholesky_solve_small};
 use super::hand::{Finger, HandModel, Joint};
 use super::joint::JointKind;
 use super::object::ObjectPose;
-use super::scalar::{AngleBase, Arithmetic, Real};
+use super::scalar::{AngleBase, Arithmetic, Masked, Real};
 
 mod velocity;
 
@@ -104,14 +104,6 @@ fn axis_rotation<T: Arithmetic>(axis: &Vector3<f64>, sin: T, cos: T) -> Matrix3<
     )
 }
 
-/// Whether a configuration also factors the weighted Gram matrix behind G^+ (the controller
-/// and eq. 20's terms need it; the plant's dynamics do not).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Inverse {
-    Needed,
-    NotNeeded,
-}
-
 /// Output of one velocity pass.
 #[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
 pub(crate) struct VelocityTerms<T: Arithmetic = f64> {
@@ -131,7 +123,7 @@ impl<T: Arithmetic> Default for VelocityTerms<T> {
 }
 
 #[inline]
-fn skew<T: Real>(v: &Vector3<T>) -> Matrix3<T> {
+fn skew<T: Arithmetic>(v: &Vector3<T>) -> Matrix3<T> {
     let zero = T::zero();
     Matrix3::new(zero, -v.z, v.y, v.z, zero, -v.x, -v.y, v.x, zero)
 }
@@ -302,29 +294,77 @@ impl<T: Arithmetic> FingerTerms<T> {
     }
 }
 
+impl<T: Masked> FingerTerms<T> {
+    /// Frames, Jacobians, I* and gravity forces at joint positions `q` (sines from the
+    /// joints' bases `bases`), without the generalised inverse.
+    #[inline(always)]
+    pub fn configure_state(
+        &mut self,
+        finger: &Finger,
+        (q, bases): (&[T], &mut T::Bases),
+        gravity: &Vector3<f64>,
+    ) {
+        let sines = T::joint_sines(&finger.joints, q, bases);
+        self.configure_with_sines(finger, q, &sines, gravity);
+        self.inverse_ready = false;
+    }
+
+    /// v <- I*^-1 v (length n).
+    #[inline(always)]
+    pub fn mass_solve(&self, v: &mut [T]) {
+        cholesky_solve_small(&self.mass_factor, v);
+    }
+
+    /// out = G^T f.
+    #[inline(always)]
+    pub fn jacobian_transpose_times(&self, f: &Vector4<T>, out: &mut [T]) {
+        // Element by element: a slice copy of at most four values would call memcpy.
+        for (k, value) in out[..self.joint_count].iter_mut().enumerate() {
+            *value = self.jacobian.column(k).dot(f);
+        }
+    }
+
+    /// The same terms with every number mapped by `value` (one lane of laned terms).
+    pub fn map_values<U: Arithmetic>(&self, value: impl Fn(T) -> U + Copy) -> FingerTerms<U> {
+        let vectors = |set: &JointVectors<T>| set.map(|vector| vector.map(value));
+        FingerTerms {
+            joint_count: self.joint_count,
+            origin: vectors(&self.origin),
+            axis: vectors(&self.axis),
+            position: vectors(&self.position),
+            center_of_mass: vectors(&self.center_of_mass),
+            inertia_world: self.inertia_world.map(|matrix| matrix.map(value)),
+            linear_jacobian: self.linear_jacobian.map(|set| vectors(&set)),
+            angular_jacobian: self.angular_jacobian.map(|set| vectors(&set)),
+            tip_position: self.tip_position.map(value),
+            tip_rotation: self.tip_rotation.map(value),
+            tip_axis: self.tip_axis.map(value),
+            jacobian: self.jacobian.map(value),
+            mass: self.mass.map(value),
+            mass_factor: self.mass_factor.map(value),
+            mass_ok: self.mass_ok,
+            gram_factor: self.gram_factor.map(value),
+            gram_ok: self.gram_ok,
+            inverse_ready: self.inverse_ready,
+            weight: self.weight.map(value),
+            gravity_torque: self.gravity_torque.map(value),
+        }
+    }
+}
+
 impl<T: Real> FingerTerms<T> {
-    /// Frames, Jacobians, I*, gravity forces and, when asked, the factor of the weighted Gram
-    /// matrix at joint positions `q` (sines from `angles`); `contact_frame` is the contact
-    /// frame in the world (it sets which world directions are active).
+    /// [`FingerTerms::configure_state`] and the factor of the weighted Gram matrix behind G^+;
+    /// `contact_frame` is the contact frame in the world (it sets which world directions are
+    /// active).
     pub fn configure(
         &mut self,
         finger: &Finger,
         (q, angles): (&[T], &mut FingerAngles),
         gravity: &Vector3<f64>,
         contact_frame: &Matrix3<T>,
-        inverse: Inverse,
     ) {
-        let mut sines = [(T::zero(), T::one()); MAX_FINGER_JOINTS];
-        for (j, joint) in finger.joints.iter().enumerate() {
-            if joint.kind == JointKind::Revolute {
-                sines[j] = q[j].joint_sin_cos(&mut angles[j]);
-            }
-        }
-        self.configure_with_sines(finger, q, &sines, gravity);
-        self.inverse_ready = false;
-        if inverse == Inverse::Needed {
-            self.factor_inverse(finger, contact_frame);
-        }
+        self.configure_state(finger, (q, angles), gravity);
+        self.factor_inverse(finger, contact_frame);
     }
 
     /// The factor of the weighted Gram matrix behind G^+ at the configured joint positions,
@@ -385,23 +425,10 @@ impl<T: Real> FingerTerms<T> {
         cholesky_solve_small(&self.gram_factor, &mut out[..self.joint_count]);
     }
 
-    /// v <- I*^-1 v (length n).
-    pub fn mass_solve(&self, v: &mut [T]) {
-        cholesky_solve_small(&self.mass_factor, v);
-    }
-
     /// out = I* v.
     pub fn mass_times(&self, v: &[T], out: &mut [T]) {
         for k in 0..self.joint_count {
             out[k] = (0..self.joint_count).fold(T::zero(), |sum, l| sum + self.mass[(k, l)] * v[l]);
-        }
-    }
-
-    /// out = G^T f.
-    pub fn jacobian_transpose_times(&self, f: &Vector4<T>, out: &mut [T]) {
-        // Element by element: a slice copy of at most four values would call memcpy.
-        for (k, value) in out[..self.joint_count].iter_mut().enumerate() {
-            *value = self.jacobian.column(k).dot(f);
         }
     }
 }
@@ -410,7 +437,10 @@ impl<T: Real> FingerTerms<T> {
 /// fingertip centre, [I, -[r]x; 0, n^T] with the arm r = p_tip - p_o and n the contact normal
 /// (world), eqs. (4)-(6) as W R.
 #[inline]
-pub(crate) fn contact_map<T: Real>(arm: &Vector3<T>, normal: &Vector3<T>) -> SMatrix<T, 4, 6> {
+pub(crate) fn contact_map<T: Arithmetic>(
+    arm: &Vector3<T>,
+    normal: &Vector3<T>,
+) -> SMatrix<T, 4, 6> {
     let mut map = SMatrix::<T, 4, 6>::zeros();
     map.fixed_view_mut::<3, 3>(0, 0).fill_with_identity();
     map.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-skew(arm)));
@@ -456,7 +486,6 @@ impl HandModel {
             (joint_positions, &mut UNSET_ANGLES.clone()),
             &self.gravity,
             &frame,
-            Inverse::Needed,
         );
         terms
     }

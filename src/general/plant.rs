@@ -8,7 +8,7 @@ use nalgebra::DVector;
 
 use super::error::{ensure_length, GeneralError};
 use super::hand::HandModel;
-use super::kinematics::{Inverse, UNSET_ANGLES};
+use super::kinematics::UNSET_ANGLES;
 use super::object::ObjectPose;
 use super::terms::HandTerms;
 
@@ -17,14 +17,18 @@ mod data;
 mod energy;
 mod equations;
 pub(super) mod outputs;
+mod stages;
 mod stepping;
 
 pub use data::HandData;
 pub(crate) use data::Layout;
 use data::{ContactSet, Stepper};
+pub(crate) use stages::{error_norm, Stages};
+pub(crate) use stepping::Progress;
 
+pub(crate) use equations::configure;
 pub(crate) use equations::object_coordinates_full;
-use equations::{configure, normalise, pose};
+use equations::{normalise, pose};
 
 impl HandData {
     /// The plant at the description's initial state: fingers placed at the initial
@@ -47,7 +51,7 @@ impl HandData {
             .copy_from_slice(&hand.initial.torsion);
         let mut plant = HandData {
             layout,
-            stepper: Stepper::new(hand, &state),
+            stepper: Stepper::new(hand),
             state,
             torques: vec![0.0; layout.joints],
             closed: vec![false; layout.fingers],
@@ -68,7 +72,6 @@ impl HandData {
             hand,
             self.layout,
             self.state.as_slice(),
-            Inverse::NotNeeded,
         );
         match set {
             ContactSet::Implied => self.terms.set_forces(hand, None),
@@ -83,13 +86,7 @@ impl HandData {
     /// The terms at the state completed for a controller sampling it: every finger's
     /// generalised inverse factored in. The closed loop's one forward pass per sample.
     pub(crate) fn forward_control(&mut self, hand: &HandModel) -> &HandTerms {
-        for (finger, (terms, contact)) in hand
-            .fingers
-            .iter()
-            .zip(self.terms.fingers.iter_mut().zip(&self.terms.contacts))
-        {
-            terms.factor_inverse(finger, &contact.frame);
-        }
+        self.terms.factor_inverses(hand);
         &self.terms
     }
 

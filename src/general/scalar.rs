@@ -1,13 +1,16 @@
 //! The scalar the plant's equations are evaluated in: `f64` to simulate, or a dual number
 //! (value and directional derivative, forward-mode automatic differentiation) for the exact
 //! partial derivatives an FMU reports. The kinematics, contact forces and dynamics are written
-//! once, generic over [`Real`]; the parts that need only the field's arithmetic (the finger's
-//! frames, Jacobians and inertia) over [`Arithmetic`], which the sweep's lanes
-//! (`general::lanes`) have too.
+//! once, generic over [`Masked`] (the field's arithmetic with comparisons that give one answer
+//! per lane), which the sweep's lanes (`general::lanes`) have too; what needs an ordered field
+//! (the generalised inverses, the object's rotation vector) over [`Real`].
 
 use nalgebra::{ClosedAddAssign, ClosedDivAssign, ClosedMulAssign, ClosedSubAssign};
 use nalgebra::{RealField, SMatrix, Scalar};
 use num_dual::Dual64;
+
+use super::joint::JointKind;
+use super::kinematics::{FingerAngles, JointSines, MAX_FINGER_JOINTS};
 
 /// The arithmetic of a scalar: the four operations, constants, the square root and a sign
 /// test, which the lanes do element by element.
@@ -34,8 +37,86 @@ pub(crate) trait Arithmetic:
     fn is_positive(self) -> bool;
 }
 
+/// The plant's right-hand side needs, beyond the arithmetic, comparisons and a choice between
+/// two values; in lanes each lane has its own answer (a mask), so that no lane's value depends
+/// on another's. Every operation is, lane by lane, the `f64` one.
+pub(crate) trait Masked: Arithmetic {
+    /// One truth value per lane: `bool` for a single value.
+    type Mask: Copy + std::fmt::Debug + Default + PartialEq;
+    /// Where a finger's revolute joints take their sines from: [`FingerAngles`] for a single
+    /// run, one set per lane for lanes.
+    type Bases: Clone + std::fmt::Debug;
+
+    /// Whether `self > other` (false for NaN), per lane.
+    fn greater(self, other: Self) -> Self::Mask;
+    /// Whether `self >= other` (false for NaN), per lane.
+    fn greater_or_equal(self, other: Self) -> Self::Mask;
+    /// Both masks, per lane.
+    fn both(first: Self::Mask, second: Self::Mask) -> Self::Mask;
+    /// `when_true` where the mask holds, `when_false` elsewhere, per lane.
+    fn select(mask: Self::Mask, when_true: Self, when_false: Self) -> Self;
+    /// (sin, cos) of each revolute joint's angle among `q`, from the joints' bases (see
+    /// [`AngleBase`]); prismatic joints' entries stay (0, 1).
+    fn joint_sines(
+        joints: &[crate::general::hand::Joint],
+        q: &[Self],
+        bases: &mut Self::Bases,
+    ) -> JointSines<Self>;
+}
+
 /// A real scalar of the plant's equations.
-pub(crate) trait Real: Arithmetic + RealField {
+pub(crate) trait Real: Masked<Mask = bool, Bases = FingerAngles> + RealField {}
+
+impl<T: Masked<Mask = bool, Bases = FingerAngles> + RealField> Real for T {}
+
+/// A single value's mask is its truth value, and its sines come from the joints' bases
+/// (`f64`) or the library (dual numbers, see [`SineSource`]).
+impl<T: Arithmetic + SineSource + PartialOrd> Masked for T {
+    type Mask = bool;
+    type Bases = FingerAngles;
+
+    #[inline(always)]
+    fn greater(self, other: T) -> bool {
+        self > other
+    }
+
+    #[inline(always)]
+    fn greater_or_equal(self, other: T) -> bool {
+        self >= other
+    }
+
+    #[inline(always)]
+    fn both(first: bool, second: bool) -> bool {
+        first && second
+    }
+
+    #[inline(always)]
+    fn select(mask: bool, when_true: T, when_false: T) -> T {
+        if mask {
+            when_true
+        } else {
+            when_false
+        }
+    }
+
+    #[inline(always)]
+    fn joint_sines(
+        joints: &[crate::general::hand::Joint],
+        q: &[T],
+        bases: &mut FingerAngles,
+    ) -> JointSines<T> {
+        let mut sines = [(T::zero(), T::one()); MAX_FINGER_JOINTS];
+        for (j, joint) in joints.iter().enumerate() {
+            if joint.kind == JointKind::Revolute {
+                sines[j] = q[j].joint_sin_cos(&mut bases[j]);
+            }
+        }
+        sines
+    }
+}
+
+/// Where a single value's joint sines come from.
+pub(crate) trait SineSource: Sized {
     /// (sin, cos) of a joint angle, from the joint's base angle when near it (see
     /// [`AngleBase`]).
     fn joint_sin_cos(self, base: &mut AngleBase) -> (Self, Self);
@@ -58,7 +139,8 @@ impl Arithmetic for f64 {
     }
 }
 
-impl Real for f64 {
+impl SineSource for f64 {
+    #[inline(always)]
     fn joint_sin_cos(self, base: &mut AngleBase) -> (f64, f64) {
         base.sin_cos(self)
     }
@@ -81,7 +163,7 @@ impl Arithmetic for Dual64 {
 
 /// Dual numbers take the library's sine and cosine, whose derivatives are exact; the base
 /// serves the simulation's `f64` stages only.
-impl Real for Dual64 {
+impl SineSource for Dual64 {
     fn joint_sin_cos(self, _base: &mut AngleBase) -> (Dual64, Dual64) {
         nalgebra::ComplexField::sin_cos(self)
     }

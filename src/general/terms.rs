@@ -3,19 +3,23 @@
 //! contact forces, the object's inertia and bias wrench), and the eq. (20) building blocks
 //! both evaluate from it (Q(x), I* G^+ x, the split of A_dot nu, the weight wrench).
 
-use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3, Vector4};
+use nalgebra::{Matrix3, Matrix4, Matrix6, SMatrix, Vector3, Vector4};
 
 use super::dense::{cholesky_in_place, cholesky_solve};
 use super::hand::{Finger, HandModel};
-use super::kinematics::{contact_map, FingerAngles, FingerTerms, Inverse, VelocityTerms};
-use super::scalar::Real;
+use super::kinematics::{contact_map, FingerTerms, VelocityTerms};
+use super::scalar::{Arithmetic, Masked, Real};
 
 pub(crate) type Twist<T = f64> = SMatrix<T, 6, 1>;
 pub(crate) type ContactMap<T = f64> = SMatrix<T, 4, 6>;
 
 /// Per-contact quantities at one state.
 #[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
-pub(crate) struct ContactTerms<T: Real = f64> {
+#[serde(bound(
+    serialize = "T: serde::Serialize, T::Mask: serde::Serialize",
+    deserialize = "T: serde::Deserialize<'de>, T::Mask: serde::Deserialize<'de>"
+))]
+pub(crate) struct ContactTerms<T: Masked = f64> {
     /// Contact frame in the world (columns inward normal, tangent 1, tangent 2).
     pub frame: Matrix3<T>,
     /// A = W R block (4 x 6, world components).
@@ -34,11 +38,12 @@ pub(crate) struct ContactTerms<T: Real = f64> {
     pub force: Vector4<T>,
     /// The same in world components (moment about the normal last).
     pub force_world: Vector4<T>,
-    pub closed: bool,
+    /// Whether the contact is closed (per lane in lanes).
+    pub closed: T::Mask,
 }
 
 /// An open contact with everything zero (the frame too, until configured).
-impl<T: Real> Default for ContactTerms<T> {
+impl<T: Masked> Default for ContactTerms<T> {
     fn default() -> Self {
         ContactTerms {
             frame: Matrix3::zeros(),
@@ -50,12 +55,12 @@ impl<T: Real> Default for ContactTerms<T> {
             rate: Vector4::zeros(),
             force: Vector4::zeros(),
             force_world: Vector4::zeros(),
-            closed: false,
+            closed: T::Mask::default(),
         }
     }
 }
 
-impl<T: Real> ContactTerms<T> {
+impl<T: Masked> ContactTerms<T> {
     /// A nu from A's parts (the arm r and the normal n) rather than its 4 x 6 product:
     /// [v + omega x r; n . omega].
     #[inline]
@@ -78,7 +83,7 @@ impl<T: Real> ContactTerms<T> {
 
 /// A state to configure [`HandTerms`] at.
 #[derive(Clone, Copy)]
-pub(crate) struct Configuration<'a, T: Real> {
+pub(crate) struct Configuration<'a, T: Masked> {
     /// Joint positions phi (rad or m).
     pub joint_positions: &'a [T],
     /// Joint velocities (rad/s or m/s).
@@ -95,7 +100,11 @@ pub(crate) struct Configuration<'a, T: Real> {
 
 /// Everything the plant and the controller evaluate at one state, preallocated.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
-pub(crate) struct HandTerms<T: Real = f64> {
+#[serde(bound(
+    serialize = "T: serde::Serialize, T::Mask: serde::Serialize",
+    deserialize = "T: serde::Deserialize<'de>, T::Mask: serde::Deserialize<'de>"
+))]
+pub(crate) struct HandTerms<T: Masked = f64> {
     pub fingers: Vec<FingerTerms<T>>,
     pub contacts: Vec<ContactTerms<T>>,
     /// phi_dot^T P* phi_dot per joint.
@@ -111,6 +120,36 @@ pub(crate) struct HandTerms<T: Real = f64> {
     pub bias_wrench: Twist<T>,
     /// Active twist indices.
     pub active: Vec<usize>,
+    /// The hand's parameters that the equations take, in this scalar.
+    pub constants: PlantConstants<T>,
+}
+
+/// The parameters of a hand that enter the plant's equations and may differ between runs
+/// that share lanes (a sweep's axes), in the equations' scalar: per lane in lanes, the hand's
+/// own values lifted otherwise.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+pub(crate) struct PlantConstants<T: Arithmetic = f64> {
+    /// Each fingertip's K and B, contact frame (N/m, N m/rad; N s/m, N m s/rad).
+    pub stiffness: Vec<Matrix4<T>>,
+    pub damping: Vec<Matrix4<T>>,
+    /// The object's mass (kg), its weight m g (N, world) and its inertia about the centre of
+    /// mass in its own frame (kg m^2).
+    pub object_mass: T,
+    pub weight: Vector3<T>,
+    pub object_inertia: Matrix3<T>,
+}
+
+impl<T: Arithmetic> PlantConstants<T> {
+    /// `hand`'s parameters in this scalar.
+    pub fn of(hand: &HandModel) -> PlantConstants<T> {
+        PlantConstants {
+            stiffness: hand.fingers.iter().map(|f| T::lift(&f.stiffness)).collect(),
+            damping: hand.fingers.iter().map(|f| T::lift(&f.damping)).collect(),
+            object_mass: T::from(hand.object.mass),
+            weight: T::lift(&(hand.gravity * hand.object.mass)),
+            object_inertia: T::lift(&hand.object.inertia),
+        }
+    }
 }
 
 /// [m g; -omega x I_w omega]: the object's weight and gyroscopic moment (world).
@@ -120,28 +159,53 @@ pub(crate) fn gravity_wrench<T: Real>(
     rotation: &Matrix3<T>,
     omega: &Vector3<T>,
 ) -> Twist<T> {
-    weight_and_gyroscopic(hand, &world_inertia(hand, rotation), omega)
+    let inertia = world_inertia(&T::lift(&hand.object.inertia), rotation);
+    weight_and_gyroscopic(
+        &T::lift(&(hand.gravity * hand.object.mass)),
+        &inertia,
+        omega,
+    )
 }
 
 /// The object's inertia about its centre of mass in world components, R I R^T (kg m^2).
 #[inline]
-fn world_inertia<T: Real>(hand: &HandModel, rotation: &Matrix3<T>) -> Matrix3<T> {
-    rotation * T::lift(&hand.object.inertia) * rotation.transpose()
+fn world_inertia<T: Arithmetic>(inertia: &Matrix3<T>, rotation: &Matrix3<T>) -> Matrix3<T> {
+    rotation * inertia * rotation.transpose()
 }
 
-/// [m g; -omega x I_w omega] for the world inertia `inertia`.
+/// [m g; -omega x I_w omega] for the weight `force` and the world inertia `inertia`.
 #[inline]
-fn weight_and_gyroscopic<T: Real>(
-    hand: &HandModel,
+fn weight_and_gyroscopic<T: Arithmetic>(
+    force: &Vector3<T>,
     inertia: &Matrix3<T>,
     omega: &Vector3<T>,
 ) -> Twist<T> {
-    let force: Vector3<T> = T::lift(&(hand.gravity * hand.object.mass));
     let moment = -omega.cross(&(inertia * omega));
     Twist::new(force.x, force.y, force.z, moment.x, moment.y, moment.z)
 }
 
 impl<T: Real> HandTerms<T> {
+    /// Kinematics, inertias, A, deformations and their rates at the state `at`, the sines of
+    /// the joint angles from `angles` (one set per finger), and every finger's generalised
+    /// inverse (for a controller).
+    pub fn configure(&mut self, hand: &HandModel, at: &Configuration<T>, angles: &mut [T::Bases]) {
+        self.configure_state(hand, at, angles);
+        self.factor_inverses(hand);
+    }
+
+    /// Every finger's factor of the generalised inverse at the configured state.
+    pub fn factor_inverses(&mut self, hand: &HandModel) {
+        for (finger, (terms, contact)) in hand
+            .fingers
+            .iter()
+            .zip(self.fingers.iter_mut().zip(&self.contacts))
+        {
+            terms.factor_inverse(finger, &contact.frame);
+        }
+    }
+}
+
+impl<T: Masked> HandTerms<T> {
     pub fn new(hand: &HandModel) -> HandTerms<T> {
         HandTerms {
             fingers: hand.fingers.iter().map(FingerTerms::new).collect(),
@@ -158,17 +222,18 @@ impl<T: Real> HandTerms<T> {
                 .iter()
                 .map(|d| d.twist_index())
                 .collect(),
+            constants: PlantConstants::of(hand),
         }
     }
 
     /// Kinematics, inertias, A, deformations and their rates at the state `at`, the sines of
-    /// the joint angles from `angles` (one set per finger).
-    pub fn configure(
+    /// the joint angles from `angles` (one set per finger), without the generalised inverses.
+    #[inline(always)]
+    pub fn configure_state(
         &mut self,
         hand: &HandModel,
         at: &Configuration<T>,
-        angles: &mut [FingerAngles],
-        inverse: Inverse,
+        angles: &mut [T::Bases],
     ) {
         let Configuration {
             joint_positions: q,
@@ -182,12 +247,12 @@ impl<T: Real> HandTerms<T> {
         self.object_rotation = *object_rotation;
         self.twist = *twist;
         for i in 0..hand.fingers.len() {
-            self.configure_finger(hand, i, (q, qd, torsion), &mut angles[i], inverse);
+            self.configure_finger(hand, i, (q, qd, torsion), &mut angles[i]);
         }
-        let rotational = world_inertia(hand, object_rotation);
-        self.configure_object_inertia(hand, &rotational);
+        let rotational = world_inertia(&self.constants.object_inertia, object_rotation);
+        self.configure_object_inertia(&rotational);
         let omega = Vector3::new(twist[3], twist[4], twist[5]);
-        self.bias_wrench = weight_and_gyroscopic(hand, &rotational, &omega);
+        self.bias_wrench = weight_and_gyroscopic(&self.constants.weight, &rotational, &omega);
     }
 
     /// Finger i's kinematics and velocity pass, and its contact: frame, map A, deformation
@@ -199,8 +264,7 @@ impl<T: Real> HandTerms<T> {
         hand: &HandModel,
         i: usize,
         (q, qd, torsion): (&[T], &[T], &[T]),
-        angles: &mut FingerAngles,
-        inverse: Inverse,
+        angles: &mut T::Bases,
     ) {
         let finger = &hand.fingers[i];
         let (object_position, object_rotation) = (&self.object_position, &self.object_rotation);
@@ -208,13 +272,7 @@ impl<T: Real> HandTerms<T> {
         let terms = &mut self.fingers[i];
         let contact = &mut self.contacts[i];
         contact.frame = finger.contact_frame(object_rotation);
-        terms.configure(
-            finger,
-            (&q[range.clone()], angles),
-            &hand.gravity,
-            &contact.frame,
-            inverse,
-        );
+        terms.configure_state(finger, (&q[range.clone()], angles), &hand.gravity);
         contact.velocity =
             terms.velocity_pass(finger, &qd[range.clone()], &mut self.coriolis[range]);
         let normal = contact.frame.column(0).into_owned();
@@ -234,8 +292,8 @@ impl<T: Real> HandTerms<T> {
 
     /// The active block of the object's inertia (mass on the translations, the world
     /// rotational inertia `rotational` on the rotations) and its factor.
-    fn configure_object_inertia(&mut self, hand: &HandModel, rotational: &Matrix3<T>) {
-        let mass = T::from(hand.object.mass);
+    fn configure_object_inertia(&mut self, rotational: &Matrix3<T>) {
+        let mass = self.constants.object_mass;
         for (r, &a) in self.active.iter().enumerate() {
             for (c, &b) in self.active.iter().enumerate() {
                 self.object_mass[(r, c)] = if a < 3 || b < 3 {
@@ -254,7 +312,7 @@ impl<T: Real> HandTerms<T> {
         self.object_mass_factor = self.object_mass;
         let translations = self.translation_count();
         for r in 0..translations {
-            self.object_mass_factor[(r, r)] = mass.sqrt();
+            self.object_mass_factor[(r, r)] = mass.square_root();
         }
         let rotations = self.active.len() - translations;
         let positive = cholesky_in_place(
@@ -276,45 +334,40 @@ impl<T: Real> HandTerms<T> {
     /// Contact forces from the deformations, with the contact set given (`closed`) or, when
     /// None, implied by the state: closed while the normal deformation is compressive and the
     /// normal spring-damper force pushes.
-    pub fn set_forces(&mut self, hand: &HandModel, closed: Option<&[bool]>) {
-        for (i, finger) in hand.fingers.iter().enumerate() {
+    pub fn set_forces(&mut self, hand: &HandModel, closed: Option<&[T::Mask]>) {
+        for i in 0..hand.fingers.len() {
             let closed = match closed {
                 Some(set) => set[i],
-                None => self.implied_closed(hand, i),
+                None => self.implied_closed(i),
             };
             let contact = &mut self.contacts[i];
             contact.closed = closed;
-            let force = T::lift(&finger.stiffness) * contact.deformation
-                + T::lift(&finger.damping) * contact.rate;
-            contact.force = if contact.closed {
-                force
-            } else {
-                Vector4::zeros()
-            };
+            let force = self.constants.stiffness[i] * contact.deformation
+                + self.constants.damping[i] * contact.rate;
+            contact.force = force.map(|value| T::select(closed, value, T::zero()));
             self.update_world_force(i);
         }
     }
 
     /// Whether contact i's deformation implies a closed contact: compressive along the normal,
     /// and the normal spring-damper force pushes (no adhesion).
-    pub fn implied_closed(&self, hand: &HandModel, i: usize) -> bool {
-        self.contacts[i].deformation[0] > T::zero() && self.normal_force(hand, i) >= T::zero()
+    #[inline]
+    pub fn implied_closed(&self, i: usize) -> T::Mask {
+        let compressed = self.contacts[i].deformation[0].greater(T::zero());
+        T::both(compressed, self.normal_force(i).greater_or_equal(T::zero()))
     }
 
     /// Finger i's normal spring-damper force K_n d + B_n d_dot (N; the first rows of its K and
     /// B), also while the contact is open.
-    pub fn normal_force(&self, hand: &HandModel, i: usize) -> T {
-        let (finger, contact) = (&hand.fingers[i], &self.contacts[i]);
-        finger
-            .stiffness
+    #[inline]
+    pub fn normal_force(&self, i: usize) -> T {
+        let contact = &self.contacts[i];
+        let (stiffness, damping) = (&self.constants.stiffness[i], &self.constants.damping[i]);
+        stiffness
             .row(0)
-            .map(T::from)
+            .into_owned()
             .dot(&contact.deformation.transpose())
-            + finger
-                .damping
-                .row(0)
-                .map(T::from)
-                .dot(&contact.rate.transpose())
+            + damping.row(0).into_owned().dot(&contact.rate.transpose())
     }
 
     /// force_world from force.

@@ -74,7 +74,7 @@ impl HandData {
     /// contact set can change only where an indicator changes sign.
     pub fn contact_indicators(
         &self,
-        hand: &HandModel,
+        _hand: &HandModel,
         indicators: &mut [f64],
     ) -> Result<(), GeneralError> {
         let expected = CONTACT_INDICATORS_PER_FINGER * self.layout.fingers;
@@ -82,7 +82,7 @@ impl HandData {
         let pairs = indicators.chunks_exact_mut(CONTACT_INDICATORS_PER_FINGER);
         for (i, pair) in pairs.enumerate() {
             pair[0] = self.terms.contacts[i].deformation[0];
-            pair[1] = self.terms.normal_force(hand, i);
+            pair[1] = self.terms.normal_force(i);
         }
         Ok(())
     }
@@ -92,7 +92,7 @@ impl HandData {
     /// [`HandData::contact_events`]).
     pub fn update_contact_set(&mut self, hand: &HandModel) -> bool {
         let changed =
-            (0..self.layout.fingers).any(|i| self.terms.implied_closed(hand, i) != self.closed[i]);
+            (0..self.layout.fingers).any(|i| self.terms.implied_closed(i) != self.closed[i]);
         self.forward(hand, ContactSet::Implied);
         if changed {
             self.contact_events += 1;

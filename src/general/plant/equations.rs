@@ -8,9 +8,9 @@ use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use super::data::{ContactSet, HandData, Layout};
 use crate::general::error::{ensure_count, ensure_length, GeneralError};
 use crate::general::hand::HandModel;
-use crate::general::kinematics::{FingerAngles, Inverse, UNSET_ANGLES};
+use crate::general::kinematics::UNSET_ANGLES;
 use crate::general::object::ObjectPose;
-use crate::general::scalar::Real;
+use crate::general::scalar::{Arithmetic, Masked, Real};
 use crate::general::terms::{Configuration, HandTerms, Twist};
 
 /// The object's pose in a state vector.
@@ -28,30 +28,64 @@ pub(super) fn pose<T: Real>(state: &[T], layout: Layout) -> (Vector3<T>, UnitQua
     )
 }
 
-/// Normalises the orientation quaternion of a state vector.
+/// Normalises the orientation quaternion of a state vector (where its norm is positive).
 #[inline]
-pub(super) fn normalise<T: Real>(state: &mut [T], layout: Layout) {
+pub(crate) fn normalise<T: Masked>(state: &mut [T], layout: Layout) {
     let o = layout.orientation();
     let norm = (0..4)
         .fold(T::zero(), |sum, k| sum + state[o + k] * state[o + k])
-        .sqrt();
-    if norm > T::zero() {
-        for k in 0..4 {
-            state[o + k] /= norm;
-        }
+        .square_root();
+    let positive = norm.greater(T::zero());
+    for k in 0..4 {
+        state[o + k] = T::select(positive, state[o + k] / norm, state[o + k]);
     }
 }
 
-/// Configures `terms` at the state vector `state`, the joint angles' sines from `angles`.
-pub(super) fn configure<T: Real>(
-    (terms, angles): (&mut HandTerms<T>, &mut [FingerAngles]),
+/// The rotation matrix of the unit quaternion (w, x, y, z) = (w, i, j, k), by nalgebra's
+/// formula (`UnitQuaternion::to_rotation_matrix`), in any arithmetic.
+#[inline]
+fn rotation_matrix<T: Arithmetic>([w, i, j, k]: [T; 4]) -> Matrix3<T> {
+    let two = T::from(2.0);
+    let (ww, ii, jj, kk) = (w * w, i * i, j * j, k * k);
+    let (ij, wk, wj) = (i * j * two, w * k * two, w * j * two);
+    let (ik, jk, wi) = (i * k * two, j * k * two, w * i * two);
+    Matrix3::new(
+        ww + ii - jj - kk,
+        ij - wk,
+        wj + ik,
+        wk + ij,
+        ww - ii + jj - kk,
+        jk - wi,
+        ik - wj,
+        wi + jk,
+        ww - ii - jj + kk,
+    )
+}
+
+/// The quaternion product a b of (w, x, y, z) quadruples, by nalgebra's formula.
+#[inline]
+fn quaternion_product<T: Arithmetic>([aw, ai, aj, ak]: [T; 4], [bw, bi, bj, bk]: [T; 4]) -> [T; 4] {
+    [
+        aw * bw - ai * bi - aj * bj - ak * bk,
+        aw * bi + ai * bw + aj * bk - ak * bj,
+        aw * bj - ai * bk + aj * bw + ak * bi,
+        aw * bk + ai * bj - aj * bi + ak * bw,
+    ]
+}
+
+/// Configures `terms` at the state vector `state`, the joint angles' sines from `angles`
+/// (without the generalised inverses).
+#[inline(always)]
+pub(crate) fn configure<T: Masked>(
+    (terms, angles): (&mut HandTerms<T>, &mut [T::Bases]),
     hand: &HandModel,
     layout: Layout,
     state: &[T],
-    inverse: Inverse,
 ) {
-    let (position, rotation) = pose(state, layout);
-    let rotation: Matrix3<T> = rotation.to_rotation_matrix().into_inner();
+    let o = layout.orientation();
+    let p = layout.position();
+    let position = Vector3::new(state[p], state[p + 1], state[p + 2]);
+    let rotation = rotation_matrix([state[o], state[o + 1], state[o + 2], state[o + 3]]);
     let twist = Twist::from_column_slice(&state[layout.twist()..layout.twist() + 6]);
     let at = Configuration {
         joint_positions: &state[..layout.joints],
@@ -61,12 +95,13 @@ pub(super) fn configure<T: Real>(
         twist: &twist,
         torsion: &state[layout.torsion()..layout.torsion() + layout.fingers],
     };
-    terms.configure(hand, &at, angles, inverse);
+    terms.configure_state(hand, &at, angles);
 }
 
 /// Joint accelerations I*^-1 (tau + tau_gravity - P* terms - G^T T_fc) per finger and the
 /// active object accelerations.
-pub(super) fn dynamics<T: Real>(
+#[inline(always)]
+pub(crate) fn dynamics<T: Masked>(
     hand: &HandModel,
     terms: &HandTerms<T>,
     torques: &[T],
@@ -92,7 +127,8 @@ pub(super) fn dynamics<T: Real>(
 
 /// Writes to `out` the time derivative of the state `values` from the workspace configured
 /// there, the joint accelerations and the active object accelerations.
-pub(super) fn write_rate<T: Real>(
+#[inline(always)]
+pub(crate) fn write_rate<T: Masked>(
     layout: Layout,
     terms: &HandTerms<T>,
     values: &[T],
@@ -110,12 +146,11 @@ pub(super) fn write_rate<T: Real>(
         out[layout.position() + a] = twist[a];
     }
     let o = layout.orientation();
-    let q = Quaternion::new(values[o], values[o + 1], values[o + 2], values[o + 3]);
-    let rate = Quaternion::new(T::zero(), twist[3], twist[4], twist[5]) * q * T::from(0.5);
-    out[o] = rate.w;
-    out[o + 1] = rate.i;
-    out[o + 2] = rate.j;
-    out[o + 3] = rate.k;
+    let q = [values[o], values[o + 1], values[o + 2], values[o + 3]];
+    let rate = quaternion_product([T::zero(), twist[3], twist[4], twist[5]], q);
+    for k in 0..4 {
+        out[o + k] = rate[k] * T::from(0.5);
+    }
     let acceleration = terms.expand(object_acceleration);
     for a in 0..6 {
         out[layout.twist() + a] = acceleration[a];
@@ -171,13 +206,7 @@ impl HandData {
         ensure_count("contact set", closed.len(), layout.fingers)?;
         ensure_count("state derivative", rate.len(), layout.dimension())?;
         let mut terms = HandTerms::new(hand);
-        configure(
-            (&mut terms, &mut self.angles),
-            hand,
-            layout,
-            values,
-            Inverse::NotNeeded,
-        );
+        configure((&mut terms, &mut self.angles), hand, layout, values);
         terms.set_forces(hand, Some(closed));
         let mut accelerations = vec![0.0; layout.joints];
         let mut object = vec![0.0; hand.object_degrees_of_freedom().len()];
@@ -198,8 +227,8 @@ impl HandData {
             hand,
             self.layout,
             self.state.as_slice(),
-            Inverse::Needed,
         );
+        terms.factor_inverses(hand);
         terms.set_forces(hand, Some(&self.closed));
         let mut accelerations = vec![0.0; self.layout.joints];
         let mut object = vec![0.0; hand.object_degrees_of_freedom().len()];

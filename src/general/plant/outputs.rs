@@ -10,7 +10,7 @@ use super::data::{HandData, Layout};
 use super::equations::{configure, coordinates_at, dynamics, normalise, pose, write_rate};
 use crate::general::error::{ensure_length, GeneralError};
 use crate::general::hand::HandModel;
-use crate::general::kinematics::{Inverse, UNSET_ANGLES};
+use crate::general::kinematics::UNSET_ANGLES;
 use crate::general::terms::HandTerms;
 
 /// The plant's continuous outputs at one state, or their directional derivatives.
@@ -109,13 +109,7 @@ impl HandData {
         let torques = dual(torques, torque_direction);
         let mut terms = HandTerms::<Dual64>::new(hand);
         let mut angles = vec![UNSET_ANGLES; layout.fingers];
-        configure(
-            (&mut terms, &mut angles),
-            hand,
-            layout,
-            &state,
-            Inverse::NotNeeded,
-        );
+        configure((&mut terms, &mut angles), hand, layout, &state);
         terms.set_forces(hand, Some(&self.closed));
         let zero = Dual64::from(0.0);
         let mut accelerations = vec![zero; layout.joints];
@@ -161,7 +155,7 @@ fn write_derivatives(
         .map(|i| {
             [
                 terms.contacts[i].deformation[0].eps,
-                terms.normal_force(hand, i).eps,
+                terms.normal_force(i).eps,
             ]
         })
         .collect();

@@ -4,14 +4,12 @@
 //! bisection of the step length to 2^-20 of it, the rest of the period running with the new
 //! set.
 
-use nalgebra::DVector;
-
 use super::data::{ContactSet, HandData, Layout, Stepper};
-use super::equations::{configure, dynamics, normalise, write_rate};
+use super::equations::{dynamics, write_rate};
+use super::stages::{error_norm, Stages};
 use crate::general::error::{ensure_length, GeneralError};
 use crate::general::hand::HandModel;
 use crate::general::integrator::{Integrator, Tableau, CLASSIC_RK4, DORMAND_PRINCE};
-use crate::general::kinematics::{FingerAngles, Inverse};
 use crate::general::terms::HandTerms;
 
 /// Bisection steps that locate a contact change inside a step (2^-20 of it).
@@ -25,19 +23,13 @@ const SMALLEST_STEP: f64 = 1e-9;
 const MAX_STEPS_PER_PERIOD: f64 = 4096.0;
 
 impl Stepper {
-    /// The integrator for `hand`'s plant at `state`, starting with the step length T_c.
-    pub(super) fn new(hand: &HandModel, state: &DVector<f64>) -> Stepper {
-        let dimension = state.len();
+    /// The integrator for `hand`'s plant, starting with the step length T_c.
+    pub(super) fn new(hand: &HandModel) -> Stepper {
         Stepper {
             step_size: hand.control_period(),
             reuse_first_stage: false,
             first_stage_torques: vec![0.0; hand.joint_count()],
-            stage: state.clone(),
-            stage_terms: HandTerms::new(hand),
-            estimate: DVector::zeros(dimension),
-            k: std::array::from_fn(|_| DVector::zeros(dimension)),
-            accelerations: vec![0.0; hand.joint_count()],
-            object_acceleration: vec![0.0; hand.object_degrees_of_freedom().len()],
+            stages: Stages::new(hand, HandTerms::new(hand)),
         }
     }
 
@@ -55,58 +47,113 @@ impl Stepper {
         terms: &HandTerms,
         torques: &[f64],
     ) -> &[f64] {
+        let stages = &mut self.stages;
         dynamics(
             hand,
             terms,
             torques,
-            &mut self.accelerations,
-            &mut self.object_acceleration,
+            &mut stages.accelerations,
+            &mut stages.object_acceleration,
         );
         write_rate(
             layout,
             terms,
             values,
-            &self.accelerations,
-            &self.object_acceleration,
-            self.k[0].as_mut_slice(),
+            &stages.accelerations,
+            &stages.object_acceleration,
+            stages.k[0].as_mut_slice(),
         );
         self.reuse_first_stage = true;
         self.first_stage_torques.copy_from_slice(torques);
-        self.k[0].as_slice()
+        stages.k[0].as_slice()
+    }
+}
+
+/// Where an adaptive integration over a duration stands: what is left of it (s), the contact
+/// changes located so far and the steps still allowed.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Progress {
+    duration: f64,
+    pub(crate) remaining: f64,
+    events: usize,
+    budget: u64,
+    tolerance: f64,
+}
+
+impl Progress {
+    /// Nothing done of `duration` (s) yet, each step's error within `tolerance`.
+    pub(crate) fn new(hand: &HandModel, duration: f64, tolerance: f64) -> Progress {
+        Progress {
+            duration,
+            remaining: duration,
+            events: 0,
+            budget: (MAX_STEPS_PER_PERIOD * (duration / hand.control_period()).max(1.0)) as u64,
+            tolerance,
+        }
     }
 
-    /// k[index] <- the rate at `stage` with `torques` held and the contact set `closed`; its
-    /// terms stay in `stage_terms`.
-    fn rate_at_stage(
+    /// The next step's length (s) from the step size `step_size` (s), and whether the end of
+    /// the duration clipped it; an error once the steps' budget is spent. `time` (s) is the
+    /// plant's at the start of the duration.
+    pub(crate) fn next_step(
         &mut self,
-        (hand, angles): (&HandModel, &mut [FingerAngles]),
-        layout: Layout,
-        (torques, closed): (&[f64], &[bool]),
-        index: usize,
-    ) {
-        configure(
-            (&mut self.stage_terms, angles),
-            hand,
-            layout,
-            self.stage.as_slice(),
-            Inverse::NotNeeded,
-        );
-        self.stage_terms.set_forces(hand, Some(closed));
-        dynamics(
-            hand,
-            &self.stage_terms,
-            torques,
-            &mut self.accelerations,
-            &mut self.object_acceleration,
-        );
-        write_rate(
-            layout,
-            &self.stage_terms,
-            self.stage.as_slice(),
-            &self.accelerations,
-            &self.object_acceleration,
-            self.k[index].as_mut_slice(),
-        );
+        step_size: f64,
+        time: f64,
+    ) -> Result<(f64, bool), GeneralError> {
+        self.budget = self.budget.saturating_sub(1);
+        if self.budget == 0 {
+            return Err(self.diverged(time));
+        }
+        let clipped = step_size >= self.remaining;
+        Ok((if clipped { self.remaining } else { step_size }, clipped))
+    }
+
+    /// What the error estimate `error` (in units of the tolerance) of the step of length `h`
+    /// (clipped or not, see [`Progress::next_step`]) that advanced `advanced` seconds decides:
+    /// the next step size in `step_size` (s), and an error when a rejected step would shrink
+    /// below the smallest.
+    pub(crate) fn conclude(
+        &mut self,
+        hand: &HandModel,
+        (h, clipped): (f64, bool),
+        (error, advanced): (f64, f64),
+        (step_size, time): (&mut f64, f64),
+    ) -> Result<(), GeneralError> {
+        let exponent = -1.0 / DORMAND_PRINCE.order;
+        let factor = if error.is_finite() {
+            (0.9 * error.max(1e-12).powf(exponent)).clamp(0.2, 5.0)
+        } else {
+            0.2
+        };
+        if error <= 1.0 {
+            self.remaining -= advanced;
+            let proposal = (h * factor).min(hand.control_period());
+            // The last sliver of a period does not shrink the step of the next.
+            *step_size = if clipped {
+                proposal.max(step_size.min(hand.control_period()))
+            } else {
+                proposal
+            };
+        } else {
+            // Rejected (or NaN): the state is unchanged; retry shorter.
+            *step_size = h * factor;
+            if *step_size < SMALLEST_STEP * hand.control_period() {
+                return Err(self.diverged(time));
+            }
+        }
+        Ok(())
+    }
+
+    /// Each step's error bound.
+    pub(crate) fn tolerance(&self) -> f64 {
+        self.tolerance
+    }
+
+    /// The error of a plant that diverged at this point, `time` (s) its time at the start.
+    fn diverged(&self, time: f64) -> GeneralError {
+        GeneralError::Diverged {
+            time: time + self.duration - self.remaining,
+        }
     }
 }
 
@@ -120,34 +167,36 @@ impl HandData {
         joint_torques: &[f64],
         duration: f64,
     ) -> Result<(), GeneralError> {
+        self.hold(joint_torques, duration)?;
+        match hand.integrator() {
+            Integrator::Adaptive { tolerance } => {
+                let mut progress = Progress::new(hand, duration, tolerance);
+                while progress.remaining > 0.0 {
+                    self.adaptive_step(hand, &mut progress)?;
+                }
+            }
+            Integrator::FixedSteps { substeps } => self.fixed_steps(hand, duration, substeps),
+        }
+        self.conclude_advance(duration)
+    }
+
+    /// The start of [`HandData::advance`]: checks `duration` (s) and holds `joint_torques`.
+    pub(crate) fn hold(
+        &mut self,
+        joint_torques: &[f64],
+        duration: f64,
+    ) -> Result<(), GeneralError> {
         if !(duration.is_finite() && duration >= 0.0) {
             return Err(GeneralError::InvalidDuration(duration));
         }
         ensure_length("joint torques", joint_torques, self.layout.joints)?;
         self.torques.copy_from_slice(joint_torques);
-        match hand.integrator() {
-            Integrator::Adaptive { tolerance } => {
-                self.integrate_adaptive(hand, duration, tolerance)?
-            }
-            Integrator::FixedSteps { substeps } => {
-                let largest = hand.control_period() / substeps as f64;
-                // A duration within 1e-9 of a whole number of substeps is that number.
-                let count = ((duration / largest) * (1.0 - 1e-9)).ceil().max(0.0) as usize;
-                let mut events = 0;
-                let mut remaining = duration;
-                for index in 0..count {
-                    let h = duration / count as f64;
-                    let mut left = if index + 1 == count { remaining } else { h };
-                    // A step cut short by a contact change continues in the new set.
-                    while left > 0.0 {
-                        let (_, advanced) =
-                            self.try_step(hand, left, &CLASSIC_RK4, None, &mut events);
-                        left -= advanced;
-                        remaining -= advanced;
-                    }
-                }
-            }
-        }
+        Ok(())
+    }
+
+    /// The end of [`HandData::advance`] over `duration` (s): the time moves on, and a state
+    /// that is not finite is an error.
+    pub(crate) fn conclude_advance(&mut self, duration: f64) -> Result<(), GeneralError> {
         self.time += duration;
         if !self.state.iter().all(|v| v.is_finite()) {
             return Err(GeneralError::Diverged { time: self.time });
@@ -155,60 +204,53 @@ impl HandData {
         Ok(())
     }
 
-    /// Dormand-Prince steps over `duration`, each step's error estimate within `tolerance`.
-    fn integrate_adaptive(
-        &mut self,
-        hand: &HandModel,
-        duration: f64,
-        tolerance: f64,
-    ) -> Result<(), GeneralError> {
-        let smallest = SMALLEST_STEP * hand.control_period();
-        let exponent = -1.0 / DORMAND_PRINCE.order;
-        let mut remaining = duration;
+    /// RK4 steps of at most T_c / `substeps` over `duration` (s).
+    fn fixed_steps(&mut self, hand: &HandModel, duration: f64, substeps: usize) {
+        let largest = hand.control_period() / substeps as f64;
+        // A duration within 1e-9 of a whole number of substeps is that number.
+        let count = ((duration / largest) * (1.0 - 1e-9)).ceil().max(0.0) as usize;
         let mut events = 0;
-        let mut budget =
-            (MAX_STEPS_PER_PERIOD * (duration / hand.control_period()).max(1.0)) as u64;
-        while remaining > 0.0 {
-            budget = budget.saturating_sub(1);
-            if budget == 0 {
-                return Err(GeneralError::Diverged {
-                    time: self.time + duration - remaining,
-                });
-            }
-            let clipped = self.stepper.step_size >= remaining;
-            let h = if clipped {
-                remaining
-            } else {
-                self.stepper.step_size
-            };
-            let (error, advanced) =
-                self.try_step(hand, h, &DORMAND_PRINCE, Some(tolerance), &mut events);
-            let factor = if error.is_finite() {
-                (0.9 * error.max(1e-12).powf(exponent)).clamp(0.2, 5.0)
-            } else {
-                0.2
-            };
-            if error <= 1.0 {
+        let mut remaining = duration;
+        for index in 0..count {
+            let h = duration / count as f64;
+            let mut left = if index + 1 == count { remaining } else { h };
+            // A step cut short by a contact change continues in the new set.
+            while left > 0.0 {
+                let (_, advanced) = self.try_step(hand, left, &CLASSIC_RK4, None, &mut events);
+                left -= advanced;
                 remaining -= advanced;
-                let proposal = (h * factor).min(hand.control_period());
-                // The last sliver of a period does not shrink the step of the next.
-                self.stepper.step_size = if clipped {
-                    proposal.max(self.stepper.step_size.min(hand.control_period()))
-                } else {
-                    proposal
-                };
-            } else {
-                // Rejected (or NaN): the state is unchanged; retry shorter.
-                self.stepper.step_size = h * factor;
-                if self.stepper.step_size < smallest {
-                    return Err(GeneralError::Diverged {
-                        time: self.time + duration - remaining,
-                    });
-                }
             }
         }
-        Ok(())
     }
+
+    /// One Dormand-Prince step of the adaptive integration `progress`: tried at the step
+    /// size, then accepted or rejected.
+    pub(crate) fn adaptive_step(
+        &mut self,
+        hand: &HandModel,
+        progress: &mut Progress,
+    ) -> Result<(), GeneralError> {
+        let step = progress.next_step(self.stepper.step_size, self.time)?;
+        self.adaptive_step_of(hand, progress, step)
+    }
+
+    /// [`HandData::adaptive_step`] once its length `h` (clipped or not) is chosen.
+    pub(crate) fn adaptive_step_of(
+        &mut self,
+        hand: &HandModel,
+        progress: &mut Progress,
+        (h, clipped): (f64, bool),
+    ) -> Result<(), GeneralError> {
+        let tolerance = Some(progress.tolerance);
+        let outcome = self.try_step(hand, h, &DORMAND_PRINCE, tolerance, &mut progress.events);
+        progress.conclude(
+            hand,
+            (h, clipped),
+            outcome,
+            (&mut self.stepper.step_size, self.time),
+        )
+    }
+
     /// One step of `tableau` over at most `h` from the state with the contact set frozen.
     /// Returns the error estimate in units of the tolerance (0 without one; above 1: rejected,
     /// the state unchanged) and how far the state advanced: `h`, or less when the step's end
@@ -227,7 +269,7 @@ impl HandData {
         if error > 1.0 {
             return (error, 0.0);
         }
-        if self.stage_implies_the_set(hand) || *events >= MAX_EVENTS_PER_STEP {
+        if self.stage_implies_the_set() || *events >= MAX_EVENTS_PER_STEP {
             self.accept(hand, tableau);
             return (error, h);
         }
@@ -239,7 +281,7 @@ impl HandData {
 
     /// k_0 = f(state) with the torques now held: the previous step's last stage (shifted to
     /// these torques when they changed), or evaluated from the terms at the state.
-    fn first_stage(&mut self, hand: &HandModel) {
+    pub(crate) fn first_stage(&mut self, hand: &HandModel) {
         let torques_held = self.torques == self.stepper.first_stage_torques;
         if !self.stepper.reuse_first_stage {
             self.stepper.rate_at_state(
@@ -256,38 +298,27 @@ impl HandData {
     /// The embedded pair's error of the step to `stage`, in units of `tolerance` (RMS over
     /// the state, each component scaled by 1 + its magnitude); 0 for a tableau without one.
     fn error_estimate(&mut self, h: f64, tableau: &Tableau, tolerance: f64) -> f64 {
-        let Some((weights, last)) = tableau.error else {
+        let stages = &mut self.stepper.stages;
+        if !stages.error_vector(tableau) {
             return 0.0;
-        };
-        let stepper = &mut self.stepper;
-        let stages = tableau.weights.len();
-        stepper.estimate.copy_from(&stepper.k[stages]);
-        stepper.estimate.scale_mut(last);
-        for (r, &weight) in weights.iter().enumerate() {
-            if weight != 0.0 {
-                stepper.estimate.axpy(weight, &stepper.k[r], 1.0);
-            }
         }
-        let sum: f64 = stepper
-            .estimate
-            .iter()
-            .zip(self.state.iter().zip(stepper.stage.iter()))
-            .map(|(estimate, (old, new))| {
-                let scale = tolerance * (1.0 + old.abs().max(new.abs()));
-                (h * estimate / scale).powi(2)
-            })
-            .sum();
-        (sum / self.layout.dimension() as f64).sqrt()
+        error_norm(
+            (h, tolerance),
+            stages.estimate.iter().copied(),
+            self.state.iter().copied(),
+            stages.stage.iter().copied(),
+            self.layout.dimension(),
+        )
     }
 
     /// The state moves to the step's end: with its terms and, first same as last, its rate as
     /// the next first stage when it implies the frozen set; else (a chattering contact past
     /// the events' limit) with the set it implies.
     fn accept(&mut self, hand: &HandModel, tableau: &Tableau) {
-        std::mem::swap(&mut self.state, &mut self.stepper.stage);
-        if self.stage_implies_the_set(hand) {
-            std::mem::swap(&mut self.terms, &mut self.stepper.stage_terms);
-            self.stepper.k.swap(0, tableau.weights.len());
+        std::mem::swap(&mut self.state, &mut self.stepper.stages.stage);
+        if self.stage_implies_the_set() {
+            std::mem::swap(&mut self.terms, &mut self.stepper.stages.terms);
+            self.stepper.stages.k.swap(0, tableau.weights.len());
         } else {
             self.forward(hand, ContactSet::Implied);
         }
@@ -301,14 +332,14 @@ impl HandData {
         for _ in 0..BISECTIONS {
             let middle = 0.5 * (low + high);
             self.stages(hand, middle, tableau);
-            if self.stage_implies_the_set(hand) {
+            if self.stage_implies_the_set() {
                 low = middle;
             } else {
                 high = middle;
             }
         }
         self.stages(hand, high, tableau);
-        std::mem::swap(&mut self.state, &mut self.stepper.stage);
+        std::mem::swap(&mut self.state, &mut self.stepper.stages.stage);
         self.forward(hand, ContactSet::Implied);
         high
     }
@@ -321,13 +352,13 @@ impl HandData {
         let stepper = &mut self.stepper;
         for (i, finger) in hand.fingers.iter().enumerate() {
             let (start, n) = (finger.first_joint, finger.joint_count());
-            let change = &mut stepper.accelerations[start..start + n];
+            let change = &mut stepper.stages.accelerations[start..start + n];
             for (k, value) in change.iter_mut().enumerate() {
                 *value = self.torques[start + k] - stepper.first_stage_torques[start + k];
             }
             self.terms.fingers[i].mass_solve(change);
             for (k, value) in change.iter().enumerate() {
-                stepper.k[0][velocity + start + k] += value;
+                stepper.stages.k[0][velocity + start + k] += value;
             }
         }
         stepper.first_stage_torques.copy_from_slice(&self.torques);
@@ -336,33 +367,17 @@ impl HandData {
     /// The stages of `tableau` over h from the state (k_0 set): the new state in `stage`, and
     /// f of it, with the frozen set, in k[stages] (its terms in `stage_terms`).
     fn stages(&mut self, hand: &HandModel, h: f64, tableau: &Tableau) {
-        let count = tableau.weights.len();
-        let stepper = &mut self.stepper;
-        for stage in 1..=count {
-            let coefficients = if stage < count {
-                tableau.nodes[stage]
-            } else {
-                tableau.weights
-            };
-            stepper.stage.copy_from(&self.state);
-            for (r, &coefficient) in coefficients.iter().enumerate() {
-                if coefficient != 0.0 {
-                    stepper.stage.axpy(h * coefficient, &stepper.k[r], 1.0);
-                }
-            }
-            normalise(stepper.stage.as_mut_slice(), self.layout);
-            stepper.rate_at_stage(
-                (hand, &mut self.angles),
-                self.layout,
-                (&self.torques, &self.closed),
-                stage,
-            );
-        }
+        self.stepper.stages.run(
+            (hand, &mut self.angles),
+            (self.layout, &self.state),
+            (h, tableau),
+            (&self.torques, &self.closed),
+        );
     }
 
     /// Whether the state at the last stage implies the frozen contact set.
-    fn stage_implies_the_set(&self, hand: &HandModel) -> bool {
-        let terms = &self.stepper.stage_terms;
-        (0..self.layout.fingers).all(|i| terms.implied_closed(hand, i) == self.closed[i])
+    fn stage_implies_the_set(&self) -> bool {
+        let terms = &self.stepper.stages.terms;
+        (0..self.layout.fingers).all(|i| terms.implied_closed(i) == self.closed[i])
     }
 }

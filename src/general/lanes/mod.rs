@@ -10,10 +10,13 @@ use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssi
 use nalgebra::{Matrix4, SMatrix};
 
 use super::error::{ensure_count, GeneralError};
-use super::hand::{Finger, HandModel};
+use super::hand::{Finger, HandModel, Joint};
 use super::joint::JointKind;
 use super::kinematics::{FingerAngles, FingerTerms, JointSines, MAX_FINGER_JOINTS, UNSET_ANGLES};
-use super::scalar::Arithmetic;
+use super::scalar::{Arithmetic, Masked};
+
+mod advance;
+pub use advance::{advance_in_lanes, LaneRun};
 
 /// `N` values in lockstep, one per lane.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -129,6 +132,66 @@ impl<const N: usize> Arithmetic for Lanes<N> {
     }
 }
 
+/// One truth value per lane.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LaneMask<const N: usize>(pub [bool; N]);
+
+impl<const N: usize> Default for LaneMask<N> {
+    fn default() -> LaneMask<N> {
+        LaneMask([false; N])
+    }
+}
+
+impl<const N: usize> Masked for Lanes<N> {
+    type Mask = LaneMask<N>;
+    type Bases = [FingerAngles; N];
+
+    #[inline(always)]
+    fn greater(self, other: Lanes<N>) -> LaneMask<N> {
+        LaneMask(std::array::from_fn(|lane| self.0[lane] > other.0[lane]))
+    }
+
+    #[inline(always)]
+    fn greater_or_equal(self, other: Lanes<N>) -> LaneMask<N> {
+        LaneMask(std::array::from_fn(|lane| self.0[lane] >= other.0[lane]))
+    }
+
+    #[inline(always)]
+    fn both(first: LaneMask<N>, second: LaneMask<N>) -> LaneMask<N> {
+        LaneMask(std::array::from_fn(|lane| first.0[lane] && second.0[lane]))
+    }
+
+    #[inline(always)]
+    fn select(mask: LaneMask<N>, when_true: Lanes<N>, when_false: Lanes<N>) -> Lanes<N> {
+        Lanes(std::array::from_fn(|lane| {
+            if mask.0[lane] {
+                when_true.0[lane]
+            } else {
+                when_false.0[lane]
+            }
+        }))
+    }
+
+    /// Each lane's sines from its own run's bases, so that they evolve as in its scalar run.
+    #[inline(always)]
+    fn joint_sines(
+        joints: &[Joint],
+        q: &[Lanes<N>],
+        bases: &mut [FingerAngles; N],
+    ) -> JointSines<Lanes<N>> {
+        let mut sines = [(Lanes::splat(0.0), Lanes::splat(1.0)); MAX_FINGER_JOINTS];
+        for (j, joint) in joints.iter().enumerate() {
+            if joint.kind == JointKind::Revolute {
+                for (lane, base) in bases.iter_mut().enumerate() {
+                    let (sin, cos) = base[j].sin_cos(q[j].0[lane]);
+                    (sines[j].0 .0[lane], sines[j].1 .0[lane]) = (sin, cos);
+                }
+            }
+        }
+        sines
+    }
+}
+
 /// One finger's configuration terms (frames, fingertip Jacobian G, joint-space inertia I*
 /// with its Cholesky factor, gravity forces; eqs. 1, 13, 15) at `L` joint configurations at
 /// once, one per lane: the first piece of the plant evaluated in lanes. Every lane's terms
@@ -164,16 +227,7 @@ impl<const L: usize> FingerLanes<L> {
         joint_positions: &[Lanes<L>],
     ) -> Result<(), GeneralError> {
         let finger = self.finger_of(hand, "finger joint positions", joint_positions.len())?;
-        let mut sines: JointSines<Lanes<L>> =
-            [(Lanes::splat(0.0), Lanes::splat(1.0)); MAX_FINGER_JOINTS];
-        for (j, joint) in finger.joints.iter().enumerate() {
-            if joint.kind == JointKind::Revolute {
-                for lane in 0..L {
-                    let (sin, cos) = self.angles[lane][j].sin_cos(joint_positions[j].0[lane]);
-                    (sines[j].0 .0[lane], sines[j].1 .0[lane]) = (sin, cos);
-                }
-            }
-        }
+        let sines = Lanes::joint_sines(&finger.joints, joint_positions, &mut self.angles);
         self.terms
             .configure_with_sines(finger, joint_positions, &sines, &hand.gravity);
         Ok(())

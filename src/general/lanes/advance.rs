@@ -419,7 +419,7 @@ fn lane_terms<const L: usize>(terms: &HandTerms<Lanes<L>>, lane: usize, out: &mu
 }
 
 /// The plant constants of the lanes' hands, `hand(lane)` lane `lane`'s.
-fn lane_constants<'a, const L: usize>(
+pub(super) fn lane_constants<'a, const L: usize>(
     hand: &dyn Fn(usize) -> &'a HandModel,
 ) -> PlantConstants<Lanes<L>> {
     let constants: [PlantConstants; L] = std::array::from_fn(|lane| PlantConstants::of(hand(lane)));

@@ -17,6 +17,8 @@ use super::scalar::{Arithmetic, Masked};
 
 mod advance;
 pub use advance::{advance_in_lanes, LaneRun};
+#[cfg(test)]
+mod tests;
 
 /// `N` values in lockstep, one per lane.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -275,94 +277,5 @@ impl<const L: usize> FingerLanes<L> {
         let terms = self.terms.velocity_pass(finger, joint_velocities, coriolis);
         tip_velocity.copy_from_slice(terms.tip_velocity.as_slice());
         Ok(())
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::{FingerLanes, Lanes};
-    use crate::general::{HandDescription, HandModel};
-
-    #[test]
-    fn every_lane_of_a_finger_is_the_scalar_configuration() {
-        let path = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/examples/hands/spatial-three-finger.toml"
-        );
-        let hand =
-            HandModel::new(&HandDescription::load(std::path::Path::new(path)).unwrap()).unwrap();
-        let configurations = [
-            [0.0, 0.52, -1.05],
-            [0.1, 0.6, -1.1],
-            [-0.2, 0.3, -0.9],
-            [0.05, 0.55, -1.0],
-        ];
-        let rates = [0.3, -0.2, 0.5];
-        for finger in 0..hand.finger_count() {
-            let mut lanes = FingerLanes::<4>::new(&hand, finger).unwrap();
-            let positions: Vec<Lanes<4>> = (0..3)
-                .map(|j| Lanes::from_fn(|lane| configurations[lane][j]))
-                .collect();
-            lanes.configure(&hand, &positions).unwrap();
-            assert!(lanes.mass_factored());
-            let velocities: Vec<Lanes<4>> = (0..3)
-                .map(|j| Lanes::from_fn(|lane| rates[j] * (1.0 + lane as f64)))
-                .collect();
-            let (mut tip, mut coriolis) = ([Lanes::splat(0.0); 4], [Lanes::splat(0.0); 3]);
-            lanes
-                .velocity_pass(&hand, &velocities, (&mut tip, &mut coriolis))
-                .unwrap();
-            for (lane, q) in configurations.iter().enumerate() {
-                let qd = rates.map(|rate| rate * (1.0 + lane as f64));
-                let scalar = hand.finger_kinematics(finger, q, &qd, &hand.initial_object_pose());
-                for k in 0..4 {
-                    assert_eq!(tip[k].0[lane].to_bits(), scalar.tip_velocity[k].to_bits());
-                }
-                for k in 0..3 {
-                    assert_eq!(coriolis[k].0[lane].to_bits(), scalar.coriolis[k].to_bits());
-                }
-                let (jacobian, mass) = (lanes.jacobian(lane), lanes.mass_matrix(lane));
-                for r in 0..4 {
-                    for c in 0..3 {
-                        assert_eq!(
-                            jacobian[(r, c)].to_bits(),
-                            scalar.jacobian[(r, c)].to_bits()
-                        );
-                    }
-                }
-                for r in 0..3 {
-                    for c in 0..3 {
-                        assert_eq!(mass[(r, c)].to_bits(), scalar.mass_matrix[(r, c)].to_bits());
-                    }
-                }
-            }
-        }
-        assert!(FingerLanes::<4>::new(&hand, 3).is_err());
-        let mut lanes = FingerLanes::<2>::new(&hand, 0).unwrap();
-        assert!(
-            lanes.configure(&hand, &[Lanes::splat(0.0); 2]).is_err(),
-            "3 joints, 2 given"
-        );
-    }
-
-    #[test]
-    fn every_lane_is_the_f64_operation() {
-        let a = Lanes([1.5, -2.0, 3.25, f64::NAN]);
-        let b = Lanes([0.1, 7.0, -0.3, 1.0]);
-        let expected = |f: fn(f64, f64) -> f64| Lanes::<4>::from_fn(|lane| f(a.0[lane], b.0[lane]));
-        for (got, want) in [
-            (a + b, expected(|x, y| x + y)),
-            (a - b, expected(|x, y| x - y)),
-            (a * b, expected(|x, y| x * y)),
-            (a / b, expected(|x, y| x / y)),
-        ] {
-            for lane in 0..4 {
-                assert_eq!(got.0[lane].to_bits(), want.0[lane].to_bits(), "lane {lane}");
-            }
-        }
-        assert_eq!((-a).0[1], 2.0);
-        assert_eq!(b.sqrt().0[1], 7.0_f64.sqrt());
-        assert!(!a.all_positive(), "negative and NaN lanes");
-        assert!(Lanes([1.0, 2.0]).all_positive());
     }
 }

@@ -6,7 +6,7 @@
 //! scalar on its own plant from that step; runs whose hands cannot share the lanes, or that
 //! integrate in fixed RK4 steps, are advanced one by one.
 
-use nalgebra::{DVector, Matrix3, Matrix4, Vector3};
+use nalgebra::DVector;
 
 use super::{LaneMask, Lanes};
 use crate::general::error::GeneralError;
@@ -48,32 +48,56 @@ pub fn advance_in_lanes<const L: usize>(
     // The runs that share the lanes: the adaptive ones whose hands match the first's.
     let adaptive = |run: &LaneRun| matches!(run.hand.integrator(), Integrator::Adaptive { .. });
     let first = runs.iter().position(adaptive);
-    let mut members: Vec<usize> = Vec::with_capacity(L);
+    let (mut members, mut count) = ([0; L], 0);
     for index in 0..runs.len() {
         let shares = first.is_some_and(|first| {
             adaptive(&runs[index]) && runs[first].hand.can_share_lanes(runs[index].hand)
         });
         let run = &mut runs[index];
         match run.plant.hold(run.torques, duration) {
-            Ok(()) if shares => members.push(index),
+            Ok(()) if shares => (members[count], count) = (index, count + 1),
             Ok(()) => results[index] = run.plant.advance(run.hand, run.torques, duration),
             Err(error) => results[index] = Err(error),
         }
     }
-    if members.len() == 1 {
+    let members = &members[..count];
+    if count == 1 {
         let run = &mut runs[members[0]];
         results[members[0]] = run.plant.advance(run.hand, run.torques, duration);
-    } else if members.len() > 1 {
-        let Integrator::Adaptive { tolerance } = runs[members[0]].hand.integrator() else {
-            return results;
-        };
-        let mut lanes = LaneWork::<L>::new(runs, &members, (duration, tolerance));
-        let outcomes = lanes.integrate(runs, &members, duration);
+    } else if let Some(Integrator::Adaptive { tolerance }) =
+        members.first().map(|&first| runs[first].hand.integrator())
+    {
+        let mut work = LaneWork::<L>::take(runs[members[0]].hand);
+        work.gather(runs, members, (duration, tolerance));
+        let outcomes = work.integrate(runs, members, duration);
         for (lane, &index) in members.iter().enumerate() {
             results[index] = outcomes[lane].clone();
         }
+        WORK.with(|pool| pool.borrow_mut().push(work));
     }
     results
+}
+
+/// Workspaces kept per thread between calls, so that a call allocates nothing.
+const KEPT_WORKSPACES: usize = 4;
+
+thread_local! {
+    /// This thread's lane workspaces, of any width and hand.
+    static WORK: std::cell::RefCell<Vec<Box<dyn std::any::Any>>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+thread_local! {
+    /// Lane-stages evaluated on this thread: every slot's, and the idle slots'.
+    static LANE_STAGES: std::cell::Cell<(u64, u64)> = const { std::cell::Cell::new((0, 0)) };
+}
+
+/// The lane-stages [`advance_in_lanes`] has evaluated on this thread so far (one per SIMD slot
+/// per Runge-Kutta stage), and how many of them were idle: the slot of a run that had finished
+/// its duration, left for scalar, diverged, or of no run (fewer runs than lanes), whose
+/// values are computed and thrown away.
+pub fn lane_stage_counts() -> (u64, u64) {
+    LANE_STAGES.with(std::cell::Cell::get)
 }
 
 /// Where one lane's run stands within the call.
@@ -102,52 +126,89 @@ struct LaneWork<const L: usize> {
     bases: Vec<[FingerAngles; L]>,
     bases_before: Vec<[FingerAngles; L]>,
     /// Each lane's integration over the duration and its step size (s).
-    progress: Vec<Progress>,
+    progress: [Progress; L],
     step_size: [f64; L],
     lanes: [Lane; L],
 }
 
 impl<const L: usize> LaneWork<L> {
-    /// The lanes gathered from the runs `members` (at least one), every step within
-    /// `tolerance`, over `duration` (s); unused lanes copy the first run.
-    fn new(runs: &[LaneRun], members: &[usize], (duration, tolerance): (f64, f64)) -> LaneWork<L> {
-        let hand = runs[members[0]].hand;
-        let layout = runs[members[0]].plant.layout;
-        // Lane `lane`'s run.
-        let run = |lane: usize| &runs[members[lane.min(members.len() - 1)]];
-        let values = |value: &dyn Fn(&LaneRun) -> f64| Lanes::from_fn(|lane| value(run(lane)));
-        let mut terms = HandTerms::new(hand);
-        terms.constants = lane_constants(&|lane| run(lane).hand);
+    /// A workspace for runs of `hand`'s chains: one this thread kept, or a new one.
+    fn take(hand: &HandModel) -> Box<LaneWork<L>> {
+        let kept = WORK.with(|pool| {
+            let mut pool = pool.borrow_mut();
+            let position = pool.iter().position(|work| {
+                work.downcast_ref::<LaneWork<L>>()
+                    .is_some_and(|work| work.fits(hand))
+            })?;
+            pool.swap_remove(position).downcast::<LaneWork<L>>().ok()
+        });
+        kept.unwrap_or_else(|| {
+            WORK.with(|pool| {
+                let mut pool = pool.borrow_mut();
+                if pool.len() >= KEPT_WORKSPACES {
+                    pool.remove(0);
+                }
+            });
+            Box::new(LaneWork::new(hand))
+        })
+    }
+
+    /// A workspace for runs of `hand`'s chains.
+    fn new(hand: &HandModel) -> LaneWork<L> {
+        let layout = Layout::of(hand);
         let fingers = layout.fingers;
         LaneWork {
             layout,
-            state: DVector::from_fn(layout.dimension(), |c, _| values(&|run| run.plant.state[c])),
-            stages: Stages::new(hand, terms),
-            torques: (0..layout.joints)
-                .map(|j| values(&|run| run.plant.torques[j]))
-                .collect(),
-            closed: (0..fingers)
-                .map(|i| LaneMask(std::array::from_fn(|lane| run(lane).plant.closed[i])))
-                .collect(),
-            bases: (0..fingers)
-                .map(|i| std::array::from_fn(|lane| run(lane).plant.angles[i]))
-                .collect(),
+            state: DVector::zeros(layout.dimension()),
+            stages: Stages::new(hand, HandTerms::new(hand)),
+            torques: vec![Lanes::splat(0.0); layout.joints],
+            closed: vec![LaneMask::default(); fingers],
+            bases: vec![[UNSET_ANGLES; L]; fingers],
             bases_before: vec![[UNSET_ANGLES; L]; fingers],
-            progress: (0..members.len())
-                .map(|lane| Progress::new(run(lane).hand, duration, tolerance))
-                .collect(),
-            step_size: std::array::from_fn(|lane| run(lane).plant.stepper.step_size),
-            lanes: std::array::from_fn(|lane| {
-                if lane < members.len() {
-                    Lane::Stepping {
-                        step: (0.0, false),
-                        started: false,
-                        accepted: false,
-                    }
-                } else {
-                    Lane::Done
+            progress: [Progress::new(hand, 0.0, 0.0); L],
+            step_size: [0.0; L],
+            lanes: [Lane::Done; L],
+        }
+    }
+
+    /// Whether the workspace serves runs of `hand` (its layout and object DOFs).
+    fn fits(&self, hand: &HandModel) -> bool {
+        let active = hand
+            .object_degrees_of_freedom()
+            .iter()
+            .map(|d| d.twist_index());
+        self.layout == Layout::of(hand) && self.stages.terms.active.iter().copied().eq(active)
+    }
+
+    /// The lanes gathered from the runs `members` (at least one), every step within
+    /// `tolerance`, over `duration` (s); unused lanes copy the first run.
+    fn gather(&mut self, runs: &[LaneRun], members: &[usize], (duration, tolerance): (f64, f64)) {
+        // Lane `lane`'s run.
+        let run = |lane: usize| &runs[members[lane.min(members.len() - 1)]];
+        gather_constants(&mut self.stages.terms.constants, &|lane| run(lane).hand);
+        for lane in 0..L {
+            let plant = &run(lane).plant;
+            for (value, &own) in self.state.iter_mut().zip(plant.state.iter()) {
+                value.0[lane] = own;
+            }
+            for (value, &own) in self.torques.iter_mut().zip(&plant.torques) {
+                value.0[lane] = own;
+            }
+            for (i, (closed, bases)) in self.closed.iter_mut().zip(&mut self.bases).enumerate() {
+                closed.0[lane] = plant.closed[i];
+                bases[lane] = plant.angles[i];
+            }
+            self.progress[lane] = Progress::new(run(lane).hand, duration, tolerance);
+            self.step_size[lane] = plant.stepper.step_size;
+            self.lanes[lane] = if lane < members.len() {
+                Lane::Stepping {
+                    step: (0.0, false),
+                    started: false,
+                    accepted: false,
                 }
-            }),
+            } else {
+                Lane::Done
+            };
         }
     }
 
@@ -157,8 +218,8 @@ impl<const L: usize> LaneWork<L> {
         runs: &mut [LaneRun],
         members: &[usize],
         duration: f64,
-    ) -> Vec<Result<(), GeneralError>> {
-        let mut outcomes = vec![Ok(()); members.len()];
+    ) -> [Result<(), GeneralError>; L] {
+        let mut outcomes = std::array::from_fn(|_| Ok(()));
         let hand = runs[members[0]].hand;
         loop {
             let mut h = [0.0; L];
@@ -170,6 +231,16 @@ impl<const L: usize> LaneWork<L> {
             if self.lanes.iter().all(|lane| matches!(lane, Lane::Done)) {
                 return outcomes;
             }
+            let idle = self
+                .lanes
+                .iter()
+                .filter(|lane| matches!(lane, Lane::Done))
+                .count();
+            let stages = DORMAND_PRINCE.weights.len() as u64;
+            LANE_STAGES.with(|counts| {
+                let (all, idle_before) = counts.get();
+                counts.set((all + stages * L as u64, idle_before + stages * idle as u64));
+            });
             self.bases_before.clone_from(&self.bases);
             self.stages.run(
                 (hand, &mut self.bases),
@@ -418,26 +489,33 @@ fn lane_terms<const L: usize>(terms: &HandTerms<Lanes<L>>, lane: usize, out: &mu
     out.bias_wrench = terms.bias_wrench.map(value);
 }
 
-/// The plant constants of the lanes' hands, `hand(lane)` lane `lane`'s.
-pub(super) fn lane_constants<'a, const L: usize>(
+/// The plant constants of the lanes' hands into `constants`, `hand(lane)` lane `lane`'s: each
+/// value as `PlantConstants::of` computes it for its hand.
+pub(super) fn gather_constants<'a, const L: usize>(
+    constants: &mut PlantConstants<Lanes<L>>,
     hand: &dyn Fn(usize) -> &'a HandModel,
-) -> PlantConstants<Lanes<L>> {
-    let constants: [PlantConstants; L] = std::array::from_fn(|lane| PlantConstants::of(hand(lane)));
-    let gather = |matrix: &dyn Fn(&PlantConstants) -> &Matrix4<f64>| {
-        Matrix4::from_fn(|r, c| Lanes::from_fn(|lane| matrix(&constants[lane])[(r, c)]))
-    };
-    let fingers = constants[0].stiffness.len();
-    PlantConstants {
-        stiffness: (0..fingers)
-            .map(|i| gather(&|set| &set.stiffness[i]))
-            .collect(),
-        damping: (0..fingers)
-            .map(|i| gather(&|set| &set.damping[i]))
-            .collect(),
-        object_mass: Lanes::from_fn(|lane| constants[lane].object_mass),
-        weight: Vector3::from_fn(|r, _| Lanes::from_fn(|lane| constants[lane].weight[r])),
-        object_inertia: Matrix3::from_fn(|r, c| {
-            Lanes::from_fn(|lane| constants[lane].object_inertia[(r, c)])
-        }),
+) {
+    for lane in 0..L {
+        let hand = hand(lane);
+        for (i, finger) in hand.fingers.iter().enumerate() {
+            for (value, &own) in constants.stiffness[i]
+                .iter_mut()
+                .zip(finger.stiffness.iter())
+            {
+                value.0[lane] = own;
+            }
+            for (value, &own) in constants.damping[i].iter_mut().zip(finger.damping.iter()) {
+                value.0[lane] = own;
+            }
+        }
+        constants.object_mass.0[lane] = hand.object.mass;
+        let weight = hand.gravity * hand.object.mass;
+        for (value, &own) in constants.weight.iter_mut().zip(weight.iter()) {
+            value.0[lane] = own;
+        }
+        let inertia = constants.object_inertia.iter_mut();
+        for (value, &own) in inertia.zip(hand.object.inertia.iter()) {
+            value.0[lane] = own;
+        }
     }
 }

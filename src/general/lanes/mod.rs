@@ -16,7 +16,7 @@ use super::kinematics::{FingerAngles, FingerTerms, JointSines, MAX_FINGER_JOINTS
 use super::scalar::{Arithmetic, Masked};
 
 mod advance;
-pub use advance::{advance_in_lanes, LaneRun};
+pub use advance::{advance_in_lanes, lane_stage_counts, LaneRun};
 #[cfg(test)]
 mod tests;
 

@@ -1,6 +1,6 @@
 //! The laned plant against the scalar one, bit for bit.
 
-use super::advance::lane_constants;
+use super::advance::gather_constants;
 use super::{advance_in_lanes, FingerLanes, LaneMask, LaneRun, Lanes};
 use crate::general::closed_loop::GeneralClosedLoop;
 use crate::general::controller::{GeneralReference, HandControllerData};
@@ -87,7 +87,7 @@ fn the_laned_rate_is_every_runs_scalar_rate() {
         .collect();
     let layout = Layout::of(&hands[0]);
     let mut terms = HandTerms::new(&hands[0]);
-    terms.constants = lane_constants::<4>(&|lane| &hands[lane]);
+    gather_constants::<4>(&mut terms.constants, &|lane| &hands[lane]);
     let mut stages = Stages::<Lanes<4>>::new(&hands[0], terms);
     let mut bases: Vec<_> = (0..3)
         .map(|i| std::array::from_fn(|lane| plants[lane].angles[i]))

@@ -11,7 +11,7 @@
 //! (support/sweep_runs.rs) cloned (MODE `clone`) and advanced one control period by scalar
 //! `HandData::advance` calls (`scalar`) or by one `advance_in_lanes::<L>` (`lanes`), L = 2 or 4.
 
-use softfinger::general::lanes::{advance_in_lanes, LaneRun};
+use softfinger::general::lanes::advance_in_lanes;
 use softfinger::general::{GeneralClosedLoop, HandData, HandDescription, HandModel};
 use softfinger::Parameters;
 
@@ -30,15 +30,7 @@ fn plants(mode: &str, lanes: usize, count: u64) {
     let period = runs[0].0.control_period();
     for _ in 0..count {
         let mut plants: Vec<HandData> = runs.iter().map(|(_, plant, _)| plant.clone()).collect();
-        let mut lane_runs: Vec<LaneRun> = plants
-            .iter_mut()
-            .zip(runs)
-            .map(|(plant, (hand, _, torques))| LaneRun {
-                hand,
-                plant,
-                torques,
-            })
-            .collect();
+        let mut lane_runs = sweep_runs::lane_runs(&mut plants, runs);
         match (mode, lanes) {
             ("scalar", _) => {
                 for run in &mut lane_runs {

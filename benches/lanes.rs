@@ -16,14 +16,12 @@ use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use std::hint::black_box;
 
 use criterion::BatchSize;
-use softfinger::general::lanes::{
-    advance_in_lanes, lane_stage_counts, FingerLanes, LaneRun, Lanes,
-};
+use softfinger::general::lanes::{advance_in_lanes, lane_stage_counts, FingerLanes, Lanes};
 use softfinger::general::{HandData, HandDescription, HandModel};
 
 #[path = "support/sweep_runs.rs"]
 mod sweep_runs;
-use sweep_runs::sweep_runs;
+use sweep_runs::{lane_runs, sweep_runs};
 
 /// Configurations per timed call, so that every width does the same work.
 const CONFIGURATIONS: usize = 8;
@@ -94,15 +92,7 @@ fn plant_period<const L: usize>(
         )
     });
     let laned = |plants: &mut Vec<HandData>| {
-        let mut lane_runs: Vec<LaneRun> = plants
-            .iter_mut()
-            .zip(runs)
-            .map(|(plant, (hand, _, torques))| LaneRun {
-                hand,
-                plant,
-                torques,
-            })
-            .collect();
+        let mut lane_runs = lane_runs(plants, runs);
         let results = advance_in_lanes::<L>(&mut lane_runs, period);
         assert!(results.iter().all(Result::is_ok));
     };

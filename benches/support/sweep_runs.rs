@@ -1,6 +1,7 @@
 //! Four runs of a spatial-grasp sweep for the lane benches (`benches/lanes.rs`,
 //! `benches/general_instructions.rs`).
 
+use softfinger::general::lanes::LaneRun;
 use softfinger::general::{GeneralClosedLoop, HandData, HandDescription, HandModel};
 use softfinger::hand_sweep::set_by_key;
 
@@ -33,6 +34,22 @@ pub fn sweep_runs(path: &std::path::Path) -> Vec<(HandModel, HandData, Vec<f64>)
             }
             let (plant, torques) = (closed_loop.plant().clone(), closed_loop.torques().to_vec());
             (hand, plant, torques)
+        })
+        .collect()
+}
+
+/// The lane runs of `plants` (one per run of `runs`) with the runs' hands and torques.
+pub fn lane_runs<'a>(
+    plants: &'a mut [HandData],
+    runs: &'a [(HandModel, HandData, Vec<f64>)],
+) -> Vec<LaneRun<'a>> {
+    plants
+        .iter_mut()
+        .zip(runs)
+        .map(|(plant, (hand, _, torques))| LaneRun {
+            hand,
+            plant,
+            torques,
         })
         .collect()
 }

@@ -257,34 +257,8 @@ fn hands_that_cannot_share_lanes_are_advanced_one_by_one() {
     let planar = HandModel::new(&description("planar-three-finger.toml")).unwrap();
     let kim = HandModel::new(&description("kim-two-finger.toml")).unwrap();
     let hands = [spatial(&[]), planar, kim];
-    let mut runs: Vec<Run> = hands.iter().cloned().map(Run::new).collect();
-    let mut scalar: Vec<GeneralClosedLoop> = hands
-        .iter()
-        .map(|hand| GeneralClosedLoop::new(hand).unwrap())
-        .collect();
-    for _ in 0..20 {
-        let torques: Vec<Vec<f64>> = runs
-            .iter()
-            .map(|run| run.controller.torques().to_vec())
-            .collect();
-        let mut lane_runs: Vec<LaneRun> = runs
-            .iter_mut()
-            .zip(&torques)
-            .map(|(run, torques)| LaneRun {
-                hand: &run.hand,
-                plant: &mut run.plant,
-                torques,
-            })
-            .collect();
-        let results = advance_in_lanes::<4>(&mut lane_runs, 0.002);
-        assert!(results.iter().all(Result::is_ok));
-        for (run, scalar) in runs.iter_mut().zip(&mut scalar) {
-            run.samples += 1;
-            run.sample().unwrap();
-            scalar.step().unwrap();
-            assert!(same_bits(&run.plant, scalar.plant()), "{}", run.hand.name());
-        }
-    }
+    assert!(hands.iter().all(|hand| hand.control_period() == 0.002));
+    laned_against_scalar::<4>(&hands, 20);
 }
 
 #[test]

@@ -120,7 +120,7 @@ impl<T: Masked> Stages<T> {
         self.estimate.copy_from(&self.k[tableau.weights.len()]);
         // As nalgebra's scale_mut of an f64 vector: each entry times `last`.
         for value in self.estimate.iter_mut() {
-            *value = *value * T::from(last);
+            *value *= T::from(last);
         }
         for (r, &weight) in weights.iter().enumerate() {
             if weight != 0.0 {

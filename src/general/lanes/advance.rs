@@ -118,6 +118,8 @@ enum Lane {
 /// The lanes' state, stages and per-lane data, gathered from the runs' plants.
 struct LaneWork<const L: usize> {
     layout: Layout,
+    /// Each finger's joint count, which the terms are sized for.
+    finger_joints: Vec<usize>,
     state: DVector<Lanes<L>>,
     stages: Stages<Lanes<L>>,
     torques: Vec<Lanes<L>>,
@@ -159,6 +161,7 @@ impl<const L: usize> LaneWork<L> {
         let fingers = layout.fingers;
         LaneWork {
             layout,
+            finger_joints: hand.fingers.iter().map(|f| f.joint_count()).collect(),
             state: DVector::zeros(layout.dimension()),
             stages: Stages::new(hand, HandTerms::new(hand)),
             torques: vec![Lanes::splat(0.0); layout.joints],
@@ -171,13 +174,19 @@ impl<const L: usize> LaneWork<L> {
         }
     }
 
-    /// Whether the workspace serves runs of `hand` (its layout and object DOFs).
+    /// Whether the workspace serves runs of `hand` (its layout, fingers and object DOFs).
     fn fits(&self, hand: &HandModel) -> bool {
-        let active = hand
-            .object_degrees_of_freedom()
-            .iter()
-            .map(|d| d.twist_index());
-        self.layout == Layout::of(hand) && self.stages.terms.active.iter().copied().eq(active)
+        let active = hand.object_degrees_of_freedom().iter();
+        let joints = hand.fingers.iter().map(|f| f.joint_count());
+        self.layout == Layout::of(hand)
+            && self.finger_joints.iter().copied().eq(joints)
+            && self
+                .stages
+                .terms
+                .active
+                .iter()
+                .copied()
+                .eq(active.map(|d| d.twist_index()))
     }
 
     /// The lanes gathered from the runs `members` (at least one), every step within

@@ -90,6 +90,7 @@ pub(crate) fn lu_solve_in_place(a: &mut DMatrix<f64>, b: &mut DMatrix<f64>) -> b
 /// Cholesky factorisation in place (lower triangle holds L); false if not positive definite.
 /// Works on any square matrix or view (the per-finger blocks are views of 4 x 4 matrices).
 /// In lanes, false when any lane's matrix is not.
+#[inline(always)]
 pub(crate) fn cholesky_in_place<T: Arithmetic, R: Dim, C: Dim, S: RawStorageMut<T, R, C>>(
     a: &mut Matrix<T, R, C, S>,
 ) -> bool {

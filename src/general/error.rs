@@ -72,6 +72,15 @@ pub enum GeneralError {
         /// When the state stopped being finite (s).
         time: f64,
     },
+    /// The lanes' instruction set asked for (`SOFTFINGER_LANES_ISA`) is unknown or not
+    /// available on this CPU.
+    #[error("lanes instruction set `{value}` cannot be used: {reason}")]
+    InstructionSet {
+        /// The set asked for.
+        value: String,
+        /// Why it cannot be used.
+        reason: String,
+    },
 }
 
 /// A hand-file error at `key`.

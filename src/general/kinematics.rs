@@ -88,6 +88,7 @@ pub(crate) const UNSET_ANGLES: FingerAngles = [AngleBase::UNSET; MAX_FINGER_JOIN
 
 /// The rotation by an angle with sine `sin` and cosine `cos` about the unit `axis`
 /// (Rodrigues: cos I + sin [a]x + (1 - cos) a a^T).
+#[inline(always)]
 fn axis_rotation<T: Arithmetic>(axis: &Vector3<f64>, sin: T, cos: T) -> Matrix3<T> {
     let versine = T::one() - cos;
     let (x, y, z) = (T::from(axis.x), T::from(axis.y), T::from(axis.z));
@@ -172,6 +173,7 @@ impl<T: Arithmetic> FingerTerms<T> {
 
     /// Frames, Jacobians, I* (with its factor) and gravity forces at joint positions `q`
     /// whose revolute joints have the sines and cosines `sines`.
+    #[inline(always)]
     pub fn configure_with_sines(
         &mut self,
         finger: &Finger,

@@ -158,6 +158,7 @@ impl<const L: usize> FingerLanes<L> {
 
     /// Configures every lane at its joint positions (rad for revolute, m for prismatic
     /// joints): `joint_positions[j]` holds joint j's position in every lane.
+    #[inline(always)]
     pub fn configure(
         &mut self,
         hand: &HandModel,
@@ -180,6 +181,7 @@ impl<const L: usize> FingerLanes<L> {
     }
 
     /// The finger in `hand`, once `what` has its `count` values, one per joint.
+    #[inline(always)]
     fn finger_of<'a>(
         &self,
         hand: &'a HandModel,
@@ -210,6 +212,7 @@ impl<const L: usize> FingerLanes<L> {
     /// `joint_velocities` (rad/s or m/s, one per joint, every lane's): the fingertip's G
     /// phi_dot, written into `tip_velocity`, and phi_dot^T P* phi_dot (N m or N) into
     /// `coriolis`, one entry per joint.
+    #[inline(always)]
     pub fn velocity_pass(
         &self,
         hand: &HandModel,

@@ -19,6 +19,7 @@ mod constraint;
 mod controller;
 mod dense;
 mod description;
+pub mod dispatch;
 mod error;
 mod grasp;
 mod hand;

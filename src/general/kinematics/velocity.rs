@@ -12,6 +12,7 @@ use crate::general::scalar::Arithmetic;
 impl<T: Arithmetic> FingerTerms<T> {
     /// One forward pass at joint velocities `qd` (with zero joint acceleration): fills
     /// `coriolis` (phi_dot^T P* phi_dot, length n) and returns G phi_dot and G_dot phi_dot.
+    #[inline(always)]
     pub fn velocity_pass(&self, finger: &Finger, qd: &[T], coriolis: &mut [T]) -> VelocityTerms<T> {
         // One copy per joint count, so that the loops have fixed bounds and unroll.
         match self.joint_count {
@@ -23,6 +24,7 @@ impl<T: Arithmetic> FingerTerms<T> {
     }
 
     /// [`FingerTerms::velocity_pass`] for a finger of `N` joints.
+    #[inline(always)]
     fn velocity_pass_joints<const N: usize>(
         &self,
         finger: &Finger,

@@ -2,7 +2,7 @@
 //! nothing (nalgebra's decompositions of dynamic matrices allocate their results).
 
 use nalgebra::storage::{RawStorage, RawStorageMut};
-use nalgebra::{DMatrix, Dim, Matrix, Matrix4};
+use nalgebra::{ArrayStorage, DMatrix, Dim, Matrix, Matrix3, Matrix4, SMatrix};
 
 use super::scalar::{Arithmetic, Real};
 
@@ -85,6 +85,26 @@ pub(crate) fn lu_solve_in_place(a: &mut DMatrix<f64>, b: &mut DMatrix<f64>) -> b
         }
     }
     true
+}
+
+/// The product a b of a 3 x 3 matrix and a 3 x C one (C = 1: a vector), each entry summed
+/// in nalgebra's order, (a_i0 b_0j + a_i1 b_1j) + a_i2 b_2j, so that the bits are its own.
+/// Always inlined: nalgebra's generic product is too large for LLVM to inline into a
+/// dispatched lane kernel (general/dispatch.rs), where it would run as baseline code.
+#[inline(always)]
+pub(crate) fn product<T: Arithmetic, const C: usize>(
+    a: &Matrix3<T>,
+    b: &SMatrix<T, 3, C>,
+) -> SMatrix<T, 3, C> {
+    // Columns of rows, the array storage's layout, in plain loops: nalgebra's from_fn and
+    // std's array::from_fn are not inlined there either.
+    let mut columns = [[T::zero(); 3]; C];
+    for (c, column) in columns.iter_mut().enumerate() {
+        for (r, entry) in column.iter_mut().enumerate() {
+            *entry = a[(r, 0)] * b[(0, c)] + a[(r, 1)] * b[(1, c)] + a[(r, 2)] * b[(2, c)];
+        }
+    }
+    SMatrix::from_data(ArrayStorage(columns))
 }
 
 /// Cholesky factorisation in place (lower triangle holds L); false if not positive definite.

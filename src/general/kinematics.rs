@@ -5,7 +5,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, SMatrix, Vector3, Vector4};
 
-use super::dense::{cholesky_in_place, cholesky_solve_small};
+use super::dense::{cholesky_in_place, cholesky_solve_small, product};
 use super::hand::{Finger, HandModel, Joint};
 use super::joint::JointKind;
 use super::object::ObjectPose;
@@ -214,12 +214,12 @@ impl<T: Arithmetic> FingerTerms<T> {
         let mut rotation: Matrix3<T> = T::lift(&finger.base_rotation);
         let mut position: Vector3<T> = T::lift(&finger.base_position);
         for (j, joint) in finger.joints[..N].iter().enumerate() {
-            let origin = position + rotation * T::lift(&joint.offset);
-            let axis = rotation * T::lift(&joint.axis);
+            let origin = position + product(&rotation, &T::lift(&joint.offset));
+            let axis = product(&rotation, &T::lift(&joint.axis));
             match joint.kind {
                 JointKind::Revolute => {
                     let (sin, cos) = sines[j];
-                    rotation *= axis_rotation(&joint.axis, sin, cos);
+                    rotation = product(&rotation, &axis_rotation(&joint.axis, sin, cos));
                     position = origin;
                 }
                 JointKind::Prismatic => position = origin + axis * q[j],
@@ -227,20 +227,20 @@ impl<T: Arithmetic> FingerTerms<T> {
             self.origin[j] = origin;
             self.axis[j] = axis;
             self.position[j] = position;
-            self.center_of_mass[j] = position + rotation * T::lift(&joint.center_of_mass);
+            self.center_of_mass[j] = position + product(&rotation, &T::lift(&joint.center_of_mass));
             let body_to_world = match &joint.principal_inertia {
                 // R I with I diagonal: R's columns scaled.
                 Some(diagonal) => {
                     let diagonal: Vector3<T> = T::lift(diagonal);
                     Matrix3::from_fn(|r, c| rotation[(r, c)] * diagonal[c])
                 }
-                None => rotation * T::lift(&joint.inertia),
+                None => product(&rotation, &T::lift(&joint.inertia)),
             };
-            self.inertia_world[j] = body_to_world * rotation.transpose();
+            self.inertia_world[j] = product(&body_to_world, &rotation.transpose());
         }
-        self.tip_position = position + rotation * T::lift(&finger.tip_offset);
+        self.tip_position = position + product(&rotation, &T::lift(&finger.tip_offset));
         self.tip_rotation = rotation;
-        self.tip_axis = rotation * T::lift(&finger.tip_axis);
+        self.tip_axis = product(&rotation, &T::lift(&finger.tip_axis));
     }
 
     /// The fingertip Jacobian G and every link centre of mass's Jacobian columns.
@@ -286,7 +286,7 @@ impl<T: Arithmetic> FingerTerms<T> {
             // `0..j + 1`, not `0..=j`: an inclusive range's extra end test keeps these loops
             // from unrolling (docs/performance.md).
             for l in 0..j + 1 {
-                inertia_columns[l] = self.inertia_world[j] * angular[l];
+                inertia_columns[l] = product(&self.inertia_world[j], &angular[l]);
             }
             for k in 0..j + 1 {
                 self.gravity_torque[k] += mass * linear[k].dot(&gravity);

@@ -5,6 +5,7 @@
 use nalgebra::{Vector3, Vector4};
 
 use super::{FingerTerms, VelocityTerms, MAX_FINGER_JOINTS};
+use crate::general::dense::product;
 use crate::general::hand::Finger;
 use crate::general::joint::JointKind;
 use crate::general::scalar::Arithmetic;
@@ -71,7 +72,8 @@ impl<T: Arithmetic> FingerTerms<T> {
     fn add_link_forces(&self, j: usize, mass: T, motion: &LinkMotion<T>, coriolis: &mut [T]) {
         let (_, com_acceleration) = motion.point(&(self.center_of_mass[j] - self.position[j]));
         let inertia = &self.inertia_world[j];
-        let moment = inertia * motion.alpha + motion.omega.cross(&(inertia * motion.omega));
+        let moment =
+            product(inertia, &motion.alpha) + motion.omega.cross(&product(inertia, &motion.omega));
         // `0..j + 1`: see the mass matrix's loops in `joint_space_inertia`.
         for k in 0..j + 1 {
             coriolis[k] += mass * self.linear_jacobian[j][k].dot(&com_acceleration)

@@ -94,8 +94,16 @@ fn every_width_and_instruction_set_gives_the_scalar_bits() {
             passes(&hand, finger, |kernel| kernel.run::<4>()),
             passes(&hand, finger, |kernel| kernel.run::<8>()),
         ];
-        for (k, laned) in widths.iter().enumerate() {
-            assert_eq!(laned, &scalar, "finger {finger}, width {k}");
+        for (laned, width) in widths.iter().zip([2, 4, 8]) {
+            assert_eq!(laned, &scalar, "finger {finger}, {width} lanes");
+        }
+        // The widest, unless SOFTFINGER_LANES_ISA names an unusable set (then the error).
+        match super::instruction_set() {
+            Ok(_) => {
+                let widest = passes(&hand, finger, |kernel| run_widest(kernel).unwrap());
+                assert_eq!(widest, scalar, "finger {finger}, widest");
+            }
+            Err(_) => assert!(run_widest(Width).is_err()),
         }
         for set in InstructionSet::ALL
             .into_iter()

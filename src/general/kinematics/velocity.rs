@@ -5,6 +5,7 @@
 use nalgebra::{Vector3, Vector4};
 
 use super::{FingerTerms, VelocityTerms, MAX_FINGER_JOINTS};
+use crate::general::dense::product;
 use crate::general::hand::Finger;
 use crate::general::joint::JointKind;
 use crate::general::scalar::Arithmetic;
@@ -12,6 +13,7 @@ use crate::general::scalar::Arithmetic;
 impl<T: Arithmetic> FingerTerms<T> {
     /// One forward pass at joint velocities `qd` (with zero joint acceleration): fills
     /// `coriolis` (phi_dot^T P* phi_dot, length n) and returns G phi_dot and G_dot phi_dot.
+    #[inline(always)]
     pub fn velocity_pass(&self, finger: &Finger, qd: &[T], coriolis: &mut [T]) -> VelocityTerms<T> {
         // One copy per joint count, so that the loops have fixed bounds and unroll.
         match self.joint_count {
@@ -23,6 +25,7 @@ impl<T: Arithmetic> FingerTerms<T> {
     }
 
     /// [`FingerTerms::velocity_pass`] for a finger of `N` joints.
+    #[inline(always)]
     fn velocity_pass_joints<const N: usize>(
         &self,
         finger: &Finger,
@@ -69,7 +72,8 @@ impl<T: Arithmetic> FingerTerms<T> {
     fn add_link_forces(&self, j: usize, mass: T, motion: &LinkMotion<T>, coriolis: &mut [T]) {
         let (_, com_acceleration) = motion.point(&(self.center_of_mass[j] - self.position[j]));
         let inertia = &self.inertia_world[j];
-        let moment = inertia * motion.alpha + motion.omega.cross(&(inertia * motion.omega));
+        let moment =
+            product(inertia, &motion.alpha) + motion.omega.cross(&product(inertia, &motion.omega));
         // `0..j + 1`: see the mass matrix's loops in `joint_space_inertia`.
         for k in 0..j + 1 {
             coriolis[k] += mass * self.linear_jacobian[j][k].dot(&com_acceleration)

@@ -9,7 +9,8 @@ use super::dense::{cholesky_in_place, cholesky_solve_small};
 use super::hand::{Finger, HandModel, Joint};
 use super::joint::JointKind;
 use super::object::ObjectPose;
-use super::scalar::{AngleBase, Arithmetic, Masked, Real};
+use super::scalar::{Arithmetic, Masked, Real};
+pub(crate) use super::scalar::{FingerAngles, JointSines, MAX_FINGER_JOINTS, UNSET_ANGLES};
 
 mod velocity;
 
@@ -35,10 +36,6 @@ pub struct FingerKinematics {
     /// G phi_dot.
     pub tip_velocity: Vector4<f64>,
 }
-
-/// Most joints a finger has (the hand file's limit): the per-finger terms are sized for
-/// it, so its matrices live inline and their loops run to the finger's own count.
-pub(crate) const MAX_FINGER_JOINTS: usize = 4;
 
 /// One vector per joint of a finger.
 type JointVectors<T> = [Vector3<T>; MAX_FINGER_JOINTS];
@@ -77,14 +74,6 @@ pub(crate) struct FingerTerms<T: Arithmetic = f64> {
     /// Generalised gravity forces, n.
     pub gravity_torque: Vector4<T>,
 }
-
-/// Per joint of a finger, where a revolute joint's sine and cosine come from: a memory of
-/// the configurations so far, kept by whoever configures (the plant one set for its state and
-/// its stages, so that their sines are those of one sequence).
-pub(crate) type FingerAngles = [AngleBase; MAX_FINGER_JOINTS];
-
-/// No angle yet, for every joint.
-pub(crate) const UNSET_ANGLES: FingerAngles = [AngleBase::UNSET; MAX_FINGER_JOINTS];
 
 /// The rotation by an angle with sine `sin` and cosine `cos` about the unit `axis`
 /// (Rodrigues: cos I + sin [a]x + (1 - cos) a a^T).
@@ -127,9 +116,6 @@ fn skew<T: Arithmetic>(v: &Vector3<T>) -> Matrix3<T> {
     let zero = T::zero();
     Matrix3::new(zero, -v.z, v.y, v.z, zero, -v.x, -v.y, v.x, zero)
 }
-
-/// (sin, cos) of every joint angle of a finger; a prismatic joint's entry is not read.
-pub(crate) type JointSines<T> = [(T, T); MAX_FINGER_JOINTS];
 
 impl<T: Arithmetic> FingerTerms<T> {
     pub fn new(finger: &Finger) -> FingerTerms<T> {
@@ -304,7 +290,7 @@ impl<T: Masked> FingerTerms<T> {
         (q, bases): (&[T], &mut T::Bases),
         gravity: &Vector3<f64>,
     ) {
-        let sines = T::joint_sines(&finger.joints, q, bases);
+        let sines = T::joint_sines(finger.joints.iter().map(|joint| joint.kind), q, bases);
         self.configure_with_sines(finger, q, &sines, gravity);
         self.inverse_ready = false;
     }

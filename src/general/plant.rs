@@ -22,8 +22,9 @@ mod stepping;
 
 pub use data::HandData;
 pub(crate) use data::Layout;
+pub(crate) use data::Stages;
 use data::{ContactSet, Stepper};
-pub(crate) use stages::{error_norm, Stages};
+pub(crate) use stages::error_norm;
 pub(crate) use stepping::Progress;
 
 pub(crate) use equations::configure;

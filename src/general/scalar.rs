@@ -10,7 +10,6 @@ use nalgebra::{RealField, SMatrix, Scalar};
 use num_dual::Dual64;
 
 use super::joint::JointKind;
-use super::kinematics::{FingerAngles, JointSines, MAX_FINGER_JOINTS};
 
 /// The arithmetic of a scalar: the four operations, constants, the square root and a sign
 /// test, which the lanes do element by element.
@@ -55,10 +54,10 @@ pub(crate) trait Masked: Arithmetic {
     fn both(first: Self::Mask, second: Self::Mask) -> Self::Mask;
     /// `when_true` where the mask holds, `when_false` elsewhere, per lane.
     fn select(mask: Self::Mask, when_true: Self, when_false: Self) -> Self;
-    /// (sin, cos) of each revolute joint's angle among `q`, from the joints' bases (see
-    /// [`AngleBase`]); prismatic joints' entries stay (0, 1).
+    /// (sin, cos) of each revolute joint's angle among `q` (the joints of the kinds `joints`),
+    /// from the joints' bases (see [`AngleBase`]); prismatic joints' entries stay (0, 1).
     fn joint_sines(
-        joints: &[crate::general::hand::Joint],
+        joints: impl Iterator<Item = JointKind>,
         q: &[Self],
         bases: &mut Self::Bases,
     ) -> JointSines<Self>;
@@ -101,13 +100,13 @@ impl<T: Arithmetic + SineSource + PartialOrd> Masked for T {
 
     #[inline(always)]
     fn joint_sines(
-        joints: &[crate::general::hand::Joint],
+        joints: impl Iterator<Item = JointKind>,
         q: &[T],
         bases: &mut FingerAngles,
     ) -> JointSines<T> {
         let mut sines = [(T::zero(), T::one()); MAX_FINGER_JOINTS];
-        for (j, joint) in joints.iter().enumerate() {
-            if joint.kind == JointKind::Revolute {
+        for (j, kind) in joints.enumerate() {
+            if kind == JointKind::Revolute {
                 sines[j] = q[j].joint_sin_cos(&mut bases[j]);
             }
         }
@@ -168,6 +167,21 @@ impl SineSource for Dual64 {
         nalgebra::ComplexField::sin_cos(self)
     }
 }
+
+/// Most joints a finger has (the hand file's limit): the per-finger terms are sized for
+/// it, so its matrices live inline and their loops run to the finger's own count.
+pub(crate) const MAX_FINGER_JOINTS: usize = 4;
+
+/// Per joint of a finger, where a revolute joint's sine and cosine come from: a memory of
+/// the configurations so far, kept by whoever configures (the plant one set for its state and
+/// its stages, so that their sines are those of one sequence).
+pub(crate) type FingerAngles = [AngleBase; MAX_FINGER_JOINTS];
+
+/// No angle yet, for every joint.
+pub(crate) const UNSET_ANGLES: FingerAngles = [AngleBase::UNSET; MAX_FINGER_JOINTS];
+
+/// (sin, cos) of every joint angle of a finger; a prismatic joint's entry is not read.
+pub(crate) type JointSines<T> = [(T, T); MAX_FINGER_JOINTS];
 
 /// Within this distance (rad) of its base, an angle's sine and cosine come from the base by
 /// the angle-sum formula (within 2 ulp, the seventh- and eighth-order Taylor series of the

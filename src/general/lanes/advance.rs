@@ -8,7 +8,7 @@
 
 use nalgebra::DVector;
 
-use super::{LaneMask, Lanes};
+use super::values::{LaneMask, Lanes};
 use crate::general::error::GeneralError;
 use crate::general::hand::HandModel;
 use crate::general::integrator::{Integrator, DORMAND_PRINCE};

@@ -5,194 +5,19 @@
 //! are left to LLVM's vectoriser (4 x f64 per AVX2 instruction, 2 per SSE2 one); no crate is
 //! needed for that, and the lane type stays a plain array that serde and tests can read.
 
-use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
-
-use nalgebra::{Matrix4, SMatrix};
+use nalgebra::Matrix4;
 
 use super::error::{ensure_count, GeneralError};
-use super::hand::{Finger, HandModel, Joint};
-use super::joint::JointKind;
-use super::kinematics::{FingerAngles, FingerTerms, JointSines, MAX_FINGER_JOINTS, UNSET_ANGLES};
-use super::scalar::{Arithmetic, Masked};
+use super::hand::{Finger, HandModel};
+use super::kinematics::{FingerAngles, FingerTerms, UNSET_ANGLES};
+use super::scalar::Masked;
 
 mod advance;
+mod values;
 pub use advance::{advance_in_lanes, lane_stage_counts, LaneRun};
+pub use values::{LaneMask, Lanes};
 #[cfg(test)]
 mod tests;
-
-/// `N` values in lockstep, one per lane.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Lanes<const N: usize>(pub [f64; N]);
-
-impl<const N: usize> Lanes<N> {
-    /// Every lane `value`.
-    #[inline(always)]
-    pub fn splat(value: f64) -> Lanes<N> {
-        Lanes([value; N])
-    }
-
-    /// The lanes from a function of the lane index.
-    #[inline(always)]
-    pub fn from_fn(value: impl FnMut(usize) -> f64) -> Lanes<N> {
-        Lanes(std::array::from_fn(value))
-    }
-
-    /// Each lane's square root.
-    #[inline(always)]
-    pub fn sqrt(self) -> Lanes<N> {
-        Lanes(self.0.map(f64::sqrt))
-    }
-
-    /// Whether every lane is above zero (a NaN lane is not).
-    #[inline(always)]
-    pub fn all_positive(self) -> bool {
-        self.0.iter().all(|&value| value > 0.0)
-    }
-}
-
-impl<const N: usize> Default for Lanes<N> {
-    fn default() -> Lanes<N> {
-        Lanes::splat(0.0)
-    }
-}
-
-impl<const N: usize> From<f64> for Lanes<N> {
-    #[inline(always)]
-    fn from(value: f64) -> Lanes<N> {
-        Lanes::splat(value)
-    }
-}
-
-/// The element-wise binary operators and their assigning forms.
-macro_rules! lane_operator {
-    ($trait:ident, $method:ident, $assign_trait:ident, $assign_method:ident, $op:tt) => {
-        impl<const N: usize> $trait for Lanes<N> {
-            type Output = Lanes<N>;
-            #[inline(always)]
-            fn $method(mut self, other: Lanes<N>) -> Lanes<N> {
-                self.$assign_method(other);
-                self
-            }
-        }
-        impl<const N: usize> $assign_trait for Lanes<N> {
-            // A plain loop over the lanes, which LLVM turns into vector instructions.
-            #[inline(always)]
-            fn $assign_method(&mut self, other: Lanes<N>) {
-                for lane in 0..N {
-                    self.0[lane] = self.0[lane] $op other.0[lane];
-                }
-            }
-        }
-    };
-}
-
-lane_operator!(Add, add, AddAssign, add_assign, +);
-lane_operator!(Sub, sub, SubAssign, sub_assign, -);
-lane_operator!(Mul, mul, MulAssign, mul_assign, *);
-lane_operator!(Div, div, DivAssign, div_assign, /);
-
-impl<const N: usize> Neg for Lanes<N> {
-    type Output = Lanes<N>;
-    #[inline(always)]
-    fn neg(self) -> Lanes<N> {
-        Lanes(self.0.map(|value| -value))
-    }
-}
-
-impl<const N: usize> num_traits::Zero for Lanes<N> {
-    #[inline(always)]
-    fn zero() -> Lanes<N> {
-        Lanes::splat(0.0)
-    }
-
-    fn is_zero(&self) -> bool {
-        self.0.iter().all(|&value| value == 0.0)
-    }
-}
-
-impl<const N: usize> num_traits::One for Lanes<N> {
-    #[inline(always)]
-    fn one() -> Lanes<N> {
-        Lanes::splat(1.0)
-    }
-}
-
-impl<const N: usize> Arithmetic for Lanes<N> {
-    #[inline(always)]
-    fn lift<const R: usize, const C: usize>(matrix: &SMatrix<f64, R, C>) -> SMatrix<Self, R, C> {
-        matrix.map(Lanes::splat)
-    }
-
-    #[inline(always)]
-    fn square_root(self) -> Lanes<N> {
-        self.sqrt()
-    }
-
-    #[inline(always)]
-    fn is_positive(self) -> bool {
-        self.all_positive()
-    }
-}
-
-/// One truth value per lane.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct LaneMask<const N: usize>(pub [bool; N]);
-
-impl<const N: usize> Default for LaneMask<N> {
-    fn default() -> LaneMask<N> {
-        LaneMask([false; N])
-    }
-}
-
-impl<const N: usize> Masked for Lanes<N> {
-    type Mask = LaneMask<N>;
-    type Bases = [FingerAngles; N];
-
-    #[inline(always)]
-    fn greater(self, other: Lanes<N>) -> LaneMask<N> {
-        LaneMask(std::array::from_fn(|lane| self.0[lane] > other.0[lane]))
-    }
-
-    #[inline(always)]
-    fn greater_or_equal(self, other: Lanes<N>) -> LaneMask<N> {
-        LaneMask(std::array::from_fn(|lane| self.0[lane] >= other.0[lane]))
-    }
-
-    #[inline(always)]
-    fn both(first: LaneMask<N>, second: LaneMask<N>) -> LaneMask<N> {
-        LaneMask(std::array::from_fn(|lane| first.0[lane] && second.0[lane]))
-    }
-
-    #[inline(always)]
-    fn select(mask: LaneMask<N>, when_true: Lanes<N>, when_false: Lanes<N>) -> Lanes<N> {
-        Lanes(std::array::from_fn(|lane| {
-            if mask.0[lane] {
-                when_true.0[lane]
-            } else {
-                when_false.0[lane]
-            }
-        }))
-    }
-
-    /// Each lane's sines from its own run's bases, so that they evolve as in its scalar run.
-    #[inline(always)]
-    fn joint_sines(
-        joints: &[Joint],
-        q: &[Lanes<N>],
-        bases: &mut [FingerAngles; N],
-    ) -> JointSines<Lanes<N>> {
-        let mut sines = [(Lanes::splat(0.0), Lanes::splat(1.0)); MAX_FINGER_JOINTS];
-        for (j, joint) in joints.iter().enumerate() {
-            if joint.kind == JointKind::Revolute {
-                for (lane, base) in bases.iter_mut().enumerate() {
-                    let (sin, cos) = base[j].sin_cos(q[j].0[lane]);
-                    (sines[j].0 .0[lane], sines[j].1 .0[lane]) = (sin, cos);
-                }
-            }
-        }
-        sines
-    }
-}
 
 /// One finger's configuration terms (frames, fingertip Jacobian G, joint-space inertia I*
 /// with its Cholesky factor, gravity forces; eqs. 1, 13, 15) at `L` joint configurations at
@@ -229,7 +54,8 @@ impl<const L: usize> FingerLanes<L> {
         joint_positions: &[Lanes<L>],
     ) -> Result<(), GeneralError> {
         let finger = self.finger_of(hand, "finger joint positions", joint_positions.len())?;
-        let sines = Lanes::joint_sines(&finger.joints, joint_positions, &mut self.angles);
+        let kinds = finger.joints.iter().map(|joint| joint.kind);
+        let sines = Lanes::joint_sines(kinds, joint_positions, &mut self.angles);
         self.terms
             .configure_with_sines(finger, joint_positions, &sines, &hand.gravity);
         Ok(())

@@ -3,7 +3,8 @@
 
 use nalgebra::DVector;
 
-use super::stages::Stages;
+use crate::general::scalar::Masked;
+
 use crate::general::hand::HandModel;
 use crate::general::kinematics::FingerAngles;
 use crate::general::terms::HandTerms;
@@ -99,4 +100,25 @@ pub(crate) struct Stepper {
     pub(crate) first_stage_torques: Vec<f64>,
     /// The stages' scratch.
     pub(crate) stages: Stages,
+}
+
+/// The stages' scratch: the state at a stage, its terms and the stages' rates.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+#[serde(bound(
+    serialize = "T: serde::Serialize, T::Mask: serde::Serialize",
+    deserialize = "T: serde::Deserialize<'de>, T::Mask: serde::Deserialize<'de>"
+))]
+pub(crate) struct Stages<T: Masked = f64> {
+    /// The state at a stage, then at the step's end.
+    pub(crate) stage: DVector<T>,
+    /// The terms at `stage`; handed to the plant with the stage when a step is accepted.
+    pub(crate) terms: HandTerms<T>,
+    /// The embedded pair's error estimate, sum e_r k_r (state units per second).
+    pub(crate) estimate: DVector<T>,
+    /// The stages' time derivatives.
+    pub(crate) k: [DVector<T>; 7],
+    /// Joint accelerations (rad/s^2 or m/s^2) of one evaluation.
+    pub(crate) accelerations: Vec<T>,
+    /// Active object accelerations (m/s^2 or rad/s^2) of one evaluation.
+    pub(crate) object_acceleration: Vec<T>,
 }

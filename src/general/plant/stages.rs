@@ -4,33 +4,12 @@
 
 use nalgebra::DVector;
 
-use super::data::Layout;
+use super::data::{Layout, Stages};
 use super::equations::{configure, dynamics, normalise, write_rate};
 use crate::general::hand::HandModel;
 use crate::general::integrator::Tableau;
 use crate::general::scalar::Masked;
 use crate::general::terms::HandTerms;
-
-/// The stages' scratch: the state at a stage, its terms and the stages' rates.
-#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
-#[serde(bound(
-    serialize = "T: serde::Serialize, T::Mask: serde::Serialize",
-    deserialize = "T: serde::Deserialize<'de>, T::Mask: serde::Deserialize<'de>"
-))]
-pub(crate) struct Stages<T: Masked = f64> {
-    /// The state at a stage, then at the step's end.
-    pub(crate) stage: DVector<T>,
-    /// The terms at `stage`; handed to the plant with the stage when a step is accepted.
-    pub(crate) terms: HandTerms<T>,
-    /// The embedded pair's error estimate, sum e_r k_r (state units per second).
-    pub(crate) estimate: DVector<T>,
-    /// The stages' time derivatives.
-    pub(crate) k: [DVector<T>; 7],
-    /// Joint accelerations (rad/s^2 or m/s^2) of one evaluation.
-    pub(crate) accelerations: Vec<T>,
-    /// Active object accelerations (m/s^2 or rad/s^2) of one evaluation.
-    pub(crate) object_acceleration: Vec<T>,
-}
 
 /// What a stage evaluation holds fixed: the joint torques (N m or N) and the contact set.
 pub(crate) type Held<'a, T> = (&'a [T], &'a [<T as Masked>::Mask]);

@@ -4,9 +4,9 @@
 //! bisection of the step length to 2^-20 of it, the rest of the period running with the new
 //! set.
 
-use super::data::{ContactSet, HandData, Layout, Stepper};
+use super::data::{ContactSet, HandData, Layout, Stages, Stepper};
 use super::equations::{dynamics, write_rate};
-use super::stages::{error_norm, Stages};
+use super::stages::error_norm;
 use crate::general::error::{ensure_length, GeneralError};
 use crate::general::hand::HandModel;
 use crate::general::integrator::{Integrator, Tableau, CLASSIC_RK4, DORMAND_PRINCE};

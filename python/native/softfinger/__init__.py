@@ -75,7 +75,7 @@ CHUNKS_PER_WORKER = 8
 
 #: Runs a thread of a hand sweep advances together (`Plan.simulate`'s default lanes): a chunk
 #: of a hand sweep holds at least this many runs per thread that runs it, so that its lanes fill.
-LANES = 4
+LANES = 1
 
 
 class Table:

@@ -3,7 +3,8 @@ three-finger grasp, examples/sweeps/spatial-grasp.toml's friction x internal-for
 to 20 x 10 runs; --hand planar-three-finger and kim-two-finger have grids of their own, GRIDS)
 through
 
-  (a) `softfinger sweep` (the Rust CLI, RAYON_NUM_THREADS threads), its own simulation time
+  (a) `softfinger sweep --lanes N` for each N of --lanes (default 1 and 4; the Rust CLI,
+      RAYON_NUM_THREADS threads), its own simulation time
       (the line `N runs of T s in S s`), and
   (b) `mujoco.rollout.rollout` of the repository's MuJoCo twin (python/softfinger_fmi/
       mujoco_twin.py) with one model per run (the Coulomb friction of its contact pairs set
@@ -12,7 +13,7 @@ through
 
 Both do the hand's whole task (the spatial hand's 1.5 s are 750 control periods of 2 ms;
 MuJoCo at a 2 ms step with noslip 10, the twin of benches/mujoco_twin.py). The repetitions alternate (a) and (b) so that
-they share the machine's load; the medians, both rates and the ratio softfinger / MuJoCo are
+they share the machine's load; the medians, the rates and the ratios softfinger / MuJoCo are
 printed and written to result.json and result.md in --out. Skipped (exit 0, the reason
 printed) when the `mujoco` package is not importable.
 
@@ -64,11 +65,11 @@ def sweep_file(directory, hand):
     return path
 
 
-def softfinger_seconds(sweep, out, threads):
-    """One `softfinger sweep`: its own simulation time (s) and the number of runs."""
+def softfinger_seconds(sweep, out, threads, lanes):
+    """One `softfinger sweep --lanes LANES`: its own simulation time (s) and the number of runs."""
     environment = dict(os.environ, RAYON_NUM_THREADS=str(threads))
     result = subprocess.run(
-        [str(CLI), "sweep", str(sweep), "--out", str(out)],
+        [str(CLI), "sweep", str(sweep), "--out", str(out), "--lanes", str(lanes)],
         check=True, capture_output=True, text=True, env=environment,
     )
     match = re.search(r"(\d+) runs of \S+ s in ([0-9.]+) s", result.stdout)
@@ -155,6 +156,8 @@ def parse_arguments():
     parser.add_argument("--hand", choices=sorted(GRIDS), default="spatial-three-finger")
     parser.add_argument("--repetitions", type=int, default=5)
     parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--lanes", default="1,4",
+                        help="the lane counts of softfinger sweep to time, comma-separated (each its own engine)")
     parser.add_argument("--out", type=Path, default=TARGET / "hand-sweep")
     return parser.parse_args()
 
@@ -172,15 +175,18 @@ def main():
     sweep = sweep_file(arguments.out, arguments.hand)
     batch = MujocoBatch(mujoco, mujoco_twin, arguments.threads, arguments.hand)
     runs = len(batch.models)
-    samples = {"softfinger sweep": [], "mujoco.rollout": []}
+    lane_counts = [int(count) for count in arguments.lanes.split(",")]
+    engines = {f"softfinger sweep --lanes {count}": count for count in lane_counts}
+    samples = {name: [] for name in [*engines, "mujoco.rollout"]}
     for _ in range(arguments.repetitions):
-        seconds, swept = softfinger_seconds(sweep, arguments.out / "softfinger", arguments.threads)
-        if swept != runs:
-            raise RuntimeError(f"softfinger sweep ran {swept} runs, the rollout {runs}")
-        samples["softfinger sweep"].append(seconds)
+        for name, count in engines.items():
+            seconds, swept = softfinger_seconds(sweep, arguments.out / "softfinger", arguments.threads, count)
+            if swept != runs:
+                raise RuntimeError(f"softfinger sweep ran {swept} runs, the rollout {runs}")
+            samples[name].append(seconds)
         samples["mujoco.rollout"].append(batch.seconds())
     rates = {name: runs / statistics.median(values) for name, values in samples.items()}
-    ratio = rates["softfinger sweep"] / rates["mujoco.rollout"]
+    ratios = {name: rates[name] / rates["mujoco.rollout"] for name in engines}
     result = {
         "measured": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
         "machine": f"{platform.machine()}, {os.cpu_count()} cores, load average "
@@ -192,7 +198,7 @@ def main():
         "repetitions": arguments.repetitions,
         "seconds": samples,
         "runs_per_second": rates,
-        "ratio_softfinger_to_mujoco": ratio,
+        "ratio_softfinger_to_mujoco": ratios,
         "mujoco_runs_holding_the_sphere_within_1_mm": batch.held(),
     }
     (arguments.out / "result.json").write_text(json.dumps(result, indent=2) + "\n")
@@ -206,8 +212,9 @@ def main():
         "|---|---|---|",
         *[f"| {name} | {statistics.median(values):.3f} | {rates[name]:.1f} |" for name, values in samples.items()],
         "",
-        f"Ratio softfinger / mujoco.rollout: {ratio:.2f} "
-        f"(MuJoCo's object ends within 1 mm of the task in {result['mujoco_runs_holding_the_sphere_within_1_mm']} of {runs} runs)",
+        "Ratio softfinger / mujoco.rollout: "
+        + ", ".join(f"{name} {ratio:.2f}" for name, ratio in ratios.items())
+        + f" (MuJoCo's object ends within 1 mm of the task in {result['mujoco_runs_holding_the_sphere_within_1_mm']} of {runs} runs)",
     ])
     (arguments.out / "result.md").write_text(markdown + "\n")
     print(markdown)

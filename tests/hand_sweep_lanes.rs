@@ -7,7 +7,8 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use softfinger::general::{
-    run_alone, run_in_lanes, GeneralClosedLoop, GeneralError, HandDescription, HandModel, LanedRun,
+    dispatch::INSTRUCTION_SET_VARIABLE, run_alone, run_in_lanes, GeneralClosedLoop, GeneralError,
+    HandDescription, HandModel, LanedRun,
 };
 use softfinger::GammaMode;
 
@@ -44,18 +45,22 @@ fn sweep_file(directory: &Path) -> PathBuf {
     sweep_of(directory, "lanes", &spatial_hand_file(), grid)
 }
 
-/// `softfinger sweep SWEEP --lanes LANES --out OUT`.
-fn sweep_in_lanes(sweep: &Path, lanes: &str, out: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_softfinger"))
+/// `softfinger sweep SWEEP --lanes LANES --out OUT`, with `SOFTFINGER_LANES_ISA` set to
+/// `instruction_set` when there is one.
+fn sweep_in_lanes(sweep: &Path, lanes: &str, out: &Path, instruction_set: Option<&str>) -> Output {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_softfinger"));
+    command
         .args(["sweep", sweep.to_str().unwrap(), "--lanes", lanes, "--out"])
-        .arg(out)
-        .output()
-        .expect("the softfinger binary runs")
+        .arg(out);
+    if let Some(set) = instruction_set {
+        command.env(INSTRUCTION_SET_VARIABLE, set);
+    }
+    command.output().expect("the softfinger binary runs")
 }
 
-/// runs.csv of `softfinger sweep --lanes LANES`.
-fn runs_csv(sweep: &Path, out: &Path, lanes: &str) -> String {
-    let output = sweep_in_lanes(sweep, lanes, out);
+/// runs.csv of `softfinger sweep --lanes LANES` (on `instruction_set`, if given).
+fn runs_csv(sweep: &Path, out: &Path, (lanes, instruction_set): (&str, Option<&str>)) -> String {
+    let output = sweep_in_lanes(sweep, lanes, out, instruction_set);
     assert!(
         output.status.success(),
         "--lanes {lanes}: {}",
@@ -73,7 +78,7 @@ fn runs_csv(sweep: &Path, out: &Path, lanes: &str) -> String {
 fn laned_sweeps_write_the_scalar_sweeps_runs_csv_byte_for_byte() {
     let directory = scratch("lanes");
     let sweep = sweep_file(&directory);
-    let scalar = runs_csv(&sweep, &directory.join("lanes-1"), "1");
+    let scalar = runs_csv(&sweep, &directory.join("lanes-1"), ("1", None));
     let mut reader = csv::Reader::from_reader(scalar.as_bytes());
     let header: Vec<String> = reader.headers().unwrap().iter().map(String::from).collect();
     let rows: Vec<Vec<String>> = reader
@@ -87,9 +92,16 @@ fn laned_sweeps_write_the_scalar_sweeps_runs_csv_byte_for_byte() {
         .map(|row| row[0].parse().unwrap())
         .collect();
     assert_eq!(diverged, [3, 4, 5, 9, 10, 11]);
-    for lanes in ["2", "4", "8"] {
-        let laned = runs_csv(&sweep, &directory.join(format!("lanes-{lanes}")), lanes);
-        assert_eq!(laned, scalar, "--lanes {lanes}");
+    // The widest instruction set of this CPU at every lane count, and the baseline at 4.
+    for (lanes, set) in [
+        ("2", None),
+        ("4", None),
+        ("8", None),
+        ("4", Some("baseline")),
+    ] {
+        let out = directory.join(format!("lanes-{lanes}-{}", set.unwrap_or("widest")));
+        let laned = runs_csv(&sweep, &out, (lanes, set));
+        assert_eq!(laned, scalar, "--lanes {lanes} on {set:?}");
         // What the byte identity implies, at the acceptance's bounds: the largest error of
         // every object DOF and the divergence time per run.
         let mut reader = csv::Reader::from_reader(laned.as_bytes());
@@ -261,11 +273,28 @@ fn lane_counts_other_than_1_2_4_8_and_lanes_for_a_scenario_sweep_are_refused() {
             "--lanes runs hand-file sweeps in lanes",
         ),
     ] {
-        let output = sweep_in_lanes(&sweep, lanes, &directory.join("out"));
+        let output = sweep_in_lanes(&sweep, lanes, &directory.join("out"), None);
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert_eq!(output.status.code(), Some(2), "--lanes {lanes}: {stderr}");
         assert!(stderr.contains(expected), "--lanes {lanes}: {stderr}");
         assert!(!directory.join("out").join("runs.csv").exists());
     }
+    std::fs::remove_dir_all(&directory).unwrap();
+}
+
+#[test]
+fn an_unusable_lanes_instruction_set_fails_the_laned_sweep_with_its_name_and_no_panic() {
+    let directory = scratch("lanes-instruction-set");
+    let out = directory.join("out");
+    let output = sweep_in_lanes(&sweep_file(&directory), "4", &out, Some("sse9"));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(!output.status.success(), "{stderr}");
+    assert!(
+        stderr
+            .contains("lanes instruction set `sse9` cannot be used: use baseline, avx2 or avx512"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(!out.join("runs.csv").exists());
     std::fs::remove_dir_all(&directory).unwrap();
 }

@@ -292,6 +292,7 @@ impl<T: Masked> HandTerms<T> {
 
     /// The active block of the object's inertia (mass on the translations, the world
     /// rotational inertia `rotational` on the rotations) and its factor.
+    #[inline(always)]
     fn configure_object_inertia(&mut self, rotational: &Matrix3<T>) {
         let mass = self.constants.object_mass;
         for (r, &a) in self.active.iter().enumerate() {
@@ -334,6 +335,7 @@ impl<T: Masked> HandTerms<T> {
     /// Contact forces from the deformations, with the contact set given (`closed`) or, when
     /// None, implied by the state: closed while the normal deformation is compressive and the
     /// normal spring-damper force pushes.
+    #[inline(always)]
     pub fn set_forces(&mut self, hand: &HandModel, closed: Option<&[T::Mask]>) {
         for i in 0..hand.fingers.len() {
             let closed = match closed {
@@ -385,6 +387,7 @@ impl<T: Masked> HandTerms<T> {
     }
 
     /// Active object acceleration M_a^-1 S^T (contact + gravity + gyroscopic wrench).
+    #[inline(always)]
     pub fn object_acceleration(&self, out: &mut [T]) {
         let wrench = self.contact_wrench() + self.bias_wrench;
         for (r, &a) in self.active.iter().enumerate() {

@@ -4,6 +4,8 @@
 //! next run of the queue at once, so that no run waits for another.
 
 use super::GeneralClosedLoop;
+use crate::general::dispatch::run_widest;
+use crate::general::dispatch::LaneKernel;
 use crate::general::error::GeneralError;
 // One path per item: the module graph (scripts/check-module-graph) reads the item's file.
 use crate::general::lanes::advance_in_lanes;
@@ -143,7 +145,7 @@ fn one_period<const L: usize, Run: LanedRun>(
         }
     }
     let waited = runs.len() < occupied;
-    let results = advance_in_lanes::<L>(&mut runs, period);
+    let results = advance_dispatched::<L>(&mut runs, period);
     *buffer = recycle(runs);
     let mut ended = [false; L];
     let advanced_lanes = lanes
@@ -157,6 +159,35 @@ fn one_period<const L: usize, Run: LanedRun>(
         ended[lane] |= !run.is_running();
     }
     (ended, waited)
+}
+
+/// [`advance_in_lanes`] at `L` lanes, compiled with the widest instruction set this CPU has
+/// ([`run_widest`]); when `SOFTFINGER_LANES_ISA` names an unusable set, every run's result
+/// is that error (no plant touched).
+fn advance_dispatched<const L: usize>(
+    runs: &mut [LaneRun<'_>],
+    duration: f64,
+) -> [Result<(), GeneralError>; L] {
+    run_widest(AdvanceKept::<L> { runs, duration })
+        .unwrap_or_else(|error| std::array::from_fn(|_| Err(error.clone())))
+}
+
+/// A [`LaneKernel`] that keeps the user's lane count `L` at every instruction set: its
+/// `run::<W>` ignores the set's width `W`, so only the instructions change, never the lanes.
+struct AdvanceKept<'r, 'a, const L: usize> {
+    /// The runs to advance (1 to L).
+    runs: &'r mut [LaneRun<'a>],
+    /// How long they advance (s).
+    duration: f64,
+}
+
+impl<const L: usize> LaneKernel for AdvanceKept<'_, '_, L> {
+    type Output = [Result<(), GeneralError>; L];
+
+    #[inline(always)]
+    fn run<const W: usize>(self) -> Self::Output {
+        advance_in_lanes::<L>(self.runs, self.duration)
+    }
 }
 
 /// Fills `lanes` up to `width` runs from `queue`; a run that needs no period is finished at once.

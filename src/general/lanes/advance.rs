@@ -32,6 +32,7 @@ pub struct LaneRun<'a> {
 /// have put it, with the same result (entry r of the array is run r's; entries past
 /// `runs.len()` are Ok(())). Runs whose hands cannot share lanes are advanced one by one.
 /// More than L runs are refused (every entry the error, no plant touched).
+#[inline(always)]
 pub fn advance_in_lanes<const L: usize>(
     runs: &mut [LaneRun<'_>],
     duration: f64,
@@ -222,6 +223,7 @@ impl<const L: usize> LaneWork<L> {
     }
 
     /// Steps every lane to the end of `duration` (s); each member's result.
+    #[inline(always)]
     fn integrate(
         &mut self,
         runs: &mut [LaneRun],

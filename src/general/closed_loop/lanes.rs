@@ -12,8 +12,9 @@ use crate::general::lanes::advance_in_lanes;
 use crate::general::lanes::LaneRun;
 
 /// How many runs a thread advances together (`softfinger sweep --lanes`) in [`run_all`]. Every
-/// run's results are bit for bit those of the scalar path ([`LaneCount::One`]), the default:
-/// on the machines measured so far the lanes are not faster than it (docs/performance.md).
+/// run's results are bit for bit those of the scalar path ([`LaneCount::One`]), the default
+/// (the lanes' speed against it, on the widest instruction set and the baseline:
+/// docs/performance.md).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum LaneCount {
     /// One run at a time: the scalar closed loop.

@@ -234,7 +234,7 @@ fn summary(sweep: &Sweep, results: &[RunResult], seconds: f64) -> String {
 }
 
 /// Runs the sweep in `path` and writes runs.csv, sweep.png and summary.md into `out`; a sweep
-/// whose base is a hand file goes to [`hand_sweep::command`] with `lanes` (default 1), which a
+/// whose base is a hand file goes to [`hand_sweep::command`] with `lanes` (default: 4 where the CPU has AVX2, else 1), which a
 /// scenario sweep refuses.
 pub fn command(
     path: &Path,

@@ -4,7 +4,9 @@
 //! next run of the queue at once, so that no run waits for another.
 
 use super::GeneralClosedLoop;
+use crate::general::dispatch::instruction_set;
 use crate::general::dispatch::run_widest;
+use crate::general::dispatch::InstructionSet;
 use crate::general::dispatch::LaneKernel;
 use crate::general::error::GeneralError;
 // One path per item: the module graph (scripts/check-module-graph) reads the item's file.
@@ -12,13 +14,10 @@ use crate::general::lanes::advance_in_lanes;
 use crate::general::lanes::LaneRun;
 
 /// How many runs a thread advances together (`softfinger sweep --lanes`) in [`run_all`]. Every
-/// run's results are bit for bit those of the scalar path ([`LaneCount::One`]), the default
-/// (the lanes' speed against it, on the widest instruction set and the baseline:
-/// docs/performance.md).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// run's results are bit for bit those of the scalar path ([`LaneCount::One`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LaneCount {
     /// One run at a time: the scalar closed loop.
-    #[default]
     One,
     /// Two runs.
     Two,
@@ -26,6 +25,18 @@ pub enum LaneCount {
     Four,
     /// Eight runs.
     Eight,
+}
+
+/// Four lanes where the CPU has AVX2 (the dispatched lanes measured 8-10 % faster than one
+/// run at a time there), else one (on the baseline's SSE2 four lanes measured about 10 %
+/// slower); docs/performance.md.
+impl Default for LaneCount {
+    fn default() -> LaneCount {
+        match instruction_set() {
+            Ok(set) if set >= InstructionSet::Avx2Fma => LaneCount::Four,
+            _ => LaneCount::One,
+        }
+    }
 }
 
 impl LaneCount {

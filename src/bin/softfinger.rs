@@ -272,7 +272,8 @@ struct SweepArguments {
     /// simulate nothing; other engines (the Dask engine in python/) run that plan
     #[arg(long)]
     plan_only: bool,
-    /// Runs a hand-file sweep advances together on each thread (1, 2, 4 or 8; default 4 where the CPU has AVX2, else 1): their
+    /// Runs a hand-file sweep advances together on each thread (1, 2, 4 or 8; default 4 where the CPU has AVX2 and every finger has three joints or more,
+    /// else 1): their
     /// plants share one pass of the equations, and a lane whose run ends takes the next run at
     /// once; every run's results are bit for bit those of --lanes 1 (one run at a time)
     #[arg(long, value_name = "N", value_parser = lane_count)]

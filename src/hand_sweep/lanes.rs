@@ -121,6 +121,11 @@ impl HandSweep {
         self.end(hand_run)
     }
 
+    /// The lanes this sweep takes unless told ([`LaneCount::for_hand`] of its base hand).
+    pub fn default_lanes(&self) -> LaneCount {
+        LaneCount::for_hand(self.base.fingers.iter().map(|finger| finger.joints.len()))
+    }
+
     /// Simulates every run on all cores (rayon), `lanes` runs at a time on each thread;
     /// `progress` is called once per finished run. The results come back in run order.
     pub fn simulate_all(

@@ -73,8 +73,8 @@ PERIODS_PER_CHUNK = 1_000_000
 #: Chunks per worker (or core): the others pick up the share of a slow or lost one.
 CHUNKS_PER_WORKER = 8
 
-#: Runs a thread of a hand sweep advances together (`Plan.simulate`'s default lanes where the
-#: CPU has AVX2, else 1): a chunk of a hand sweep holds at least this many runs per thread
+#: Runs a thread of a hand sweep advances together (`Plan.simulate`'s default lanes for hands
+#: whose fingers have three joints or more, on a CPU with AVX2; else 1): a chunk of a hand sweep holds at least this many runs per thread
 #: that runs it, so that its lanes fill.
 LANES = 4
 

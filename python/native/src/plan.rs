@@ -88,7 +88,7 @@ impl Plan {
                     .map(LaneCount::new)
                     .transpose()
                     .map_err(PyValueError::new_err)?
-                    .unwrap_or_default();
+                    .unwrap_or_else(|| sweep.default_lanes());
                 let results = py
                     .detach(|| {
                         if parallel {
@@ -311,7 +311,8 @@ impl Plan {
     /// the metrics in `runs.csv` order (NaN for a contact never lost, for a hand run that did
     /// not diverge). `parallel` runs them on all cores (rayon); otherwise in the calling
     /// thread (a Dask worker's). A hand sweep runs `lanes` runs at a time on each thread (1, 2,
-    /// 4 or 8; default 4 where the CPU has AVX2, else 1), each run bit for bit its scalar run.
+    /// 4 or 8; by default 4 where the CPU has AVX2 and every finger three joints or more, else
+    /// 1), each run bit for bit its scalar run.
     #[pyo3(signature = (parallel=true, lanes=None))]
     fn simulate<'py>(
         &self,

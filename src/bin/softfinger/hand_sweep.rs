@@ -171,11 +171,12 @@ fn summary(sweep: &HandSweep, results: &[HandRunResult], seconds: f64) -> String
 /// `out`.
 pub fn command(
     plan: SweepPlan,
-    lanes: LaneCount,
+    lanes: Option<LaneCount>,
     out: &Path,
     print: &dyn Fn(&str) -> CliResult<()>,
 ) -> CliResult<()> {
     let sweep = HandSweep::from_plan(plan).map_err(|error| CliError::new(error.to_string()))?;
+    let lanes = lanes.unwrap_or_else(|| sweep.default_lanes());
     std::fs::create_dir_all(out).map_err(|cause| CliError::file("create", out, cause))?;
     let (results, seconds) = simulate_with_progress(sweep.plan.runs.len(), |progress| {
         sweep.simulate_all(lanes, progress)

@@ -234,7 +234,7 @@ fn summary(sweep: &Sweep, results: &[RunResult], seconds: f64) -> String {
 }
 
 /// Runs the sweep in `path` and writes runs.csv, sweep.png and summary.md into `out`; a sweep
-/// whose base is a hand file goes to [`hand_sweep::command`] with `lanes` (default: 4 where the CPU has AVX2, else 1), which a
+/// whose base is a hand file goes to [`hand_sweep::command`] with `lanes` (unset: the sweep's `HandSweep::default_lanes`), which a
 /// scenario sweep refuses.
 pub fn command(
     path: &Path,
@@ -244,7 +244,7 @@ pub fn command(
 ) -> CliResult<()> {
     let plan = SweepPlan::load(path).map_err(|error| CliError::new(error.to_string()))?;
     if softfinger::hand_sweep::is_hand_file(&plan.base) {
-        return hand_sweep::command(plan, lanes.unwrap_or_default(), out, print);
+        return hand_sweep::command(plan, lanes, out, print);
     }
     if lanes.is_some() {
         return Err(CliError::new(format!(

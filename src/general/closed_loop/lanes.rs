@@ -27,19 +27,26 @@ pub enum LaneCount {
     Eight,
 }
 
-/// Four lanes where the CPU has AVX2 (the dispatched lanes measured 8-10 % faster than one
-/// run at a time there), else one (on the baseline's SSE2 four lanes measured about 10 %
-/// slower); docs/performance.md.
-impl Default for LaneCount {
-    fn default() -> LaneCount {
-        match instruction_set() {
-            Ok(set) if set >= InstructionSet::Avx2Fma => LaneCount::Four,
-            _ => LaneCount::One,
-        }
-    }
-}
+/// The fewest joints on a finger for which lanes pay: the spatial hand's three-joint fingers
+/// swept 1.07-1.1x faster in four dispatched AVX2 lanes, the planar hand's two-joint fingers
+/// alike, the paper's one-joint fingers 0.75x (docs/performance.md).
+const JOINTS_FOR_LANES: usize = 3;
 
 impl LaneCount {
+    /// The lane count a sweep of hands like `hand` takes unless told: four where the CPU has
+    /// AVX2 (the lanes then use its instructions) and every finger has at least
+    /// `JOINTS_FOR_LANES` joints, else one (on SSE2, four lanes measured about 10 % slower).
+    pub fn for_hand(finger_joint_counts: impl IntoIterator<Item = usize>) -> LaneCount {
+        let wide = matches!(instruction_set(), Ok(set) if set >= InstructionSet::Avx2Fma);
+        let mut joints = finger_joint_counts.into_iter().peekable();
+        let long_fingers = joints.peek().is_some() && joints.all(|count| count >= JOINTS_FOR_LANES);
+        if wide && long_fingers {
+            LaneCount::Four
+        } else {
+            LaneCount::One
+        }
+    }
+
     /// The lane counts there are, as numbers.
     pub const ALLOWED: [usize; 4] = [1, 2, 4, 8];
 
@@ -228,4 +235,26 @@ fn refill<Run: LanedRun>(
 fn recycle<'to>(mut buffer: Vec<LaneRun<'_>>) -> Vec<LaneRun<'to>> {
     buffer.clear();
     buffer.into_iter().filter_map(|_| None).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::LaneCount;
+    use crate::general::dispatch::{instruction_set, InstructionSet};
+
+    #[test]
+    fn lanes_are_the_default_only_for_long_fingers_on_a_wide_instruction_set() {
+        let wide = matches!(instruction_set(), Ok(set) if set >= InstructionSet::Avx2Fma);
+        let spatial = if wide {
+            LaneCount::Four
+        } else {
+            LaneCount::One
+        };
+        assert_eq!(LaneCount::for_hand([3, 3, 3]), spatial);
+        assert_eq!(LaneCount::for_hand([4, 4, 4, 4]), spatial);
+        assert_eq!(LaneCount::for_hand([2, 2, 2]), LaneCount::One, "planar fingers");
+        assert_eq!(LaneCount::for_hand([1, 1]), LaneCount::One, "the paper's hand");
+        assert_eq!(LaneCount::for_hand([3, 1]), LaneCount::One, "one short finger");
+        assert_eq!(LaneCount::for_hand([]), LaneCount::One, "no finger");
+    }
 }

@@ -252,9 +252,21 @@ mod tests {
         };
         assert_eq!(LaneCount::for_hand([3, 3, 3]), spatial);
         assert_eq!(LaneCount::for_hand([4, 4, 4, 4]), spatial);
-        assert_eq!(LaneCount::for_hand([2, 2, 2]), LaneCount::One, "planar fingers");
-        assert_eq!(LaneCount::for_hand([1, 1]), LaneCount::One, "the paper's hand");
-        assert_eq!(LaneCount::for_hand([3, 1]), LaneCount::One, "one short finger");
+        assert_eq!(
+            LaneCount::for_hand([2, 2, 2]),
+            LaneCount::One,
+            "planar fingers"
+        );
+        assert_eq!(
+            LaneCount::for_hand([1, 1]),
+            LaneCount::One,
+            "the paper's hand"
+        );
+        assert_eq!(
+            LaneCount::for_hand([3, 1]),
+            LaneCount::One,
+            "one short finger"
+        );
         assert_eq!(LaneCount::for_hand([]), LaneCount::One, "no finger");
     }
 }
